@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# check.sh: the one check: setup, fmt, clippy (native + wasm), native tests, browser tests, wasm build, e2e tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+step() { echo; echo "=== check: $* ==="; }
+
+step setup;                 bash scripts/setup.sh
+step "cargo fmt";           cargo fmt --all -- --check
+step "clippy (native)";     cargo clippy --all-targets -- -D warnings
+step "clippy (wasm32 lib)"; cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+step "cargo test (native)"; cargo test --all-targets; cargo test --doc
+
+step "browser tests (wasm32, headless chromium)"
+if [ -f tests/web.rs ]; then
+  CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown --test web
+else
+  echo "SKIP (not yet present): tests/web.rs"
+fi
+
+step "build wasm";          bash scripts/build-wasm.sh
+
+step "e2e tests (node --test tests/e2e/)"
+shopt -s nullglob  # node --test picks *.test.*, *-test.*, *_test.*, test-*.*, test.* files
+e2e_files=(tests/e2e/*.test.* tests/e2e/*[-_]test.* tests/e2e/test-*.* tests/e2e/test.*)
+if [ ${#e2e_files[@]} -gt 0 ]; then
+  node --test tests/e2e/
+else
+  echo "SKIP (not yet present): no test files in tests/e2e/"
+fi
+
+echo; echo "=== check: all passed ==="
