@@ -1,0 +1,2 @@
+//! Placeholder; the command line is being written.
+fn main() {}

@@ -1,0 +1,258 @@
+//! One episode: a predator controlled by a chromosome chases the prey for up to 100
+//! steps from a start position (paper sections 3 and 4).
+//!
+//! Each step both robots sense from the poses at the start of the step, both decide,
+//! both move (simultaneous update); then the centre distance is scored and a capture
+//! ends the episode. [`Model`] is the world prepared once from a [`Config`]; nothing
+//! here allocates, so the hot loop of a generation's evaluation runs in place.
+
+use crate::arena::Arena;
+use crate::chromosome::Chromosome;
+use crate::config::{Config, FitnessVariant, ARENA_SIZE};
+use crate::fitness::EpisodeScore;
+use crate::geometry::Pose;
+use crate::movement::{prepare, Move};
+use crate::perception::{perceive, Percept, Thresholds};
+use crate::prey;
+use crate::random::uniform;
+use crate::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
+use rand::RngCore;
+use serde::{Deserialize, Serialize};
+
+/// The world and both robots, prepared from a [`Config`] for fast stepping.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub arena: Arena,
+    pub radius: f64,
+    pub steps: u32,
+    pub predator_moves: [Move; 8],
+    pub prey_moves: [Move; 8],
+    pub predator_sensors: SensorArray<7>,
+    pub prey_sensors: SensorArray<8>,
+    pub thresholds: Thresholds,
+    pub prey_hazard: f64,
+    pub start_min_sep: f64,
+    pub fitness: FitnessVariant,
+    pub capture_score: f64,
+    pub capture_multiplier: f64,
+}
+
+impl Model {
+    pub fn new(c: &Config) -> Self {
+        Model {
+            arena: Arena::new(ARENA_SIZE),
+            radius: c.robot_radius,
+            steps: c.steps,
+            predator_moves: prepare(&c.predator_moves),
+            prey_moves: prepare(&c.prey_moves),
+            predator_sensors: SensorArray::new(PREDATOR_SENSORS),
+            prey_sensors: SensorArray::new(PREY_SENSORS),
+            thresholds: Thresholds {
+                obstacle_near: c.obstacle_near,
+                obstacle_medium: c.obstacle_medium,
+                target_near: c.target_near,
+            },
+            prey_hazard: c.prey_hazard,
+            start_min_sep: c.start_min_sep,
+            fitness: c.fitness,
+            capture_score: c.capture_score,
+            capture_multiplier: c.capture_multiplier,
+        }
+    }
+
+    /// Draws a start position (SPEC section 6): predator x, y, heading, then prey x, y,
+    /// heading, all six redrawn while the centres are closer than `start_min_sep`.
+    pub fn draw_start(&self, rng: &mut impl RngCore) -> Start {
+        let (lo, hi) = (self.radius, self.arena.size - self.radius);
+        loop {
+            let px = uniform(rng, lo, hi);
+            let py = uniform(rng, lo, hi);
+            let ph = uniform(rng, 0.0, 360.0);
+            let qx = uniform(rng, lo, hi);
+            let qy = uniform(rng, lo, hi);
+            let qh = uniform(rng, 0.0, 360.0);
+            let start = Start::from_degrees([px, py, ph, qx, qy, qh]);
+            if start.predator.position.distance(start.prey.position) >= self.start_min_sep {
+                return start;
+            }
+        }
+    }
+
+    /// The predator's readings and situation at these poses.
+    #[inline]
+    pub fn sense_predator(&self, predator: &Pose, prey: &Pose) -> ([Reading; 7], Percept) {
+        let mut r = [Reading::NOTHING; 7];
+        self.predator_sensors
+            .read(&self.arena, predator, prey.position, &mut r);
+        (r, perceive(&self.thresholds, &r))
+    }
+
+    /// The prey's readings and chosen movement at these poses.
+    #[inline]
+    pub fn sense_prey(&self, prey: &Pose, predator: &Pose) -> ([Reading; 8], u8) {
+        let mut r = [Reading::NOTHING; 8];
+        self.prey_sensors
+            .read(&self.arena, prey, predator.position, &mut r);
+        let action = prey::decide(
+            &self.prey_sensors,
+            &self.prey_moves,
+            &self.arena,
+            self.radius,
+            self.prey_hazard,
+            prey,
+            &r,
+        );
+        (r, action)
+    }
+
+    /// Whether a start has both robots legally placed.
+    pub fn start_is_legal(&self, s: &Start) -> bool {
+        self.arena.contains(s.predator.position, self.radius)
+            && self.arena.contains(s.prey.position, self.radius)
+    }
+}
+
+/// Where an episode begins.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Start {
+    pub predator: Pose,
+    pub prey: Pose,
+}
+
+impl Start {
+    /// From `[px, py, ph, qx, qy, qh]`, headings in degrees.
+    pub fn from_degrees(v: [f64; 6]) -> Self {
+        Start {
+            predator: Pose::from_degrees(v[0], v[1], v[2]),
+            prey: Pose::from_degrees(v[3], v[4], v[5]),
+        }
+    }
+
+    /// As `[px, py, ph, qx, qy, qh]`, headings in degrees.
+    pub fn to_degrees(&self) -> [f64; 6] {
+        [
+            self.predator.position.x,
+            self.predator.position.y,
+            self.predator.heading_degrees(),
+            self.prey.position.x,
+            self.prey.position.y,
+            self.prey.heading_degrees(),
+        ]
+    }
+}
+
+/// Everything that happened in one step, for replays and traces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepRecord {
+    /// The step number, 1-based.
+    pub t: u32,
+    /// What the predator sensed before moving.
+    pub predator_readings: [Reading; 7],
+    pub percept: Percept,
+    pub predator_action: u8,
+    pub prey_readings: [Reading; 8],
+    pub prey_action: u8,
+    /// The poses after the move.
+    pub predator: Pose,
+    pub prey: Pose,
+    pub distance: f64,
+    /// Score of the episode so far (after this step).
+    pub score: f64,
+    pub captured: bool,
+}
+
+/// An episode in progress.
+#[derive(Clone, Copy, Debug)]
+pub struct Simulation {
+    pub predator: Pose,
+    pub prey: Pose,
+    pub t: u32,
+    pub score: EpisodeScore,
+    pub captured: bool,
+}
+
+impl Simulation {
+    pub fn new(model: &Model, start: &Start) -> Self {
+        Simulation {
+            predator: start.predator,
+            prey: start.prey,
+            t: 0,
+            score: EpisodeScore::new(model.fitness, model.capture_score, model.capture_multiplier),
+            captured: false,
+        }
+    }
+
+    /// Whether the episode has ended (capture or last step).
+    pub fn finished(&self, model: &Model) -> bool {
+        self.captured || self.t >= model.steps
+    }
+
+    /// Runs one step.
+    #[inline]
+    pub fn step(&mut self, model: &Model, controller: &Chromosome) -> StepRecord {
+        let (predator_readings, percept) = model.sense_predator(&self.predator, &self.prey);
+        let (prey_readings, prey_action) = model.sense_prey(&self.prey, &self.predator);
+        let predator_action = controller.action(percept.state());
+        self.predator = model.predator_moves[predator_action as usize].apply_checked(
+            &self.predator,
+            &model.arena,
+            model.radius,
+        );
+        self.prey = model.prey_moves[prey_action as usize].apply_checked(
+            &self.prey,
+            &model.arena,
+            model.radius,
+        );
+        self.t += 1;
+        let distance = self.predator.position.distance(self.prey.position);
+        self.captured = self.score.observe(self.t, distance);
+        StepRecord {
+            t: self.t,
+            predator_readings,
+            percept,
+            predator_action,
+            prey_readings,
+            prey_action,
+            predator: self.predator,
+            prey: self.prey,
+            distance,
+            score: self.score.value(),
+            captured: self.captured,
+        }
+    }
+
+    pub fn outcome(&self) -> EpisodeOutcome {
+        EpisodeOutcome {
+            score: self.score.value(),
+            captured_at: self.score.captured_at(),
+        }
+    }
+}
+
+/// How an episode ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EpisodeOutcome {
+    pub score: f64,
+    /// The capture step, if the predator caught the prey.
+    pub captured_at: Option<u32>,
+}
+
+/// Runs a whole episode and scores it.
+#[inline]
+pub fn run_episode(model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
+    let mut sim = Simulation::new(model, start);
+    while !sim.finished(model) {
+        sim.step(model, controller);
+    }
+    sim.outcome()
+}
+
+/// Runs an episode and collects every step (for replays; allocates).
+pub fn trace_episode(model: &Model, controller: &Chromosome, start: &Start) -> Vec<StepRecord> {
+    let mut sim = Simulation::new(model, start);
+    let mut out = Vec::with_capacity(model.steps as usize);
+    while !sim.finished(model) {
+        out.push(sim.step(model, controller));
+    }
+    out
+}

@@ -1,0 +1,658 @@
+//! Generations, trials and the experiment of the paper's section 5.
+//!
+//! A [`Trial`] is one run of the CGA from one seed. It draws, in this order: the 100
+//! fixed start positions; the random generation 0; then for every generation its 10
+//! starts, and for every child its two roulette spins, its two cuts and its 192
+//! mutation draws. Evaluation draws nothing, so it can be split over animation frames
+//! ([`Trial::advance`]) or spread over cores (feature `parallel`) without changing a
+//! single bit of the result. Every `fixed_interval`th generation the whole population
+//! also runs from the fixed positions (the paper's Figure 5). An [`Experiment`] runs
+//! `trials` trials with seeds `seed`, `seed + 1`, …
+
+use crate::chromosome::Chromosome;
+use crate::config::{Config, ConfigError};
+use crate::episode::{run_episode, Model, Start};
+use crate::fingerprint::Fingerprint;
+use crate::ga::{breed, random_chromosome, Roulette};
+use crate::random::{trial_rng, TrialRng};
+use serde::{Deserialize, Serialize};
+
+/// One individual's results over a set of starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// The mean episode score: the individual's fitness.
+    pub fitness: f64,
+    /// Episodes that ended in a capture.
+    pub captures: u32,
+    /// The sum of the capture steps over those episodes.
+    pub capture_steps: u64,
+    /// Episodes run.
+    pub episodes: u32,
+}
+
+impl Evaluation {
+    pub fn capture_rate(&self) -> f64 {
+        if self.episodes == 0 {
+            0.0
+        } else {
+            f64::from(self.captures) / f64::from(self.episodes)
+        }
+    }
+
+    /// The mean step of capture, over capturing episodes only.
+    pub fn mean_steps_to_capture(&self) -> Option<f64> {
+        (self.captures > 0).then(|| self.capture_steps as f64 / f64::from(self.captures))
+    }
+}
+
+/// Runs `controller` from every start.
+pub fn evaluate(model: &Model, controller: &Chromosome, starts: &[Start]) -> Evaluation {
+    let mut e = Evaluation::default();
+    let mut total = 0.0;
+    for s in starts {
+        let o = run_episode(model, controller, s);
+        total += o.score;
+        if let Some(t) = o.captured_at {
+            e.captures += 1;
+            e.capture_steps += u64::from(t);
+        }
+    }
+    e.episodes = starts.len() as u32;
+    e.fitness = if starts.is_empty() {
+        0.0
+    } else {
+        total / starts.len() as f64
+    };
+    e
+}
+
+/// What a population did over a set of starts.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PopulationStats {
+    pub mean: f64,
+    pub best: f64,
+    /// Index of the fittest individual (the first among equals).
+    pub best_index: usize,
+    /// Captures over all episodes of the population.
+    pub capture_rate: f64,
+    /// The fittest individual's capture rate.
+    pub best_capture_rate: f64,
+    /// Mean capture step over all capturing episodes of the population.
+    pub mean_steps_to_capture: Option<f64>,
+}
+
+impl PopulationStats {
+    pub fn of(evals: &[Evaluation]) -> Self {
+        let mut best_index = 0;
+        let (mut sum, mut captures, mut steps, mut episodes) = (0.0, 0u64, 0u64, 0u64);
+        for (i, e) in evals.iter().enumerate() {
+            if e.fitness > evals[best_index].fitness {
+                best_index = i;
+            }
+            sum += e.fitness;
+            captures += u64::from(e.captures);
+            steps += e.capture_steps;
+            episodes += u64::from(e.episodes);
+        }
+        PopulationStats {
+            mean: sum / evals.len() as f64,
+            best: evals[best_index].fitness,
+            best_index,
+            capture_rate: if episodes == 0 {
+                0.0
+            } else {
+                captures as f64 / episodes as f64
+            },
+            best_capture_rate: evals[best_index].capture_rate(),
+            mean_steps_to_capture: (captures > 0).then(|| steps as f64 / captures as f64),
+        }
+    }
+
+    fn hash_into(&self, h: &mut Fingerprint) {
+        h.f64(self.mean)
+            .f64(self.best)
+            .u64(self.best_index as u64)
+            .f64(self.capture_rate)
+            .f64(self.best_capture_rate)
+            .f64(self.mean_steps_to_capture.unwrap_or(-1.0));
+    }
+}
+
+/// One generation as selection saw it (its own random starts).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GenerationRecord {
+    pub generation: u32,
+    pub stats: PopulationStats,
+    /// The fittest individual on this generation's starts, kept for replay.
+    pub best_chromosome: Chromosome,
+    /// The population on the fixed positions, when this generation had that evaluation.
+    pub fixed: Option<PopulationStats>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+enum Phase {
+    /// Evaluating the population on the generation's own starts.
+    Selection,
+    /// Evaluating it on the fixed positions.
+    Fixed,
+    Done,
+}
+
+/// Everything that defines a trial in progress; serialisable, so a run can be saved
+/// and resumed with the same results as an uninterrupted one.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct TrialState {
+    pub config: Config,
+    pub seed: u64,
+    rng: TrialRng,
+    fixed_starts: Vec<Start>,
+    starts: Vec<Start>,
+    population: Vec<Chromosome>,
+    generation: u32,
+    phase: Phase,
+    /// The next individual to evaluate in the current phase.
+    cursor: usize,
+    selection: Vec<Evaluation>,
+    fixed: Vec<Evaluation>,
+    history: Vec<GenerationRecord>,
+}
+
+/// One run of the CGA.
+#[derive(Clone, Debug)]
+pub struct Trial {
+    state: TrialState,
+    model: Model,
+    // Scratch, rebuilt every generation.
+    wheel: Roulette,
+    offspring: Vec<Chromosome>,
+    order: Vec<usize>,
+}
+
+/// What a call to [`Trial::advance`] got done.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Progress {
+    /// Generations completed by this call.
+    pub generations: u32,
+    /// Episodes run by this call.
+    pub episodes: u64,
+}
+
+impl Trial {
+    /// A new trial: draws the fixed positions, generation 0 and its starts.
+    pub fn new(config: Config, seed: u64) -> Result<Self, ConfigError> {
+        config.validate()?;
+        let model = Model::new(&config);
+        let mut rng = trial_rng(seed);
+        let fixed_starts = (0..config.fixed_positions)
+            .map(|_| model.draw_start(&mut rng))
+            .collect();
+        let population = (0..config.population)
+            .map(|_| random_chromosome(&mut rng))
+            .collect();
+        let starts = (0..config.starts_per_generation)
+            .map(|_| model.draw_start(&mut rng))
+            .collect();
+        let n = config.population;
+        let state = TrialState {
+            seed,
+            rng,
+            fixed_starts,
+            starts,
+            population,
+            generation: 0,
+            phase: Phase::Selection,
+            cursor: 0,
+            selection: vec![Evaluation::default(); n],
+            fixed: vec![Evaluation::default(); n],
+            history: Vec::with_capacity(config.generations as usize + 1),
+            config,
+        };
+        Ok(Trial::with_model(state, model))
+    }
+
+    fn with_model(state: TrialState, model: Model) -> Self {
+        let n = state.config.population;
+        Trial {
+            wheel: Roulette::default(),
+            offspring: Vec::with_capacity(n),
+            order: Vec::with_capacity(n),
+            state,
+            model,
+        }
+    }
+
+    /// Restores a saved trial, checking that its parts fit its configuration.
+    pub fn from_state(state: TrialState) -> Result<Self, ConfigError> {
+        state.config.validate()?;
+        let c = &state.config;
+        let bad = |what: &str| {
+            ConfigError::new(
+                "saved run",
+                format!("{what} does not match its configuration"),
+            )
+        };
+        if state.population.len() != c.population
+            || state.selection.len() != c.population
+            || state.fixed.len() != c.population
+        {
+            return Err(bad("population size"));
+        }
+        if state.starts.len() != c.starts_per_generation
+            || state.fixed_starts.len() != c.fixed_positions
+        {
+            return Err(bad("number of start positions"));
+        }
+        if state.generation > c.generations
+            || state.cursor > c.population
+            || state.history.len() > state.generation as usize + 1
+        {
+            return Err(bad("generation counter"));
+        }
+        let model = Model::new(c);
+        if !state
+            .starts
+            .iter()
+            .chain(&state.fixed_starts)
+            .all(|s| model.start_is_legal(s))
+        {
+            return Err(bad("a start position"));
+        }
+        Ok(Trial::with_model(state, model))
+    }
+
+    /// The saveable state (clone it or serialise it).
+    pub fn state(&self) -> &TrialState {
+        &self.state
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.state.config
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.state.seed
+    }
+
+    /// The generation now being evaluated (or the last one, when done).
+    pub fn generation(&self) -> u32 {
+        self.state.generation
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.state.phase == Phase::Done
+    }
+
+    /// The current population.
+    pub fn population(&self) -> &[Chromosome] {
+        &self.state.population
+    }
+
+    /// The fixed start positions of this trial.
+    pub fn fixed_starts(&self) -> &[Start] {
+        &self.state.fixed_starts
+    }
+
+    /// The current generation's own starts.
+    pub fn starts(&self) -> &[Start] {
+        &self.state.starts
+    }
+
+    /// One record per completed generation (and for the current one once selection has
+    /// evaluated it).
+    pub fn history(&self) -> &[GenerationRecord] {
+        &self.state.history
+    }
+
+    /// Fraction of the current generation's evaluation that is done, in [0, 1].
+    pub fn generation_progress(&self) -> f64 {
+        let s = &self.state;
+        let n = s.config.population as f64;
+        let sel = s.starts.len() as f64;
+        let fix = if self.fixed_due() {
+            s.fixed_starts.len() as f64
+        } else {
+            0.0
+        };
+        let done = match s.phase {
+            Phase::Selection => s.cursor as f64 * sel,
+            Phase::Fixed => n * sel + s.cursor as f64 * fix,
+            Phase::Done => return 1.0,
+        };
+        done / (n * (sel + fix))
+    }
+
+    fn fixed_due(&self) -> bool {
+        let s = &self.state;
+        s.config.fixed_positions > 0
+            && (s.generation % s.config.fixed_interval == 0 || s.generation == s.config.generations)
+    }
+
+    /// Runs evaluation until about `episode_budget` episodes have run (at least one
+    /// individual), completing generations and breeding as they finish. Results do not
+    /// depend on how the work is split.
+    pub fn advance(&mut self, episode_budget: u64) -> Progress {
+        let mut p = Progress::default();
+        while self.state.phase != Phase::Done && (p.episodes < episode_budget || p.episodes == 0) {
+            let per = match self.state.phase {
+                Phase::Selection => self.state.starts.len(),
+                _ => self.state.fixed_starts.len(),
+            } as u64;
+            let left = episode_budget.saturating_sub(p.episodes);
+            let individuals = (left / per.max(1)).max(1) as usize;
+            p.episodes += self.evaluate_some(individuals) as u64 * per;
+            if self.state.cursor == self.state.config.population && self.end_phase() {
+                p.generations += 1;
+            }
+        }
+        p
+    }
+
+    /// Completes the current generation (and breeds the next one).
+    pub fn step_generation(&mut self) -> Progress {
+        let mut p = Progress::default();
+        while self.state.phase != Phase::Done && p.generations == 0 {
+            let q = self.advance(u64::MAX);
+            p.generations += q.generations;
+            p.episodes += q.episodes;
+        }
+        p
+    }
+
+    /// Runs the trial to its end, calling `on_generation` after each generation.
+    pub fn run(&mut self, mut on_generation: impl FnMut(&Trial)) {
+        while !self.is_done() {
+            self.step_generation();
+            on_generation(self);
+        }
+    }
+
+    /// Evaluates up to `count` individuals of the current phase; returns how many.
+    fn evaluate_some(&mut self, count: usize) -> usize {
+        let s = &mut self.state;
+        let lo = s.cursor;
+        let hi = (lo + count).min(s.config.population);
+        let (starts, out) = match s.phase {
+            Phase::Selection => (&s.starts, &mut s.selection),
+            Phase::Fixed => (&s.fixed_starts, &mut s.fixed),
+            Phase::Done => return 0,
+        };
+        evaluate_range(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
+        s.cursor = hi;
+        hi - lo
+    }
+
+    /// Closes the phase whose evaluation just finished; true when the generation is done.
+    fn end_phase(&mut self) -> bool {
+        self.state.cursor = 0;
+        match self.state.phase {
+            Phase::Selection => {
+                let stats = PopulationStats::of(&self.state.selection);
+                let record = GenerationRecord {
+                    generation: self.state.generation,
+                    best_chromosome: self.state.population[stats.best_index],
+                    stats,
+                    fixed: None,
+                };
+                self.state.history.push(record);
+                if self.fixed_due() {
+                    self.state.phase = Phase::Fixed;
+                    return false;
+                }
+            }
+            Phase::Fixed => {
+                let fixed = PopulationStats::of(&self.state.fixed);
+                if let Some(last) = self.state.history.last_mut() {
+                    last.fixed = Some(fixed);
+                }
+            }
+            Phase::Done => return false,
+        }
+        self.next_generation();
+        true
+    }
+
+    /// Breeds the next generation from the selection fitness, or ends the trial.
+    fn next_generation(&mut self) {
+        let s = &mut self.state;
+        if s.generation >= s.config.generations {
+            s.phase = Phase::Done;
+            return;
+        }
+        self.wheel
+            .rebuild_with(s.selection.iter().map(|e| e.fitness));
+        self.offspring.clear();
+        if s.config.elitism > 0 {
+            let order = &mut self.order;
+            order.clear();
+            order.extend(0..s.population.len());
+            // Fittest first; equal fitness keeps the lower index (stable sort).
+            order.sort_by(|&a, &b| s.selection[b].fitness.total_cmp(&s.selection[a].fitness));
+            self.offspring.extend(
+                order
+                    .iter()
+                    .take(s.config.elitism)
+                    .map(|&i| s.population[i]),
+            );
+        }
+        while self.offspring.len() < s.config.population {
+            let child = breed(
+                &s.population,
+                &self.wheel,
+                s.config.mutation_rate,
+                &mut s.rng,
+            );
+            self.offspring.push(child);
+        }
+        std::mem::swap(&mut s.population, &mut self.offspring);
+        s.generation += 1;
+        for start in s.starts.iter_mut() {
+            *start = self.model.draw_start(&mut s.rng);
+        }
+        s.phase = Phase::Selection;
+    }
+
+    /// The trial's fingerprint: configuration, seed, every record and the population.
+    pub fn fingerprint(&self) -> u64 {
+        let s = &self.state;
+        let mut h = Fingerprint::default();
+        h.str(&s.config.to_json()).u64(s.seed);
+        for r in &s.history {
+            h.u64(r.generation.into());
+            r.stats.hash_into(&mut h);
+            h.bytes(r.best_chromosome.blocks());
+            if let Some(f) = &r.fixed {
+                f.hash_into(&mut h);
+            }
+        }
+        for c in &s.population {
+            h.bytes(c.blocks());
+        }
+        h.finish()
+    }
+}
+
+/// Evaluates `population` on `starts` into `out` (same length), on all cores when the
+/// `parallel` feature is on. Each individual is independent, so the result is the same.
+pub fn evaluate_range(
+    model: &Model,
+    population: &[Chromosome],
+    starts: &[Start],
+    out: &mut [Evaluation],
+) {
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+    {
+        use rayon::prelude::*;
+        out.par_iter_mut()
+            .zip(population.par_iter())
+            .for_each(|(o, c)| *o = evaluate(model, c, starts));
+    }
+    #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
+    for (o, c) in out.iter_mut().zip(population) {
+        *o = evaluate(model, c, starts);
+    }
+}
+
+/// A finished trial, as reported.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    pub trial: u32,
+    pub seed: u64,
+    pub history: Vec<GenerationRecord>,
+    /// 16 hex digits.
+    pub fingerprint: String,
+}
+
+/// The paper's experiment: `trials` trials, seeds `seed + k`.
+#[derive(Clone, Debug)]
+pub struct Experiment {
+    config: Config,
+    seed: u64,
+    finished: Vec<TrialRecord>,
+    current: Option<Trial>,
+}
+
+/// The saveable state of an [`Experiment`].
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ExperimentState {
+    pub config: Config,
+    pub seed: u64,
+    pub finished: Vec<TrialRecord>,
+    pub current: Option<TrialState>,
+}
+
+impl Experiment {
+    pub fn new(config: Config, seed: u64) -> Result<Self, ConfigError> {
+        let first = Trial::new(config.clone(), seed)?;
+        Ok(Experiment {
+            config,
+            seed,
+            finished: Vec::new(),
+            current: Some(first),
+        })
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The trial in progress (None when all are done).
+    pub fn current(&self) -> Option<&Trial> {
+        self.current.as_ref()
+    }
+
+    /// Finished trials, in order.
+    pub fn finished(&self) -> &[TrialRecord] {
+        &self.finished
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.current.is_none()
+    }
+
+    /// The index (0-based) of the trial in progress, or the number of trials when done.
+    pub fn trial_index(&self) -> u32 {
+        self.finished.len() as u32
+    }
+
+    /// Runs about `episode_budget` episodes, moving on to the next trial as each ends.
+    pub fn advance(&mut self, episode_budget: u64) -> Progress {
+        let mut p = Progress::default();
+        while let Some(trial) = self.current.as_mut() {
+            if p.episodes >= episode_budget && p.episodes > 0 {
+                break;
+            }
+            let q = trial.advance(episode_budget.saturating_sub(p.episodes).max(1));
+            p.generations += q.generations;
+            p.episodes += q.episodes;
+            if trial.is_done() {
+                self.finish_trial();
+            }
+        }
+        p
+    }
+
+    /// Completes one generation of the current trial.
+    pub fn step_generation(&mut self) -> Progress {
+        let Some(trial) = self.current.as_mut() else {
+            return Progress::default();
+        };
+        let p = trial.step_generation();
+        if trial.is_done() {
+            self.finish_trial();
+        }
+        p
+    }
+
+    fn finish_trial(&mut self) {
+        let Some(trial) = self.current.take() else {
+            return;
+        };
+        let k = self.finished.len() as u32;
+        self.finished.push(TrialRecord {
+            trial: k,
+            seed: trial.seed(),
+            fingerprint: crate::fingerprint::hex(trial.fingerprint()),
+            history: trial.state.history,
+        });
+        if k + 1 < self.config.trials {
+            let seed = self.seed.wrapping_add(u64::from(k + 1));
+            self.current = Some(Trial::new(self.config.clone(), seed).expect("validated config"));
+        }
+    }
+
+    /// The run's fingerprint: configuration, seed and every trial's fingerprint (the
+    /// trial in progress counts with its state so far).
+    pub fn fingerprint(&self) -> u64 {
+        let mut h = Fingerprint::default();
+        h.str(&self.config.to_json()).u64(self.seed);
+        for t in &self.finished {
+            h.str(&t.fingerprint);
+        }
+        if let Some(t) = &self.current {
+            h.str(&crate::fingerprint::hex(t.fingerprint()));
+        }
+        h.finish()
+    }
+
+    pub fn state(&self) -> ExperimentState {
+        ExperimentState {
+            config: self.config.clone(),
+            seed: self.seed,
+            finished: self.finished.clone(),
+            current: self.current.as_ref().map(|t| t.state().clone()),
+        }
+    }
+
+    pub fn from_state(s: ExperimentState) -> Result<Self, ConfigError> {
+        s.config.validate()?;
+        let current = s.current.map(Trial::from_state).transpose()?;
+        if let Some(t) = &current {
+            if t.config() != &s.config {
+                return Err(ConfigError::new(
+                    "saved run",
+                    "the trial's configuration differs from the run's",
+                ));
+            }
+        }
+        if s.finished.len() > s.config.trials as usize {
+            return Err(ConfigError::new(
+                "saved run",
+                "more finished trials than configured",
+            ));
+        }
+        Ok(Experiment {
+            config: s.config,
+            seed: s.seed,
+            finished: s.finished,
+            current,
+        })
+    }
+}

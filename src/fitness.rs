@@ -1,0 +1,67 @@
+//! Scoring an episode (paper Eqs. 1 and 2, read as SPEC section 7 explains).
+//!
+//! After each step t the score is s_t = D_max − d_t (Eq. 1); a score above 405 is a
+//! capture and ends the episode, and a capturing score is tripled. The `paper` variant
+//! keeps the best step score and gives a capture at step t_c the value 3s + 3s/t_c²
+//! (the time bonus rewards fast captures); `literal` keeps the maximum of s' + s'/t²
+//! over all steps, which makes step 1 alone worth 2·s_1.
+
+use crate::config::{FitnessVariant, D_MAX};
+
+/// Accumulates one episode's fitness step by step.
+#[derive(Clone, Copy, Debug)]
+pub struct EpisodeScore {
+    variant: FitnessVariant,
+    capture_score: f64,
+    multiplier: f64,
+    best: f64,
+    captured_at: Option<u32>,
+}
+
+impl EpisodeScore {
+    pub fn new(variant: FitnessVariant, capture_score: f64, multiplier: f64) -> Self {
+        EpisodeScore {
+            variant,
+            capture_score,
+            multiplier,
+            best: 0.0,
+            captured_at: None,
+        }
+    }
+
+    /// Records step `t` (1-based) ending at centre distance `distance`; returns true on
+    /// a capture, after which the episode ends.
+    #[inline]
+    pub fn observe(&mut self, t: u32, distance: f64) -> bool {
+        let s = D_MAX - distance;
+        let captured = s > self.capture_score;
+        let t2 = f64::from(t) * f64::from(t);
+        let value = match (self.variant, captured) {
+            (FitnessVariant::Paper, false) => s,
+            (_, true) => {
+                let s3 = self.multiplier * s;
+                s3 + s3 / t2
+            }
+            (FitnessVariant::Literal, false) => s + s / t2,
+        };
+        if captured && self.variant == FitnessVariant::Paper {
+            self.best = value;
+        } else {
+            self.best = self.best.max(value);
+        }
+        if captured {
+            self.captured_at = Some(t);
+        }
+        captured
+    }
+
+    /// The episode's fitness so far.
+    pub fn value(&self) -> f64 {
+        self.best
+    }
+
+    /// The step of the capture, if any.
+    pub fn captured_at(&self) -> Option<u32> {
+        self.captured_at
+    }
+}

@@ -1,0 +1,166 @@
+//! The predator's 64 states: 8 obstacle situations × 8 target situations (Table 2).
+//!
+//! The paper turns raw sensor data into "8 categories of the robot's situation
+//! relative to both the nearest obstacle and the target"; the nearer of two obstacles
+//! wins. The obstacle channel sees walls only (the prey's LEDs let the predator tell it
+//! from a wall); the target channel sees the prey only. The distance thresholds are
+//! [chosen] values of [`crate::config::Config`].
+
+use crate::sensors::{predator as p, Reading};
+use serde::{Deserialize, Serialize};
+
+/// One situation of Table 2. The same eight names index both channels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[repr(u8)]
+pub enum Situation {
+    None = 0,
+    NearRight = 1,
+    FarRight = 2,
+    NearLeft = 3,
+    FarLeft = 4,
+    NearFront = 5,
+    MediumFront = 6,
+    FarAhead = 7,
+}
+
+impl Situation {
+    pub const ALL: [Situation; 8] = [
+        Situation::None,
+        Situation::NearRight,
+        Situation::FarRight,
+        Situation::NearLeft,
+        Situation::FarLeft,
+        Situation::NearFront,
+        Situation::MediumFront,
+        Situation::FarAhead,
+    ];
+
+    /// The paper's name (`none`, `near_right`, …).
+    pub fn name(self) -> &'static str {
+        SITUATION_NAMES[self as usize]
+    }
+}
+
+/// The paper's names, by index.
+pub const SITUATION_NAMES: [&str; 8] = [
+    "none",
+    "near_right",
+    "far_right",
+    "near_left",
+    "far_left",
+    "near_front",
+    "medium_front",
+    "far_ahead",
+];
+
+/// The predator's situation: nearest obstacle and target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Percept {
+    pub obstacle: Situation,
+    pub target: Situation,
+}
+
+impl Percept {
+    /// The block of the chromosome that controls this situation: 8·obstacle + target.
+    #[inline]
+    pub fn state(&self) -> usize {
+        8 * self.obstacle as usize + self.target as usize
+    }
+
+    pub fn from_state(state: usize) -> Percept {
+        Percept {
+            obstacle: Situation::ALL[(state / 8) % 8],
+            target: Situation::ALL[state % 8],
+        }
+    }
+}
+
+/// The distance thresholds that split near from far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Thresholds {
+    pub obstacle_near: f64,
+    pub obstacle_medium: f64,
+    pub target_near: f64,
+}
+
+/// Turns the predator's seven readings into its situation.
+#[inline]
+pub fn perceive(t: &Thresholds, r: &[Reading; 7]) -> Percept {
+    Percept {
+        obstacle: nearest_obstacle(t, r),
+        target: target(t, r),
+    }
+}
+
+fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
+    let mut best = (f64::INFINITY, Situation::None);
+    let mut offer = |d: f64, s: Situation| {
+        // Strictly nearer only: candidates come front, left, right, so ties keep that order.
+        if d < best.0 {
+            best = (d, s);
+        }
+    };
+    let sonar = r[p::SONAR].wall;
+    offer(
+        sonar,
+        if sonar < t.obstacle_near {
+            Situation::NearFront
+        } else if sonar < t.obstacle_medium {
+            Situation::MediumFront
+        } else {
+            Situation::FarAhead
+        },
+    );
+    for (antenna, ir, near, far) in [
+        (
+            p::ANTENNA_LEFT,
+            p::IR_LEFT,
+            Situation::NearLeft,
+            Situation::FarLeft,
+        ),
+        (
+            p::ANTENNA_RIGHT,
+            p::IR_RIGHT,
+            Situation::NearRight,
+            Situation::FarRight,
+        ),
+    ] {
+        offer(r[antenna].wall, near);
+        let d = r[ir].wall;
+        offer(d, if d < t.obstacle_near { near } else { far });
+    }
+    best.1
+}
+
+fn target(t: &Thresholds, r: &[Reading; 7]) -> Situation {
+    let left = r[p::LIGHT_LEFT].robot;
+    let right = r[p::LIGHT_RIGHT].robot;
+    let near = |d: f64| d < t.target_near;
+    match (left.is_finite(), right.is_finite()) {
+        (true, true) if near(left) => Situation::NearFront,
+        (true, true) => Situation::MediumFront,
+        (true, false) if near(left) => Situation::NearLeft,
+        (true, false) => Situation::FarLeft,
+        (false, true) if near(right) => Situation::NearRight,
+        (false, true) => Situation::FarRight,
+        (false, false) if r[p::SONAR].robot.is_finite() => Situation::FarAhead,
+        (false, false) => Situation::None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn state_index_round_trips() {
+        for s in 0..64 {
+            assert_eq!(Percept::from_state(s).state(), s);
+        }
+        let block0 = Percept {
+            obstacle: Situation::None,
+            target: Situation::None,
+        };
+        assert_eq!(block0.state(), 0);
+    }
+}

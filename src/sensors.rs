@@ -1,0 +1,304 @@
+//! Sensors as data: every sensor has a kind, a bearing, a field of view and a range
+//! (paper section 3: "every sensor has its angle of visibility, type, and value").
+//!
+//! One generic routine, [`SensorArray::read`], serves every sensor of both robots: a
+//! wall is measured along the sensor's axis; the other robot is seen when its bearing
+//! lies inside the field of view and its centre within range. Every edge is inclusive.
+//! The tables below are the paper's robots (Figures 2 and 3); the light sensors' split
+//! fields follow the separator described for the predator.
+
+use crate::arena::Arena;
+use crate::geometry::{Pose, Vec2};
+
+/// What a sensor is, as the paper names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SensorKind {
+    Sonar,
+    Antenna,
+    InfraRed,
+    Light,
+}
+
+/// One sensor's specification, in the robot's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sensor {
+    pub name: &'static str,
+    pub kind: SensorKind,
+    /// The axis, in degrees relative to the heading, positive to the left.
+    pub bearing: f64,
+    /// Half of the field of view in degrees (0 for a sensor that looks along its axis).
+    pub half_fov: f64,
+    /// The farthest wall or robot it reports.
+    pub range: f64,
+    /// Measures the wall along its axis.
+    pub walls: bool,
+    /// Sees the other robot in its field of view.
+    pub robot: bool,
+}
+
+const fn sensor(
+    name: &'static str,
+    kind: SensorKind,
+    bearing: f64,
+    half_fov: f64,
+    range: f64,
+    walls: bool,
+    robot: bool,
+) -> Sensor {
+    Sensor {
+        name,
+        kind,
+        bearing,
+        half_fov,
+        range,
+        walls,
+        robot,
+    }
+}
+
+/// The light sensors see 7.5° past the heading on the far side of the separator and
+/// 45° on their own side: the left one [-7.5°, 45°], the right one [-45°, 7.5°].
+const LIGHT_OVERLAP: f64 = 7.5;
+const LIGHT_OUTER: f64 = 45.0;
+const LIGHT_AXIS: f64 = (LIGHT_OUTER - LIGHT_OVERLAP) / 2.0;
+const LIGHT_HALF: f64 = (LIGHT_OUTER + LIGHT_OVERLAP) / 2.0;
+
+/// Index of each predator sensor in [`PREDATOR_SENSORS`].
+pub mod predator {
+    pub const SONAR: usize = 0;
+    pub const ANTENNA_LEFT: usize = 1;
+    pub const ANTENNA_RIGHT: usize = 2;
+    pub const IR_LEFT: usize = 3;
+    pub const IR_RIGHT: usize = 4;
+    pub const LIGHT_LEFT: usize = 5;
+    pub const LIGHT_RIGHT: usize = 6;
+}
+
+/// The predator (Figure 3): one SONAR, two antennas, two infra-red, two light sensors.
+pub const PREDATOR_SENSORS: [Sensor; 7] = [
+    sensor("sonar", SensorKind::Sonar, 0.0, 30.0, 150.0, true, true),
+    sensor(
+        "antenna left",
+        SensorKind::Antenna,
+        25.0,
+        0.0,
+        9.5,
+        true,
+        false,
+    ),
+    sensor(
+        "antenna right",
+        SensorKind::Antenna,
+        -25.0,
+        0.0,
+        9.5,
+        true,
+        false,
+    ),
+    sensor(
+        "infra-red left",
+        SensorKind::InfraRed,
+        30.0,
+        0.0,
+        50.0,
+        true,
+        false,
+    ),
+    sensor(
+        "infra-red right",
+        SensorKind::InfraRed,
+        -30.0,
+        0.0,
+        50.0,
+        true,
+        false,
+    ),
+    sensor(
+        "light left",
+        SensorKind::Light,
+        LIGHT_AXIS,
+        LIGHT_HALF,
+        60.0,
+        false,
+        true,
+    ),
+    sensor(
+        "light right",
+        SensorKind::Light,
+        -LIGHT_AXIS,
+        LIGHT_HALF,
+        60.0,
+        false,
+        true,
+    ),
+];
+
+/// The prey (Figure 2): six SONARs 60° apart and two antennas.
+pub const PREY_SENSORS: [Sensor; 8] = [
+    sensor(
+        "sonar 30°",
+        SensorKind::Sonar,
+        30.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "sonar 90°",
+        SensorKind::Sonar,
+        90.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "sonar 150°",
+        SensorKind::Sonar,
+        150.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "sonar 210°",
+        SensorKind::Sonar,
+        -150.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "sonar 270°",
+        SensorKind::Sonar,
+        -90.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "sonar 330°",
+        SensorKind::Sonar,
+        -30.0,
+        30.0,
+        150.0,
+        true,
+        true,
+    ),
+    sensor(
+        "antenna 45°",
+        SensorKind::Antenna,
+        45.0,
+        0.0,
+        10.0,
+        true,
+        false,
+    ),
+    sensor(
+        "antenna 315°",
+        SensorKind::Antenna,
+        -45.0,
+        0.0,
+        10.0,
+        true,
+        false,
+    ),
+];
+
+/// What one sensor reports this step. A distance is `INFINITY` when nothing is sensed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reading {
+    /// The wall along the axis, if the sensor measures walls and it is within range.
+    pub wall: f64,
+    /// The other robot's centre distance, if it is in the field of view and range.
+    pub robot: f64,
+}
+
+impl Reading {
+    pub const NOTHING: Reading = Reading {
+        wall: f64::INFINITY,
+        robot: f64::INFINITY,
+    };
+
+    /// The nearer of the two: what a sensor that cannot tell them apart reports.
+    #[inline]
+    pub fn nearest(&self) -> f64 {
+        self.wall.min(self.robot)
+    }
+
+    pub fn detects(&self) -> bool {
+        self.nearest().is_finite()
+    }
+}
+
+/// Rounding slack for the inclusive field-of-view edge (a robot placed exactly on
+/// the edge with `libm` trigonometry is seen).
+const FOV_EPS: f64 = 1e-9;
+
+/// A robot's sensor table prepared for reading: axes as unit vectors, field-of-view
+/// edges as cosines.
+#[derive(Clone, Copy, Debug)]
+pub struct SensorArray<const N: usize> {
+    pub specs: [Sensor; N],
+    axis: [Vec2; N],
+    cos_half: [f64; N],
+}
+
+impl<const N: usize> SensorArray<N> {
+    pub fn new(specs: [Sensor; N]) -> Self {
+        SensorArray {
+            specs,
+            axis: std::array::from_fn(|i| Vec2::from_degrees(specs[i].bearing)),
+            cos_half: std::array::from_fn(|i| libm::cos(specs[i].half_fov.to_radians())),
+        }
+    }
+
+    /// The world direction of sensor `i`'s axis for a robot at `pose`.
+    #[inline]
+    pub fn axis(&self, i: usize, pose: &Pose) -> Vec2 {
+        pose.heading.rotate(self.axis[i])
+    }
+
+    /// Reads every sensor of a robot at `pose`, with the other robot at `other`.
+    #[inline]
+    pub fn read(&self, arena: &Arena, pose: &Pose, other: Vec2, out: &mut [Reading; N]) {
+        let rel = other - pose.position;
+        let dist = rel.length();
+        for i in 0..N {
+            let s = &self.specs[i];
+            let axis = self.axis(i, pose);
+            let mut r = Reading::NOTHING;
+            if s.walls {
+                let w = arena.ray_to_wall(pose.position, axis);
+                if w <= s.range {
+                    r.wall = w;
+                }
+            }
+            if s.robot && dist <= s.range && rel.dot(axis) >= (self.cos_half[i] - FOV_EPS) * dist {
+                r.robot = dist;
+            }
+            out[i] = r;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn light_fields_split_at_the_separator() {
+        assert_eq!(LIGHT_AXIS - LIGHT_HALF, -7.5);
+        assert_eq!(LIGHT_AXIS + LIGHT_HALF, 45.0);
+    }
+
+    #[test]
+    fn prey_sonars_cover_all_round() {
+        let covered: f64 = PREY_SENSORS[..6].iter().map(|s| 2.0 * s.half_fov).sum();
+        assert_eq!(covered, 360.0);
+    }
+}
