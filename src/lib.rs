@@ -19,6 +19,7 @@ pub mod chromosome;
 pub mod config;
 pub mod episode;
 pub mod experiment;
+pub mod figure5;
 pub mod fingerprint;
 pub mod fitness;
 pub mod ga;
