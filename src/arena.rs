@@ -38,6 +38,48 @@ impl Arena {
         tx.min(ty)
     }
 
+    /// [`Arena::ray_to_wall`] when that distance is at most `range`, else infinity.
+    /// Each wall is first tested with a multiplication, so a short sensor far from
+    /// every wall costs no division; the slack keeps the result identical to dividing.
+    #[inline]
+    pub fn ray_to_wall_within(&self, origin: Vec2, dir: Vec2, range: f64) -> f64 {
+        const SLACK: f64 = 1.0 + 1e-12;
+        let reach = range * SLACK;
+        let along = |gap: f64, d: f64| {
+            if gap <= reach * d {
+                gap / d
+            } else {
+                f64::INFINITY
+            }
+        };
+        let tx = if dir.x > 0.0 {
+            along(self.size - origin.x, dir.x)
+        } else if dir.x < 0.0 {
+            along(origin.x, -dir.x)
+        } else {
+            f64::INFINITY
+        };
+        let ty = if dir.y > 0.0 {
+            along(self.size - origin.y, dir.y)
+        } else if dir.y < 0.0 {
+            along(origin.y, -dir.y)
+        } else {
+            f64::INFINITY
+        };
+        let t = tx.min(ty);
+        if t <= range {
+            t
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The distance from `p` to the nearest wall, perpendicular.
+    #[inline]
+    pub fn clearance(&self, p: Vec2) -> f64 {
+        p.x.min(self.size - p.x).min(p.y).min(self.size - p.y)
+    }
+
     /// The movement check: a disc of `radius` centred at `p` lies inside the walls
     /// (touching a wall is allowed).
     #[inline]
@@ -60,6 +102,28 @@ mod tests {
         assert_eq!(a.ray_to_wall(p, Vec2::new(0.0, 1.0)), 250.0);
         let d = Vec2::from_degrees(225.0);
         assert!((a.ray_to_wall(p, d) - 50.0 * 2f64.sqrt()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bounded_rays_agree_with_plain_rays() {
+        let a = Arena::new(300.0);
+        let mut k = 0u64;
+        for i in 0..2000 {
+            // A cheap deterministic spread of origins, directions and ranges.
+            k = k
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let f = |s: u32| ((k >> s) & 0xffff) as f64 / 65535.0;
+            let p = Vec2::new(6.0 + 288.0 * f(0), 6.0 + 288.0 * f(16));
+            let d = Vec2::from_degrees(360.0 * f(32) + i as f64);
+            let range = [9.5, 10.0, 40.0, 50.0, 150.0][i % 5];
+            let w = a.ray_to_wall(p, d);
+            let expect = if w <= range { w } else { f64::INFINITY };
+            assert_eq!(a.ray_to_wall_within(p, d, range), expect);
+            // A range exactly equal to the wall distance is inside (inclusive edge).
+            assert_eq!(a.ray_to_wall_within(p, d, w), w);
+        }
+        assert_eq!(a.clearance(Vec2::new(20.0, 290.0)), 10.0);
     }
 
     #[test]

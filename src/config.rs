@@ -297,6 +297,21 @@ impl Config {
             .ok_or_else(|| ConfigError::new(name, "no such parameter"))?;
         }
         *node = match node {
+            serde_json::Value::Number(n) if n.is_u64() => {
+                let text = value.trim();
+                match text.parse::<u64>() {
+                    Ok(v) => serde_json::Value::from(v),
+                    Err(_) if text.parse::<f64>().is_ok() => {
+                        return Err(ConfigError::new(
+                            name,
+                            format!("'{value}' must be a whole number of 0 or more"),
+                        ))
+                    }
+                    Err(_) => {
+                        return Err(ConfigError::new(name, format!("'{value}' is not a number")))
+                    }
+                }
+            }
             serde_json::Value::Number(_) => {
                 let v: f64 = value
                     .trim()

@@ -10,8 +10,8 @@ use crate::arena::Arena;
 use crate::chromosome::Chromosome;
 use crate::config::{Config, FitnessVariant, ARENA_SIZE};
 use crate::fitness::EpisodeScore;
-use crate::geometry::Pose;
-use crate::movement::{prepare, Move};
+use crate::geometry::{Pose, Vec2};
+use crate::movement::{prepare, Move, WAIT};
 use crate::perception::{perceive, Percept, Thresholds};
 use crate::prey;
 use crate::random::uniform;
@@ -81,28 +81,52 @@ impl Model {
     /// The predator's readings and situation at these poses.
     #[inline]
     pub fn sense_predator(&self, predator: &Pose, prey: &Pose) -> ([Reading; 7], Percept) {
+        let rel = prey.position - predator.position;
+        self.sense_predator_at(predator, rel, rel.length())
+    }
+
+    #[inline]
+    fn sense_predator_at(&self, predator: &Pose, rel: Vec2, dist: f64) -> ([Reading; 7], Percept) {
         let mut r = [Reading::NOTHING; 7];
         self.predator_sensors
-            .read(&self.arena, predator, prey.position, &mut r);
+            .read_within(&self.arena, predator, rel, dist, f64::INFINITY, &mut r);
         (r, perceive(&self.thresholds, &r))
     }
 
-    /// The prey's readings and chosen movement at these poses.
-    #[inline]
+    /// The prey's full readings (every sensor to its range) and chosen movement.
     pub fn sense_prey(&self, prey: &Pose, predator: &Pose) -> ([Reading; 8], u8) {
         let mut r = [Reading::NOTHING; 8];
         self.prey_sensors
             .read(&self.arena, prey, predator.position, &mut r);
-        let action = prey::decide(
+        (r, self.prey_decide(prey, &r))
+    }
+
+    /// The prey's movement, with `rel` the predator's offset from it and `dist` its
+    /// length. Only readings nearer than the hazard distance can change the decision,
+    /// so far from every wall and from the predator it waits without reading at all.
+    #[inline]
+    fn prey_action_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> u8 {
+        // A wall along any axis is at least as far as the nearest wall.
+        if dist >= self.prey_hazard && self.arena.clearance(prey.position) >= self.prey_hazard {
+            return WAIT;
+        }
+        let mut r = [Reading::NOTHING; 8];
+        self.prey_sensors
+            .read_within(&self.arena, prey, rel, dist, self.prey_hazard, &mut r);
+        self.prey_decide(prey, &r)
+    }
+
+    #[inline]
+    fn prey_decide(&self, prey: &Pose, r: &[Reading; 8]) -> u8 {
+        prey::decide(
             &self.prey_sensors,
             &self.prey_moves,
             &self.arena,
             self.radius,
             self.prey_hazard,
             prey,
-            &r,
-        );
-        (r, action)
+            r,
+        )
     }
 
     /// Whether a start has both robots legally placed.
@@ -169,6 +193,8 @@ pub struct Simulation {
     pub t: u32,
     pub score: EpisodeScore,
     pub captured: bool,
+    /// The centre distance now (after the last step, or at the start).
+    pub distance: f64,
 }
 
 impl Simulation {
@@ -179,20 +205,44 @@ impl Simulation {
             t: 0,
             score: EpisodeScore::new(model.fitness, model.capture_score, model.capture_multiplier),
             captured: false,
+            distance: start.predator.position.distance(start.prey.position),
         }
     }
 
     /// Whether the episode has ended (capture or last step).
+    #[inline]
     pub fn finished(&self, model: &Model) -> bool {
         self.captured || self.t >= model.steps
     }
 
-    /// Runs one step.
-    #[inline]
+    /// Runs one step and says what happened (for replays and traces).
     pub fn step(&mut self, model: &Model, controller: &Chromosome) -> StepRecord {
         let (predator_readings, percept) = model.sense_predator(&self.predator, &self.prey);
-        let (prey_readings, prey_action) = model.sense_prey(&self.prey, &self.predator);
+        let (prey_readings, _) = model.sense_prey(&self.prey, &self.predator);
+        let (predator_action, prey_action) = self.advance(model, controller);
+        StepRecord {
+            t: self.t,
+            predator_readings,
+            percept,
+            predator_action,
+            prey_readings,
+            prey_action,
+            predator: self.predator,
+            prey: self.prey,
+            distance: self.distance,
+            score: self.score.value(),
+            captured: self.captured,
+        }
+    }
+
+    /// Runs one step: both robots sense from the current poses, decide, then move.
+    /// Returns the predator's and the prey's movement codes.
+    #[inline]
+    pub fn advance(&mut self, model: &Model, controller: &Chromosome) -> (u8, u8) {
+        let rel = self.prey.position - self.predator.position;
+        let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
         let predator_action = controller.action(percept.state());
+        let prey_action = model.prey_action_at(&self.prey, rel.scale(-1.0), self.distance);
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
             &model.arena,
@@ -204,21 +254,9 @@ impl Simulation {
             model.radius,
         );
         self.t += 1;
-        let distance = self.predator.position.distance(self.prey.position);
-        self.captured = self.score.observe(self.t, distance);
-        StepRecord {
-            t: self.t,
-            predator_readings,
-            percept,
-            predator_action,
-            prey_readings,
-            prey_action,
-            predator: self.predator,
-            prey: self.prey,
-            distance,
-            score: self.score.value(),
-            captured: self.captured,
-        }
+        self.distance = self.predator.position.distance(self.prey.position);
+        self.captured = self.score.observe(self.t, self.distance);
+        (predator_action, prey_action)
     }
 
     pub fn outcome(&self) -> EpisodeOutcome {
@@ -242,7 +280,7 @@ pub struct EpisodeOutcome {
 pub fn run_episode(model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
     let mut sim = Simulation::new(model, start);
     while !sim.finished(model) {
-        sim.step(model, controller);
+        sim.advance(model, controller);
     }
     sim.outcome()
 }

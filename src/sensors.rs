@@ -267,21 +267,34 @@ impl<const N: usize> SensorArray<N> {
     #[inline]
     pub fn read(&self, arena: &Arena, pose: &Pose, other: Vec2, out: &mut [Reading; N]) {
         let rel = other - pose.position;
-        let dist = rel.length();
-        for i in 0..N {
+        self.read_within(arena, pose, rel, rel.length(), f64::INFINITY, out);
+    }
+
+    /// Reads every sensor, reporting only what lies within `limit` (each sensor's own
+    /// range still applies). `rel` is the other robot's offset and `dist` its length.
+    /// A reader that only cares about near things (the prey's hazard check) passes a
+    /// small limit and skips most of the work.
+    #[inline]
+    pub fn read_within(
+        &self,
+        arena: &Arena,
+        pose: &Pose,
+        rel: Vec2,
+        dist: f64,
+        limit: f64,
+        out: &mut [Reading; N],
+    ) {
+        for (i, r) in out.iter_mut().enumerate() {
             let s = &self.specs[i];
+            let range = s.range.min(limit);
             let axis = self.axis(i, pose);
-            let mut r = Reading::NOTHING;
+            *r = Reading::NOTHING;
             if s.walls {
-                let w = arena.ray_to_wall(pose.position, axis);
-                if w <= s.range {
-                    r.wall = w;
-                }
+                r.wall = arena.ray_to_wall_within(pose.position, axis, range);
             }
-            if s.robot && dist <= s.range && rel.dot(axis) >= (self.cos_half[i] - FOV_EPS) * dist {
+            if s.robot && dist <= range && rel.dot(axis) >= (self.cos_half[i] - FOV_EPS) * dist {
                 r.robot = dist;
             }
-            out[i] = r;
         }
     }
 }
