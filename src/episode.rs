@@ -280,7 +280,15 @@ pub struct EpisodeOutcome {
 pub fn run_episode(model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
     let mut sim = Simulation::new(model, start);
     while !sim.finished(model) {
+        let (predator, prey) = (sim.predator, sim.prey);
         sim.advance(model, controller);
+        // A step is a function of the two poses alone. When neither robot could move
+        // (a predator pushing into a wall, a prey at rest), every later step repeats
+        // this one: the distance stays, so neither variant's maximum can change and no
+        // capture can come. The rest of the episode is known without running it.
+        if sim.predator == predator && sim.prey == prey {
+            break;
+        }
     }
     sim.outcome()
 }
