@@ -1,0 +1,44 @@
+//! Helpers shared by the integration tests: the default model, poses in the paper's
+//! form, points placed by bearing and distance, and float comparisons.
+#![allow(dead_code)]
+
+use predator_cga::geometry::Pose;
+use predator_cga::{Config, Model};
+
+/// The model of the default configuration (the paper's values and this project's
+/// [chosen] ones).
+pub fn model() -> Model {
+    Model::new(&Config::default())
+}
+
+/// A pose from centre and heading in degrees.
+pub fn pose(x: f64, y: f64, heading: f64) -> Pose {
+    Pose::from_degrees(x, y, heading)
+}
+
+/// The point at `distance` from `(x, y)` in world direction `degrees`, computed with
+/// std trigonometry (independent of the crate's `libm` path).
+pub fn toward(x: f64, y: f64, degrees: f64, distance: f64) -> (f64, f64) {
+    let r = degrees.to_radians();
+    (x + distance * r.cos(), y + distance * r.sin())
+}
+
+/// A pose (heading 0) at `distance` and world direction `degrees` from `(x, y)`.
+pub fn pose_toward(x: f64, y: f64, degrees: f64, distance: f64) -> Pose {
+    let (px, py) = toward(x, y, degrees, distance);
+    pose(px, py, 0.0)
+}
+
+#[track_caller]
+pub fn assert_close(actual: f64, expected: f64, tol: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= tol,
+        "{what}: expected {expected}, got {actual} (tolerance {tol})"
+    );
+}
+
+/// The smallest absolute difference between two headings in degrees.
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(360.0);
+    d.min(360.0 - d)
+}
