@@ -232,14 +232,17 @@ pub fn draw<DB: DrawingBackend>(
 
     for (k, trial) in data.trials.iter().enumerate() {
         let colour = TRIAL_COLOURS[k % TRIAL_COLOURS.len()];
-        chart
+        let anno = chart
             .draw_series(LineSeries::new(
                 trial.iter().copied(),
                 colour.stroke_width(1),
             ))
-            .map_err(to_text)?
-            .label(format!("trial {}", k + 1))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+            .map_err(to_text)?;
+        // One legend entry for all trials keeps the legend small.
+        if k == 0 {
+            anno.label(if several { "each trial" } else { "trial" })
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+        }
     }
     if several {
         chart
@@ -254,7 +257,7 @@ pub fn draw<DB: DrawingBackend>(
 
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
+        .position(SeriesLabelPosition::UpperLeft)
         .label_font(("sans-serif", 12))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.4))
@@ -309,7 +312,7 @@ mod tests {
             "GENERATIONS",
             "FITNESS",
             "CAPTURE RATE (%)",
-            "trial 1",
+            "each trial",
             "mean of 3 trials",
         ] {
             assert!(out.contains(title), "missing {title:?}");

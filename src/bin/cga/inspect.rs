@@ -1,0 +1,109 @@
+//! `cga evaluate` and `cga replay`: look at one controller instead of evolving many.
+//!
+//! `evaluate` runs a chromosome from a set of starts and prints one CSV line per
+//! start plus a summary (as `#` comment lines, so the output still loads as CSV);
+//! `replay` prints one episode step by step, in the paper's own vocabulary: the
+//! situation names of Table 2 and the movement names of Table 1.
+
+use crate::error::CliError;
+use predator_cga::episode::{run_episode, Simulation};
+use predator_cga::experiment::evaluate;
+use predator_cga::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
+use predator_cga::{Chromosome, Model, Start};
+use std::io::Write;
+
+/// Runs `controller` from every start; writes `start,captured,steps,score` lines and
+/// the summary (fitness, capture rate, mean steps to capture).
+pub fn evaluate_starts(
+    out: &mut impl Write,
+    model: &Model,
+    controller: &Chromosome,
+    starts: &[Start],
+) -> Result<(), CliError> {
+    writeln!(out, "start,captured,steps,score").map_err(CliError::stdout)?;
+    for (i, s) in starts.iter().enumerate() {
+        let o = run_episode(model, controller, s);
+        let steps = o.captured_at.unwrap_or(model.steps);
+        writeln!(out, "{i},{},{steps},{}", o.captured_at.is_some(), o.score)
+            .map_err(CliError::stdout)?;
+    }
+    // The core's own aggregation, so these numbers match what the CGA would see.
+    let e = evaluate(model, controller, starts);
+    let steps = e
+        .mean_steps_to_capture()
+        .map_or_else(|| "none (no capture)".to_string(), |s| format!("{s:.2}"));
+    writeln!(
+        out,
+        "# fitness {:.3}\n# capture rate {:.1}% ({} of {})\n# mean steps to capture {steps}",
+        e.fitness,
+        100.0 * e.capture_rate(),
+        e.captures,
+        e.episodes
+    )
+    .map_err(CliError::stdout)
+}
+
+/// Prints the episode from `start` one step per line. Each line pairs what the
+/// predator sensed at the start of the step (its situations, state and the action
+/// they chose) with both poses after the step's move.
+pub fn replay(
+    out: &mut impl Write,
+    model: &Model,
+    controller: &Chromosome,
+    start: &Start,
+) -> Result<(), CliError> {
+    writeln!(
+        out,
+        "t,px,py,ph,obstacle,target,state,action,qx,qy,qh,prey_action,distance,captured"
+    )
+    .map_err(CliError::stdout)?;
+    let mut sim = Simulation::new(model, start);
+    while !sim.finished(model) {
+        let r = sim.step(model, controller);
+        writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.t,
+            r.predator.position.x,
+            r.predator.position.y,
+            r.predator.heading_degrees(),
+            r.percept.obstacle.name(),
+            r.percept.target.name(),
+            r.percept.state(),
+            PREDATOR_ACTIONS[usize::from(r.predator_action)],
+            r.prey.position.x,
+            r.prey.position.y,
+            r.prey.heading_degrees(),
+            PREY_ACTIONS[usize::from(r.prey_action)],
+            r.distance,
+            r.captured
+        )
+        .map_err(CliError::stdout)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use predator_cga::episode::trace_episode;
+    use predator_cga::Config;
+
+    #[test]
+    fn replay_matches_the_trace() {
+        let model = Model::new(&Config::default());
+        let c = Chromosome::uniform(0);
+        let start = Start::from_degrees([50.0, 50.0, 45.0, 250.0, 250.0, 0.0]);
+        let mut out = Vec::new();
+        replay(&mut out, &model, &c, &start).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let trace = trace_episode(&model, &c, &start);
+        assert_eq!(text.lines().count(), trace.len() + 1);
+        let last = text.lines().last().unwrap();
+        assert!(last.ends_with(&format!(
+            ",{},{}",
+            trace.last().unwrap().distance,
+            trace.last().unwrap().captured
+        )));
+    }
+}
