@@ -74,7 +74,7 @@ fn a_capture_scores_three_s_plus_three_s_over_t_squared() {
     // Literal: the earlier steps (448.5, 405.3) are far below the capture's 1364.2.
     let (v, cap, _) = score(FitnessVariant::Literal, &d);
     assert_close(v, want, TOL, "literal capture");
-    assert_close(v, 1364.213_562_373_095, 1e-6, "by hand");
+    assert_close(v, 1_364.213_562_373_095, 1e-6, "by hand");
     assert_eq!(cap, Some(3));
     // A capture at step 1 is worth 6·s.
     let (v, cap, _) = score(FitnessVariant::Paper, &[10.0]);
