@@ -4,7 +4,7 @@
 //! from the robot's centre to the wall that the axis ray hits. The movement check
 //! keeps a robot's disc inside the walls.
 
-use crate::geometry::Vec2;
+use crate::geometry::{min, Vec2};
 
 /// A square arena `[0, size]²` with the origin at the bottom-left corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,7 +35,7 @@ impl Arena {
         } else {
             f64::INFINITY
         };
-        tx.min(ty)
+        min(tx, ty)
     }
 
     /// [`Arena::ray_to_wall`] when that distance is at most `range`, else infinity.
@@ -66,7 +66,7 @@ impl Arena {
         } else {
             f64::INFINITY
         };
-        let t = tx.min(ty);
+        let t = min(tx, ty);
         if t <= range {
             t
         } else {
@@ -77,7 +77,7 @@ impl Arena {
     /// The distance from `p` to the nearest wall, perpendicular.
     #[inline]
     pub fn clearance(&self, p: Vec2) -> f64 {
-        p.x.min(self.size - p.x).min(p.y).min(self.size - p.y)
+        min(min(p.x, self.size - p.x), min(p.y, self.size - p.y))
     }
 
     /// The movement check: a disc of `radius` centred at `p` lies inside the walls

@@ -7,6 +7,7 @@
 //! over all steps, which makes step 1 alone worth 2·s_1.
 
 use crate::config::{FitnessVariant, D_MAX};
+use crate::geometry::max;
 
 /// Accumulates one episode's fitness step by step.
 #[derive(Clone, Copy, Debug)]
@@ -47,7 +48,7 @@ impl EpisodeScore {
         if captured && self.variant == FitnessVariant::Paper {
             self.best = value;
         } else {
-            self.best = self.best.max(value);
+            self.best = max(self.best, value);
         }
         if captured {
             self.captured_at = Some(t);

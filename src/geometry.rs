@@ -40,8 +40,10 @@ impl Vec2 {
         self.x * o.y - self.y * o.x
     }
 
+    /// IEEE 754 requires a correctly rounded square root, so `f64::sqrt` (one
+    /// instruction natively and in WebAssembly) gives the same bits everywhere.
     pub fn length(self) -> f64 {
-        libm::sqrt(self.dot(self))
+        self.dot(self).sqrt()
     }
 
     pub fn scale(self, k: f64) -> Vec2 {
@@ -74,6 +76,27 @@ impl std::ops::Sub for Vec2 {
     type Output = Vec2;
     fn sub(self, o: Vec2) -> Vec2 {
         Vec2::new(self.x - o.x, self.y - o.y)
+    }
+}
+
+/// The smaller of two numbers that are not NaN. `f64::min` also handles NaN, which
+/// costs a library call per use in WebAssembly; the simulation never produces NaN.
+#[inline(always)]
+pub fn min(a: f64, b: f64) -> f64 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// The larger of two numbers that are not NaN (see [`min`]).
+#[inline(always)]
+pub fn max(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
     }
 }
 

@@ -8,7 +8,7 @@
 //! fields follow the separator described for the predator.
 
 use crate::arena::Arena;
-use crate::geometry::{Pose, Vec2};
+use crate::geometry::{min, Pose, Vec2};
 
 /// What a sensor is, as the paper names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -227,7 +227,7 @@ impl Reading {
     /// The nearer of the two: what a sensor that cannot tell them apart reports.
     #[inline]
     pub fn nearest(&self) -> f64 {
-        self.wall.min(self.robot)
+        min(self.wall, self.robot)
     }
 
     pub fn detects(&self) -> bool {
@@ -284,12 +284,15 @@ impl<const N: usize> SensorArray<N> {
         limit: f64,
         out: &mut [Reading; N],
     ) {
+        // Along any axis a wall is at least as far as the nearest wall, so a sensor
+        // whose range falls short of that clearance sees no wall, whatever its axis.
+        let clearance = arena.clearance(pose.position);
         for (i, r) in out.iter_mut().enumerate() {
             let s = &self.specs[i];
-            let range = s.range.min(limit);
+            let range = min(s.range, limit);
             let axis = self.axis(i, pose);
             *r = Reading::NOTHING;
-            if s.walls {
+            if s.walls && range >= clearance {
                 r.wall = arena.ray_to_wall_within(pose.position, axis, range);
             }
             if s.robot && dist <= range && rel.dot(axis) >= (self.cos_half[i] - FOV_EPS) * dist {
