@@ -216,6 +216,29 @@ fn the_evaluation_split_does_not_matter() {
     }
 }
 
+#[test]
+#[ignore = "bug: Trial::step_generation calls advance(u64::MAX), which runs the whole trial (src/experiment.rs)"]
+fn step_generation_completes_exactly_one_generation() {
+    // Generation 0 of `small()` is 16·3 selection episodes and 16·5 fixed ones.
+    let mut t = Trial::new(small(), 21).unwrap();
+    let p = t.step_generation();
+    assert_eq!((p.generations, p.episodes), (1, 128));
+    assert_eq!(t.generation(), 1);
+    assert_eq!(t.history().len(), 1);
+    let p = t.step_generation();
+    assert_eq!((p.generations, p.episodes), (1, 48));
+    // `run` reports after each generation.
+    let mut t = Trial::new(small(), 21).unwrap();
+    let mut seen = Vec::new();
+    t.run(|t| seen.push(t.history().len()));
+    assert_eq!(seen, vec![1, 2, 3, 4, 5, 6]);
+    // And an experiment steps one generation of its current trial.
+    let mut e = Experiment::new(small(), 21).unwrap();
+    assert_eq!(e.step_generation().generations, 1);
+    assert_eq!(e.trial_index(), 0);
+    assert_eq!(e.current().map(|t| t.history().len()), Some(1));
+}
+
 /// The pinned configuration of the golden fingerprint.
 fn golden_config() -> Config {
     Config {
