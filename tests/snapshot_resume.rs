@@ -394,7 +394,7 @@ fn the_untampered_state_restores() {
 fn a_changed_population_length_is_refused() {
     let mut v = saved_trial_value();
     v["population"].as_array_mut().unwrap().pop();
-    let e = restore_trial(v).err().expect("refused");
+    let e = restore_trial(v).expect_err("refused");
     assert!(e.contains("population"), "{e}");
     // One too many.
     let mut v = saved_trial_value();
@@ -417,7 +417,7 @@ fn a_chromosome_with_a_9_is_refused() {
     let text = v["population"][3].as_str().unwrap().to_string();
     assert_eq!(text.len(), 64);
     v["population"][3] = Value::from(format!("{}9{}", &text[..10], &text[11..]));
-    let e = restore_trial(v).err().expect("refused");
+    let e = restore_trial(v).expect_err("refused");
     assert!(e.contains("'9'") && e.contains("11"), "{e}");
     // The same in a recorded best individual.
     let mut v = saved_trial_value();
@@ -450,7 +450,7 @@ fn other_inconsistent_trial_states_are_refused() {
     // A start position outside the arena.
     let mut v = saved_trial_value();
     v["starts"][0]["prey"]["position"]["x"] = Value::from(-5.0);
-    let e = restore_trial(v).err().expect("refused");
+    let e = restore_trial(v).expect_err("refused");
     assert!(e.contains("start"), "{e}");
     // Missing starts.
     let mut v = saved_trial_value();
@@ -485,7 +485,7 @@ fn tampered_experiment_states_are_refused() {
         .unwrap()
         .to_string();
     v["finished"][0]["history"][2]["best_chromosome"] = Value::from(format!("{}9", &text[..63]));
-    let e = restore_experiment(v).err().expect("refused");
+    let e = restore_experiment(v).expect_err("refused");
     assert!(e.contains("'9'"), "{e}");
     // The current trial's configuration differs from the run's.
     let mut v = saved_experiment_value();
