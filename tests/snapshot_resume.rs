@@ -499,3 +499,28 @@ fn tampered_experiment_states_are_refused() {
     list.push(record);
     assert!(restore_experiment(v).is_err());
 }
+
+#[test]
+#[ignore = "bug: Experiment::from_state does not check the trial count and seeds against its configuration (src/experiment.rs)"]
+fn inconsistent_experiment_progress_is_refused() {
+    // Saved with trial 0 finished and trial 1 (seed 6) in progress, of 2 trials.
+    // Two finished trials and one still running: three trials of a two-trial run.
+    let mut v = saved_experiment_value();
+    let record = v["finished"][0].clone();
+    v["finished"].as_array_mut().unwrap().push(record);
+    assert!(
+        restore_experiment(v).is_err(),
+        "2 finished + 1 current of 2"
+    );
+    // No trial running although only one of two has finished: it would read as done.
+    let mut v = saved_experiment_value();
+    v["current"] = Value::Null;
+    assert!(
+        restore_experiment(v).is_err(),
+        "1 finished, none current, of 2"
+    );
+    // The running trial's seed is not seed + 1.
+    let mut v = saved_experiment_value();
+    v["current"]["seed"] = Value::from(999);
+    assert!(restore_experiment(v).is_err(), "current trial seed 999");
+}
