@@ -3,6 +3,12 @@
 //! evaluation, at a generation or trial boundary) and restored, runs to the same
 //! fingerprint and history as an uninterrupted run. A tampered state is refused with
 //! an error, never a panic.
+//!
+//! Each scenario runs twice: through JSON, and through a clone of the state (the resume
+//! logic alone). The JSON runs are ignored until `Cargo.toml` builds serde_json with
+//! `float_roundtrip`: without it a parsed f64 can differ from the saved one in its last
+//! bit, and the resumed run diverges. With that feature every test here passes; then
+//! drop the `#[ignore]`s.
 
 use predator_cga::experiment::{ExperimentState, TrialState};
 use predator_cga::{Config, Experiment, Trial};
