@@ -29,6 +29,8 @@ pub mod perception;
 pub mod prey;
 pub mod random;
 pub mod sensors;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use chromosome::{Chromosome, ChromosomeError};
 pub use config::{Config, ConfigError, FitnessVariant};

@@ -1,0 +1,49 @@
+//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
+//!
+//! Nothing here models anything; every handle wraps a core type and turns its errors
+//! into sentences a person can read:
+//! - [`Params`]: a [`Config`](crate::Config) and a seed being edited, validated by
+//!   `Config::set` (the one source of truth for what is allowed);
+//! - [`Run`]: a live [`Experiment`](crate::Experiment) advanced within a per-frame time
+//!   budget, or a run opened from an exported JSON file (read-only);
+//! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
+//!   episode of one predator, for the arena view and the policy table;
+//! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
+//! - [`Link`]: the shareable `#…` URL forms (see `docs/url-format.md`).
+//!
+//! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with
+//! `CanvasRenderingContext2d`, [`draw_figure5`] draws [`crate::figure5`] on a canvas.
+//! Bulk data crosses to JavaScript as typed arrays (`Vec<u8>`/`Vec<u32>` become
+//! `Uint8Array`/`Uint32Array`) or plain numbers, never as JSON per frame.
+
+mod arena_view;
+mod link;
+mod params;
+mod plot;
+mod policy;
+mod run;
+mod runfile;
+mod world;
+
+pub use arena_view::ArenaView;
+pub use link::{predator_link, run_link, Link};
+pub use params::Params;
+pub use plot::draw_figure5;
+pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
+pub use run::Run;
+pub use world::{Replay, Score, World};
+
+use wasm_bindgen::JsError;
+
+/// A readable JavaScript error from anything that displays.
+fn js_error(message: impl std::fmt::Display) -> JsError {
+    JsError::new(&message.to_string())
+}
+
+/// Milliseconds from the page's high-resolution clock (0 outside a window, so a test
+/// harness without one still runs, just without a time budget).
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}

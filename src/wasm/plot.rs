@@ -1,0 +1,61 @@
+//! Figure 5 in the page: [`crate::figure5`] drawn with plotters-canvas.
+//!
+//! The canvas holds `css size × devicePixelRatio` pixels for a sharp picture, and the
+//! context is scaled by the ratio; the chart is laid out on a drawing area of the CSS
+//! size, so its fonts and lines keep their intended size on every screen.
+
+use super::{js_error, Run};
+use crate::figure5::{self, Figure5Data};
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::prelude::*;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// The data of Figure 5 for `run`: every trial's fixed-position mean and capture rate,
+/// plus the per-generation best and mean of the latest trial.
+pub(crate) fn figure5_data(run: &Run) -> Figure5Data {
+    let histories = run.histories();
+    let latest = run
+        .latest()
+        .and_then(|(k, _)| histories.get(k).copied())
+        .unwrap_or(&[]);
+    Figure5Data::from_records(run.generations(), &histories).with_generation_series(latest)
+}
+
+/// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr` device
+/// pixels per CSS pixel (the canvas is resized when those change).
+#[wasm_bindgen]
+pub fn draw_figure5(
+    canvas: HtmlCanvasElement,
+    run: &Run,
+    width: u32,
+    height: u32,
+    dpr: f64,
+) -> Result<(), JsError> {
+    let (width, height) = (width.max(50), height.max(50));
+    let dpr = if dpr.is_finite() && dpr > 0.0 {
+        dpr.min(4.0)
+    } else {
+        1.0
+    };
+    let (pw, ph) = (
+        (f64::from(width) * dpr).round() as u32,
+        (f64::from(height) * dpr).round() as u32,
+    );
+    if canvas.width() != pw || canvas.height() != ph {
+        canvas.set_width(pw);
+        canvas.set_height(ph);
+    }
+    let ctx: CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .map_err(|_| js_error("The plot canvas has no 2D context."))?
+        .ok_or_else(|| js_error("The plot canvas has no 2D context."))?
+        .dyn_into()
+        .map_err(|_| js_error("The plot canvas has no 2D context."))?;
+    ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)
+        .map_err(|_| js_error("The plot canvas cannot be scaled."))?;
+    let backend = CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| js_error("The plot canvas cannot be drawn on."))?;
+    let area = backend.into_drawing_area().shrink((0, 0), (width, height));
+    figure5::draw(&area, &figure5_data(run)).map_err(js_error)
+}

@@ -1,0 +1,114 @@
+//! A predator's control program as the page shows it: the 64 movement codes of a
+//! chromosome, one per state (8 obstacle situations × 8 target situations, Table 2),
+//! read as octal text, shown as the policy table and edited cell by cell.
+
+use super::js_error;
+use crate::chromosome::{Chromosome, BLOCKS};
+use crate::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
+use crate::perception::SITUATION_NAMES;
+use wasm_bindgen::prelude::*;
+
+/// A chromosome handle.
+#[wasm_bindgen]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Policy {
+    pub(crate) chromosome: Chromosome,
+}
+
+impl Policy {
+    pub(crate) fn of(chromosome: Chromosome) -> Self {
+        Policy { chromosome }
+    }
+}
+
+fn check_state(state: usize) -> Result<(), JsError> {
+    if state < BLOCKS {
+        Ok(())
+    } else {
+        Err(js_error(format!(
+            "state {state} does not exist: the states are numbered 0 to {}",
+            BLOCKS - 1
+        )))
+    }
+}
+
+#[wasm_bindgen]
+impl Policy {
+    /// Reads 64 octal digits (spaces allowed, as in the paper's Figure 4).
+    pub fn parse(text: &str) -> Result<Policy, JsError> {
+        Chromosome::parse(text)
+            .map(Policy::of)
+            .map_err(|e| js_error(format!("This is not a chromosome: {e}.")))
+    }
+
+    /// Every state does the same movement (code 0-7).
+    pub fn uniform(code: u8) -> Result<Policy, JsError> {
+        if code > 7 {
+            return Err(js_error(format!("{code} is not a movement code (0-7)")));
+        }
+        Ok(Policy::of(Chromosome::uniform(code)))
+    }
+
+    /// The 64 octal digits.
+    pub fn text(&self) -> String {
+        self.chromosome.to_string()
+    }
+
+    /// The 64 movement codes, by state (a `Uint8Array`).
+    pub fn blocks(&self) -> Vec<u8> {
+        self.chromosome.blocks().to_vec()
+    }
+
+    /// The movement code for `state` (8·obstacle + target).
+    pub fn action(&self, state: usize) -> Result<u8, JsError> {
+        check_state(state)?;
+        Ok(self.chromosome.action(state))
+    }
+
+    /// Sets the movement for `state`.
+    pub fn set_action(&mut self, state: usize, code: u8) -> Result<(), JsError> {
+        check_state(state)?;
+        if code > 7 {
+            return Err(js_error(format!("{code} is not a movement code (0-7)")));
+        }
+        self.chromosome.set_action(state, code);
+        Ok(())
+    }
+
+    /// Moves `state` to the next movement (`step` = 1) or the previous one (`step` =
+    /// -1) in Table 1's order; returns the new code.
+    pub fn cycle(&mut self, state: usize, step: i32) -> Result<u8, JsError> {
+        check_state(state)?;
+        let code = (i32::from(self.chromosome.action(state)) + step).rem_euclid(8) as u8;
+        self.chromosome.set_action(state, code);
+        Ok(code)
+    }
+
+    /// A copy.
+    #[wasm_bindgen(js_name = clone)]
+    pub fn duplicate(&self) -> Policy {
+        *self
+    }
+
+    pub fn equals(&self, other: &Policy) -> bool {
+        self == other
+    }
+}
+
+/// The paper's eight situation names (Table 2), by index.
+#[wasm_bindgen]
+pub fn situation_names() -> Vec<String> {
+    SITUATION_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// The predator's movement names (Table 1), by code.
+#[wasm_bindgen]
+pub fn predator_action_names() -> Vec<String> {
+    PREDATOR_ACTIONS.iter().map(|s| s.to_string()).collect()
+}
+
+/// The prey's movement names (Table 1), by code.
+#[wasm_bindgen]
+pub fn prey_action_names() -> Vec<String> {
+    PREY_ACTIONS.iter().map(|s| s.to_string()).collect()
+}

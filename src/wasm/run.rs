@@ -1,0 +1,400 @@
+//! A run as the page sees it: the paper's experiment evolving live, advanced within a
+//! time budget per animation frame, or a run opened from an exported file.
+//!
+//! [`Run::advance`] splits evaluation into calls of [`Experiment::advance`] sized from
+//! the measured speed, so the generations that also run the fixed evaluation (ten
+//! times the work at the paper's settings) spread over several frames and no task
+//! blocks the page. The split does not change a single bit of the results.
+
+use super::runfile::RunFile;
+use super::{js_error, now_ms, Params, Policy, World};
+use crate::experiment::{Experiment, ExperimentState, GenerationRecord};
+use crate::fingerprint::hex;
+use wasm_bindgen::prelude::*;
+
+/// The generations whose best individuals the paper describes (section 5).
+pub const PAPER_GENERATIONS: [u32; 4] = [1, 50, 130, 270];
+
+#[derive(Clone, Debug)]
+enum Source {
+    Live(Box<Experiment>),
+    Loaded(Box<RunFile>),
+}
+
+/// A live or loaded run.
+#[wasm_bindgen]
+#[derive(Clone, Debug)]
+pub struct Run {
+    source: Source,
+    /// Episodes per call of `Experiment::advance`, adapted to the measured speed.
+    chunk: u64,
+}
+
+const FIRST_CHUNK: u64 = 256;
+
+impl Run {
+    fn live(exp: Experiment) -> Run {
+        Run {
+            source: Source::Live(Box::new(exp)),
+            chunk: FIRST_CHUNK,
+        }
+    }
+
+    pub(crate) fn config(&self) -> &crate::Config {
+        match &self.source {
+            Source::Live(e) => e.config(),
+            Source::Loaded(f) => &f.config,
+        }
+    }
+
+    fn seed_value(&self) -> u64 {
+        match &self.source {
+            Source::Live(e) => e.seed(),
+            Source::Loaded(f) => f.seed,
+        }
+    }
+
+    /// Every trial's generation records so far, in trial order (the trial in progress
+    /// last, possibly empty).
+    pub(crate) fn histories(&self) -> Vec<&[GenerationRecord]> {
+        match &self.source {
+            Source::Live(e) => e
+                .finished()
+                .iter()
+                .map(|t| t.history.as_slice())
+                .chain(e.current().map(|t| t.history()))
+                .collect(),
+            Source::Loaded(f) => f.trials.iter().map(|t| t.history.as_slice()).collect(),
+        }
+    }
+
+    /// The most recent generation record and its trial (0-based).
+    pub(crate) fn latest(&self) -> Option<(usize, &GenerationRecord)> {
+        self.histories()
+            .into_iter()
+            .enumerate()
+            .rev()
+            .find_map(|(k, h)| h.last().map(|r| (k, r)))
+    }
+
+    fn record(&self, trial: u32, generation: u32) -> Result<&GenerationRecord, JsError> {
+        let h = self.histories();
+        let started = h.len();
+        let history = h.get(trial as usize).copied().ok_or_else(|| {
+            js_error(format!(
+                "Trial {} has not started yet ({} so far).",
+                trial + 1,
+                started
+            ))
+        })?;
+        history.get(generation as usize).ok_or_else(|| {
+            js_error(format!(
+                "Generation {generation} of trial {} has not been evaluated yet.",
+                trial + 1
+            ))
+        })
+    }
+
+    /// Episodes left in the generation being evaluated (as `Trial::generation_progress`
+    /// counts them), so a paced call can stop exactly at its end.
+    fn episodes_left_in_generation(exp: &Experiment) -> u64 {
+        let Some(t) = exp.current() else { return 0 };
+        let c = t.config();
+        let g = t.generation();
+        let fixed_due = c.fixed_positions > 0 && (g % c.fixed_interval == 0 || g == c.generations);
+        let per = c.starts_per_generation + if fixed_due { c.fixed_positions } else { 0 };
+        let total = (c.population * per) as f64;
+        ((1.0 - t.generation_progress()) * total).round().max(1.0) as u64
+    }
+}
+
+#[wasm_bindgen]
+impl Run {
+    /// A new run of these parameters, not yet evaluated.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: &Params) -> Result<Run, JsError> {
+        Experiment::new(params.config().clone(), params.seed)
+            .map(Run::live)
+            .map_err(|e| js_error(format!("Cannot start a run: {e}")))
+    }
+
+    /// A run saved by `state_json`, continuing exactly where it stopped.
+    pub fn restore(state_json: &str) -> Result<Run, JsError> {
+        let state: ExperimentState = serde_json::from_str(state_json)
+            .map_err(|e| js_error(format!("The saved run cannot be read: {e}")))?;
+        Experiment::from_state(state)
+            .map(Run::live)
+            .map_err(|e| js_error(format!("The saved run cannot be restored: {e}")))
+    }
+
+    /// A run exported with `export_json` (read-only: it can be replayed and plotted).
+    pub fn open(file_json: &str) -> Result<Run, JsError> {
+        RunFile::parse(file_json)
+            .map(|f| Run {
+                source: Source::Loaded(Box::new(f)),
+                chunk: FIRST_CHUNK,
+            })
+            .map_err(|e| js_error(format!("This file cannot be opened: {}.", e.message)))
+    }
+
+    /// The whole state of a live run as JSON (for localStorage).
+    pub fn state_json(&self) -> Result<String, JsError> {
+        match &self.source {
+            Source::Live(e) => serde_json::to_string(&e.state()).map_err(js_error),
+            Source::Loaded(_) => Err(js_error(
+                "A run opened from a file cannot be continued, so it is not saved.",
+            )),
+        }
+    }
+
+    /// The run file: configuration, seed, per-generation statistics, best chromosome
+    /// per generation and fingerprints.
+    pub fn export_json(&self) -> Result<String, JsError> {
+        let file = match &self.source {
+            Source::Live(e) => RunFile::of(e),
+            Source::Loaded(f) => (**f).clone(),
+        };
+        serde_json::to_string_pretty(&file).map_err(js_error)
+    }
+
+    /// The per-generation statistics as CSV.
+    pub fn export_csv(&self) -> String {
+        match &self.source {
+            Source::Live(e) => RunFile::of(e).csv(),
+            Source::Loaded(f) => f.csv(),
+        }
+    }
+
+    /// This run's configuration and seed.
+    pub fn params(&self) -> Params {
+        Params::from_parts(self.config().clone(), self.seed_value())
+    }
+
+    /// Whether this run was opened from a file.
+    pub fn is_loaded(&self) -> bool {
+        matches!(self.source, Source::Loaded(_))
+    }
+
+    /// Whether every trial has finished (always true for an opened file).
+    pub fn is_done(&self) -> bool {
+        match &self.source {
+            Source::Live(e) => e.is_done(),
+            Source::Loaded(_) => true,
+        }
+    }
+
+    /// Whether any evaluation has been done (there is something to lose).
+    pub fn has_progress(&self) -> bool {
+        match &self.source {
+            Source::Live(e) => {
+                self.latest().is_some()
+                    || e.current().is_some_and(|t| t.generation_progress() > 0.0)
+            }
+            Source::Loaded(_) => false,
+        }
+    }
+
+    /// Evaluates for about `budget_ms` milliseconds, or until `max_generations`
+    /// generations have completed; returns how many completed.
+    pub fn advance(&mut self, budget_ms: f64, max_generations: u32) -> u32 {
+        let Source::Live(exp) = &mut self.source else {
+            return 0;
+        };
+        let t0 = now_ms();
+        let (mut generations, mut episodes) = (0u32, 0u64);
+        while generations < max_generations && !exp.is_done() {
+            let left = Run::episodes_left_in_generation(exp);
+            let p = exp.advance(self.chunk.min(left).max(1));
+            generations += p.generations;
+            episodes += p.episodes;
+            let elapsed = now_ms() - t0;
+            if t0 == 0.0 || elapsed >= budget_ms {
+                break;
+            }
+            // Size the next call to fill what is left of the budget.
+            self.chunk = if elapsed > 0.2 {
+                let rate = episodes as f64 / elapsed;
+                (rate * (budget_ms - elapsed)).clamp(10.0, 1.0e7) as u64
+            } else {
+                (self.chunk * 2).min(1 << 20)
+            };
+        }
+        generations
+    }
+
+    /// Completes the generation being evaluated in one go (for tests and scripts; the
+    /// page paces it with `advance`).
+    pub fn step_generation(&mut self) -> u32 {
+        let Source::Live(exp) = &mut self.source else {
+            return 0;
+        };
+        // Budgeted to the generation's remaining episodes, so it stops at its end.
+        let mut done = 0;
+        while done == 0 && !exp.is_done() {
+            let left = Run::episodes_left_in_generation(exp);
+            done += exp.advance(left).generations;
+        }
+        done
+    }
+
+    /// Trials in the configuration.
+    pub fn trials(&self) -> u32 {
+        self.config().trials
+    }
+
+    /// Generations per trial after generation 0.
+    pub fn generations(&self) -> u32 {
+        self.config().generations
+    }
+
+    /// Trials with records so far (including the one in progress).
+    pub fn trials_started(&self) -> u32 {
+        self.histories().len() as u32
+    }
+
+    /// The trial in progress, 1-based (the last one when done).
+    pub fn trial_number(&self) -> u32 {
+        match &self.source {
+            Source::Live(e) => (e.trial_index() + 1).min(e.config().trials),
+            Source::Loaded(f) => f.trials.len() as u32,
+        }
+    }
+
+    /// The generation being evaluated in the trial in progress.
+    pub fn current_generation(&self) -> u32 {
+        match &self.source {
+            Source::Live(e) => e
+                .current()
+                .map_or(e.config().generations, |t| t.generation()),
+            Source::Loaded(f) => f
+                .trials
+                .last()
+                .map_or(0, |t| t.history.len().saturating_sub(1) as u32),
+        }
+    }
+
+    /// How much of the current generation's evaluation is done, 0..1.
+    pub fn progress(&self) -> f64 {
+        match &self.source {
+            Source::Live(e) => e.current().map_or(1.0, |t| t.generation_progress()),
+            Source::Loaded(_) => 1.0,
+        }
+    }
+
+    /// The latest evaluated generation (undefined before the first).
+    pub fn latest_generation(&self) -> Option<u32> {
+        self.latest().map(|(_, r)| r.generation)
+    }
+
+    /// The trial (0-based) of the latest evaluated generation.
+    pub fn latest_trial(&self) -> Option<u32> {
+        self.latest().map(|(k, _)| k as u32)
+    }
+
+    /// The latest generation's best fitness on its own starts.
+    pub fn latest_best(&self) -> Option<f64> {
+        self.latest().map(|(_, r)| r.stats.best)
+    }
+
+    /// The latest generation's mean fitness on its own starts.
+    pub fn latest_mean(&self) -> Option<f64> {
+        self.latest().map(|(_, r)| r.stats.mean)
+    }
+
+    /// The latest generation's capture rate over all its episodes, 0..1.
+    pub fn latest_capture_rate(&self) -> Option<f64> {
+        self.latest().map(|(_, r)| r.stats.capture_rate)
+    }
+
+    /// The capture rate of the latest generation's best individual, 0..1.
+    pub fn latest_best_capture_rate(&self) -> Option<f64> {
+        self.latest().map(|(_, r)| r.stats.best_capture_rate)
+    }
+
+    /// The latest fixed-position evaluation: `[generation, mean, best, capture rate]`
+    /// (empty before the first).
+    pub fn latest_fixed(&self) -> Vec<f64> {
+        let h = self.histories();
+        h.iter()
+            .rev()
+            .find_map(|h| {
+                h.iter()
+                    .rev()
+                    .find_map(|r| r.fixed.map(|f| (r.generation, f)))
+            })
+            .map_or(Vec::new(), |(g, f)| {
+                vec![f64::from(g), f.mean, f.best, f.capture_rate]
+            })
+    }
+
+    /// The latest generation's best individual.
+    pub fn latest_policy(&self) -> Option<Policy> {
+        self.latest().map(|(_, r)| Policy::of(r.best_chromosome))
+    }
+
+    /// The run fingerprint, 16 hex digits: the same as `cga experiment` prints for the
+    /// same seed and settings at the same point.
+    pub fn fingerprint(&self) -> String {
+        match &self.source {
+            Source::Live(e) => hex(e.fingerprint()),
+            Source::Loaded(f) => f.fingerprint.clone(),
+        }
+    }
+
+    /// Generations recorded in `trial` (0-based).
+    pub fn history_len(&self, trial: u32) -> u32 {
+        self.histories()
+            .get(trial as usize)
+            .map_or(0, |h| h.len() as u32)
+    }
+
+    /// The best individual of `generation` in `trial` (0-based).
+    pub fn best_policy(&self, trial: u32, generation: u32) -> Result<Policy, JsError> {
+        self.record(trial, generation)
+            .map(|r| Policy::of(r.best_chromosome))
+    }
+
+    /// `[best, mean, capture rate]` of `generation` in `trial` on its own starts.
+    pub fn generation_stats(&self, trial: u32, generation: u32) -> Result<Vec<f64>, JsError> {
+        self.record(trial, generation)
+            .map(|r| vec![r.stats.best, r.stats.mean, r.stats.capture_rate])
+    }
+
+    /// The generations of `trial` to offer for replay: the paper's 1, 50, 130 and 270
+    /// first (those that exist), then every other one in order (a `Uint32Array`).
+    pub fn replay_generations(&self, trial: u32) -> Vec<u32> {
+        let n = self.history_len(trial);
+        let mut out: Vec<u32> = PAPER_GENERATIONS
+            .iter()
+            .copied()
+            .filter(|&g| g < n)
+            .collect();
+        out.extend((0..n).filter(|g| !PAPER_GENERATIONS.contains(g)));
+        out
+    }
+
+    /// The seed of `trial` (0-based), as decimal text.
+    pub fn trial_seed(&self, trial: u32) -> String {
+        self.seed_value().wrapping_add(u64::from(trial)).to_string()
+    }
+
+    /// The world (fixed start positions) of `trial` (0-based).
+    pub fn world(&self, trial: u32) -> Result<World, JsError> {
+        let seed = self.seed_value().wrapping_add(u64::from(trial));
+        if trial >= self.config().trials {
+            return Err(js_error(format!(
+                "Trial {} does not exist: this run has {}.",
+                trial + 1,
+                self.config().trials
+            )));
+        }
+        let fixed = match &self.source {
+            Source::Live(e) => e
+                .current()
+                .filter(|_| e.trial_index() == trial)
+                .map(|t| t.fixed_starts()),
+            Source::Loaded(_) => None,
+        };
+        World::for_trial(self.config(), seed, fixed).map_err(js_error)
+    }
+}

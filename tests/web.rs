@@ -1,0 +1,283 @@
+//! The browser binding, tested in headless Chromium (`cargo test --target
+//! wasm32-unknown-unknown --test web`): the facade steps generations, exports and
+//! imports chromosomes and runs, refuses bad input with a readable error instead of a
+//! panic, restores a saved run to the same fingerprint, and gives the same fingerprint
+//! as the native code for a pinned seed and configuration.
+#![cfg(target_arch = "wasm32")]
+
+use predator_cga::wasm::{
+    draw_figure5, predator_link, run_link, ArenaView, Link, Params, Policy, Run, World,
+};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// The fingerprint of `Experiment::new(cfg, 42)` run to its end, with population 24,
+/// 6 generations, 4 starts per generation, 8 fixed positions every 3rd generation and
+/// 2 trials (the rest default). The native suite pins the same value in
+/// tests/determinism.rs (`golden_fingerprint_small_config`); change both together.
+const GOLDEN_SMALL: &str = "8728f4355201cc13";
+
+fn small_params() -> Params {
+    let mut p = Params::new();
+    for (k, v) in [
+        ("population", "24"),
+        ("generations", "6"),
+        ("starts_per_generation", "4"),
+        ("fixed_positions", "8"),
+        ("fixed_interval", "3"),
+        ("trials", "2"),
+        ("seed", "42"),
+    ] {
+        p.set(k, v).expect("a valid setting");
+    }
+    p
+}
+
+/// The text of a JavaScript error.
+fn message(e: JsValue) -> String {
+    e.dyn_into::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_else(|v| format!("{v:?}"))
+}
+
+fn run_to_end(run: &mut Run) -> u32 {
+    let mut generations = 0;
+    while !run.is_done() {
+        generations += run.advance(5.0, u32::MAX);
+    }
+    generations
+}
+
+#[wasm_bindgen_test]
+fn pinned_run_matches_the_native_fingerprint() {
+    let mut run = Run::new(&small_params()).expect("a run");
+    let generations = run_to_end(&mut run);
+    assert_eq!(generations, 2 * 7, "two trials of generations 0..=6");
+    assert_eq!(run.fingerprint(), GOLDEN_SMALL);
+}
+
+#[wasm_bindgen_test]
+fn the_time_budget_does_not_change_the_results() {
+    let mut stepped = Run::new(&small_params()).expect("a run");
+    while !stepped.is_done() {
+        assert_eq!(stepped.step_generation(), 1);
+    }
+    let mut paced = Run::new(&small_params()).expect("a run");
+    while !paced.is_done() {
+        paced.advance(0.05, 1);
+    }
+    assert_eq!(stepped.fingerprint(), paced.fingerprint());
+}
+
+#[wasm_bindgen_test]
+fn stepping_records_generations_and_their_best() {
+    let mut run = Run::new(&small_params()).expect("a run");
+    assert!(run.latest_generation().is_none());
+    assert!(!run.has_progress());
+    assert_eq!(run.step_generation(), 1);
+    assert_eq!(run.latest_generation(), Some(0));
+    assert_eq!(run.step_generation(), 1);
+    assert_eq!(run.latest_generation(), Some(1));
+    assert_eq!(run.history_len(0), 2);
+    assert!(run.has_progress());
+    let best = run.latest_best().expect("a best fitness");
+    let mean = run.latest_mean().expect("a mean fitness");
+    assert!(best >= mean && mean > 0.0);
+    assert_eq!(run.replay_generations(0), vec![1, 0]);
+    let policy = run.best_policy(0, 1).expect("generation 1 exists");
+    assert_eq!(policy.text().len(), 64);
+    assert!(run.best_policy(0, 5).is_err());
+    assert!(run.best_policy(3, 0).is_err());
+    assert_eq!(run.fingerprint().len(), 16);
+}
+
+#[wasm_bindgen_test]
+fn a_saved_run_resumes_with_the_same_results() {
+    let mut whole = Run::new(&small_params()).expect("a run");
+    run_to_end(&mut whole);
+
+    let mut first = Run::new(&small_params()).expect("a run");
+    for _ in 0..4 {
+        first.step_generation();
+    }
+    first.advance(0.05, 1); // stop somewhere inside a generation too
+    let saved = first.state_json().expect("a state");
+    let mut resumed = Run::restore(&saved).expect("restores");
+    assert_eq!(resumed.fingerprint(), first.fingerprint());
+    run_to_end(&mut resumed);
+    assert_eq!(resumed.fingerprint(), whole.fingerprint());
+    assert_eq!(resumed.fingerprint(), GOLDEN_SMALL);
+
+    let e = Run::restore("{\"config\": 3}").err().expect("refused");
+    assert!(message(e.into()).contains("saved run"));
+}
+
+#[wasm_bindgen_test]
+fn chromosomes_export_and_import() {
+    let text = "1573146".repeat(9) + "1";
+    let mut p = Policy::parse(&text).expect("64 octal digits");
+    assert_eq!(p.text(), text);
+    assert_eq!(p.blocks()[0], 1);
+    assert_eq!(p.action(1).expect("state 1"), 5);
+    p.set_action(0, 7).expect("a code");
+    assert_eq!(p.cycle(0, 1).expect("state 0"), 0);
+    assert_eq!(p.cycle(0, -1).expect("state 0"), 7);
+    let spaced = Policy::parse(&format!(" 1 5 7 {}", &text[3..])).expect("spaces are allowed");
+    assert_eq!(spaced.text(), text);
+}
+
+#[wasm_bindgen_test]
+fn malformed_chromosomes_are_refused_with_a_reason() {
+    let short = message(Policy::parse("1573").err().expect("too short").into());
+    assert!(short.contains("64 octal digits") && short.contains("4"), "{short}");
+    let bad = "8".repeat(64);
+    let digit = message(Policy::parse(&bad).err().expect("not octal").into());
+    assert!(digit.contains("character 1"), "{digit}");
+    let mut p = Policy::uniform(0).expect("a policy");
+    assert!(p.set_action(64, 1).is_err());
+    assert!(p.set_action(0, 8).is_err());
+    assert!(Policy::uniform(9).is_err());
+}
+
+#[wasm_bindgen_test]
+fn bad_parameters_are_refused_and_change_nothing() {
+    let mut p = Params::new();
+    let before = p.config_json();
+    let e = message(p.set("population", "0").err().expect("out of range").into());
+    assert!(e.contains("population") && e.contains("out of range"), "{e}");
+    let e = message(p.set("mutation_rate", "lots").err().expect("not a number").into());
+    assert!(e.contains("mutation_rate"), "{e}");
+    assert!(p.set("no_such_thing", "1").is_err());
+    assert!(p.set("seed", "-1").is_err());
+    assert!(p.set("fitness", "fastest").is_err());
+    assert_eq!(p.config_json(), before);
+    assert_eq!(p.get("mutation_rate").expect("exists"), "1/300");
+    p.set("mutation_rate", "1/150").expect("a fraction");
+    assert_eq!(p.get("mutation_rate").expect("exists"), "1/150");
+    assert!(p.set_movement_tables("{\"predator_moves\": []}").is_err());
+    let tables = p.movement_tables().expect("tables");
+    p.set_movement_tables(&tables).expect("round trip");
+}
+
+#[wasm_bindgen_test]
+fn links_round_trip_and_tampered_ones_say_why() {
+    let p = small_params();
+    let link = run_link(&p);
+    assert!(link.starts_with("#seed=42&"), "{link}");
+    let back = Link::parse(&link).expect("parses");
+    assert!(back.names_run());
+    assert!(back.params().equals(&p));
+
+    let policy = Policy::uniform(3).expect("a policy");
+    let link = predator_link(&policy, &Params::new(), Some(5));
+    assert_eq!(link, format!("#c={}&start=5", "3".repeat(64)));
+    let back = Link::parse(&link).expect("parses");
+    assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
+    assert_eq!(back.start(), Some(5));
+    assert!(Link::parse("").expect("empty").is_empty());
+
+    for (hash, says) in [
+        ("#population=0", "population"),
+        ("#seed=abc", "seed"),
+        ("#c=123", "64 octal digits"),
+        ("#colour=red", "'colour' is not a parameter"),
+        ("#seed=1&seed=2", "twice"),
+        ("#c=", "chromosome"),
+        ("#start=3", "needs a chromosome"),
+    ] {
+        let e = message(Link::parse(hash).err().expect("refused").into());
+        assert!(e.contains(says), "{hash}: {e}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn run_files_export_and_open_and_tampering_is_caught() {
+    let mut run = Run::new(&small_params()).expect("a run");
+    for _ in 0..3 {
+        run.step_generation();
+    }
+    let json = run.export_json().expect("exports");
+    let opened = Run::open(&json).expect("opens");
+    assert!(opened.is_loaded() && opened.is_done());
+    assert_eq!(opened.fingerprint(), run.fingerprint());
+    assert_eq!(opened.history_len(0), 3);
+    assert_eq!(
+        opened.best_policy(0, 2).expect("exists").text(),
+        run.best_policy(0, 2).expect("exists").text()
+    );
+    let csv = run.export_csv();
+    assert_eq!(csv.lines().count(), 1 + 3);
+    assert!(csv.starts_with("trial,seed,generation,best,mean"));
+
+    let tampered = json.replacen("\"seed\": 42", "\"seed\": 43", 1);
+    let e = message(Run::open(&tampered).err().expect("refused").into());
+    assert!(e.contains("seed") || e.contains("fingerprint"), "{e}");
+    let e = message(Run::open("{\"hello\": 1}").err().expect("refused").into());
+    assert!(e.contains("not a predator-cga run"), "{e}");
+    let e = message(Run::open("not json").err().expect("refused").into());
+    assert!(e.contains("not valid JSON"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn replays_and_evaluations_of_any_predator() {
+    let p = small_params();
+    let world = World::new(&p).expect("a world");
+    assert_eq!(world.fixed_count(), 8);
+    let policy = Policy::uniform(0).expect("always forwards");
+    let replay = world.replay(&policy, 1).expect("start 1");
+    assert!(replay.frames() >= 2 && replay.frames() <= 101);
+    assert_eq!(replay.visits().iter().sum::<u32>(), replay.steps());
+    assert_eq!(replay.poses_at(0), world.start_values(1).expect("start 1"));
+    assert!(replay.state_at(0) < 64);
+    assert_eq!(replay.action_at(0), 0);
+    assert!(world.replay(&policy, 0).is_err());
+    assert!(world.replay(&policy, 9).is_err());
+    let random = world.replay_random(&policy, 7);
+    assert_eq!(random.poses_at(0), world.replay_random(&policy, 7).poses_at(0));
+    let score = world.evaluate(&policy).expect("evaluates");
+    assert_eq!(score.episodes(), 8);
+    assert!(score.fitness() > 0.0);
+    let visits = world.fixed_visits(&policy);
+    assert_eq!(visits.len(), 64);
+
+    // The world of a live run's trial has the same starts as one rebuilt from its seed.
+    let run = Run::new(&p).expect("a run");
+    let live = run.world(0).expect("trial 1");
+    assert_eq!(live.start_values(3).ok(), world.start_values(3).ok());
+    assert!(run.world(5).is_err());
+}
+
+fn canvas() -> web_sys::HtmlCanvasElement {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a document");
+    let c = document.create_element("canvas").expect("a canvas");
+    document
+        .body()
+        .expect("a body")
+        .append_child(&c)
+        .expect("attached");
+    c.dyn_into().expect("a canvas element")
+}
+
+#[wasm_bindgen_test]
+fn the_arena_and_the_plot_draw() {
+    let p = small_params();
+    let mut run = Run::new(&p).expect("a run");
+    for _ in 0..4 {
+        run.step_generation();
+    }
+    let world = run.world(0).expect("trial 1");
+    let policy = run.latest_policy().expect("a best");
+    let replay = world.replay(&policy, 2).expect("start 2");
+    let mut view = ArenaView::new(canvas()).expect("a view");
+    view.resize(320.0, 2.0);
+    for frame in [0, 1, replay.frames() - 1, 10_000] {
+        view.draw(&replay, frame, 0.0, true, true).expect("draws");
+    }
+    view.draw(&world.still(1).expect("still"), 0, 0.0, true, true)
+        .expect("draws the start");
+    draw_figure5(canvas(), &run, 600, 360, 2.0).expect("plots");
+}
