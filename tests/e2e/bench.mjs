@@ -1,0 +1,161 @@
+// bench.mjs: browser benchmark (not a test; `npm run bench:browser`). Prints a report:
+//  - generations per second overall at the paper's settings with rendering on (the page's own
+//    loop at "As fast as possible", including the generations that run the 100 fixed starts);
+//  - the wasm time of one generation's evaluation (256 × 10 × 100, no fixed evaluation),
+//    median of ≥ 20 runs, timed with performance.now() around the facade's Run.step_generation();
+//  - the native criterion figure for the same work (benches/generation.rs, `generation/random`),
+//    and the ratio wasm / native;
+//  - the longest main-thread task during the run, and how many took over 50 ms.
+//
+// Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (wasm timings,
+// default 25), NATIVE_MS (skip cargo bench and use this native median, in ms), or the
+// argument --native-ms=<ms>. Requires a built pkg/ (bash scripts/build-wasm.sh).
+import { spawnSync } from 'node:child_process';
+import { writeFile, mkdir } from 'node:fs/promises';
+import { existsSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import { setup, readStatus, ROOT, ARTIFACTS } from './helpers.mjs';
+
+const SECONDS = Number(process.env.BENCH_SECONDS ?? 25);
+const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 25));
+const nativeArg = process.argv.find((a) => a.startsWith('--native-ms='))?.split('=')[1];
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const n = s.length;
+  return n === 0 ? NaN : n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+};
+const fmt = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : 'n/a');
+
+/** Native median (ms) of one generation's evaluation: from the env/argument, or cargo bench. */
+function nativeMedianMs() {
+  const given = nativeArg ?? process.env.NATIVE_MS;
+  if (given !== undefined) return { ms: Number(given), source: 'given' };
+  if (!existsSync(path.join(ROOT, 'benches/generation.rs'))) return { ms: NaN, source: 'no benches/generation.rs' };
+  console.error('bench: running `cargo bench --bench generation -- --noplot generation/random` (native) …');
+  const r = spawnSync('cargo', ['bench', '--bench', 'generation', '--', '--noplot', 'generation/random'], {
+    cwd: ROOT, encoding: 'utf8', env: { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` },
+    maxBuffer: 64 << 20,
+  });
+  const out = `${r.stdout}\n${r.stderr}`;
+  // Criterion's own median estimate, in ns.
+  const est = path.join(ROOT, 'target/criterion/generation/random/new/estimates.json');
+  if (r.status === 0 && existsSync(est)) {
+    try {
+      const j = JSON.parse(readFileSync(est, 'utf8'));
+      return { ms: j.median.point_estimate / 1e6, source: 'criterion median (target/criterion/generation/random)' };
+    } catch { /* fall through to the printed line */ }
+  }
+  // "generation/random  time:   [8.1 ms 8.2 ms 8.3 ms]": the middle figure.
+  const m = /generation\/random[\s\S]*?time:\s*\[\s*[\d.]+\s*\S+\s+([\d.]+)\s*(ns|µs|us|ms|s)\b/.exec(out);
+  if (!m) return { ms: NaN, source: `cargo bench failed (status ${r.status}): ${out.slice(-400)}` };
+  const scale = { ns: 1e-6, µs: 1e-3, us: 1e-3, ms: 1, s: 1e3 }[m[2]];
+  return { ms: Number(m[1]) * scale, source: 'criterion printed estimate' };
+}
+
+async function main() {
+  const env = await setup();
+  const report = {};
+  try {
+    // 1. The page's own loop at the paper's settings, rendering on.
+    const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    await page.addInitScript(() => {
+      window.__longtasks = [];
+      try {
+        new PerformanceObserver((list) => {
+          for (const e of list.getEntries()) window.__longtasks.push({ start: e.startTime, duration: e.duration });
+        }).observe({ type: 'longtask', buffered: true });
+      } catch (e) { window.__longtasks = null; }
+    });
+    await page.goto(env.base);
+    await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
+    const s0 = await readStatus(page);
+    if (s0.generations !== 300) console.error(`bench: warning: the page opened with ${s0.generations} generations, not the paper's 300`);
+    if (await page.locator('#speed option[value="max"]').count()) await page.selectOption('#speed', 'max');
+    const G = s0.generations + 1; // generations 0..G-1 per trial
+    const total = (s) => (s.trial - 1) * G + s.generation;
+    const runStart = await page.evaluate(() => performance.now());
+    await page.click('#start');
+    const t0 = Date.now();
+    const first = await readStatus(page);
+    const samples = [];
+    let last = first;
+    while (Date.now() - t0 < SECONDS * 1000) {
+      await page.waitForTimeout(500);
+      last = await readStatus(page);
+      samples.push({ t: Date.now() - t0, total: total(last), shown: Number(last.speed) });
+      if (/done|finished/i.test(last.state)) break;
+    }
+    const elapsed = (Date.now() - t0) / 1000;
+    await page.click('#start'); // pause
+    const runEnd = await page.evaluate(() => performance.now());
+    const gens = total(last) - total(first);
+    report.generations = gens;
+    report.seconds = elapsed;
+    report.gps = gens / elapsed;
+    report.shownSpeedMedian = median(samples.map((s) => s.shown).filter(Number.isFinite));
+    const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
+      : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
+    report.longtasksSupported = tasks !== null;
+    report.longestTask = tasks && tasks.length ? Math.max(...tasks.map((t) => t.duration)) : 0;
+    report.tasksOver50 = tasks ? tasks.filter((t) => t.duration > 50).length : NaN;
+    report.pageErrors = errors;
+    await context.close();
+
+    // 2. One generation's evaluation in wasm, on a page of its own (nothing else running).
+    const ctx2 = await env.browser.newContext();
+    const p2 = await ctx2.newPage();
+    await p2.goto(`${env.base}pkg/`); // any same-origin document; the module is imported below
+    const times = await p2.evaluate(async (reps) => {
+      const wasm = await import('/pkg/predator_cga.js');
+      await wasm.default();
+      const params = new wasm.Params();
+      params.set('fixed_positions', '0'); // no fixed evaluation: 256 × 10 × 100 only
+      params.set('seed', '1');
+      const out = [];
+      for (let i = 0; i < reps + 3; i++) {
+        const run = new wasm.Run(params); // generation 0: the random population of seed 1
+        const a = performance.now();
+        const g = run.step_generation();
+        const b = performance.now();
+        if (g !== 1) throw new Error(`step_generation completed ${g} generations`);
+        run.free();
+        if (i >= 3) out.push(b - a); // the first few warm the JIT/tier-up
+      }
+      return out;
+    }, REPS);
+    report.wasmMs = median(times);
+    report.wasmMin = Math.min(...times);
+    report.wasmReps = times.length;
+    await ctx2.close();
+  } finally {
+    await env.close();
+  }
+
+  const native = nativeMedianMs();
+  report.nativeMs = native.ms;
+  report.nativeSource = native.source;
+  report.ratio = report.wasmMs / report.nativeMs;
+
+  const ok = (b) => (b ? 'OK  ' : 'MISS');
+  const lines = [
+    'Browser benchmark (paper settings: population 256, 10 starts, 100 steps, 100 fixed starts every 10th generation)',
+    `  generations/s overall (rendering on, speed "As fast as possible"): ${fmt(report.gps, 1)}  (${report.generations} generations in ${fmt(report.seconds, 1)} s; the page showed a median ${fmt(report.shownSpeedMedian, 1)})   ${ok(report.gps >= 30)} target ≥ 30`,
+    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `  native, same work: ${fmt(report.nativeMs)} ms (${report.nativeSource})`,
+    `  ratio wasm / native: ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
+    report.longtasksSupported
+      ? `  longest main-thread task during the run: ${fmt(report.longestTask, 0)} ms; tasks over 50 ms: ${report.tasksOver50}   ${ok(report.tasksOver50 === 0)} target none`
+      : '  long tasks: PerformanceObserver("longtask") not supported in this browser',
+    report.pageErrors.length ? `  page errors: ${report.pageErrors.join(' | ')}` : '  page errors: none',
+  ];
+  console.log(lines.join('\n'));
+  await mkdir(ARTIFACTS, { recursive: true });
+  await writeFile(path.join(ARTIFACTS, 'bench.json'), JSON.stringify(report, null, 2));
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });

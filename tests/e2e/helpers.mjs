@@ -1,0 +1,207 @@
+// helpers.mjs: what every e2e test file shares: one server + Chromium per file, opening the
+// app with a URL fragment, collecting console/page errors, reading the status line, pixel
+// checks on canvases, screenshots into test-artifacts/.
+import { mkdir } from 'node:fs/promises';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+import { launchBrowser, startServer } from './browser.mjs';
+
+export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+export const ARTIFACTS = path.join(ROOT, 'test-artifacts');
+
+/** Movement names by code, as the SPEC's Table 1 gives them for the predator. */
+export const MOVES = [
+  'Forwards', 'Backwards', 'Right-Forward', 'Left-Forward',
+  'Rotate-Right', 'Rotate-Left', 'Backup-Right', 'Backup-Left',
+];
+
+/** A small run (seconds, not minutes) for tests that do not need the paper's settings. */
+export const SMALL = {
+  seed: 42, population: 24, generations: 40, starts_per_generation: 4,
+  fixed_positions: 8, fixed_interval: 3, trials: 2,
+};
+
+/** `#seed=…&population=…` from an object, in the link format of docs/url-format.md. */
+export function runHash(params) {
+  return '#' + Object.entries(params)
+    .map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(String(v))}`).join('&');
+}
+
+/** Starts the static server and Chromium; `close()` stops both. */
+export async function setup() {
+  const server = await startServer(0);
+  const browser = await launchBrowser();
+  return {
+    server, browser, base: server.url,
+    close: async () => { await browser.close(); await server.close(); },
+  };
+}
+
+/**
+ * Opens the app in a fresh context (its own localStorage) at `base` + `hash`; waits for the
+ * wasm to load (the Start button becomes enabled). Returns {context, page, errors}, where
+ * `errors` collects console errors and uncaught page errors as strings.
+ */
+export async function openApp(env, hash = '', opts = {}) {
+  const context = opts.context ?? await env.browser.newContext({
+    viewport: opts.viewport ?? { width: 1280, height: 720 },
+    permissions: ['clipboard-read', 'clipboard-write'],
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  // A native confirm() (if the page uses one) is accepted; the page's <dialog> is handled
+  // where a test expects it.
+  page.on('dialog', (d) => d.accept());
+  await page.goto(env.base + hash);
+  if (opts.wait !== false) await waitReady(page);
+  return { context, page, errors };
+}
+
+/** Waits until the app has loaded its wasm: the Start button is enabled. */
+export async function waitReady(page, timeout = 20_000) {
+  await page.waitForFunction(() => {
+    const b = document.getElementById('start');
+    return b && !b.disabled;
+  }, null, { timeout });
+}
+
+/** The status line read as numbers/text. */
+export async function readStatus(page) {
+  return page.evaluate(() => {
+    const t = (id) => document.getElementById(id)?.textContent?.trim() ?? '';
+    const num = (s) => { const m = /(\d+)/.exec(s); return m ? Number(m[1]) : NaN; };
+    const gen = t('status-generation');
+    const trial = t('status-trial');
+    // "Generation 0 of 300 not yet evaluated" before anything ran: -1 (nothing evaluated).
+    const latest = /not yet evaluated/.test(gen) ? -1 : num(gen);
+    return {
+      text: document.getElementById('status')?.textContent?.replace(/\s+/g, ' ').trim() ?? '',
+      state: t('status-state'),
+      generation: latest,
+      generations: num(/of\s+(\d+)/.exec(gen)?.[1] ?? ''),
+      trial: num(trial),
+      trials: num(/of\s+(\d+)/.exec(trial)?.[1] ?? ''),
+      best: t('status-best'),
+      mean: t('status-mean'),
+      capture: t('status-capture'),
+      speed: t('status-speed'),
+      fingerprint: t('fingerprint'),
+    };
+  });
+}
+
+/** Waits until the status line shows generation ≥ `min` (of trial ≥ `trial`, if given). */
+export async function waitGeneration(page, min, { trial = 1, timeout = 30_000 } = {}) {
+  await page.waitForFunction(([lo, tr]) => {
+    const s = document.getElementById('status-generation')?.textContent ?? '';
+    const t = Number(/(\d+)/.exec(document.getElementById('status-trial')?.textContent ?? '')?.[1]);
+    const m = /(\d+)/.exec(s);
+    if (!m) return false;
+    const g = /not yet evaluated/.test(s) ? -1 : Number(m[1]);
+    return t > tr || (t === tr && g >= lo);
+  }, [min, trial], { timeout, polling: 50 });
+}
+
+/** Waits until the run is paused (the Start button says "Start" again) and the counter is still. */
+export async function waitPaused(page, timeout = 10_000) {
+  await page.waitForFunction(() => {
+    const b = document.getElementById('start');
+    return b && /^\s*(Start|Resume)\b/i.test(b.textContent) && !/Pause/i.test(b.textContent);
+  }, null, { timeout });
+}
+
+/** Resolves once the status line (generation and fingerprint) stays the same for `frames` animation frames. */
+export async function settledStatus(page, frames = 10) {
+  return page.evaluate(async (n) => {
+    const read = () => document.getElementById('status-generation').textContent
+      + document.getElementById('fingerprint').textContent;
+    let last = read();
+    for (let i = 0; i < n; i++) {
+      await new Promise((r) => requestAnimationFrame(() => r()));
+      const now = read();
+      if (now !== last) { last = now; i = 0; }
+    }
+    return last;
+  }, frames).then(() => readStatus(page));
+}
+
+/** Pixel statistics of a canvas: {width, height, distinct colours, non-background share}. */
+export async function canvasStats(page, id) {
+  return page.evaluate((cid) => {
+    const c = document.getElementById(cid);
+    if (!c || !(c instanceof HTMLCanvasElement)) return { missing: true };
+    const ctx = c.getContext('2d');
+    const { width, height } = c;
+    const d = ctx.getImageData(0, 0, width, height).data;
+    const counts = new Map();
+    for (let i = 0; i < d.length; i += 4) {
+      const k = (d[i] << 24) | (d[i + 1] << 16) | (d[i + 2] << 8) | d[i + 3];
+      counts.set(k, (counts.get(k) ?? 0) + 1);
+    }
+    let bgCount = 0;
+    for (const v of counts.values()) bgCount = Math.max(bgCount, v);
+    const total = width * height;
+    // A cheap hash of the pixels, to tell whether the picture changed.
+    let h = 2166136261;
+    for (let i = 0; i < d.length; i += 16) { h ^= d[i] | (d[i + 1] << 8) | (d[i + 2] << 16); h = Math.imul(h, 16777619); }
+    return { width, height, distinct: counts.size, nonBackground: (total - bgCount) / total, hash: h >>> 0 };
+  }, id);
+}
+
+/** Saves a screenshot under test-artifacts/ and returns its path. */
+export async function screenshot(page, name, opts = {}) {
+  await mkdir(ARTIFACTS, { recursive: true });
+  const file = path.join(ARTIFACTS, `${name}.png`);
+  await page.screenshot({ path: file, ...opts });
+  return file;
+}
+
+/**
+ * The policy table's 64 cells in state order (8·obstacle + target): each cell's accessible
+ * name (it ends ": <movement>; visited …") and its visible text (glyph + short word).
+ */
+export async function policyCells(page) {
+  return page.evaluate(() => {
+    const cells = [...document.querySelectorAll('#policy-table button')];
+    const labels = new Array(64).fill(null);
+    const texts = new Array(64).fill(null);
+    cells.forEach((b, i) => {
+      const s = b.dataset.state !== undefined ? Number(b.dataset.state) : i;
+      labels[s] = b.getAttribute('aria-label') ?? b.textContent;
+      texts[s] = (b.textContent ?? '').replace(/\s+/g, ' ').trim();
+    });
+    return { count: cells.length, labels, texts };
+  });
+}
+
+/** The movement code a cell's accessible name names (-1 if none): "…: Backup-Left; visited …". */
+export function cellCode(label) {
+  if (label == null) return -1;
+  const m = /:\s*([A-Za-z-]+)\s*(;|$)/.exec(label);
+  return m ? MOVES.indexOf(m[1]) : -1;
+}
+
+/** The 64 codes the table shows, as a 64-digit string ('?' where a cell names no movement). */
+export async function policyDigits(page) {
+  const { labels } = await policyCells(page);
+  return labels.map((l) => { const c = cellCode(l); return c < 0 ? '?' : String(c); }).join('');
+}
+
+/** A reproducible 64-digit octal chromosome with every code present. */
+export function knownChromosome() {
+  let s = '';
+  for (let i = 0; i < 64; i++) s += String((i * 5 + (i >> 3)) % 8);
+  return s;
+}
+
+/** Handles the page's reset confirmation, whichever form it takes (a <dialog> or confirm()). */
+export async function confirmResetIfAsked(page) {
+  const dialog = page.locator('#confirm-reset');
+  if (await dialog.count() === 0) return;
+  try {
+    await dialog.waitFor({ state: 'visible', timeout: 2_000 });
+  } catch { return; }
+  await page.locator('#confirm-discard').click();
+}
