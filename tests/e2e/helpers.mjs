@@ -196,12 +196,14 @@ export function knownChromosome() {
   return s;
 }
 
-/** Handles the page's reset confirmation, whichever form it takes (a <dialog> or confirm()). */
+/** Confirms the page's reset question (its <dialog>); resolves to whether it was asked. */
 export async function confirmResetIfAsked(page) {
   const dialog = page.locator('#confirm-reset');
-  if (await dialog.count() === 0) return;
+  if (await dialog.count() === 0) return false;
   try {
     await dialog.waitFor({ state: 'visible', timeout: 2_000 });
-  } catch { return; }
+  } catch { return false; }
   await page.locator('#confirm-discard').click();
+  await dialog.waitFor({ state: 'hidden', timeout: 2_000 });
+  return true;
 }
