@@ -144,6 +144,7 @@ enum Phase {
 pub struct TrialState {
     pub config: Config,
     pub seed: u64,
+    #[serde(with = "crate::random::state_as_text")]
     rng: TrialRng,
     fixed_starts: Vec<Start>,
     starts: Vec<Start>,
@@ -335,8 +336,22 @@ impl Trial {
     /// individual), completing generations and breeding as they finish. Results do not
     /// depend on how the work is split.
     pub fn advance(&mut self, episode_budget: u64) -> Progress {
+        self.work(episode_budget, false)
+    }
+
+    /// Completes the current generation (and breeds the next one).
+    pub fn step_generation(&mut self) -> Progress {
+        self.work(u64::MAX, true)
+    }
+
+    /// Evaluates until the budget is spent, the trial ends or, with `one_generation`,
+    /// a generation completes.
+    fn work(&mut self, episode_budget: u64, one_generation: bool) -> Progress {
         let mut p = Progress::default();
-        while self.state.phase != Phase::Done && (p.episodes < episode_budget || p.episodes == 0) {
+        while self.state.phase != Phase::Done
+            && (p.episodes < episode_budget || p.episodes == 0)
+            && !(one_generation && p.generations > 0)
+        {
             let per = match self.state.phase {
                 Phase::Selection => self.state.starts.len(),
                 _ => self.state.fixed_starts.len(),
@@ -347,17 +362,6 @@ impl Trial {
             if self.state.cursor == self.state.config.population && self.end_phase() {
                 p.generations += 1;
             }
-        }
-        p
-    }
-
-    /// Completes the current generation (and breeds the next one).
-    pub fn step_generation(&mut self) -> Progress {
-        let mut p = Progress::default();
-        while self.state.phase != Phase::Done && p.generations == 0 {
-            let q = self.advance(u64::MAX);
-            p.generations += q.generations;
-            p.episodes += q.episodes;
         }
         p
     }
@@ -642,11 +646,24 @@ impl Experiment {
                 ));
             }
         }
-        if s.finished.len() > s.config.trials as usize {
-            return Err(ConfigError::new(
-                "saved run",
-                "more finished trials than configured",
-            ));
+        let bad = |what: &str| Err(ConfigError::new("saved run", what.to_string()));
+        let done = s.finished.len() as u64;
+        match &current {
+            Some(_) if done >= u64::from(s.config.trials) => {
+                return bad("it has a trial in progress after all its trials finished")
+            }
+            None if done != u64::from(s.config.trials) => {
+                return bad("it has no trial in progress, but not all its trials finished")
+            }
+            Some(t) if t.seed() != s.seed.wrapping_add(done) => {
+                return bad("the trial in progress does not have the seed its position gives")
+            }
+            _ => {}
+        }
+        for (k, t) in s.finished.iter().enumerate() {
+            if u64::from(t.trial) != k as u64 || t.seed != s.seed.wrapping_add(k as u64) {
+                return bad("a finished trial's number or seed does not match its position");
+            }
         }
         Ok(Experiment {
             config: s.config,

@@ -62,6 +62,31 @@ pub fn chance(rng: &mut impl RngCore, p: f64) -> bool {
     unit(rng) < p
 }
 
+/// Serialises a generator's 128-bit state as a decimal string, so that a saved run
+/// survives JavaScript's `JSON.parse` and `serde_json::Value` (both lose integers past
+/// 2^53) as well as plain serde_json text.
+pub mod state_as_text {
+    use super::TrialRng;
+    use serde::{de::Error, Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(rng: &TrialRng, s: S) -> Result<S::Ok, S::Error> {
+        // rand_pcg serialises the generator as {"state": <u128>}.
+        let json = serde_json::to_string(rng).map_err(serde::ser::Error::custom)?;
+        let digits: String = json.chars().filter(char::is_ascii_digit).collect();
+        s.serialize_str(&digits)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<TrialRng, D::Error> {
+        let text = String::deserialize(d)?;
+        if text.is_empty() || !text.chars().all(|c| c.is_ascii_digit()) {
+            return Err(D::Error::custom(
+                "the generator state is not a decimal number",
+            ));
+        }
+        serde_json::from_str(&format!("{{\"state\":{text}}}")).map_err(D::Error::custom)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -73,6 +98,23 @@ mod tests {
         let mut r0 = trial_rng(0);
         let mut r1 = trial_rng(1);
         assert_ne!(r0.next_u64(), r1.next_u64());
+    }
+
+    #[test]
+    fn generator_state_survives_text_and_json_values() {
+        #[derive(serde::Serialize, serde::Deserialize)]
+        struct Holder {
+            #[serde(with = "state_as_text")]
+            rng: TrialRng,
+        }
+        let mut rng = trial_rng(3);
+        rng.next_u64();
+        let text = serde_json::to_string(&Holder { rng: rng.clone() }).unwrap();
+        let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert!(value["rng"].is_string(), "{text}");
+        let mut back: Holder = serde_json::from_value(value).unwrap();
+        assert_eq!(back.rng.next_u64(), rng.next_u64());
+        assert!(serde_json::from_str::<Holder>(r#"{"rng":"12x"}"#).is_err());
     }
 
     #[test]

@@ -217,7 +217,6 @@ fn the_evaluation_split_does_not_matter() {
 }
 
 #[test]
-#[ignore = "bug: Trial::step_generation calls advance(u64::MAX), which runs the whole trial (src/experiment.rs)"]
 fn step_generation_completes_exactly_one_generation() {
     // Generation 0 of `small()` is 16·3 selection episodes and 16·5 fixed ones.
     let mut t = Trial::new(small(), 21).unwrap();

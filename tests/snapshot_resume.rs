@@ -5,10 +5,9 @@
 //! an error, never a panic.
 //!
 //! Each scenario runs twice: through JSON, and through a clone of the state (the resume
-//! logic alone). The JSON runs are ignored until `Cargo.toml` builds serde_json with
-//! `float_roundtrip`: without it a parsed f64 can differ from the saved one in its last
-//! bit, and the resumed run diverges. With that feature every test here passes; then
-//! drop the `#[ignore]`s.
+//! logic alone). The JSON runs need serde_json's `float_roundtrip` (see Cargo.toml):
+//! without it a parsed f64 can differ from the saved one in its last bit, and the
+//! resumed run diverges.
 
 use predator_cga::experiment::{ExperimentState, TrialState};
 use predator_cga::{Config, Experiment, Trial};
@@ -273,7 +272,6 @@ fn an_experiment_anywhere(via: Via) {
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_keeps_every_f64_bit_for_bit() {
     // The narrowest form of the contract: every start position survives JSON exactly.
     let t = Trial::new(small(), SEED).unwrap();
@@ -286,31 +284,26 @@ fn json_keeps_every_f64_bit_for_bit() {
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_a_trial_resumes_inside_the_selection_phase() {
     inside_the_selection_phase(Via::Json);
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_a_trial_resumes_inside_the_fixed_evaluation() {
     inside_the_fixed_evaluation(Via::Json);
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_a_trial_resumes_at_generation_boundaries() {
     at_generation_boundaries(Via::Json);
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_a_trial_resumes_after_many_saves() {
     after_many_saves(Via::Json);
 }
 
 #[test]
-#[ignore = "bug: serde_json is built without `float_roundtrip` (Cargo.toml)"]
 fn json_an_experiment_resumes_anywhere() {
     an_experiment_anywhere(Via::Json);
 }
@@ -507,7 +500,6 @@ fn tampered_experiment_states_are_refused() {
 }
 
 #[test]
-#[ignore = "bug: Experiment::from_state does not check the trial count and seeds against its configuration (src/experiment.rs)"]
 fn inconsistent_experiment_progress_is_refused() {
     // Saved with trial 0 finished and trial 1 (seed 6) in progress, of 2 trials.
     // Two finished trials and one still running: three trials of a two-trial run.
