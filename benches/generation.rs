@@ -1,0 +1,82 @@
+//! One generation's evaluation, single-threaded: 256 individuals × 10 starts × 100
+//! steps, the work the CGA repeats 301 times per trial (paper section 4).
+//!
+//! Two populations, because their cost differs: a random one (generation 0) rarely
+//! sees the prey and seldom goes after it, while an evolved one (150 generations of a
+//! default trial, the plateau of Figure 5) chases and often captures early; the
+//! setup prints how many of the episodes capture. Each individual is evaluated with
+//! `experiment::evaluate` in a plain loop, not `evaluate_range`, so rayon is not
+//! involved and the numbers measure the simulation itself.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use predator_cga::experiment::{evaluate, Evaluation};
+use predator_cga::ga::random_chromosome;
+use predator_cga::random::trial_rng;
+use predator_cga::{Chromosome, Config, Model, Start, Trial};
+use std::hint::black_box;
+
+/// Generations of breeding for the evolved population: past the steep rise of
+/// Figure 5, where the capture rate has levelled off.
+const EVOLVED_GENERATIONS: u32 = 150;
+
+fn evaluate_all(
+    model: &Model,
+    population: &[Chromosome],
+    starts: &[Start],
+    out: &mut [Evaluation],
+) {
+    for (o, c) in out.iter_mut().zip(population) {
+        *o = evaluate(model, c, starts);
+    }
+}
+
+fn generation(c: &mut Criterion) {
+    let config = Config::default();
+    let model = Model::new(&config);
+    let mut rng = trial_rng(1);
+    let random: Vec<Chromosome> = (0..config.population)
+        .map(|_| random_chromosome(&mut rng))
+        .collect();
+    let starts: Vec<Start> = (0..config.starts_per_generation)
+        .map(|_| model.draw_start(&mut rng))
+        .collect();
+
+    // A real trial, so the population is what the CGA actually produces (~2 s). A
+    // trial configured to stop at generation 150 draws exactly what the first 150
+    // generations of a 300-generation trial draw (the generation count changes no
+    // draw), so running it to its end gives that population without depending on
+    // how finely `step_generation` steps.
+    let short = Config {
+        generations: EVOLVED_GENERATIONS,
+        ..config.clone()
+    };
+    let mut trial = Trial::new(short, 1).expect("the default configuration is valid");
+    trial.run(|_| {});
+    assert_eq!(trial.generation(), EVOLVED_GENERATIONS);
+    let evolved = trial.population().to_vec();
+
+    let mut out = vec![Evaluation::default(); config.population];
+    let mut group = c.benchmark_group("generation");
+    // Throughput in episodes, so the report also reads as episodes per second.
+    group.throughput(Throughput::Elements(
+        (config.population * config.starts_per_generation) as u64,
+    ));
+    for (name, population) in [("random", &random), ("evolved_150", &evolved)] {
+        evaluate_all(&model, population, &starts, &mut out);
+        let captures: u32 = out.iter().map(|e| e.captures).sum();
+        eprintln!(
+            "{name}: {captures} captures in {} episodes on the benchmark's starts",
+            config.population * config.starts_per_generation
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                evaluate_all(&model, black_box(population), black_box(&starts), &mut out);
+                black_box(&out);
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, generation);
+criterion_main!(benches);
