@@ -43,18 +43,27 @@ enum Command {
     /// and run.json into a directory.
     Experiment(ExperimentArgs),
     /// Score one chromosome from a starts file or from N drawn start positions.
+    ///
+    /// Prints `start,captured,steps,score` per start, then the fitness (the mean score),
+    /// the capture rate and the mean steps to capture as `#` comment lines.
     Evaluate(EvaluateArgs),
     /// Print one episode as a per-step CSV trace.
+    ///
+    /// One line per step t = 1, 2, …: the predator's pose after the step, the obstacle
+    /// and target situations it sensed before moving (Table 2), its state 8·obstacle +
+    /// target and the action that state chose (Table 1), the prey's pose and action,
+    /// the centre distance and whether this step captured. Headings are in degrees.
     Replay(ReplayArgs),
 }
 
 /// Configuration options shared by every command.
 #[derive(Args)]
 struct ModelArgs {
-    /// How episodes are scored (SPEC section 7).
+    /// How episodes are scored: `paper` keeps the best step score and triples a capture;
+    /// `literal` reads the paper's Eq. 2 literally.
     #[arg(long, value_name = "VARIANT", value_parser = ["paper", "literal"])]
     fitness: Option<String>,
-    /// NAME=VALUE
+    /// Change a configuration value, e.g. population=64 (repeatable; --help lists names).
     #[arg(long = "set", value_name = "NAME=VALUE", long_help = input::parameter_help())]
     set: Vec<String>,
 }
