@@ -104,6 +104,33 @@ export async function waitGeneration(page, min, { trial = 1, timeout = 30_000 } 
   }, [min, trial], { timeout, polling: 50 });
 }
 
+/**
+ * Waits until nothing is being evaluated: the status is not "Stepping" and the generation
+ * text has no "(evaluating …)" part. (The status line shows generation g as soon as its
+ * selection phase is recorded, while its fixed evaluation may still be running.)
+ */
+export async function waitIdle(page, timeout = 30_000) {
+  await page.waitForFunction(() => {
+    const state = document.getElementById('status-state')?.textContent ?? '';
+    const gen = document.getElementById('status-generation')?.textContent ?? '';
+    return !/Stepping|Running/.test(state) && !/evaluating/.test(gen);
+  }, null, { timeout, polling: 50 });
+}
+
+/** Presses Step once and waits until that generation is complete; returns the status. */
+export async function stepOnce(page) {
+  await waitIdle(page);
+  const before = await readStatus(page);
+  await page.getByRole('button', { name: 'Step', exact: true }).click();
+  await page.waitForFunction((fp) => {
+    const state = document.getElementById('status-state')?.textContent ?? '';
+    const gen = document.getElementById('status-generation')?.textContent ?? '';
+    return !/Stepping|Running/.test(state) && !/evaluating/.test(gen)
+      && document.getElementById('fingerprint').textContent.trim() !== fp;
+  }, before.fingerprint, { timeout: 30_000, polling: 50 });
+  return readStatus(page);
+}
+
 /** Waits until the run is paused (the Start button says "Start" again) and the counter is still. */
 export async function waitPaused(page, timeout = 10_000) {
   await page.waitForFunction(() => {

@@ -1,0 +1,136 @@
+// resume.test.mjs: a run kept in localStorage is offered after a reload and, resumed, continues
+// bit for bit: the same generation and fingerprint as before the reload, and after stepping on,
+// the fingerprint of an uninterrupted run of the same seed and settings at the same generation.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  setup, openApp, runHash, SMALL, readStatus, waitGeneration, settledStatus, screenshot, waitIdle, stepOnce,
+} from './helpers.mjs';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+/** Presses Step until the status line shows generation `target` of the current trial, complete. */
+async function stepTo(page, target) {
+  await waitIdle(page);
+  for (let guard = 0; guard < 400; guard++) {
+    const s = await readStatus(page);
+    if (s.generation >= target) return s;
+    await stepOnce(page);
+  }
+  throw new Error(`could not step to generation ${target}`);
+}
+
+/** Accepts the resume offer after a reload; returns the offer's text. */
+async function acceptResume(page) {
+  const offer = page.locator('#resume');
+  await offer.waitFor({ state: 'visible', timeout: 10_000 });
+  const text = (await page.locator('#resume-text').textContent()).trim();
+  await page.getByRole('button', { name: 'Resume', exact: true }).click();
+  await offer.waitFor({ state: 'hidden', timeout: 5_000 });
+  return text;
+}
+
+/** The fingerprint of a fresh, uninterrupted run of `hash`, stepped to generation `g` of trial 1. */
+async function uninterrupted(hash, g) {
+  const { context, page, errors } = await openApp(env, hash);
+  try {
+    const s = await stepTo(page, g);
+    assert.deepEqual(errors, [], 'no errors in the uninterrupted run');
+    return s;
+  } finally {
+    await context.close();
+  }
+}
+
+test('pause, reload, resume: the run continues where it was and matches an uninterrupted run', async () => {
+  const hash = runHash({ ...SMALL, generations: 300 });
+  const { context, page, errors } = await openApp(env, hash);
+  try {
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await waitGeneration(page, 5, { timeout: 20_000 });
+    await page.getByRole('button', { name: 'Pause', exact: true }).click(); // pausing saves
+    const before = await settledStatus(page);
+    assert.ok(before.generation >= 5, `ran to generation ≥ 5 (got ${before.generation})`);
+
+    await page.reload();
+    await page.waitForFunction(() => document.getElementById('loading')?.hidden === true, null, { timeout: 20_000 });
+    const offer = await acceptResume(page);
+    assert.match(offer, new RegExp(`generation ${before.generation}\\b`), `the offer names the generation (got "${offer}")`);
+    await screenshot(page, 'resume-accepted');
+    const resumed = await settledStatus(page);
+    assert.equal(resumed.trial, before.trial, 'the resumed run is in the same trial');
+    assert.equal(resumed.generation, before.generation, 'the resumed run shows the same generation');
+    assert.equal(resumed.fingerprint, before.fingerprint, 'the resumed run shows the same fingerprint');
+    assert.equal(resumed.trials, 2, 'and keeps its settings (2 trials)');
+    assert.equal(resumed.generations, 300, 'and 300 generations');
+
+    // Step on, then compare with a run that was never interrupted.
+    const target = before.generation + 3;
+    const continued = await stepTo(page, target);
+    const fresh = await uninterrupted(hash, target);
+    assert.equal(continued.generation, target);
+    assert.equal(fresh.generation, target);
+    assert.equal(continued.fingerprint, fresh.fingerprint,
+      `at generation ${target} the resumed run's fingerprint equals an uninterrupted run's`);
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
+
+test('a reload in the middle of a running generation (paper settings) resumes bit for bit', async (t) => {
+  // The paper's settings: generation 0 also runs the 100 fixed starts (~10× the work), so it
+  // spans several frames and the page is reloaded while evaluations are under way.
+  const hash = '#seed=5';
+  const { context, page, errors } = await openApp(env, hash);
+  try {
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await waitGeneration(page, 2, { timeout: 30_000 });
+    const seen = await readStatus(page);
+    await page.reload(); // saved on pagehide, not paused first
+    await page.waitForFunction(() => document.getElementById('loading')?.hidden === true, null, { timeout: 20_000 });
+    await acceptResume(page);
+    const resumed = await settledStatus(page);
+    const progress = await page.evaluate(() => window.predatorApp?.run?.progress?.());
+    t.diagnostic(`reloaded at generation ${seen.generation}; resumed at ${resumed.generation} with ${Math.round(100 * (progress ?? 0))}% of the next one done`);
+    assert.ok(resumed.generation >= seen.generation,
+      `the resumed run is not behind what was shown before the reload (${resumed.generation} ≥ ${seen.generation})`);
+    assert.equal(resumed.generations, 300, 'the paper\'s settings are kept');
+    // The same fingerprint as an uninterrupted run at that generation, and two generations on.
+    const target = resumed.generation + 2;
+    const continued = await stepTo(page, target);
+    const fresh = await uninterrupted(hash, target);
+    assert.equal(continued.fingerprint, fresh.fingerprint,
+      `at generation ${target} the resumed run's fingerprint equals an uninterrupted run's`);
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
+
+test('"Discard saved run" starts afresh and the offer does not come back', async () => {
+  const hash = runHash({ ...SMALL, generations: 300 });
+  const { context, page, errors } = await openApp(env, hash);
+  try {
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await waitGeneration(page, 0);
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await waitGeneration(page, 1);
+    await settledStatus(page);
+    await page.reload();
+    await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
+    await page.locator('#resume-no').click();
+    const s = await settledStatus(page);
+    assert.equal(s.generation, -1, 'after discarding, nothing is evaluated');
+    assert.equal(s.generations, 300, 'the page has the paper settings again');
+    await page.reload();
+    await page.waitForFunction(() => document.getElementById('loading')?.hidden === true, null, { timeout: 20_000 });
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    assert.equal(await page.locator('#resume').isVisible(), false, 'no resume offer after the saved run was discarded');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
