@@ -99,7 +99,9 @@ impl RunFile {
                     .map_or("missing".to_string(), |v| v.to_string())
             )));
         }
-        let file: RunFile = serde_json::from_value(head).map_err(|e| bad(e.to_string()))?;
+        // Parsed again from the text, so an error names its line and column.
+        drop(head);
+        let file: RunFile = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
         file.check()?;
         Ok(file)
     }

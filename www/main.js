@@ -1,0 +1,267 @@
+// main.js: start-up: load the wasm module, hold the app state, wire the panels, then open a link or offer to resume a saved run.
+import init, * as wasm from '../pkg/predator_cga.js';
+import { createControls } from './controls.js';
+import { startLoop } from './loop.js';
+import { createPolicyTable } from './policy.js';
+import { createReplay } from './replay.js';
+import { createSharing } from './share.js';
+
+const $ = (id) => document.getElementById(id);
+const els = {
+  loading: $('loading'), notice: $('notice'), noticeText: $('notice-text'), noticeClose: $('notice-close'),
+  state: $('status-state'), trial: $('status-trial'), generation: $('status-generation'), best: $('status-best'),
+  mean: $('status-mean'), capture: $('status-capture'), speed: $('status-speed'), fingerprint: $('fingerprint'),
+  announcer: $('announcer'), plot: $('plot'), policyTable: $('policy-table'), evaluate: $('policy-evaluate'),
+  score: $('policy-score'),
+};
+
+/** Status refreshes at most this often (ms); the plot and the replay lists less often; spoken summaries rarely. */
+const STATUS_MS = 100;
+const PLOT_MS = 300;
+const LISTS_MS = 1000;
+const ANNOUNCE_MS = 15000;
+
+await init();
+
+const app = {
+  wasm,
+  names: {
+    situations: wasm.situation_names(),
+    predatorActions: wasm.predator_action_names(),
+    preyActions: wasm.prey_action_names(),
+  },
+  params: new wasm.Params(),
+  run: null,
+  runId: 0,
+  running: false,
+  stepPending: false,
+  speed: 1,
+  storageWarned: false,
+};
+app.run = new wasm.Run(app.params);
+
+let dirtyPlot = true;
+let lastStatus = 0;
+let lastPlot = 0;
+let lastLists = 0;
+let lastAnnounce = 0;
+let rateWindow = { start: performance.now(), generations: 0, rate: 0 };
+
+/** Shows a message that stays until dismissed (errors from links, files, storage). */
+app.notify = (text) => {
+  els.noticeText.textContent = text;
+  els.notice.hidden = false;
+};
+els.noticeClose.addEventListener('click', () => { els.notice.hidden = true; });
+
+/** Says something to screen readers (politely). */
+app.announce = (text) => {
+  els.announcer.textContent = text;
+};
+
+/** Starts or pauses the evolution. */
+app.setRunning = (on) => {
+  const next = Boolean(on) && !app.run.is_done();
+  if (next === app.running) { app.controls.update(); return; }
+  app.running = next;
+  if (next) app.stepPending = false;
+  rateWindow = { start: performance.now(), generations: 0, rate: 0 };
+  app.controls.update();
+  updateStatus(true);
+  app.announce(next ? 'Evolution running.' : `Paused. ${summary()}`);
+  if (!next) app.sharing.save();
+};
+
+/** Completes one more generation (paced over frames), pausing a running evolution first. */
+app.requestStep = () => {
+  if (app.run.is_done()) return;
+  if (app.running) app.setRunning(false);
+  app.stepPending = true;
+};
+
+/** Resolves true when nothing would be lost or the person agrees to discard the run. */
+app.mayDiscard = async (why) => {
+  if (!app.run.has_progress() || app.run.is_loaded()) return true;
+  const wasRunning = app.running;
+  app.setRunning(false);
+  const yes = await app.controls.confirmDiscard(`${why} The run in progress (trial ${app.run.trial_number()}, generation ${app.run.latest_generation() ?? 0}) will be lost; export it first if you want to keep it.`);
+  if (!yes && wasRunning) app.setRunning(true);
+  return yes;
+};
+
+/** Starts a new run from the parameters form (asking before discarding one in progress). */
+app.requestReset = async () => {
+  if (!(await app.mayDiscard('Reset starts a new run with the parameters below.'))) return;
+  app.setRunning(false);
+  app.newRun('A new run is ready: press Start.');
+  app.sharing.clear();
+};
+
+/** Replaces the run with a new one of `app.params`. */
+app.newRun = (message) => {
+  let run;
+  try {
+    run = new wasm.Run(app.params);
+  } catch (e) {
+    app.notify(e.message ?? String(e));
+    return;
+  }
+  app.setRun(run, message);
+};
+
+/** Replaces the run (new, resumed or opened) and refreshes everything that shows it. */
+app.setRun = (run, message) => {
+  app.running = false;
+  app.stepPending = false;
+  app.run?.free();
+  app.run = run;
+  app.runId += 1;
+  const params = run.params();
+  if (!params.equals(app.params)) {
+    app.params.free();
+    app.params = params;
+    app.controls.fillParams();
+  } else {
+    params.free();
+  }
+  app.controls.note('');
+  app.replay.onRunChanged();
+  dirtyPlot = true;
+  els.score.textContent = '';
+  app.controls.update();
+  updateStatus(true);
+  if (message) app.sharing.say(message);
+};
+
+/** After a valid parameter change: apply at once if nothing has been evaluated, else wait for Reset. */
+app.paramsChanged = () => {
+  const current = app.run.params();
+  const same = current.equals(app.params);
+  current.free();
+  if (same) { app.controls.note(''); return; }
+  if (!app.run.has_progress() && !app.run.is_loaded() && !app.running) {
+    app.newRun('');
+    app.controls.note('Applied: nothing had been evaluated yet, so the run now uses these settings.');
+  } else {
+    app.controls.note('Changed: press Reset to start a new run with these settings (the run in progress keeps its own).');
+  }
+};
+
+/** Draws Figure 5 now. */
+app.drawPlot = () => {
+  const width = els.plot.clientWidth || 600;
+  const height = els.plot.clientHeight || 360;
+  try {
+    wasm.draw_figure5(els.plot, app.run, width, height, window.devicePixelRatio || 1);
+  } catch (e) {
+    app.notify(e.message ?? String(e));
+  }
+  dirtyPlot = false;
+  lastPlot = performance.now();
+};
+new ResizeObserver(() => { dirtyPlot = true; }).observe(els.plot);
+
+/** Number formatting for the status line. */
+const fmt = (v, digits = 1) => (v === undefined || v === null ? '–' : v.toFixed(digits));
+const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).toFixed(1)}%`);
+
+/** A sentence about where the run is, for the announcer. */
+function summary() {
+  const r = app.run;
+  const g = r.latest_generation();
+  if (g === undefined) return 'Nothing has been evaluated yet.';
+  return `Trial ${r.latest_trial() + 1} of ${r.trials()}, generation ${g} of ${r.generations()}: best fitness ${fmt(r.latest_best(), 0)}, mean ${fmt(r.latest_mean(), 0)}, capture rate ${pct(r.latest_capture_rate())}.`;
+}
+
+/** Refreshes the status line (throttled unless `force`). */
+function updateStatus(force = false) {
+  const now = performance.now();
+  if (!force && now - lastStatus < STATUS_MS) return;
+  lastStatus = now;
+  const r = app.run;
+  let state = app.running ? 'Running' : app.stepPending ? 'Stepping' : 'Paused';
+  if (r.is_loaded()) state = 'Opened from a file';
+  else if (r.is_done()) state = 'Finished';
+  els.state.textContent = state;
+  const g = r.latest_generation();
+  els.trial.textContent = `Trial ${g === undefined ? r.trial_number() : r.latest_trial() + 1} of ${r.trials()}`;
+  const progress = r.progress();
+  const working = (app.running || app.stepPending) && progress > 0 && progress < 1 ? ` (evaluating ${r.current_generation()}: ${Math.floor(progress * 100)}%)` : '';
+  els.generation.textContent = g === undefined
+    ? `Generation 0 of ${r.generations()} not yet evaluated${working}`
+    : `Generation ${g} of ${r.generations()}${working}`;
+  els.best.textContent = fmt(r.latest_best());
+  els.mean.textContent = fmt(r.latest_mean());
+  const rate = r.latest_capture_rate();
+  els.capture.textContent = rate === undefined ? '–' : `${pct(rate)} (best ${pct(r.latest_best_capture_rate())})`;
+  els.speed.textContent = app.running ? rateWindow.rate.toFixed(1) : '0';
+  els.fingerprint.textContent = r.fingerprint();
+}
+
+/** Called every frame with the generations just completed. */
+app.onGenerations = (n, now) => {
+  if (n > 0) {
+    dirtyPlot = true;
+    rateWindow.generations += n;
+    if (app.stepPending) { app.stepPending = false; app.announce(summary()); }
+    app.sharing.generationsDone(n);
+  }
+  const elapsed = now - rateWindow.start;
+  if (elapsed >= 1000) {
+    rateWindow = { start: now, generations: 0, rate: (1000 * rateWindow.generations) / elapsed };
+  }
+  if ((app.running || app.stepPending) && app.run.is_done()) {
+    app.running = false;
+    app.stepPending = false;
+    app.controls.update();
+    app.sharing.save();
+    app.announce(`The run is finished. ${summary()}`);
+    updateStatus(true);
+  }
+};
+
+/** Called every frame after the arena: throttled status, plot, replay lists and spoken summaries. */
+app.tickUi = (now) => {
+  updateStatus();
+  if (dirtyPlot && now - lastPlot >= PLOT_MS) app.drawPlot();
+  if (now - lastLists >= LISTS_MS) { lastLists = now; app.replay.refreshLists(); }
+  if (app.running && now - lastAnnounce >= ANNOUNCE_MS) { lastAnnounce = now; app.announce(summary()); }
+};
+
+els.evaluate.addEventListener('click', () => {
+  const shown = app.replay.current();
+  if (!shown) { app.notify('There is no predator to evaluate yet.'); return; }
+  try {
+    const world = app.replay.world();
+    const s = world.evaluate(shown.policy);
+    const steps = s.mean_steps_to_capture();
+    els.score.textContent = `On the ${s.episodes()} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness().toFixed(1)}, `
+      + `captured the prey in ${s.captures()} of ${s.episodes()} episodes (${pct(s.capture_rate())})`
+      + `${steps === undefined ? '' : `, after ${steps.toFixed(1)} steps on average`}.`;
+    s.free();
+  } catch (e) {
+    els.score.textContent = e.message ?? String(e);
+  }
+});
+
+app.policyTable = createPolicyTable(els.policyTable, app.names.situations, app.names.predatorActions,
+  (state, step, code) => app.replay.edit(state, step, code));
+app.controls = createControls(app);
+app.sharing = createSharing(app);
+app.replay = createReplay(app);
+app.controls.fillParams();
+app.replay.onRunChanged();
+app.controls.update();
+updateStatus(true);
+
+window.addEventListener('pagehide', () => app.sharing.save());
+document.addEventListener('visibilitychange', () => { if (document.hidden) app.sharing.save(); });
+
+app.sharing.openLink(location.hash);
+app.sharing.offerResume();
+els.loading.hidden = true;
+for (const id of ['start', 'step', 'reset']) $(id).disabled = false;
+app.controls.update();
+startLoop(app);
+// For the end-to-end tests and curious students: the app object in the console.
+window.predatorApp = app;

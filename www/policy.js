@@ -1,0 +1,138 @@
+// policy.js: the 8×8 policy table: obstacle situations (rows) × target situations (columns), each cell a button with its movement.
+
+/** Arrow glyphs and short words for the predator's movements, by code (Table 1). */
+export const GLYPHS = ['↑', '↓', '↗', '↖', '↻', '↺', '↘', '↙'];
+export const SHORT = ['Fwd', 'Back', 'R-Fwd', 'L-Fwd', 'Rot R', 'Rot L', 'Bk R', 'Bk L'];
+const KIND = ['fwd', 'back', 'fwd', 'fwd', 'rot', 'rot', 'back', 'back'];
+
+/** A situation name with break opportunities after its underscores (it stays the paper's word). */
+const breakable = (name) => name.replaceAll('_', '_\u200b');
+
+/** Builds the table in `table`; `onEdit(state, step, code)` changes a cell (step ±1, or code 0-7). */
+export function createPolicyTable(table, situations, actions, onEdit) {
+  const head = table.createTHead().insertRow();
+  const corner = document.createElement('th');
+  corner.className = 'corner';
+  corner.textContent = 'obstacle ↓ target →';
+  head.append(corner);
+  for (const name of situations) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.textContent = breakable(name);
+    head.append(th);
+  }
+  const body = table.createTBody();
+  const cells = [];
+  for (let o = 0; o < 8; o++) {
+    const row = body.insertRow();
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = situations[o];
+    row.append(th);
+    for (let t = 0; t < 8; t++) {
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'cell';
+      button.id = `cell-${8 * o + t}`;
+      button.dataset.state = String(8 * o + t);
+      button.tabIndex = o === 0 && t === 0 ? 0 : -1;
+      const glyph = document.createElement('span');
+      glyph.className = 'glyph';
+      glyph.setAttribute('aria-hidden', 'true');
+      const word = document.createElement('span');
+      word.className = 'word';
+      word.setAttribute('aria-hidden', 'true');
+      button.append(glyph, word);
+      row.insertCell().append(button);
+      cells.push({ button, glyph, word, code: -1, visits: -1 });
+    }
+  }
+  let current = -1;
+  let blocks = new Uint8Array(64);
+  let visits = new Uint32Array(64);
+  let edited = new Uint8Array(64);
+
+  /** The accessible name of cell `s`. */
+  function label(s) {
+    const name = `Obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s}): ${actions[blocks[s]]}`;
+    const seen = visits[s] === 1 ? 'visited once' : `visited ${visits[s]} times`;
+    return `${name}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
+  }
+
+  /** Redraws every cell whose movement, visits or marks changed. */
+  function render() {
+    let max = 0;
+    for (const v of visits) max = Math.max(max, v);
+    const scale = max > 0 ? Math.log1p(max) : 1;
+    cells.forEach((c, s) => {
+      const code = blocks[s];
+      if (c.code !== code) {
+        c.glyph.textContent = GLYPHS[code];
+        c.word.textContent = SHORT[code];
+        c.button.classList.remove('fwd', 'back', 'rot');
+        c.button.classList.add(KIND[code]);
+        c.code = code;
+      }
+      const alpha = visits[s] > 0 ? 0.12 + 0.5 * (Math.log1p(visits[s]) / scale) : 0;
+      c.button.style.backgroundColor = alpha > 0 ? `rgba(var(--amber), ${alpha.toFixed(3)})` : '';
+      c.button.classList.toggle('current', s === current);
+      c.button.classList.toggle('edited', edited[s] === 1);
+      c.button.setAttribute('aria-label', label(s));
+    });
+  }
+
+  /** Moves keyboard focus (and the single tab stop) to cell `s`. */
+  function focusCell(s) {
+    cells.forEach((c, i) => { c.button.tabIndex = i === s ? 0 : -1; });
+    cells[s].button.focus();
+  }
+
+  table.addEventListener('click', (e) => {
+    const b = e.target.closest('button.cell');
+    if (b) onEdit(Number(b.dataset.state), e.shiftKey ? -1 : 1, null);
+  });
+  table.addEventListener('keydown', (e) => {
+    const b = e.target.closest('button.cell');
+    if (!b || e.altKey || e.ctrlKey || e.metaKey) return;
+    const s = Number(b.dataset.state);
+    const moves = { ArrowLeft: -1, ArrowRight: 1, ArrowUp: -8, ArrowDown: 8 };
+    if (e.key in moves) {
+      const next = s + moves[e.key];
+      const sameRow = Math.abs(moves[e.key]) !== 1 || (next >> 3) === (s >> 3);
+      if (next >= 0 && next < 64 && sameRow) focusCell(next);
+      e.preventDefault();
+    } else if (e.key === 'Home') {
+      focusCell(e.shiftKey ? 0 : s & ~7); e.preventDefault();
+    } else if (e.key === 'End') {
+      focusCell(e.shiftKey ? 63 : s | 7); e.preventDefault();
+    } else if (/^[0-7]$/.test(e.key)) {
+      onEdit(s, 0, Number(e.key)); e.preventDefault();
+    }
+  });
+
+  return {
+    /** Shows a chromosome's 64 codes (Uint8Array) with visit counts (Uint32Array) and hand-edit marks. */
+    show(newBlocks, newVisits, newEdited) {
+      blocks = newBlocks;
+      visits = newVisits ?? new Uint32Array(64);
+      edited = newEdited ?? new Uint8Array(64);
+      render();
+    },
+    /** Replaces the visit counts only. */
+    setVisits(newVisits) {
+      visits = newVisits;
+      render();
+    },
+    /** Lights the predator's current state (-1 for none). */
+    light(state) {
+      if (state === current) return;
+      const old = current;
+      current = state;
+      for (const s of [old, state]) {
+        if (s < 0) continue;
+        cells[s].button.classList.toggle('current', s === current);
+        cells[s].button.setAttribute('aria-label', label(s));
+      }
+    },
+  };
+}

@@ -1,0 +1,240 @@
+// share.js: links (#c=… and #seed=…), the clipboard, downloads (JSON, CSV, PNG), opening a run file, and the saved run in localStorage.
+
+const $ = (id) => document.getElementById(id);
+const els = {
+  share: $('share'), sharePredator: $('share-predator'), output: $('share-output'), status: $('share-status'),
+  exportJson: $('export'), exportCsv: $('export-csv'), exportPng: $('export-png'), plot: $('plot'),
+  importButton: $('import-run'), importFile: $('import-file'), importError: $('import-error'), files: $('files-panel'),
+  copy: $('chromosome-copy'), load: $('chromosome-load'), input: $('chromosome-input'), inputError: $('chromosome-error'),
+  resume: $('resume'), resumeText: $('resume-text'), resumeYes: $('resume-yes'), resumeNo: $('resume-no'),
+};
+
+/** The localStorage key of the run in progress. */
+export const STORAGE_KEY = 'predator-cga.run.v1';
+
+/** Saves at most this often (milliseconds) while running, and every this many generations. */
+const SAVE_MS = 5000;
+const SAVE_GENERATIONS = 10;
+
+/** Offers a file for download. */
+function download(name, blob) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** The page's address without any fragment. */
+const base = () => `${location.origin}${location.pathname}${location.search}`;
+
+/** Wires sharing, export and import to `app`; returns the storage and link helpers. */
+export function createSharing(app) {
+  const { wasm } = app;
+  let statusTimer = 0;
+
+  /** A short message under the toolbar, cleared after a while. */
+  function say(text) {
+    els.status.textContent = text;
+    els.status.hidden = false;
+    clearTimeout(statusTimer);
+    statusTimer = setTimeout(() => { els.status.hidden = true; }, 8000);
+    app.announce(text);
+  }
+
+  /** Copies `text` to the clipboard, or leaves it selected in the link box when that is not possible. */
+  async function copy(text, what) {
+    els.output.value = text;
+    try {
+      await navigator.clipboard.writeText(text);
+      say(`${what} copied to the clipboard.`);
+    } catch {
+      els.files.open = true;
+      els.output.focus();
+      els.output.select();
+      say(`The clipboard is not available here: the ${what.toLowerCase()} is selected in the box under "Save, open and share"; copy it from there.`);
+    }
+  }
+
+  els.share.addEventListener('click', () => {
+    const params = app.run.params();
+    const link = base() + wasm.run_link(params);
+    params.free();
+    copy(link, 'Link to this run');
+  });
+
+  els.sharePredator.addEventListener('click', () => {
+    const shown = app.replay.current();
+    if (!shown) { app.notify('There is no predator to share yet.'); return; }
+    const params = app.run.params();
+    params.set('seed', app.run.trial_seed(shown.trial));
+    const link = base() + wasm.predator_link(shown.policy, params, shown.start.fixed);
+    params.free();
+    copy(link, 'Link to this predator');
+  });
+
+  els.copy.addEventListener('click', () => {
+    const shown = app.replay.current();
+    if (!shown) { app.notify('There is no predator to copy yet.'); return; }
+    const text = shown.policy.text();
+    els.input.value = text;
+    copy(text, 'Chromosome');
+  });
+
+  els.load.addEventListener('click', () => loadChromosome());
+  els.input.addEventListener('keydown', (e) => { if (e.key === 'Enter') loadChromosome(); });
+
+  /** Reads the pasted chromosome; a malformed one is explained next to the field. */
+  function loadChromosome() {
+    let policy;
+    try {
+      policy = wasm.Policy.parse(els.input.value);
+    } catch (e) {
+      els.inputError.textContent = e.message ?? String(e);
+      els.input.setAttribute('aria-invalid', 'true');
+      return;
+    }
+    els.inputError.textContent = '';
+    els.input.setAttribute('aria-invalid', 'false');
+    app.replay.showOwnPolicy(policy, 'A chromosome pasted in.');
+  }
+
+  els.exportJson.addEventListener('click', () => {
+    try {
+      const text = app.run.export_json();
+      const params = app.run.params();
+      const name = `predator-cga-seed${params.seed()}-${app.run.fingerprint()}.json`;
+      params.free();
+      download(name, new Blob([text], { type: 'application/json' }));
+      say('The run was exported as JSON.');
+    } catch (e) {
+      app.notify(e.message ?? String(e));
+    }
+  });
+  els.exportCsv.addEventListener('click', () => {
+    download(`predator-cga-${app.run.fingerprint()}.csv`, new Blob([app.run.export_csv()], { type: 'text/csv' }));
+    say('The statistics were downloaded as CSV.');
+  });
+  els.exportPng.addEventListener('click', () => {
+    app.drawPlot();
+    els.plot.toBlob((blob) => {
+      if (blob) { download(`figure5-${app.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
+      else app.notify('The plot could not be turned into an image.');
+    }, 'image/png');
+  });
+
+  els.importButton.addEventListener('click', () => els.importFile.click());
+  els.importFile.addEventListener('change', async () => {
+    const file = els.importFile.files?.[0];
+    els.importFile.value = '';
+    if (!file) return;
+    els.importError.textContent = '';
+    let run;
+    try {
+      if (file.size > 50 * 1024 * 1024) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
+      run = wasm.Run.open(await file.text());
+    } catch (e) {
+      els.importError.textContent = e.message ?? String(e);
+      return;
+    }
+    if (!(await app.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
+    app.setRun(run, `Opened ${file.name}: fingerprint ${run.fingerprint()}. Replay its predators; Reset runs it again from its seed.`);
+  });
+
+  /** Applies a link (`location.hash`); a bad one is explained and the page opens normally. */
+  function openLink(hash) {
+    if (!hash || hash === '#') return;
+    let link;
+    try {
+      link = wasm.Link.parse(hash);
+    } catch (e) {
+      app.notify(e.message ?? String(e));
+      history.replaceState(null, '', base());
+      return;
+    }
+    if (link.names_run()) {
+      app.params.free();
+      app.params = link.params();
+      app.controls.fillParams();
+      app.newRun(`Link opened: ${app.params.summary()}. Press Start to run it; the fingerprint will match the shared run's.`);
+    }
+    const policy = link.policy();
+    if (policy) {
+      const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
+      app.replay.showOwnPolicy(policy, 'A predator shared by a link.', start);
+      els.input.value = policy.text();
+    }
+    link.free();
+    history.replaceState(null, '', base());
+  }
+  window.addEventListener('hashchange', () => openLink(location.hash));
+
+  let lastSave = 0;
+  let generationsSinceSave = 0;
+  let blocked = false;
+
+  /** Saves the run in progress now (nothing for a file, an empty run, or while a resume question is open). */
+  function save() {
+    if (blocked) return;
+    const run = app.run;
+    lastSave = performance.now();
+    generationsSinceSave = 0;
+    try {
+      if (run.is_loaded()) return;
+      if (!run.has_progress()) { localStorage.removeItem(STORAGE_KEY); return; }
+      localStorage.setItem(STORAGE_KEY, run.state_json());
+    } catch (e) {
+      if (!app.storageWarned) { app.storageWarned = true; app.notify(`The run cannot be kept in this browser: ${e.message ?? e}`); }
+    }
+  }
+
+  /** Offers to resume a saved run; saving waits until the question is answered. */
+  function offerResume() {
+    let text;
+    try { text = localStorage.getItem(STORAGE_KEY); } catch { return; }
+    if (!text) return;
+    let saved;
+    try {
+      saved = wasm.Run.restore(text);
+    } catch (e) {
+      localStorage.removeItem(STORAGE_KEY);
+      app.notify(`A saved run was found but could not be restored, so it was removed: ${e.message ?? e}`);
+      return;
+    }
+    const generation = saved.latest_generation() ?? 0;
+    const params = saved.params();
+    els.resumeText.textContent = `Resume run at trial ${saved.trial_number()}, generation ${generation}? (${params.summary()}, fingerprint ${saved.fingerprint()})`;
+    params.free();
+    els.resume.hidden = false;
+    blocked = true;
+    const answer = (yes) => {
+      els.resume.hidden = true;
+      blocked = false;
+      els.resumeYes.onclick = els.resumeNo.onclick = null;
+      if (yes) {
+        app.setRun(saved, `Resumed the saved run at trial ${saved.trial_number()}, generation ${generation}. Press Start to continue.`);
+      } else {
+        saved.free();
+        localStorage.removeItem(STORAGE_KEY);
+        save();
+      }
+      $('start').focus();
+    };
+    els.resumeYes.onclick = () => answer(true);
+    els.resumeNo.onclick = () => answer(false);
+  }
+
+  return {
+    openLink, offerResume, save, say,
+    /** Called after generations complete: saves every few generations or seconds. */
+    generationsDone(n) {
+      generationsSinceSave += n;
+      if (generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS) save();
+    },
+    /** Forgets the saved run (after Reset). */
+    clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
+  };
+}
