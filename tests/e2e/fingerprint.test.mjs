@@ -1,0 +1,107 @@
+// fingerprint.test.mjs: the page and the native command line agree bit for bit. A seed+parameters
+// link for a small configuration is run to completion in the page; `cga experiment` with the same
+// seed and settings must print the same fingerprint, and each trial's fingerprint, best chromosome
+// per generation and final best must match the page's exported run file.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdtemp, readFile, rm } from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import { setup, openApp, runHash, settledStatus, ROOT, ARTIFACTS } from './helpers.mjs';
+
+const CONFIG = { population: 24, starts_per_generation: 4, fixed_positions: 8, fixed_interval: 3 };
+const TRIALS = 2;
+const GENERATIONS = 6;
+const SEED = 42;
+
+/** Runs the native CLI (CGA_BIN if set, else `cargo run --bin cga`); resolves to {stdout, runJson, csv}. */
+async function nativeRun() {
+  const out = await mkdtemp(path.join(os.tmpdir(), 'cga-e2e-'));
+  const args = ['experiment', '--trials', String(TRIALS), '--generations', String(GENERATIONS), '--seed', String(SEED),
+    ...Object.entries(CONFIG).flatMap(([k, v]) => ['--set', `${k}=${v}`]), '--out', out];
+  const [cmd, cmdArgs] = process.env.CGA_BIN
+    ? [process.env.CGA_BIN, args]
+    : ['cargo', ['run', '--quiet', '--bin', 'cga', '--', ...args]];
+  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
+  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
+    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
+    let so = ''; let se = '';
+    p.stdout.on('data', (d) => { so += d; });
+    p.stderr.on('data', (d) => { se += d; });
+    p.on('error', reject);
+    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
+  });
+  try {
+    if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
+    const runJson = JSON.parse(await readFile(path.join(out, 'run.json'), 'utf8'));
+    const csv = await readFile(path.join(out, 'generations.csv'), 'utf8');
+    return { stdout, runJson, csv };
+  } finally {
+    await rm(out, { recursive: true, force: true });
+  }
+}
+
+let env;
+let native;
+before(async () => {
+  native = nativeRun(); // in parallel with the browser (cargo may have to build it first)
+  native.catch(() => {}); // reported by the test
+  env = await setup();
+});
+after(async () => { await env?.close(); });
+
+test('the page\'s fingerprint equals the one `cga experiment` prints for the same seed and settings', { timeout: 600_000 }, async () => {
+  const hash = runHash({ seed: SEED, generations: GENERATIONS, trials: TRIALS, ...CONFIG });
+  const { context, page, errors } = await openApp(env, hash);
+  try {
+    assert.equal(await page.locator('#param-population').inputValue(), '24', 'the link set population 24');
+    assert.equal(await page.locator('#param-seed').inputValue(), String(SEED), 'and seed 42');
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 60_000 });
+    const done = await settledStatus(page);
+    assert.match(done.fingerprint, /^[0-9a-f]{16}$/, 'the page shows a 16-hex-digit fingerprint');
+    assert.equal(done.trial, TRIALS, 'the last trial is shown');
+    assert.equal(done.generation, GENERATIONS, 'at the last generation');
+
+    const [download] = await Promise.all([
+      page.waitForEvent('download', { timeout: 10_000 }),
+      page.getByRole('button', { name: 'Export', exact: true }).click(),
+    ]);
+    const file = path.join(ARTIFACTS, 'fingerprint-run.json');
+    await download.saveAs(file);
+    const exported = JSON.parse(await readFile(file, 'utf8'));
+
+    const { stdout, runJson, csv } = await native;
+    const printed = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
+    assert.ok(printed, `cga experiment prints "fingerprint <16 hex>" (stdout: ${stdout.slice(0, 300)})`);
+    assert.equal(runJson.fingerprint, printed, 'run.json holds the printed fingerprint');
+    assert.equal(done.fingerprint, printed, 'the page\'s fingerprint equals the native CLI\'s');
+    assert.equal(exported.fingerprint, printed, 'the exported run file carries the same fingerprint');
+
+    // Trial by trial.
+    assert.equal(exported.trials.length, runJson.trials.length, 'the same number of trials');
+    for (const [k, t] of runJson.trials.entries()) {
+      const mine = exported.trials[k];
+      assert.equal(String(mine.seed), String(t.seed), `trial ${k + 1}: the same seed`);
+      assert.equal(mine.fingerprint, t.fingerprint, `trial ${k + 1}: the same trial fingerprint`);
+      const lastBest = mine.history.at(-1).best_chromosome;
+      assert.ok(lastBest, 'the exported history holds the best chromosome of each generation');
+    }
+    // Generation by generation: the best chromosome the CLI wrote to generations.csv.
+    const rows = csv.trim().split('\n');
+    const header = rows.shift().split(',');
+    const col = (name) => header.indexOf(name);
+    assert.ok(col('best_chromosome') >= 0 && col('trial') >= 0 && col('generation') >= 0, `generations.csv has trial, generation, best_chromosome (${header})`);
+    for (const row of rows) {
+      const f = row.split(',');
+      const [trial, generation, chromosome] = [Number(f[col('trial')]), Number(f[col('generation')]), f[col('best_chromosome')]];
+      const rec = exported.trials[trial].history.find((h) => h.generation === generation);
+      assert.ok(rec, `the page recorded trial ${trial + 1}, generation ${generation}`);
+      assert.equal(String(rec.best_chromosome), chromosome, `trial ${trial + 1}, generation ${generation}: the same best chromosome`);
+    }
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
