@@ -169,7 +169,8 @@ pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliEr
     let total = u64::from(config.trials) * (u64::from(config.generations) + 1);
     let bar = ProgressBar::new(total);
     if let Ok(style) = ProgressStyle::with_template(
-        "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} generations, eta {eta} · {msg}",
+        // wide_msg is cut to the terminal width, so the bar never wraps onto two lines.
+        "{spinner} [{elapsed_precise}] {bar:20} {pos}/{len} gen, eta {eta} {wide_msg}",
     ) {
         bar.set_style(style.progress_chars("=> "));
     }
@@ -181,7 +182,7 @@ pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliEr
         if let Some(t) = exp.current() {
             if let Some(r) = t.history().last() {
                 bar.set_message(format!(
-                    "trial {}/{} generation {} mean {:.1} best {:.1}",
+                    "· trial {}/{} gen {}: mean {:.1} best {:.1}",
                     exp.trial_index() + 1,
                     config.trials,
                     r.generation,
