@@ -185,6 +185,14 @@ export async function screenshot(page, name, opts = {}) {
   return file;
 }
 
+/** Saves a screenshot of one element (a locator) under test-artifacts/ and returns its path. */
+export async function elementShot(locator, name) {
+  await mkdir(ARTIFACTS, { recursive: true });
+  const file = path.join(ARTIFACTS, `${name}.png`);
+  await locator.screenshot({ path: file });
+  return file;
+}
+
 /**
  * The policy table's 64 cells in state order (8·obstacle + target): each cell's accessible
  * name (it ends ": <movement>; visited …") and its visible text (glyph + short word).

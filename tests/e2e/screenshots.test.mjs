@@ -1,0 +1,121 @@
+// screenshots.test.mjs: screenshots at 1280×720 and 375×800 (a phone) of the main view, a run in
+// progress, the replay with the policy table, and the About panel, saved to test-artifacts/ for a
+// person to look at; plus the layout checks a machine can make: nothing wider than the viewport,
+// the main buttons visible and not overlapping, both canvases drawn at a visible size.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats,
+} from './helpers.mjs';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+const VIEWPORTS = [
+  { name: 'desktop', width: 1280, height: 720 },
+  { name: 'phone', width: 375, height: 800 },
+];
+
+/** Layout facts the tests assert on. */
+async function layout(page) {
+  return page.evaluate(() => {
+    const box = (id) => {
+      const el = document.getElementById(id);
+      if (!el) return null;
+      const r = el.getBoundingClientRect();
+      return { x: r.x, y: r.y + window.scrollY, w: r.width, h: r.height, right: r.right };
+    };
+    return {
+      innerWidth: window.innerWidth,
+      scrollWidth: document.documentElement.scrollWidth,
+      buttons: Object.fromEntries(['start', 'step', 'reset', 'share', 'export'].map((id) => [id, box(id)])),
+      arena: box('arena'),
+      plot: box('plot'),
+      // Elements that stick out past the right edge of the viewport (ignoring scroll boxes' contents).
+      wide: [...document.querySelectorAll('body *')]
+        .filter((el) => el.getClientRects().length && !el.closest('.table-scroll, dialog:not([open])'))
+        .filter((el) => el.getBoundingClientRect().right > window.innerWidth + 1)
+        .slice(0, 5)
+        .map((el) => `${el.tagName.toLowerCase()}${el.id ? '#' + el.id : ''}${el.className ? '.' + String(el.className).split(' ')[0] : ''}`),
+    };
+  });
+}
+
+const overlaps = (a, b) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+
+for (const vp of VIEWPORTS) {
+  test(`screenshots and layout at ${vp.width}×${vp.height} (${vp.name})`, async () => {
+    const { context, page, errors } = await openApp(env, '', { viewport: { width: vp.width, height: vp.height } });
+    try {
+      // 1. The main view as it opens (paper settings).
+      await page.waitForFunction(() => document.getElementById('loading')?.hidden === true);
+      await screenshot(page, `${vp.name}-1-main`);
+      await screenshot(page, `${vp.name}-1-main-full`, { fullPage: true });
+      const l = await layout(page);
+      assert.ok(l.scrollWidth <= l.innerWidth + 1,
+        `nothing is wider than the ${vp.width}px viewport (page is ${l.scrollWidth}px wide; sticking out: ${l.wide.join(', ') || 'none found'})`);
+      const names = Object.keys(l.buttons);
+      for (const id of names) {
+        const b = l.buttons[id];
+        assert.ok(b && b.w > 0 && b.h > 0, `#${id} is visible`);
+        assert.ok(b.x >= 0 && b.right <= l.innerWidth + 1, `#${id} lies inside the viewport horizontally (x ${b.x.toFixed(0)}..${b.right.toFixed(0)})`);
+        assert.ok(b.h >= 24 && b.w >= 24, `#${id} is a usable target (${b.w.toFixed(0)}×${b.h.toFixed(0)} px)`);
+      }
+      for (let i = 0; i < names.length; i++) {
+        for (let j = i + 1; j < names.length; j++) {
+          assert.ok(!overlaps(l.buttons[names[i]], l.buttons[names[j]]), `#${names[i]} and #${names[j]} do not overlap`);
+        }
+      }
+      for (const id of ['arena', 'plot']) {
+        const c = l[id];
+        assert.ok(c && c.w >= Math.min(250, vp.width - 60), `#${id} is shown at a visible size (${c?.w.toFixed(0)}px wide)`);
+        assert.ok(c.x >= 0 && c.right <= l.innerWidth + 1, `#${id} fits the viewport width`);
+      }
+
+      // 2. During a run (paper settings), the top of the page.
+      await page.getByRole('button', { name: 'Start', exact: true }).click();
+      await waitGeneration(page, 3, { timeout: 30_000 });
+      await screenshot(page, `${vp.name}-2-running`);
+      await page.locator('#plot').scrollIntoViewIfNeeded();
+      await screenshot(page, `${vp.name}-2-running-plot`);
+      const plot = await canvasStats(page, 'plot');
+      assert.ok(plot.distinct > 10, `the plot shows lines during the run (${plot.distinct} colours)`);
+      await page.getByRole('button', { name: 'Pause', exact: true }).click();
+      await settledStatus(page);
+      await waitIdle(page);
+
+      // 3. The replay of generation 1 with the policy table.
+      await page.selectOption('#replay-generation', '1');
+      await page.locator('#replay-scrub').fill('20');
+      await page.locator('#arena-panel').scrollIntoViewIfNeeded();
+      await screenshot(page, `${vp.name}-3-replay-viewport`);
+      await elementShot(page.locator('#arena-panel'), `${vp.name}-3-replay`);
+      await page.locator('#policy-panel').scrollIntoViewIfNeeded();
+      await screenshot(page, `${vp.name}-3-policy-viewport`);
+      await elementShot(page.locator('#policy-panel'), `${vp.name}-3-policy`);
+      const action = (await page.locator('#replay-action').textContent()).trim();
+      assert.ok(action.length > 1 && action !== '–', `the replay says what the predator does (got "${action}")`);
+      const table = await page.evaluate(() => {
+        const t = document.getElementById('policy-table').getBoundingClientRect();
+        const s = document.querySelector('#policy-panel .table-scroll')?.getBoundingClientRect();
+        const cell = document.querySelector('#policy-table button[data-state="0"]').getBoundingClientRect();
+        return { tableW: t.width, scrollW: s?.width ?? t.width, cellW: cell.width, cellH: cell.height };
+      });
+      assert.ok(table.cellW >= 24 && table.cellH >= 24, `policy cells are usable targets (${table.cellW.toFixed(0)}×${table.cellH.toFixed(0)} px)`);
+
+      // 4. The About panel, opened.
+      await page.locator('#about > summary').click();
+      await page.locator('#about').scrollIntoViewIfNeeded();
+      await screenshot(page, `${vp.name}-4-about-viewport`);
+      await elementShot(page.locator('#about'), `${vp.name}-4-about`);
+      assert.equal(await page.locator('#about').evaluate((d) => d.open), true, 'the About panel opens');
+      const l2 = await layout(page);
+      assert.ok(l2.scrollWidth <= l2.innerWidth + 1,
+        `with every panel shown nothing is wider than the viewport (page is ${l2.scrollWidth}px; sticking out: ${l2.wide.join(', ') || 'none found'})`);
+      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    } finally {
+      await context.close();
+    }
+  });
+}
