@@ -205,7 +205,8 @@ impl ArenaView {
                     .map_err(canvas_error)?;
                 ctx.close_path();
                 let fill_alpha = match (sees_robot, prey) {
-                    (true, _) => 0.30,
+                    (true, false) => 0.30,
+                    (true, true) => 0.16,
                     (false, false) => 0.06,
                     (false, true) => 0.0,
                 };
@@ -303,7 +304,8 @@ impl ArenaView {
     fn hexapod(&self, pose: &Pose, radius: f64, prey: bool) -> Result<(), JsError> {
         let ctx = &self.ctx;
         let u = self.unit();
-        let r = radius.max(3.0);
+        // Drawn a little larger than the disc, so the legs can be seen at arena scale.
+        let r = 1.3 * radius.max(3.0);
         let (body, dark) = if prey {
             (PREY, PREY_DARK)
         } else {
@@ -498,14 +500,25 @@ impl ArenaView {
         self.ctx.save();
         let drawn = (|| {
             self.floor()?;
-            self.trails(replay, frame)?;
-            if prey_sensors {
-                self.sensors(&v.prey, &PREY_SENSORS, &v.prey_readings, true)?;
-                self.prey_hazard(replay, &v)?;
-            }
-            if predator_sensors {
-                self.sensors(&v.predator, &PREDATOR_SENSORS, &v.predator_readings, false)?;
-            }
+            // Sensor fields and trails stop at the walls, as the robots' view does.
+            self.ctx.save();
+            self.world()?;
+            self.ctx.begin_path();
+            self.ctx.rect(0.0, 0.0, ARENA_SIZE, ARENA_SIZE);
+            self.ctx.clip();
+            let inside = (|| {
+                self.trails(replay, frame)?;
+                if prey_sensors {
+                    self.sensors(&v.prey, &PREY_SENSORS, &v.prey_readings, true)?;
+                    self.prey_hazard(replay, &v)?;
+                }
+                if predator_sensors {
+                    self.sensors(&v.predator, &PREDATOR_SENSORS, &v.predator_readings, false)?;
+                }
+                Ok::<(), JsError>(())
+            })();
+            self.ctx.restore();
+            inside?;
             let captured = replay.capture_step().is_some() && replay.is_last(frame);
             self.capture(replay, &v, captured, now_ms)?;
             self.hexapod(&v.prey, replay.model.radius, true)?;
