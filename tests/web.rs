@@ -131,7 +131,10 @@ fn chromosomes_export_and_import() {
 #[wasm_bindgen_test]
 fn malformed_chromosomes_are_refused_with_a_reason() {
     let short = message(Policy::parse("1573").err().expect("too short").into());
-    assert!(short.contains("64 octal digits") && short.contains("4"), "{short}");
+    assert!(
+        short.contains("64 octal digits") && short.contains("4"),
+        "{short}"
+    );
     let bad = "8".repeat(64);
     let digit = message(Policy::parse(&bad).err().expect("not octal").into());
     assert!(digit.contains("character 1"), "{digit}");
@@ -146,8 +149,16 @@ fn bad_parameters_are_refused_and_change_nothing() {
     let mut p = Params::new();
     let before = p.config_json();
     let e = message(p.set("population", "0").err().expect("out of range").into());
-    assert!(e.contains("population") && e.contains("out of range"), "{e}");
-    let e = message(p.set("mutation_rate", "lots").err().expect("not a number").into());
+    assert!(
+        e.contains("population") && e.contains("out of range"),
+        "{e}"
+    );
+    let e = message(
+        p.set("mutation_rate", "lots")
+            .err()
+            .expect("not a number")
+            .into(),
+    );
     assert!(e.contains("mutation_rate"), "{e}");
     assert!(p.set("no_such_thing", "1").is_err());
     assert!(p.set("seed", "-1").is_err());
@@ -235,7 +246,10 @@ fn replays_and_evaluations_of_any_predator() {
     assert!(world.replay(&policy, 0).is_err());
     assert!(world.replay(&policy, 9).is_err());
     let random = world.replay_random(&policy, 7);
-    assert_eq!(random.poses_at(0), world.replay_random(&policy, 7).poses_at(0));
+    assert_eq!(
+        random.poses_at(0),
+        world.replay_random(&policy, 7).poses_at(0)
+    );
     let score = world.evaluate(&policy).expect("evaluates");
     assert_eq!(score.episodes(), 8);
     assert!(score.fitness() > 0.0);
