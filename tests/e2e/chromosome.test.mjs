@@ -147,6 +147,7 @@ test('a share link #c=<64 digits> opens that chromosome in the policy table and 
 
     // The replay read-out agrees with the table: at step 0 the predator does its state's movement.
     await page.locator('#replay-scrub').fill('0');
+    await page.waitForFunction(() => /^0 of/.test(document.getElementById('replay-step-text').textContent), null, { timeout: 5_000 });
     const shown = await page.evaluate(() => ({
       state: document.getElementById('replay-state').textContent,
       action: document.getElementById('replay-action').textContent,
