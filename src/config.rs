@@ -284,6 +284,17 @@ impl Config {
     /// `predator_moves.0.forward`) from its text form, then validates the result.
     /// On error `self` is left unchanged.
     pub fn set(&mut self, name: &str, value: &str) -> Result<(), ConfigError> {
+        let mut next = self.clone();
+        next.assign(name, value)?;
+        next.validate()?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Like [`Config::set`], but checks only the value's type, not its range, so that
+    /// several related fields (`obstacle_near` ≤ `obstacle_medium`) can be changed in
+    /// any order before one [`Config::validate`]. On error `self` is left unchanged.
+    pub fn assign(&mut self, name: &str, value: &str) -> Result<(), ConfigError> {
         let mut tree = serde_json::to_value(&*self).expect("a Config always serialises");
         let mut node = &mut tree;
         for part in name.split('.') {
@@ -324,9 +335,7 @@ impl Config {
             serde_json::Value::String(_) => serde_json::Value::String(value.trim().to_string()),
             _ => return Err(ConfigError::new(name, "is a group, not a single value")),
         };
-        let next = Config::from_json_value(tree).map_err(|e| ConfigError::new(name, e.message))?;
-        next.validate()?;
-        *self = next;
+        *self = Config::from_json_value(tree).map_err(|e| ConfigError::new(name, e.message))?;
         Ok(())
     }
 
@@ -425,6 +434,14 @@ mod tests {
         let e = c.set("predator_moves", "1").unwrap_err();
         assert!(e.message.contains("group"), "{e}");
         assert_eq!(c, before);
+
+        // Related fields can be assigned in any order, then validated once.
+        let mut c = Config::default();
+        assert!(c.clone().set("obstacle_near", "80").is_err());
+        c.assign("obstacle_near", "80").unwrap();
+        c.assign("obstacle_medium", "100").unwrap();
+        c.validate().unwrap();
+        assert!(c.assign("obstacle_near", "x").is_err());
     }
 
     #[test]

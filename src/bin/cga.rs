@@ -69,7 +69,8 @@ struct ModelArgs {
 }
 
 impl ModelArgs {
-    /// The default configuration with `--set` applied in order, then `--fitness`.
+    /// The default configuration with `--set` applied in order, then `--fitness`, then
+    /// validated as a whole (so related values may be given in any order).
     fn config(&self) -> Result<Config, CliError> {
         let mut config = Config::default();
         for assignment in &self.set {
@@ -78,6 +79,16 @@ impl ModelArgs {
         if let Some(f) = &self.fitness {
             config.fitness = f.parse::<FitnessVariant>()?;
         }
+        config.validate().map_err(|e| {
+            let given = self
+                .set
+                .iter()
+                .find(|a| a.split('=').next().map(str::trim) == Some(e.field.as_str()));
+            match given {
+                Some(a) => CliError::usage(format!("--set {a}: {e}")),
+                None => CliError::usage(e.to_string()),
+            }
+        })?;
         Ok(config)
     }
 }

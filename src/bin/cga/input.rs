@@ -20,7 +20,7 @@ pub fn apply_set(config: &mut Config, assignment: &str) -> Result<(), CliError> 
         )));
     };
     let name = name.trim();
-    config.set(name, value).map_err(|e| {
+    config.assign(name, value).map_err(|e| {
         if e.message == "no such parameter" {
             CliError::usage(format!(
                 "--set {assignment}: there is no parameter '{name}'{}",
@@ -213,8 +213,9 @@ mod tests {
         assert!(!e.message.contains("did you mean"), "{}", e.message);
         let e = apply_set(&mut c, "population").unwrap_err();
         assert!(e.message.contains("NAME=VALUE"));
-        let e = apply_set(&mut c, "mutation_rate=2").unwrap_err();
-        assert!(e.message.contains("out of range"), "{}", e.message);
+        // Ranges are checked once all assignments are made (see ModelArgs::config).
+        apply_set(&mut c, "mutation_rate=2").unwrap();
+        assert!(c.validate().unwrap_err().message.contains("out of range"));
         assert_eq!(edit_distance("kitten", "sitting"), 3);
     }
 }
