@@ -34,14 +34,15 @@ const PREY: &str = "#1f5fa8";
 const PREY_DARK: &str = "#123a66";
 const LED: &str = "#a8ff3e";
 
-/// How each kind of sensor is coloured: (idle stroke, detecting colour) as r,g,b.
+/// How each kind of sensor is coloured: (idle, detecting); strength comes from the
+/// context's global alpha, so a frame formats no colour strings.
 fn palette(kind: SensorKind, prey: bool) -> (&'static str, &'static str) {
     match (kind, prey) {
-        (SensorKind::Sonar, false) => ("0, 128, 128", "0, 150, 136"),
-        (SensorKind::Sonar, true) => ("31, 95, 168", "21, 101, 192"),
-        (SensorKind::InfraRed, _) => ("156, 39, 176", "156, 39, 176"),
-        (SensorKind::Antenna, _) => ("121, 85, 72", "230, 81, 0"),
-        (SensorKind::Light, _) => ("200, 150, 0", "245, 180, 0"),
+        (SensorKind::Sonar, false) => ("rgb(0, 128, 128)", "rgb(0, 150, 136)"),
+        (SensorKind::Sonar, true) => ("rgb(31, 95, 168)", "rgb(21, 101, 192)"),
+        (SensorKind::InfraRed, _) => ("rgb(156, 39, 176)", "rgb(156, 39, 176)"),
+        (SensorKind::Antenna, _) => ("rgb(121, 85, 72)", "rgb(230, 81, 0)"),
+        (SensorKind::Light, _) => ("rgb(200, 150, 0)", "rgb(245, 180, 0)"),
     }
 }
 
@@ -211,10 +212,8 @@ impl ArenaView {
                     (false, true) => 0.0,
                 };
                 if fill_alpha > 0.0 {
-                    ctx.set_fill_style_str(&format!(
-                        "rgba({}, {fill_alpha})",
-                        if sees_robot { hot } else { idle }
-                    ));
+                    ctx.set_global_alpha(fill_alpha);
+                    ctx.set_fill_style_str(if sees_robot { hot } else { idle });
                     ctx.fill();
                 }
                 self.set_dash(if sees_robot {
@@ -228,17 +227,16 @@ impl ArenaView {
                     (false, false) => 0.45,
                     (false, true) => 0.22,
                 };
-                ctx.set_stroke_style_str(&format!(
-                    "rgba({}, {stroke_alpha})",
-                    if sees_robot { hot } else { idle }
-                ));
+                ctx.set_global_alpha(stroke_alpha);
+                ctx.set_stroke_style_str(if sees_robot { hot } else { idle });
                 ctx.stroke();
             } else {
                 // A ray: drawn to its range, strong up to the wall it touches.
                 let (dx, dy) = (axis.cos(), axis.sin());
                 self.set_dash(&self.dashed)?;
                 ctx.set_line_width(0.9 * u);
-                ctx.set_stroke_style_str(&format!("rgba({idle}, 0.45)"));
+                ctx.set_global_alpha(0.45);
+                ctx.set_stroke_style_str(idle);
                 ctx.begin_path();
                 ctx.move_to(0.0, 0.0);
                 ctx.line_to(dx * s.range, dy * s.range);
@@ -246,7 +244,8 @@ impl ArenaView {
                 if sees_wall {
                     self.set_dash(&self.solid)?;
                     ctx.set_line_width(2.2 * u);
-                    ctx.set_stroke_style_str(&format!("rgba({hot}, 0.95)"));
+                    ctx.set_global_alpha(0.95);
+                    ctx.set_stroke_style_str(hot);
                     ctx.begin_path();
                     ctx.move_to(0.0, 0.0);
                     ctx.line_to(dx * r.wall, dy * r.wall);
@@ -256,7 +255,8 @@ impl ArenaView {
             if sees_wall && s.walls {
                 // Where the axis meets the wall it measures.
                 let (dx, dy) = (axis.cos(), axis.sin());
-                ctx.set_fill_style_str(&format!("rgba({hot}, {})", if prey { 0.6 } else { 0.9 }));
+                ctx.set_global_alpha(if prey { 0.6 } else { 0.9 });
+                ctx.set_fill_style_str(hot);
                 ctx.begin_path();
                 ctx.arc(
                     dx * r.wall,
@@ -269,6 +269,7 @@ impl ArenaView {
                 ctx.fill();
             }
         }
+        ctx.set_global_alpha(1.0);
         self.set_dash(&self.solid)
     }
 
@@ -402,7 +403,8 @@ impl ArenaView {
         if captured {
             let phase = (now_ms / 600.0).fract();
             let mid = v.predator.position + (v.prey.position - v.predator.position).scale(0.5);
-            ctx.set_stroke_style_str(&format!("rgba(255, 111, 0, {})", 0.9 * (1.0 - phase)));
+            ctx.set_global_alpha(0.9 * (1.0 - phase));
+            ctx.set_stroke_style_str("rgb(255, 111, 0)");
             ctx.set_line_width(3.0 * u);
             ctx.begin_path();
             ctx.arc(
@@ -414,6 +416,7 @@ impl ArenaView {
             )
             .map_err(canvas_error)?;
             ctx.stroke();
+            ctx.set_global_alpha(1.0);
         }
         Ok(())
     }
