@@ -5,7 +5,7 @@
 //! `replay` prints one episode step by step, in the paper's own vocabulary: the
 //! situation names of Table 2 and the movement names of Table 1.
 
-use crate::error::CliError;
+use crate::cli::error::CliError;
 use predator_cga::episode::{run_episode, Simulation};
 use predator_cga::experiment::evaluate;
 use predator_cga::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};

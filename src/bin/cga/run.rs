@@ -6,7 +6,7 @@
 //! run keeps what it did; `figure5.svg` and `run.json` are written at the end.
 //! Trial k (from 0) uses seed `seed + k`, as the core's [`Experiment`] does.
 
-use crate::error::CliError;
+use crate::cli::error::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use predator_cga::experiment::{GenerationRecord, PopulationStats, TrialRecord};
