@@ -8,16 +8,18 @@
 //  - the longest main-thread task during the run, and how many took over 50 ms.
 //
 // Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (wasm timings,
-// default 25), NATIVE_MS (skip cargo bench and use this native median, in ms), or the
+// default 30), BENCH_DEFAULT_SECONDS (the run at the default speed, default 10), NATIVE_MS (skip cargo bench and use this native median, in ms), or the
 // argument --native-ms=<ms>. Requires a built pkg/ (bash scripts/build-wasm.sh).
 import { spawnSync } from 'node:child_process';
 import { writeFile, mkdir } from 'node:fs/promises';
 import { existsSync, readFileSync } from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { setup, readStatus, ROOT, ARTIFACTS } from './helpers.mjs';
 
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 25);
-const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 25));
+const DEFAULT_SECONDS = Number(process.env.BENCH_DEFAULT_SECONDS ?? 10);
+const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 30));
 const nativeArg = process.argv.find((a) => a.startsWith('--native-ms='))?.split('=')[1];
 
 const median = (xs) => {
@@ -38,96 +40,128 @@ function nativeMedianMs() {
     maxBuffer: 64 << 20,
   });
   const out = `${r.stdout}\n${r.stderr}`;
+  const captures = Number(/random: (\d+) captures/.exec(out)?.[1] ?? NaN);
   // Criterion's own median estimate, in ns.
   const est = path.join(ROOT, 'target/criterion/generation/random/new/estimates.json');
   if (r.status === 0 && existsSync(est)) {
     try {
       const j = JSON.parse(readFileSync(est, 'utf8'));
-      return { ms: j.median.point_estimate / 1e6, source: 'criterion median (target/criterion/generation/random)' };
+      return { ms: j.median.point_estimate / 1e6, captures, source: 'criterion median of generation/random' };
     } catch { /* fall through to the printed line */ }
   }
   // "generation/random  time:   [8.1 ms 8.2 ms 8.3 ms]": the middle figure.
   const m = /generation\/random[\s\S]*?time:\s*\[\s*[\d.]+\s*\S+\s+([\d.]+)\s*(ns|µs|us|ms|s)\b/.exec(out);
   if (!m) return { ms: NaN, source: `cargo bench failed (status ${r.status}): ${out.slice(-400)}` };
   const scale = { ns: 1e-6, µs: 1e-3, us: 1e-3, ms: 1, s: 1e3 }[m[2]];
-  return { ms: Number(m[1]) * scale, source: 'criterion printed estimate' };
+  return { ms: Number(m[1]) * scale, captures, source: 'criterion printed estimate of generation/random' };
 }
 
-async function main() {
-  const env = await setup();
-  const report = {};
+/**
+ * Opens the page (paper settings), picks speed `speed`, runs `seconds`, pauses. Returns
+ * generations per second, the page's own shown rate, and the long tasks during the run.
+ */
+async function pageRun(env, speed, seconds) {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
   try {
-    // 1. The page's own loop at the paper's settings, rendering on.
-    const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     await page.addInitScript(() => {
       window.__longtasks = [];
+      window.__frames = [];
       try {
         new PerformanceObserver((list) => {
           for (const e of list.getEntries()) window.__longtasks.push({ start: e.startTime, duration: e.duration });
         }).observe({ type: 'longtask', buffered: true });
       } catch (e) { window.__longtasks = null; }
+      let last = 0;
+      const f = (t) => { if (last) window.__frames.push(t - last); last = t; requestAnimationFrame(f); };
+      requestAnimationFrame(f);
     });
     await page.goto(env.base);
     await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
     const s0 = await readStatus(page);
     if (s0.generations !== 300) console.error(`bench: warning: the page opened with ${s0.generations} generations, not the paper's 300`);
-    if (await page.locator('#speed option[value="max"]').count()) await page.selectOption('#speed', 'max');
+    await page.selectOption('#speed', speed);
     const G = s0.generations + 1; // generations 0..G-1 per trial
-    const total = (s) => (s.trial - 1) * G + s.generation;
-    const runStart = await page.evaluate(() => performance.now());
+    const total = (s) => (s.trial - 1) * G + Math.max(s.generation, -1);
+    const runStart = await page.evaluate(() => { window.__frames.length = 0; return performance.now(); });
     await page.click('#start');
     const t0 = Date.now();
     const first = await readStatus(page);
     const samples = [];
     let last = first;
-    while (Date.now() - t0 < SECONDS * 1000) {
+    while (Date.now() - t0 < seconds * 1000) {
       await page.waitForTimeout(500);
       last = await readStatus(page);
-      samples.push({ t: Date.now() - t0, total: total(last), shown: Number(last.speed) });
-      if (/done|finished/i.test(last.state)) break;
+      samples.push(Number(last.speed));
+      if (/finished/i.test(last.state)) break;
     }
     const elapsed = (Date.now() - t0) / 1000;
     await page.click('#start'); // pause
-    const runEnd = await page.evaluate(() => performance.now());
-    const gens = total(last) - total(first);
-    report.generations = gens;
-    report.seconds = elapsed;
-    report.gps = gens / elapsed;
-    report.shownSpeedMedian = median(samples.map((s) => s.shown).filter(Number.isFinite));
+    const [runEnd, frames] = await page.evaluate(() => [performance.now(), window.__frames.slice()]);
     const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
-    report.longtasksSupported = tasks !== null;
-    report.longestTask = tasks && tasks.length ? Math.max(...tasks.map((t) => t.duration)) : 0;
-    report.tasksOver50 = tasks ? tasks.filter((t) => t.duration > 50).length : NaN;
-    report.pageErrors = errors;
+    const gens = total(last) - total(first);
+    const durations = (tasks ?? []).map((t) => t.duration);
+    return {
+      speed,
+      generations: gens,
+      seconds: elapsed,
+      gps: gens / elapsed,
+      shownSpeedMedian: median(samples.filter(Number.isFinite)),
+      frameMedianMs: median(frames),
+      frameP95Ms: [...frames].sort((x, y) => x - y)[Math.floor(0.95 * frames.length)] ?? NaN,
+      longtasksSupported: tasks !== null,
+      longTasks: durations.length,
+      longestTask: durations.length ? Math.max(...durations) : 0,
+      longTaskMedian: median(durations),
+      tasksOver50: durations.filter((d) => d > 50).length,
+      pageErrors: errors,
+    };
+  } finally {
     await context.close();
+  }
+}
+
+async function main() {
+  const env = await setup();
+  const report = {};
+  try {
+    // 1. The page's own loop at the paper's settings, rendering on: first "As fast as
+    //    possible" (generations per second), then the default "1 generation per frame".
+    report.max = await pageRun(env, 'max', SECONDS);
+    report.perFrame = await pageRun(env, '1', DEFAULT_SECONDS);
 
     // 2. One generation's evaluation in wasm, on a page of its own (nothing else running).
     const ctx2 = await env.browser.newContext();
     const p2 = await ctx2.newPage();
     await p2.goto(`${env.base}pkg/`); // any same-origin document; the module is imported below
-    const times = await p2.evaluate(async (reps) => {
+    let times = await p2.evaluate(async (reps) => {
       const wasm = await import('/pkg/predator_cga.js');
       await wasm.default();
       const params = new wasm.Params();
       params.set('fixed_positions', '0'); // no fixed evaluation: 256 × 10 × 100 only
       params.set('seed', '1');
       const out = [];
-      for (let i = 0; i < reps + 3; i++) {
+      let captures = NaN;
+      const WARM = 5; // the first runs include the wasm tier-up (Liftoff → TurboFan)
+      for (let i = 0; i < reps + WARM; i++) {
         const run = new wasm.Run(params); // generation 0: the random population of seed 1
         const a = performance.now();
         const g = run.step_generation();
         const b = performance.now();
         if (g !== 1) throw new Error(`step_generation completed ${g} generations`);
+        captures = Math.round(run.latest_capture_rate() * 256 * 10);
         run.free();
-        if (i >= 3) out.push(b - a); // the first few warm the JIT/tier-up
+        if (i >= WARM) out.push(b - a);
+        await new Promise((r) => setTimeout(r, 0)); // let the background compiler finish
       }
-      return out;
+      return { out, captures };
     }, REPS);
+    report.wasmCaptures = times.captures;
+    times = times.out;
     report.wasmMs = median(times);
     report.wasmMin = Math.min(...times);
     report.wasmReps = times.length;
@@ -138,20 +172,34 @@ async function main() {
 
   const native = nativeMedianMs();
   report.nativeMs = native.ms;
+  report.nativeCaptures = native.captures;
   report.nativeSource = native.source;
   report.ratio = report.wasmMs / report.nativeMs;
+  report.loadavg = os.loadavg();
+  report.cpus = os.cpus().length;
 
   const ok = (b) => (b ? 'OK  ' : 'MISS');
+  const tasks = (r) => (r.longtasksSupported
+    ? `longest task ${fmt(r.longestTask, 0)} ms, ${r.tasksOver50} tasks over 50 ms (median long task ${fmt(r.longTaskMedian, 0)} ms)`
+    : 'long tasks not observable');
+  const m = report.max;
+  const d = report.perFrame;
+  const same = Number.isFinite(report.nativeCaptures)
+    ? (report.nativeCaptures === report.wasmCaptures
+      ? `; the same work: ${report.wasmCaptures} captures in 2560 episodes in both`
+      : `; NOTE captures differ: wasm ${report.wasmCaptures}, native ${report.nativeCaptures} (not the same population/starts)`)
+    : '';
   const lines = [
-    'Browser benchmark (paper settings: population 256, 10 starts, 100 steps, 100 fixed starts every 10th generation)',
-    `  generations/s overall (rendering on, speed "As fast as possible"): ${fmt(report.gps, 1)}  (${report.generations} generations in ${fmt(report.seconds, 1)} s; the page showed a median ${fmt(report.shownSpeedMedian, 1)})   ${ok(report.gps >= 30)} target ≥ 30`,
-    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
-    `  native, same work: ${fmt(report.nativeMs)} ms (${report.nativeSource})`,
-    `  ratio wasm / native: ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
-    report.longtasksSupported
-      ? `  longest main-thread task during the run: ${fmt(report.longestTask, 0)} ms; tasks over 50 ms: ${report.tasksOver50}   ${ok(report.tasksOver50 === 0)} target none`
-      : '  long tasks: PerformanceObserver("longtask") not supported in this browser',
-    report.pageErrors.length ? `  page errors: ${report.pageErrors.join(' | ')}` : '  page errors: none',
+    'Browser benchmark: paper settings (population 256, 10 starts × 100 steps, 100 fixed starts every 10th generation), Chromium headless',
+    `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end`,
+    `  generations/s, "As fast as possible", rendering on: ${fmt(m.gps, 1)} (${m.generations} generations in ${fmt(m.seconds, 1)} s; the page showed a median ${fmt(m.shownSpeedMedian, 1)})   ${ok(m.gps >= 30)} target ≥ 30`,
+    `      frames: median ${fmt(m.frameMedianMs, 1)} ms, 95th percentile ${fmt(m.frameP95Ms, 1)} ms; ${tasks(m)}   ${ok(m.tasksOver50 === 0)} target no task > 50 ms`,
+    `  generations/s, "1 generation per frame" (default): ${fmt(d.gps, 1)} (${d.generations} in ${fmt(d.seconds, 1)} s)`,
+    `      frames: median ${fmt(d.frameMedianMs, 1)} ms, 95th percentile ${fmt(d.frameP95Ms, 1)} ms; ${tasks(d)}   ${ok(d.tasksOver50 === 0)} target no task > 50 ms`,
+    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; Run.step_generation, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `  native, same work: ${fmt(report.nativeMs)} ms (${report.nativeSource}${same})`,
+    `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
+    [...m.pageErrors, ...d.pageErrors].length ? `  page errors: ${[...m.pageErrors, ...d.pageErrors].join(' | ')}` : '  page errors: none',
   ];
   console.log(lines.join('\n'));
   await mkdir(ARTIFACTS, { recursive: true });
