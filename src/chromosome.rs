@@ -100,6 +100,20 @@ impl Chromosome {
         self.blocks[j / 3] ^= 1 << (2 - j % 3);
     }
 
+    /// The blocks as three 64-bit planes: bit i of plane k is bit k of block i. Two
+    /// chromosomes choose the same movement in every state of a set S (a 64-bit mask)
+    /// exactly when `(a[k] ^ b[k]) & S == 0` for each plane k.
+    #[inline]
+    pub fn planes(&self) -> [u64; 3] {
+        let mut p = [0u64; 3];
+        for (i, &b) in self.blocks.iter().enumerate() {
+            for (k, plane) in p.iter_mut().enumerate() {
+                *plane |= u64::from((b >> k) & 1) << i;
+            }
+        }
+        p
+    }
+
     /// The bit string as '0'/'1' characters.
     pub fn to_bit_string(&self) -> String {
         (0..BITS)

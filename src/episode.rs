@@ -241,7 +241,23 @@ impl Simulation {
     pub fn advance(&mut self, model: &Model, controller: &Chromosome) -> (u8, u8) {
         let rel = self.prey.position - self.predator.position;
         let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
-        let predator_action = controller.action(percept.state());
+        self.act(model, controller, percept.state(), rel)
+    }
+
+    /// Runs one step and returns the predator's state in it.
+    #[inline]
+    fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> usize {
+        let rel = self.prey.position - self.predator.position;
+        let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
+        let state = percept.state();
+        self.act(model, controller, state, rel);
+        state
+    }
+
+    /// The rest of a step once the predator knows its state.
+    #[inline]
+    fn act(&mut self, model: &Model, controller: &Chromosome, state: usize, rel: Vec2) -> (u8, u8) {
+        let predator_action = controller.action(state);
         let prey_action = model.prey_action_at(&self.prey, rel.scale(-1.0), self.distance);
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
@@ -268,7 +284,7 @@ impl Simulation {
 }
 
 /// How an episode ended.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct EpisodeOutcome {
     pub score: f64,
     /// The capture step, if the predator caught the prey.
@@ -278,10 +294,23 @@ pub struct EpisodeOutcome {
 /// Runs a whole episode and scores it.
 #[inline]
 pub fn run_episode(model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
+    run_episode_visits(model, controller, start).0
+}
+
+/// Runs a whole episode; also returns the set of states it visited (bit s = state s).
+/// The episode depends on the chromosome only through those states' blocks, so any
+/// chromosome that agrees on them would run it identically (see `EpisodeMemo`).
+#[inline]
+pub fn run_episode_visits(
+    model: &Model,
+    controller: &Chromosome,
+    start: &Start,
+) -> (EpisodeOutcome, u64) {
     let mut sim = Simulation::new(model, start);
+    let mut visited = 0u64;
     while !sim.finished(model) {
         let (predator, prey) = (sim.predator, sim.prey);
-        sim.advance(model, controller);
+        visited |= 1 << sim.advance_state(model, controller);
         // A step is a function of the two poses alone. When neither robot could move
         // (a predator pushing into a wall, a prey at rest), every later step repeats
         // this one: the distance stays, so neither variant's maximum can change and no
@@ -290,7 +319,7 @@ pub fn run_episode(model: &Model, controller: &Chromosome, start: &Start) -> Epi
             break;
         }
     }
-    sim.outcome()
+    (sim.outcome(), visited)
 }
 
 /// Runs an episode and collects every step (for replays; allocates).

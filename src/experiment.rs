@@ -11,7 +11,7 @@
 
 use crate::chromosome::Chromosome;
 use crate::config::{Config, ConfigError};
-use crate::episode::{run_episode, Model, Start};
+use crate::episode::{run_episode, run_episode_visits, EpisodeOutcome, Model, Start};
 use crate::fingerprint::Fingerprint;
 use crate::ga::{breed, random_chromosome, Roulette};
 use crate::random::{trial_rng, TrialRng};
@@ -47,23 +47,79 @@ impl Evaluation {
 
 /// Runs `controller` from every start.
 pub fn evaluate(model: &Model, controller: &Chromosome, starts: &[Start]) -> Evaluation {
-    let mut e = Evaluation::default();
-    let mut total = 0.0;
-    for s in starts {
-        let o = run_episode(model, controller, s);
-        total += o.score;
-        if let Some(t) = o.captured_at {
-            e.captures += 1;
-            e.capture_steps += u64::from(t);
+    Evaluation::of(starts.iter().map(|s| run_episode(model, controller, s)))
+}
+
+impl Evaluation {
+    /// Sums episode outcomes in order (the order fixes the floating-point sum).
+    pub fn of(outcomes: impl IntoIterator<Item = EpisodeOutcome>) -> Evaluation {
+        let mut e = Evaluation::default();
+        let mut total = 0.0;
+        for o in outcomes {
+            total += o.score;
+            e.episodes += 1;
+            if let Some(t) = o.captured_at {
+                e.captures += 1;
+                e.capture_steps += u64::from(t);
+            }
         }
+        if e.episodes > 0 {
+            e.fitness = total / f64::from(e.episodes);
+        }
+        e
     }
-    e.episodes = starts.len() as u32;
-    e.fitness = if starts.is_empty() {
-        0.0
-    } else {
-        total / starts.len() as f64
-    };
-    e
+}
+
+/// Remembers the episodes already run from one start position.
+///
+/// An episode depends on the chromosome only through the blocks of the states it
+/// visits (each step's pose pair fixes the state, the state's block fixes the move).
+/// So a chromosome that agrees with an earlier one on every state that earlier
+/// episode visited would run it step for step: its outcome is known without running
+/// it. In an evolving population many individuals share those few blocks (half of a
+/// generation's episodes after 50 generations, a quarter even in a random one), and
+/// the result is exactly what running them would give.
+#[derive(Clone, Debug, Default)]
+pub struct EpisodeMemo {
+    entries: Vec<MemoEntry>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct MemoEntry {
+    visited: u64,
+    planes: [u64; 3],
+    outcome: EpisodeOutcome,
+}
+
+impl EpisodeMemo {
+    /// Past this many remembered episodes a miss is no longer stored, which bounds the
+    /// cost of a lookup for very large populations.
+    const CAPACITY: usize = 1024;
+
+    /// Forgets every episode (for a new start position).
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+
+    /// The outcome of `controller` from `start`, run or remembered.
+    #[inline]
+    pub fn run(&mut self, model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
+        let p = controller.planes();
+        for e in &self.entries {
+            if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0 {
+                return e.outcome;
+            }
+        }
+        let (outcome, visited) = run_episode_visits(model, controller, start);
+        if self.entries.len() < Self::CAPACITY {
+            self.entries.push(MemoEntry {
+                visited,
+                planes: p,
+                outcome,
+            });
+        }
+        outcome
+    }
 }
 
 /// What a population did over a set of starts.
@@ -167,6 +223,7 @@ pub struct Trial {
     wheel: Roulette,
     offspring: Vec<Chromosome>,
     order: Vec<usize>,
+    evaluator: Evaluator,
 }
 
 /// What a call to [`Trial::advance`] got done.
@@ -217,6 +274,7 @@ impl Trial {
             wheel: Roulette::default(),
             offspring: Vec::with_capacity(n),
             order: Vec::with_capacity(n),
+            evaluator: Evaluator::default(),
             state,
             model,
         }
@@ -384,7 +442,10 @@ impl Trial {
             Phase::Fixed => (&s.fixed_starts, &mut s.fixed),
             Phase::Done => return 0,
         };
-        evaluate_range(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
+        if lo == 0 {
+            self.evaluator.forget(starts.len());
+        }
+        self.evaluator.evaluate(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
         s.cursor = hi;
         hi - lo
     }
@@ -479,24 +540,62 @@ impl Trial {
     }
 }
 
-/// Evaluates `population` on `starts` into `out` (same length), on all cores when the
-/// `parallel` feature is on. Each individual is independent, so the result is the same.
-pub fn evaluate_range(
-    model: &Model,
-    population: &[Chromosome],
-    starts: &[Start],
-    out: &mut [Evaluation],
-) {
-    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
-    {
-        use rayon::prelude::*;
-        out.par_iter_mut()
-            .zip(population.par_iter())
-            .for_each(|(o, c)| *o = evaluate(model, c, starts));
+/// Evaluates a population start by start, remembering episodes ([`EpisodeMemo`]); its
+/// buffers are kept and reused, so evaluating allocates nothing once they have grown.
+#[derive(Clone, Debug, Default)]
+pub struct Evaluator {
+    memos: Vec<EpisodeMemo>,
+    /// Outcomes, one row per start.
+    outcomes: Vec<EpisodeOutcome>,
+}
+
+impl Evaluator {
+    /// Forgets remembered episodes: the next evaluation is from new start positions.
+    pub fn forget(&mut self, starts: usize) {
+        self.memos.resize_with(starts.max(self.memos.len()), EpisodeMemo::default);
+        self.memos.iter_mut().for_each(EpisodeMemo::clear);
     }
-    #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
-    for (o, c) in out.iter_mut().zip(population) {
-        *o = evaluate(model, c, starts);
+
+    /// Evaluates `population` on `starts` into `out` (same length). Calls with the same
+    /// starts may share remembered episodes; call [`Evaluator::forget`] before other
+    /// starts. Natively (feature `parallel`) the starts run on all cores; each
+    /// individual's outcomes are then summed in start order, as [`evaluate`] does, so
+    /// the result is the same bit for bit.
+    pub fn evaluate(
+        &mut self,
+        model: &Model,
+        population: &[Chromosome],
+        starts: &[Start],
+        out: &mut [Evaluation],
+    ) {
+        let n = population.len();
+        if self.memos.len() < starts.len() {
+            self.memos.resize_with(starts.len(), EpisodeMemo::default);
+        }
+        self.outcomes.clear();
+        self.outcomes.resize(n * starts.len(), EpisodeOutcome::default());
+        let run_start = |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
+            for (o, c) in row.iter_mut().zip(population) {
+                *o = memo.run(model, c, start);
+            }
+        };
+        #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+        {
+            use rayon::prelude::*;
+            self.outcomes
+                .par_chunks_mut(n.max(1))
+                .zip(self.memos.par_iter_mut().zip(starts.par_iter()))
+                .for_each(run_start);
+        }
+        #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
+        self.outcomes
+            .chunks_mut(n.max(1))
+            .zip(self.memos.iter_mut().zip(starts.iter()))
+            .for_each(run_start);
+        let outcomes = &self.outcomes;
+        for (i, e) in out.iter_mut().enumerate() {
+            *e = Evaluation::of((0..starts.len()).map(|j| outcomes[j * n + i]));
+        }
     }
 }
 
