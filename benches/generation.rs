@@ -4,12 +4,16 @@
 //! Two populations, because their cost differs: a random one (generation 0) rarely
 //! sees the prey and seldom goes after it, while an evolved one (150 generations of a
 //! default trial, the plateau of Figure 5) chases and often captures early; the
-//! setup prints how many of the episodes capture. Each individual is evaluated with
-//! `experiment::evaluate` in a plain loop, not `evaluate_range`, so rayon is not
-//! involved and the numbers measure the simulation itself.
+//! setup prints how many of the episodes capture.
+//!
+//! `<population>` evaluates each individual with `experiment::evaluate` in a plain
+//! loop: every episode is simulated, so it measures the simulation itself.
+//! `<population>_memo` is what a trial does: `experiment::Evaluator`, which remembers
+//! episodes per start and reuses the outcome for individuals that agree on the
+//! visited states, kept on one thread (`Evaluator::single_threaded`).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use predator_cga::experiment::{evaluate, Evaluation};
+use predator_cga::experiment::{evaluate, Evaluation, Evaluator};
 use predator_cga::ga::random_chromosome;
 use predator_cga::random::trial_rng;
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
@@ -71,6 +75,15 @@ fn generation(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 evaluate_all(&model, black_box(population), black_box(&starts), &mut out);
+                black_box(&out);
+            })
+        });
+        let mut evaluator = Evaluator::single_threaded();
+        group.bench_function(format!("{name}_memo"), |b| {
+            b.iter(|| {
+                // A new generation's starts: nothing remembered yet.
+                evaluator.forget(starts.len());
+                evaluator.evaluate(&model, black_box(population), black_box(&starts), &mut out);
                 black_box(&out);
             })
         });

@@ -106,7 +106,8 @@ impl EpisodeMemo {
     pub fn run(&mut self, model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
         let p = controller.planes();
         for e in &self.entries {
-            if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0 {
+            if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0
+            {
                 return e.outcome;
             }
         }
@@ -445,7 +446,8 @@ impl Trial {
         if lo == 0 {
             self.evaluator.forget(starts.len());
         }
-        self.evaluator.evaluate(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
+        self.evaluator
+            .evaluate(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
         s.cursor = hi;
         hi - lo
     }
@@ -547,12 +549,23 @@ pub struct Evaluator {
     memos: Vec<EpisodeMemo>,
     /// Outcomes, one row per start.
     outcomes: Vec<EpisodeOutcome>,
+    /// Stay on the calling thread even where the `parallel` feature is on.
+    single_threaded: bool,
 }
 
 impl Evaluator {
+    /// An evaluator that never uses other cores (for benchmarks of one core).
+    pub fn single_threaded() -> Self {
+        Evaluator {
+            single_threaded: true,
+            ..Evaluator::default()
+        }
+    }
+
     /// Forgets remembered episodes: the next evaluation is from new start positions.
     pub fn forget(&mut self, starts: usize) {
-        self.memos.resize_with(starts.max(self.memos.len()), EpisodeMemo::default);
+        self.memos
+            .resize_with(starts.max(self.memos.len()), EpisodeMemo::default);
         self.memos.iter_mut().for_each(EpisodeMemo::clear);
     }
 
@@ -573,25 +586,29 @@ impl Evaluator {
             self.memos.resize_with(starts.len(), EpisodeMemo::default);
         }
         self.outcomes.clear();
-        self.outcomes.resize(n * starts.len(), EpisodeOutcome::default());
-        let run_start = |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
-            for (o, c) in row.iter_mut().zip(population) {
-                *o = memo.run(model, c, start);
-            }
-        };
+        self.outcomes
+            .resize(n * starts.len(), EpisodeOutcome::default());
+        let run_start =
+            |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
+                for (o, c) in row.iter_mut().zip(population) {
+                    *o = memo.run(model, c, start);
+                }
+            };
         #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
-        {
+        if !self.single_threaded {
             use rayon::prelude::*;
             self.outcomes
                 .par_chunks_mut(n.max(1))
                 .zip(self.memos.par_iter_mut().zip(starts.par_iter()))
                 .for_each(run_start);
         }
-        #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
-        self.outcomes
-            .chunks_mut(n.max(1))
-            .zip(self.memos.iter_mut().zip(starts.iter()))
-            .for_each(run_start);
+        if cfg!(not(all(feature = "parallel", not(target_arch = "wasm32")))) || self.single_threaded
+        {
+            self.outcomes
+                .chunks_mut(n.max(1))
+                .zip(self.memos.iter_mut().zip(starts.iter()))
+                .for_each(run_start);
+        }
         let outcomes = &self.outcomes;
         for (i, e) in out.iter_mut().enumerate() {
             *e = Evaluation::of((0..starts.len()).map(|j| outcomes[j * n + i]));
