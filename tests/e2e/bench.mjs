@@ -129,12 +129,7 @@ async function main() {
   const env = await setup();
   const report = {};
   try {
-    // 1. The page's own loop at the paper's settings, rendering on: first "As fast as
-    //    possible" (generations per second), then the default "1 generation per frame".
-    report.max = await pageRun(env, 'max', SECONDS);
-    report.perFrame = await pageRun(env, '1', DEFAULT_SECONDS);
-
-    // 2. One generation's evaluation in wasm, on a page of its own (nothing else running).
+    // 1. One generation's evaluation in wasm, first and on a page of its own (nothing else running).
     const ctx2 = await env.browser.newContext();
     const p2 = await ctx2.newPage();
     await p2.goto(`${env.base}pkg/`); // any same-origin document; the module is imported below
@@ -146,7 +141,11 @@ async function main() {
       params.set('seed', '1');
       const out = [];
       let captures = NaN;
-      const WARM = 5; // the first runs include the wasm tier-up (Liftoff → TurboFan)
+      // V8 compiles wasm lazily and tiers hot functions up (Liftoff → TurboFan) in the
+      // background: on this 2-CPU machine the first ~25 generations are noisy and up to 2.5×
+      // slower, so time only after a generous warm-up, and report the cold runs apart.
+      const WARM = 30;
+      const cold = [];
       for (let i = 0; i < reps + WARM; i++) {
         const run = new wasm.Run(params); // generation 0: the random population of seed 1
         const a = performance.now();
@@ -155,17 +154,24 @@ async function main() {
         if (g !== 1) throw new Error(`step_generation completed ${g} generations`);
         captures = Math.round(run.latest_capture_rate() * 256 * 10);
         run.free();
-        if (i >= WARM) out.push(b - a);
+        if (i >= WARM) out.push(b - a); else cold.push(b - a);
         await new Promise((r) => setTimeout(r, 0)); // let the background compiler finish
       }
-      return { out, captures };
+      return { out, captures, cold };
     }, REPS);
     report.wasmCaptures = times.captures;
+    report.wasmColdFirst = times.cold[0];
+    report.wasmColdMedian = median(times.cold);
     times = times.out;
     report.wasmMs = median(times);
     report.wasmMin = Math.min(...times);
     report.wasmReps = times.length;
     await ctx2.close();
+
+    // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
+    //    possible" (generations per second), then the default "1 generation per frame".
+    report.max = await pageRun(env, 'max', SECONDS);
+    report.perFrame = await pageRun(env, '1', DEFAULT_SECONDS);
   } finally {
     await env.close();
   }
@@ -196,7 +202,8 @@ async function main() {
     `      frames: median ${fmt(m.frameMedianMs, 1)} ms, 95th percentile ${fmt(m.frameP95Ms, 1)} ms; ${tasks(m)}   ${ok(m.tasksOver50 === 0)} target no task > 50 ms`,
     `  generations/s, "1 generation per frame" (default): ${fmt(d.gps, 1)} (${d.generations} in ${fmt(d.seconds, 1)} s)`,
     `      frames: median ${fmt(d.frameMedianMs, 1)} ms, 95th percentile ${fmt(d.frameP95Ms, 1)} ms; ${tasks(d)}   ${ok(d.tasksOver50 === 0)} target no task > 50 ms`,
-    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; Run.step_generation, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; Run.step_generation, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,
     `  native, same work: ${fmt(report.nativeMs)} ms (${report.nativeSource}${same})`,
     `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
     [...m.pageErrors, ...d.pageErrors].length ? `  page errors: ${[...m.pageErrors, ...d.pageErrors].join(' | ')}` : '  page errors: none',
