@@ -29,11 +29,16 @@ const median = (xs) => {
 };
 const fmt = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : 'n/a');
 
-/** Native median (ms) of one generation's evaluation: from the env/argument, or cargo bench. */
-function nativeMedianMs() {
+/**
+ * Native medians (ms) of one generation's evaluation from benches/generation.rs: `random`
+ * (every episode simulated) and, when the bench has it, `random_memo` (what a trial runs:
+ * remembered episodes, one thread), which is what the wasm `Run.step_generation` does.
+ * NATIVE_MS / --native-ms=<ms> skips cargo and is taken as the matching (trial) figure.
+ */
+function nativeMedians() {
   const given = nativeArg ?? process.env.NATIVE_MS;
-  if (given !== undefined) return { ms: Number(given), source: 'given' };
-  if (!existsSync(path.join(ROOT, 'benches/generation.rs'))) return { ms: NaN, source: 'no benches/generation.rs' };
+  if (given !== undefined) return { trial: Number(given), plain: NaN, source: 'given' };
+  if (!existsSync(path.join(ROOT, 'benches/generation.rs'))) return { trial: NaN, plain: NaN, source: 'no benches/generation.rs' };
   console.error('bench: running `cargo bench --bench generation -- --noplot generation/random` (native) …');
   const r = spawnSync('cargo', ['bench', '--bench', 'generation', '--', '--noplot', 'generation/random'], {
     cwd: ROOT, encoding: 'utf8', env: { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` },
@@ -41,19 +46,29 @@ function nativeMedianMs() {
   });
   const out = `${r.stdout}\n${r.stderr}`;
   const captures = Number(/random: (\d+) captures/.exec(out)?.[1] ?? NaN);
-  // Criterion's own median estimate, in ns.
-  const est = path.join(ROOT, 'target/criterion/generation/random/new/estimates.json');
-  if (r.status === 0 && existsSync(est)) {
-    try {
-      const j = JSON.parse(readFileSync(est, 'utf8'));
-      return { ms: j.median.point_estimate / 1e6, captures, source: 'criterion median of generation/random' };
-    } catch { /* fall through to the printed line */ }
+  const one = (name) => {
+    // Criterion's own median estimate (ns), else the middle figure of its printed line.
+    const est = path.join(ROOT, `target/criterion/generation/${name}/new/estimates.json`);
+    if (r.status === 0 && existsSync(est)) {
+      try { return JSON.parse(readFileSync(est, 'utf8')).median.point_estimate / 1e6; } catch { /* below */ }
+    }
+    const m = new RegExp(`generation/${name}\\s[\\s\\S]*?time:\\s*\\[\\s*[\\d.]+\\s*\\S+\\s+([\\d.]+)\\s*(ns|µs|us|ms|s)\\b`).exec(out);
+    if (!m) return NaN;
+    return Number(m[1]) * { ns: 1e-6, µs: 1e-3, us: 1e-3, ms: 1, s: 1e3 }[m[2]];
+  };
+  const plain = one('random');
+  const memo = one('random_memo');
+  const hasMemo = /random_memo/.test(out);
+  if (!Number.isFinite(plain) && !Number.isFinite(memo)) {
+    return { trial: NaN, plain: NaN, captures, source: `cargo bench failed (status ${r.status}): ${out.slice(-400)}` };
   }
-  // "generation/random  time:   [8.1 ms 8.2 ms 8.3 ms]": the middle figure.
-  const m = /generation\/random[\s\S]*?time:\s*\[\s*[\d.]+\s*\S+\s+([\d.]+)\s*(ns|µs|us|ms|s)\b/.exec(out);
-  if (!m) return { ms: NaN, source: `cargo bench failed (status ${r.status}): ${out.slice(-400)}` };
-  const scale = { ns: 1e-6, µs: 1e-3, us: 1e-3, ms: 1, s: 1e3 }[m[2]];
-  return { ms: Number(m[1]) * scale, captures, source: 'criterion printed estimate of generation/random' };
+  return {
+    trial: hasMemo ? memo : plain,
+    plain,
+    captures,
+    source: hasMemo ? 'criterion medians of generation/random_memo (as a trial runs) and generation/random (every episode simulated)'
+      : 'criterion median of generation/random',
+  };
 }
 
 /**
@@ -176,8 +191,9 @@ async function main() {
     await env.close();
   }
 
-  const native = nativeMedianMs();
-  report.nativeMs = native.ms;
+  const native = nativeMedians();
+  report.nativeMs = native.trial;
+  report.nativePlainMs = native.plain;
   report.nativeCaptures = native.captures;
   report.nativeSource = native.source;
   report.ratio = report.wasmMs / report.nativeMs;
@@ -204,7 +220,7 @@ async function main() {
     `      frames: median ${fmt(d.frameMedianMs, 1)} ms, 95th percentile ${fmt(d.frameP95Ms, 1)} ms; ${tasks(d)}   ${ok(d.tasksOver50 === 0)} target no task > 50 ms`,
     `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; Run.step_generation, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
     `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,
-    `  native, same work: ${fmt(report.nativeMs)} ms (${report.nativeSource}${same})`,
+    `  native, same work: ${fmt(report.nativeMs)} ms${Number.isFinite(report.nativePlainMs) && report.nativePlainMs !== report.nativeMs ? ` (every episode simulated: ${fmt(report.nativePlainMs)} ms)` : ''} — ${report.nativeSource}${same}`,
     `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
     [...m.pageErrors, ...d.pageErrors].length ? `  page errors: ${[...m.pageErrors, ...d.pageErrors].join(' | ')}` : '  page errors: none',
   ];
