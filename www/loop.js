@@ -1,7 +1,7 @@
 // loop.js: the animation loop: evolve within a time budget per frame at the chosen speed, play the arena, refresh status and plot.
 
 /** Milliseconds of evaluation per frame at up to one generation per frame (a frame is ~16.7 ms). */
-export const FRAME_BUDGET_MS = 12;
+export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds (well under a 50 ms long task). */
 export const MAX_BUDGET_MS = 40;
 

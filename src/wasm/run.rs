@@ -26,17 +26,12 @@ enum Source {
 #[derive(Clone, Debug)]
 pub struct Run {
     source: Source,
-    /// Episodes per call of `Experiment::advance`, adapted to the measured speed.
-    chunk: u64,
 }
-
-const FIRST_CHUNK: u64 = 256;
 
 impl Run {
     fn live(exp: Experiment) -> Run {
         Run {
             source: Source::Live(Box::new(exp)),
-            chunk: FIRST_CHUNK,
         }
     }
 
@@ -132,7 +127,6 @@ impl Run {
         RunFile::parse(file_json)
             .map(|f| Run {
                 source: Source::Loaded(Box::new(f)),
-                chunk: FIRST_CHUNK,
             })
             .map_err(|e| js_error(format!("This file cannot be opened: {}.", e.message)))
     }
@@ -195,29 +189,22 @@ impl Run {
     }
 
     /// Evaluates for about `budget_ms` milliseconds, or until `max_generations`
-    /// generations have completed; returns how many completed.
+    /// generations have completed; returns how many completed. Work goes one
+    /// individual at a time (10 episodes, or 100 in a fixed evaluation, well under a
+    /// millisecond), with the clock read after each, so a frame overruns its budget by
+    /// at most one individual however uneven the cost of episodes is (remembered
+    /// episodes cost nothing, a chase costs the most).
     pub fn advance(&mut self, budget_ms: f64, max_generations: u32) -> u32 {
         let Source::Live(exp) = &mut self.source else {
             return 0;
         };
         let t0 = now_ms();
-        let (mut generations, mut episodes) = (0u32, 0u64);
+        let mut generations = 0u32;
         while generations < max_generations && !exp.is_done() {
-            let left = Run::episodes_left_in_generation(exp);
-            let p = exp.advance(self.chunk.min(left).max(1));
-            generations += p.generations;
-            episodes += p.episodes;
-            let elapsed = now_ms() - t0;
-            if t0 == 0.0 || elapsed >= budget_ms {
+            generations += exp.advance(1).generations;
+            if t0 == 0.0 || now_ms() - t0 >= budget_ms {
                 break;
             }
-            // Size the next call to fill what is left of the budget.
-            self.chunk = if elapsed > 0.2 {
-                let rate = episodes as f64 / elapsed;
-                (rate * (budget_ms - elapsed)).clamp(10.0, 1.0e7) as u64
-            } else {
-                (self.chunk * 2).min(1 << 20)
-            };
         }
         generations
     }
