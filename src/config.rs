@@ -296,17 +296,7 @@ impl Config {
     /// any order before one [`Config::validate`]. On error `self` is left unchanged.
     pub fn assign(&mut self, name: &str, value: &str) -> Result<(), ConfigError> {
         let mut tree = serde_json::to_value(&*self).expect("a Config always serialises");
-        let mut node = &mut tree;
-        for part in name.split('.') {
-            node = match node {
-                serde_json::Value::Object(map) => map.get_mut(part),
-                serde_json::Value::Array(items) => {
-                    part.parse::<usize>().ok().and_then(|i| items.get_mut(i))
-                }
-                _ => None,
-            }
-            .ok_or_else(|| ConfigError::new(name, "no such parameter"))?;
-        }
+        let node = Config::field_mut(&mut tree, name)?;
         *node = match node {
             serde_json::Value::Number(n) if n.is_u64() => {
                 let text = value.trim();
@@ -337,6 +327,32 @@ impl Config {
         };
         *self = Config::from_json_value(tree).map_err(|e| ConfigError::new(name, e.message))?;
         Ok(())
+    }
+
+    /// The value of one field by its dotted name, in the JSON form (a number, or a
+    /// string for `fitness`; a group such as `predator_moves` as an object or array).
+    pub fn get(&self, name: &str) -> Result<serde_json::Value, ConfigError> {
+        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        Config::field_mut(&mut tree, name).map(|v| v.take())
+    }
+
+    /// The node of the JSON form that a dotted name designates.
+    fn field_mut<'a>(
+        tree: &'a mut serde_json::Value,
+        name: &str,
+    ) -> Result<&'a mut serde_json::Value, ConfigError> {
+        let mut node = tree;
+        for part in name.split('.') {
+            node = match node {
+                serde_json::Value::Object(map) => map.get_mut(part),
+                serde_json::Value::Array(items) => {
+                    part.parse::<usize>().ok().and_then(|i| items.get_mut(i))
+                }
+                _ => None,
+            }
+            .ok_or_else(|| ConfigError::new(name, "no such parameter"))?;
+        }
+        Ok(node)
     }
 
     fn from_json_value(tree: serde_json::Value) -> Result<Config, ConfigError> {
@@ -442,6 +458,10 @@ mod tests {
         c.assign("obstacle_medium", "100").unwrap();
         c.validate().unwrap();
         assert!(c.assign("obstacle_near", "x").is_err());
+        assert_eq!(c.get("obstacle_medium").unwrap(), serde_json::json!(100.0));
+        assert_eq!(c.get("fitness").unwrap(), serde_json::json!("paper"));
+        assert_eq!(c.get("population").unwrap(), serde_json::json!(256));
+        assert_eq!(c.get("popsize").unwrap_err().message, "no such parameter");
     }
 
     #[test]

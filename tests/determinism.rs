@@ -8,18 +8,8 @@ use predator_cga::experiment::GenerationRecord;
 use predator_cga::fingerprint::hex;
 use predator_cga::{Config, Experiment, FitnessVariant, Trial};
 
-/// Small enough for debug builds: 16 individuals, 5 breeding rounds, 3 starts, 5 fixed
-/// positions (evaluated at generations 0 and 5), 2 trials.
-fn small() -> Config {
-    Config {
-        population: 16,
-        generations: 5,
-        starts_per_generation: 3,
-        fixed_positions: 5,
-        trials: 2,
-        ..Config::default()
-    }
-}
+mod common;
+use common::small;
 
 /// Smaller still, for the test that runs once per configuration field.
 fn tiny() -> Config {

@@ -10,22 +10,11 @@
 //! resumed run diverges.
 
 use predator_cga::experiment::{ExperimentState, TrialState};
-use predator_cga::{Config, Experiment, Trial};
+use predator_cga::{Experiment, Trial};
 use serde_json::Value;
 
-/// 16 individuals, generations 0..=5, 3 starts each, 5 fixed positions (evaluated at
-/// generations 0 and 5), 2 trials. One generation's selection is 48 episodes, the fixed
-/// evaluation 80.
-fn small() -> Config {
-    Config {
-        population: 16,
-        generations: 5,
-        starts_per_generation: 3,
-        fixed_positions: 5,
-        trials: 2,
-        ..Config::default()
-    }
-}
+mod common;
+use common::small;
 
 const SEED: u64 = 5;
 

@@ -173,18 +173,7 @@ impl Params {
         if name == "seed" {
             return Ok(self.seed.to_string());
         }
-        let tree = serde_json::to_value(&self.config).map_err(js_error)?;
-        let mut node = &tree;
-        for part in name.split('.') {
-            node = match node {
-                serde_json::Value::Object(map) => map.get(part),
-                serde_json::Value::Array(items) => {
-                    part.parse::<usize>().ok().and_then(|i| items.get(i))
-                }
-                _ => None,
-            }
-            .ok_or_else(|| js_error(format!("{name}: no such parameter")))?;
-        }
+        let node = &self.config.get(name).map_err(js_error)?;
         if let Some(v) = node.as_f64().filter(|v| *v > 0.0 && *v < 1.0) {
             let n = (1.0 / v).round();
             if n <= 1e9 && 1.0 / n == v {

@@ -5,6 +5,20 @@
 use predator_cga::geometry::Pose;
 use predator_cga::{Config, Model};
 
+/// A run small enough for debug builds: 16 individuals, 5 breeding rounds, 3 starts
+/// (48 selection episodes a generation), 5 fixed positions (evaluated at generations 0
+/// and 5, 80 episodes each), 2 trials.
+pub fn small() -> Config {
+    Config {
+        population: 16,
+        generations: 5,
+        starts_per_generation: 3,
+        fixed_positions: 5,
+        trials: 2,
+        ..Config::default()
+    }
+}
+
 /// The model of the default configuration (the paper's values and this project's
 /// [chosen] ones).
 pub fn model() -> Model {
