@@ -82,6 +82,8 @@ impl Evaluation {
 #[derive(Clone, Debug, Default)]
 pub struct EpisodeMemo {
     entries: Vec<MemoEntry>,
+    /// Where the next episode goes once `entries` is full (the oldest is replaced).
+    next: usize,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -92,13 +94,14 @@ struct MemoEntry {
 }
 
 impl EpisodeMemo {
-    /// Past this many remembered episodes a miss is no longer stored, which bounds the
-    /// cost of a lookup for very large populations.
+    /// At most this many episodes are remembered (the oldest give way), which bounds
+    /// both the memory and the cost of a lookup.
     const CAPACITY: usize = 1024;
 
     /// Forgets every episode (for a new start position).
     pub fn clear(&mut self) {
         self.entries.clear();
+        self.next = 0;
     }
 
     /// The outcome of `controller` from `start`, run or remembered.
@@ -112,12 +115,16 @@ impl EpisodeMemo {
             }
         }
         let (outcome, visited) = run_episode_visits(model, controller, start);
+        let entry = MemoEntry {
+            visited,
+            planes: p,
+            outcome,
+        };
         if self.entries.len() < Self::CAPACITY {
-            self.entries.push(MemoEntry {
-                visited,
-                planes: p,
-                outcome,
-            });
+            self.entries.push(entry);
+        } else {
+            self.entries[self.next] = entry;
+            self.next = (self.next + 1) % Self::CAPACITY;
         }
         outcome
     }
@@ -224,7 +231,11 @@ pub struct Trial {
     wheel: Roulette,
     offspring: Vec<Chromosome>,
     order: Vec<usize>,
+    /// Remembers episodes from this generation's own starts (forgotten every generation).
     evaluator: Evaluator,
+    /// Remembers episodes from the fixed positions, which never change in a trial, so
+    /// what one fixed evaluation ran still serves the next ones.
+    fixed_evaluator: Evaluator,
 }
 
 /// What a call to [`Trial::advance`] got done.
@@ -276,6 +287,7 @@ impl Trial {
             offspring: Vec::with_capacity(n),
             order: Vec::with_capacity(n),
             evaluator: Evaluator::default(),
+            fixed_evaluator: Evaluator::default(),
             state,
             model,
         }
@@ -438,16 +450,17 @@ impl Trial {
         let s = &mut self.state;
         let lo = s.cursor;
         let hi = (lo + count).min(s.config.population);
-        let (starts, out) = match s.phase {
-            Phase::Selection => (&s.starts, &mut s.selection),
-            Phase::Fixed => (&s.fixed_starts, &mut s.fixed),
+        let (starts, out, evaluator) = match s.phase {
+            Phase::Selection => {
+                if lo == 0 {
+                    self.evaluator.forget(s.starts.len());
+                }
+                (&s.starts, &mut s.selection, &mut self.evaluator)
+            }
+            Phase::Fixed => (&s.fixed_starts, &mut s.fixed, &mut self.fixed_evaluator),
             Phase::Done => return 0,
         };
-        if lo == 0 {
-            self.evaluator.forget(starts.len());
-        }
-        self.evaluator
-            .evaluate(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
+        evaluator.evaluate(&self.model, &s.population[lo..hi], starts, &mut out[lo..hi]);
         s.cursor = hi;
         hi - lo
     }
