@@ -81,6 +81,15 @@ impl Evaluation {
 /// the result is exactly what running them would give.
 #[derive(Clone, Debug, Default)]
 pub struct EpisodeMemo {
+    /// Every episode from a start begins in the same state, so the movement an
+    /// individual makes there sorts the remembered episodes into eight buckets, and a
+    /// lookup searches one of them.
+    first_state: Option<usize>,
+    buckets: [MemoBucket; 8],
+}
+
+#[derive(Clone, Debug, Default)]
+struct MemoBucket {
     entries: Vec<MemoEntry>,
     /// Where the next episode goes once `entries` is full (the oldest is replaced).
     next: usize,
@@ -94,21 +103,35 @@ struct MemoEntry {
 }
 
 impl EpisodeMemo {
-    /// At most this many episodes are remembered (the oldest give way), which bounds
-    /// both the memory and the cost of a lookup.
-    const CAPACITY: usize = 1024;
+    /// At most this many episodes are remembered per bucket (the oldest give way),
+    /// which bounds both the memory and the cost of a lookup.
+    const BUCKET_CAPACITY: usize = 128;
 
     /// Forgets every episode (for a new start position).
     pub fn clear(&mut self) {
-        self.entries.clear();
-        self.next = 0;
+        self.first_state = None;
+        for b in &mut self.buckets {
+            b.entries.clear();
+            b.next = 0;
+        }
     }
 
-    /// The outcome of `controller` from `start`, run or remembered.
+    /// The outcome of `controller` (whose [`Chromosome::planes`] are `planes`) from
+    /// `start`, run or remembered. A memo serves one start until it is cleared.
     #[inline]
-    pub fn run(&mut self, model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
-        let p = controller.planes();
-        for e in &self.entries {
+    pub fn run(
+        &mut self,
+        model: &Model,
+        controller: &Chromosome,
+        planes: &[u64; 3],
+        start: &Start,
+    ) -> EpisodeOutcome {
+        let first = *self
+            .first_state
+            .get_or_insert_with(|| model.sense_predator(&start.predator, &start.prey).1.state());
+        let bucket = &mut self.buckets[controller.action(first) as usize];
+        let p = planes;
+        for e in &bucket.entries {
             if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0
             {
                 return e.outcome;
@@ -117,14 +140,14 @@ impl EpisodeMemo {
         let (outcome, visited) = run_episode_visits(model, controller, start);
         let entry = MemoEntry {
             visited,
-            planes: p,
+            planes: *p,
             outcome,
         };
-        if self.entries.len() < Self::CAPACITY {
-            self.entries.push(entry);
+        if bucket.entries.len() < Self::BUCKET_CAPACITY {
+            bucket.entries.push(entry);
         } else {
-            self.entries[self.next] = entry;
-            self.next = (self.next + 1) % Self::CAPACITY;
+            bucket.entries[bucket.next] = entry;
+            bucket.next = (bucket.next + 1) % Self::BUCKET_CAPACITY;
         }
         outcome
     }
@@ -562,6 +585,8 @@ pub struct Evaluator {
     memos: Vec<EpisodeMemo>,
     /// Outcomes, one row per start.
     outcomes: Vec<EpisodeOutcome>,
+    /// Each individual's [`Chromosome::planes`].
+    planes: Vec<[u64; 3]>,
     /// Stay on the calling thread even where the `parallel` feature is on.
     single_threaded: bool,
 }
@@ -601,10 +626,14 @@ impl Evaluator {
         self.outcomes.clear();
         self.outcomes
             .resize(n * starts.len(), EpisodeOutcome::default());
+        self.planes.clear();
+        self.planes
+            .extend(population.iter().map(Chromosome::planes));
+        let planes = &self.planes;
         let run_start =
             |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
-                for (o, c) in row.iter_mut().zip(population) {
-                    *o = memo.run(model, c, start);
+                for ((o, c), p) in row.iter_mut().zip(population).zip(planes) {
+                    *o = memo.run(model, c, p, start);
                 }
             };
         #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
