@@ -11,11 +11,14 @@
 //! [`draw`] works on any plotters backend: the CLI draws into an SVG file, the browser
 //! onto a canvas. It needs no font files: the SVG backend writes `<text>` elements and
 //! the canvas draws text itself, while plotters' built-in estimate lays the labels out.
+//! The legend is a strip of its own below the chart, sized from those estimates with a
+//! margin, so it covers no line at any width.
 
 use crate::experiment::GenerationRecord;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// What Figure 5 shows. Each series is `(generation, value)` in generation order.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -130,25 +133,146 @@ fn to_text<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw Figure 5: {e}")
 }
 
+/// How a legend entry's sample line is drawn.
+#[derive(Clone, Copy, Debug)]
+enum Mark {
+    /// A solid line of this colour and width.
+    Solid(RGBColor, u32),
+    /// A dashed line of this colour and width, with dashes `size` long and `gap` apart.
+    Dashed(RGBColor, u32, u32, u32),
+}
+
+/// One line of the legend: its sample mark and its text.
+struct Entry {
+    mark: Mark,
+    label: String,
+}
+
+/// The legend's entries for `data`, in drawing order; `narrow` picks shorter words.
+fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
+    let pick = |wide: &str, short: &str| (if narrow { short } else { wide }).to_string();
+    let several = data.trials.len() > 1;
+    let mut out = Vec::new();
+    if !data.generation_best.is_empty() {
+        out.push(Entry {
+            mark: Mark::Solid(GENERATION_COLOUR, 1),
+            label: pick("generation best (own starts)", "best (own starts)"),
+        });
+    }
+    if !data.generation_mean.is_empty() {
+        out.push(Entry {
+            mark: Mark::Dashed(GENERATION_COLOUR, 1, 4, 3),
+            label: pick("generation mean (own starts)", "mean (own starts)"),
+        });
+    }
+    if !data.trials.is_empty() {
+        out.push(Entry {
+            mark: Mark::Solid(TRIAL_COLOURS[0], 1),
+            label: (if several { "each trial" } else { "trial" }).to_string(),
+        });
+    }
+    if several {
+        out.push(Entry {
+            mark: Mark::Solid(MEAN_COLOUR, 3),
+            label: format!("mean of {} trials", data.trials.len()),
+        });
+        out.push(Entry {
+            mark: Mark::Dashed(CAPTURE_COLOUR, 3, 6, 4),
+            label: pick("mean capture rate (right axis)", "mean capture %"),
+        });
+    } else if !data.capture_rate.is_empty() {
+        out.push(Entry {
+            mark: Mark::Dashed(CAPTURE_COLOUR, 1, 5, 4),
+            label: pick("capture rate (right axis)", "capture % (right)"),
+        });
+    }
+    out
+}
+
+/// Length of a legend entry's sample line, and the space between it and the text.
+const SAMPLE: i32 = 22;
+const SAMPLE_GAP: i32 = 6;
+/// Space between legend columns, and around the legend inside its box.
+const COLUMN_GAP: i32 = 14;
+const LEGEND_PAD: i32 = 5;
+
+/// The width to reserve for `text` at `size` px: the backend's estimate, but never less than
+/// half an em of `size` a character. The canvas measures the real text; the SVG backend
+/// only guesses (no font files) and writes `font-size` as size / 1.24, at which a viewer's
+/// sans-serif draws about 0.55 em a character, or 0.45 em of `size`: half leaves a margin.
+fn text_width(estimate: u32, size: u32, text: &str) -> i32 {
+    let floor = (0.5 * f64::from(size) * text.chars().count() as f64).ceil() as i32;
+    (estimate as i32).max(floor)
+}
+
+/// A grid of `count` legend entries whose widest is `item` px, in `avail` px across: the
+/// columns, the rows and the box's inner width.
+fn legend_grid(count: usize, item: i32, avail: i32) -> (usize, usize, i32) {
+    if count == 0 {
+        return (0, 0, 0);
+    }
+    let cols = (((avail + COLUMN_GAP) / (item + COLUMN_GAP)).max(1) as usize).min(count);
+    let rows = count.div_ceil(cols);
+    // With the rows fixed, use no more columns than they need (3 + 2 rather than 4 + 1).
+    let cols = count.div_ceil(rows);
+    (
+        cols,
+        rows,
+        cols as i32 * item + (cols as i32 - 1) * COLUMN_GAP,
+    )
+}
+
 /// Draws Figure 5 onto `root` (filling it white first) and presents it.
+///
+/// The legend goes in a strip below the chart, so it never covers a line; below 520 px
+/// across, the fonts are smaller and the legend's words shorter.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     data: &Figure5Data,
 ) -> Result<(), String> {
     root.fill(&WHITE).map_err(to_text)?;
+    let (width, height) = root.dim_in_pixel();
+    let narrow = width < 520;
     let x_max = data.generations.max(1);
     let (y_lo, y_hi) = fitness_range(data);
-    let font = ("sans-serif", 14);
+    let size = if narrow { 12 } else { 14 };
+    let font = ("sans-serif", size);
+    let legend_size: u32 = if narrow { 11 } else { 12 };
+    let legend_font = TextStyle::from(("sans-serif", legend_size).into_font());
 
-    let mut chart = ChartBuilder::on(root)
+    // The legend's grid, centred under the chart.
+    let entries = legend_entries(data, narrow);
+    let mut item = 0;
+    for e in &entries {
+        let (w, _) = root
+            .estimate_text_size(&e.label, &legend_font)
+            .map_err(to_text)?;
+        item = item.max(SAMPLE + SAMPLE_GAP + text_width(w, legend_size, &e.label));
+    }
+    let margin = if narrow { 8 } else { 12 };
+    let avail = width as i32 - 2 * margin - 2 * LEGEND_PAD;
+    let (cols, rows, inner) = legend_grid(entries.len(), item, avail);
+    let line = legend_size as i32 + 5;
+    let strip = if rows == 0 {
+        0
+    } else {
+        rows as i32 * line + 2 * LEGEND_PAD + 6
+    };
+    let (chart_area, legend_area) = root.split_vertically((height as i32 - strip).max(1));
+    // About one fitness label per 30 px of plot, so a short chart does not crowd its axes.
+    let y_labels = ((height as i32 - strip - 90) / 30).clamp(3, 10) as usize;
+
+    let mut chart = ChartBuilder::on(&chart_area)
         .caption(
             "Population mean fitness on the fixed positions",
-            ("sans-serif", 16),
+            ("sans-serif", if narrow { 14 } else { 16 }),
         )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .right_y_label_area_size(60)
+        .margin(margin)
+        .margin_bottom(4)
+        .x_label_area_size(if narrow { 34 } else { 40 })
+        .y_label_area_size(if narrow { 50 } else { 60 })
+        // Room for "100%" and, clear of it, the rotated axis title.
+        .right_y_label_area_size(if narrow { 62 } else { 76 })
         .build_cartesian_2d(0u32..x_max, y_lo..y_hi)
         .map_err(to_text)?
         .set_secondary_coord(0u32..x_max, 0.0f64..100.0);
@@ -157,6 +281,7 @@ pub fn draw<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("GENERATIONS")
         .y_desc("FITNESS")
+        .y_labels(y_labels)
         .y_label_formatter(&|v| format!("{v:.0}"))
         .label_style(font)
         .axis_desc_style(font)
@@ -166,6 +291,7 @@ pub fn draw<DB: DrawingBackend>(
     chart
         .configure_secondary_axes()
         .y_desc("CAPTURE RATE (%)")
+        .y_labels(if narrow { 6 } else { 11 })
         .y_label_formatter(&|v| format!("{v:.0}%"))
         .label_style(font)
         .axis_desc_style(font)
@@ -179,9 +305,7 @@ pub fn draw<DB: DrawingBackend>(
                 data.generation_best.iter().copied(),
                 GENERATION_COLOUR.mix(0.5),
             ))
-            .map_err(to_text)?
-            .label("generation best (own starts)")
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], GENERATION_COLOUR));
+            .map_err(to_text)?;
     }
     if !data.generation_mean.is_empty() {
         chart
@@ -191,16 +315,12 @@ pub fn draw<DB: DrawingBackend>(
                 3,
                 GENERATION_COLOUR.mix(0.5).into(),
             ))
-            .map_err(to_text)?
-            .label("generation mean (own starts)")
-            .legend(|(x, y)| {
-                DashedPathElement::new([(x, y), (x + 20, y)], 4, 3, GENERATION_COLOUR)
-            });
+            .map_err(to_text)?;
     }
 
     let several = data.trials.len() > 1;
-    for (k, rates) in data.capture_rate.iter().enumerate() {
-        let anno = chart
+    for rates in &data.capture_rate {
+        chart
             .draw_secondary_series(DashedLineSeries::new(
                 rates.iter().map(|&(g, r)| (g, 100.0 * r)),
                 5,
@@ -208,11 +328,6 @@ pub fn draw<DB: DrawingBackend>(
                 CAPTURE_COLOUR.mix(if several { 0.35 } else { 0.9 }).into(),
             ))
             .map_err(to_text)?;
-        if k == 0 && !several {
-            anno.label("capture rate (right axis)").legend(|(x, y)| {
-                DashedPathElement::new([(x, y), (x + 20, y)], 5, 4, CAPTURE_COLOUR)
-            });
-        }
     }
     if several {
         let mean_rate = Figure5Data::mean_over_trials(&data.capture_rate);
@@ -223,26 +338,17 @@ pub fn draw<DB: DrawingBackend>(
                 4,
                 CAPTURE_COLOUR.stroke_width(3),
             ))
-            .map_err(to_text)?
-            .label("mean capture rate (right axis)")
-            .legend(|(x, y)| {
-                DashedPathElement::new([(x, y), (x + 20, y)], 6, 4, CAPTURE_COLOUR.stroke_width(3))
-            });
+            .map_err(to_text)?;
     }
 
     for (k, trial) in data.trials.iter().enumerate() {
         let colour = TRIAL_COLOURS[k % TRIAL_COLOURS.len()];
-        let anno = chart
+        chart
             .draw_series(LineSeries::new(
                 trial.iter().copied(),
                 colour.stroke_width(1),
             ))
             .map_err(to_text)?;
-        // One legend entry for all trials keeps the legend small.
-        if k == 0 {
-            anno.label(if several { "each trial" } else { "trial" })
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
-        }
     }
     if several {
         chart
@@ -250,19 +356,45 @@ pub fn draw<DB: DrawingBackend>(
                 Figure5Data::mean_over_trials(&data.trials),
                 MEAN_COLOUR.stroke_width(3),
             ))
-            .map_err(to_text)?
-            .label(format!("mean of {} trials", data.trials.len()))
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MEAN_COLOUR.stroke_width(3)));
+            .map_err(to_text)?;
     }
 
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(("sans-serif", 12))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()
-        .map_err(to_text)?;
+    if rows > 0 {
+        let box_w = inner + 2 * LEGEND_PAD;
+        let x0 = ((width as i32 - box_w) / 2).max(0);
+        let y0 = 3;
+        legend_area
+            .draw(&Rectangle::new(
+                [
+                    (x0, y0),
+                    (x0 + box_w, y0 + rows as i32 * line + 2 * LEGEND_PAD),
+                ],
+                BLACK.mix(0.3),
+            ))
+            .map_err(to_text)?;
+        let text_style = legend_font
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Center));
+        for (i, e) in entries.iter().enumerate() {
+            let (row, col) = ((i / cols) as i32, (i % cols) as i32);
+            let x = x0 + LEGEND_PAD + col * (item + COLUMN_GAP);
+            let y = y0 + LEGEND_PAD + row * line + line / 2;
+            let sample = [(x, y), (x + SAMPLE, y)];
+            match e.mark {
+                Mark::Solid(c, w) => legend_area.draw(&PathElement::new(sample, c.stroke_width(w))),
+                Mark::Dashed(c, w, size, gap) => legend_area.draw(&DashedPathElement::new(
+                    sample,
+                    size,
+                    gap,
+                    c.stroke_width(w),
+                )),
+            }
+            .map_err(to_text)?;
+            legend_area
+                .draw_text(&e.label, &text_style, (x + SAMPLE + SAMPLE_GAP, y))
+                .map_err(to_text)?;
+        }
+    }
     root.present().map_err(to_text)
 }
 
@@ -296,12 +428,91 @@ mod tests {
     }
 
     fn svg(data: &Figure5Data) -> String {
+        svg_sized(data, (800, 500))
+    }
+
+    fn svg_sized(data: &Figure5Data, size: (u32, u32)) -> String {
         let mut out = String::new();
         {
-            let root = SVGBackend::with_string(&mut out, (800, 500)).into_drawing_area();
+            let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
             draw(&root, data).unwrap();
         }
         out
+    }
+
+    /// The value of attribute `name` in the SVG element `tag`.
+    fn attr(tag: &str, name: &str) -> f64 {
+        let key = format!(" {name}=\"");
+        let from = tag
+            .find(&key)
+            .unwrap_or_else(|| panic!("no {name} in {tag}"))
+            + key.len();
+        let len = tag[from..].find('"').unwrap();
+        tag[from..from + len].parse().unwrap()
+    }
+
+    /// The SVG's text elements: (opening tag, text).
+    fn texts(out: &str) -> Vec<(&str, &str)> {
+        out.split("<text")
+            .skip(1)
+            .map(|t| {
+                let (tag, rest) = t.split_once('>').unwrap();
+                (tag, rest.split("</text>").next().unwrap().trim())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn legend_sits_below_the_chart_and_its_box_holds_its_words() {
+        let mut data = sample();
+        data.generation_mean = data.generation_best.clone();
+        for (size, words) in [
+            ((800, 500), "generation mean (own starts)"),
+            ((330, 340), "mean (own starts)"),
+        ] {
+            let out = svg_sized(&data, size);
+            let rect = out.split("<rect").last().unwrap();
+            let (x, y, w) = (attr(rect, "x"), attr(rect, "y"), attr(rect, "width"));
+            let h = attr(rect, "height");
+            assert!(
+                y + h <= f64::from(size.1),
+                "the legend fits the picture at {size:?}"
+            );
+            let all = texts(&out);
+            let (axis, _) = all.iter().find(|t| t.1 == "GENERATIONS").unwrap();
+            assert!(
+                y > attr(axis, "y"),
+                "the legend is below the x axis title at {size:?}"
+            );
+            let legend: Vec<_> = all.iter().filter(|t| attr(t.0, "y") > y).collect();
+            assert_eq!(legend.len(), 5, "five entries at {size:?}");
+            assert!(legend.iter().any(|t| t.1 == words), "{words:?} at {size:?}");
+            for (tag, text) in legend {
+                // A generous 0.6 em a character of the size the SVG asks for.
+                let right = attr(tag, "x") + 0.6 * attr(tag, "font-size") * text.len() as f64;
+                assert!(
+                    attr(tag, "x") > x && right < x + w,
+                    "{text:?} inside the legend box at {size:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn legend_grid_fits_its_width() {
+        assert_eq!(legend_grid(0, 100, 300), (0, 0, 0));
+        assert_eq!(legend_grid(4, 100, 300), (2, 2, 214));
+        assert_eq!(legend_grid(5, 100, 300), (2, 3, 214));
+        assert_eq!(legend_grid(5, 100, 1000), (5, 1, 556));
+        // Too wide for even one column: one column all the same.
+        assert_eq!(legend_grid(3, 400, 300), (1, 3, 400));
+        for count in 1..8 {
+            for avail in [150, 300, 700] {
+                let (cols, rows, inner) = legend_grid(count, 120, avail);
+                assert!(cols * rows >= count && cols * (rows - 1) < count);
+                assert!(inner <= avail.max(120));
+            }
+        }
     }
 
     #[test]

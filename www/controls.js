@@ -104,7 +104,7 @@ export function createControls(app) {
       if (!els.start.disabled) app.setRunning(!app.running);
     } else if (key === 'n') {
       e.preventDefault();
-      if (!els.step.disabled) app.requestStep();
+      if (!els.step.disabled) app.requestStep(e.repeat);
     } else if (key === 'r' && !e.repeat) {
       e.preventDefault();
       if (!els.reset.disabled) app.requestReset();

@@ -2,8 +2,11 @@
 
 /** Milliseconds of evaluation per frame at up to one generation per frame (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
-/** The most a frame may spend evaluating at higher speeds (well under a 50 ms long task). */
-export const MAX_BUDGET_MS = 40;
+/**
+ * The most a frame may spend evaluating at higher speeds: with the arena, the status line and now and
+ * then the plot drawn in the same frame it stays well under a 50 ms long task.
+ */
+export const MAX_BUDGET_MS = 28;
 
 /** Starts the loop for `app`: `app.onGenerations(n, now)` and `app.tickUi(now)` are called every frame. */
 export function startLoop(app) {
@@ -11,10 +14,11 @@ export function startLoop(app) {
   let credit = 0;
 
   /** Runs this frame's share of evolution; returns the generations completed. */
-  function evolve() {
+  function evolve(now) {
     const run = app.run;
-    if (!(app.running || app.stepPending) || run.is_done()) return 0;
+    if (!(app.running || app.stepsPending > 0) || run.is_done()) return 0;
     let budget = FRAME_BUDGET_MS;
+    // Queued steps still go one generation per frame at most, so each shows.
     let max = 1;
     if (app.running) {
       const speed = app.speed;
@@ -30,6 +34,8 @@ export function startLoop(app) {
         if (max < 1) return 0;
       }
     }
+    // The plot is redrawn a few times a second, in the same frame: leave it room so the frame stays short.
+    if (budget > FRAME_BUDGET_MS && app.plotDue(now)) budget = Math.max(FRAME_BUDGET_MS, budget - app.plotCostMs);
     const n = run.advance(budget, max);
     credit = Math.max(0, credit - n);
     return n;
@@ -40,7 +46,7 @@ export function startLoop(app) {
     last = now;
     let n = 0;
     try {
-      n = evolve();
+      n = evolve(now);
     } catch (e) {
       app.setRunning(false);
       app.notify(`The evolution stopped: ${e.message ?? e}`);

@@ -20,6 +20,8 @@ const STATUS_MS = 100;
 const PLOT_MS = 300;
 const LISTS_MS = 1000;
 const ANNOUNCE_MS = 15000;
+/** Presses of Step queue at most this many generations. */
+const MAX_QUEUED_STEPS = 10;
 
 await init();
 
@@ -34,7 +36,8 @@ const app = {
   run: null,
   runId: 0,
   running: false,
-  stepPending: false,
+  /** Generations still to complete for presses of Step (each press while one is pending queues one more). */
+  stepsPending: 0,
   speed: 1,
   storageWarned: false,
 };
@@ -45,7 +48,11 @@ let lastStatus = 0;
 let lastPlot = 0;
 let lastLists = 0;
 let lastAnnounce = 0;
-let rateWindow = { start: performance.now(), generations: 0, rate: 0 };
+/** Generations per second, measured over windows of at least a second (`rate` is undefined until the first). */
+let rateWindow = { start: performance.now(), generations: 0, rate: undefined };
+/** The shape of a run's generations, for the status line: [starts per generation, fixed positions]. */
+const shapeOf = (params) => [Number(params.get('starts_per_generation')), Number(params.get('fixed_positions'))];
+let runShape = shapeOf(app.params);
 
 /** Shows a message that stays until dismissed (errors from links, files, storage). */
 app.notify = (text) => {
@@ -64,19 +71,25 @@ app.setRunning = (on) => {
   const next = Boolean(on) && !app.run.is_done();
   if (next === app.running) { app.controls.update(); return; }
   app.running = next;
-  if (next) app.stepPending = false;
-  rateWindow = { start: performance.now(), generations: 0, rate: 0 };
+  if (next) app.stepsPending = 0;
+  rateWindow = { start: performance.now(), generations: 0, rate: undefined };
   app.controls.update();
   updateStatus(true);
   app.announce(next ? 'Evolution running.' : `Paused. ${summary()}`);
   if (!next) app.sharing.save();
 };
 
-/** Completes one more generation (paced over frames), pausing a running evolution first. */
-app.requestStep = () => {
+/**
+ * Completes one more generation (paced over frames), pausing a running evolution first (it completes
+ * the generation under way). A press while a step is still pending queues one more, unless `repeat`
+ * (a held key keeps stepping without piling up steps).
+ */
+app.requestStep = (repeat = false) => {
   if (app.run.is_done()) return;
   if (app.running) app.setRunning(false);
-  app.stepPending = true;
+  if (repeat && app.stepsPending > 0) return;
+  app.stepsPending = Math.min(app.stepsPending + 1, MAX_QUEUED_STEPS);
+  updateStatus(true);
 };
 
 /** Resolves true when nothing would be lost or the person agrees to discard the run. */
@@ -112,11 +125,12 @@ app.newRun = (message) => {
 /** Replaces the run (new, resumed or opened) and refreshes everything that shows it. */
 app.setRun = (run, message) => {
   app.running = false;
-  app.stepPending = false;
+  app.stepsPending = 0;
   app.run?.free();
   app.run = run;
   app.runId += 1;
   const params = run.params();
+  runShape = shapeOf(params);
   if (!params.equals(app.params)) {
     app.params.free();
     app.params = params;
@@ -147,10 +161,14 @@ app.paramsChanged = () => {
   }
 };
 
+/** What drawing the plot costs (ms, a running average), so the loop can leave room for it in a frame. */
+app.plotCostMs = 8;
+
 /** Draws Figure 5 now. */
 app.drawPlot = () => {
   const width = els.plot.clientWidth || 600;
   const height = els.plot.clientHeight || 360;
+  const t0 = performance.now();
   try {
     wasm.draw_figure5(els.plot, app.run, width, height, window.devicePixelRatio || 1);
   } catch (e) {
@@ -158,7 +176,11 @@ app.drawPlot = () => {
   }
   dirtyPlot = false;
   lastPlot = performance.now();
+  app.plotCostMs = Math.min(25, 0.7 * app.plotCostMs + 0.3 * (lastPlot - t0));
 };
+
+/** Whether this frame (at `now`) will probably redraw the plot: it is due and the run is moving or it changed. */
+app.plotDue = (now) => (dirtyPlot || app.running || app.stepsPending > 0) && now - lastPlot >= PLOT_MS;
 new ResizeObserver(() => { dirtyPlot = true; }).observe(els.plot);
 
 /** Number formatting for the status line. */
@@ -173,28 +195,46 @@ function summary() {
   return `Trial ${r.latest_trial() + 1} of ${r.trials()}, generation ${g} of ${r.generations()}: best fitness ${fmt(r.latest_best(), 0)}, mean ${fmt(r.latest_mean(), 0)}, capture rate ${pct(r.latest_capture_rate())}.`;
 }
 
+/**
+ * What is being evaluated now, for the status line ('' when nothing is). A generation is recorded
+ * (and counted as the latest) once its own starts are done; on every fixed_interval-th generation the
+ * whole population then also runs from the fixed start positions, which is the larger part of the work.
+ * The word "evaluating" is what the end-to-end tests wait on.
+ */
+function working(latest) {
+  const r = app.run;
+  const progress = r.progress();
+  if (!(app.running || app.stepsPending > 0) || !(progress > 0 && progress < 1)) return '';
+  const current = r.current_generation();
+  if (current === latest) {
+    // The own-start part is done: the rest of the generation is the fixed-position evaluation.
+    const [starts, fixed] = runShape;
+    const own = starts + fixed > 0 ? starts / (starts + fixed) : 0;
+    const share = own < 1 ? Math.max(0, (progress - own) / (1 - own)) : progress;
+    return ` (evaluating it on the ${fixed} fixed start positions: ${Math.floor(share * 100)}%)`;
+  }
+  return ` (evaluating generation ${current}: ${Math.floor(progress * 100)}%)`;
+}
+
 /** Refreshes the status line (throttled unless `force`). */
 function updateStatus(force = false) {
   const now = performance.now();
   if (!force && now - lastStatus < STATUS_MS) return;
   lastStatus = now;
   const r = app.run;
-  let state = app.running ? 'Running' : app.stepPending ? 'Stepping' : 'Paused';
+  const queued = app.stepsPending > 1 ? ` (${app.stepsPending - 1} more queued)` : '';
+  let state = app.running ? 'Running' : app.stepsPending > 0 ? `Stepping${queued}` : 'Paused';
   if (r.is_loaded()) state = 'Opened from a file';
   else if (r.is_done()) state = 'Finished';
   els.state.textContent = state;
   const g = r.latest_generation();
   els.trial.textContent = `Trial ${g === undefined ? r.trial_number() : r.latest_trial() + 1} of ${r.trials()}`;
-  const progress = r.progress();
-  const working = (app.running || app.stepPending) && progress > 0 && progress < 1 ? ` (evaluating ${r.current_generation()}: ${Math.floor(progress * 100)}%)` : '';
-  els.generation.textContent = g === undefined
-    ? `Generation 0 of ${r.generations()} not yet evaluated${working}`
-    : `Generation ${g} of ${r.generations()}${working}`;
+  els.generation.textContent = `${g === undefined ? `Generation 0 of ${r.generations()} not yet evaluated` : `Generation ${g} of ${r.generations()}`}${working(g)}`;
   els.best.textContent = fmt(r.latest_best());
   els.mean.textContent = fmt(r.latest_mean());
   const rate = r.latest_capture_rate();
   els.capture.textContent = rate === undefined ? '–' : `${pct(rate)} (best ${pct(r.latest_best_capture_rate())})`;
-  els.speed.textContent = app.running ? rateWindow.rate.toFixed(1) : '0';
+  els.speed.textContent = !app.running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1);
   els.fingerprint.textContent = r.fingerprint();
 }
 
@@ -203,16 +243,19 @@ app.onGenerations = (n, now) => {
   if (n > 0) {
     dirtyPlot = true;
     rateWindow.generations += n;
-    if (app.stepPending) { app.stepPending = false; app.announce(summary()); }
+    if (app.stepsPending > 0) {
+      app.stepsPending = Math.max(0, app.stepsPending - n);
+      if (app.stepsPending === 0) app.announce(summary());
+    }
     app.sharing.generationsDone(n);
   }
   const elapsed = now - rateWindow.start;
   if (elapsed >= 1000) {
     rateWindow = { start: now, generations: 0, rate: (1000 * rateWindow.generations) / elapsed };
   }
-  if ((app.running || app.stepPending) && app.run.is_done()) {
+  if ((app.running || app.stepsPending > 0) && app.run.is_done()) {
     app.running = false;
-    app.stepPending = false;
+    app.stepsPending = 0;
     app.controls.update();
     app.sharing.save();
     app.announce(`The run is finished. ${summary()}`);

@@ -1,4 +1,5 @@
-// policy.js: the 8×8 policy table: obstacle situations (rows) × target situations (columns), each cell a button with its movement.
+// policy.js: the 8×8 policy table: obstacle situations (rows) × target situations (columns), each cell a button with its movement
+// (or blank and disabled while there is no predator to show).
 
 /** Arrow glyphs and short words for the predator's movements, by code (Table 1). */
 export const GLYPHS = ['↑', '↓', '↗', '↖', '↻', '↺', '↘', '↙'];
@@ -18,7 +19,10 @@ export function createPolicyTable(table, situations, actions, onEdit) {
   for (const name of situations) {
     const th = document.createElement('th');
     th.scope = 'col';
-    th.textContent = breakable(name);
+    // In a span so narrow screens can turn it upright (see style.css).
+    const text = document.createElement('span');
+    text.textContent = breakable(name);
+    th.append(text);
     head.append(th);
   }
   const body = table.createTBody();
@@ -27,7 +31,7 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     const row = body.insertRow();
     const th = document.createElement('th');
     th.scope = 'row';
-    th.textContent = situations[o];
+    th.textContent = breakable(situations[o]);
     row.append(th);
     for (let t = 0; t < 8; t++) {
       const button = document.createElement('button');
@@ -44,19 +48,35 @@ export function createPolicyTable(table, situations, actions, onEdit) {
       word.setAttribute('aria-hidden', 'true');
       button.append(glyph, word);
       row.insertCell().append(button);
-      cells.push({ button, glyph, word, code: -1, visits: -1 });
+      cells.push({ button, glyph, word, code: -2, visits: -1 }); // -2: not drawn yet (-1 is blank)
     }
   }
+  // A key to the arrows, for narrow screens where the cells show the arrow only (the cells' names say it in full).
+  const key = document.createElement('p');
+  key.className = 'glyph-key';
+  key.setAttribute('aria-hidden', 'true');
+  key.append(...GLYPHS.map((g, code) => {
+    const item = document.createElement('span');
+    item.className = `key-item ${KIND[code]}`;
+    const glyph = document.createElement('b');
+    glyph.textContent = g;
+    item.append(glyph, ` ${actions[code]}`);
+    return item;
+  }));
+  (table.closest('.table-scroll') ?? table).after(key);
+
   let current = -1;
-  let blocks = new Uint8Array(64);
+  /** The shown chromosome's 64 codes, or null while there is no predator. */
+  let blocks = null;
   let visits = new Uint32Array(64);
   let edited = new Uint8Array(64);
 
   /** The accessible name of cell `s`. */
   function label(s) {
-    const name = `Obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s}): ${actions[blocks[s]]}`;
+    const where = `Obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s})`;
+    if (!blocks) return `${where}: no predator yet`;
     const seen = visits[s] === 1 ? 'visited once' : `visited ${visits[s]} times`;
-    return `${name}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
+    return `${where}: ${actions[blocks[s]]}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
   }
 
   /** Redraws every cell whose movement, visits or marks changed. */
@@ -65,12 +85,15 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     for (const v of visits) max = Math.max(max, v);
     const scale = max > 0 ? Math.log1p(max) : 1;
     cells.forEach((c, s) => {
-      const code = blocks[s];
+      const code = blocks ? blocks[s] : -1;
       if (c.code !== code) {
-        c.glyph.textContent = GLYPHS[code];
-        c.word.textContent = SHORT[code];
+        c.glyph.textContent = code < 0 ? '' : GLYPHS[code];
+        c.word.textContent = code < 0 ? '' : SHORT[code];
         c.button.classList.remove('fwd', 'back', 'rot');
-        c.button.classList.add(KIND[code]);
+        if (code >= 0) c.button.classList.add(KIND[code]);
+        // Cells are too narrow for the short word on a phone: the full name shows on hover.
+        if (code < 0) c.button.removeAttribute('title'); else c.button.title = actions[code];
+        c.button.disabled = code < 0;
         c.code = code;
       }
       const alpha = visits[s] > 0 ? 0.12 + 0.5 * (Math.log1p(visits[s]) / scale) : 0;
@@ -111,9 +134,13 @@ export function createPolicyTable(table, situations, actions, onEdit) {
   });
 
   return {
-    /** Shows a chromosome's 64 codes (Uint8Array) with visit counts (Uint32Array) and hand-edit marks. */
+    /**
+     * Shows a chromosome's 64 codes (Uint8Array) with visit counts (Uint32Array) and hand-edit marks;
+     * `null` codes show blank, disabled cells (there is no predator yet).
+     */
     show(newBlocks, newVisits, newEdited) {
-      blocks = newBlocks;
+      blocks = newBlocks ?? null;
+      if (!blocks) current = -1;
       visits = newVisits ?? new Uint32Array(64);
       edited = newEdited ?? new Uint8Array(64);
       render();

@@ -24,7 +24,7 @@ export function createReplay(app) {
   const v = {
     mode: 'follow', replay: null, still: false, frame: 0, playing: true, holdUntil: 0, clock: 0,
     world: null, worldKey: '', trial: 0, generation: -1, start: { fixed: 1 }, followStart: 0,
-    policy: null, edited: new Uint8Array(64), baseText: '', origin: '', needsDraw: true,
+    policy: null, edited: new Uint8Array(64), baseText: '', origin: '', needsDraw: true, followWhere: '',
     visitsKey: '', lastFrameShown: -1,
   };
   app.view = v;
@@ -84,7 +84,7 @@ export function createReplay(app) {
 
   /** Shows the current policy in the table with the chosen visit counts. */
   function showPolicy() {
-    if (!v.policy) { app.policyTable.show(new Uint8Array(64), new Uint32Array(64)); return; }
+    if (!v.policy) { app.policyTable.show(null); return; }
     app.policyTable.show(v.policy.blocks(), visits(), v.edited);
     app.policyTable.light(v.still ? -1 : v.replay.state_at(v.frame));
   }
@@ -127,9 +127,26 @@ export function createReplay(app) {
     const where = start.fixed ? `fixed start ${start.fixed} of ${n}` : 'a random start';
     setReplay(replay, {
       trial, generation, start, policy, edited: false, playing: true,
-      label: `Following the evolution: trial ${trial + 1}, generation ${generation}'s best predator, from ${where}.`,
+      label: followLabel(trial, generation, where),
       origin: `Best predator of generation ${generation} (trial ${trial + 1}).`,
     });
+    v.followWhere = where;
+  }
+
+  /**
+   * The caption in follow mode: the episode shown plays to its end before the next one starts,
+   * so once the evolution has moved on it says which generation is replayed and which comes next.
+   */
+  function followLabel(trial, generation, where) {
+    const run = app.run;
+    const latestTrial = run.latest_trial();
+    const latest = run.latest_generation();
+    const shown = `trial ${trial + 1}, generation ${generation}'s best predator, from ${where}`;
+    if (latest === undefined || (latestTrial === trial && latest === generation)) {
+      return `Following the evolution: ${shown}.`;
+    }
+    const next = latestTrial === trial ? `generation ${latest}` : `trial ${latestTrial + 1}, generation ${latest}`;
+    return `Following the evolution: replaying ${shown} to its end; next: ${next}.`;
   }
 
   /** Replays the generation, trial and start chosen in the selects. */
@@ -246,8 +263,8 @@ export function createReplay(app) {
     const gens = [...run.replay_generations(trial)];
     const paper = new Set([1, 50, 130, 270]);
     const options = gens.length
-      ? gens.map((g) => [String(g), paper.has(g) ? `${g} (in the paper)` : String(g)])
-      : [['', 'none evaluated yet']];
+      ? gens.map((g) => [String(g), paper.has(g) ? `${g} (paper)` : String(g)])
+      : [['', 'none yet']];
     fill(els.generation, options, v.generation >= 0 ? String(v.generation) : options[0][0]);
     const starts = Array.from({ length: fixed }, (_, i) => [String(i + 1), `fixed ${i + 1}`]);
     starts.push(['random', 'random']);
@@ -320,6 +337,10 @@ export function createReplay(app) {
       } else if (!v.still && atEnd() && v.playing) {
         if (!v.holdUntil) v.holdUntil = now + HOLD_MS;
         else if (now >= v.holdUntil) followNext();
+      }
+      if (!v.still && v.followWhere) {
+        const label = followLabel(v.trial, v.generation, v.followWhere);
+        if (els.caption.textContent !== label) els.caption.textContent = label;
       }
     }
     if (v.replay && v.playing && !atEnd()) {
