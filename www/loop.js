@@ -6,7 +6,7 @@ export const FRAME_BUDGET_MS = 13;
  * The most a frame may spend evaluating at higher speeds: with the arena, the status line and now and
  * then the plot drawn in the same frame it stays well under a 50 ms long task.
  */
-export const MAX_BUDGET_MS = 28;
+export const MAX_BUDGET_MS = 26;
 
 /** Starts the loop for `app`: `app.onGenerations(n, now)` and `app.tickUi(now)` are called every frame. */
 export function startLoop(app) {

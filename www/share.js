@@ -177,6 +177,8 @@ export function createSharing(app) {
   let blocked = false;
 
   /** Saves the run in progress now (nothing for a file, an empty run, or while a resume question is open). */
+  let savePending = false;
+
   function save() {
     if (blocked) return;
     const run = app.run;
@@ -229,10 +231,12 @@ export function createSharing(app) {
 
   return {
     openLink, offerResume, save, say,
-    /** Called after generations complete: saves every few generations or seconds. */
+    /** Called after generations complete: saves every few generations or seconds, in a task of its own (not inside the frame that evolved). */
     generationsDone(n) {
       generationsSinceSave += n;
-      if (generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS) save();
+      if (savePending || !(generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS)) return;
+      savePending = true;
+      setTimeout(() => { savePending = false; save(); }, 0);
     },
     /** Forgets the saved run (after Reset). */
     clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
