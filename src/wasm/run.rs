@@ -1,10 +1,10 @@
 //! A run as the page sees it: the paper's experiment evolving live, advanced within a
 //! time budget per animation frame, or a run opened from an exported file.
 //!
-//! [`Run::advance`] splits evaluation into calls of [`Experiment::advance`] sized from
-//! the measured speed, so the generations that also run the fixed evaluation (ten
-//! times the work at the paper's settings) spread over several frames and no task
-//! blocks the page. The split does not change a single bit of the results.
+//! [`Run::advance`] evaluates one individual at a time until the frame's budget is
+//! spent, so the generations that also run the fixed evaluation (ten times the work at
+//! the paper's settings) spread over several frames and no task blocks the page. The
+//! split does not change a single bit of the results.
 
 use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
