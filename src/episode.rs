@@ -217,9 +217,11 @@ impl Simulation {
 
     /// Runs one step and says what happened (for replays and traces).
     pub fn step(&mut self, model: &Model, controller: &Chromosome) -> StepRecord {
-        let (predator_readings, percept) = model.sense_predator(&self.predator, &self.prey);
+        let rel = self.prey.position - self.predator.position;
+        let (predator_readings, percept) =
+            model.sense_predator_at(&self.predator, rel, self.distance);
         let (prey_readings, _) = model.sense_prey(&self.prey, &self.predator);
-        let (predator_action, prey_action) = self.advance(model, controller);
+        let (predator_action, prey_action) = self.act(model, controller, percept.state(), rel);
         StepRecord {
             t: self.t,
             predator_readings,
@@ -239,19 +241,18 @@ impl Simulation {
     /// Returns the predator's and the prey's movement codes.
     #[inline]
     pub fn advance(&mut self, model: &Model, controller: &Chromosome) -> (u8, u8) {
-        let rel = self.prey.position - self.predator.position;
-        let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
-        self.act(model, controller, percept.state(), rel)
+        let (_, predator_action, prey_action) = self.advance_state(model, controller);
+        (predator_action, prey_action)
     }
 
-    /// Runs one step and returns the predator's state in it.
+    /// [`Simulation::advance`], also returning the predator's state in the step.
     #[inline]
-    fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> usize {
+    fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8) {
         let rel = self.prey.position - self.predator.position;
         let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
         let state = percept.state();
-        self.act(model, controller, state, rel);
-        state
+        let (predator_action, prey_action) = self.act(model, controller, state, rel);
+        (state, predator_action, prey_action)
     }
 
     /// The rest of a step once the predator knows its state.
@@ -310,7 +311,7 @@ pub fn run_episode_visits(
     let mut visited = 0u64;
     while !sim.finished(model) {
         let (predator, prey) = (sim.predator, sim.prey);
-        visited |= 1 << sim.advance_state(model, controller);
+        visited |= 1 << sim.advance_state(model, controller).0;
         // A step is a function of the two poses alone. When neither robot could move
         // (a predator pushing into a wall, a prey at rest), every later step repeats
         // this one: the distance stays, so neither variant's maximum can change and no
@@ -330,4 +331,34 @@ pub fn trace_episode(model: &Model, controller: &Chromosome, start: &Start) -> V
         out.push(sim.step(model, controller));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ga::random_chromosome;
+    use crate::random::trial_rng;
+
+    /// The traced step (replays, `cga replay`) and the fast step (evaluation, with its
+    /// calm-prey and frozen-episode shortcuts) are the same episode.
+    #[test]
+    fn traces_and_fast_runs_agree() {
+        let model = Model::new(&Config::default());
+        let mut rng = trial_rng(11);
+        for _ in 0..300 {
+            let c = random_chromosome(&mut rng);
+            let start = model.draw_start(&mut rng);
+            let fast = run_episode(&model, &c, &start);
+            let trace = trace_episode(&model, &c, &start);
+            let last = trace.last().expect("at least one step");
+            assert_eq!(fast.score.to_bits(), last.score.to_bits());
+            assert_eq!(fast.captured_at, last.captured.then_some(last.t));
+            let mut sim = Simulation::new(&model, &start);
+            for r in &trace {
+                let (a, b) = sim.advance(&model, &c);
+                assert_eq!((a, b), (r.predator_action, r.prey_action));
+                assert_eq!((sim.predator, sim.prey), (r.predator, r.prey));
+            }
+        }
+    }
 }
