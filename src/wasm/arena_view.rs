@@ -104,6 +104,29 @@ impl ArenaView {
         self.ctx.set_line_dash(which).map_err(canvas_error)
     }
 
+    /// A straight stroke from the robot's centre along `dir` (a unit vector, robot
+    /// frame) to `length`.
+    fn ray(
+        &self,
+        dash: &JsValue,
+        width: f64,
+        alpha: f64,
+        style: &str,
+        dir: (f64, f64),
+        length: f64,
+    ) -> Result<(), JsError> {
+        let ctx = &self.ctx;
+        self.set_dash(dash)?;
+        ctx.set_line_width(width);
+        ctx.set_global_alpha(alpha);
+        ctx.set_stroke_style_str(style);
+        ctx.begin_path();
+        ctx.move_to(0.0, 0.0);
+        ctx.line_to(dir.0 * length, dir.1 * length);
+        ctx.stroke();
+        Ok(())
+    }
+
     fn floor(&self) -> Result<(), JsError> {
         let ctx = &self.ctx;
         ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
@@ -232,24 +255,10 @@ impl ArenaView {
                 ctx.stroke();
             } else {
                 // A ray: drawn to its range, strong up to the wall it touches.
-                let (dx, dy) = (axis.cos(), axis.sin());
-                self.set_dash(&self.dashed)?;
-                ctx.set_line_width(0.9 * u);
-                ctx.set_global_alpha(0.45);
-                ctx.set_stroke_style_str(idle);
-                ctx.begin_path();
-                ctx.move_to(0.0, 0.0);
-                ctx.line_to(dx * s.range, dy * s.range);
-                ctx.stroke();
+                let dir = (axis.cos(), axis.sin());
+                self.ray(&self.dashed, 0.9 * u, 0.45, idle, dir, s.range)?;
                 if sees_wall {
-                    self.set_dash(&self.solid)?;
-                    ctx.set_line_width(2.2 * u);
-                    ctx.set_global_alpha(0.95);
-                    ctx.set_stroke_style_str(hot);
-                    ctx.begin_path();
-                    ctx.move_to(0.0, 0.0);
-                    ctx.line_to(dx * r.wall, dy * r.wall);
-                    ctx.stroke();
+                    self.ray(&self.solid, 2.2 * u, 0.95, hot, dir, r.wall)?;
                 }
             }
             if sees_wall && s.walls {
