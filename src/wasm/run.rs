@@ -89,18 +89,6 @@ impl Run {
             ))
         })
     }
-
-    /// Episodes left in the generation being evaluated (as `Trial::generation_progress`
-    /// counts them), so a paced call can stop exactly at its end.
-    fn episodes_left_in_generation(exp: &Experiment) -> u64 {
-        let Some(t) = exp.current() else { return 0 };
-        let c = t.config();
-        let g = t.generation();
-        let fixed_due = c.fixed_positions > 0 && (g % c.fixed_interval == 0 || g == c.generations);
-        let per = c.starts_per_generation + if fixed_due { c.fixed_positions } else { 0 };
-        let total = (c.population * per) as f64;
-        ((1.0 - t.generation_progress()) * total).round().max(1.0) as u64
-    }
 }
 
 #[wasm_bindgen]
@@ -215,13 +203,7 @@ impl Run {
         let Source::Live(exp) = &mut self.source else {
             return 0;
         };
-        // Budgeted to the generation's remaining episodes, so it stops at its end.
-        let mut done = 0;
-        while done == 0 && !exp.is_done() {
-            let left = Run::episodes_left_in_generation(exp);
-            done += exp.advance(left).generations;
-        }
-        done
+        exp.step_generation().generations
     }
 
     /// Trials in the configuration.
