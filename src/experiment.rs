@@ -12,7 +12,7 @@
 use crate::chromosome::Chromosome;
 use crate::config::{Config, ConfigError};
 use crate::episode::{run_episode, run_episode_visits, EpisodeOutcome, Model, Start};
-use crate::fingerprint::Fingerprint;
+use crate::fingerprint::{hex, Fingerprint};
 use crate::ga::{breed, random_chromosome, Roulette};
 use crate::random::{trial_rng, TrialRng};
 use serde::{Deserialize, Serialize};
@@ -677,6 +677,22 @@ pub struct Experiment {
     current: Option<Trial>,
 }
 
+/// A run's fingerprint from its configuration, base seed and its trials' fingerprints
+/// (16 hex digits each, in trial order): what [`Experiment::fingerprint`] gives, and
+/// what a saved run file is checked against.
+pub fn run_fingerprint<'a>(
+    config: &Config,
+    seed: u64,
+    trial_fingerprints: impl IntoIterator<Item = &'a str>,
+) -> u64 {
+    let mut h = Fingerprint::default();
+    h.str(&config.to_json()).u64(seed);
+    for t in trial_fingerprints {
+        h.str(t);
+    }
+    h.finish()
+}
+
 /// The saveable state of an [`Experiment`].
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ExperimentState {
@@ -761,7 +777,7 @@ impl Experiment {
         self.finished.push(TrialRecord {
             trial: k,
             seed: trial.seed(),
-            fingerprint: crate::fingerprint::hex(trial.fingerprint()),
+            fingerprint: hex(trial.fingerprint()),
             history: trial.state.history,
         });
         if k + 1 < self.config.trials {
@@ -773,15 +789,15 @@ impl Experiment {
     /// The run's fingerprint: configuration, seed and every trial's fingerprint (the
     /// trial in progress counts with its state so far).
     pub fn fingerprint(&self) -> u64 {
-        let mut h = Fingerprint::default();
-        h.str(&self.config.to_json()).u64(self.seed);
-        for t in &self.finished {
-            h.str(&t.fingerprint);
-        }
-        if let Some(t) = &self.current {
-            h.str(&crate::fingerprint::hex(t.fingerprint()));
-        }
-        h.finish()
+        let current = self.current.as_ref().map(|t| hex(t.fingerprint()));
+        run_fingerprint(
+            &self.config,
+            self.seed,
+            self.finished
+                .iter()
+                .map(|t| t.fingerprint.as_str())
+                .chain(current.as_deref()),
+        )
     }
 
     pub fn state(&self) -> ExperimentState {

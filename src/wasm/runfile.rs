@@ -9,8 +9,8 @@
 //! so a file edited by hand is told apart from one the app wrote.
 
 use crate::config::{Config, ConfigError};
-use crate::experiment::{Experiment, GenerationRecord};
-use crate::fingerprint::{hex, Fingerprint};
+use crate::experiment::{run_fingerprint, Experiment, GenerationRecord};
+use crate::fingerprint::hex;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
@@ -190,12 +190,11 @@ impl RunFile {
 
     /// The run fingerprint from the configuration, the seed and the trial fingerprints.
     fn expected_fingerprint(&self) -> String {
-        let mut h = Fingerprint::default();
-        h.str(&self.config.to_json()).u64(self.seed);
-        for t in &self.trials {
-            h.str(&t.fingerprint);
-        }
-        hex(h.finish())
+        hex(run_fingerprint(
+            &self.config,
+            self.seed,
+            self.trials.iter().map(|t| t.fingerprint.as_str()),
+        ))
     }
 
     /// The statistics as CSV, one row per trial and generation.
