@@ -8,6 +8,11 @@
 //! single bit of the result. Every `fixed_interval`th generation the whole population
 //! also runs from the fixed positions (the paper's Figure 5). An [`Experiment`] runs
 //! `trials` trials with seeds `seed`, `seed + 1`, …
+//!
+//! Evaluation can also be handed out: [`Experiment::next_batch`] describes a share of
+//! the current phase (individuals and starts), a [`BatchEvaluator`] anywhere else (the
+//! page's Web Worker) evaluates it, and [`Experiment::complete_batch`] takes the
+//! results back, completing generations and breeding exactly as evaluating in place.
 
 use crate::chromosome::Chromosome;
 use crate::config::{Config, ConfigError};
@@ -488,6 +493,67 @@ impl Trial {
         hi - lo
     }
 
+    /// Up to `count` individuals of the current phase from the cursor, and their
+    /// starts: `(fixed, first, individuals, starts)`; None when the trial is done.
+    fn pending(&self, count: usize) -> Option<(bool, usize, &[Chromosome], &[Start])> {
+        let s = &self.state;
+        let (fixed, starts) = match s.phase {
+            Phase::Selection => (false, &s.starts),
+            Phase::Fixed => (true, &s.fixed_starts),
+            Phase::Done => return None,
+        };
+        let hi = (s.cursor + count.max(1)).min(s.config.population);
+        Some((fixed, s.cursor, &s.population[s.cursor..hi], starts))
+    }
+
+    /// Takes the results of individuals `first..` of the current phase, evaluated
+    /// elsewhere; true when they complete the generation. Results that are not the ones
+    /// due, or could not come from these starts, are refused and change nothing.
+    fn deliver(
+        &mut self,
+        fixed: bool,
+        first: usize,
+        results: &[Evaluation],
+    ) -> Result<bool, BatchError> {
+        let s = &self.state;
+        let (phase, starts) = match s.phase {
+            Phase::Selection => ("its own starts", s.starts.len()),
+            Phase::Fixed => ("the fixed positions", s.fixed_starts.len()),
+            Phase::Done => return Err(BatchError::new("the trial has already finished")),
+        };
+        if fixed != (s.phase == Phase::Fixed) || first != s.cursor {
+            return Err(BatchError::new(format!(
+                "generation {} is due for individuals {}.. from {phase}",
+                s.generation, s.cursor
+            )));
+        }
+        if results.is_empty() || first + results.len() > s.config.population {
+            return Err(BatchError::new(format!(
+                "{} results do not fit a population of {} from individual {first}",
+                results.len(),
+                s.config.population
+            )));
+        }
+        let possible = |e: &Evaluation| {
+            e.episodes as usize == starts
+                && e.captures <= e.episodes
+                && e.fitness.is_finite()
+                && (e.captures > 0 || e.capture_steps == 0)
+        };
+        if !results.iter().all(possible) {
+            return Err(BatchError::new(format!(
+                "a result is not one of {starts} episodes"
+            )));
+        }
+        let out = match self.state.phase {
+            Phase::Selection => &mut self.state.selection,
+            _ => &mut self.state.fixed,
+        };
+        out[first..first + results.len()].copy_from_slice(results);
+        self.state.cursor = first + results.len();
+        Ok(self.state.cursor == self.state.config.population && self.end_phase())
+    }
+
     /// Closes the phase whose evaluation just finished; true when the generation is done.
     fn end_phase(&mut self) -> bool {
         self.state.cursor = 0;
@@ -658,6 +724,102 @@ impl Evaluator {
     }
 }
 
+/// Which share of which generation a batch is (see [`Experiment::next_batch`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BatchKey {
+    /// The trial, 0-based.
+    pub trial: u32,
+    pub generation: u32,
+    /// From the trial's fixed positions (else from the generation's own starts).
+    pub fixed: bool,
+    /// The first individual's index in the population.
+    pub first: usize,
+    /// How many individuals, in population order.
+    pub len: usize,
+}
+
+/// A share of a generation's evaluation, to be evaluated elsewhere.
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'a> {
+    pub key: BatchKey,
+    pub individuals: &'a [Chromosome],
+    pub starts: &'a [Start],
+}
+
+/// Why results handed back to [`Experiment::complete_batch`] were refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BatchError(String);
+
+impl BatchError {
+    fn new(message: impl Into<String>) -> Self {
+        BatchError(message.into())
+    }
+}
+
+impl std::fmt::Display for BatchError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "these results are not the ones due: {}", self.0)
+    }
+}
+
+impl std::error::Error for BatchError {}
+
+/// Evaluates batches away from their experiment (the page's Web Worker),
+/// remembering episodes ([`EpisodeMemo`]) as a trial does: those from the fixed
+/// positions across batches and generations, those from a generation's own starts
+/// across its batches. What it remembers changes its speed, never its results.
+#[derive(Clone, Debug)]
+pub struct BatchEvaluator {
+    model: Model,
+    own: MemoOfStarts,
+    fixed: MemoOfStarts,
+    out: Vec<Evaluation>,
+}
+
+/// An evaluator and the starts its memo is for.
+#[derive(Clone, Debug, Default)]
+struct MemoOfStarts {
+    starts: Vec<Start>,
+    evaluator: Evaluator,
+}
+
+impl BatchEvaluator {
+    /// An evaluator for experiments of `config`.
+    pub fn new(config: &Config) -> Result<Self, ConfigError> {
+        config.validate()?;
+        Ok(BatchEvaluator {
+            model: Model::new(config),
+            own: MemoOfStarts::default(),
+            fixed: MemoOfStarts::default(),
+            out: Vec::new(),
+        })
+    }
+
+    /// Evaluates `individuals` on `starts` (a batch's), one result per individual.
+    pub fn evaluate(
+        &mut self,
+        fixed: bool,
+        individuals: &[Chromosome],
+        starts: &[Start],
+    ) -> &[Evaluation] {
+        let memo = if fixed {
+            &mut self.fixed
+        } else {
+            &mut self.own
+        };
+        if memo.starts != starts {
+            memo.starts.clear();
+            memo.starts.extend_from_slice(starts);
+            memo.evaluator.forget(starts.len());
+        }
+        self.out.clear();
+        self.out.resize(individuals.len(), Evaluation::default());
+        memo.evaluator
+            .evaluate(&self.model, individuals, starts, &mut self.out);
+        &self.out
+    }
+}
+
 /// A finished trial, as reported.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrialRecord {
@@ -767,6 +929,62 @@ impl Experiment {
             self.finish_trial();
         }
         p
+    }
+
+    /// The next share of evaluation: at most `max_individuals` individuals of the
+    /// current phase (fewer when fewer are left in it); None when the experiment is done.
+    pub fn next_batch(&self, max_individuals: usize) -> Option<Batch<'_>> {
+        let trial = self.current.as_ref()?;
+        let (fixed, first, individuals, starts) = trial.pending(max_individuals)?;
+        Some(Batch {
+            key: BatchKey {
+                trial: self.trial_index(),
+                generation: trial.generation(),
+                fixed,
+                first,
+                len: individuals.len(),
+            },
+            individuals,
+            starts,
+        })
+    }
+
+    /// Takes back the results of the batch `key` (one evaluation per individual, in
+    /// order), as if it had been evaluated here, and moves on to the next trial when
+    /// the trial ends. Results for any other batch than the one due are refused.
+    pub fn complete_batch(
+        &mut self,
+        key: &BatchKey,
+        results: &[Evaluation],
+    ) -> Result<Progress, BatchError> {
+        let Some(trial) = self.current.as_mut() else {
+            return Err(BatchError::new("every trial has finished"));
+        };
+        if key.trial != self.finished.len() as u32 || key.generation != trial.generation() {
+            return Err(BatchError::new(format!(
+                "they are for trial {}, generation {}, but trial {}, generation {} is due",
+                key.trial + 1,
+                key.generation,
+                self.finished.len() + 1,
+                trial.generation()
+            )));
+        }
+        if key.len != results.len() {
+            return Err(BatchError::new(format!(
+                "the batch had {} individuals, the results are for {}",
+                key.len,
+                results.len()
+            )));
+        }
+        let done = trial.deliver(key.fixed, key.first, results)?;
+        let episodes = results.iter().map(|e| u64::from(e.episodes)).sum();
+        if trial.is_done() {
+            self.finish_trial();
+        }
+        Ok(Progress {
+            generations: u32::from(done),
+            episodes,
+        })
     }
 
     fn finish_trial(&mut self) {

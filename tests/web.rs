@@ -6,7 +6,8 @@
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
-    draw_figure5, predator_link, run_link, ArenaView, Link, Params, Policy, Run, World,
+    draw_figure5, predator_link, run_link, ArenaView, BatchEvaluator, Link, Params, Policy, Run,
+    World,
 };
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -56,6 +57,79 @@ fn pinned_run_matches_the_native_fingerprint() {
     let generations = run_to_end(&mut run);
     assert_eq!(generations, 2 * 7, "two trials of generations 0..=6");
     assert_eq!(run.fingerprint(), GOLDEN_SMALL);
+}
+
+/// What the page's Web Worker does: batches posted as typed arrays, evaluated by a
+/// separate `BatchEvaluator` (another wasm instance in the page), results handed back.
+#[wasm_bindgen_test]
+fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
+    let mut run = Run::new(&small_params()).expect("a run");
+    let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
+    let mut generations = 0;
+    let mut batches = 0;
+    while let Some(batch) = run.next_batch(7) {
+        let results = worker
+            .evaluate(batch.fixed(), &batch.chromosomes(), &batch.starts())
+            .expect("a batch evaluates");
+        assert_eq!(results.len(), 4 * batch.size() as usize);
+        generations += run
+            .complete_batch(
+                batch.trial(),
+                batch.generation(),
+                batch.fixed(),
+                batch.first(),
+                &results,
+            )
+            .expect("the results are due");
+        batches += 1;
+    }
+    assert!(run.is_done());
+    assert_eq!(generations, 2 * 7);
+    assert!(
+        batches > 2 * 7 * 4,
+        "batches of at most 7 of 24 individuals"
+    );
+    assert_eq!(run.fingerprint(), GOLDEN_SMALL);
+}
+
+#[wasm_bindgen_test]
+fn bad_batches_and_stale_results_are_refused_with_a_reason() {
+    assert!(message(BatchEvaluator::new("{").unwrap_err().into()).contains("cannot start"));
+    let mut run = Run::new(&small_params()).expect("a run");
+    let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
+    let batch = run.next_batch(24).expect("a batch");
+    let (c, s) = (batch.chromosomes(), batch.starts());
+    for (chromosomes, starts) in [
+        (&c[..63], &s[..]),
+        (&c[..], &s[..7]),
+        (&[9u8; 64][..], &s[..]),
+        (&c[..], &[f64::NAN; 8][..]),
+    ] {
+        let e = message(
+            worker
+                .evaluate(false, chromosomes, starts)
+                .unwrap_err()
+                .into(),
+        );
+        assert!(e.contains("cannot be evaluated"), "{e}");
+    }
+    let results = worker.evaluate(false, &c, &s).expect("evaluates");
+    let before = run.fingerprint();
+    let stale = run.complete_batch(0, 1, false, 0, &results).unwrap_err();
+    assert!(message(stale.into()).contains("not taken"));
+    let torn = run
+        .complete_batch(0, 0, false, 0, &results[..5])
+        .unwrap_err();
+    assert!(message(torn.into()).contains("Unreadable"));
+    assert_eq!(run.fingerprint(), before);
+    assert_eq!(
+        run.complete_batch(0, 0, false, 0, &results).expect("due"),
+        0
+    );
+    assert!(
+        run.latest_generation() == Some(0),
+        "generation 0 is recorded"
+    );
 }
 
 #[wasm_bindgen_test]

@@ -4,8 +4,9 @@
 //! into sentences a person can read:
 //! - [`Params`]: a [`Config`](crate::Config) and a seed being edited, validated by
 //!   `Config::set` (the one source of truth for what is allowed);
-//! - [`Run`]: a live [`Experiment`](crate::Experiment) advanced within a per-frame time
-//!   budget, or a run opened from an exported JSON file (read-only);
+//! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in a
+//!   Web Worker ([`Batch`], [`BatchEvaluator`]) or within a per-frame time budget, or a
+//!   run opened from an exported JSON file (read-only);
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
@@ -17,6 +18,7 @@
 //! `Uint8Array`/`Uint32Array`) or plain numbers, never as JSON per frame.
 
 mod arena_view;
+mod batch;
 mod link;
 mod params;
 mod plot;
@@ -26,6 +28,7 @@ mod runfile;
 mod world;
 
 pub use arena_view::ArenaView;
+pub use batch::{Batch, BatchEvaluator};
 pub use link::{predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::draw_figure5;

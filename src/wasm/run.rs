@@ -4,11 +4,14 @@
 //! [`Run::advance`] evaluates one individual at a time until the frame's budget is
 //! spent, so the generations that also run the fixed evaluation (ten times the work at
 //! the paper's settings) spread over several frames and no task blocks the page. The
-//! split does not change a single bit of the results.
+//! split does not change a single bit of the results. The page normally evaluates in a
+//! Web Worker instead ([`Run::next_batch`], [`Run::complete_batch`], see
+//! [`super::batch`]), and uses `advance` only where no worker can start.
 
+use super::batch::{decode_results, Batch};
 use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
-use crate::experiment::{Experiment, ExperimentState, GenerationRecord};
+use crate::experiment::{BatchKey, Experiment, ExperimentState, GenerationRecord};
 use crate::fingerprint::hex;
 use wasm_bindgen::prelude::*;
 
@@ -204,6 +207,49 @@ impl Run {
             return 0;
         };
         exp.step_generation().generations
+    }
+
+    /// The next share of evaluation for the Web Worker: at most `max_individuals`
+    /// individuals of the current phase (undefined when done, or for an opened file).
+    pub fn next_batch(&self, max_individuals: u32) -> Option<Batch> {
+        let Source::Live(exp) = &self.source else {
+            return None;
+        };
+        exp.next_batch(max_individuals as usize)
+            .map(|b| Batch::of(&b))
+    }
+
+    /// Takes back the worker's results for the batch with these key fields (as read
+    /// from the `Batch`); returns the generations completed (0 or 1). Results for any
+    /// other batch than the one due are refused with the reason, changing nothing.
+    pub fn complete_batch(
+        &mut self,
+        trial: u32,
+        generation: u32,
+        fixed: bool,
+        first: u32,
+        results: &[f64],
+    ) -> Result<u32, JsError> {
+        let Source::Live(exp) = &mut self.source else {
+            return Err(js_error("A run opened from a file is not evaluated."));
+        };
+        let results =
+            decode_results(results).map_err(|e| js_error(format!("Unreadable results: {e}.")))?;
+        let key = BatchKey {
+            trial,
+            generation,
+            fixed,
+            first: first as usize,
+            len: results.len(),
+        };
+        exp.complete_batch(&key, &results)
+            .map(|p| p.generations)
+            .map_err(|e| js_error(format!("The results were not taken: {e}.")))
+    }
+
+    /// The configuration as JSON (for the worker's `BatchEvaluator`).
+    pub fn config_json(&self) -> String {
+        self.config().to_json()
     }
 
     /// Trials in the configuration.
