@@ -1,6 +1,7 @@
 // main.js: start-up: load the wasm module, hold the app state, wire the panels, then open a link or offer to resume a saved run.
 import init, * as wasm from '../pkg/predator_cga.js';
 import { createControls } from './controls.js';
+import { createEvolver } from './evolver.js';
 import { startLoop } from './loop.js';
 import { createPolicyTable } from './policy.js';
 import { createReplay } from './replay.js';
@@ -72,6 +73,8 @@ app.setRunning = (on) => {
   if (next === app.running) { app.controls.update(); return; }
   app.running = next;
   if (next) app.stepsPending = 0;
+  // The batch being evaluated is dropped: a paused run stays exactly where it was.
+  else app.evolver.cancel();
   rateWindow = { start: performance.now(), generations: 0, rate: undefined };
   app.controls.update();
   updateStatus(true);
@@ -126,6 +129,7 @@ app.newRun = (message) => {
 app.setRun = (run, message) => {
   app.running = false;
   app.stepsPending = 0;
+  app.evolver.cancel();
   app.run?.free();
   app.run = run;
   app.runId += 1;
@@ -238,17 +242,20 @@ function updateStatus(force = false) {
   els.fingerprint.textContent = r.fingerprint();
 }
 
-/** Called every frame with the generations just completed. */
-app.onGenerations = (n, now) => {
-  if (n > 0) {
-    dirtyPlot = true;
-    rateWindow.generations += n;
-    if (app.stepsPending > 0) {
-      app.stepsPending = Math.max(0, app.stepsPending - n);
-      if (app.stepsPending === 0) app.announce(summary());
-    }
-    app.sharing.generationsDone(n);
+/** Called by the evolver with the generations just completed. */
+app.onGenerations = (n) => {
+  if (n <= 0) return;
+  dirtyPlot = true;
+  rateWindow.generations += n;
+  if (app.stepsPending > 0) {
+    app.stepsPending = Math.max(0, app.stepsPending - n);
+    if (app.stepsPending === 0) app.announce(summary());
   }
+  app.sharing.generationsDone(n);
+};
+
+/** Called every frame: the generation rate, and the end of the run. */
+function tickRun(now) {
   const elapsed = now - rateWindow.start;
   if (elapsed >= 1000) {
     rateWindow = { start: now, generations: 0, rate: (1000 * rateWindow.generations) / elapsed };
@@ -261,10 +268,11 @@ app.onGenerations = (n, now) => {
     app.announce(`The run is finished. ${summary()}`);
     updateStatus(true);
   }
-};
+}
 
 /** Called every frame after the arena: throttled status, plot, replay lists and spoken summaries. */
 app.tickUi = (now) => {
+  tickRun(now);
   updateStatus();
   if (dirtyPlot && now - lastPlot >= PLOT_MS) app.drawPlot();
   if (now - lastLists >= LISTS_MS) { lastLists = now; app.replay.refreshLists(); }
@@ -289,6 +297,7 @@ els.evaluate.addEventListener('click', () => {
 
 app.policyTable = createPolicyTable(els.policyTable, app.names.situations, app.names.predatorActions,
   (state, step, code) => app.replay.edit(state, step, code));
+app.evolver = createEvolver(app);
 app.controls = createControls(app);
 app.sharing = createSharing(app);
 app.replay = createReplay(app);

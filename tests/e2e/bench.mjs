@@ -2,7 +2,8 @@
 //  - generations per second overall at the paper's settings with rendering on (the page's own
 //    loop at "As fast as possible", including the generations that run the 100 fixed starts);
 //  - the wasm time of one generation's evaluation (256 × 10 × 100, no fixed evaluation),
-//    median of ≥ 20 runs, timed with performance.now() around the facade's Run.step_generation();
+//    median of ≥ 20 runs, timed with performance.now() around BatchEvaluator.evaluate() (what the
+//    page's Web Worker runs), and beside it Run.step_generation() (evaluation and breeding);
 //  - the native criterion figure for the same work (benches/generation.rs, `generation/random`),
 //    and the ratio wasm / native;
 //  - the longest main-thread task during the run, and how many took over 50 ms.
@@ -32,7 +33,7 @@ const fmt = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : 'n/a');
 /**
  * Native medians (ms) of one generation's evaluation from benches/generation.rs: `random`
  * (every episode simulated) and, when the bench has it, `random_memo` (what a trial runs:
- * remembered episodes, one thread), which is what the wasm `Run.step_generation` does.
+ * remembered episodes, one thread), which is what the wasm `BatchEvaluator` (the page's worker) does.
  * NATIVE_MS / --native-ms=<ms> skips cargo and is taken as the matching (trial) figure.
  */
 function nativeMedians() {
@@ -115,7 +116,8 @@ async function pageRun(env, speed, seconds) {
     }
     const elapsed = (Date.now() - t0) / 1000;
     await page.click('#start'); // pause
-    const [runEnd, frames] = await page.evaluate(() => [performance.now(), window.__frames.slice()]);
+    const [runEnd, frames, inWorker, workerMs] = await page.evaluate(() => [performance.now(), window.__frames.slice(),
+      window.predatorApp.evolver.inWorker(), window.predatorApp.evolver.generationMs()]);
     const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
     const gens = total(last) - total(first);
@@ -133,6 +135,9 @@ async function pageRun(env, speed, seconds) {
       longestTask: durations.length ? Math.max(...durations) : 0,
       longTaskMedian: median(durations),
       tasksOver50: durations.filter((d) => d > 50).length,
+      inWorker,
+      workerGenerationMs: median(workerMs),
+      workerGenerations: workerMs.length,
       pageErrors: errors,
     };
   } finally {
@@ -155,6 +160,7 @@ async function main() {
       params.set('fixed_positions', '0'); // no fixed evaluation: 256 × 10 × 100 only
       params.set('seed', '1');
       const out = [];
+      const withBreeding = [];
       let captures = NaN;
       // V8 compiles wasm lazily and tiers hot functions up (Liftoff → TurboFan) in the
       // background: on this 2-CPU machine the first ~25 generations are noisy and up to 2.5×
@@ -162,21 +168,35 @@ async function main() {
       const WARM = 30;
       const cold = [];
       for (let i = 0; i < reps + WARM; i++) {
-        const run = new wasm.Run(params); // generation 0: the random population of seed 1
+        // What the page's worker does for a generation: its BatchEvaluator (fresh, so nothing
+        // is remembered from the previous rep) on generation 0 of seed 1, all 256 individuals.
+        const run = new wasm.Run(params);
+        const batch = run.next_batch(1e9);
+        const evaluator = new wasm.BatchEvaluator(run.config_json());
+        const [fixed, chromosomes, starts] = [batch.fixed, batch.chromosomes(), batch.starts()];
         const a = performance.now();
-        const g = run.step_generation();
+        const results = evaluator.evaluate(fixed, chromosomes, starts);
         const b = performance.now();
+        if (results.length !== 4 * 256) throw new Error(`${results.length / 4} results`);
+        captures = 0;
+        for (let k = 1; k < results.length; k += 4) captures += results[k];
+        evaluator.free();
+        batch.free();
+        // And the same generation evaluated and bred on the page's thread (Run.step_generation).
+        const c = performance.now();
+        const g = run.step_generation();
+        const d = performance.now();
         if (g !== 1) throw new Error(`step_generation completed ${g} generations`);
-        captures = Math.round(run.latest_capture_rate() * 256 * 10);
         run.free();
-        if (i >= WARM) out.push(b - a); else cold.push(b - a);
+        if (i >= WARM) { out.push(b - a); withBreeding.push(d - c); } else cold.push(b - a);
         await new Promise((r) => setTimeout(r, 0)); // let the background compiler finish
       }
-      return { out, captures, cold };
+      return { out, captures, cold, withBreeding };
     }, REPS);
     report.wasmCaptures = times.captures;
     report.wasmColdFirst = times.cold[0];
     report.wasmColdMedian = median(times.cold);
+    report.wasmStepMs = median(times.withBreeding);
     times = times.out;
     report.wasmMs = median(times);
     report.wasmMin = Math.min(...times);
@@ -216,9 +236,11 @@ async function main() {
     `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end`,
     `  generations/s, "As fast as possible", rendering on: ${fmt(m.gps, 1)} (${m.generations} generations in ${fmt(m.seconds, 1)} s; the page showed a median ${fmt(m.shownSpeedMedian, 1)})   ${ok(m.gps >= 30)} target ≥ 30`,
     `      frames: median ${fmt(m.frameMedianMs, 1)} ms, 95th percentile ${fmt(m.frameP95Ms, 1)} ms; ${tasks(m)}   ${ok(m.tasksOver50 === 0)} target no task > 50 ms`,
+    `      evaluation ${m.inWorker ? `in the Web Worker: median ${fmt(m.workerGenerationMs)} ms for a generation's own starts (the evolving population, last ${m.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
     `  generations/s, "1 generation per frame" (default): ${fmt(d.gps, 1)} (${d.generations} in ${fmt(d.seconds, 1)} s)`,
     `      frames: median ${fmt(d.frameMedianMs, 1)} ms, 95th percentile ${fmt(d.frameP95Ms, 1)} ms; ${tasks(d)}   ${ok(d.tasksOver50 === 0)} target no task > 50 ms`,
-    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; Run.step_generation, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; the worker's BatchEvaluator, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} runs after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
+    `      (evaluated and bred on the page's thread, Run.step_generation: median ${fmt(report.wasmStepMs)} ms)`,
     `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,
     `  native, same work: ${fmt(report.nativeMs)} ms${Number.isFinite(report.nativePlainMs) && report.nativePlainMs !== report.nativeMs ? ` (every episode simulated: ${fmt(report.nativePlainMs)} ms)` : ''} — ${report.nativeSource}${same}`,
     `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,

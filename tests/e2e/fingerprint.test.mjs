@@ -1,7 +1,9 @@
 // fingerprint.test.mjs: the page and the native command line agree bit for bit. A seed+parameters
 // link for a small configuration is run to completion in the page; `cga experiment` with the same
 // seed and settings must print the same fingerprint, and each trial's fingerprint, best chromosome
-// per generation and final best must match the page's exported run file.
+// per generation and final best must match the page's exported run file. It runs twice: with the
+// evaluation in the page's Web Worker (as it normally is), and in a page without Workers, where
+// it evaluates on the page's own thread.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -51,57 +53,66 @@ before(async () => {
 });
 after(async () => { await env?.close(); });
 
-test('the page\'s fingerprint equals the one `cga experiment` prints for the same seed and settings', { timeout: 600_000 }, async () => {
-  const hash = runHash({ seed: SEED, generations: GENERATIONS, trials: TRIALS, ...CONFIG });
-  const { context, page, errors } = await openApp(env, hash);
-  try {
-    assert.equal(await page.locator('#param-population').inputValue(), '24', 'the link set population 24');
-    assert.equal(await page.locator('#param-seed').inputValue(), String(SEED), 'and seed 42');
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 60_000 });
-    const done = await settledStatus(page);
-    assert.match(done.fingerprint, /^[0-9a-f]{16}$/, 'the page shows a 16-hex-digit fingerprint');
-    assert.equal(done.trial, TRIALS, 'the last trial is shown');
-    assert.equal(done.generation, GENERATIONS, 'at the last generation');
+for (const inWorker of [true, false]) {
+  const where = inWorker ? 'evaluating in its Web Worker' : 'evaluating on its own thread (no Worker)';
+  test(`the page's fingerprint, ${where}, equals the one \`cga experiment\` prints for the same seed and settings`, { timeout: 600_000 }, async () => {
+    const hash = runHash({ seed: SEED, generations: GENERATIONS, trials: TRIALS, ...CONFIG });
+    const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+    if (!inWorker) await context.addInitScript(() => { Object.defineProperty(window, 'Worker', { value: undefined }); });
+    const { page, errors } = await openApp(env, hash, { context });
+    try {
+      assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
+        inWorker ? 'the evaluation runs in a Web Worker' : 'without Workers the page evaluates on its own thread');
+      assert.equal(await page.locator('#param-population').inputValue(), '24', 'the link set population 24');
+      assert.equal(await page.locator('#param-seed').inputValue(), String(SEED), 'and seed 42');
+      await page.getByRole('button', { name: 'Start', exact: true }).click();
+      await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 60_000 });
+      const done = await settledStatus(page);
+      assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
+        'and still does at the end (the worker never failed)');
+      assert.match(done.fingerprint, /^[0-9a-f]{16}$/, 'the page shows a 16-hex-digit fingerprint');
+      assert.equal(done.trial, TRIALS, 'the last trial is shown');
+      assert.equal(done.generation, GENERATIONS, 'at the last generation');
 
-    const [download] = await Promise.all([
-      page.waitForEvent('download', { timeout: 10_000 }),
-      page.getByRole('button', { name: 'Export', exact: true }).click(),
-    ]);
-    const file = path.join(ARTIFACTS, 'fingerprint-run.json');
-    await download.saveAs(file);
-    const exported = JSON.parse(await readFile(file, 'utf8'));
+      const [download] = await Promise.all([
+        page.waitForEvent('download', { timeout: 10_000 }),
+        page.getByRole('button', { name: 'Export', exact: true }).click(),
+      ]);
+      const file = path.join(ARTIFACTS, `fingerprint-run${inWorker ? '' : '-no-worker'}.json`);
+      await download.saveAs(file);
+      const exported = JSON.parse(await readFile(file, 'utf8'));
 
-    const { stdout, runJson, csv } = await native;
-    const printed = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
-    assert.ok(printed, `cga experiment prints "fingerprint <16 hex>" (stdout: ${stdout.slice(0, 300)})`);
-    assert.equal(runJson.fingerprint, printed, 'run.json holds the printed fingerprint');
-    assert.equal(done.fingerprint, printed, 'the page\'s fingerprint equals the native CLI\'s');
-    assert.equal(exported.fingerprint, printed, 'the exported run file carries the same fingerprint');
+      const { stdout, runJson, csv } = await native;
+      const printed = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
+      assert.ok(printed, `cga experiment prints "fingerprint <16 hex>" (stdout: ${stdout.slice(0, 300)})`);
+      assert.equal(runJson.fingerprint, printed, 'run.json holds the printed fingerprint');
+      assert.equal(done.fingerprint, printed, 'the page\'s fingerprint equals the native CLI\'s');
+      assert.equal(exported.fingerprint, printed, 'the exported run file carries the same fingerprint');
 
-    // Trial by trial.
-    assert.equal(exported.trials.length, runJson.trials.length, 'the same number of trials');
-    for (const [k, t] of runJson.trials.entries()) {
-      const mine = exported.trials[k];
-      assert.equal(String(mine.seed), String(t.seed), `trial ${k + 1}: the same seed`);
-      assert.equal(mine.fingerprint, t.fingerprint, `trial ${k + 1}: the same trial fingerprint`);
-      const lastBest = mine.history.at(-1).best_chromosome;
-      assert.ok(lastBest, 'the exported history holds the best chromosome of each generation');
+      // Trial by trial.
+      assert.equal(exported.trials.length, runJson.trials.length, 'the same number of trials');
+      for (const [k, t] of runJson.trials.entries()) {
+        const mine = exported.trials[k];
+        assert.equal(String(mine.seed), String(t.seed), `trial ${k + 1}: the same seed`);
+        assert.equal(mine.fingerprint, t.fingerprint, `trial ${k + 1}: the same trial fingerprint`);
+        const lastBest = mine.history.at(-1).best_chromosome;
+        assert.ok(lastBest, 'the exported history holds the best chromosome of each generation');
+      }
+      // Generation by generation: the best chromosome the CLI wrote to generations.csv.
+      const rows = csv.trim().split('\n');
+      const header = rows.shift().split(',');
+      const col = (name) => header.indexOf(name);
+      assert.ok(col('best_chromosome') >= 0 && col('trial') >= 0 && col('generation') >= 0, `generations.csv has trial, generation, best_chromosome (${header})`);
+      for (const row of rows) {
+        const f = row.split(',');
+        const [trial, generation, chromosome] = [Number(f[col('trial')]), Number(f[col('generation')]), f[col('best_chromosome')]];
+        const rec = exported.trials[trial].history.find((h) => h.generation === generation);
+        assert.ok(rec, `the page recorded trial ${trial + 1}, generation ${generation}`);
+        assert.equal(String(rec.best_chromosome), chromosome, `trial ${trial + 1}, generation ${generation}: the same best chromosome`);
+      }
+      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    } finally {
+      await context.close();
     }
-    // Generation by generation: the best chromosome the CLI wrote to generations.csv.
-    const rows = csv.trim().split('\n');
-    const header = rows.shift().split(',');
-    const col = (name) => header.indexOf(name);
-    assert.ok(col('best_chromosome') >= 0 && col('trial') >= 0 && col('generation') >= 0, `generations.csv has trial, generation, best_chromosome (${header})`);
-    for (const row of rows) {
-      const f = row.split(',');
-      const [trial, generation, chromosome] = [Number(f[col('trial')]), Number(f[col('generation')]), f[col('best_chromosome')]];
-      const rec = exported.trials[trial].history.find((h) => h.generation === generation);
-      assert.ok(rec, `the page recorded trial ${trial + 1}, generation ${generation}`);
-      assert.equal(String(rec.best_chromosome), chromosome, `trial ${trial + 1}, generation ${generation}: the same best chromosome`);
-    }
-    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
-  } finally {
-    await context.close();
-  }
-});
+  });
+}
