@@ -27,6 +27,8 @@ export function createEvolver(app) {
   /** The batch at the worker: { seq, runId, trial, generation, fixed, first }, or null. */
   let inFlight = null;
   let seq = 0;
+  /** The configuration the worker is sent with each batch, read once per run: [runId, JSON]. */
+  let config = [-1, ''];
   /** Milliseconds the worker took for each recent generation's own-start batch (for the benchmark). */
   const generationMs = [];
   let worker = startWorker();
@@ -88,7 +90,8 @@ export function createEvolver(app) {
     const chromosomes = batch.chromosomes();
     const starts = batch.starts();
     batch.free();
-    worker.postMessage({ seq, config: run.config_json(), fixed: inFlight.fixed, chromosomes, starts },
+    if (config[0] !== app.runId) config = [app.runId, run.config_json()];
+    worker.postMessage({ seq, config: config[1], fixed: inFlight.fixed, chromosomes, starts },
       [chromosomes.buffer, starts.buffer]);
   }
 
