@@ -71,16 +71,22 @@ export function createEvolver(app) {
     return app.speed === Infinity || credit >= 1;
   }
 
-  /** Counts completed generations against the speed and tells the app. */
+  /** Whether the speed counts generations against the credit (running at a set number per frame). */
+  const paced = () => app.running && app.speed !== Infinity;
+
+  /** Tells the app of completed generations. */
   function completed(n, now) {
     if (n <= 0) return;
     completedSinceFrame += n;
-    if (app.running && app.speed !== Infinity) credit = Math.max(0, credit - n);
     app.onGenerations(n, now);
   }
 
   function send() {
     const run = app.run;
+    // A generation is paid for when it starts, so a frame that passes while it is being
+    // evaluated still earns the next one (at one a frame, a generation a little longer than a
+    // frame is followed at once by the next, not a frame later).
+    if (paced() && run.progress() === 0) credit = Math.max(0, credit - 1);
     const batch = run.next_batch(BATCH_EPISODES);
     if (!batch) return;
     seq += 1;
@@ -142,7 +148,7 @@ export function createEvolver(app) {
     /** Called every animation frame: paces the run and, without a worker, evaluates its share. */
     frame(now) {
       completedSinceFrame = 0;
-      if (app.running && app.speed !== Infinity) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
+      if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
       if (!wanted()) return 0;
       if (worker) {
         if (!inFlight && mayStart()) send();
@@ -150,6 +156,7 @@ export function createEvolver(app) {
       }
       if (!mayStart()) return 0;
       const n = evaluateHere();
+      if (paced()) credit = Math.max(0, credit - n);
       completed(n, now);
       return n;
     },

@@ -247,37 +247,70 @@ export function createReplay(app) {
     if (v.start.fixed && els.start.options.length > v.start.fixed) els.start.value = String(v.start.fixed);
   }
 
-  /** Rebuilds the trial, generation and start lists from the run (cheap when nothing changed). */
-  let listKey = '';
+  /**
+   * Brings the trial, generation and start lists up to date with the run. Each list is rebuilt only
+   * when it changed, and the generation list only grows as the run goes on (new generations are
+   * appended), so a running evolution costs a few new options a second, not hundreds.
+   */
+  const listKeys = { trial: '', generation: '', start: '' };
   function refreshLists(force = false) {
     const run = app.run;
     const trials = run.trials_started();
     const trial = Math.min(Number(els.trial.value || v.trial || 0), Math.max(trials - 1, 0));
     const generations = run.history_len(trial);
     const fixed = worldFor(trial).fixed_count();
-    const key = `${app.runId}/${trials}/${trial}/${generations}/${fixed}`;
-    if (!force && key === listKey) return;
+    if (force) { listKeys.trial = ''; listKeys.generation = ''; listKeys.start = ''; }
+    const keys = {
+      trial: `${app.runId}/${trials}/${trial}`,
+      generation: `${app.runId}/${trial}/${generations}`,
+      start: `${app.runId}/${trial}/${fixed}`,
+    };
+    // Not while a person is choosing from a list: it would change under them.
     if (!force && (document.activeElement === els.generation || document.activeElement === els.trial)) return;
-    listKey = key;
-    fill(els.trial, Array.from({ length: Math.max(trials, 1) }, (_, k) => [String(k), `${k + 1} (seed ${run.trial_seed(k)})`]), String(trial));
-    const gens = [...run.replay_generations(trial)];
-    const paper = new Set([1, 50, 130, 270]);
-    const options = gens.length
-      ? gens.map((g) => [String(g), paper.has(g) ? `${g} (paper)` : String(g)])
-      : [['', 'none yet']];
-    fill(els.generation, options, v.generation >= 0 ? String(v.generation) : options[0][0]);
-    const starts = Array.from({ length: fixed }, (_, i) => [String(i + 1), `fixed ${i + 1}`]);
-    starts.push(['random', 'random']);
-    fill(els.start, starts, v.start.fixed ? String(v.start.fixed) : 'random');
-    els.generation.disabled = gens.length === 0;
+    if (keys.trial !== listKeys.trial) {
+      fill(els.trial, Array.from({ length: Math.max(trials, 1) }, (_, k) => [String(k), `${k + 1} (seed ${run.trial_seed(k)})`]), String(trial));
+    }
+    if (keys.generation !== listKeys.generation) {
+      const gens = [...run.replay_generations(trial)];
+      const paper = new Set([1, 50, 130, 270]);
+      const options = gens.length
+        ? gens.map((g) => [String(g), paper.has(g) ? `${g} (paper)` : String(g)])
+        : [['', 'none yet']];
+      const selected = v.generation >= 0 ? String(v.generation) : options[0][0];
+      const grown = listKeys.generation.startsWith(`${app.runId}/${trial}/`) && gens.length > 0;
+      if (grown) extend(els.generation, options, selected); else fill(els.generation, options, selected);
+      els.generation.disabled = gens.length === 0;
+    }
+    if (keys.start !== listKeys.start) {
+      const starts = Array.from({ length: fixed }, (_, i) => [String(i + 1), `fixed ${i + 1}`]);
+      starts.push(['random', 'random']);
+      fill(els.start, starts, v.start.fixed ? String(v.start.fixed) : 'random');
+    }
+    Object.assign(listKeys, keys);
   }
 
   /** Replaces a select's options, keeping `selected` if present. */
   function fill(select, options, selected) {
     const current = select.value;
     select.replaceChildren(...options.map(([value, text]) => new Option(text, value)));
+    choose(select, options, selected, current);
+  }
+
+  /** Brings a select to `options` by appending, when its options are their beginning (else rebuilds it). */
+  function extend(select, options, selected) {
+    const have = select.options;
+    const prefix = have.length <= options.length
+      && options.slice(0, have.length).every(([value, text], i) => have[i].value === value && have[i].text === text);
+    if (!prefix) { fill(select, options, selected); return; }
+    const current = select.value;
+    select.append(...options.slice(have.length).map(([value, text]) => new Option(text, value)));
+    choose(select, options, selected, current);
+  }
+
+  /** Selects `selected` if it is offered, else keeps `current` if it still is. */
+  function choose(select, options, selected, current) {
     const want = options.some(([value]) => value === selected) ? selected : current;
-    if (options.some(([value]) => value === want)) select.value = want;
+    if (options.some(([value]) => value === want) && select.value !== want) select.value = want;
   }
 
   /** Play or pause, in words. */
@@ -397,7 +430,6 @@ export function createReplay(app) {
     onRunChanged() {
       v.worldKey = '';
       v.followStart = 0;
-      listKey = '';
       refreshLists(true);
       if (v.mode === 'follow' || !v.policy) { v.mode = 'follow'; els.follow.checked = true; followNext(); }
       else refreshLists(true);
