@@ -85,7 +85,9 @@ impl Model {
         self.sense_predator_at(predator, rel, rel.length())
     }
 
-    #[inline]
+    // Always inlined, like the rest of a step: LLVM's wasm32 inliner leaves it out of
+    // line, and the readings then round-trip through linear memory every step.
+    #[inline(always)]
     fn sense_predator_at(&self, predator: &Pose, rel: Vec2, dist: f64) -> ([Reading; 7], Percept) {
         let mut r = [Reading::NOTHING; 7];
         self.predator_sensors
@@ -104,7 +106,7 @@ impl Model {
     /// The prey's movement, with `rel` the predator's offset from it and `dist` its
     /// length. Only readings nearer than the hazard distance can change the decision,
     /// so far from every wall and from the predator it waits without reading at all.
-    #[inline]
+    #[inline(always)]
     fn prey_action_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> u8 {
         // A wall along any axis is at least as far as the nearest wall.
         if dist >= self.prey_hazard && self.arena.clearance(prey.position) >= self.prey_hazard {
@@ -116,7 +118,7 @@ impl Model {
         self.prey_decide(prey, &r)
     }
 
-    #[inline]
+    #[inline(always)]
     fn prey_decide(&self, prey: &Pose, r: &[Reading; 8]) -> u8 {
         prey::decide(
             &self.prey_sensors,
@@ -246,7 +248,7 @@ impl Simulation {
     }
 
     /// [`Simulation::advance`], also returning the predator's state in the step.
-    #[inline]
+    #[inline(always)]
     fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8) {
         let rel = self.prey.position - self.predator.position;
         let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
@@ -256,7 +258,8 @@ impl Simulation {
     }
 
     /// The rest of a step once the predator knows its state.
-    #[inline]
+    // Always inlined (see `Model::sense_predator_at`).
+    #[inline(always)]
     fn act(&mut self, model: &Model, controller: &Chromosome, state: usize, rel: Vec2) -> (u8, u8) {
         let predator_action = controller.action(state);
         let prey_action = model.prey_action_at(&self.prey, rel.scale(-1.0), self.distance);

@@ -84,7 +84,7 @@ pub struct Thresholds {
 }
 
 /// Turns the predator's seven readings into its situation.
-#[inline]
+#[inline(always)]
 pub fn perceive(t: &Thresholds, r: &[Reading; 7]) -> Percept {
     Percept {
         obstacle: nearest_obstacle(t, r),
@@ -92,6 +92,8 @@ pub fn perceive(t: &Thresholds, r: &[Reading; 7]) -> Percept {
     }
 }
 
+// Always inlined (see `Model::sense_predator_at`).
+#[inline(always)]
 fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
     let mut best = (f64::INFINITY, Situation::None);
     let mut offer = |d: f64, s: Situation| {
@@ -132,6 +134,7 @@ fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
     best.1
 }
 
+#[inline(always)]
 fn target(t: &Thresholds, r: &[Reading; 7]) -> Situation {
     let left = r[p::LIGHT_LEFT].robot;
     let right = r[p::LIGHT_RIGHT].robot;

@@ -13,7 +13,8 @@ use crate::movement::{Move, WAIT};
 use crate::sensors::{Reading, SensorArray};
 
 /// Chooses the prey's movement code from its readings this step.
-#[inline]
+// Always inlined (see `Model::sense_predator_at`).
+#[inline(always)]
 pub fn decide(
     sensors: &SensorArray<8>,
     moves: &[Move; 8],

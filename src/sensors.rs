@@ -274,7 +274,9 @@ impl<const N: usize> SensorArray<N> {
     /// range still applies). `rel` is the other robot's offset and `dist` its length.
     /// A reader that only cares about near things (the prey's hazard check) passes a
     /// small limit and skips most of the work.
-    #[inline]
+    // Always inlined, like the rest of a step: LLVM's wasm32 inliner leaves it out of
+    // line, and the readings then round-trip through linear memory every step.
+    #[inline(always)]
     pub fn read_within(
         &self,
         arena: &Arena,
@@ -287,17 +289,24 @@ impl<const N: usize> SensorArray<N> {
         // Along any axis a wall is at least as far as the nearest wall, so a sensor
         // whose range falls short of that clearance sees no wall, whatever its axis.
         let clearance = arena.clearance(pose.position);
+        // Walls first, then the other robot: two short loops that LLVM unrolls, where
+        // one long loop stays a loop in WebAssembly (each reading is the same either way).
         for (i, r) in out.iter_mut().enumerate() {
             let s = &self.specs[i];
             let range = min(s.range, limit);
-            let axis = self.axis(i, pose);
-            *r = Reading::NOTHING;
-            if s.walls && range >= clearance {
-                r.wall = arena.ray_to_wall_within(pose.position, axis, range);
-            }
-            if s.robot && dist <= range && rel.dot(axis) >= (self.cos_half[i] - FOV_EPS) * dist {
-                r.robot = dist;
-            }
+            r.wall = if s.walls && range >= clearance {
+                arena.ray_to_wall_within(pose.position, self.axis(i, pose), range)
+            } else {
+                f64::INFINITY
+            };
+        }
+        for (i, r) in out.iter_mut().enumerate() {
+            let s = &self.specs[i];
+            let range = min(s.range, limit);
+            let seen = s.robot
+                && dist <= range
+                && rel.dot(self.axis(i, pose)) >= (self.cos_half[i] - FOV_EPS) * dist;
+            r.robot = if seen { dist } else { f64::INFINITY };
         }
     }
 }
