@@ -12,7 +12,7 @@
 //! episodes per start and reuses the outcome for individuals that agree on the
 //! visited states, kept on one thread (`Evaluator::single_threaded`).
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_group, Criterion, Throughput};
 use predator_cga::experiment::{evaluate, Evaluation, Evaluator};
 use predator_cga::ga::random_chromosome;
 use predator_cga::random::trial_rng;
@@ -91,5 +91,53 @@ fn generation(c: &mut Criterion) {
     group.finish();
 }
 
+/// With `GENERATION_RAW=1` the bench skips criterion and serves raw timings of
+/// `generation/random_memo` (the same population, starts and memo use) for the browser
+/// benchmark (`npm run bench:browser`): for each number n read from standard input it
+/// runs n generations and prints their times in milliseconds on one line. The browser
+/// benchmark alternates blocks of these with blocks of wasm timings, so that both see
+/// the same machine: this VM's speed drifts by up to 1.5× within minutes.
+fn raw_timings() {
+    use std::io::{BufRead, Write};
+    use std::time::Instant;
+    let config = Config::default();
+    let model = Model::new(&config);
+    let mut rng = trial_rng(1);
+    let population: Vec<Chromosome> = (0..config.population)
+        .map(|_| random_chromosome(&mut rng))
+        .collect();
+    let starts: Vec<Start> = (0..config.starts_per_generation)
+        .map(|_| model.draw_start(&mut rng))
+        .collect();
+    let mut out = vec![Evaluation::default(); config.population];
+    let mut evaluator = Evaluator::single_threaded();
+    let mut stdout = std::io::stdout().lock();
+    for line in std::io::stdin().lock().lines() {
+        let Ok(n) = line.unwrap_or_default().trim().parse::<usize>() else {
+            break;
+        };
+        let times: Vec<String> = (0..n)
+            .map(|_| {
+                let t = Instant::now();
+                evaluator.forget(starts.len());
+                evaluator.evaluate(&model, black_box(&population), black_box(&starts), &mut out);
+                black_box(&out);
+                format!("{:.4}", t.elapsed().as_secs_f64() * 1e3)
+            })
+            .collect();
+        let captures: u32 = out.iter().map(|e| e.captures).sum();
+        writeln!(stdout, "{captures} {}", times.join(" ")).expect("stdout");
+        stdout.flush().expect("stdout");
+    }
+}
+
 criterion_group!(benches, generation);
-criterion_main!(benches);
+
+fn main() {
+    if std::env::var_os("GENERATION_RAW").is_some() {
+        raw_timings();
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -4,7 +4,7 @@
 //! from the robot's centre to the wall that the axis ray hits. The movement check
 //! keeps a robot's disc inside the walls.
 
-use crate::geometry::{min, Vec2};
+use crate::geometry::{min, min_positive, Vec2};
 
 /// A square arena `[0, size]²` with the origin at the bottom-left corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,7 +66,7 @@ impl Arena {
         } else {
             f64::INFINITY
         };
-        let t = min(tx, ty);
+        let t = min_positive(tx, ty);
         if t <= range {
             t
         } else {
@@ -77,7 +77,10 @@ impl Arena {
     /// The distance from `p` to the nearest wall, perpendicular.
     #[inline]
     pub fn clearance(&self, p: Vec2) -> f64 {
-        min(min(p.x, self.size - p.x), min(p.y, self.size - p.y))
+        min_positive(
+            min_positive(p.x, self.size - p.x),
+            min_positive(p.y, self.size - p.y),
+        )
     }
 
     /// The movement check: a disc of `radius` centred at `p` lies inside the walls

@@ -90,6 +90,31 @@ pub fn min(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The smaller of two numbers that are both positive or +0 (or +∞): the same as
+/// [`min`], bit for bit. In WebAssembly it compares their bit patterns, which order like
+/// the numbers themselves for such floats: an integer select, which V8 compiles to a
+/// conditional move where a float select becomes a branch (2–3% of a generation, for
+/// the wall distances, clearances and ranges of every step). Natively a float compare
+/// is the faster one, so it stays. Debug builds check the sign.
+#[inline(always)]
+pub fn min_positive(a: f64, b: f64) -> f64 {
+    debug_assert!(
+        a.is_sign_positive() && b.is_sign_positive() && !a.is_nan() && !b.is_nan(),
+        "min_positive({a}, {b})"
+    );
+    if cfg!(target_arch = "wasm32") {
+        min_by_bits(a, b)
+    } else {
+        min(a, b)
+    }
+}
+
+/// [`min`] of two positive floats through their bit patterns (see [`min_positive`]).
+#[inline(always)]
+fn min_by_bits(a: f64, b: f64) -> f64 {
+    f64::from_bits(a.to_bits().min(b.to_bits()))
+}
+
 /// The larger of two numbers that are not NaN (see [`min`]).
 #[inline(always)]
 pub fn max(a: f64, b: f64) -> f64 {
@@ -154,6 +179,44 @@ impl Pose {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn min_by_bits_is_min_for_positive_floats() {
+        let special = [
+            0.0,
+            f64::MIN_POSITIVE,
+            f64::MIN_POSITIVE / 4.0, // subnormal
+            1e-300,
+            0.5,
+            1.0,
+            1.0 + f64::EPSILON,
+            299.99999999999994,
+            300.0,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut values = special.to_vec();
+        for _ in 0..2000 {
+            // SplitMix64 steps: any finite positive bit pattern.
+            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            let v = f64::from_bits((z ^ (z >> 31)) >> 1);
+            if v.is_finite() {
+                values.push(v);
+                values.push(v % 400.0);
+            }
+        }
+        for &a in &values {
+            for &b in special.iter().chain(&values[..50]) {
+                assert_eq!(min_by_bits(a, b).to_bits(), min(a, b).to_bits(), "{a} {b}");
+                assert_eq!(min_positive(a, b).to_bits(), min(a, b).to_bits(), "{a} {b}");
+            }
+        }
+    }
 
     #[test]
     fn degrees_round_trip_and_normalise() {

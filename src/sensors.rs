@@ -8,7 +8,7 @@
 //! fields follow the separator described for the predator.
 
 use crate::arena::Arena;
-use crate::geometry::{min, Pose, Vec2};
+use crate::geometry::{min, min_positive, Pose, Vec2};
 
 /// What a sensor is, as the paper names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -293,7 +293,7 @@ impl<const N: usize> SensorArray<N> {
         // one long loop stays a loop in WebAssembly (each reading is the same either way).
         for (i, r) in out.iter_mut().enumerate() {
             let s = &self.specs[i];
-            let range = min(s.range, limit);
+            let range = min_positive(s.range, limit);
             r.wall = if s.walls && range >= clearance {
                 arena.ray_to_wall_within(pose.position, self.axis(i, pose), range)
             } else {
@@ -302,7 +302,7 @@ impl<const N: usize> SensorArray<N> {
         }
         for (i, r) in out.iter_mut().enumerate() {
             let s = &self.specs[i];
-            let range = min(s.range, limit);
+            let range = min_positive(s.range, limit);
             let seen = s.robot
                 && dist <= range
                 && rel.dot(self.axis(i, pose)) >= (self.cos_half[i] - FOV_EPS) * dist;
