@@ -6,8 +6,8 @@
 //    Run.step_generation() (evaluation and breeding on the page's thread);
 //  - the native time of the same work (benches/generation.rs run with GENERATION_RAW=1: the
 //    `generation/random_memo` case, one thread), and the ratio wasm / native. This VM's speed
-//    drifts by up to 1.5× within minutes, so native and wasm are timed in alternating blocks and
-//    the medians are taken over all blocks;
+//    drifts by up to 1.5× within minutes, so native and wasm are timed in alternating blocks, and
+//    the ratio is the median over the blocks of each wasm block's median over the native one's;
 //  - the longest main-thread task during a run, and how many took over 50 ms.
 //
 // Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (timed generations
@@ -25,8 +25,8 @@ import { setup, readStatus, ROOT, ARTIFACTS } from './helpers.mjs';
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 25);
 const DEFAULT_SECONDS = Number(process.env.BENCH_DEFAULT_SECONDS ?? 10);
 const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 60));
-/** Alternating blocks of native and wasm timings. */
-const ROUNDS = 6;
+/** Alternating blocks of native and wasm timings (the ratio is taken block by block). */
+const ROUNDS = 10;
 const nativeArg = process.argv.find((a) => a.startsWith('--native-ms='))?.split('=')[1];
 
 const median = (xs) => {
@@ -197,6 +197,7 @@ async function main() {
     const nativeTimes = [];
     const wasmTimes = [];
     const stepTimes = [];
+    const roundRatios = [];
     const per = Math.ceil(REPS / ROUNDS);
     if (native.block) await native.block(5); // its warm-up
     for (let r = 0; r < ROUNDS; r++) {
@@ -206,6 +207,7 @@ async function main() {
         report.nativeCaptures = n.captures;
       }
       const w = await wasmBlock(per);
+      if (native.block) roundRatios.push(median(w.evaluation) / median(nativeTimes.slice(-per)));
       wasmTimes.push(...w.evaluation);
       stepTimes.push(...w.withBreeding);
       report.wasmCaptures = w.captures;
@@ -218,6 +220,9 @@ async function main() {
     report.wasmMin = Math.min(...wasmTimes);
     report.wasmReps = wasmTimes.length;
     report.nativeMs = native.given ?? median(nativeTimes);
+    // Each wasm block against the native block just before it: the machine's drift between
+    // blocks then cancels, where the ratio of the overall medians still carries it.
+    report.roundRatios = roundRatios;
     report.nativeMin = nativeTimes.length ? Math.min(...nativeTimes) : NaN;
     report.nativeSource = native.given !== undefined ? 'given'
       : native.error ?? `benches/generation.rs (GENERATION_RAW), ${nativeTimes.length} generations in ${ROUNDS} blocks alternating with the wasm ones`;
@@ -232,7 +237,7 @@ async function main() {
     await env.close();
   }
 
-  report.ratio = report.wasmMs / report.nativeMs;
+  report.ratio = report.roundRatios?.length ? median(report.roundRatios) : report.wasmMs / report.nativeMs;
   report.loadavg = os.loadavg();
   report.cpus = os.cpus().length;
 
@@ -262,7 +267,9 @@ async function main() {
     `      (evaluated and bred on the page's thread, Run.step_generation: median ${fmt(report.wasmStepMs)} ms)`,
     `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,
     `  native, same work: median ${fmt(report.nativeMs)} ms${Number.isFinite(report.nativeMin) ? `, min ${fmt(report.nativeMin)} ms` : ''} — ${report.nativeSource}${same}`,
-    `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
+    report.roundRatios?.length
+      ? `  ratio wasm / native: ${fmt(report.ratio)}× (the median over ${report.roundRatios.length} pairs of blocks, each wasm block's median over the native block's just before it; range ${fmt(Math.min(...report.roundRatios))}–${fmt(Math.max(...report.roundRatios))}×; overall medians ${fmt(report.wasmMs / report.nativeMs)}×)   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`
+      : `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
     pageErrors.length ? `  page errors: ${pageErrors.join(' | ')}` : '  page errors: none',
   ];
   console.log(lines.join('\n'));
