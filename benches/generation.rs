@@ -34,16 +34,24 @@ fn evaluate_all(
     }
 }
 
-fn generation(c: &mut Criterion) {
-    let config = Config::default();
-    let model = Model::new(&config);
+/// The default model, a random population and a generation's starts, all drawn from
+/// seed 1 as a trial draws generation 0 (without fixed positions): the same work as the
+/// browser benchmark's wasm generation.
+fn random_generation(config: &Config) -> (Model, Vec<Chromosome>, Vec<Start>) {
+    let model = Model::new(config);
     let mut rng = trial_rng(1);
-    let random: Vec<Chromosome> = (0..config.population)
+    let population = (0..config.population)
         .map(|_| random_chromosome(&mut rng))
         .collect();
-    let starts: Vec<Start> = (0..config.starts_per_generation)
+    let starts = (0..config.starts_per_generation)
         .map(|_| model.draw_start(&mut rng))
         .collect();
+    (model, population, starts)
+}
+
+fn generation(c: &mut Criterion) {
+    let config = Config::default();
+    let (model, random, starts) = random_generation(&config);
 
     // A real trial, so the population is what the CGA actually produces (~2 s). A
     // trial configured to stop at generation 150 draws exactly what the first 150
@@ -101,14 +109,7 @@ fn raw_timings() {
     use std::io::{BufRead, Write};
     use std::time::Instant;
     let config = Config::default();
-    let model = Model::new(&config);
-    let mut rng = trial_rng(1);
-    let population: Vec<Chromosome> = (0..config.population)
-        .map(|_| random_chromosome(&mut rng))
-        .collect();
-    let starts: Vec<Start> = (0..config.starts_per_generation)
-        .map(|_| model.draw_start(&mut rng))
-        .collect();
+    let (model, population, starts) = random_generation(&config);
     let mut out = vec![Evaluation::default(); config.population];
     let mut evaluator = Evaluator::single_threaded();
     let mut stdout = std::io::stdout().lock();

@@ -86,6 +86,20 @@ async function pageRun(env, speed, seconds) {
           for (const e of list.getEntries()) window.__longtasks.push({ start: e.startTime, duration: e.duration });
         }).observe({ type: 'longtask', buffered: true });
       } catch (e) { window.__longtasks = null; }
+      // Long animation frames over 50 ms, with the scripts that ran in them: who to blame.
+      window.__loaf = [];
+      try {
+        new PerformanceObserver((list) => {
+          for (const e of list.getEntries()) {
+            if (e.duration <= 50) continue;
+            window.__loaf.push({
+              start: e.startTime,
+              duration: e.duration,
+              scripts: (e.scripts ?? []).map((x) => `${x.invoker || x.sourceFunctionName || '?'} ${Math.round(x.duration)} ms`),
+            });
+          }
+        }).observe({ type: 'long-animation-frame', buffered: true });
+      } catch { /* not supported */ }
       let last = 0;
       const f = (t) => { if (last) window.__frames.push(t - last); last = t; requestAnimationFrame(f); };
       requestAnimationFrame(f);
@@ -117,6 +131,9 @@ async function pageRun(env, speed, seconds) {
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
     const gens = total(last) - total(first);
     const durations = (tasks ?? []).map((t) => t.duration);
+    const frameBlame = await page.evaluate(([a, b]) => window.__loaf
+      .filter((f) => f.start >= a && f.start <= b)
+      .map((f) => `${Math.round(f.duration)} ms frame: ${f.scripts.join(', ') || 'no script (style, layout, paint or the machine)'}`), [runStart, runEnd]);
     return {
       speed,
       generations: gens,
@@ -130,6 +147,7 @@ async function pageRun(env, speed, seconds) {
       longestTask: durations.length ? Math.max(...durations) : 0,
       longTaskMedian: median(durations),
       tasksOver50: durations.filter((d) => d > 50).length,
+      longFrames: frameBlame,
       inWorker,
       workerGenerationMs: median(workerMs),
       workerGenerations: workerMs.length,
@@ -255,6 +273,7 @@ async function main() {
   const pageLines = (r, label, target) => (r === null ? [`  ${label}: skipped (length 0)`] : [
     `  ${label}: ${fmt(r.gps, 1)} generations/s (${r.generations} in ${fmt(r.seconds, 1)} s; the page showed a median ${fmt(r.shownSpeedMedian, 1)})${target ? `   ${ok(r.gps >= 30)} target ≥ 30` : ''}`,
     `      frames: median ${fmt(r.frameMedianMs, 1)} ms, 95th percentile ${fmt(r.frameP95Ms, 1)} ms; ${tasks(r)}   ${ok(r.tasksOver50 === 0)} target no task > 50 ms`,
+    ...r.longFrames.slice(0, 5).map((f) => `      long animation frame: ${f}`),
     `      evaluation ${r.inWorker ? `in the Web Worker: median ${fmt(r.workerGenerationMs)} ms for a generation's own starts (the evolving population, last ${r.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
   ]);
   const pageErrors = [m, d].flatMap((r) => r?.pageErrors ?? []);
