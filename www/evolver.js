@@ -62,7 +62,7 @@ export function createEvolver(app) {
     return (app.running || app.stepsPending > 0) && !run.is_done() && !run.is_loaded();
   }
 
-  /** Whether another batch may start now (`inFrame`: asked from the animation frame). */
+  /** Whether another batch may start now (from the frame, or as soon as the last one's results are in). */
   function mayStart() {
     if (!wanted()) return false;
     // A generation already under way is finished at full pace, whatever the speed.
@@ -75,10 +75,10 @@ export function createEvolver(app) {
   const paced = () => app.running && app.speed !== Infinity;
 
   /** Tells the app of completed generations. */
-  function completed(n, now) {
+  function completed(n) {
     if (n <= 0) return;
     completedSinceFrame += n;
-    app.onGenerations(n, now);
+    app.onGenerations(n);
   }
 
   function send() {
@@ -122,12 +122,12 @@ export function createEvolver(app) {
       generationMs.push(msg.ms);
       if (generationMs.length > 400) generationMs.splice(0, 200);
     }
-    completed(n, performance.now());
+    completed(n);
     if (mayStart()) send();
   }
 
   /** Without a worker: evaluates on this thread within this frame's budget; returns the generations completed. */
-  function evaluateHere() {
+  function evaluateHere(now) {
     const run = app.run;
     let budget = FRAME_BUDGET_MS;
     let max = 1;
@@ -140,7 +140,7 @@ export function createEvolver(app) {
         max = Math.max(Math.floor(credit), run.progress() > 0 ? 1 : 0);
       }
     }
-    if (budget > FRAME_BUDGET_MS && app.plotDue(performance.now())) budget = Math.max(FRAME_BUDGET_MS, budget - app.plotCostMs);
+    if (budget > FRAME_BUDGET_MS && app.plotDue(now)) budget = Math.max(FRAME_BUDGET_MS, budget - app.plotCostMs);
     return max < 1 ? 0 : run.advance(budget, max);
   }
 
@@ -155,9 +155,9 @@ export function createEvolver(app) {
         return 0;
       }
       if (!mayStart()) return 0;
-      const n = evaluateHere();
+      const n = evaluateHere(now);
       if (paced()) credit = Math.max(0, credit - n);
-      completed(n, now);
+      completed(n);
       return n;
     },
     /** Forgets the batch in flight (its results are dropped when they come): after Pause or a new run. */

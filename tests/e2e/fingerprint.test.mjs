@@ -1,9 +1,10 @@
 // fingerprint.test.mjs: the page and the native command line agree bit for bit. A seed+parameters
 // link for a small configuration is run to completion in the page; `cga experiment` with the same
 // seed and settings must print the same fingerprint, and each trial's fingerprint, best chromosome
-// per generation and final best must match the page's exported run file. It runs twice: with the
-// evaluation in the page's Web Worker (as it normally is), and in a page without Workers, where
-// it evaluates on the page's own thread.
+// per generation and final best must match the page's exported run file. It runs three ways: with
+// the evaluation in the page's Web Worker (as it normally is); in a page without Workers, where it
+// evaluates on the page's own thread; and with a worker that breaks, where the page says so and
+// carries on by itself without losing the run.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -53,23 +54,42 @@ before(async () => {
 });
 after(async () => { await env?.close(); });
 
-for (const inWorker of [true, false]) {
-  const where = inWorker ? 'evaluating in its Web Worker' : 'evaluating on its own thread (no Worker)';
+const MODES = {
+  worker: 'evaluating in its Web Worker',
+  'no-worker': 'evaluating on its own thread (no Worker)',
+  'broken-worker': 'after its Web Worker breaks',
+};
+for (const [mode, where] of Object.entries(MODES)) {
+  const inWorker = mode === 'worker';
   test(`the page's fingerprint, ${where}, equals the one \`cga experiment\` prints for the same seed and settings`, { timeout: 600_000 }, async () => {
     const hash = runHash({ seed: SEED, generations: GENERATIONS, trials: TRIALS, ...CONFIG });
     const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
-    if (!inWorker) await context.addInitScript(() => { Object.defineProperty(window, 'Worker', { value: undefined }); });
+    if (mode === 'no-worker') await context.addInitScript(() => { Object.defineProperty(window, 'Worker', { value: undefined }); });
+    // A worker whose script fails as it loads (as on a browser without module workers).
+    if (mode === 'broken-worker') {
+      await context.route('**/evaluation-worker.js', (route) => route.fulfill({
+        status: 200, contentType: 'text/javascript', body: 'throw new Error("this worker is broken");',
+      }));
+    }
     const { page, errors } = await openApp(env, hash, { context });
     try {
-      assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
-        inWorker ? 'the evaluation runs in a Web Worker' : 'without Workers the page evaluates on its own thread');
+      if (mode !== 'broken-worker') {
+        assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
+          inWorker ? 'the evaluation runs in a Web Worker' : 'without Workers the page evaluates on its own thread');
+      }
       assert.equal(await page.locator('#param-population').inputValue(), '24', 'the link set population 24');
       assert.equal(await page.locator('#param-seed').inputValue(), String(SEED), 'and seed 42');
       await page.getByRole('button', { name: 'Start', exact: true }).click();
       await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 60_000 });
       const done = await settledStatus(page);
       assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
-        'and still does at the end (the worker never failed)');
+        inWorker ? 'and still does at the end (the worker never failed)' : 'the run was evaluated on the page\'s thread');
+      const notice = (await page.locator('#notice-text').textContent()) ?? '';
+      if (mode === 'broken-worker') {
+        assert.match(notice, /evaluation worker failed.*goes on in the page/, 'the page says the worker broke and it carries on');
+      } else {
+        assert.equal(await page.locator('#notice').isHidden(), true, `no notice (${notice})`);
+      }
       assert.match(done.fingerprint, /^[0-9a-f]{16}$/, 'the page shows a 16-hex-digit fingerprint');
       assert.equal(done.trial, TRIALS, 'the last trial is shown');
       assert.equal(done.generation, GENERATIONS, 'at the last generation');
@@ -78,7 +98,7 @@ for (const inWorker of [true, false]) {
         page.waitForEvent('download', { timeout: 10_000 }),
         page.getByRole('button', { name: 'Export', exact: true }).click(),
       ]);
-      const file = path.join(ARTIFACTS, `fingerprint-run${inWorker ? '' : '-no-worker'}.json`);
+      const file = path.join(ARTIFACTS, `fingerprint-run-${mode}.json`);
       await download.saveAs(file);
       const exported = JSON.parse(await readFile(file, 'utf8'));
 
