@@ -82,15 +82,22 @@ app.setRunning = (on) => {
   if (!next) app.sharing.save();
 };
 
+/** The latest recorded generation, as "trial/generation". */
+const latestKey = () => `${app.run.latest_trial()}/${app.run.latest_generation()}`;
+/** The latest recorded generation when the Step under way began: it ends with a newer one. */
+let stepFrom = '';
+
 /**
- * Completes one more generation (paced over frames), pausing a running evolution first (it completes
- * the generation under way). A press while a step is still pending queues one more, unless `repeat`
- * (a held key keeps stepping without piling up steps).
+ * Evaluates one more generation to its end (paced over frames), pausing a running evolution first, so
+ * the status shows one generation more; a generation under way is finished on the way. A press while a
+ * step is still pending queues one more, unless `repeat` (a held key keeps stepping without piling up
+ * steps).
  */
 app.requestStep = (repeat = false) => {
   if (app.run.is_done()) return;
   if (app.running) app.setRunning(false);
   if (repeat && app.stepsPending > 0) return;
+  if (app.stepsPending === 0) stepFrom = latestKey();
   app.stepsPending = Math.min(app.stepsPending + 1, MAX_QUEUED_STEPS);
   updateStatus(true);
 };
@@ -247,8 +254,12 @@ app.onGenerations = (n) => {
   if (n <= 0) return;
   dirtyPlot = true;
   rateWindow.generations += n;
-  if (app.stepsPending > 0) {
-    app.stepsPending = Math.max(0, app.stepsPending - n);
+  // A Step ends with a generation that was not yet shown when it began. One pressed while the shown
+  // generation was still on its fixed evaluation finishes that first, then evaluates the next, so
+  // every Step shows one generation more.
+  if (app.stepsPending > 0 && latestKey() !== stepFrom) {
+    app.stepsPending -= 1;
+    stepFrom = latestKey();
     if (app.stepsPending === 0) app.announce(summary());
   }
   app.sharing.generationsDone(n);

@@ -75,6 +75,37 @@ test('Step advances exactly one generation while paused', async () => {
   }
 });
 
+test('Step shows one generation more even when pressed while the shown one is on its fixed evaluation', async () => {
+  // The paper's settings: generation 0 also runs the 100 fixed starts, in ten parts.
+  const { context, page, errors } = await openApp(env, '#seed=5');
+  try {
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    // Pause (as the button does) in the very frame that finds generation 0 recorded and its fixed
+    // evaluation under way.
+    await page.waitForFunction(() => {
+      const app = window.predatorApp;
+      const r = app.run;
+      if (r.latest_generation() === 0 && r.current_generation() === 0 && r.progress() > 0 && r.progress() < 1) {
+        app.setRunning(false);
+        return true;
+      }
+      return false;
+    }, null, { timeout: 30_000, polling: 'raf' });
+    const paused = await settledStatus(page, 10);
+    assert.equal(paused.generation, 0, 'paused with generation 0 shown');
+    assert.ok(await page.evaluate(() => window.predatorApp.run.progress() > 0), 'and its fixed evaluation under way');
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await waitGeneration(page, 1, { timeout: 20_000 });
+    const stepped = await settledStatus(page, 20);
+    assert.equal(stepped.generation, 1, 'one Step shows generation 1 (it finished generation 0 on the way)');
+    assert.match(stepped.state, /Paused/);
+    assert.equal(await page.evaluate(() => window.predatorApp.run.progress()), 0, 'and generation 1 is complete');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
 test('keyboard: Space starts and pauses, N steps, R resets (after confirming), Tab reaches the main buttons', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
