@@ -17,7 +17,6 @@
 import { spawn, spawnSync } from 'node:child_process';
 import readline from 'node:readline';
 import { writeFile, mkdir } from 'node:fs/promises';
-import { existsSync, readFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { setup, readStatus, ROOT, ARTIFACTS } from './helpers.mjs';
