@@ -14,8 +14,6 @@
 
 use criterion::{criterion_group, Criterion, Throughput};
 use predator_cga::experiment::{evaluate, Evaluation, Evaluator};
-use predator_cga::ga::random_chromosome;
-use predator_cga::random::trial_rng;
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
 use std::hint::black_box;
 
@@ -34,19 +32,21 @@ fn evaluate_all(
     }
 }
 
-/// The default model, a random population and a generation's starts, all drawn from
-/// seed 1 as a trial draws generation 0 (without fixed positions): the same work as the
-/// browser benchmark's wasm generation.
+/// Generation 0 of a trial of seed 1 without fixed positions: the default model, a
+/// random population and the generation's starts, drawn as a trial draws them. It is
+/// the same work as the browser benchmark's wasm generation (a `Run` of seed 1 with
+/// `fixed_positions` 0), and both report their captures to show it.
 fn random_generation(config: &Config) -> (Model, Vec<Chromosome>, Vec<Start>) {
-    let model = Model::new(config);
-    let mut rng = trial_rng(1);
-    let population = (0..config.population)
-        .map(|_| random_chromosome(&mut rng))
-        .collect();
-    let starts = (0..config.starts_per_generation)
-        .map(|_| model.draw_start(&mut rng))
-        .collect();
-    (model, population, starts)
+    let config = Config {
+        fixed_positions: 0,
+        ..config.clone()
+    };
+    let trial = Trial::new(config, 1).expect("the default configuration is valid");
+    (
+        trial.model().clone(),
+        trial.population().to_vec(),
+        trial.starts().to_vec(),
+    )
 }
 
 fn generation(c: &mut Criterion) {
