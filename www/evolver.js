@@ -24,7 +24,10 @@ export function createEvolver(app) {
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
   let completedSinceFrame = 0;
-  /** The batch at the worker: { seq, runId, trial, generation, fixed, first }, or null. */
+  /**
+   * The batch at the worker: { seq, trial, generation, fixed, first }, or null. A new run and a Pause
+   * call `cancel`, so a reply whose `seq` is not this batch's belongs to a run or a pause since replaced.
+   */
   let inFlight = null;
   let seq = 0;
   /** The configuration the worker is sent with each batch, read once per run: [runId, JSON]. */
@@ -90,9 +93,7 @@ export function createEvolver(app) {
     const batch = run.next_batch(BATCH_EPISODES);
     if (!batch) return;
     seq += 1;
-    inFlight = {
-      seq, runId: app.runId, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first,
-    };
+    inFlight = { seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first };
     const chromosomes = batch.chromosomes();
     const starts = batch.starts();
     batch.free();
@@ -103,13 +104,12 @@ export function createEvolver(app) {
 
   function received(msg) {
     const batch = inFlight;
-    if (!batch || msg.seq !== batch.seq) return; // for a run or a pause since replaced: dropped
+    if (!batch || msg.seq !== batch.seq) return; // dropped (see `inFlight`)
     inFlight = null;
     if (msg.error) {
       stopWorker(`The evaluation worker stopped: ${msg.error}; the evolution goes on in the page.`);
       return;
     }
-    if (batch.runId !== app.runId) return;
     let n = 0;
     try {
       n = app.run.complete_batch(batch.trial, batch.generation, batch.fixed, batch.first, msg.results);
@@ -165,8 +165,6 @@ export function createEvolver(app) {
       inFlight = null;
       credit = 0;
     },
-    /** Whether a batch is being evaluated in the worker. */
-    busy: () => inFlight !== null,
     /** Whether evaluation runs in a Web Worker. */
     inWorker: () => worker !== null,
     /** The worker's milliseconds for recent generations' own-start evaluations. */
