@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import {
-  setup, openApp, runHash, SMALL, MOVES, readStatus, waitGeneration, settledStatus,
+  setup, openApp, runHash, SMALL, MOVES, readStatus, settledStatus, stepTo,
   policyCells, policyDigits, cellCode, knownChromosome, screenshot, ARTIFACTS,
 } from './helpers.mjs';
 
@@ -29,11 +29,7 @@ test('copy → edit a cell → copy → paste a known chromosome → copy round-
   const { context, page, errors } = await openApp(env, runHash(SMALL));
   try {
     // Evaluate two generations so there is a best predator to show.
-    await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await waitGeneration(page, 0);
-    await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await waitGeneration(page, 1);
-    await settledStatus(page);
+    await stepTo(page, 1);
     assert.equal((await policyCells(page)).count, 64, 'the policy table has 64 cell buttons');
 
     const first = await copyChromosome(page);

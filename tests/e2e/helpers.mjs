@@ -131,6 +131,17 @@ export async function stepOnce(page) {
   return readStatus(page);
 }
 
+/** Presses Step until the status line shows generation `target` of the current trial, complete. */
+export async function stepTo(page, target) {
+  await waitIdle(page);
+  for (let guard = 0; guard < 400; guard++) {
+    const s = await readStatus(page);
+    if (s.generation >= target) return s;
+    await stepOnce(page);
+  }
+  throw new Error(`could not step to generation ${target}`);
+}
+
 /** Waits until the run is paused (the Start button says "Start" again) and the counter is still. */
 export async function waitPaused(page, timeout = 10_000) {
   await page.waitForFunction(() => {

@@ -4,23 +4,12 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, runHash, SMALL, readStatus, waitGeneration, settledStatus, screenshot, waitIdle, stepOnce,
+  setup, openApp, runHash, SMALL, readStatus, waitGeneration, settledStatus, screenshot, stepTo,
 } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
-
-/** Presses Step until the status line shows generation `target` of the current trial, complete. */
-async function stepTo(page, target) {
-  await waitIdle(page);
-  for (let guard = 0; guard < 400; guard++) {
-    const s = await readStatus(page);
-    if (s.generation >= target) return s;
-    await stepOnce(page);
-  }
-  throw new Error(`could not step to generation ${target}`);
-}
 
 /** Accepts the resume offer after a reload; returns the offer's text. */
 async function acceptResume(page) {
@@ -114,11 +103,7 @@ test('"Discard saved run" starts afresh and the offer does not come back', async
   const hash = runHash({ ...SMALL, generations: 300 });
   const { context, page, errors } = await openApp(env, hash);
   try {
-    await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await waitGeneration(page, 0);
-    await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await waitGeneration(page, 1);
-    await settledStatus(page);
+    await stepTo(page, 1);
     await page.reload();
     await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
     await page.locator('#resume-no').click();
