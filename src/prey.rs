@@ -1,16 +1,54 @@
 //! The prey's fixed behaviour (paper section 2: "If there is a nearby obstacle, it
-//! moves away from it. Otherwise, it stays where it is.").
+//! moves away from it. Otherwise, it stays where it is."), as docs/model.md section 5
+//! reads it.
 //!
 //! It cannot tell the predator from a wall. Its nearest reading of eight (six SONARs,
 //! two antennas) decides: at `prey_hazard` or farther it waits; nearer, it estimates
 //! the hazard at the end of that sensor's axis and makes the legal movement that ends
-//! farthest from it, breaking ties by the heading that points most directly away, then
-//! by table order. It never waits while fleeing, so a cornered prey turns away.
+//! farthest from it ([`flee_choice`] holds the tie rule). It never waits while fleeing,
+//! so a cornered prey turns away.
 
 use crate::arena::Arena;
-use crate::geometry::{Pose, Vec2};
+use crate::geometry::Pose;
 use crate::movement::{Move, WAIT};
 use crate::sensors::{Reading, SensorArray};
+
+/// Two flee moves whose distances from the hazard lie within this of each other are
+/// equally far. Mirror-image moves (Right-Forward and Backup-Left when the hazard is
+/// abeam) end exactly as far away in exact arithmetic, but rounding separates them by
+/// about 1e-14; a tolerance far above rounding and far below any real difference in a
+/// move (hundredths of a unit) keeps rounding from deciding.
+pub const FLEE_TIE: f64 = 1e-9;
+
+/// One legal flee move, as the tie rule weighs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flight {
+    /// The movement code (Table 1).
+    pub code: u8,
+    /// The distance of the move's resulting centre from the estimated hazard.
+    pub distance: f64,
+    /// How directly the move's resulting heading points away from the hazard: its dot
+    /// product with the unit direction from the hazard to the prey's current centre.
+    pub away: f64,
+}
+
+/// The tie rule: the farthest flight, where every flight within [`FLEE_TIE`] of the
+/// farthest counts as equally far; among those, the one whose heading points most
+/// directly away from the hazard (largest `away`); then the first in `flights`' order
+/// (table order). None when there is no flight.
+#[inline(always)]
+pub fn flee_choice(flights: &[Flight]) -> Option<u8> {
+    let farthest = flights
+        .iter()
+        .fold(f64::NEG_INFINITY, |m, f| m.max(f.distance));
+    let mut best: Option<&Flight> = None;
+    for f in flights.iter().filter(|f| f.distance >= farthest - FLEE_TIE) {
+        if best.is_none_or(|b| f.away > b.away) {
+            best = Some(f);
+        }
+    }
+    best.map(|f| f.code)
+}
 
 /// Chooses the prey's movement code from its readings this step.
 // Always inlined (see `Model::sense_predator_at`).
@@ -34,8 +72,15 @@ pub fn decide(
     if nearest.0 >= hazard {
         return WAIT;
     }
-    let h = pose.position + sensors.axis(nearest.1, pose).scale(nearest.0);
-    let mut best: Option<(u8, f64, f64)> = None;
+    let axis = sensors.axis(nearest.1, pose);
+    let h = pose.position + axis.scale(nearest.0);
+    let away_from_hazard = axis.scale(-1.0);
+    let mut flights = [Flight {
+        code: WAIT,
+        distance: 0.0,
+        away: 0.0,
+    }; 8];
+    let mut n = 0;
     for (code, m) in moves.iter().enumerate() {
         if code as u8 == WAIT {
             continue;
@@ -44,28 +89,13 @@ pub fn decide(
         if !arena.contains(next.position, radius) {
             continue;
         }
-        let away = next.position - h;
-        let dist = away.length();
-        let better = match best {
-            None => true,
-            Some((_, bd, ba)) => {
-                dist > bd || (dist == bd && alignment(next.heading, away, dist) > ba)
-            }
+        flights[n] = Flight {
+            code: code as u8,
+            distance: (next.position - h).length(),
+            away: next.heading.dot(away_from_hazard),
         };
-        if better {
-            best = Some((code as u8, dist, alignment(next.heading, away, dist)));
-        }
+        n += 1;
     }
-    // Rotations are always legal, so there is always a candidate.
-    best.map_or(WAIT, |b| b.0)
-}
-
-/// The cosine between a heading and the direction away from the hazard.
-#[inline]
-fn alignment(heading: Vec2, away: Vec2, dist: f64) -> f64 {
-    if dist > 0.0 {
-        heading.dot(away) / dist
-    } else {
-        0.0
-    }
+    // Rotations are always legal, so there is always a flight.
+    flee_choice(&flights[..n]).unwrap_or(WAIT)
 }

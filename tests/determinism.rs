@@ -247,7 +247,7 @@ fn golden_config() -> Config {
 /// order of the random draws changes on purpose; then update it here, and say why in
 /// the commit. An accidental change (an optimisation that moves a draw or a rounding)
 /// is exactly what this test is for.
-const GOLDEN_FINGERPRINT: &str = "8728f4355201cc13";
+const GOLDEN_FINGERPRINT: &str = "eb2b0abb4499c314";
 
 #[test]
 fn golden_fingerprint_small_config() {

@@ -18,7 +18,7 @@ wasm_bindgen_test_configure!(run_in_browser);
 /// 6 generations, 4 starts per generation, 8 fixed positions every 3rd generation and
 /// 2 trials (the rest default). The native suite pins the same value in
 /// tests/determinism.rs (`golden_fingerprint_small_config`); change both together.
-const GOLDEN_SMALL: &str = "8728f4355201cc13";
+const GOLDEN_SMALL: &str = "eb2b0abb4499c314";
 
 fn small_params() -> Params {
     let mut p = Params::new();
