@@ -13,7 +13,7 @@
 //! visited states, kept on one thread (`Evaluator::single_threaded`).
 
 use criterion::{criterion_group, Criterion, Throughput};
-use predator_cga::experiment::{evaluate, Evaluation, Evaluator};
+use predator_cga::cga::experiment::{evaluate, Evaluation, Evaluator};
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
 use std::hint::black_box;
 

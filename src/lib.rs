@@ -5,34 +5,24 @@
 //! program of a hexapod predator that hunts a fleeing prey in a 300×300 arena.
 //!
 //! The core (everything but `wasm`) is pure Rust that knows nothing of a browser:
-//! - the world: [`geometry`], [`arena`], [`movement`], [`sensors`], [`perception`],
-//!   [`prey`], [`episode`], [`fitness`];
-//! - the CGA: [`chromosome`], [`ga`], [`random`], [`experiment`], [`fingerprint`];
-//! - every tunable value: [`config`].
+//! - [`world`]: geometry, arena, movement, sensors, perception, the prey, one episode
+//!   and its fitness;
+//! - [`cga`]: the chromosome, its operators, the trial's generator, trials, the
+//!   experiment and its fingerprint;
+//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
 //! hasher or float formatting enters a result.
 
-pub mod arena;
-pub mod chromosome;
+pub mod cga;
 pub mod config;
-pub mod episode;
-pub mod experiment;
 pub mod figure5;
-pub mod fingerprint;
-pub mod fitness;
-pub mod ga;
-pub mod geometry;
-pub mod movement;
-pub mod perception;
-pub mod prey;
-pub mod random;
-pub mod sensors;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod world;
 
-pub use chromosome::{Chromosome, ChromosomeError};
+pub use cga::chromosome::{Chromosome, ChromosomeError};
+pub use cga::experiment::{Experiment, Trial};
 pub use config::{Config, ConfigError, FitnessVariant};
-pub use episode::{Model, Start};
-pub use experiment::{Experiment, Trial};
+pub use world::episode::{Model, Start};

@@ -4,7 +4,7 @@
 //! `ChromosomeError` with the right count or 1-based position, and serde stores a
 //! chromosome as that string.
 
-use predator_cga::chromosome::{BITS, BLOCKS};
+use predator_cga::cga::chromosome::{BITS, BLOCKS};
 use predator_cga::{Chromosome, ChromosomeError};
 use proptest::prelude::*;
 

@@ -3,9 +3,9 @@
 //! visited gets exactly the outcome that simulating it would give, including once the
 //! memory is full and old episodes give way, and across evaluations that share starts.
 
-use predator_cga::experiment::{evaluate, Evaluation, Evaluator};
-use predator_cga::ga::{mutate, random_chromosome};
-use predator_cga::random::trial_rng;
+use predator_cga::cga::experiment::{evaluate, Evaluation, Evaluator};
+use predator_cga::cga::operators::{mutate, random_chromosome};
+use predator_cga::cga::random::trial_rng;
 use predator_cga::{Chromosome, Config, Model, Start};
 
 /// A population of near-copies of a few parents, as selection makes: many episodes

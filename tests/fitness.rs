@@ -7,12 +7,12 @@
 mod common;
 
 use common::{assert_close, pose};
-use predator_cga::chromosome::Chromosome;
+use predator_cga::cga::chromosome::Chromosome;
+use predator_cga::cga::experiment::evaluate;
 use predator_cga::config::D_MAX;
-use predator_cga::episode::{run_episode, trace_episode, Start};
-use predator_cga::experiment::evaluate;
-use predator_cga::fitness::EpisodeScore;
-use predator_cga::perception::Situation;
+use predator_cga::world::episode::{run_episode, trace_episode, Start};
+use predator_cga::world::fitness::EpisodeScore;
+use predator_cga::world::perception::Situation;
 use predator_cga::{Config, FitnessVariant, Model};
 
 const TOL: f64 = 1e-9;

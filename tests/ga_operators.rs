@@ -5,9 +5,11 @@
 //! fitness is zero. Statistical checks run on seeded generators, so they are
 //! deterministic; their bounds are 4 to 4.5 standard deviations.
 
-use predator_cga::chromosome::{Chromosome, BITS, BLOCKS};
-use predator_cga::ga::{breed, crossover, draw_cuts, mutate, random_chromosome, Roulette};
-use predator_cga::random::{trial_rng, unit};
+use predator_cga::cga::chromosome::{Chromosome, BITS, BLOCKS};
+use predator_cga::cga::operators::{
+    breed, crossover, draw_cuts, mutate, random_chromosome, Roulette,
+};
+use predator_cga::cga::random::{trial_rng, unit};
 use proptest::prelude::*;
 use rand::RngCore;
 

@@ -8,9 +8,9 @@
 mod common;
 
 use common::{assert_close, model, pose, pose_toward};
-use predator_cga::geometry::{Pose, Vec2};
-use predator_cga::perception::{Percept, Situation};
-use predator_cga::sensors::{predator as p, Reading};
+use predator_cga::world::geometry::{Pose, Vec2};
+use predator_cga::world::perception::{Percept, Situation};
+use predator_cga::world::sensors::{predator as p, Reading};
 
 const INF: f64 = f64::INFINITY;
 const TOL: f64 = 1e-9;

@@ -9,11 +9,11 @@
 mod common;
 
 use common::{angle_diff, assert_close, model, pose};
-use predator_cga::chromosome::Chromosome;
+use predator_cga::cga::chromosome::Chromosome;
 use predator_cga::config::Movement;
-use predator_cga::episode::{Simulation, Start};
-use predator_cga::geometry::Pose;
-use predator_cga::movement::{Move, PREDATOR_ACTIONS, PREY_ACTIONS, WAIT};
+use predator_cga::world::episode::{Simulation, Start};
+use predator_cga::world::geometry::Pose;
+use predator_cga::world::movement::{Move, PREDATOR_ACTIONS, PREY_ACTIONS, WAIT};
 use predator_cga::{Config, Model};
 
 /// (forward, left, turn) by code, from the SPEC's prey table.

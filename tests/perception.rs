@@ -5,8 +5,8 @@
 
 mod common;
 
-use predator_cga::perception::{perceive, Percept, Situation, Thresholds, SITUATION_NAMES};
-use predator_cga::sensors::{predator as p, Reading};
+use predator_cga::world::perception::{perceive, Percept, Situation, Thresholds, SITUATION_NAMES};
+use predator_cga::world::sensors::{predator as p, Reading};
 use predator_cga::{Config, Model};
 
 const INF: f64 = f64::INFINITY;

@@ -11,9 +11,9 @@
 mod common;
 
 use common::{assert_close, model, pose, pose_toward};
-use predator_cga::geometry::Pose;
-use predator_cga::movement::{PREY_ACTIONS, WAIT};
-use predator_cga::sensors::Reading;
+use predator_cga::world::geometry::Pose;
+use predator_cga::world::movement::{PREY_ACTIONS, WAIT};
+use predator_cga::world::sensors::Reading;
 
 const FORWARDS: u8 = 0;
 const ROTATE_RIGHT: u8 = 4;

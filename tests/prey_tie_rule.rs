@@ -9,10 +9,10 @@
 mod common;
 
 use common::{model, pose, pose_toward};
-use predator_cga::geometry::Pose;
-use predator_cga::movement::{PREY_ACTIONS, WAIT};
-use predator_cga::prey::{flee_choice, Flight, FLEE_TIE};
-use predator_cga::sensors::Reading;
+use predator_cga::world::geometry::Pose;
+use predator_cga::world::movement::{PREY_ACTIONS, WAIT};
+use predator_cga::world::prey::{flee_choice, Flight, FLEE_TIE};
+use predator_cga::world::sensors::Reading;
 use predator_cga::Model;
 use proptest::prelude::*;
 

@@ -272,7 +272,7 @@ export function createReplay(app) {
     }
     if (keys.generation !== listKeys.generation) {
       const gens = [...run.replay_generations(trial)];
-      const paper = new Set([1, 50, 130, 270]);
+      const paper = new Set(wasm.paper_generations());
       const options = gens.length
         ? gens.map((g) => [String(g), paper.has(g) ? `${g} (paper)` : String(g)])
         : [['', 'none yet']];

@@ -12,8 +12,8 @@
 use super::js_error;
 use super::world::{FrameView, Replay};
 use crate::config::{ARENA_SIZE, D_MAX};
-use crate::geometry::Pose;
-use crate::sensors::{Reading, Sensor, SensorKind, PREDATOR_SENSORS, PREY_SENSORS};
+use crate::world::geometry::Pose;
+use crate::world::sensors::{Reading, Sensor, SensorKind, PREDATOR_SENSORS, PREY_SENSORS};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 

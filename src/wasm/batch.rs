@@ -9,10 +9,10 @@
 //! a result is [`RESULT_FIELDS`] numbers.
 
 use super::js_error;
-use crate::chromosome::{Chromosome, BLOCKS};
-use crate::episode::Start;
-use crate::experiment::{self, BatchKey, Evaluation};
-use crate::geometry::{Pose, Vec2};
+use crate::cga::chromosome::{Chromosome, BLOCKS};
+use crate::cga::experiment::{self, BatchKey, Evaluation};
+use crate::world::episode::Start;
+use crate::world::geometry::{Pose, Vec2};
 use crate::Config;
 use wasm_bindgen::prelude::*;
 

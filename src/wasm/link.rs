@@ -13,7 +13,7 @@
 
 use super::params::DEFAULT_SEED;
 use super::{js_error, Params, Policy};
-use crate::chromosome::Chromosome;
+use crate::cga::chromosome::Chromosome;
 use crate::config::Config;
 use wasm_bindgen::prelude::*;
 

@@ -33,7 +33,7 @@ pub use link::{predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::draw_figure5;
 pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
-pub use run::Run;
+pub use run::{paper_generations, Run};
 pub use world::{Replay, Score, World};
 
 use wasm_bindgen::JsError;

@@ -3,9 +3,9 @@
 //! read as octal text, shown as the policy table and edited cell by cell.
 
 use super::js_error;
-use crate::chromosome::{Chromosome, BLOCKS};
-use crate::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
-use crate::perception::SITUATION_NAMES;
+use crate::cga::chromosome::{Chromosome, BLOCKS};
+use crate::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
+use crate::world::perception::SITUATION_NAMES;
 use wasm_bindgen::prelude::*;
 
 /// A chromosome handle.

@@ -11,12 +11,17 @@
 use super::batch::{decode_results, Batch};
 use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
-use crate::experiment::{BatchKey, Experiment, ExperimentState, GenerationRecord};
-use crate::fingerprint::hex;
+use crate::cga::experiment::{trial_seed, BatchKey, Experiment, ExperimentState, GenerationRecord};
+use crate::cga::fingerprint::hex;
 use wasm_bindgen::prelude::*;
 
-/// The generations whose best individuals the paper describes (section 5).
-pub const PAPER_GENERATIONS: [u32; 4] = [1, 50, 130, 270];
+use crate::cga::experiment::PAPER_GENERATIONS;
+
+/// The generations whose best individuals the paper's section 5 describes.
+#[wasm_bindgen]
+pub fn paper_generations() -> Vec<u32> {
+    PAPER_GENERATIONS.to_vec()
+}
 
 #[derive(Clone, Debug)]
 enum Source {
@@ -390,12 +395,12 @@ impl Run {
 
     /// The seed of `trial` (0-based), as decimal text.
     pub fn trial_seed(&self, trial: u32) -> String {
-        self.seed_value().wrapping_add(u64::from(trial)).to_string()
+        trial_seed(self.seed_value(), trial).to_string()
     }
 
     /// The world (fixed start positions) of `trial` (0-based).
     pub fn world(&self, trial: u32) -> Result<World, JsError> {
-        let seed = self.seed_value().wrapping_add(u64::from(trial));
+        let seed = trial_seed(self.seed_value(), trial);
         if trial >= self.config().trials {
             return Err(js_error(format!(
                 "Trial {} does not exist: this run has {}.",

@@ -8,9 +8,9 @@
 //! the seed and the trial fingerprints the same way [`Experiment::fingerprint`] does,
 //! so a file edited by hand is told apart from one the app wrote.
 
+use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment, GenerationRecord};
+use crate::cga::fingerprint::hex;
 use crate::config::{Config, ConfigError};
-use crate::experiment::{run_fingerprint, Experiment, GenerationRecord};
-use crate::fingerprint::hex;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
@@ -122,12 +122,12 @@ impl RunFile {
             if t.trial as usize != k {
                 return Err(bad(format!("trial {n} is numbered {}", t.trial + 1)));
             }
-            if t.seed != self.seed.wrapping_add(k as u64) {
+            if t.seed != trial_seed(self.seed, k as u32) {
                 return Err(bad(format!(
                     "trial {n} has seed {}, but trial {n} of a run with seed {} has seed {}",
                     t.seed,
                     self.seed,
-                    self.seed.wrapping_add(k as u64)
+                    trial_seed(self.seed, k as u32)
                 )));
             }
             let last = k + 1 == self.trials.len();

@@ -3,17 +3,17 @@
 //! edited by hand.
 //!
 //! A trial's fixed positions are the first draws of its seed's generator (see
-//! [`crate::experiment`]), so a world can be rebuilt from a configuration and a seed
+//! [`crate::cga::experiment`]), so a world can be rebuilt from a configuration and a seed
 //! alone: an exported run file or a shared link finds the same 100 starts again.
 
 use super::{js_error, Params, Policy};
-use crate::chromosome::{Chromosome, BLOCKS};
+use crate::cga::chromosome::{Chromosome, BLOCKS};
+use crate::cga::experiment::{evaluate, Evaluation, Trial};
+use crate::cga::random::trial_rng;
 use crate::config::{Config, ConfigError};
-use crate::episode::{Model, Simulation, Start, StepRecord};
-use crate::experiment::{evaluate, Evaluation, Trial};
-use crate::geometry::Pose;
-use crate::random::trial_rng;
-use crate::sensors::Reading;
+use crate::world::episode::{Model, Simulation, Start, StepRecord};
+use crate::world::geometry::Pose;
+use crate::world::sensors::Reading;
 use wasm_bindgen::prelude::*;
 
 /// A trial's model and fixed start positions.

@@ -2,7 +2,7 @@
 //! form, points placed by bearing and distance, and float comparisons.
 #![allow(dead_code)]
 
-use predator_cga::geometry::Pose;
+use predator_cga::world::geometry::Pose;
 use predator_cga::{Config, Model};
 
 /// A run small enough for debug builds: 16 individuals, 5 breeding rounds, 3 starts

@@ -9,18 +9,10 @@
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
 
-#[path = "error.rs"]
-mod error;
-#[path = "input.rs"]
-mod input;
-#[path = "inspect.rs"]
-mod inspect;
-#[path = "run.rs"]
-mod run;
-
+use crate::error::CliError;
+use crate::{input, inspect, run};
 use clap::{Args, Parser, Subcommand};
-use error::CliError;
-use predator_cga::random::trial_rng;
+use predator_cga::cga::random::trial_rng;
 use predator_cga::{Config, FitnessVariant, Model};
 use std::io::Write;
 use std::path::PathBuf;

@@ -3,7 +3,7 @@
 //! file of them). Every failure is a [`CliError`] whose message names the offending
 //! argument, file line or field, so the user can fix it without reading code.
 
-use crate::cli::error::CliError;
+use crate::error::CliError;
 use predator_cga::{Chromosome, Config, Model, Start};
 use std::path::Path;
 

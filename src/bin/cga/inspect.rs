@@ -5,10 +5,10 @@
 //! `replay` prints one episode step by step, in the paper's own vocabulary: the
 //! situation names of Table 2 and the movement names of Table 1.
 
-use crate::cli::error::CliError;
-use predator_cga::episode::{run_episode, Simulation};
-use predator_cga::experiment::evaluate;
-use predator_cga::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
+use crate::error::CliError;
+use predator_cga::cga::experiment::evaluate;
+use predator_cga::world::episode::{run_episode, Simulation};
+use predator_cga::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
 use predator_cga::{Chromosome, Model, Start};
 use std::io::Write;
 
@@ -86,7 +86,7 @@ pub fn replay(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use predator_cga::episode::trace_episode;
+    use predator_cga::world::episode::trace_episode;
     use predator_cga::Config;
 
     #[test]

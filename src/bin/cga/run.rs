@@ -6,12 +6,12 @@
 //! run keeps what it did; `figure5.svg` and `run.json` are written at the end.
 //! Trial k (from 0) uses seed `seed + k`, as the core's [`Experiment`] does.
 
-use crate::cli::error::CliError;
+use crate::error::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
-use predator_cga::experiment::{GenerationRecord, PopulationStats, TrialRecord};
+use predator_cga::cga::experiment::{trial_seed, GenerationRecord, PopulationStats, TrialRecord};
+use predator_cga::cga::fingerprint::hex;
 use predator_cga::figure5::{self, Figure5Data};
-use predator_cga::fingerprint::hex;
 use predator_cga::{Config, Experiment};
 use serde_json::json;
 use std::fs::File;
@@ -256,7 +256,7 @@ fn report(
     elapsed: std::time::Duration,
 ) -> String {
     let mut s = format!("fingerprint {fingerprint}\n");
-    let last_seed = seed.wrapping_add(u64::from(config.trials) - 1);
+    let last_seed = trial_seed(seed, config.trials - 1);
     s += &format!(
         "{} trial(s) × {} generations, population {}, fitness {}, seeds {seed}..={last_seed}, {:.1} s\n",
         config.trials,

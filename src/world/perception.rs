@@ -6,7 +6,7 @@
 //! from a wall); the target channel sees the prey only. The distance thresholds are
 //! [chosen] values of [`crate::config::Config`].
 
-use crate::sensors::{predator as p, Reading};
+use crate::world::sensors::{predator as p, Reading};
 use serde::{Deserialize, Serialize};
 
 /// One situation of Table 2. The same eight names index both channels.

@@ -7,7 +7,7 @@
 //! over all steps, which makes step 1 alone worth 2·s_1.
 
 use crate::config::{FitnessVariant, D_MAX};
-use crate::geometry::max;
+use crate::world::geometry::max;
 
 /// Accumulates one episode's fitness step by step.
 #[derive(Clone, Copy, Debug)]

@@ -4,7 +4,7 @@
 //! from the robot's centre to the wall that the axis ray hits. The movement check
 //! keeps a robot's disc inside the walls.
 
-use crate::geometry::{min, min_positive, Vec2};
+use crate::world::geometry::{min, min_positive, Vec2};
 
 /// A square arena `[0, size]²` with the origin at the bottom-left corner.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,16 +6,16 @@
 //! ends the episode. [`Model`] is the world prepared once from a [`Config`]; nothing
 //! here allocates, so the hot loop of a generation's evaluation runs in place.
 
-use crate::arena::Arena;
-use crate::chromosome::Chromosome;
+use crate::cga::chromosome::Chromosome;
+use crate::cga::random::uniform;
 use crate::config::{Config, FitnessVariant, ARENA_SIZE};
-use crate::fitness::EpisodeScore;
-use crate::geometry::{Pose, Vec2};
-use crate::movement::{prepare, Move, WAIT};
-use crate::perception::{perceive, Percept, Thresholds};
-use crate::prey;
-use crate::random::uniform;
-use crate::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
+use crate::world::arena::Arena;
+use crate::world::fitness::EpisodeScore;
+use crate::world::geometry::{Pose, Vec2};
+use crate::world::movement::{prepare, Move, WAIT};
+use crate::world::perception::{perceive, Percept, Thresholds};
+use crate::world::prey;
+use crate::world::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
 
@@ -339,8 +339,8 @@ pub fn trace_episode(model: &Model, controller: &Chromosome, start: &Start) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ga::random_chromosome;
-    use crate::random::trial_rng;
+    use crate::cga::operators::random_chromosome;
+    use crate::cga::random::trial_rng;
 
     /// The traced step (replays, `cga replay`) and the fast step (evaluation, with its
     /// calm-prey and frozen-episode shortcuts) are the same episode.

@@ -4,9 +4,9 @@
 //! a perpendicular distance and a change of heading (paper section 3). Here each one is
 //! prepared once into a unit turn vector, so a step is a few multiplications.
 
-use crate::arena::Arena;
 use crate::config::Movement;
-use crate::geometry::{Pose, Vec2};
+use crate::world::arena::Arena;
+use crate::world::geometry::{Pose, Vec2};
 
 /// The predator's movement names by 3-bit code (Table 1, right column).
 pub const PREDATOR_ACTIONS: [&str; 8] = [

@@ -14,12 +14,12 @@
 //! page's Web Worker) evaluates it, and [`Experiment::complete_batch`] takes the
 //! results back, completing generations and breeding exactly as evaluating in place.
 
-use crate::chromosome::Chromosome;
+use crate::cga::chromosome::Chromosome;
+use crate::cga::fingerprint::{hex, Fingerprint};
+use crate::cga::operators::{breed, random_chromosome, Roulette};
+use crate::cga::random::{trial_rng, TrialRng};
 use crate::config::{Config, ConfigError};
-use crate::episode::{run_episode, run_episode_visits, EpisodeOutcome, Model, Start};
-use crate::fingerprint::{hex, Fingerprint};
-use crate::ga::{breed, random_chromosome, Roulette};
-use crate::random::{trial_rng, TrialRng};
+use crate::world::episode::{run_episode, run_episode_visits, EpisodeOutcome, Model, Start};
 use serde::{Deserialize, Serialize};
 
 /// One individual's results over a set of starts.
@@ -236,7 +236,7 @@ enum Phase {
 pub struct TrialState {
     pub config: Config,
     pub seed: u64,
-    #[serde(with = "crate::random::state_as_text")]
+    #[serde(with = "crate::cga::random::state_as_text")]
     rng: TrialRng,
     fixed_starts: Vec<Start>,
     starts: Vec<Start>,
@@ -830,7 +830,16 @@ pub struct TrialRecord {
     pub fingerprint: String,
 }
 
-/// The paper's experiment: `trials` trials, seeds `seed + k`.
+/// The seed of trial `k` (0-based) of a run with base seed `seed`: `seed + k`, wrapping
+/// past `u64::MAX`. The one place this rule is written.
+pub fn trial_seed(seed: u64, k: u32) -> u64 {
+    seed.wrapping_add(u64::from(k))
+}
+
+/// The generations whose best individuals the paper's section 5 describes.
+pub const PAPER_GENERATIONS: [u32; 4] = [1, 50, 130, 270];
+
+/// The paper's experiment: `trials` trials, trial k with [`trial_seed`]`(seed, k)`.
 #[derive(Clone, Debug)]
 pub struct Experiment {
     config: Config,
@@ -999,7 +1008,7 @@ impl Experiment {
             history: trial.state.history,
         });
         if k + 1 < self.config.trials {
-            let seed = self.seed.wrapping_add(u64::from(k + 1));
+            let seed = trial_seed(self.seed, k + 1);
             self.current = Some(Trial::new(self.config.clone(), seed).expect("validated config"));
         }
     }
@@ -1047,13 +1056,13 @@ impl Experiment {
             None if done != u64::from(s.config.trials) => {
                 return bad("it has no trial in progress, but not all its trials finished")
             }
-            Some(t) if t.seed() != s.seed.wrapping_add(done) => {
+            Some(t) if t.seed() != trial_seed(s.seed, done as u32) => {
                 return bad("the trial in progress does not have the seed its position gives")
             }
             _ => {}
         }
         for (k, t) in s.finished.iter().enumerate() {
-            if u64::from(t.trial) != k as u64 || t.seed != s.seed.wrapping_add(k as u64) {
+            if u64::from(t.trial) != k as u64 || t.seed != trial_seed(s.seed, k as u32) {
                 return bad("a finished trial's number or seed does not match its position");
             }
         }

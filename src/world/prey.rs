@@ -8,10 +8,10 @@
 //! farthest from it ([`flee_choice`] holds the tie rule). It never waits while fleeing,
 //! so a cornered prey turns away.
 
-use crate::arena::Arena;
-use crate::geometry::Pose;
-use crate::movement::{Move, WAIT};
-use crate::sensors::{Reading, SensorArray};
+use crate::world::arena::Arena;
+use crate::world::geometry::Pose;
+use crate::world::movement::{Move, WAIT};
+use crate::world::sensors::{Reading, SensorArray};
 
 /// Two flee moves whose distances from the hazard lie within this of each other are
 /// equally far. Mirror-image moves (Right-Forward and Backup-Left when the hazard is

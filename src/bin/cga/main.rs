@@ -1,12 +1,19 @@
-//! `cga`: the native command line (experiment, evaluate, replay); see `cga/cli.rs`.
+//! `cga`: the native command line (experiment, evaluate, replay); see `cli.rs`.
 //!
 //! It is native only (clap, indicatif, files, threads). On wasm32 this binary is an
 //! empty stub, so that `cargo test --target wasm32-unknown-unknown` can build every
 //! target of the package.
 
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "cga/cli.rs"]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod error;
+#[cfg(not(target_arch = "wasm32"))]
+mod input;
+#[cfg(not(target_arch = "wasm32"))]
+mod inspect;
+#[cfg(not(target_arch = "wasm32"))]
+mod run;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

@@ -7,8 +7,8 @@
 //! The tables below are the paper's robots (Figures 2 and 3); the light sensors' split
 //! fields follow the separator described for the predator.
 
-use crate::arena::Arena;
-use crate::geometry::{min, min_positive, Pose, Vec2};
+use crate::world::arena::Arena;
+use crate::world::geometry::{min, min_positive, Pose, Vec2};
 
 /// What a sensor is, as the paper names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

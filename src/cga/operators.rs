@@ -7,8 +7,8 @@
 //! length kept, selection and mutation frequencies) are tested in
 //! `tests/ga_operators.rs`.
 
-use crate::chromosome::{Chromosome, BITS};
-use crate::random::{below, chance, unit};
+use crate::cga::chromosome::{Chromosome, BITS};
+use crate::cga::random::{below, chance, unit};
 use rand::RngCore;
 
 /// A roulette wheel over non-negative fitness values, built once per generation.

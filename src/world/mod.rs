@@ -1,0 +1,15 @@
+//! The world of the paper's section 2-4: the arena, the two robots' movements and
+//! sensors, the predator's 64 states, the prey's fixed behaviour, one episode and its
+//! score (docs/model.md sections 1-7).
+//!
+//! Nothing here draws a random number except [`episode::Model::draw_start`], which
+//! takes the generator as a parameter; nothing here knows of the CGA.
+
+pub mod arena;
+pub mod episode;
+pub mod fitness;
+pub mod geometry;
+pub mod movement;
+pub mod perception;
+pub mod prey;
+pub mod sensors;
