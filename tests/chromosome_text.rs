@@ -3,6 +3,7 @@
 //! paper's spaced form (Figure 4) reads, every malformed text gives its own
 //! `ChromosomeError` with the right count or 1-based position, and serde stores a
 //! chromosome as that string.
+#![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::chromosome::{BITS, BLOCKS};
 use predator_cga::{Chromosome, ChromosomeError};

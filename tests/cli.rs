@@ -3,6 +3,7 @@
 //! that a seed reproduces a run, what `evaluate` and `replay` print, and that every
 //! kind of bad argument ends with a message naming the problem and a non-zero exit,
 //! never a panic.
+#![cfg(not(target_arch = "wasm32"))]
 
 use assert_cmd::Command;
 use predicates::prelude::*;

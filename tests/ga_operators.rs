@@ -4,6 +4,7 @@
 //! slot i with probability f_i / Σf, never a zero-fitness slot, and uniformly when every
 //! fitness is zero. Statistical checks run on seeded generators, so they are
 //! deterministic; their bounds are 4 to 4.5 standard deviations.
+#![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::chromosome::{Chromosome, BITS, BLOCKS};
 use predator_cga::cga::operators::{
