@@ -1,4 +1,5 @@
-// serve.mjs: static server for the repo root (index.html, www/, pkg/) on http://127.0.0.1:$PORT (default 8080).
+// serve.mjs: static server for what the page loads (index.html, www/, pkg/) on http://127.0.0.1:$PORT (default 8080);
+// every other path of the repository (target/, src/, .git/, …) is a 404.
 // Also exports startServer() for the e2e tests. .wasm is served as application/wasm.
 import http from 'node:http';
 import { fileURLToPath } from 'node:url';
@@ -6,11 +7,26 @@ import sirv from 'sirv';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 
-/** Start serving the repo root; port 0 picks a free port. Resolves to {url, port, close()}. */
+/** Whether a request path is one of the page's own files: `/`, `/index.html`, or under `/www/` or `/pkg/`. */
+export function servesPage(url) {
+  let path;
+  try {
+    path = decodeURIComponent(new URL(url, 'http://x').pathname);
+  } catch {
+    return false;
+  }
+  if (path.split('/').some((part) => part === '..' || part.startsWith('.'))) return false;
+  return path === '/' || path === '/index.html' || path.startsWith('/www/') || path.startsWith('/pkg/');
+}
+
+/** Start serving the page's files; port 0 picks a free port. Resolves to {url, port, close()}. */
 export function startServer(port = 0, host = '127.0.0.1') {
   const assets = sirv(root, { dev: true }); // dev: no caching, re-reads files (pkg/ is rebuilt in place)
-  const server = http.createServer((req, res) =>
-    assets(req, res, () => { res.statusCode = 404; res.end('not found'); }));
+  const notFound = (res) => { res.statusCode = 404; res.end('not found'); };
+  const server = http.createServer((req, res) => {
+    if (!servesPage(req.url ?? '')) return notFound(res);
+    assets(req, res, () => notFound(res));
+  });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, host, () => {
