@@ -11,12 +11,10 @@ step "clippy (native)";     cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32 lib)"; cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 step "cargo test (native)"; cargo test --all-targets; cargo test --doc
 
+# Every test target, built for wasm32 as `wasm-pack test` builds them (native-only files are gated off);
+# the #[wasm_bindgen_test]s (tests/web.rs) run in headless Chromium.
 step "browser tests (wasm32, headless chromium)"
-if [ -f tests/web.rs ]; then
-  CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown --test web
-else
-  echo "SKIP (not yet present): tests/web.rs"
-fi
+CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown --tests
 
 step "build wasm";          bash scripts/build-wasm.sh
 
