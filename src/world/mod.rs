@@ -12,4 +12,5 @@ pub mod geometry;
 pub mod movement;
 pub mod perception;
 pub mod prey;
+pub mod prey_perception;
 pub mod sensors;
