@@ -1,5 +1,7 @@
 //! One episode: a predator controlled by a chromosome chases the prey for up to 100
-//! steps from a start position (paper sections 3 and 4).
+//! steps from a start position (paper sections 3 and 4; docs/model.md section 6). The
+//! prey follows the rule of section 5 or, to evolve it (section 11), a chromosome of
+//! its own read through its 64 states ([`PreyController`]).
 //!
 //! Each step both robots sense from the poses at the start of the step, both decide,
 //! both move (simultaneous update); then the centre distance is scored and a capture
@@ -11,10 +13,11 @@ use crate::cga::random::uniform;
 use crate::config::{Config, FitnessVariant, ARENA_SIZE};
 use crate::world::arena::Arena;
 use crate::world::fitness::EpisodeScore;
-use crate::world::geometry::{Pose, Vec2};
+use crate::world::geometry::{min, Pose, Vec2};
 use crate::world::movement::{prepare, Move, WAIT};
 use crate::world::perception::{perceive, Percept, Thresholds};
 use crate::world::prey;
+use crate::world::prey_perception::prey_state;
 use crate::world::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
@@ -118,6 +121,23 @@ impl Model {
         self.prey_decide(prey, &r)
     }
 
+    /// An evolved prey's state and movement, with `rel` the predator's offset from it
+    /// and `dist` its length.
+    #[inline(always)]
+    fn evolved_prey_action_at(
+        &self,
+        program: &Chromosome,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+    ) -> (u8, u64) {
+        let mut r = [Reading::NOTHING; 8];
+        self.prey_sensors
+            .read_within(&self.arena, prey, rel, dist, f64::INFINITY, &mut r);
+        let state = prey_state(&r);
+        (program.action(state), 1 << state)
+    }
+
     #[inline(always)]
     fn prey_decide(&self, prey: &Pose, r: &[Reading; 8]) -> u8 {
         prey::decide(
@@ -167,6 +187,59 @@ impl Start {
     }
 }
 
+/// Who moves the prey.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PreyController {
+    /// The fixed rule of docs/model.md section 5 (the paper's prey).
+    #[default]
+    Rule,
+    /// An evolved program: one movement code (Table 1's prey column) per prey state
+    /// ([`crate::world::prey_perception`]).
+    Evolved(Chromosome),
+}
+
+/// How a prey decides, as the episode's inner loop calls it. Generic, so that the loop
+/// against the rule prey is compiled on its own, with no branch on the kind of prey.
+pub trait PreyPolicy: Copy {
+    /// The prey's movement code at `prey`, with `rel` the predator's offset from it and
+    /// `dist` its length, and the bit of the prey state it acted in (0 without states).
+    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64);
+}
+
+/// The rule prey of docs/model.md section 5.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RulePrey;
+
+impl PreyPolicy for RulePrey {
+    #[inline(always)]
+    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
+        (model.prey_action_at(prey, rel, dist), 0)
+    }
+}
+
+/// An evolved prey: its chromosome read through its 64 states.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EvolvedPrey(pub Chromosome);
+
+impl PreyPolicy for EvolvedPrey {
+    #[inline(always)]
+    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
+        model.evolved_prey_action_at(&self.0, prey, rel, dist)
+    }
+}
+
+impl PreyPolicy for PreyController {
+    #[inline(always)]
+    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
+        match self {
+            PreyController::Rule => RulePrey.act(model, prey, rel, dist),
+            PreyController::Evolved(program) => {
+                model.evolved_prey_action_at(program, prey, rel, dist)
+            }
+        }
+    }
+}
+
 /// Everything that happened in one step, for replays and traces.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepRecord {
@@ -177,6 +250,8 @@ pub struct StepRecord {
     pub percept: Percept,
     pub predator_action: u8,
     pub prey_readings: [Reading; 8],
+    /// The prey's state (docs/model.md section 11), whoever moves it.
+    pub prey_state: usize,
     pub prey_action: u8,
     /// The poses after the move.
     pub predator: Pose,
@@ -189,25 +264,39 @@ pub struct StepRecord {
 
 /// An episode in progress.
 #[derive(Clone, Copy, Debug)]
-pub struct Simulation {
+pub struct Simulation<P: PreyPolicy = RulePrey> {
     pub predator: Pose,
     pub prey: Pose,
+    /// Who moves the prey.
+    pub prey_policy: P,
     pub t: u32,
     pub score: EpisodeScore,
     pub captured: bool,
     /// The centre distance now (after the last step, or at the start).
     pub distance: f64,
+    /// The smallest centre distance after any step so far (the start is not scored).
+    pub closest: f64,
 }
 
-impl Simulation {
+impl Simulation<RulePrey> {
+    /// An episode against the rule prey.
     pub fn new(model: &Model, start: &Start) -> Self {
+        Simulation::against(model, start, RulePrey)
+    }
+}
+
+impl<P: PreyPolicy> Simulation<P> {
+    /// An episode against the prey `prey_policy`.
+    pub fn against(model: &Model, start: &Start, prey_policy: P) -> Self {
         Simulation {
             predator: start.predator,
             prey: start.prey,
+            prey_policy,
             t: 0,
             score: EpisodeScore::new(model.fitness, model.capture_score, model.capture_multiplier),
             captured: false,
             distance: start.predator.position.distance(start.prey.position),
+            closest: f64::INFINITY,
         }
     }
 
@@ -223,13 +312,14 @@ impl Simulation {
         let (predator_readings, percept) =
             model.sense_predator_at(&self.predator, rel, self.distance);
         let (prey_readings, _) = model.sense_prey(&self.prey, &self.predator);
-        let (predator_action, prey_action) = self.act(model, controller, percept.state(), rel);
+        let (predator_action, prey_action, _) = self.act(model, controller, percept.state(), rel);
         StepRecord {
             t: self.t,
             predator_readings,
             percept,
             predator_action,
             prey_readings,
+            prey_state: prey_state(&prey_readings),
             prey_action,
             predator: self.predator,
             prey: self.prey,
@@ -243,26 +333,35 @@ impl Simulation {
     /// Returns the predator's and the prey's movement codes.
     #[inline]
     pub fn advance(&mut self, model: &Model, controller: &Chromosome) -> (u8, u8) {
-        let (_, predator_action, prey_action) = self.advance_state(model, controller);
+        let (_, predator_action, prey_action, _) = self.advance_state(model, controller);
         (predator_action, prey_action)
     }
 
-    /// [`Simulation::advance`], also returning the predator's state in the step.
+    /// [`Simulation::advance`], also returning the predator's state in the step and the
+    /// bit of the prey's state (0 for the rule prey).
     #[inline(always)]
-    fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8) {
+    fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8, u64) {
         let rel = self.prey.position - self.predator.position;
         let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
         let state = percept.state();
-        let (predator_action, prey_action) = self.act(model, controller, state, rel);
-        (state, predator_action, prey_action)
+        let (predator_action, prey_action, prey_visit) = self.act(model, controller, state, rel);
+        (state, predator_action, prey_action, prey_visit)
     }
 
     /// The rest of a step once the predator knows its state.
     // Always inlined (see `Model::sense_predator_at`).
     #[inline(always)]
-    fn act(&mut self, model: &Model, controller: &Chromosome, state: usize, rel: Vec2) -> (u8, u8) {
+    fn act(
+        &mut self,
+        model: &Model,
+        controller: &Chromosome,
+        state: usize,
+        rel: Vec2,
+    ) -> (u8, u8, u64) {
         let predator_action = controller.action(state);
-        let prey_action = model.prey_action_at(&self.prey, rel.scale(-1.0), self.distance);
+        let (prey_action, prey_visit) =
+            self.prey_policy
+                .act(model, &self.prey, rel.scale(-1.0), self.distance);
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
             &model.arena,
@@ -275,14 +374,16 @@ impl Simulation {
         );
         self.t += 1;
         self.distance = self.predator.position.distance(self.prey.position);
+        self.closest = min(self.closest, self.distance);
         self.captured = self.score.observe(self.t, self.distance);
-        (predator_action, prey_action)
+        (predator_action, prey_action, prey_visit)
     }
 
     pub fn outcome(&self) -> EpisodeOutcome {
         EpisodeOutcome {
             score: self.score.value(),
             captured_at: self.score.captured_at(),
+            closest: self.closest,
         }
     }
 }
@@ -293,6 +394,8 @@ pub struct EpisodeOutcome {
     pub score: f64,
     /// The capture step, if the predator caught the prey.
     pub captured_at: Option<u32>,
+    /// The smallest centre distance after any step (what the prey's fitness counts).
+    pub closest: f64,
 }
 
 /// Runs a whole episode and scores it.
@@ -310,25 +413,59 @@ pub fn run_episode_visits(
     controller: &Chromosome,
     start: &Start,
 ) -> (EpisodeOutcome, u64) {
-    let mut sim = Simulation::new(model, start);
-    let mut visited = 0u64;
+    let (outcome, visits) = run_match(model, controller, RulePrey, start);
+    (outcome, visits.predator)
+}
+
+/// The states an episode visited, one bit per state, for each robot.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Visits {
+    pub predator: u64,
+    /// Always 0 against the rule prey, which has no states.
+    pub prey: u64,
+}
+
+/// Runs a whole episode of `predator` against `prey` and says which states of each it
+/// visited: an episode depends on either chromosome only through its visited states'
+/// blocks (see `EpisodeMemo`).
+#[inline]
+pub fn run_match<P: PreyPolicy>(
+    model: &Model,
+    predator: &Chromosome,
+    prey: P,
+    start: &Start,
+) -> (EpisodeOutcome, Visits) {
+    let mut sim = Simulation::against(model, start, prey);
+    let mut visits = Visits::default();
     while !sim.finished(model) {
-        let (predator, prey) = (sim.predator, sim.prey);
-        visited |= 1 << sim.advance_state(model, controller).0;
+        let (predator_pose, prey_pose) = (sim.predator, sim.prey);
+        let (state, _, _, prey_visit) = sim.advance_state(model, predator);
+        visits.predator |= 1 << state;
+        visits.prey |= prey_visit;
         // A step is a function of the two poses alone. When neither robot could move
         // (a predator pushing into a wall, a prey at rest), every later step repeats
         // this one: the distance stays, so neither variant's maximum can change and no
         // capture can come. The rest of the episode is known without running it.
-        if sim.predator == predator && sim.prey == prey {
+        if sim.predator == predator_pose && sim.prey == prey_pose {
             break;
         }
     }
-    (sim.outcome(), visited)
+    (sim.outcome(), visits)
 }
 
 /// Runs an episode and collects every step (for replays; allocates).
 pub fn trace_episode(model: &Model, controller: &Chromosome, start: &Start) -> Vec<StepRecord> {
-    let mut sim = Simulation::new(model, start);
+    trace_match(model, controller, RulePrey, start)
+}
+
+/// Runs an episode of `predator` against `prey` and collects every step (allocates).
+pub fn trace_match<P: PreyPolicy>(
+    model: &Model,
+    controller: &Chromosome,
+    prey: P,
+    start: &Start,
+) -> Vec<StepRecord> {
+    let mut sim = Simulation::against(model, start, prey);
     let mut out = Vec::with_capacity(model.steps as usize);
     while !sim.finished(model) {
         out.push(sim.step(model, controller));
@@ -362,6 +499,51 @@ mod tests {
                 assert_eq!((a, b), (r.predator_action, r.prey_action));
                 assert_eq!((sim.predator, sim.prey), (r.predator, r.prey));
             }
+        }
+    }
+
+    /// Against an evolved prey too, traces and fast runs are the same episode; the
+    /// enum controller gives the same bits as the generic policies; a prey that always
+    /// Waits never moves; and the closest distance is the smallest traced one.
+    #[test]
+    fn evolved_prey_episodes_agree_and_record_their_states() {
+        let model = Model::new(&Config::default());
+        let mut rng = trial_rng(12);
+        let waits = Chromosome::uniform(WAIT);
+        for _ in 0..200 {
+            let predator = random_chromosome(&mut rng);
+            let program = random_chromosome(&mut rng);
+            let start = model.draw_start(&mut rng);
+            let (fast, visits) = run_match(&model, &predator, EvolvedPrey(program), &start);
+            let (same, same_visits) =
+                run_match(&model, &predator, PreyController::Evolved(program), &start);
+            assert_eq!(fast, same);
+            assert_eq!(visits, same_visits);
+            let trace = trace_match(&model, &predator, EvolvedPrey(program), &start);
+            let last = trace.last().expect("at least one step");
+            assert_eq!(fast.score.to_bits(), last.score.to_bits());
+            let closest = trace
+                .iter()
+                .map(|r| r.distance)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(fast.closest.to_bits(), closest.to_bits());
+            let traced: u64 = trace.iter().fold(0, |v, r| v | 1 << r.prey_state);
+            assert_eq!(
+                visits.prey & !traced,
+                0,
+                "every visited prey state was traced"
+            );
+            assert!(trace
+                .iter()
+                .all(|r| r.prey_action == program.action(r.prey_state)));
+            let rule = run_match(&model, &predator, RulePrey, &start);
+            assert_eq!(
+                rule,
+                run_match(&model, &predator, PreyController::Rule, &start)
+            );
+            assert_eq!(rule.1.prey, 0, "the rule prey has no states");
+            let still = trace_match(&model, &predator, EvolvedPrey(waits), &start);
+            assert!(still.iter().all(|r| r.prey == start.prey));
         }
     }
 }

@@ -66,3 +66,34 @@ impl EpisodeScore {
         self.captured_at
     }
 }
+
+/// The prey's score for one episode (docs/model.md section 11): if it was never
+/// captured, the closest the predator came (`closest`, at least `capture_distance`);
+/// if captured at step `t_c` of `steps`, `capture_distance · t_c / steps`. So surviving
+/// longer is better, and any escape beats any capture.
+#[inline]
+pub fn prey_score(
+    captured_at: Option<u32>,
+    closest: f64,
+    steps: u32,
+    capture_distance: f64,
+) -> f64 {
+    match captured_at {
+        None => closest,
+        Some(t) => capture_distance * f64::from(t) / f64::from(steps.max(1)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn any_escape_beats_any_capture_and_later_captures_beat_earlier() {
+        let d = D_MAX - 405.0;
+        assert_eq!(prey_score(None, 200.0, 100, d), 200.0);
+        assert!(prey_score(None, d, 100, d) >= prey_score(Some(100), d, 100, d));
+        assert!(prey_score(Some(90), d, 100, d) > prey_score(Some(10), d, 100, d));
+        assert!((prey_score(Some(50), d, 100, d) - d / 2.0).abs() < 1e-12);
+    }
+}
