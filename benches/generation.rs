@@ -6,14 +6,14 @@
 //! default trial, the plateau of Figure 5) chases and often captures early; the
 //! setup prints how many of the episodes capture.
 //!
-//! `<population>` evaluates each individual with `experiment::evaluate` in a plain
+//! `<population>` evaluates each individual with `evaluation::evaluate` in a plain
 //! loop: every episode is simulated, so it measures the simulation itself.
-//! `<population>_memo` is what a trial does: `experiment::Evaluator`, which remembers
+//! `<population>_memo` is what a trial does: `evaluation::Evaluator`, which remembers
 //! episodes per start and reuses the outcome for individuals that agree on the
 //! visited states, kept on one thread (`Evaluator::single_threaded`).
 
 use criterion::{criterion_group, Criterion, Throughput};
-use predator_cga::cga::experiment::{evaluate, Evaluation, Evaluator};
+use predator_cga::cga::evaluation::{evaluate, Evaluation, Evaluator};
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
 use std::hint::black_box;
 

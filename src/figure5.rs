@@ -14,7 +14,7 @@
 //! The legend is a strip of its own below the chart, sized from those estimates with a
 //! margin, so it covers no line at any width.
 
-use crate::cga::experiment::GenerationRecord;
+use crate::cga::record::{GenerationRecord, PopulationStats};
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -41,8 +41,7 @@ impl Figure5Data {
     /// The fixed-evaluation series of each trial's history (the records whose `fixed`
     /// is set); the per-generation series are left empty.
     pub fn from_records(generations: u32, histories: &[&[GenerationRecord]]) -> Self {
-        let fixed = |h: &[GenerationRecord],
-                     f: fn(&crate::cga::experiment::PopulationStats) -> f64| {
+        let fixed = |h: &[GenerationRecord], f: fn(&PopulationStats) -> f64| {
             h.iter()
                 .filter_map(|r| r.fixed.as_ref().map(|s| (r.generation, f(s))))
                 .collect::<Vec<_>>()

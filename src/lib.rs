@@ -23,6 +23,7 @@ pub mod wasm;
 pub mod world;
 
 pub use cga::chromosome::{Chromosome, ChromosomeError};
-pub use cga::experiment::{Experiment, Trial};
+pub use cga::experiment::Experiment;
+pub use cga::trial::Trial;
 pub use config::{Config, ConfigError, FitnessVariant};
 pub use world::episode::{Model, Start};

@@ -4,7 +4,8 @@
 //! fingerprint and history as one stepped in place. Results for a batch other than the
 //! one due, or results that no evaluation could give, are refused and change nothing.
 
-use predator_cga::cga::experiment::{BatchEvaluator, BatchKey, Evaluation};
+use predator_cga::cga::batch::{BatchEvaluator, BatchKey};
+use predator_cga::cga::evaluation::Evaluation;
 use predator_cga::{Config, Experiment};
 
 mod common;

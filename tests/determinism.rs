@@ -4,8 +4,8 @@
 //! (`advance` budgets, `step_generation`) changes nothing; and one small pinned run has
 //! a golden fingerprint.
 
-use predator_cga::cga::experiment::GenerationRecord;
 use predator_cga::cga::fingerprint::hex;
+use predator_cga::cga::record::GenerationRecord;
 use predator_cga::{Config, Experiment, FitnessVariant, Trial};
 
 mod common;

@@ -3,7 +3,7 @@
 //! visited gets exactly the outcome that simulating it would give, including once the
 //! memory is full and old episodes give way, and across evaluations that share starts.
 
-use predator_cga::cga::experiment::{evaluate, Evaluation, Evaluator};
+use predator_cga::cga::evaluation::{evaluate, Evaluation, Evaluator};
 use predator_cga::cga::operators::{mutate, random_chromosome};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::{Chromosome, Config, Model, Start};

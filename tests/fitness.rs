@@ -8,7 +8,7 @@ mod common;
 
 use common::{assert_close, pose};
 use predator_cga::cga::chromosome::Chromosome;
-use predator_cga::cga::experiment::evaluate;
+use predator_cga::cga::evaluation::evaluate;
 use predator_cga::config::D_MAX;
 use predator_cga::world::episode::{run_episode, trace_episode, Start};
 use predator_cga::world::fitness::EpisodeScore;

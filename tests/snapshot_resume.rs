@@ -9,7 +9,8 @@
 //! without it a parsed f64 can differ from the saved one in its last bit, and the
 //! resumed run diverges.
 
-use predator_cga::cga::experiment::{ExperimentState, TrialState};
+use predator_cga::cga::experiment::ExperimentState;
+use predator_cga::cga::trial::TrialState;
 use predator_cga::{Experiment, Trial};
 use serde_json::Value;
 

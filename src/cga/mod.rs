@@ -1,11 +1,19 @@
 //! The Cyclic Genetic Algorithm of the paper's sections 3 and 5 (docs/model.md
-//! section 8): the chromosome, its operators, the trial's one generator, evaluation of
-//! a population (with the episode memo), trials, batches handed out for evaluation
-//! elsewhere, the experiment of several trials, and the fingerprint that proves a run
-//! reproduces.
+//! section 8), one concept per module:
+//! - [`chromosome`], its [`operators`] and the trial's one generator ([`random`]);
+//! - [`evaluation`] of a population over a set of starts, with remembered episodes
+//!   ([`memo`]), and what a generation leaves behind ([`record`]);
+//! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
+//!   be evaluated elsewhere, and the [`experiment`] of several trials;
+//! - the [`fingerprint`] that proves a run reproduces.
 
+pub mod batch;
 pub mod chromosome;
+pub mod evaluation;
 pub mod experiment;
 pub mod fingerprint;
+pub mod memo;
 pub mod operators;
 pub mod random;
+pub mod record;
+pub mod trial;

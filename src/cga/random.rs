@@ -1,15 +1,16 @@
 //! The one random number generator of a trial and the few draws made from it.
 //!
-//! SPEC section 9: one seed fixes a whole trial, with a named portable generator, so
-//! the same seed gives the same run natively and in the browser. The generator is
-//! PCG-64 MCG (`rand_pcg::Pcg64Mcg`), whose output is specified by its algorithm, not
-//! by a library version. The seed is spread over its 128-bit state with SplitMix64 (so
-//! nearby seeds give unrelated streams), and every draw below is written out here
-//! rather than taken from `rand`'s distributions, whose algorithms may change between
-//! versions.
+//! docs/model.md section 8, "Randomness and reproducibility": one seed fixes a whole
+//! trial, with a named portable generator, so the same seed gives the same run natively
+//! and in the browser. The generator is PCG-64 MCG (`rand_pcg::Pcg64Mcg`), whose output
+//! is specified by its algorithm, not by a library version. The seed is spread over its
+//! 128-bit state with SplitMix64 (so nearby seeds give unrelated streams), and every
+//! draw below is written out here rather than taken from `rand`'s distributions, whose
+//! algorithms may change between versions.
 
 use rand::RngCore;
 use rand_pcg::Pcg64Mcg;
+use serde::{de::Error as _, Deserialize, Deserializer, Serialize, Serializer};
 
 /// The generator every trial uses.
 pub type TrialRng = Pcg64Mcg;
@@ -62,28 +63,54 @@ pub fn chance(rng: &mut impl RngCore, p: f64) -> bool {
     unit(rng) < p
 }
 
-/// Serialises a generator's 128-bit state as a decimal string, so that a saved run
+/// A generator's 128-bit state as a saved run holds it: a decimal string, so that it
 /// survives JavaScript's `JSON.parse` and `serde_json::Value` (both lose integers past
-/// 2^53) as well as plain serde_json text.
-pub mod state_as_text {
-    use super::TrialRng;
-    use serde::{de::Error, Deserialize, Deserializer, Serializer};
+/// 2^53) as well as plain serde_json text. Anything but decimal digits is refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GeneratorState(u128);
 
-    pub fn serialize<S: Serializer>(rng: &TrialRng, s: S) -> Result<S::Ok, S::Error> {
-        // rand_pcg serialises the generator as {"state": <u128>}.
-        let json = serde_json::to_string(rng).map_err(serde::ser::Error::custom)?;
-        let digits: String = json.chars().filter(char::is_ascii_digit).collect();
-        s.serialize_str(&digits)
+/// rand_pcg's own serde form of a [`Pcg64Mcg`]: its one field, the 128-bit state.
+#[derive(Serialize, Deserialize)]
+struct PcgFields {
+    state: u128,
+}
+
+impl GeneratorState {
+    /// The state of `rng`, read through rand_pcg's serde form (the field is private).
+    pub fn of(rng: &TrialRng) -> Self {
+        let json = serde_json::to_string(rng).expect("a generator always serialises");
+        let fields: PcgFields = serde_json::from_str(&json)
+            .expect("rand_pcg serialises its state as {\"state\": u128}");
+        GeneratorState(fields.state)
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<TrialRng, D::Error> {
+    /// The generator in this state, built through rand_pcg's serde form, so that it
+    /// continues exactly where the saved one stopped.
+    pub fn generator(self) -> TrialRng {
+        use serde::de::value::{Error, MapDeserializer};
+        let fields = MapDeserializer::<_, Error>::new(std::iter::once(("state", self.0)));
+        TrialRng::deserialize(fields).expect("rand_pcg reads its state back from {state: u128}")
+    }
+}
+
+impl Serialize for GeneratorState {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(&self.0)
+    }
+}
+
+impl<'de> Deserialize<'de> for GeneratorState {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let text = String::deserialize(d)?;
-        if text.is_empty() || !text.chars().all(|c| c.is_ascii_digit()) {
+        // `u128::from_str` would also take a leading '+'.
+        if text.is_empty() || !text.bytes().all(|b| b.is_ascii_digit()) {
             return Err(D::Error::custom(
                 "the generator state is not a decimal number",
             ));
         }
-        serde_json::from_str(&format!("{{\"state\":{text}}}")).map_err(D::Error::custom)
+        text.parse()
+            .map(GeneratorState)
+            .map_err(|_| D::Error::custom("the generator state does not fit in 128 bits"))
     }
 }
 
@@ -104,17 +131,42 @@ mod tests {
     fn generator_state_survives_text_and_json_values() {
         #[derive(serde::Serialize, serde::Deserialize)]
         struct Holder {
-            #[serde(with = "state_as_text")]
-            rng: TrialRng,
+            rng: GeneratorState,
         }
         let mut rng = trial_rng(3);
         rng.next_u64();
-        let text = serde_json::to_string(&Holder { rng: rng.clone() }).unwrap();
+        let saved = Holder {
+            rng: GeneratorState::of(&rng),
+        };
+        let text = serde_json::to_string(&saved).unwrap();
         let value: serde_json::Value = serde_json::from_str(&text).unwrap();
         assert!(value["rng"].is_string(), "{text}");
-        let mut back: Holder = serde_json::from_value(value).unwrap();
-        assert_eq!(back.rng.next_u64(), rng.next_u64());
-        assert!(serde_json::from_str::<Holder>(r#"{"rng":"12x"}"#).is_err());
+        let back: Holder = serde_json::from_value(value).unwrap();
+        assert_eq!(back.rng, saved.rng);
+        assert_eq!(back.rng.generator().next_u64(), rng.next_u64());
+        // The state is past 2^64, so no JSON number would have carried it.
+        assert!(saved.rng.0 > u128::from(u64::MAX), "{text}");
+        for bad in [r#""12x""#, r#""""#, r#""+12""#, r#""-1""#, "12", r#""1e3""#] {
+            let json = format!(r#"{{"rng":{bad}}}"#);
+            assert!(serde_json::from_str::<Holder>(&json).is_err(), "{json}");
+        }
+        let too_big = format!(r#"{{"rng":"{}0"}}"#, u128::MAX);
+        assert!(serde_json::from_str::<Holder>(&too_big).is_err());
+    }
+
+    #[test]
+    fn saved_text_reads_back_as_the_decimal_digits_of_the_state() {
+        // The format of every run saved so far: the state's decimal digits as a string.
+        let rng = trial_rng(1);
+        let text = serde_json::to_string(&GeneratorState::of(&rng)).unwrap();
+        let digits: String = serde_json::to_string(&rng)
+            .unwrap()
+            .chars()
+            .filter(char::is_ascii_digit)
+            .collect();
+        assert_eq!(text, format!("\"{digits}\""));
+        let back: GeneratorState = serde_json::from_str(&text).unwrap();
+        assert_eq!(back.generator(), rng);
     }
 
     #[test]

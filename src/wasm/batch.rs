@@ -9,8 +9,9 @@
 //! a result is [`RESULT_FIELDS`] numbers.
 
 use super::js_error;
+use crate::cga::batch::{self, BatchKey};
 use crate::cga::chromosome::{Chromosome, BLOCKS};
-use crate::cga::experiment::{self, BatchKey, Evaluation};
+use crate::cga::evaluation::Evaluation;
 use crate::world::episode::Start;
 use crate::world::geometry::{Pose, Vec2};
 use crate::Config;
@@ -31,7 +32,7 @@ pub struct Batch {
 }
 
 impl Batch {
-    pub(crate) fn of(batch: &experiment::Batch<'_>) -> Batch {
+    pub(crate) fn of(batch: &batch::Batch<'_>) -> Batch {
         Batch {
             key: batch.key,
             chromosomes: batch
@@ -158,11 +159,11 @@ pub(crate) fn decode_results(v: &[f64]) -> Result<Vec<Evaluation>, String> {
 }
 
 /// Evaluates batches in the Web Worker: the core's
-/// [`BatchEvaluator`](experiment::BatchEvaluator) behind typed arrays.
+/// [`BatchEvaluator`](batch::BatchEvaluator) behind typed arrays.
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct BatchEvaluator {
-    evaluator: experiment::BatchEvaluator,
+    evaluator: batch::BatchEvaluator,
     individuals: Vec<Chromosome>,
     starts: Vec<Start>,
 }
@@ -174,7 +175,7 @@ impl BatchEvaluator {
     pub fn new(config_json: &str) -> Result<BatchEvaluator, JsError> {
         let config = Config::from_json(config_json)
             .map_err(|e| js_error(format!("The evaluator cannot start: {e}")))?;
-        let evaluator = experiment::BatchEvaluator::new(&config)
+        let evaluator = batch::BatchEvaluator::new(&config)
             .map_err(|e| js_error(format!("The evaluator cannot start: {e}")))?;
         Ok(BatchEvaluator {
             evaluator,

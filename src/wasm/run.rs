@@ -11,11 +11,11 @@
 use super::batch::{decode_results, Batch};
 use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
-use crate::cga::experiment::{trial_seed, BatchKey, Experiment, ExperimentState, GenerationRecord};
+use crate::cga::batch::BatchKey;
+use crate::cga::experiment::{trial_seed, Experiment, ExperimentState, PAPER_GENERATIONS};
 use crate::cga::fingerprint::hex;
+use crate::cga::record::GenerationRecord;
 use wasm_bindgen::prelude::*;
-
-use crate::cga::experiment::PAPER_GENERATIONS;
 
 /// The generations whose best individuals the paper's section 5 describes.
 #[wasm_bindgen]

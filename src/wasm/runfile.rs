@@ -8,8 +8,9 @@
 //! the seed and the trial fingerprints the same way [`Experiment::fingerprint`] does,
 //! so a file edited by hand is told apart from one the app wrote.
 
-use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment, GenerationRecord};
+use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
 use crate::cga::fingerprint::hex;
+use crate::cga::record::GenerationRecord;
 use crate::config::{Config, ConfigError};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;

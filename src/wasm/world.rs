@@ -3,13 +3,14 @@
 //! edited by hand.
 //!
 //! A trial's fixed positions are the first draws of its seed's generator (see
-//! [`crate::cga::experiment`]), so a world can be rebuilt from a configuration and a seed
+//! [`crate::cga::trial`]), so a world can be rebuilt from a configuration and a seed
 //! alone: an exported run file or a shared link finds the same 100 starts again.
 
 use super::{js_error, Params, Policy};
 use crate::cga::chromosome::{Chromosome, BLOCKS};
-use crate::cga::experiment::{evaluate, Evaluation, Trial};
+use crate::cga::evaluation::{evaluate, Evaluation};
 use crate::cga::random::trial_rng;
+use crate::cga::trial::Trial;
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Simulation, Start, StepRecord};
 use crate::world::geometry::Pose;

@@ -6,7 +6,7 @@
 //! situation names of Table 2 and the movement names of Table 1.
 
 use crate::error::CliError;
-use predator_cga::cga::experiment::evaluate;
+use predator_cga::cga::evaluation::evaluate;
 use predator_cga::world::episode::{run_episode, Simulation};
 use predator_cga::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
 use predator_cga::{Chromosome, Model, Start};

@@ -9,8 +9,9 @@
 use crate::error::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
-use predator_cga::cga::experiment::{trial_seed, GenerationRecord, PopulationStats, TrialRecord};
+use predator_cga::cga::experiment::{trial_seed, TrialRecord};
 use predator_cga::cga::fingerprint::hex;
+use predator_cga::cga::record::{GenerationRecord, PopulationStats};
 use predator_cga::figure5::{self, Figure5Data};
 use predator_cga::{Config, Experiment};
 use serde_json::json;
