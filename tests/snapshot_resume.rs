@@ -325,35 +325,11 @@ fn cloned_an_experiment_resumes_anywhere() {
 
 // --- tampered states ---
 //
-// States are edited as `serde_json::Value`, which has no u128: the generator's 128-bit
-// state is carried through the edit as a string and put back as a number.
-
-const RNG_KEY: &str = "\"rng\":{\"state\":";
-
-/// Rewrites every `"rng":{"state":N}` as `"rng":{"state":"N"}`, or back.
-fn rng_state_quoted(json: &str, quote: bool) -> String {
-    let mut out = String::with_capacity(json.len() + 8);
-    let mut rest = json;
-    while let Some(i) = rest.find(RNG_KEY) {
-        let (head, tail) = rest.split_at(i + RNG_KEY.len());
-        out.push_str(head);
-        let tail = if quote { tail } else { &tail[1..] };
-        let n = tail.find(|c: char| !c.is_ascii_digit()).unwrap();
-        if quote {
-            out.push('"');
-        }
-        out.push_str(&tail[..n]);
-        if quote {
-            out.push('"');
-        }
-        rest = if quote { &tail[n..] } else { &tail[n + 1..] };
-    }
-    out.push_str(rest);
-    out
-}
+// States are edited as `serde_json::Value`. The generator's 128-bit state is saved as a
+// decimal string, so it passes through a `Value` (which has no u128) unchanged.
 
 fn editable(json: &str) -> Value {
-    serde_json::from_str(&rng_state_quoted(json, true)).unwrap()
+    serde_json::from_str(json).unwrap()
 }
 
 fn saved_trial_value() -> Value {
@@ -363,14 +339,12 @@ fn saved_trial_value() -> Value {
 }
 
 fn restore_trial(v: Value) -> Result<Trial, String> {
-    let json = rng_state_quoted(&v.to_string(), false);
-    let state: TrialState = serde_json::from_str(&json).map_err(|e| format!("parse: {e}"))?;
+    let state: TrialState = serde_json::from_value(v).map_err(|e| format!("parse: {e}"))?;
     Trial::from_state(state).map_err(|e| format!("restore: {e}"))
 }
 
 fn restore_experiment(v: Value) -> Result<Experiment, String> {
-    let json = rng_state_quoted(&v.to_string(), false);
-    let state: ExperimentState = serde_json::from_str(&json).map_err(|e| format!("parse: {e}"))?;
+    let state: ExperimentState = serde_json::from_value(v).map_err(|e| format!("parse: {e}"))?;
     Experiment::from_state(state).map_err(|e| format!("restore: {e}"))
 }
 
