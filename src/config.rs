@@ -12,7 +12,7 @@
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// How an episode's per-step scores become its fitness (SPEC section 7).
+/// How an episode's per-step scores become its fitness (docs/model.md section 7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum FitnessVariant {

@@ -3,10 +3,10 @@
 //!
 //! The paper plots only fitness (rising from about 260–290 to about 430 in the first
 //! ~50 generations, then slowly). Under its ×3 capture reward a population that
-//! captures often scores well above the paper's level (SPEC section 10), so this chart
-//! also shows the fixed-position capture rate on a secondary axis (0–100 %, dashed),
-//! which is the plain number behind the fitness. The fitness axis starts at 250 like
-//! the paper's, or lower when the data does, and extends to fit the data.
+//! captures often scores well above the paper's level (docs/model.md section 9), so
+//! this chart also shows the fixed-position capture rate on a secondary axis (0–100 %,
+//! dashed), which is the plain number behind the fitness. The fitness axis starts at
+//! 250 like the paper's, or lower when the data does, and extends to fit the data.
 //!
 //! [`draw`] works on any plotters backend: the CLI draws into an SVG file, the browser
 //! onto a canvas. It needs no font files: the SVG backend writes `<text>` elements and

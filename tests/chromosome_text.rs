@@ -1,4 +1,4 @@
-//! The chromosome's text form (SPEC section 8): 64 octal digits, digit i = block i,
+//! The chromosome's text form (docs/model.md section 8): 64 octal digits, digit i = block i,
 //! bit 3i the most significant bit of block i. Parse and Display round-trip, the
 //! paper's spaced form (Figure 4) reads, every malformed text gives its own
 //! `ChromosomeError` with the right count or 1-based position, and serde stores a

@@ -1,8 +1,8 @@
-//! Reproducibility (SPEC section 9): one seed fixes a whole run, bit for bit. The same
-//! seed gives the same fingerprint and history; another seed or any other
-//! configuration value gives another fingerprint; how the evaluation is split
-//! (`advance` budgets, `step_generation`) changes nothing; and one small pinned run has
-//! a golden fingerprint.
+//! Reproducibility (docs/model.md section 8, "Randomness and reproducibility"): one
+//! seed fixes a whole run, bit for bit. The same seed gives the same fingerprint and
+//! history; another seed or any other configuration value gives another fingerprint;
+//! how the evaluation is split (`advance` budgets, `step_generation`) changes nothing;
+//! and one small pinned run has a golden fingerprint.
 
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::record::GenerationRecord;

@@ -1,8 +1,9 @@
-//! Episode scoring (SPEC sections 6 and 7): s_t = D_max − d_t after each step; s_t > 405
-//! is a capture and ends the episode. `paper`: without capture max_t s_t, with a capture
-//! at t_c 3·s_c + 3·s_c/t_c². `literal`: max over t of s'_t + s'_t/t² with s' tripled at
-//! the capture step. Then whole episodes through `run_episode` whose every step is
-//! worked out by hand, and an individual's fitness as the mean over its starts.
+//! Episode scoring (docs/model.md sections 6 and 7): s_t = D_max − d_t after each step;
+//! s_t > 405 is a capture and ends the episode. `paper`: without capture max_t s_t,
+//! with a capture at t_c 3·s_c + 3·s_c/t_c². `literal`: max over t of s'_t + s'_t/t²
+//! with s' tripled at the capture step. Then whole episodes through `run_episode` whose
+//! every step is worked out by hand, and an individual's fitness as the mean over its
+//! starts.
 
 mod common;
 
@@ -173,7 +174,8 @@ fn an_episode_that_captures_at_step_1() {
 fn an_episode_that_captures_at_step_2() {
     // A prey that never flees (prey_hazard 0) 31 ahead; the all-Forwards predator:
     // step 1 to (106, 149.9), heading −1.5°, d_1 = √(25² + 0.1²) = 25.0002 (s = 399.26);
-    // step 2 from heading −1.5° by the SPEC's formula, d_2 = 19.008: a capture.
+    // step 2 from heading −1.5° by docs/model.md's formula (section 2), d_2 = 19.008:
+    // a capture.
     let cfg = Config {
         prey_hazard: 0.0,
         ..Config::default()

@@ -1,9 +1,10 @@
-//! The CGA's operators as properties (SPEC section 8): two distinct ordered cut points in
-//! 1..=191; two-point crossover takes A[..c1] B[c1..c2] A[c2..] bit for bit and keeps 64
-//! blocks; mutation flips each bit with probability 1/300; the roulette wheel picks
-//! slot i with probability f_i / Σf, never a zero-fitness slot, and uniformly when every
-//! fitness is zero. Statistical checks run on seeded generators, so they are
-//! deterministic; their bounds are 4 to 4.5 standard deviations.
+//! The CGA's operators as properties (docs/model.md section 8): two distinct ordered
+//! cut points in 1..=191; two-point crossover takes A[..c1] B[c1..c2] A[c2..] bit for
+//! bit and keeps 64 blocks; mutation flips each bit with probability 1/300; the
+//! roulette wheel picks slot i with probability f_i / Σf, never a zero-fitness slot,
+//! and uniformly when every fitness is zero. Statistical checks run on seeded
+//! generators, so they are deterministic; their bounds are 4 to 4.5 standard
+//! deviations.
 #![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::chromosome::{Chromosome, BITS, BLOCKS};
@@ -232,8 +233,9 @@ fn roulette_edges() {
 
 #[test]
 fn breeding_draws_spin_spin_cuts_then_mutation() {
-    // SPEC section 9's order per child: parent A's spin, parent B's spin, the cuts, the
-    // 192 mutation draws.
+    // The order per child of docs/model.md section 8 ("Randomness and
+    // reproducibility"): parent A's spin, parent B's spin, the cuts, the 192 mutation
+    // draws.
     let mut rng = trial_rng(8);
     let population: Vec<Chromosome> = (0..6).map(|_| random_chromosome(&mut rng)).collect();
     let mut wheel = Roulette::default();

@@ -1,9 +1,10 @@
-//! The sensors on hand-built poses (SPEC sections 3 and 4): walls along each axis, the
-//! other robot inside a field of view, every edge inclusive, and the predator's eight
-//! obstacle and eight target situations as the readings decide them.
+//! The sensors on hand-built poses (docs/model.md sections 3 and 4): walls along each
+//! axis, the other robot inside a field of view, every edge inclusive, and the
+//! predator's eight obstacle and eight target situations as the readings decide them.
 //!
-//! Every expected number is worked out from the SPEC's geometry in the comment beside
-//! it; the arena is [0, 300]², headings are counter-clockwise from +x.
+//! Every expected number is worked out from docs/model.md's geometry (sections 1 and 3)
+//! in the comment beside it; the arena is [0, 300]², headings are counter-clockwise
+//! from +x.
 
 mod common;
 

@@ -1,9 +1,9 @@
-//! The eight movements of Table 1 for both robots (SPEC section 2):
+//! The eight movements of Table 1 for both robots (docs/model.md section 2):
 //! `x' = x + f·cos h − l·sin h`, `y' = y + f·sin h + l·cos h`, `h' = h + turn`, and the
 //! movement check (an illegal move leaves x, y and heading as they were; touching a
 //! wall at exactly the radius 6 is allowed; pure rotations are always legal).
 //!
-//! The tables are typed here from the SPEC, not read from the code, so a changed
+//! The tables are typed here from docs/model.md, not read from the code, so a changed
 //! default fails these tests.
 
 mod common;
@@ -16,7 +16,7 @@ use predator_cga::world::geometry::Pose;
 use predator_cga::world::movement::{Move, PREDATOR_ACTIONS, PREY_ACTIONS, WAIT};
 use predator_cga::{Config, Model};
 
-/// (forward, left, turn) by code, from the SPEC's prey table.
+/// (forward, left, turn) by code, from docs/model.md's prey table (section 2).
 const PREY: [(f64, f64, f64); 8] = [
     (5.00, 0.05, 4.6),
     (0.0, 0.0, 0.0),
@@ -28,7 +28,7 @@ const PREY: [(f64, f64, f64); 8] = [
     (-2.38, -1.11, 39.0),
 ];
 
-/// (forward, left, turn) by code, from the SPEC's predator table.
+/// (forward, left, turn) by code, from docs/model.md's predator table (section 2).
 const PREDATOR: [(f64, f64, f64); 8] = [
     (6.00, -0.10, -1.5),
     (-4.00, 0.0, 0.0),
@@ -42,7 +42,7 @@ const PREDATOR: [(f64, f64, f64); 8] = [
 
 const TOL: f64 = 1e-9;
 
-/// The SPEC's formula, with std trigonometry.
+/// docs/model.md's formula (section 2), with std trigonometry.
 fn expected(x: f64, y: f64, h: f64, (f, l, turn): (f64, f64, f64)) -> (f64, f64, f64) {
     let r = h.to_radians();
     (

@@ -1,7 +1,8 @@
-//! The predator's 64 states from its readings (SPEC section 4): the nearest-obstacle
-//! rule with its tie order (front, then left, then right), the distance thresholds, the
-//! target channel from the two light sensors and the SONAR, and state = 8·obstacle +
-//! target. Readings here are built by hand, so every case is exact.
+//! The predator's 64 states from its readings (docs/model.md section 4): the
+//! nearest-obstacle rule with its tie order (front, then left, then right), the
+//! distance thresholds, the target channel from the two light sensors and the SONAR,
+//! and state = 8·obstacle + target. Readings here are built by hand, so every case is
+//! exact.
 
 mod common;
 

@@ -1,8 +1,8 @@
-//! The prey's fixed behaviour (SPEC section 5): it waits unless its nearest reading is
-//! below `prey_hazard` (40); then it estimates the hazard at the end of that sensor's
-//! axis and makes the legal non-Wait movement that ends farthest from it, breaking ties
-//! by the heading that points most directly away. It cannot tell the predator from a
-//! wall, and a cornered prey turns instead of freezing.
+//! The prey's fixed behaviour (docs/model.md section 5): it waits unless its nearest
+//! reading is below `prey_hazard` (40); then it estimates the hazard at the end of that
+//! sensor's axis and makes the legal non-Wait movement that ends farthest from it,
+//! breaking ties by the heading that points most directly away. It cannot tell the
+//! predator from a wall, and a cornered prey turns instead of freezing.
 //!
 //! Every chosen move below is worked out by hand in the comment above it: positions
 //! from x' = x + f·cos h − l·sin h, y' = y + f·sin h + l·cos h, distances to the

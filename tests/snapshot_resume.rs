@@ -1,8 +1,8 @@
-//! Saving and resuming a run (SPEC section 9): a trial's or an experiment's state,
-//! serialised to JSON at any point (inside the selection phase, inside the fixed
-//! evaluation, at a generation or trial boundary) and restored, runs to the same
-//! fingerprint and history as an uninterrupted run. A tampered state is refused with
-//! an error, never a panic.
+//! Saving and resuming a run (docs/model.md section 8, "Randomness and
+//! reproducibility"): a trial's or an experiment's state, serialised to JSON at any
+//! point (inside the selection phase, inside the fixed evaluation, at a generation or
+//! trial boundary) and restored, runs to the same fingerprint and history as an
+//! uninterrupted run. A tampered state is refused with an error, never a panic.
 //!
 //! Each scenario runs twice: through JSON, and through a clone of the state (the resume
 //! logic alone). The JSON runs need serde_json's `float_roundtrip` (see Cargo.toml):

@@ -60,8 +60,9 @@ impl Model {
         }
     }
 
-    /// Draws a start position (SPEC section 6): predator x, y, heading, then prey x, y,
-    /// heading, all six redrawn while the centres are closer than `start_min_sep`.
+    /// Draws a start position (docs/model.md section 6): predator x, y, heading, then
+    /// prey x, y, heading, all six redrawn while the centres are closer than
+    /// `start_min_sep`.
     pub fn draw_start(&self, rng: &mut impl RngCore) -> Start {
         let (lo, hi) = (self.radius, self.arena.size - self.radius);
         loop {

@@ -1,4 +1,4 @@
-//! Scoring an episode (paper Eqs. 1 and 2, read as SPEC section 7 explains).
+//! Scoring an episode (paper Eqs. 1 and 2, read as docs/model.md section 7 explains).
 //!
 //! After each step t the score is s_t = D_max − d_t (Eq. 1); a score above 405 is a
 //! capture and ends the episode, and a capturing score is tripled. The `paper` variant
