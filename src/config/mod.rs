@@ -1,13 +1,15 @@
 //! Every tunable number of the model and of the CGA, in one place.
 //!
-//! SPEC values tagged [paper] (population 256, 10 starts, 100 steps, mutation 1/300,
-//! 300 generations, 100 fixed positions every 10th generation, the capture score 405
-//! and its ×3 reward) have the paper's defaults here; values tagged [chosen] (the robot
-//! radius, start separation, perception thresholds, prey hazard distance, movement
-//! tables) are this project's reading, explained in `docs/model.md`. The struct is
-//! serde-ready: the browser edits and shares it, the CLI changes it with
-//! `--set NAME=VALUE`, and [`Config::validate`] refuses out-of-range values with a
-//! sentence naming the field.
+//! Values tagged [paper] in docs/model.md (population 256, 10 starts, 100 steps,
+//! mutation 1/300, 300 generations, 100 fixed positions every 10th generation, the
+//! capture score 405 and its ×3 reward) have the paper's defaults here; values tagged
+//! [chosen] (the robot radius, start separation, perception thresholds, prey hazard
+//! distance, movement tables, docs/model.md sections 1 to 6) are this project's
+//! reading, explained there. The struct is serde-ready: the browser edits and shares
+//! it, the CLI changes it with `--set NAME=VALUE` ([`Config::set`]), and
+//! [`Config::validate`] refuses out-of-range values with a sentence naming the field.
+
+mod fields;
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -280,81 +282,6 @@ impl Config {
         Ok(())
     }
 
-    /// Sets one field by its dotted name (`population`, `fitness`,
-    /// `predator_moves.0.forward`) from its text form, then validates the result.
-    /// On error `self` is left unchanged.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), ConfigError> {
-        let mut next = self.clone();
-        next.assign(name, value)?;
-        next.validate()?;
-        *self = next;
-        Ok(())
-    }
-
-    /// Like [`Config::set`], but checks only the value's type, not its range, so that
-    /// several related fields (`obstacle_near` ≤ `obstacle_medium`) can be changed in
-    /// any order before one [`Config::validate`]. On error `self` is left unchanged.
-    pub fn assign(&mut self, name: &str, value: &str) -> Result<(), ConfigError> {
-        let mut tree = serde_json::to_value(&*self).expect("a Config always serialises");
-        let node = Config::field_mut(&mut tree, name)?;
-        *node = match node {
-            serde_json::Value::Number(n) if n.is_u64() => {
-                let text = value.trim();
-                match text.parse::<u64>() {
-                    Ok(v) => serde_json::Value::from(v),
-                    Err(_) if text.parse::<f64>().is_ok() => {
-                        return Err(ConfigError::new(
-                            name,
-                            format!("'{value}' must be a whole number of 0 or more"),
-                        ))
-                    }
-                    Err(_) => {
-                        return Err(ConfigError::new(name, format!("'{value}' is not a number")))
-                    }
-                }
-            }
-            serde_json::Value::Number(_) => {
-                let v: f64 = value
-                    .trim()
-                    .parse()
-                    .map_err(|_| ConfigError::new(name, format!("'{value}' is not a number")))?;
-                serde_json::Number::from_f64(v)
-                    .map(serde_json::Value::Number)
-                    .ok_or_else(|| ConfigError::new(name, format!("'{value}' is not finite")))?
-            }
-            serde_json::Value::String(_) => serde_json::Value::String(value.trim().to_string()),
-            _ => return Err(ConfigError::new(name, "is a group, not a single value")),
-        };
-        *self = Config::from_json_value(tree).map_err(|e| ConfigError::new(name, e.message))?;
-        Ok(())
-    }
-
-    /// The value of one field by its dotted name, in the JSON form (a number, or a
-    /// string for `fitness`; a group such as `predator_moves` as an object or array).
-    pub fn get(&self, name: &str) -> Result<serde_json::Value, ConfigError> {
-        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
-        Config::field_mut(&mut tree, name).map(|v| v.take())
-    }
-
-    /// The node of the JSON form that a dotted name designates.
-    fn field_mut<'a>(
-        tree: &'a mut serde_json::Value,
-        name: &str,
-    ) -> Result<&'a mut serde_json::Value, ConfigError> {
-        let mut node = tree;
-        for part in name.split('.') {
-            node = match node {
-                serde_json::Value::Object(map) => map.get_mut(part),
-                serde_json::Value::Array(items) => {
-                    part.parse::<usize>().ok().and_then(|i| items.get_mut(i))
-                }
-                _ => None,
-            }
-            .ok_or_else(|| ConfigError::new(name, "no such parameter"))?;
-        }
-        Ok(node)
-    }
-
     fn from_json_value(tree: serde_json::Value) -> Result<Config, ConfigError> {
         serde_json::from_value(tree).map_err(|e| {
             let text = e.to_string();
@@ -380,37 +307,6 @@ impl Config {
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("a Config always serialises")
     }
-
-    /// Every settable field's dotted name, for help texts and error messages.
-    pub fn parameter_names() -> Vec<String> {
-        fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
-            match v {
-                serde_json::Value::Object(map) => {
-                    for (k, v) in map {
-                        let p = if prefix.is_empty() {
-                            k.clone()
-                        } else {
-                            format!("{prefix}.{k}")
-                        };
-                        walk(&p, v, out);
-                    }
-                }
-                serde_json::Value::Array(items) => {
-                    for (i, v) in items.iter().enumerate() {
-                        walk(&format!("{prefix}.{i}"), v, out);
-                    }
-                }
-                _ => out.push(prefix.to_string()),
-            }
-        }
-        let mut out = Vec::new();
-        walk(
-            "",
-            &serde_json::to_value(Config::default()).expect("serialises"),
-            &mut out,
-        );
-        out
-    }
 }
 
 #[cfg(test)]
@@ -424,44 +320,6 @@ mod tests {
         assert_eq!(c.population, 256);
         assert_eq!(c.steps, 100);
         assert!((D_MAX - 300.0 * 2f64.sqrt()).abs() < 1e-12);
-    }
-
-    #[test]
-    fn set_changes_one_field_and_validates() {
-        let mut c = Config::default();
-        c.set("population", "64").unwrap();
-        assert_eq!(c.population, 64);
-        c.set("predator_moves.0.forward", "5.5").unwrap();
-        assert_eq!(c.predator_moves[0].forward, 5.5);
-        c.set("fitness", "literal").unwrap();
-        assert_eq!(c.fitness, FitnessVariant::Literal);
-
-        let before = c.clone();
-        let e = c.set("populaton", "3").unwrap_err();
-        assert_eq!(e.message, "no such parameter");
-        let e = c.set("population", "1").unwrap_err();
-        assert!(e.message.contains("out of range"), "{e}");
-        let e = c.set("population", "12.5").unwrap_err();
-        assert!(e.message.contains("whole number"), "{e}");
-        let e = c.set("mutation_rate", "abc").unwrap_err();
-        assert!(e.message.contains("not a number"), "{e}");
-        let e = c.set("fitness", "best").unwrap_err();
-        assert!(e.message.contains("unknown variant"), "{e}");
-        let e = c.set("predator_moves", "1").unwrap_err();
-        assert!(e.message.contains("group"), "{e}");
-        assert_eq!(c, before);
-
-        // Related fields can be assigned in any order, then validated once.
-        let mut c = Config::default();
-        assert!(c.clone().set("obstacle_near", "80").is_err());
-        c.assign("obstacle_near", "80").unwrap();
-        c.assign("obstacle_medium", "100").unwrap();
-        c.validate().unwrap();
-        assert!(c.assign("obstacle_near", "x").is_err());
-        assert_eq!(c.get("obstacle_medium").unwrap(), serde_json::json!(100.0));
-        assert_eq!(c.get("fitness").unwrap(), serde_json::json!("paper"));
-        assert_eq!(c.get("population").unwrap(), serde_json::json!(256));
-        assert_eq!(c.get("popsize").unwrap_err().message, "no such parameter");
     }
 
     #[test]
