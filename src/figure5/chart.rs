@@ -1,0 +1,311 @@
+//! Figure 5's chart: the fitness axis with one thin line per trial and their mean
+//! thick, the capture rate dashed on a secondary axis, the faint per-generation series
+//! behind them, and the legend ([`super::legend`]) in a strip below.
+
+use super::legend::Legend;
+use super::Figure5Data;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Colours of the individual trials (thin lines), cycled.
+pub(super) const TRIAL_COLOURS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+];
+pub(super) const MEAN_COLOUR: RGBColor = RGBColor(0, 0, 0);
+pub(super) const CAPTURE_COLOUR: RGBColor = RGBColor(214, 39, 40);
+pub(super) const GENERATION_COLOUR: RGBColor = RGBColor(150, 150, 150);
+
+/// The paper's fitness axis starts here; the chart goes lower only if the data does.
+const PAPER_Y_MIN: f64 = 250.0;
+
+/// The fitness axis range: from 250 (or lower, to a multiple of 50) up past the
+/// largest value with a little headroom, at least 100 units tall.
+fn fitness_range(data: &Figure5Data) -> (f64, f64) {
+    let values = data
+        .trials
+        .iter()
+        .flatten()
+        .chain(&data.generation_best)
+        .chain(&data.generation_mean)
+        .map(|p| p.1)
+        .filter(|v| v.is_finite());
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if !lo.is_finite() {
+        return (PAPER_Y_MIN, 500.0);
+    }
+    let lo = PAPER_Y_MIN.min((lo / 50.0).floor() * 50.0);
+    let hi = ((hi + 0.05 * (hi - lo).max(1.0)) / 50.0).ceil() * 50.0;
+    (lo, hi.max(lo + 100.0))
+}
+
+pub(super) fn to_text<E: std::fmt::Display>(e: E) -> String {
+    format!("cannot draw Figure 5: {e}")
+}
+
+/// Draws Figure 5 onto `root` (filling it white first) and presents it.
+///
+/// The legend goes in a strip below the chart, so it never covers a line; below 520 px
+/// across, the fonts are smaller and the legend's words shorter.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    data: &Figure5Data,
+) -> Result<(), String> {
+    root.fill(&WHITE).map_err(to_text)?;
+    let (width, height) = root.dim_in_pixel();
+    let narrow = width < 520;
+    let x_max = data.generations.max(1);
+    let (y_lo, y_hi) = fitness_range(data);
+    let size = if narrow { 12 } else { 14 };
+    let font = ("sans-serif", size);
+    let margin = if narrow { 8 } else { 12 };
+    // The legend's grid, centred under the chart.
+    let legend = Legend::lay_out(root, data, narrow, width as i32 - 2 * margin)?;
+    let strip = legend.height();
+    let (chart_area, legend_area) = root.split_vertically((height as i32 - strip).max(1));
+    // About one fitness label per 30 px of plot, so a short chart does not crowd its axes.
+    let y_labels = ((height as i32 - strip - 90) / 30).clamp(3, 10) as usize;
+
+    let mut chart = ChartBuilder::on(&chart_area)
+        .caption(
+            "Population mean fitness on the fixed positions",
+            ("sans-serif", if narrow { 14 } else { 16 }),
+        )
+        .margin(margin)
+        .margin_bottom(4)
+        .x_label_area_size(if narrow { 34 } else { 40 })
+        .y_label_area_size(if narrow { 50 } else { 60 })
+        // Room for "100%" and, clear of it, the rotated axis title.
+        .right_y_label_area_size(if narrow { 62 } else { 76 })
+        .build_cartesian_2d(0u32..x_max, y_lo..y_hi)
+        .map_err(to_text)?
+        .set_secondary_coord(0u32..x_max, 0.0f64..100.0);
+
+    chart
+        .configure_mesh()
+        .x_desc("GENERATIONS")
+        .y_desc("FITNESS")
+        .y_labels(y_labels)
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .label_style(font)
+        .axis_desc_style(font)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(to_text)?;
+    chart
+        .configure_secondary_axes()
+        .y_desc("CAPTURE RATE (%)")
+        .y_labels(if narrow { 6 } else { 11 })
+        .y_label_formatter(&|v| format!("{v:.0}%"))
+        .label_style(font)
+        .axis_desc_style(font)
+        .draw()
+        .map_err(to_text)?;
+
+    // Faint context first, so the figure's own lines are drawn on top of it.
+    if !data.generation_best.is_empty() {
+        chart
+            .draw_series(LineSeries::new(
+                data.generation_best.iter().copied(),
+                GENERATION_COLOUR.mix(0.5),
+            ))
+            .map_err(to_text)?;
+    }
+    if !data.generation_mean.is_empty() {
+        chart
+            .draw_series(DashedLineSeries::new(
+                data.generation_mean.iter().copied(),
+                4,
+                3,
+                GENERATION_COLOUR.mix(0.5).into(),
+            ))
+            .map_err(to_text)?;
+    }
+
+    let several = data.trials.len() > 1;
+    for rates in &data.capture_rate {
+        chart
+            .draw_secondary_series(DashedLineSeries::new(
+                rates.iter().map(|&(g, r)| (g, 100.0 * r)),
+                5,
+                4,
+                CAPTURE_COLOUR.mix(if several { 0.35 } else { 0.9 }).into(),
+            ))
+            .map_err(to_text)?;
+    }
+    if several {
+        let mean_rate = Figure5Data::mean_over_trials(&data.capture_rate);
+        chart
+            .draw_secondary_series(DashedLineSeries::new(
+                mean_rate.into_iter().map(|(g, r)| (g, 100.0 * r)),
+                6,
+                4,
+                CAPTURE_COLOUR.stroke_width(3),
+            ))
+            .map_err(to_text)?;
+    }
+
+    for (k, trial) in data.trials.iter().enumerate() {
+        let colour = TRIAL_COLOURS[k % TRIAL_COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(
+                trial.iter().copied(),
+                colour.stroke_width(1),
+            ))
+            .map_err(to_text)?;
+    }
+    if several {
+        chart
+            .draw_series(LineSeries::new(
+                Figure5Data::mean_over_trials(&data.trials),
+                MEAN_COLOUR.stroke_width(3),
+            ))
+            .map_err(to_text)?;
+    }
+
+    legend.draw(&legend_area, width)?;
+    root.present().map_err(to_text)
+}
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Figure5Data {
+        let trial = |k: u32| {
+            (0..=30)
+                .map(|i| {
+                    (
+                        i * 10,
+                        270.0 + f64::from(k) * 5.0 + 200.0 * (f64::from(i) / 30.0),
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        let rate = |k: u32| {
+            (0..=30)
+                .map(|i| (i * 10, f64::from(i + k) / 40.0))
+                .collect::<Vec<_>>()
+        };
+        Figure5Data {
+            generations: 300,
+            trials: (0..3).map(trial).collect(),
+            capture_rate: (0..3).map(rate).collect(),
+            generation_best: (0..=300).map(|g| (g, 400.0 + f64::from(g))).collect(),
+            generation_mean: Vec::new(),
+        }
+    }
+
+    fn svg(data: &Figure5Data) -> String {
+        svg_sized(data, (800, 500))
+    }
+
+    fn svg_sized(data: &Figure5Data, size: (u32, u32)) -> String {
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+            draw(&root, data).unwrap();
+        }
+        out
+    }
+
+    /// The value of attribute `name` in the SVG element `tag`.
+    fn attr(tag: &str, name: &str) -> f64 {
+        let key = format!(" {name}=\"");
+        let from = tag
+            .find(&key)
+            .unwrap_or_else(|| panic!("no {name} in {tag}"))
+            + key.len();
+        let len = tag[from..].find('"').unwrap();
+        tag[from..from + len].parse().unwrap()
+    }
+
+    /// The SVG's text elements: (opening tag, text).
+    fn texts(out: &str) -> Vec<(&str, &str)> {
+        out.split("<text")
+            .skip(1)
+            .map(|t| {
+                let (tag, rest) = t.split_once('>').unwrap();
+                (tag, rest.split("</text>").next().unwrap().trim())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn legend_sits_below_the_chart_and_its_box_holds_its_words() {
+        let mut data = sample();
+        data.generation_mean = data.generation_best.clone();
+        for (size, words) in [
+            ((800, 500), "generation mean (own starts)"),
+            ((330, 340), "mean (own starts)"),
+        ] {
+            let out = svg_sized(&data, size);
+            let rect = out.split("<rect").last().unwrap();
+            let (x, y, w) = (attr(rect, "x"), attr(rect, "y"), attr(rect, "width"));
+            let h = attr(rect, "height");
+            assert!(
+                y + h <= f64::from(size.1),
+                "the legend fits the picture at {size:?}"
+            );
+            let all = texts(&out);
+            let (axis, _) = all.iter().find(|t| t.1 == "GENERATIONS").unwrap();
+            assert!(
+                y > attr(axis, "y"),
+                "the legend is below the x axis title at {size:?}"
+            );
+            let legend: Vec<_> = all.iter().filter(|t| attr(t.0, "y") > y).collect();
+            assert_eq!(legend.len(), 5, "five entries at {size:?}");
+            assert!(legend.iter().any(|t| t.1 == words), "{words:?} at {size:?}");
+            for (tag, text) in legend {
+                // A generous 0.6 em a character of the size the SVG asks for.
+                let right = attr(tag, "x") + 0.6 * attr(tag, "font-size") * text.len() as f64;
+                assert!(
+                    attr(tag, "x") > x && right < x + w,
+                    "{text:?} inside the legend box at {size:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn svg_has_axis_titles_and_a_line_per_trial() {
+        let data = sample();
+        let out = svg(&data);
+        for title in [
+            "GENERATIONS",
+            "FITNESS",
+            "CAPTURE RATE (%)",
+            "each trial",
+            "mean of 3 trials",
+        ] {
+            assert!(out.contains(title), "missing {title:?}");
+        }
+        assert!(out.contains("<text"), "labels are drawn as SVG text");
+        // Three trials, their mean and the generation best are solid polylines; the
+        // capture rates and legend marks add more.
+        let polylines = out.matches("<polyline").count();
+        assert!(polylines >= data.trials.len() + 2, "{polylines} polylines");
+    }
+
+    #[test]
+    fn empty_data_still_draws_axes() {
+        let out = svg(&Figure5Data::default());
+        assert!(out.contains("GENERATIONS") && out.contains("FITNESS"));
+    }
+
+    #[test]
+    fn range_starts_at_250_and_fits_captures() {
+        let mut d = sample();
+        assert_eq!(fitness_range(&d).0, 250.0);
+        d.generation_best.push((300, 1230.0));
+        let (lo, hi) = fitness_range(&d);
+        assert_eq!(lo, 250.0);
+        assert!(hi >= 1230.0);
+        d.trials[0][0].1 = 180.0;
+        assert_eq!(fitness_range(&d).0, 150.0);
+    }
+}

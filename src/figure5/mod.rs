@@ -1,0 +1,109 @@
+//! The paper's Figure 5: the population's mean fitness on the 100 fixed start
+//! positions against the generation, each trial thin and the mean over trials thick.
+//!
+//! The paper plots only fitness (rising from about 260–290 to about 430 in the first
+//! ~50 generations, then slowly). Under its ×3 capture reward a population that
+//! captures often scores well above the paper's level (docs/model.md section 9), so
+//! this chart also shows the fixed-position capture rate on a secondary axis (0–100 %,
+//! dashed), which is the plain number behind the fitness. The fitness axis starts at
+//! 250 like the paper's, or lower when the data does, and extends to fit the data.
+//!
+//! [`draw`] works on any plotters backend: the CLI draws into an SVG file, the browser
+//! onto a canvas. It needs no font files: the SVG backend writes `<text>` elements and
+//! the canvas draws text itself, while plotters' built-in estimate lays the labels out.
+//! The legend is a strip of its own below the chart, sized from those estimates with a
+//! margin, so it covers no line at any width.
+//!
+//! This module holds what the figure shows ([`Figure5Data`]); `chart` draws it and
+//! `legend` lays out and draws its legend.
+
+mod chart;
+mod legend;
+
+pub use chart::draw;
+
+use crate::cga::record::{GenerationRecord, PopulationStats};
+
+/// What Figure 5 shows. Each series is `(generation, value)` in generation order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Figure5Data {
+    /// The x axis runs from 0 to this.
+    pub generations: u32,
+    /// Per trial: the population mean on the fixed positions.
+    pub trials: Vec<Vec<(u32, f64)>>,
+    /// Per trial: the population's capture rate on the fixed positions, 0..1.
+    pub capture_rate: Vec<Vec<(u32, f64)>>,
+    /// The best fitness of each generation of the current trial on its own starts
+    /// (what selection saw); drawn faint, may be empty.
+    pub generation_best: Vec<(u32, f64)>,
+    /// The mean fitness of each generation of the current trial on its own starts;
+    /// drawn faint, may be empty.
+    pub generation_mean: Vec<(u32, f64)>,
+}
+
+impl Figure5Data {
+    /// The fixed-evaluation series of each trial's history (the records whose `fixed`
+    /// is set); the per-generation series are left empty.
+    pub fn from_records(generations: u32, histories: &[&[GenerationRecord]]) -> Self {
+        let fixed = |h: &[GenerationRecord], f: fn(&PopulationStats) -> f64| {
+            h.iter()
+                .filter_map(|r| r.fixed.as_ref().map(|s| (r.generation, f(s))))
+                .collect::<Vec<_>>()
+        };
+        Figure5Data {
+            generations,
+            trials: histories.iter().map(|h| fixed(h, |s| s.mean)).collect(),
+            capture_rate: histories
+                .iter()
+                .map(|h| fixed(h, |s| s.capture_rate))
+                .collect(),
+            generation_best: Vec::new(),
+            generation_mean: Vec::new(),
+        }
+    }
+
+    /// Adds the per-generation best and mean of `history` (typically the trial in
+    /// progress), as selection saw them.
+    pub fn with_generation_series(mut self, history: &[GenerationRecord]) -> Self {
+        self.generation_best = history
+            .iter()
+            .map(|r| (r.generation, r.stats.best))
+            .collect();
+        self.generation_mean = history
+            .iter()
+            .map(|r| (r.generation, r.stats.mean))
+            .collect();
+        self
+    }
+
+    /// The mean over trials at each generation that every trial has reached, so a
+    /// trial still in progress shortens the mean instead of making it jump.
+    pub fn mean_over_trials(series: &[Vec<(u32, f64)>]) -> Vec<(u32, f64)> {
+        let Some(first) = series.first() else {
+            return Vec::new();
+        };
+        first
+            .iter()
+            .filter_map(|&(g, _)| {
+                let mut sum = 0.0;
+                for s in series {
+                    // Series are short (31 points), so a linear look-up is fine.
+                    sum += s.iter().find(|p| p.0 == g)?.1;
+                }
+                Some((g, sum / series.len() as f64))
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_over_trials_stops_where_a_trial_stops() {
+        let s = vec![vec![(0, 1.0), (10, 3.0)], vec![(0, 3.0)]];
+        assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0)]);
+        assert!(Figure5Data::mean_over_trials(&[]).is_empty());
+    }
+}
