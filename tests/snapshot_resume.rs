@@ -323,6 +323,32 @@ fn cloned_an_experiment_resumes_anywhere() {
     an_experiment_anywhere(Via::Clone);
 }
 
+/// A run saved by the code before trial.rs held its two evaluations as a pair (commit
+/// d34c1e2): `small()`, seed 5, inside trial 1's fixed evaluation of generation 5
+/// (320 + 48 + 25 episodes), and the fingerprint that run reaches uninterrupted.
+const SAVED_BEFORE_THE_SPLIT: &str = include_str!("fixtures/saved-run-before-the-split.json");
+const SAVED_BEFORE_THE_SPLIT_FINGERPRINT: u64 = 0x0e04_e694_3449_4776;
+
+#[test]
+fn a_run_saved_by_earlier_code_resumes_to_the_same_fingerprint() {
+    let state: ExperimentState = serde_json::from_str(SAVED_BEFORE_THE_SPLIT).unwrap();
+    let e = finish_experiment(Experiment::from_state(state).unwrap());
+    assert_eq!(e.fingerprint(), SAVED_BEFORE_THE_SPLIT_FINGERPRINT);
+    // And the same run from the start gets there too, saving as it does today.
+    let fresh = finish_experiment(Experiment::new(small(), SEED).unwrap());
+    assert_eq!(fresh.fingerprint(), SAVED_BEFORE_THE_SPLIT_FINGERPRINT);
+    // Saved again, the state has the same form: the same JSON text as before.
+    let mut e = Experiment::new(small(), SEED).unwrap();
+    let mut done = 0;
+    while done < 320 + 48 + 25 {
+        done += e.advance(320 + 48 + 25 - done).episodes;
+    }
+    assert_eq!(
+        serde_json::to_string(&e.state()).unwrap(),
+        SAVED_BEFORE_THE_SPLIT
+    );
+}
+
 // --- tampered states ---
 //
 // States are edited as `serde_json::Value`. The generator's 128-bit state is saved as a
