@@ -6,7 +6,7 @@
 //! population start by start, with remembered episodes ([`EpisodeMemo`]) and, natively,
 //! on all cores; both give the same bits, because the outcomes are summed in start order.
 //! A trial and a [`BatchEvaluator`](crate::cga::batch::BatchEvaluator) both evaluate
-//! through [`Evaluators`], the one place that says which memo serves which starts.
+//! through `Evaluators`, the one place that says which memo serves which starts.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::memo::EpisodeMemo;

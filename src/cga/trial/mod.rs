@@ -10,7 +10,7 @@
 //! ([`Experiment::next_batch`](crate::cga::experiment::Experiment::next_batch))
 //! without changing a single bit of the result. Evaluating in place takes the same
 //! path as a batch: the share due ([`TrialState`]'s `pending`) is evaluated by the
-//! trial's own [`Evaluators`], with their memos, and delivered back like a batch's
+//! trial's own `Evaluators`, with their memos, and delivered back like a batch's
 //! results.
 
 mod state;
