@@ -1,15 +1,16 @@
-//! Saving and resuming a run (SPEC section 9): a trial's or an experiment's state,
-//! serialised to JSON at any point (inside the selection phase, inside the fixed
-//! evaluation, at a generation or trial boundary) and restored, runs to the same
-//! fingerprint and history as an uninterrupted run. A tampered state is refused with
-//! an error, never a panic.
+//! Saving and resuming a run (docs/model.md section 8, "Randomness and
+//! reproducibility"): a trial's or an experiment's state, serialised to JSON at any
+//! point (inside the selection phase, inside the fixed evaluation, at a generation or
+//! trial boundary) and restored, runs to the same fingerprint and history as an
+//! uninterrupted run. A tampered state is refused with an error, never a panic.
 //!
 //! Each scenario runs twice: through JSON, and through a clone of the state (the resume
 //! logic alone). The JSON runs need serde_json's `float_roundtrip` (see Cargo.toml):
 //! without it a parsed f64 can differ from the saved one in its last bit, and the
 //! resumed run diverges.
 
-use predator_cga::cga::experiment::{ExperimentState, TrialState};
+use predator_cga::cga::experiment::ExperimentState;
+use predator_cga::cga::trial::TrialState;
 use predator_cga::{Experiment, Trial};
 use serde_json::Value;
 
@@ -322,37 +323,39 @@ fn cloned_an_experiment_resumes_anywhere() {
     an_experiment_anywhere(Via::Clone);
 }
 
-// --- tampered states ---
-//
-// States are edited as `serde_json::Value`, which has no u128: the generator's 128-bit
-// state is carried through the edit as a string and put back as a number.
+/// A run saved by the code before trial.rs held its two evaluations as a pair (commit
+/// d34c1e2): `small()`, seed 5, inside trial 1's fixed evaluation of generation 5
+/// (320 + 48 + 25 episodes), and the fingerprint that run reaches uninterrupted.
+const SAVED_BEFORE_THE_SPLIT: &str = include_str!("fixtures/saved-run-before-the-split.json");
+const SAVED_BEFORE_THE_SPLIT_FINGERPRINT: u64 = 0x0e04_e694_3449_4776;
 
-const RNG_KEY: &str = "\"rng\":{\"state\":";
-
-/// Rewrites every `"rng":{"state":N}` as `"rng":{"state":"N"}`, or back.
-fn rng_state_quoted(json: &str, quote: bool) -> String {
-    let mut out = String::with_capacity(json.len() + 8);
-    let mut rest = json;
-    while let Some(i) = rest.find(RNG_KEY) {
-        let (head, tail) = rest.split_at(i + RNG_KEY.len());
-        out.push_str(head);
-        let tail = if quote { tail } else { &tail[1..] };
-        let n = tail.find(|c: char| !c.is_ascii_digit()).unwrap();
-        if quote {
-            out.push('"');
-        }
-        out.push_str(&tail[..n]);
-        if quote {
-            out.push('"');
-        }
-        rest = if quote { &tail[n..] } else { &tail[n + 1..] };
+#[test]
+fn a_run_saved_by_earlier_code_resumes_to_the_same_fingerprint() {
+    let state: ExperimentState = serde_json::from_str(SAVED_BEFORE_THE_SPLIT).unwrap();
+    let e = finish_experiment(Experiment::from_state(state).unwrap());
+    assert_eq!(e.fingerprint(), SAVED_BEFORE_THE_SPLIT_FINGERPRINT);
+    // And the same run from the start gets there too, saving as it does today.
+    let fresh = finish_experiment(Experiment::new(small(), SEED).unwrap());
+    assert_eq!(fresh.fingerprint(), SAVED_BEFORE_THE_SPLIT_FINGERPRINT);
+    // Saved again, the state has the same form: the same JSON text as before.
+    let mut e = Experiment::new(small(), SEED).unwrap();
+    let mut done = 0;
+    while done < 320 + 48 + 25 {
+        done += e.advance(320 + 48 + 25 - done).episodes;
     }
-    out.push_str(rest);
-    out
+    assert_eq!(
+        serde_json::to_string(&e.state()).unwrap(),
+        SAVED_BEFORE_THE_SPLIT
+    );
 }
 
+// --- tampered states ---
+//
+// States are edited as `serde_json::Value`. The generator's 128-bit state is saved as a
+// decimal string, so it passes through a `Value` (which has no u128) unchanged.
+
 fn editable(json: &str) -> Value {
-    serde_json::from_str(&rng_state_quoted(json, true)).unwrap()
+    serde_json::from_str(json).unwrap()
 }
 
 fn saved_trial_value() -> Value {
@@ -362,14 +365,12 @@ fn saved_trial_value() -> Value {
 }
 
 fn restore_trial(v: Value) -> Result<Trial, String> {
-    let json = rng_state_quoted(&v.to_string(), false);
-    let state: TrialState = serde_json::from_str(&json).map_err(|e| format!("parse: {e}"))?;
+    let state: TrialState = serde_json::from_value(v).map_err(|e| format!("parse: {e}"))?;
     Trial::from_state(state).map_err(|e| format!("restore: {e}"))
 }
 
 fn restore_experiment(v: Value) -> Result<Experiment, String> {
-    let json = rng_state_quoted(&v.to_string(), false);
-    let state: ExperimentState = serde_json::from_str(&json).map_err(|e| format!("parse: {e}"))?;
+    let state: ExperimentState = serde_json::from_value(v).map_err(|e| format!("parse: {e}"))?;
     Experiment::from_state(state).map_err(|e| format!("restore: {e}"))
 }
 
