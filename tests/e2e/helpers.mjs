@@ -9,7 +9,7 @@ import { launchBrowser, startServer } from './browser.mjs';
 export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 export const ARTIFACTS = path.join(ROOT, 'test-artifacts');
 
-/** Movement names by code, as the SPEC's Table 1 gives them for the predator. */
+/** Movement names by code, as the paper's Table 1 gives them for the predator (docs/model.md section 2). */
 export const MOVES = [
   'Forwards', 'Backwards', 'Right-Forward', 'Left-Forward',
   'Rotate-Right', 'Rotate-Left', 'Backup-Right', 'Backup-Left',
