@@ -9,7 +9,9 @@
 //!   and its fitness;
 //! - [`cga`]: the chromosome, its operators, the trial's generator, trials, the
 //!   experiment and its fingerprint;
-//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`].
+//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`];
+//! - the text and file formats the page and the command line share: [`formats`]
+//!   (links, parameters as text, the run file, start positions).
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -18,6 +20,7 @@
 pub mod cga;
 pub mod config;
 pub mod figure5;
+pub mod formats;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod world;

@@ -242,7 +242,7 @@ fn bad_parameters_are_refused_and_change_nothing() {
     p.set("mutation_rate", "1/150").expect("a fraction");
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/150");
     assert!(p.set_movement_tables("{\"predator_moves\": []}").is_err());
-    let tables = p.movement_tables().expect("tables");
+    let tables = p.movement_tables();
     p.set_movement_tables(&tables).expect("round trip");
 }
 

@@ -1,16 +1,18 @@
 //! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
 //!
-//! Nothing here models anything; every handle wraps a core type and turns its errors
-//! into sentences a person can read:
-//! - [`Params`]: a [`Config`](crate::Config) and a seed being edited, validated by
-//!   `Config::set` (the one source of truth for what is allowed);
+//! Nothing here models or parses anything; every handle wraps a core type, delegates to
+//! it and turns its errors into sentences a person can read. The formats (links,
+//! parameters as text, the run file) live in [`crate::formats`], shared with the CLI:
+//! - [`Params`]: a [`formats::Params`](crate::formats::Params), a configuration and a
+//!   seed being edited;
 //! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in a
 //!   Web Worker ([`Batch`], [`BatchEvaluator`]) or within a per-frame time budget, or a
-//!   run opened from an exported JSON file (read-only);
+//!   run opened from an exported [run file](crate::formats::RunFile) (read-only);
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
-//! - [`Link`]: the shareable `#…` URL forms (see `docs/url-format.md`).
+//! - [`Link`]: a [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
+//!   (see `docs/url-format.md`).
 //!
 //! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with
 //! `CanvasRenderingContext2d`, [`draw_figure5`] draws [`crate::figure5`] on a canvas.
@@ -24,7 +26,6 @@ mod params;
 mod plot;
 mod policy;
 mod run;
-mod runfile;
 mod world;
 
 pub use arena_view::ArenaView;

@@ -9,10 +9,10 @@
 //! [`super::batch`]), and uses `advance` only where no worker can start.
 
 use super::batch::{decode_results, Batch};
-use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::experiment::{trial_seed, BatchKey, Experiment, ExperimentState, GenerationRecord};
 use crate::cga::fingerprint::hex;
+use crate::formats::{self, RunFile};
 use wasm_bindgen::prelude::*;
 
 use crate::cga::experiment::PAPER_GENERATIONS;
@@ -104,7 +104,7 @@ impl Run {
     /// A new run of these parameters, not yet evaluated.
     #[wasm_bindgen(constructor)]
     pub fn new(params: &Params) -> Result<Run, JsError> {
-        Experiment::new(params.config().clone(), params.seed)
+        Experiment::new(params.0.config.clone(), params.0.seed)
             .map(Run::live)
             .map_err(|e| js_error(format!("Cannot start a run: {e}")))
     }
@@ -124,7 +124,7 @@ impl Run {
             .map(|f| Run {
                 source: Source::Loaded(Box::new(f)),
             })
-            .map_err(|e| js_error(format!("This file cannot be opened: {}.", e.message)))
+            .map_err(|e| js_error(format!("This file cannot be opened: {e}.")))
     }
 
     /// The whole state of a live run as JSON (for localStorage).
@@ -144,7 +144,7 @@ impl Run {
             Source::Live(e) => RunFile::of(e),
             Source::Loaded(f) => (**f).clone(),
         };
-        serde_json::to_string_pretty(&file).map_err(js_error)
+        Ok(file.to_json())
     }
 
     /// The per-generation statistics as CSV.
@@ -157,7 +157,10 @@ impl Run {
 
     /// This run's configuration and seed.
     pub fn params(&self) -> Params {
-        Params::from_parts(self.config().clone(), self.seed_value())
+        Params(formats::Params {
+            config: self.config().clone(),
+            seed: self.seed_value(),
+        })
     }
 
     /// Whether this run was opened from a file.

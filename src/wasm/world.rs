@@ -67,7 +67,7 @@ impl World {
     /// The world of the first trial of these parameters.
     #[wasm_bindgen(constructor)]
     pub fn new(params: &Params) -> Result<World, JsError> {
-        World::for_trial(params.config(), params.seed, None).map_err(js_error)
+        World::for_trial(&params.0.config, params.0.seed, None).map_err(js_error)
     }
 
     /// The trial's seed, as decimal text.

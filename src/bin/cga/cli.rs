@@ -1,19 +1,27 @@
 //! `cga`: the command line of the reproduction of Parker & Gulcu's predator CGA.
 //!
 //! - `cga experiment` runs the paper's section 5 experiment (5 trials × 300
-//!   generations) and writes its CSV files, Figure 5 as SVG and a `run.json` with the
-//!   configuration, the seeds and the fingerprint that proves a rerun reproduces.
+//!   generations) and writes its CSV files, Figure 5 as SVG and `run.json`, the page's
+//!   run file (it opens in the page, and carries the fingerprint that proves a rerun
+//!   reproduces).
 //! - `cga evaluate` scores one chromosome from given or drawn start positions.
 //! - `cga replay` prints one episode step by step.
+//! - `cga link` prints the page's link for a run or a predator.
+//!
+//! Each of the first three also takes `--link`, a link of the page, for its seed,
+//! parameters, chromosome and start (see `setup.rs`).
 //!
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
 
 use crate::error::CliError;
+use crate::setup::{Flags, Setup};
 use crate::{input, inspect, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
-use predator_cga::{Config, FitnessVariant, Model};
+use predator_cga::formats::link::check_start;
+use predator_cga::formats::{predator_link, run_link, StartChoice};
+use predator_cga::Model;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -32,7 +40,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Run the paper's experiment and write fixed.csv, generations.csv, figure5.svg
-    /// and run.json into a directory.
+    /// and run.json (the page's run file) into a directory.
     Experiment(ExperimentArgs),
     /// Score one chromosome from a starts file or from N drawn start positions.
     ///
@@ -46,6 +54,9 @@ enum Command {
     /// target and the action that state chose (Table 1), the prey's pose and action,
     /// the centre distance and whether this step captured. Headings are in degrees.
     Replay(ReplayArgs),
+    /// Print the page's link (#seed=…&…) for a run of these settings, or with
+    /// --chromosome the link (#c=…) that opens that predator in the page's replay.
+    Link(LinkArgs),
 }
 
 /// Configuration options shared by every command.
@@ -55,35 +66,16 @@ struct ModelArgs {
     /// `literal` reads the paper's Eq. 2 literally.
     #[arg(long, value_name = "VARIANT", value_parser = ["paper", "literal"])]
     fitness: Option<String>,
-    /// Change a configuration value, e.g. population=64 (repeatable; --help lists names).
+    /// Change a configuration value, e.g. population=64 or mutation_rate=1/300
+    /// (repeatable; --help lists names).
     #[arg(long = "set", value_name = "NAME=VALUE", long_help = input::parameter_help())]
     set: Vec<String>,
 }
 
-impl ModelArgs {
-    /// The default configuration with `--set` applied in order, then `--fitness`, then
-    /// validated as a whole (so related values may be given in any order).
-    fn config(&self) -> Result<Config, CliError> {
-        let mut config = Config::default();
-        for assignment in &self.set {
-            input::apply_set(&mut config, assignment)?;
-        }
-        if let Some(f) = &self.fitness {
-            config.fitness = f.parse::<FitnessVariant>()?;
-        }
-        config.validate().map_err(|e| {
-            let given = self
-                .set
-                .iter()
-                .find(|a| a.split('=').next().map(str::trim) == Some(e.field.as_str()));
-            match given {
-                Some(a) => CliError::usage(format!("--set {a}: {e}")),
-                None => CliError::usage(e.to_string()),
-            }
-        })?;
-        Ok(config)
-    }
-}
+const LINK_HELP: &str = "A link of the page: the part after '#' (or the whole address). \
+    It gives the seed, the parameters, the chromosome (c=…) and the start (start=K) it \
+    names, the rest keeping the paper's settings; a flag that gives the same thing again \
+    is refused. Keys this command does not use are ignored.";
 
 #[derive(Args)]
 struct ExperimentArgs {
@@ -93,12 +85,14 @@ struct ExperimentArgs {
     /// Rounds of breeding after the random generation 0 [default: 300].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     generations: Option<u32>,
-    /// The base seed.
-    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
-    seed: u64,
+    /// The base seed [default: 1].
+    #[arg(long, allow_negative_numbers = true)]
+    seed: Option<u64>,
     /// The directory to write into (created if missing; files in it are replaced).
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+    #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
+    link: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -107,22 +101,20 @@ struct ExperimentArgs {
 #[command(group(clap::ArgGroup::new("source").required(true).args(["starts", "positions"])))]
 struct EvaluateArgs {
     /// The controller: 64 octal digits, digit i the movement code for state i.
-    #[arg(long, value_name = "DIGITS")]
-    chromosome: String,
+    #[arg(long, value_name = "DIGITS", required_unless_present = "link")]
+    chromosome: Option<String>,
     /// A CSV file with the header px,py,ph,qx,qy,qh (headings in degrees).
     #[arg(long, value_name = "FILE.csv")]
     starts: Option<PathBuf>,
-    /// Draw N start positions instead, from the generator of --seed.
+    /// Draw N start positions instead, from the generator of --seed (the first N are a
+    /// trial's fixed start positions when N is at most fixed_positions).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     positions: Option<u32>,
-    /// The seed for --positions.
-    #[arg(
-        long,
-        default_value_t = 1,
-        allow_negative_numbers = true,
-        conflicts_with = "starts"
-    )]
-    seed: u64,
+    /// The seed for --positions [default: 1].
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "starts")]
+    seed: Option<u64>,
+    #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
+    link: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -130,11 +122,41 @@ struct EvaluateArgs {
 #[derive(Args)]
 struct ReplayArgs {
     /// The controller: 64 octal digits, digit i the movement code for state i.
-    #[arg(long, value_name = "DIGITS")]
-    chromosome: String,
+    #[arg(long, value_name = "DIGITS", required_unless_present = "link")]
+    chromosome: Option<String>,
     /// The start: predator x,y,heading then prey x,y,heading (degrees).
-    #[arg(long, value_name = "px,py,ph,qx,qy,qh", allow_hyphen_values = true)]
-    start: String,
+    #[arg(
+        long,
+        value_name = "px,py,ph,qx,qy,qh",
+        allow_hyphen_values = true,
+        required_unless_present = "link"
+    )]
+    start: Option<String>,
+    #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
+    link: Option<String>,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
+#[derive(Args)]
+struct LinkArgs {
+    /// Independent trials [default: 5].
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    trials: Option<u32>,
+    /// Rounds of breeding after the random generation 0 [default: 300].
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    generations: Option<u32>,
+    /// The base seed (for a predator link: the seed of the trial whose world it is
+    /// replayed in) [default: 1].
+    #[arg(long, allow_negative_numbers = true)]
+    seed: Option<u64>,
+    /// A predator to link to instead of a run: 64 octal digits.
+    #[arg(long, value_name = "DIGITS")]
+    chromosome: Option<String>,
+    /// Where the predator link replays from: fixed start position K (1 to
+    /// fixed_positions) or random [default: 1].
+    #[arg(long, value_name = "K|random", requires = "chromosome")]
+    start: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -147,32 +169,39 @@ fn stdout() -> std::io::BufWriter<std::io::StdoutLock<'static>> {
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Experiment(a) => {
-            let mut config = a.model.config()?;
-            // The flags win over `--set trials=…`, being the more specific spelling.
-            if let Some(n) = a.trials {
-                config.trials = n;
-            }
-            if let Some(n) = a.generations {
-                config.generations = n;
-            }
-            config.validate()?;
-            let report = run::experiment(config, a.seed, &a.out)?;
+            let setup = Setup::new(&Flags {
+                link: a.link.as_deref(),
+                seed: a.seed,
+                set: &a.model.set,
+                fitness: a.model.fitness.as_deref(),
+                trials: a.trials,
+                generations: a.generations,
+            })?;
+            let p = setup.params;
+            let report = run::experiment(p.config, p.seed, &a.out)?;
             let mut out = stdout();
             out.write_all(report.as_bytes())
                 .and_then(|()| out.flush())
                 .map_err(CliError::stdout)
         }
         Command::Evaluate(a) => {
-            let config = a.model.config()?;
-            let controller = input::chromosome(&a.chromosome)?;
-            let model = Model::new(&config);
+            let setup = Setup::new(&Flags {
+                link: a.link.as_deref(),
+                seed: a.seed,
+                set: &a.model.set,
+                fitness: a.model.fitness.as_deref(),
+                trials: None,
+                generations: None,
+            })?;
+            let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let model = Model::new(&setup.params.config);
             let starts = match (&a.starts, a.positions) {
                 (Some(path), _) => input::starts_file(&model, path)?,
                 (None, Some(0)) => {
                     return Err(CliError::usage("--positions must be at least 1"));
                 }
                 (None, Some(n)) => {
-                    let mut rng = trial_rng(a.seed);
+                    let mut rng = trial_rng(setup.params.seed);
                     (0..n).map(|_| model.draw_start(&mut rng)).collect()
                 }
                 // clap's required group rules this out; say so rather than panic.
@@ -185,14 +214,64 @@ fn run(cli: Cli) -> Result<(), CliError> {
             out.flush().map_err(CliError::stdout)
         }
         Command::Replay(a) => {
-            let config = a.model.config()?;
-            let controller = input::chromosome(&a.chromosome)?;
-            let model = Model::new(&config);
-            let start = input::start_argument(&model, &a.start)?;
+            let setup = Setup::new(&Flags {
+                link: a.link.as_deref(),
+                seed: None,
+                set: &a.model.set,
+                fitness: a.model.fitness.as_deref(),
+                trials: None,
+                generations: None,
+            })?;
+            let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let model = Model::new(&setup.params.config);
+            let start = setup.replay_start(&model, a.start.as_deref())?;
             let mut out = stdout();
             inspect::replay(&mut out, &model, &controller, &start)?;
             out.flush().map_err(CliError::stdout)
         }
+        Command::Link(a) => {
+            let setup = Setup::new(&Flags {
+                link: None,
+                seed: a.seed,
+                set: &a.model.set,
+                fitness: a.model.fitness.as_deref(),
+                trials: a.trials,
+                generations: a.generations,
+            })?;
+            let p = &setup.params;
+            let link = match &a.chromosome {
+                None => run_link(p),
+                Some(text) => {
+                    let chromosome = input::chromosome(text)?;
+                    let start = link_start(a.start.as_deref().unwrap_or("1"))?;
+                    check_start(start, &p.config).map_err(|_| {
+                        CliError::usage(format!(
+                            "--start: there is no fixed start {} in a run with fixed_positions={}",
+                            a.start.as_deref().unwrap_or("1"),
+                            p.config.fixed_positions
+                        ))
+                    })?;
+                    predator_link(&chromosome, start, p)
+                }
+            };
+            let mut out = stdout();
+            writeln!(out, "{link}")
+                .and_then(|()| out.flush())
+                .map_err(CliError::stdout)
+        }
+    }
+}
+
+/// `cga link --start`: a fixed start position K or `random`.
+fn link_start(text: &str) -> Result<StartChoice, CliError> {
+    match text.trim() {
+        "random" => Ok(StartChoice::Random),
+        t => match t.parse::<u32>() {
+            Ok(k) if k >= 1 => Ok(StartChoice::Fixed(k)),
+            _ => Err(CliError::usage(format!(
+                "--start: '{text}' is not a start position (1, 2, … or random)"
+            ))),
+        },
     }
 }
 

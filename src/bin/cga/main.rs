@@ -1,4 +1,4 @@
-//! `cga`: the native command line (experiment, evaluate, replay); see `cli.rs`.
+//! `cga`: the native command line (experiment, evaluate, replay, link); see `cli.rs`.
 //!
 //! It is native only (clap, indicatif, files, threads). On wasm32 this binary is an
 //! empty stub, so that `cargo test --target wasm32-unknown-unknown` can build every
@@ -14,6 +14,8 @@ mod input;
 mod inspect;
 #[cfg(not(target_arch = "wasm32"))]
 mod run;
+#[cfg(not(target_arch = "wasm32"))]
+mod setup;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

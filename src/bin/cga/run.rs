@@ -4,6 +4,8 @@
 //! (each generation's evaluation already uses every core with the `parallel`
 //! feature). The two CSV files are written as generations finish, so an interrupted
 //! run keeps what it did; `figure5.svg` and `run.json` are written at the end.
+//! `run.json` is the page's run file ([`RunFile`]): the configuration, the seeds, every
+//! generation's statistics and best chromosome, and the fingerprints.
 //! Trial k (from 0) uses seed `seed + k`, as the core's [`Experiment`] does.
 
 use crate::error::CliError;
@@ -12,8 +14,8 @@ use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use predator_cga::cga::experiment::{trial_seed, GenerationRecord, PopulationStats, TrialRecord};
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::figure5::{self, Figure5Data};
+use predator_cga::formats::RunFile;
 use predator_cga::{Config, Experiment};
-use serde_json::json;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -118,7 +120,6 @@ struct FixedSummary {
     mean: f64,
     capture_rate: f64,
     best_capture_rate: f64,
-    trials: usize,
 }
 
 /// The fixed evaluations averaged over trials, at every generation all trials have.
@@ -146,7 +147,6 @@ fn fixed_summary(trials: &[TrialRecord]) -> Vec<FixedSummary> {
                 mean: at.iter().map(|s| s.mean).sum::<f64>() / n,
                 capture_rate: at.iter().map(|s| s.capture_rate).sum::<f64>() / n,
                 best_capture_rate: at.iter().map(|s| s.best_capture_rate).sum::<f64>() / n,
-                trials: at.len(),
             })
         })
         .collect()
@@ -211,35 +211,9 @@ pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliEr
 
     let fingerprint = hex(exp.fingerprint());
     let summary = fixed_summary(trials);
-    let last = summary.last();
-    let run = json!({
-        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
-        "seed": seed,
-        "fingerprint": fingerprint,
-        "config": config,
-        "trials": trials.iter().map(|t| json!({
-            "trial": t.trial,
-            "seed": t.seed,
-            "fingerprint": t.fingerprint,
-            "final_best_chromosome": t.history.last().map(|r| r.best_chromosome.to_string()),
-        })).collect::<Vec<_>>(),
-        "summary": {
-            "fixed_mean_over_trials": summary.iter().map(|s| json!({
-                "generation": s.generation,
-                "mean": s.mean,
-                "capture_rate": s.capture_rate,
-                "best_capture_rate": s.best_capture_rate,
-                "trials": s.trials,
-            })).collect::<Vec<_>>(),
-            "last_generation": last.map(|s| s.generation),
-            "last_best_capture_rate": last.map(|s| s.best_capture_rate),
-            "elapsed_seconds": elapsed.as_secs_f64(),
-        },
-        "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
-    });
+    // The page's run file, so the run opens in the page (Open run file…).
     let run_path = out.join("run.json");
-    let text = serde_json::to_string_pretty(&run)
-        .map_err(|e| CliError::io(format!("cannot encode run.json: {e}")))?;
+    let text = RunFile::of(&exp).to_json();
     std::fs::write(&run_path, text + "\n").map_err(|e| CliError::write(&run_path, e))?;
 
     Ok(report(&config, seed, &fingerprint, &summary, out, elapsed))

@@ -1,0 +1,352 @@
+//! Shareable links: the part of the page's URL after `#` (documented in
+//! `docs/url-format.md`), read and written the same way by the page and by `cga`.
+//!
+//! - `#seed=<n>[&<parameter>=<value>…]` sets up a run that reproduces exactly (the same
+//!   fingerprint, docs/model.md section 8), naming only the parameters that differ from
+//!   the paper's settings;
+//! - `#c=<64 octal digits>[&start=<k>|random]` opens a predator in its replay, in the
+//!   world of the seed and parameters the link may also name.
+//!
+//! A link is untrusted text: keys and values are percent-decoded, every key is checked
+//! against the known names and every value parsed by [`Params::assign`]. All values are
+//! assigned before the configuration is validated once, so related parameters may come
+//! in any order (a link names them alphabetically: `obstacle_medium` before
+//! `obstacle_near`). Every problem is reported, and a link with any is not used at all.
+
+use super::params::{Params, ParamsError, DEFAULT_SEED};
+use crate::cga::chromosome::{Chromosome, ChromosomeError};
+use crate::config::Config;
+use percent_encoding::{percent_decode_str, utf8_percent_encode, AsciiSet, NON_ALPHANUMERIC};
+use std::fmt;
+
+/// Longer fragments are refused outright.
+pub const MAX_LINK: usize = 8_000;
+
+/// The link format's version (`v=1`).
+pub const VERSION: &str = "1";
+
+/// Everything but RFC 3986's unreserved characters is escaped, so a value never ends a
+/// pair (`&`, `=`) or the fragment, and reads back unchanged.
+const ESCAPED: &AsciiSet = &NON_ALPHANUMERIC
+    .remove(b'-')
+    .remove(b'.')
+    .remove(b'_')
+    .remove(b'~');
+
+/// Where a shared predator is replayed from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartChoice {
+    /// A fixed start position of the trial, 1-based.
+    Fixed(u32),
+    /// A start drawn at random when the link is opened.
+    Random,
+}
+
+/// A parsed link.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Link {
+    params: Params,
+    /// The run keys (`seed` and parameter names) the link names, in its order.
+    named: Vec<String>,
+    chromosome: Option<Chromosome>,
+    start: Option<StartChoice>,
+}
+
+/// One thing wrong with a link.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LinkProblem {
+    /// The fragment is longer than [`MAX_LINK`].
+    TooLong { len: usize },
+    /// A piece without `=`.
+    NoValue { piece: String },
+    /// A key or value that is not UTF-8 once percent-decoded.
+    NotText { text: String },
+    /// A key given more than once.
+    Twice { key: String },
+    /// A `v` other than [`VERSION`].
+    Version { value: String },
+    /// The `c` value is not a chromosome.
+    Chromosome(ChromosomeError),
+    /// The `start` value is neither a positive number nor `random`.
+    Start { value: String },
+    /// A fixed start past the last fixed start position of the link's configuration.
+    StartPastEnd { start: u32, fixed: usize },
+    /// A `start` without a `c` to replay.
+    StartWithoutChromosome,
+    /// A seed or parameter value refused, or the configuration out of range as a whole.
+    Parameter(ParamsError),
+    /// A key that is none of the above.
+    Unknown { key: String },
+}
+
+/// Shortens a value for an error message, so a tampered link cannot flood the page.
+fn shown(v: &str) -> String {
+    if v.chars().count() > 40 {
+        format!("{}…", v.chars().take(40).collect::<String>())
+    } else {
+        v.to_string()
+    }
+}
+
+impl fmt::Display for LinkProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LinkProblem::TooLong { len } => write!(
+                f,
+                "the link is {len} characters long, more than the {MAX_LINK} a link of this page can be"
+            ),
+            LinkProblem::NoValue { piece } => {
+                write!(f, "'{}' has no value (expected name=value)", shown(piece))
+            }
+            LinkProblem::NotText { text } => {
+                write!(f, "'{}' is not valid text once decoded", shown(text))
+            }
+            LinkProblem::Twice { key } => write!(f, "parameter '{}' appears twice", shown(key)),
+            LinkProblem::Version { value } => write!(
+                f,
+                "link version '{}' is not known (this page reads version {VERSION})",
+                shown(value)
+            ),
+            LinkProblem::Chromosome(e) => write!(f, "parameter 'c' (the chromosome): {e}"),
+            LinkProblem::Start { value } => write!(
+                f,
+                "parameter 'start': '{}' is not a start position (1, 2, … or random)",
+                shown(value)
+            ),
+            LinkProblem::StartPastEnd { start, fixed } => write!(
+                f,
+                "parameter 'start': {start} is past the last of the {fixed} fixed start positions"
+            ),
+            LinkProblem::StartWithoutChromosome => {
+                write!(f, "parameter 'start' needs a chromosome ('c') to replay")
+            }
+            LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
+                f,
+                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                shown(name)
+            ),
+            LinkProblem::Parameter(e) => write!(f, "parameter {}", shown_error(e)),
+            LinkProblem::Unknown { key } => write!(
+                f,
+                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                shown(key)
+            ),
+        }
+    }
+}
+
+/// A parameter error with its quoted value shortened, as [`shown`] does.
+fn shown_error(e: &ParamsError) -> String {
+    let text = e.to_string();
+    if text.chars().count() > 200 {
+        format!("{}…", text.chars().take(200).collect::<String>())
+    } else {
+        text
+    }
+}
+
+/// Every problem of a refused link, in the order they were found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkError(pub Vec<LinkProblem>);
+
+impl LinkError {
+    pub fn problems(&self) -> &[LinkProblem] {
+        &self.0
+    }
+}
+
+impl fmt::Display for LinkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, p) in self.0.iter().enumerate() {
+            if i > 0 {
+                f.write_str("; ")?;
+            }
+            write!(f, "{p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for LinkError {}
+
+/// A key or value as a query string spells it: `+` is a space, `%XX` a byte.
+fn decode(s: &str) -> Result<String, LinkProblem> {
+    let spaced = s.replace('+', " ");
+    percent_decode_str(&spaced)
+        .decode_utf8()
+        .map(|c| c.into_owned())
+        .map_err(|_| LinkProblem::NotText {
+            text: s.to_string(),
+        })
+}
+
+fn encode(s: &str) -> String {
+    utf8_percent_encode(s, ESCAPED).to_string()
+}
+
+/// Checks that a start exists in a configuration's world.
+pub fn check_start(start: StartChoice, config: &Config) -> Result<(), LinkProblem> {
+    match start {
+        StartChoice::Fixed(k) if k as usize > config.fixed_positions || k == 0 => {
+            Err(LinkProblem::StartPastEnd {
+                start: k,
+                fixed: config.fixed_positions,
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
+impl Link {
+    /// Parses a link: the fragment with or without its `#`, or a whole address, whose
+    /// part after the first `#` is read. An empty one is an empty link.
+    pub fn parse(text: &str) -> Result<Link, LinkError> {
+        let text = text.split_once('#').map_or(text, |(_, after)| after);
+        if text.len() > MAX_LINK {
+            return Err(LinkError(vec![LinkProblem::TooLong { len: text.len() }]));
+        }
+        let mut link = Link::default();
+        let mut problems = Vec::new();
+        let mut seen: Vec<String> = Vec::new();
+        for piece in text.split('&').filter(|p| !p.is_empty()) {
+            let Some((key, value)) = piece.split_once('=') else {
+                problems.push(LinkProblem::NoValue {
+                    piece: piece.to_string(),
+                });
+                continue;
+            };
+            let (key, value) = match (decode(key), decode(value)) {
+                (Ok(k), Ok(v)) => (k, v),
+                (Err(e), _) | (_, Err(e)) => {
+                    problems.push(e);
+                    continue;
+                }
+            };
+            if seen.contains(&key) {
+                problems.push(LinkProblem::Twice { key });
+                continue;
+            }
+            seen.push(key.clone());
+            if let Err(p) = link.take(&key, &value) {
+                problems.push(p);
+            }
+        }
+        // Validated once all values are in, so related ones may come in any order.
+        if link.names_run() {
+            if let Err(e) = link.params.validate() {
+                problems.push(LinkProblem::Parameter(e));
+            }
+        }
+        match (link.start, &link.chromosome) {
+            (Some(_), None) => problems.push(LinkProblem::StartWithoutChromosome),
+            (Some(s), Some(_)) if problems.is_empty() => {
+                if let Err(p) = check_start(s, &link.params.config) {
+                    problems.push(p);
+                }
+            }
+            _ => {}
+        }
+        if problems.is_empty() {
+            Ok(link)
+        } else {
+            Err(LinkError(problems))
+        }
+    }
+
+    /// Takes one decoded pair.
+    fn take(&mut self, key: &str, value: &str) -> Result<(), LinkProblem> {
+        match key {
+            "v" if value == VERSION => Ok(()),
+            "v" => Err(LinkProblem::Version {
+                value: value.to_string(),
+            }),
+            "c" => {
+                self.chromosome = Some(Chromosome::parse(value).map_err(LinkProblem::Chromosome)?);
+                Ok(())
+            }
+            "start" if value == "random" => {
+                self.start = Some(StartChoice::Random);
+                Ok(())
+            }
+            "start" => match value.parse::<u32>() {
+                Ok(k) if k >= 1 => {
+                    self.start = Some(StartChoice::Fixed(k));
+                    Ok(())
+                }
+                _ => Err(LinkProblem::Start {
+                    value: value.to_string(),
+                }),
+            },
+            k if Params::names().iter().any(|n| n == k) => {
+                self.named.push(k.to_string());
+                self.params.assign(k, value).map_err(LinkProblem::Parameter)
+            }
+            k => Err(LinkProblem::Unknown { key: k.to_string() }),
+        }
+    }
+
+    /// Whether the link says nothing at all.
+    pub fn is_empty(&self) -> bool {
+        !self.names_run() && self.chromosome.is_none()
+    }
+
+    /// Whether it names a seed or any parameter.
+    pub fn names_run(&self) -> bool {
+        !self.named.is_empty()
+    }
+
+    /// The run keys it names (`seed` and parameter names), in its order.
+    pub fn named(&self) -> &[String] {
+        &self.named
+    }
+
+    /// Whether it names `key` (`seed` or a parameter name).
+    pub fn names(&self, key: &str) -> bool {
+        self.named.iter().any(|n| n == key)
+    }
+
+    /// The seed and parameters (the paper's settings where the link names none).
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The shared predator, if any.
+    pub fn chromosome(&self) -> Option<Chromosome> {
+        self.chromosome
+    }
+
+    /// Where to replay the predator from, if the link says.
+    pub fn start(&self) -> Option<StartChoice> {
+        self.start
+    }
+}
+
+/// `seed=…` (when asked, or when anything differs from the page's opening run) and the
+/// changed parameters.
+fn run_part(params: &Params, always_seed: bool) -> Vec<String> {
+    let changed = params.changed_fields();
+    let mut parts = Vec::new();
+    if always_seed || params.seed != DEFAULT_SEED || !changed.is_empty() {
+        parts.push(format!("seed={}", params.seed));
+    }
+    for (k, v) in changed {
+        parts.push(format!("{}={}", encode(&k), encode(&v)));
+    }
+    parts
+}
+
+/// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters.
+pub fn run_link(params: &Params) -> String {
+    format!("#{}", run_part(params, true).join("&"))
+}
+
+/// The link that opens `chromosome` in the replay from `start`, in the world of `params`.
+pub fn predator_link(chromosome: &Chromosome, start: StartChoice, params: &Params) -> String {
+    let mut parts = vec![format!("c={chromosome}")];
+    parts.push(match start {
+        StartChoice::Fixed(k) => format!("start={k}"),
+        StartChoice::Random => "start=random".to_string(),
+    });
+    parts.extend(run_part(params, false));
+    format!("#{}", parts.join("&"))
+}

@@ -1,0 +1,23 @@
+//! The text and file formats that cross the boundary of the program: shareable links,
+//! parameters as text, the run file and start positions. They are pure Rust, shared by
+//! the page's binding (`src/wasm/`, a thin mirror of these types) and the `cga` command
+//! line, so both read the same text the same way and native tests reach every rule.
+//!
+//! Every input is untrusted: it is parsed into typed values or refused with a typed
+//! error per format, whose `Display` is a sentence naming the parameter, field, trial or
+//! line at fault.
+//! - [`params`]: a configuration and a seed, one named field at a time (`1/300` too);
+//! - [`link`]: the `#seed=…` and `#c=…` links of `docs/url-format.md`;
+//! - [`run_file`]: an exported run, tamper-evident (its records digest and fingerprint
+//!   are recomputed on open);
+//! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them.
+
+pub mod link;
+pub mod params;
+pub mod run_file;
+pub mod starts;
+
+pub use link::{predator_link, run_link, Link, LinkError, LinkProblem, StartChoice};
+pub use params::{Params, ParamsError, DEFAULT_SEED};
+pub use run_file::{RunFile, RunFileError, TrialFile};
+pub use starts::{parse_start, parse_starts, StartError, StartsFileError, STARTS_HEADER};

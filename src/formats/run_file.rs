@@ -1,0 +1,471 @@
+//! The run file: one JSON document with a run's configuration, seed, every trial's
+//! per-generation records (statistics, best chromosome, fixed evaluation) and its
+//! fingerprints. The page exports and opens it; `cga experiment` writes it as `run.json`.
+//!
+//! An opened file is untrusted. It is parsed with serde into typed values (unknown
+//! fields refused), its configuration validated, its trials and generations checked for
+//! order and count, and two things recomputed from it:
+//! - each trial's **records digest**, FNV-1a over the configuration, the trial's seed
+//!   and fingerprint, and every bit of its records, so a statistic or best chromosome
+//!   changed by hand is caught and its trial named;
+//! - the **run fingerprint**, from the configuration, the seed and the trial
+//!   fingerprints, the way [`Experiment::fingerprint`] makes it (docs/model.md section
+//!   8). A trial fingerprint also covers the final population, which the file does not
+//!   hold, so it cannot be recomputed; the records digest covers what the file holds.
+
+use crate::cga::experiment::{
+    run_fingerprint, trial_seed, Experiment, GenerationRecord, PopulationStats,
+};
+use crate::cga::fingerprint::{hex, Fingerprint};
+use crate::config::{Config, ConfigError};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// The `format` value of a run file.
+pub const FORMAT: &str = "predator-cga run";
+/// The version this code writes and reads. Version 1 (before the records digest) is
+/// refused: it cannot tell a hand-edited statistic from a recorded one.
+pub const VERSION: u32 = 2;
+
+/// A whole run, as exported.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunFile {
+    pub format: String,
+    pub version: u32,
+    pub config: Config,
+    pub seed: u64,
+    /// The run fingerprint when exported, 16 hex digits.
+    pub fingerprint: String,
+    /// Whether every trial had finished.
+    pub complete: bool,
+    pub trials: Vec<TrialFile>,
+}
+
+/// One trial of a run file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialFile {
+    /// 0-based.
+    pub trial: u32,
+    pub seed: u64,
+    /// The trial's fingerprint (so far, when it had not finished).
+    pub fingerprint: String,
+    /// [`records_digest`] of this trial, 16 hex digits.
+    pub records_digest: String,
+    pub complete: bool,
+    pub history: Vec<GenerationRecord>,
+}
+
+/// Why a run file cannot be opened. Trials are numbered from 1 in messages.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunFileError {
+    NotJson {
+        reason: String,
+    },
+    NotARun,
+    Version {
+        found: Option<String>,
+    },
+    Malformed {
+        reason: String,
+    },
+    Config(ConfigError),
+    TooManyTrials {
+        found: usize,
+        configured: u32,
+    },
+    TrialNumber {
+        trial: usize,
+        numbered: u32,
+    },
+    TrialSeed {
+        trial: usize,
+        seed: u64,
+        run_seed: u64,
+        expected: u64,
+    },
+    UnfinishedBeforeLast {
+        trial: usize,
+    },
+    TooManyGenerations {
+        trial: usize,
+        found: usize,
+        configured: usize,
+    },
+    Unfinished {
+        trial: usize,
+        found: usize,
+        configured: usize,
+    },
+    GenerationNumber {
+        trial: usize,
+        record: usize,
+        generation: u32,
+    },
+    ImpossibleStats {
+        trial: usize,
+        generation: usize,
+    },
+    NotHex {
+        trial: Option<usize>,
+        value: String,
+    },
+    CompleteFlag,
+    RecordsChanged {
+        trial: usize,
+        stored: String,
+        computed: String,
+    },
+    FingerprintChanged {
+        stored: String,
+        computed: String,
+    },
+}
+
+impl fmt::Display for RunFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use RunFileError as E;
+        match self {
+            E::NotJson { reason } => write!(f, "it is not valid JSON ({reason})"),
+            E::NotARun => write!(
+                f,
+                "it is not a predator-cga run (its \"format\" is not \"{FORMAT}\")"
+            ),
+            E::Version { found: Some(v) } if v == "1" => write!(
+                f,
+                "it is a version 1 run file, written before run files carried a digest of \
+                 their records, so a change made by hand cannot be told apart; this page \
+                 reads version {VERSION}: run it again from its seed and settings, and \
+                 export that"
+            ),
+            E::Version { found } => write!(
+                f,
+                "its version is {}, this page reads version {VERSION}",
+                found.as_deref().unwrap_or("missing")
+            ),
+            E::Malformed { reason } => write!(f, "{reason}"),
+            E::Config(e) => write!(f, "its configuration is not valid: {e}"),
+            E::TooManyTrials { found, configured } => write!(
+                f,
+                "it has {found} trials but its configuration has {configured}"
+            ),
+            E::TrialNumber { trial, numbered } => {
+                write!(f, "trial {trial} is numbered {}", numbered + 1)
+            }
+            E::TrialSeed { trial, seed, run_seed, expected } => write!(
+                f,
+                "trial {trial} has seed {seed}, but trial {trial} of a run with seed {run_seed} has seed {expected}"
+            ),
+            E::UnfinishedBeforeLast { trial } => {
+                write!(f, "trial {trial} is unfinished but later trials exist")
+            }
+            E::TooManyGenerations { trial, found, configured } => write!(
+                f,
+                "trial {trial} has {found} generations, more than the {configured} configured"
+            ),
+            E::Unfinished { trial, found, configured } => write!(
+                f,
+                "trial {trial} is marked finished but has {found} of its {configured} generations"
+            ),
+            E::GenerationNumber { trial, record, generation } => write!(
+                f,
+                "trial {trial}: record {record} is for generation {generation}, expected {}",
+                record - 1
+            ),
+            E::ImpossibleStats { trial, generation } => write!(
+                f,
+                "trial {trial}, generation {generation}: its statistics are not possible"
+            ),
+            E::NotHex { trial: Some(t), value } => {
+                write!(f, "trial {t}: its fingerprint '{value}' is not 16 hex digits")
+            }
+            E::NotHex { trial: None, value } => {
+                write!(f, "its fingerprint '{value}' is not 16 hex digits")
+            }
+            E::CompleteFlag => write!(f, "its \"complete\" flag does not match its trials"),
+            E::RecordsChanged { trial, stored, computed } => write!(
+                f,
+                "the records of trial {trial} (its statistics, best chromosomes or fixed \
+                 evaluations) were changed after export: they give the digest {computed}, \
+                 the file says {stored}"
+            ),
+            E::FingerprintChanged { stored, computed } => write!(
+                f,
+                "its fingerprint {stored} does not match its contents (they give {computed}): it was changed after export"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RunFileError {}
+
+impl From<ConfigError> for RunFileError {
+    fn from(e: ConfigError) -> Self {
+        RunFileError::Config(e)
+    }
+}
+
+fn hash_stats(h: &mut Fingerprint, s: &PopulationStats) {
+    h.f64(s.mean)
+        .f64(s.best)
+        .u64(s.best_index as u64)
+        .f64(s.capture_rate)
+        .f64(s.best_capture_rate);
+    match s.mean_steps_to_capture {
+        Some(v) => h.u64(1).f64(v),
+        None => h.u64(0),
+    };
+}
+
+/// The digest of one trial's records: FNV-1a over the canonical configuration, the
+/// trial's seed and fingerprint, then per generation its number, every statistic's
+/// IEEE-754 bits, the best chromosome and the fixed evaluation (or its absence).
+pub fn records_digest(
+    config: &Config,
+    seed: u64,
+    fingerprint: &str,
+    history: &[GenerationRecord],
+) -> String {
+    let mut h = Fingerprint::default();
+    h.str(&config.to_json()).u64(seed).str(fingerprint);
+    for r in history {
+        h.u64(r.generation.into());
+        hash_stats(&mut h, &r.stats);
+        h.bytes(r.best_chromosome.blocks());
+        match &r.fixed {
+            Some(f) => hash_stats(h.u64(1), f),
+            None => {
+                h.u64(0);
+            }
+        }
+    }
+    hex(h.finish())
+}
+
+impl TrialFile {
+    fn new(
+        config: &Config,
+        trial: u32,
+        seed: u64,
+        fingerprint: String,
+        complete: bool,
+        history: Vec<GenerationRecord>,
+    ) -> TrialFile {
+        TrialFile {
+            trial,
+            seed,
+            records_digest: records_digest(config, seed, &fingerprint, &history),
+            fingerprint,
+            complete,
+            history,
+        }
+    }
+}
+
+impl RunFile {
+    /// The file for `exp` as it stands.
+    pub fn of(exp: &Experiment) -> RunFile {
+        let config = exp.config();
+        let mut trials: Vec<TrialFile> = exp
+            .finished()
+            .iter()
+            .map(|t| {
+                let fp = t.fingerprint.clone();
+                TrialFile::new(config, t.trial, t.seed, fp, true, t.history.clone())
+            })
+            .collect();
+        if let Some(t) = exp.current() {
+            let fp = hex(t.fingerprint());
+            let history = t.history().to_vec();
+            trials.push(TrialFile::new(
+                config,
+                exp.trial_index(),
+                t.seed(),
+                fp,
+                false,
+                history,
+            ));
+        }
+        RunFile {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            config: config.clone(),
+            seed: exp.seed(),
+            fingerprint: hex(exp.fingerprint()),
+            complete: exp.is_done(),
+            trials,
+        }
+    }
+
+    /// The file's text: indented JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a run file always serialises")
+    }
+
+    /// Parses and checks a file's text.
+    pub fn parse(text: &str) -> Result<RunFile, RunFileError> {
+        // Read the header first, so a different kind of JSON gets a plain answer.
+        let head: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| RunFileError::NotJson {
+                reason: e.to_string(),
+            })?;
+        if head.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
+            return Err(RunFileError::NotARun);
+        }
+        let version = head.get("version");
+        if version.and_then(|v| v.as_u64()) != Some(u64::from(VERSION)) {
+            return Err(RunFileError::Version {
+                found: version.map(|v| v.to_string()),
+            });
+        }
+        // Parsed again from the text, so an error names its line and column.
+        drop(head);
+        let file: RunFile = serde_json::from_str(text).map_err(|e| RunFileError::Malformed {
+            reason: e.to_string(),
+        })?;
+        file.check()?;
+        Ok(file)
+    }
+
+    fn check(&self) -> Result<(), RunFileError> {
+        use RunFileError as E;
+        self.config.validate()?;
+        let c = &self.config;
+        let generations = c.generations as usize + 1;
+        if self.trials.len() > c.trials as usize {
+            return Err(E::TooManyTrials {
+                found: self.trials.len(),
+                configured: c.trials,
+            });
+        }
+        for (k, t) in self.trials.iter().enumerate() {
+            let trial = k + 1;
+            if t.trial as usize != k {
+                return Err(E::TrialNumber {
+                    trial,
+                    numbered: t.trial,
+                });
+            }
+            let expected = trial_seed(self.seed, k as u32);
+            if t.seed != expected {
+                return Err(E::TrialSeed {
+                    trial,
+                    seed: t.seed,
+                    run_seed: self.seed,
+                    expected,
+                });
+            }
+            if !t.complete && trial != self.trials.len() {
+                return Err(E::UnfinishedBeforeLast { trial });
+            }
+            let found = t.history.len();
+            if found > generations {
+                return Err(E::TooManyGenerations {
+                    trial,
+                    found,
+                    configured: generations,
+                });
+            }
+            if t.complete && found != generations {
+                return Err(E::Unfinished {
+                    trial,
+                    found,
+                    configured: generations,
+                });
+            }
+            for (g, r) in t.history.iter().enumerate() {
+                if r.generation as usize != g {
+                    return Err(E::GenerationNumber {
+                        trial,
+                        record: g + 1,
+                        generation: r.generation,
+                    });
+                }
+                let possible = |s: &PopulationStats| {
+                    [s.mean, s.best, s.capture_rate, s.best_capture_rate]
+                        .iter()
+                        .all(|v| v.is_finite())
+                        && s.best_index < c.population
+                };
+                if !possible(&r.stats) || !r.fixed.as_ref().is_none_or(possible) {
+                    return Err(E::ImpossibleStats {
+                        trial,
+                        generation: g,
+                    });
+                }
+            }
+            check_hex(&t.fingerprint, Some(trial))?;
+            let computed = records_digest(c, t.seed, &t.fingerprint, &t.history);
+            if computed != t.records_digest {
+                return Err(E::RecordsChanged {
+                    trial,
+                    stored: t.records_digest.clone(),
+                    computed,
+                });
+            }
+        }
+        check_hex(&self.fingerprint, None)?;
+        let complete =
+            self.trials.len() == c.trials as usize && self.trials.iter().all(|t| t.complete);
+        if self.complete != complete {
+            return Err(E::CompleteFlag);
+        }
+        let computed = hex(run_fingerprint(
+            &self.config,
+            self.seed,
+            self.trials.iter().map(|t| t.fingerprint.as_str()),
+        ));
+        if computed != self.fingerprint {
+            return Err(E::FingerprintChanged {
+                stored: self.fingerprint.clone(),
+                computed,
+            });
+        }
+        Ok(())
+    }
+
+    /// The statistics as CSV, one row per trial and generation.
+    pub fn csv(&self) -> String {
+        let mut out = String::from(
+            "trial,seed,generation,best,mean,capture_rate,best_capture_rate,mean_steps_to_capture,\
+             fixed_mean,fixed_best,fixed_capture_rate,fixed_best_capture_rate,best_chromosome\n",
+        );
+        let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        for t in &self.trials {
+            for r in &t.history {
+                let (s, f) = (&r.stats, r.fixed.as_ref());
+                let fields = [
+                    (t.trial + 1).to_string(),
+                    t.seed.to_string(),
+                    r.generation.to_string(),
+                    s.best.to_string(),
+                    s.mean.to_string(),
+                    s.capture_rate.to_string(),
+                    s.best_capture_rate.to_string(),
+                    opt(s.mean_steps_to_capture),
+                    opt(f.map(|f| f.mean)),
+                    opt(f.map(|f| f.best)),
+                    opt(f.map(|f| f.capture_rate)),
+                    opt(f.map(|f| f.best_capture_rate)),
+                    r.best_chromosome.to_string(),
+                ];
+                out += &fields.join(",");
+                out.push('\n');
+            }
+        }
+        out
+    }
+}
+
+fn check_hex(s: &str, trial: Option<usize>) -> Result<(), RunFileError> {
+    let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
+    if s.len() == 16 && s.bytes().all(hex) {
+        Ok(())
+    } else {
+        Err(RunFileError::NotHex {
+            trial,
+            value: s.chars().take(40).collect(),
+        })
+    }
+}

@@ -1,0 +1,129 @@
+//! The run file is tamper-evident: a file the page or `cga experiment` wrote opens with
+//! the same fingerprint and records, and a file changed by hand is refused with a
+//! sentence naming what is wrong. A changed statistic, best chromosome or fixed
+//! evaluation breaks its trial's records digest (and the message names the trial); a
+//! changed seed or trial fingerprint breaks the run fingerprint; files of version 1,
+//! which had no digest, and other JSON are refused plainly.
+
+use predator_cga::cga::fingerprint::hex;
+use predator_cga::formats::{RunFile, RunFileError};
+use predator_cga::Experiment;
+use serde_json::Value;
+
+mod common;
+
+/// Trial 1 finished (generations 0..=5), trial 2 at generation 2.
+fn run() -> Experiment {
+    let mut exp = Experiment::new(common::small(), 42).expect("a valid configuration");
+    for _ in 0..9 {
+        exp.step_generation();
+    }
+    exp
+}
+
+fn exported() -> Value {
+    serde_json::from_str(&RunFile::of(&run()).to_json()).expect("JSON")
+}
+
+fn open(v: &Value) -> Result<RunFile, RunFileError> {
+    RunFile::parse(&serde_json::to_string_pretty(v).expect("JSON"))
+}
+
+fn refused(v: &Value) -> String {
+    open(v).expect_err("refused").to_string()
+}
+
+#[test]
+fn an_exported_run_opens_with_its_fingerprint_and_records() {
+    let exp = run();
+    let file = RunFile::of(&exp);
+    let opened = RunFile::parse(&file.to_json()).expect("opens");
+    assert_eq!(opened, file);
+    assert_eq!(opened.fingerprint, hex(exp.fingerprint()));
+    assert_eq!(opened.trials.len(), 2);
+    assert_eq!(opened.trials[0].history, exp.finished()[0].history);
+    assert!(!opened.complete && opened.trials[0].complete && !opened.trials[1].complete);
+    let csv = opened.csv();
+    assert_eq!(csv.lines().count(), 1 + 6 + 3);
+    assert!(csv.starts_with("trial,seed,generation,best,mean"));
+}
+
+#[test]
+fn a_changed_mean_is_refused_naming_its_trial() {
+    let mut v = exported();
+    let mean = &mut v["trials"][1]["history"][2]["stats"]["mean"];
+    *mean = Value::from(mean.as_f64().expect("a number") + 1.0);
+    let e = open(&v).unwrap_err();
+    assert!(
+        matches!(e, RunFileError::RecordsChanged { trial: 2, .. }),
+        "{e}"
+    );
+    let e = e.to_string();
+    assert!(
+        e.contains("records of trial 2") && e.contains("changed after export"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_changed_best_chromosome_is_refused() {
+    let mut v = exported();
+    let best = &mut v["trials"][0]["history"][4]["best_chromosome"];
+    let text = best.as_str().expect("digits").to_string();
+    let flipped = if text.starts_with('7') { "0" } else { "7" };
+    *best = Value::from(format!("{flipped}{}", &text[1..]));
+    assert!(refused(&v).contains("records of trial 1"));
+}
+
+#[test]
+fn a_changed_fixed_evaluation_or_capture_rate_is_refused() {
+    let mut v = exported();
+    v["trials"][0]["history"][0]["fixed"]["best"] = Value::from(1.5);
+    assert!(refused(&v).contains("records of trial 1"));
+
+    let mut v = exported();
+    v["trials"][0]["history"][3]["stats"]["capture_rate"] = Value::from(0.5);
+    assert!(refused(&v).contains("records of trial 1"));
+}
+
+#[test]
+fn a_changed_seed_or_fingerprint_is_refused() {
+    let mut v = exported();
+    v["seed"] = Value::from(43);
+    let e = refused(&v);
+    assert!(e.contains("seed"), "{e}");
+
+    let mut v = exported();
+    v["trials"][0]["fingerprint"] = Value::from("0123456789abcdef");
+    let e = refused(&v);
+    // The digest covers the trial fingerprint, so the records no longer match either.
+    assert!(e.contains("records of trial 1"), "{e}");
+
+    let mut v = exported();
+    v["fingerprint"] = Value::from("0123456789abcdef");
+    let e = refused(&v);
+    assert!(e.contains("does not match its contents"), "{e}");
+}
+
+#[test]
+fn older_versions_and_other_json_are_refused_plainly() {
+    let mut v = exported();
+    v["version"] = Value::from(1);
+    let e = refused(&v);
+    assert!(e.contains("version 1") && e.contains("version 2"), "{e}");
+    v["version"] = Value::from(3);
+    assert!(refused(&v).contains("its version is 3"));
+
+    let e = RunFile::parse("{\"hello\": 1}").unwrap_err().to_string();
+    assert!(e.contains("not a predator-cga run"), "{e}");
+    let e = RunFile::parse("not json").unwrap_err().to_string();
+    assert!(e.contains("not valid JSON"), "{e}");
+
+    let mut v = exported();
+    v["trials"][0]["colour"] = Value::from("red");
+    assert!(refused(&v).contains("colour"));
+    let mut v = exported();
+    v["config"]["population"] = Value::from(1);
+    let e = refused(&v);
+    assert!(e.contains("population: 1 is out of range"), "{e}");
+}
