@@ -2,10 +2,12 @@
 //! CSV headers, row counts, a run.json whose fingerprint matches the printed one),
 //! that a seed reproduces a run, what `evaluate` and `replay` print, and that every
 //! kind of bad argument ends with a message naming the problem and a non-zero exit,
-//! never a panic.
+//! never a panic. `--set` reads values as the page's links do (`1/300`), and `run.json`
+//! is the page's run file, so the page opens it.
 #![cfg(not(target_arch = "wasm32"))]
 
 use assert_cmd::Command;
+use predator_cga::formats::RunFile;
 use predicates::prelude::*;
 use std::path::Path;
 
@@ -138,6 +140,51 @@ fn the_trials_flag_overrides_set() {
             .unwrap();
     assert_eq!(run["config"]["trials"], 1);
     assert_eq!(run["config"]["fitness"], "literal");
+}
+
+#[test]
+fn set_takes_a_fraction_as_links_do() {
+    let dir = tempfile::tempdir().unwrap();
+    cga()
+        .args(["experiment", "--trials", "1", "--generations", "1"])
+        .args(["--set", "population=8", "--set", "fixed_positions=2"])
+        .args([
+            "--set",
+            "mutation_rate=1/300",
+            "--set",
+            "predator_moves.4.forward=-0",
+        ])
+        .arg("--out")
+        .arg(dir.path())
+        .assert()
+        .success();
+    let run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("run.json")).unwrap())
+            .unwrap();
+    assert_eq!(run["config"]["mutation_rate"], 1.0 / 300.0);
+    let forward = run["config"]["predator_moves"][4]["forward"]
+        .as_f64()
+        .unwrap();
+    assert!(forward == 0.0 && forward.is_sign_negative(), "-0 is kept");
+}
+
+#[test]
+fn run_json_is_a_run_file_the_page_opens() {
+    let dir = tempfile::tempdir().unwrap();
+    let stdout = small_experiment(dir.path(), 3);
+    let text = std::fs::read_to_string(dir.path().join("run.json")).unwrap();
+    let file = RunFile::parse(&text).unwrap_or_else(|e| panic!("run.json does not open: {e}"));
+    assert_eq!(file.fingerprint, printed_fingerprint(&stdout));
+    assert!(file.complete);
+    assert_eq!(file.trials.len(), 2);
+    assert!(file.trials.iter().all(|t| t.history.len() == 5));
+    // Its records are those of generations.csv.
+    let csv = std::fs::read_to_string(dir.path().join("generations.csv")).unwrap();
+    for row in csv.lines().skip(1) {
+        let f: Vec<&str> = row.split(',').collect();
+        let (t, g): (usize, usize) = (f[0].parse().unwrap(), f[1].parse().unwrap());
+        assert_eq!(file.trials[t].history[g].best_chromosome.to_string(), f[5]);
+    }
 }
 
 /// Summary lines of `evaluate` are `#` comments after the CSV.

@@ -156,8 +156,10 @@ impl Setup {
             .get(k as usize - 1)
             .copied()
             .ok_or_else(|| {
+                // Only a link naming no start gets here: Link::parse checks a named one.
                 CliError::usage(format!(
-                    "--link: fixed start {k} does not exist: the link's world has {} fixed start positions; give --start px,py,ph,qx,qy,qh",
+                    "--link names no start and its world has no fixed start {k} \
+                     (fixed_positions={}); give --start px,py,ph,qx,qy,qh",
                     config.fixed_positions
                 ))
             })
