@@ -205,6 +205,7 @@ impl Link {
         if text.len() > MAX_LINK {
             return Err(LinkError(vec![LinkProblem::TooLong { len: text.len() }]));
         }
+        let names = Params::names();
         let mut link = Link::default();
         let mut problems = Vec::new();
         let mut seen: Vec<String> = Vec::new();
@@ -227,7 +228,7 @@ impl Link {
                 continue;
             }
             seen.push(key.clone());
-            if let Err(p) = link.take(&key, &value) {
+            if let Err(p) = link.take(&key, &value, &names) {
                 problems.push(p);
             }
         }
@@ -254,7 +255,7 @@ impl Link {
     }
 
     /// Takes one decoded pair.
-    fn take(&mut self, key: &str, value: &str) -> Result<(), LinkProblem> {
+    fn take(&mut self, key: &str, value: &str, names: &[String]) -> Result<(), LinkProblem> {
         match key {
             "v" if value == VERSION => Ok(()),
             "v" => Err(LinkProblem::Version {
@@ -277,7 +278,7 @@ impl Link {
                     value: value.to_string(),
                 }),
             },
-            k if Params::names().iter().any(|n| n == k) => {
+            k if names.iter().any(|n| n == k) => {
                 self.named.push(k.to_string());
                 self.params.assign(k, value).map_err(LinkProblem::Parameter)
             }

@@ -188,12 +188,14 @@ impl Params {
     /// the order of [`Config::parameter_names`]. Values are compared by their text, so a
     /// `-0` where the paper has `0` counts as a change.
     pub fn changed_fields(&self) -> Vec<(String, String)> {
-        let paper = Config::paper();
+        let tree = |c: &Config| serde_json::to_value(c).expect("a Config always serialises");
+        let (now, paper) = (tree(&self.config), tree(&Config::paper()));
         Config::parameter_names()
             .into_iter()
             .filter_map(|name| {
-                let now = text_of(&self.config.get(&name).ok()?);
-                let was = text_of(&paper.get(&name).ok()?);
+                let pointer = format!("/{}", name.replace('.', "/"));
+                let now = text_of(now.pointer(&pointer)?);
+                let was = text_of(paper.pointer(&pointer)?);
                 (now != was).then_some((name, now))
             })
             .collect()
@@ -239,10 +241,22 @@ fn text_of(v: &serde_json::Value) -> String {
         serde_json::Value::String(s) => s.clone(),
         serde_json::Value::Number(n) => match (n.as_u64(), n.as_f64()) {
             (Some(u), _) => u.to_string(),
-            (None, Some(f)) => format!("{f}"),
+            (None, Some(f)) => shortest(f),
             _ => n.to_string(),
         },
         other => other.to_string(),
+    }
+}
+
+/// The shortest text that reads back to the same bits: `{}` (`6`, `0.5`, `-0`) unless
+/// `{:?}`'s exponent form is shorter (`1e-7` rather than `0.0000001`), so no value can
+/// stretch a link to hundreds of digits.
+fn shortest(f: f64) -> String {
+    let (plain, exponent) = (format!("{f}"), format!("{f:?}"));
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
     }
 }
 
@@ -279,5 +293,26 @@ mod tests {
             p.changed_fields(),
             [("predator_moves.4.forward".to_string(), "-0".to_string())]
         );
+    }
+
+    #[test]
+    fn numbers_read_in_their_shortest_exact_form() {
+        let mut p = Params::paper();
+        for (value, text) in [
+            ("7", "7"),
+            ("2.5", "2.5"),
+            ("1e-7", "1e-7"),
+            ("5e-324", "5e-324"),
+        ] {
+            p.set("robot_radius", value).unwrap();
+            assert_eq!(
+                p.changed_fields(),
+                [("robot_radius".to_string(), text.to_string())]
+            );
+        }
+        p.set("mutation_rate", "0.000001").unwrap();
+        assert_eq!(p.get("mutation_rate").unwrap(), "1/1000000");
+        p.set("mutation_rate", "0.7").unwrap();
+        assert_eq!(p.get("mutation_rate").unwrap(), "0.7");
     }
 }

@@ -1,0 +1,203 @@
+//! Links round-trip: for random valid configurations, seeds and chromosomes, reading
+//! back the link the page writes gives exactly what was written. `parse(run_link(p))`
+//! is `p`, and `parse(predator_link(c, start, p))` is `(c, start, p)`, compared by the
+//! configuration's canonical JSON and the run fingerprint it starts from, so a `-0`
+//! (shared as `-0`) must come back as `-0`, not `0`. Fields that bound each other
+//! (`elitism` < `population`, `obstacle_near` ≤ `obstacle_medium`, `start_min_sep` ≤
+//! 300 − 2·`robot_radius`) are drawn together, edges and `-0` included.
+#![cfg(not(target_arch = "wasm32"))]
+
+use predator_cga::cga::chromosome::BLOCKS;
+use predator_cga::cga::experiment::run_fingerprint;
+use predator_cga::config::{Movement, ARENA_SIZE, D_MAX};
+use predator_cga::formats::{predator_link, run_link, Link, Params, StartChoice};
+use predator_cga::{Chromosome, Config, FitnessVariant};
+use proptest::prelude::*;
+
+/// A float in `lo..=hi`, often one of its edges, `-0` (where 0 is allowed) or `usual`.
+fn float(lo: f64, hi: f64, usual: f64) -> BoxedStrategy<f64> {
+    let mut specials = vec![lo, hi, usual];
+    if lo <= 0.0 && hi >= 0.0 {
+        specials.extend([0.0, -0.0]);
+    }
+    prop_oneof![
+        3 => (lo..=hi).boxed(),
+        1 => proptest::sample::select(specials).boxed(),
+        // Small magnitudes, whose shortest text is in exponent form.
+        1 => (-12i32..=-1, 1.0f64..10.0)
+            .prop_map(move |(e, m)| (m * 10f64.powi(e)).clamp(lo, hi))
+            .boxed(),
+    ]
+    .boxed()
+}
+
+/// A count in `lo..=hi`, often `usual` or an edge.
+fn count(lo: u64, hi: u64, usual: u64) -> BoxedStrategy<u64> {
+    prop_oneof![
+        2 => (lo..=hi).boxed(),
+        1 => proptest::sample::select(vec![lo, hi, usual]).boxed(),
+    ]
+    .boxed()
+}
+
+fn movement() -> impl Strategy<Value = Movement> {
+    (
+        float(-50.0, 50.0, 3.0),
+        float(-50.0, 50.0, 0.0),
+        float(-180.0, 180.0, 35.0),
+    )
+        .prop_map(|(forward, left, turn)| Movement {
+            forward,
+            left,
+            turn,
+        })
+}
+
+/// A valid configuration, every field drawn, related fields drawn within each other's
+/// bounds.
+fn config() -> impl Strategy<Value = Config> {
+    let d = Config::paper();
+    let cga = (
+        count(2, 10_000, 256),
+        count(0, 100_000, 300),
+        count(1, 1_000, 10),
+        count(1, 100_000, 100),
+        float(0.0, 1.0, d.mutation_rate),
+        count(0, 10_000, 100),
+        count(1, 100_000, 10),
+        count(1, 1_000, 5),
+        0.0f64..1.0,
+        any::<bool>(),
+    );
+    let world = (
+        float(0.0, D_MAX, 405.0),
+        float(0.0, 1_000.0, 3.0),
+        float(0.0, 50.0, 6.0),
+        0.0f64..=1.0,
+        float(0.0, 150.0, 25.0),
+        0.0f64..=1.0,
+        float(0.0, 60.0, 30.0),
+        float(0.0, 150.0, 40.0),
+    );
+    let moves = (
+        proptest::array::uniform8(movement()),
+        proptest::array::uniform8(movement()),
+    );
+    (cga, world, moves).prop_map(|(c, w, (predator_moves, prey_moves))| {
+        let (population, generations, starts, steps, mutation_rate, fixed, interval, trials) =
+            (c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7);
+        let (capture_score, capture_multiplier, robot_radius, sep, near, medium) =
+            (w.0, w.1, w.2, w.3, w.4, w.5);
+        // Within the other field's bound: 0 and the bound itself are reachable.
+        let within = |lo: f64, hi: f64, u: f64| (lo + u * (hi - lo)).clamp(lo, hi);
+        let max_sep = ARENA_SIZE - 2.0 * robot_radius;
+        Config {
+            population: population as usize,
+            generations: generations as u32,
+            starts_per_generation: starts as usize,
+            steps: steps as u32,
+            mutation_rate,
+            fixed_positions: fixed as usize,
+            fixed_interval: interval as u32,
+            trials: trials as u32,
+            elitism: ((c.8 * population as f64) as usize).min(population as usize - 1),
+            fitness: if c.9 {
+                FitnessVariant::Literal
+            } else {
+                FitnessVariant::Paper
+            },
+            capture_score,
+            capture_multiplier,
+            robot_radius,
+            start_min_sep: if sep == 1.0 {
+                max_sep
+            } else {
+                within(0.0, max_sep, sep)
+            },
+            obstacle_near: near,
+            obstacle_medium: if medium == 0.0 {
+                near
+            } else {
+                within(near, 150.0, medium)
+            },
+            target_near: w.6,
+            prey_hazard: w.7,
+            predator_moves,
+            prey_moves,
+        }
+    })
+}
+
+/// Parameters: a random configuration (or the paper's), any seed (or the default).
+fn params() -> impl Strategy<Value = Params> {
+    let config = prop_oneof![1 => Just(Config::paper()), 4 => config()];
+    let seed = prop_oneof![1 => Just(1u64), 1 => Just(u64::MAX), 4 => any::<u64>()];
+    (config, seed).prop_map(|(config, seed)| Params { config, seed })
+}
+
+fn chromosome() -> impl Strategy<Value = Chromosome> {
+    proptest::array::uniform::<_, BLOCKS>(0u8..8)
+        .prop_map(|b| Chromosome::from_blocks(b).expect("codes 0-7"))
+}
+
+/// The same parameters, bit for bit: the canonical JSON every fingerprint hashes.
+fn assert_same(back: &Params, p: &Params, link: &str) {
+    assert_eq!(back.seed, p.seed, "{link}");
+    assert_eq!(back.config.to_json(), p.config.to_json(), "{link}");
+    assert_eq!(
+        run_fingerprint(&back.config, back.seed, []),
+        run_fingerprint(&p.config, p.seed, []),
+        "{link}"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn a_run_link_reads_back_as_its_parameters(p in params()) {
+        prop_assert!(p.config.validate().is_ok(), "the strategy draws valid configurations");
+        let link = run_link(&p);
+        let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+        prop_assert!(back.names_run());
+        prop_assert!(back.chromosome().is_none() && back.start().is_none());
+        assert_same(back.params(), &p, &link);
+    }
+
+    #[test]
+    fn a_predator_link_reads_back_as_its_predator_start_and_world(
+        p in params(),
+        c in chromosome(),
+        pick in 0.0f64..1.0,
+        random in any::<bool>(),
+    ) {
+        let n = p.config.fixed_positions as u32;
+        let start = if random || n == 0 {
+            StartChoice::Random
+        } else {
+            StartChoice::Fixed(1 + ((pick * f64::from(n)) as u32).min(n - 1))
+        };
+        let link = predator_link(&c, start, &p);
+        let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+        prop_assert_eq!(back.chromosome(), Some(c));
+        prop_assert_eq!(back.start(), Some(start));
+        assert_same(back.params(), &p, &link);
+    }
+}
+
+#[test]
+fn negative_zero_is_shared_as_minus_zero() {
+    let mut p = Params::paper();
+    // The paper's predator table has a forward distance of 0 for Rotate-Right (code 4).
+    p.set("predator_moves.4.forward", "-0").unwrap();
+    p.set("capture_score", "-0").unwrap();
+    let link = run_link(&p);
+    assert_eq!(link, "#seed=1&capture_score=-0&predator_moves.4.forward=-0");
+    let back = Link::parse(&link).unwrap();
+    let config = &back.params().config;
+    assert!(config.capture_score.is_sign_negative());
+    assert!(config.predator_moves[4].forward.is_sign_negative());
+    assert_same(back.params(), &p, &link);
+    // And it is a change: a link of the paper's settings does not name it.
+    assert_eq!(run_link(&Params::paper()), "#seed=1");
+}
