@@ -2,7 +2,10 @@
 //! wasm32-unknown-unknown --test web`): the facade steps generations, exports and
 //! imports chromosomes and runs, refuses bad input with a readable error instead of a
 //! panic, restores a saved run to the same fingerprint, and gives the same fingerprint
-//! as the native code for a pinned seed and configuration.
+//! as the native code for a pinned seed and configuration. The formats themselves
+//! (links, parameters as text, run files) are the core's and tested natively
+//! (tests/link_parsing.rs, tests/params_text.rs, tests/run_file_tampering.rs, …); here
+//! only that the binding delegates to them and turns their errors into JS errors.
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
@@ -219,40 +222,30 @@ fn malformed_chromosomes_are_refused_with_a_reason() {
 }
 
 #[wasm_bindgen_test]
-fn bad_parameters_are_refused_and_change_nothing() {
+fn refused_parameters_are_js_errors_naming_the_field_and_change_nothing() {
     let mut p = Params::new();
     let before = p.config_json();
     let e = message(p.set("population", "0").err().expect("out of range").into());
-    assert!(
-        e.contains("population") && e.contains("out of range"),
-        "{e}"
-    );
-    let e = message(
-        p.set("mutation_rate", "lots")
-            .err()
-            .expect("not a number")
-            .into(),
-    );
-    assert!(e.contains("mutation_rate"), "{e}");
-    assert!(p.set("no_such_thing", "1").is_err());
+    assert_eq!(e, "population: 0 is out of range (allowed 2 to 10000)");
     assert!(p.set("seed", "-1").is_err());
-    assert!(p.set("fitness", "fastest").is_err());
     assert_eq!(p.config_json(), before);
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/300");
     p.set("mutation_rate", "1/150").expect("a fraction");
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/150");
+    assert_eq!(p.changes(), vec![format!("mutation_rate={}", 1.0 / 150.0)]);
     assert!(p.set_movement_tables("{\"predator_moves\": []}").is_err());
     let tables = p.movement_tables();
     p.set_movement_tables(&tables).expect("round trip");
+    assert!(p.clone().equals(&p));
 }
 
 #[wasm_bindgen_test]
-fn links_round_trip_and_tampered_ones_say_why() {
+fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     let p = small_params();
     let link = run_link(&p);
     assert!(link.starts_with("#seed=42&"), "{link}");
     let back = Link::parse(&link).expect("parses");
-    assert!(back.names_run());
+    assert!(back.names_run() && !back.is_empty());
     assert!(back.params().equals(&p));
 
     let policy = Policy::uniform(3).expect("a policy");
@@ -261,24 +254,30 @@ fn links_round_trip_and_tampered_ones_say_why() {
     let back = Link::parse(&link).expect("parses");
     assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
     assert_eq!(back.start(), Some(5));
+    assert!(!back.random_start());
+    let random = Link::parse(&predator_link(&policy, &Params::new(), None)).expect("parses");
+    assert!(random.random_start() && random.start().is_none());
     assert!(Link::parse("").expect("empty").is_empty());
 
-    for (hash, says) in [
-        ("#population=0", "population"),
-        ("#seed=abc", "seed"),
-        ("#c=123", "64 octal digits"),
-        ("#colour=red", "'colour' is not a parameter"),
-        ("#seed=1&seed=2", "twice"),
-        ("#c=", "chromosome"),
-        ("#start=3", "needs a chromosome"),
-    ] {
-        let e = message(Link::parse(hash).err().expect("refused").into());
-        assert!(e.contains(says), "{hash}: {e}");
-    }
+    let e = message(Link::parse("#population=0").err().expect("refused").into());
+    assert_eq!(
+        e,
+        "This link was not used (1 problem): parameter population: 0 is out of range (allowed 2 to 10000)."
+    );
+    let e = message(
+        Link::parse("#seed=1&seed=2&colour=red")
+            .err()
+            .expect("refused")
+            .into(),
+    );
+    assert!(
+        e.starts_with("This link was not used (2 problems): "),
+        "{e}"
+    );
 }
 
 #[wasm_bindgen_test]
-fn run_files_export_and_open_and_tampering_is_caught() {
+fn run_files_export_and_open_and_refusals_say_why() {
     let mut run = Run::new(&small_params()).expect("a run");
     for _ in 0..3 {
         run.step_generation();
@@ -292,15 +291,17 @@ fn run_files_export_and_open_and_tampering_is_caught() {
         opened.best_policy(0, 2).expect("exists").text(),
         run.best_policy(0, 2).expect("exists").text()
     );
+    assert_eq!(opened.export_json().expect("exports"), json);
     let csv = run.export_csv();
     assert_eq!(csv.lines().count(), 1 + 3);
     assert!(csv.starts_with("trial,seed,generation,best,mean"));
 
     let tampered = json.replacen("\"seed\": 42", "\"seed\": 43", 1);
     let e = message(Run::open(&tampered).err().expect("refused").into());
-    assert!(e.contains("seed") || e.contains("fingerprint"), "{e}");
-    let e = message(Run::open("{\"hello\": 1}").err().expect("refused").into());
-    assert!(e.contains("not a predator-cga run"), "{e}");
+    assert!(
+        e.starts_with("This file cannot be opened: ") && e.contains("seed"),
+        "{e}"
+    );
     let e = message(Run::open("not json").err().expect("refused").into());
     assert!(e.contains("not valid JSON"), "{e}");
 }

@@ -1,0 +1,155 @@
+//! Reading a link, as `docs/url-format.md` describes it: keys and values percent-decoded
+//! like a query string, a seed and parameters, a chromosome with an optional start, and
+//! every problem of a refused link reported in a sentence naming its parameter (the
+//! sentences the document lists are pinned here word for word).
+
+use predator_cga::formats::{run_link, Link, LinkProblem, Params, StartChoice};
+
+const PAPER_FIGURE_4: &str = "1573146157314615731461573146157314615731461573146157314615731461";
+
+fn problems(link: &str) -> Vec<String> {
+    Link::parse(link)
+        .expect_err("refused")
+        .problems()
+        .iter()
+        .map(|p| p.to_string())
+        .collect()
+}
+
+#[test]
+fn a_run_link_sets_up_its_seed_and_parameters() {
+    let link = Link::parse(
+        "#seed=42&population=24&generations=40&starts_per_generation=4&fixed_positions=8",
+    )
+    .unwrap();
+    assert!(link.names_run() && !link.is_empty());
+    assert!(link.names("population") && !link.names("steps"));
+    let p = link.params();
+    assert_eq!(
+        (p.seed, p.config.population, p.config.generations),
+        (42, 24, 40)
+    );
+    assert_eq!(
+        p.config.steps, 100,
+        "unnamed parameters keep the paper's settings"
+    );
+    let l =
+        Link::parse("#seed=7&fitness=literal&mutation_rate=1%2F100&predator_moves.0.forward=5.5")
+            .unwrap();
+    let c = &l.params().config;
+    assert_eq!(c.mutation_rate, 1.0 / 100.0);
+    assert_eq!(c.predator_moves[0].forward, 5.5);
+    assert_eq!(c.fitness.name(), "literal");
+}
+
+#[test]
+fn a_predator_link_opens_its_chromosome_from_its_start() {
+    let l = Link::parse(&format!("#c={PAPER_FIGURE_4}")).unwrap();
+    assert_eq!(l.chromosome().unwrap().to_string(), PAPER_FIGURE_4);
+    assert_eq!(l.start(), None);
+    assert!(!l.names_run() && !l.is_empty());
+    // The paper's spaced form, as + or %20.
+    let spaced: Vec<String> = PAPER_FIGURE_4.chars().map(String::from).collect();
+    for sep in ["+", "%20"] {
+        let l = Link::parse(&format!("#c={}&start=12", spaced.join(sep))).unwrap();
+        assert_eq!(l.chromosome().unwrap().to_string(), PAPER_FIGURE_4);
+        assert_eq!(l.start(), Some(StartChoice::Fixed(12)));
+    }
+    let l = Link::parse(&format!(
+        "c={PAPER_FIGURE_4}&start=random&seed=3&population=64"
+    ))
+    .unwrap();
+    assert_eq!(l.start(), Some(StartChoice::Random));
+    assert_eq!(l.params().seed, 3);
+}
+
+#[test]
+fn empty_links_versions_and_whole_addresses() {
+    assert!(Link::parse("").unwrap().is_empty());
+    assert!(Link::parse("#").unwrap().is_empty());
+    assert!(Link::parse("#v=1").unwrap().is_empty());
+    let l = Link::parse("http://127.0.0.1:8080/index.html?x=1#seed=5").unwrap();
+    assert_eq!(l.params().seed, 5);
+    assert_eq!(
+        problems("#v=2"),
+        ["link version '2' is not known (this page reads version 1)"]
+    );
+}
+
+#[test]
+fn every_problem_is_named_as_the_document_says() {
+    for (link, says) in [
+        ("#population=0", "parameter population: 0 is out of range (allowed 2 to 10000)"),
+        (
+            "#seed=abc",
+            "parameter seed: 'abc' is not a whole number from 0 to 18446744073709551615",
+        ),
+        (
+            "#c=1573x",
+            "parameter 'c' (the chromosome): character 5 is 'x', but a chromosome holds only the octal digits 0-7",
+        ),
+        ("#seed=1&seed=2", "parameter 'seed' appears twice"),
+        (
+            "#c=0000000000000000000000000000000000000000000000000000000000000000&start=12&fixed_positions=8",
+            "parameter 'start': 12 is past the last of the 8 fixed start positions",
+        ),
+        ("#population", "'population' has no value (expected name=value)"),
+        ("#start=3", "parameter 'start' needs a chromosome ('c') to replay"),
+        (
+            "#c=0000000000000000000000000000000000000000000000000000000000000000&start=0",
+            "parameter 'start': '0' is not a start position (1, 2, … or random)",
+        ),
+        (
+            "#mutation_rate=1/x",
+            "parameter mutation_rate: '1/x' is not a number or a fraction like 1/300",
+        ),
+        ("#population=%FF", "'%FF' is not valid text once decoded"),
+    ] {
+        assert_eq!(problems(link), [says], "{link}");
+    }
+    let colour = problems("#colour=red");
+    assert!(
+        colour[0].starts_with("'colour' is not a parameter of this page (known: c, start, seed")
+    );
+    let c = problems("#c=123");
+    assert!(
+        c[0].contains("64 octal digits") && c[0].contains("has 3"),
+        "{c:?}"
+    );
+    let c = problems("#c=");
+    assert!(c[0].contains("the chromosome"), "{c:?}");
+}
+
+#[test]
+fn all_problems_are_listed_and_long_values_are_shortened() {
+    let all = problems("#seed=abc&population=0&colour=red&c=1");
+    assert_eq!(all.len(), 4, "{all:?}");
+    assert!(
+        all[0].contains("seed") && all[3].contains("population"),
+        "{all:?}"
+    );
+    let long = format!("#{}=1", "x".repeat(500));
+    let e = problems(&long);
+    assert!(e[0].len() < 200 && e[0].contains('…'), "{e:?}");
+    let flood = format!("#population={}", "9".repeat(5000));
+    assert!(problems(&flood)[0].len() < 300);
+    let huge = format!("#seed={}", "1".repeat(8001));
+    let e = Link::parse(&huge).unwrap_err();
+    assert!(
+        matches!(e.problems(), [LinkProblem::TooLong { len: 8006 }]),
+        "{e}"
+    );
+}
+
+#[test]
+fn values_are_percent_encoded_so_any_text_reads_back() {
+    // Only the unreserved characters stand for themselves; the rest are escaped.
+    let mut p = Params::paper();
+    p.set("fitness", "literal").unwrap();
+    p.set("predator_moves.0.turn", "-1e-7").unwrap();
+    let link = run_link(&p);
+    assert_eq!(link, "#seed=1&fitness=literal&predator_moves.0.turn=-1e-7");
+    assert_eq!(Link::parse(&link).unwrap().params(), &p);
+    let l = Link::parse("#fitness=%6Citeral&population=%32%34").unwrap();
+    assert_eq!(l.params().config.population, 24);
+}
