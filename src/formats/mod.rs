@@ -8,12 +8,15 @@
 //! line at fault.
 //! - [`params`]: a configuration and a seed, one named field at a time (`1/300` too);
 //! - [`link`]: the `#seed=…` and `#c=…` links of `docs/url-format.md`;
-//! - [`run_file`]: an exported run, tamper-evident (its records digest and fingerprint
-//!   are recomputed on open);
+//! - [`run_file`]: an exported run, tamper-evident: each trial's
+//!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
+//!   statistics as CSV;
 //! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them.
 
 pub mod link;
 pub mod params;
+pub mod records_digest;
+pub mod run_csv;
 pub mod run_file;
 pub mod starts;
 

@@ -127,7 +127,7 @@ pub fn parse_seed(value: &str) -> Result<u64, ParamsError> {
 }
 
 impl Params {
-    /// The paper's settings with the project's [chosen] values, seed 1.
+    /// The paper's settings with the project's chosen values (docs/model.md), seed 1.
     pub fn paper() -> Params {
         Params::default()
     }

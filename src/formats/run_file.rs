@@ -5,18 +5,19 @@
 //! An opened file is untrusted. It is parsed with serde into typed values (unknown
 //! fields refused), its configuration validated, its trials and generations checked for
 //! order and count, and two things recomputed from it:
-//! - each trial's **records digest**, FNV-1a over the configuration, the trial's seed
-//!   and fingerprint, and every bit of its records, so a statistic or best chromosome
-//!   changed by hand is caught and its trial named;
+//! - each trial's **records digest** ([`records_digest`](super::records_digest)), over
+//!   every bit of its records, so a statistic or best chromosome changed by hand is
+//!   caught and its trial named;
 //! - the **run fingerprint**, from the configuration, the seed and the trial
 //!   fingerprints, the way [`Experiment::fingerprint`] makes it (docs/model.md section
 //!   8). A trial fingerprint also covers the final population, which the file does not
 //!   hold, so it cannot be recomputed; the records digest covers what the file holds.
 
+use super::records_digest::records_digest;
 use crate::cga::experiment::{
     run_fingerprint, trial_seed, Experiment, GenerationRecord, PopulationStats,
 };
-use crate::cga::fingerprint::{hex, Fingerprint};
+use crate::cga::fingerprint::hex;
 use crate::config::{Config, ConfigError};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -206,43 +207,6 @@ impl From<ConfigError> for RunFileError {
     }
 }
 
-fn hash_stats(h: &mut Fingerprint, s: &PopulationStats) {
-    h.f64(s.mean)
-        .f64(s.best)
-        .u64(s.best_index as u64)
-        .f64(s.capture_rate)
-        .f64(s.best_capture_rate);
-    match s.mean_steps_to_capture {
-        Some(v) => h.u64(1).f64(v),
-        None => h.u64(0),
-    };
-}
-
-/// The digest of one trial's records: FNV-1a over the canonical configuration, the
-/// trial's seed and fingerprint, then per generation its number, every statistic's
-/// IEEE-754 bits, the best chromosome and the fixed evaluation (or its absence).
-pub fn records_digest(
-    config: &Config,
-    seed: u64,
-    fingerprint: &str,
-    history: &[GenerationRecord],
-) -> String {
-    let mut h = Fingerprint::default();
-    h.str(&config.to_json()).u64(seed).str(fingerprint);
-    for r in history {
-        h.u64(r.generation.into());
-        hash_stats(&mut h, &r.stats);
-        h.bytes(r.best_chromosome.blocks());
-        match &r.fixed {
-            Some(f) => hash_stats(h.u64(1), f),
-            None => {
-                h.u64(0);
-            }
-        }
-    }
-    hex(h.finish())
-}
-
 impl TrialFile {
     fn new(
         config: &Config,
@@ -423,38 +387,6 @@ impl RunFile {
             });
         }
         Ok(())
-    }
-
-    /// The statistics as CSV, one row per trial and generation.
-    pub fn csv(&self) -> String {
-        let mut out = String::from(
-            "trial,seed,generation,best,mean,capture_rate,best_capture_rate,mean_steps_to_capture,\
-             fixed_mean,fixed_best,fixed_capture_rate,fixed_best_capture_rate,best_chromosome\n",
-        );
-        let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-        for t in &self.trials {
-            for r in &t.history {
-                let (s, f) = (&r.stats, r.fixed.as_ref());
-                let fields = [
-                    (t.trial + 1).to_string(),
-                    t.seed.to_string(),
-                    r.generation.to_string(),
-                    s.best.to_string(),
-                    s.mean.to_string(),
-                    s.capture_rate.to_string(),
-                    s.best_capture_rate.to_string(),
-                    opt(s.mean_steps_to_capture),
-                    opt(f.map(|f| f.mean)),
-                    opt(f.map(|f| f.best)),
-                    opt(f.map(|f| f.capture_rate)),
-                    opt(f.map(|f| f.best_capture_rate)),
-                    r.best_chromosome.to_string(),
-                ];
-                out += &fields.join(",");
-                out.push('\n');
-            }
-        }
-        out
     }
 }
 
