@@ -262,6 +262,15 @@ fn links_round_trip_and_tampered_ones_say_why() {
     assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
     assert_eq!(back.start(), Some(5));
     assert!(Link::parse("").expect("empty").is_empty());
+    assert_eq!(Link::parse("").expect("empty").workers(), None);
+
+    // The worker count is a page setting: it is read, but is no parameter of the run.
+    let back = Link::parse("#seed=42&workers=4").expect("parses");
+    assert_eq!(back.workers(), Some(4));
+    assert!(back.names_run());
+    assert!(!run_link(&back.params()).contains("workers"));
+    let only = Link::parse("#workers=64").expect("parses");
+    assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(64));
 
     for (hash, says) in [
         ("#population=0", "population"),
@@ -271,6 +280,10 @@ fn links_round_trip_and_tampered_ones_say_why() {
         ("#seed=1&seed=2", "twice"),
         ("#c=", "chromosome"),
         ("#start=3", "needs a chromosome"),
+        ("#workers=0", "'workers': '0' is not a number of workers (1 to 64)"),
+        ("#workers=65", "'workers'"),
+        ("#workers=two", "'workers': 'two'"),
+        ("#workers=", "'workers'"),
     ] {
         let e = message(Link::parse(hash).err().expect("refused").into());
         assert!(e.contains(says), "{hash}: {e}");

@@ -1,5 +1,6 @@
-// evaluation-worker.js: the Web Worker that evaluates the run's batches (see evolver.js). It gets
-// { seq, config, fixed, chromosomes, starts } and answers { seq, results, ms } or { seq, error }, in order.
+// evaluation-worker.js: one of the page's evaluation Web Workers (see evolver.js, which hands each worker
+// chunks of a phase's individuals). It gets { seq, config, fixed, chromosomes, starts } and answers
+// { seq, results, ms } or { seq, error }, in the order the messages came.
 // One BatchEvaluator per configuration: it remembers episodes per set of starts, which makes it faster,
 // never different.
 import init, { BatchEvaluator } from '../pkg/predator_cga.js';

@@ -1,62 +1,116 @@
-// evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes batch by
-// batch to a Web Worker (evaluation-worker.js), so the page's thread only breeds, draws and answers; the
-// results come back in order and the run goes on exactly as if it had evaluated them itself (the same
-// bits, the same fingerprint). Where no worker can start, it evaluates here instead, within a time
-// budget per animation frame.
+// evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes to a pool of
+// Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`: the
+// run hands out a whole phase (the current generation's remaining individuals on its own starts, or on the
+// fixed positions), which is cut here into chunks that go to whichever worker is free, two at a time, so a
+// worker always has the next chunk at hand. The results are gathered in individual order and handed back
+// to the run in one piece, so the run goes on exactly as if it had evaluated them itself (the same bits, the
+// same fingerprint, with any number of workers). Where no worker can start, it evaluates here instead,
+// within a time budget per animation frame.
 
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds without a worker (with the drawing it stays under 50 ms). */
 export const MAX_BUDGET_MS = 26;
+/** The most workers the page starts (the link's `workers=` is checked against the same bound). */
+export const MAX_WORKERS = 64;
 /**
- * Episodes per batch: a whole generation's own starts at the paper's settings (256 × 10, about 10 ms),
- * and its fixed evaluation (256 × 100) in ten parts, so the status shows its progress.
+ * Individuals per chunk: about CHUNK_EPISODES episodes (16 individuals on a generation's 10 own starts,
+ * well under a millisecond; 8 on the 100 fixed positions), at least MIN_CHUNK and at most MAX_CHUNK, and
+ * small enough that every worker gets some.
  */
-export const BATCH_EPISODES = 2560;
+export const CHUNK_EPISODES = 160;
+export const MIN_CHUNK = 8;
+export const MAX_CHUNK = 32;
+/** Chunks a worker holds at once: the one it evaluates and the next, so it never waits for the page's thread. */
+export const DEPTH = 2;
+/** Asks the run for all that is left of the current phase. */
+const WHOLE_PHASE = 0x7fffffff;
+
+/** The worker count the browser suggests: one per core it reports, at least 1. */
+export function defaultWorkers() {
+  const n = Math.floor(Number(globalThis.navigator?.hardwareConcurrency));
+  return Number.isFinite(n) && n >= 1 ? Math.min(n, MAX_WORKERS) : 1;
+}
 
 /**
  * Creates the evolver of `app` (its `run`, `running`, `stepsPending`, `speed`, `runId`, `onGenerations`,
  * `notify`, `setRunning`). `frame(now)` is called every animation frame; it returns the generations
- * completed on the page's thread (the worker's come through `app.onGenerations` as they arrive).
+ * completed on the page's thread (the workers' come through `app.onGenerations` as they arrive).
  */
 export function createEvolver(app) {
   /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed). */
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
   let completedSinceFrame = 0;
+  /** How many workers to run; the pool starts at the first frame (after the page has read its link). */
+  let workerCount = defaultWorkers();
   /**
-   * The batch at the worker: { seq, trial, generation, fixed, first }, or null. A new run and a Pause
-   * call `cancel`, so a reply whose `seq` is not this batch's belongs to a run or a pause since replaced.
+   * The workers: { worker, sent: [{ seq, index }] (its chunks not yet answered, in order), busyMs }, or
+   * null before they start. Empty once none could start or all broke: the page then evaluates itself.
    */
-  let inFlight = null;
+  let pool = null;
+  /**
+   * The phase being evaluated: { seq, trial, generation, fixed, first, size, chromosomes, starts, chunk,
+   * count, next, redo, results, missing, t0, ms }, or null. A new run and a Pause call `cancel`, so a reply
+   * whose `seq` is not this one's belongs to a run or a pause since replaced, and is dropped.
+   */
+  let job = null;
   let seq = 0;
-  /** The configuration the worker is sent with each batch, read once per run: [runId, JSON]. */
+  /** The configuration sent with each chunk, read once per run: [runId, JSON]. */
   let config = [-1, ''];
-  /** Milliseconds the worker took for each recent generation's own-start batch (for the benchmark). */
+  /** Milliseconds each recent generation's own-start phase took, from handing it out to its last result. */
   const generationMs = [];
-  let worker = startWorker();
+  /** Totals since the page opened, for the benchmark: see `stats()`. */
+  const totals = { phases: 0, chunks: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0 };
 
-  function startWorker() {
-    if (typeof Worker === 'undefined') return null;
-    try {
-      const w = new Worker(new URL('./evaluation-worker.js', import.meta.url), { type: 'module', name: 'evaluation' });
-      w.onmessage = (e) => received(e.data);
-      w.onerror = (e) => {
-        e.preventDefault?.();
-        stopWorker(`The evaluation worker failed${e.message ? ` (${e.message})` : ''}; the evolution goes on in the page.`);
-      };
-      return w;
-    } catch {
-      return null;
-    }
+  function startPool() {
+    pool = [];
+    resize(workerCount);
   }
 
-  /** Evaluates on the page's thread from now on (nothing is lost: the batch in flight is simply redone here). */
-  function stopWorker(why) {
-    worker?.terminate();
-    worker = null;
-    inFlight = null;
-    if (why) app.notify(why);
+  /** Starts or stops workers until there are `n` (a pool that could not start any stays empty). */
+  function resize(n) {
+    while (pool.length > n) drop(pool[pool.length - 1]);
+    if (typeof Worker === 'undefined') return;
+    while (pool.length < n) {
+      const slot = { worker: null, sent: [], busyMs: 0 };
+      try {
+        slot.worker = new Worker(new URL('./evaluation-worker.js', import.meta.url),
+          { type: 'module', name: `evaluation ${pool.length + 1}` });
+      } catch {
+        return;
+      }
+      slot.worker.onmessage = (e) => received(slot, e.data);
+      slot.worker.onerror = (e) => {
+        e.preventDefault?.();
+        fail(slot, `failed${e.message ? ` (${e.message})` : ''}`);
+      };
+      pool.push(slot);
+    }
+    dispatch();
+  }
+
+  /** A worker broke: the others (or the page's thread) carry on, with the notice that says so. */
+  function fail(slot, what) {
+    if (!pool.includes(slot)) return;
+    drop(slot);
+    const left = pool.length;
+    app.notify(left === 0
+      ? `The evaluation worker ${what}; the evolution goes on in the page.`
+      : `An evaluation worker ${what}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
+  }
+
+  /** Stops a worker; its unanswered chunks of the phase go to the others, or the page redoes the phase. */
+  function drop(slot) {
+    slot.worker.terminate();
+    pool.splice(pool.indexOf(slot), 1);
+    if (!job) return;
+    if (pool.length === 0) {
+      job = null; // nothing of the phase was applied: the page's thread evaluates it from its start
+      return;
+    }
+    for (const s of slot.sent) if (s.seq === job.seq) job.redo.push(s.index);
+    dispatch();
   }
 
   /** Whether the run wants evaluation now: running or stepping, with generations left. */
@@ -65,7 +119,7 @@ export function createEvolver(app) {
     return (app.running || app.stepsPending > 0) && !run.is_done() && !run.is_loaded();
   }
 
-  /** Whether another batch may start now (from the frame, or as soon as the last one's results are in). */
+  /** Whether another phase may start now (from the frame, or as soon as the last one's results are in). */
   function mayStart() {
     if (!wanted()) return false;
     // A generation already under way is finished at full pace, whatever the speed.
@@ -84,42 +138,121 @@ export function createEvolver(app) {
     app.onGenerations(n);
   }
 
+  /** Hands the rest of the current phase to the workers. */
   function send() {
+    const t0 = performance.now();
     const run = app.run;
     // A generation is paid for when it starts, so a frame that passes while it is being
     // evaluated still earns the next one (at one a frame, a generation a little longer than a
     // frame is followed at once by the next, not a frame later).
     if (paced() && run.progress() === 0) credit = Math.max(0, credit - 1);
-    const batch = run.next_batch(BATCH_EPISODES);
+    const batch = run.next_batch(WHOLE_PHASE);
     if (!batch) return;
     seq += 1;
-    inFlight = { seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first };
-    const chromosomes = batch.chromosomes();
+    const size = batch.size;
     const starts = batch.starts();
+    const perStart = starts.length / 8; // START_FIELDS
+    const chunk = Math.max(1, Math.min(Math.ceil(size / pool.length),
+      Math.max(MIN_CHUNK, Math.min(MAX_CHUNK, Math.round(CHUNK_EPISODES / Math.max(1, perStart))))));
+    const count = Math.ceil(size / chunk);
+    job = {
+      seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
+      chromosomes: batch.chromosomes(), starts, chunk, count, next: 0, redo: [],
+      results: new Array(count).fill(null), missing: count, t0, ms: 0,
+    };
     batch.free();
     if (config[0] !== app.runId) config = [app.runId, run.config_json()];
-    worker.postMessage({ seq, config: config[1], fixed: inFlight.fixed, chromosomes, starts },
-      [chromosomes.buffer, starts.buffer]);
+    dispatch();
+    totals.sendMs += performance.now() - t0;
   }
 
-  function received(msg) {
-    const batch = inFlight;
-    if (!batch || msg.seq !== batch.seq) return; // dropped (see `inFlight`)
-    inFlight = null;
-    if (msg.error) {
-      stopWorker(`The evaluation worker stopped: ${msg.error}; the evolution goes on in the page.`);
+  /** Gives free workers chunks of the phase, breadth first, until each holds DEPTH or none is left. */
+  function dispatch() {
+    if (!job) return;
+    for (let depth = 1; depth <= DEPTH; depth++) {
+      for (const slot of pool) {
+        while (slot.sent.length < depth) {
+          const index = job.redo.length > 0 ? job.redo.shift() : job.next < job.count ? job.next++ : -1;
+          if (index < 0) return;
+          post(slot, index);
+        }
+      }
+    }
+  }
+
+  function post(slot, index) {
+    const per = job.chromosomes.length / job.size;
+    const lo = index * job.chunk;
+    const hi = Math.min(job.size, lo + job.chunk);
+    const chromosomes = job.chromosomes.slice(lo * per, hi * per);
+    slot.sent.push({ seq: job.seq, index });
+    slot.worker.postMessage({ seq: job.seq, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
+      [chromosomes.buffer]);
+  }
+
+  /** Numbers from a reply as they came (a malformed reply is left for the run's checks to refuse). */
+  const numbers = (x) => (x instanceof Float64Array ? x
+    : x !== null && typeof x === 'object' && Number.isInteger(x.length) ? Float64Array.from(x, Number)
+      : new Float64Array(0));
+
+  function received(slot, msg) {
+    // A worker answers its chunks in the order they were sent: this reply is for the oldest unanswered one.
+    const sent = slot.sent.shift();
+    if (!sent) return;
+    if (Number.isFinite(msg?.ms)) {
+      slot.busyMs += msg.ms;
+      totals.workerMs += msg.ms;
+    }
+    if (!job || sent.seq !== job.seq) { // dropped (see `job`)
+      totals.dropped += 1;
+      dispatch();
       return;
     }
+    if (msg?.seq !== sent.seq) {
+      fail(slot, `answered out of turn (${msg?.seq} for ${sent.seq})`);
+      return;
+    }
+    if (msg.error) {
+      const left = pool.length - 1;
+      drop(slot);
+      app.notify(left === 0
+        ? `The evaluation worker stopped: ${msg.error}; the evolution goes on in the page.`
+        : `An evaluation worker stopped: ${msg.error}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
+      return;
+    }
+    if (job.results[sent.index] === null) job.missing -= 1;
+    job.results[sent.index] = numbers(msg.results);
+    totals.chunks += 1;
+    if (Number.isFinite(msg.ms)) job.ms += msg.ms;
+    if (job.missing > 0) {
+      dispatch();
+      return;
+    }
+    finish();
+  }
+
+  /** All of the phase's chunks are in: hands their results to the run, in order, in one piece. */
+  function finish() {
+    const phase = job;
+    job = null;
+    const t0 = performance.now();
+    const results = new Float64Array(phase.results.reduce((n, r) => n + r.length, 0));
+    let at = 0;
+    for (const r of phase.results) { results.set(r, at); at += r.length; }
     let n = 0;
     try {
-      n = app.run.complete_batch(batch.trial, batch.generation, batch.fixed, batch.first, msg.results);
+      n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results);
     } catch (e) {
       app.setRunning(false);
       app.notify(`The evolution stopped: ${e.message ?? e}`);
       return;
     }
-    if (!batch.fixed && batch.first === 0) {
-      generationMs.push(msg.ms);
+    const t1 = performance.now();
+    totals.completeMs += t1 - t0;
+    totals.phaseMs += t0 - phase.t0;
+    totals.phases += 1;
+    if (!phase.fixed && phase.first === 0) {
+      generationMs.push(t0 - phase.t0);
       if (generationMs.length > 400) generationMs.splice(0, 200);
     }
     completed(n);
@@ -147,11 +280,12 @@ export function createEvolver(app) {
   return {
     /** Called every animation frame: paces the run and, without a worker, evaluates its share. */
     frame(now) {
+      if (pool === null) startPool();
       completedSinceFrame = 0;
       if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
       if (!wanted()) return 0;
-      if (worker) {
-        if (!inFlight && mayStart()) send();
+      if (pool.length > 0) {
+        if (!job && mayStart()) send();
         return 0;
       }
       if (!mayStart()) return 0;
@@ -160,14 +294,36 @@ export function createEvolver(app) {
       completed(n);
       return n;
     },
-    /** Forgets the batch in flight (its results are dropped when they come): after Pause or a new run. */
+    /** Forgets the phase in flight (its results are dropped when they come): after Pause or a new run. */
     cancel() {
-      inFlight = null;
+      job = null;
       credit = 0;
     },
-    /** Whether evaluation runs in a Web Worker. */
-    inWorker: () => worker !== null,
-    /** The worker's milliseconds for recent generations' own-start evaluations. */
+    /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
+    setWorkers(n) {
+      workerCount = Math.max(1, Math.min(MAX_WORKERS, Math.floor(n)));
+      if (pool !== null && pool.length > 0) resize(workerCount);
+    },
+    /** Whether evaluation runs in Web Workers. */
+    inWorker: () => {
+      if (pool === null) startPool();
+      return pool.length > 0;
+    },
+    /** How many workers evaluate (0 when the page evaluates on its own thread). */
+    workers: () => {
+      if (pool === null) startPool();
+      return pool.length;
+    },
+    /** The milliseconds of recent generations' own-start phases, from handing out to the last result. */
     generationMs: () => generationMs.slice(),
+    /**
+     * Totals since the page opened: phases completed, chunks taken and dropped (stale), milliseconds the
+     * workers spent evaluating (summed over workers), phases spent in flight, the page spent handing
+     * results to the run (breeding included) and handing phases out; each worker's busy milliseconds; and
+     * whether a phase is in flight now.
+     */
+    stats: () => ({
+      ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
+    }),
   };
 }

@@ -1,4 +1,4 @@
-// share.js: links (#c=… and #seed=…), the clipboard, downloads (JSON, CSV, PNG), opening a run file, and the saved run in localStorage.
+// share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG), opening a run file, and the saved run in localStorage.
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -155,6 +155,9 @@ export function createSharing(app) {
       history.replaceState(null, '', base());
       return;
     }
+    // A page setting, not the run's: it changes how fast the run goes, never what it gives.
+    const workers = link.workers();
+    if (workers !== undefined) app.evolver.setWorkers(workers);
     if (link.names_run()) {
       app.params.free();
       app.params = link.params();

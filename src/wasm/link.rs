@@ -5,6 +5,10 @@
 //! - `#seed=<n>[&<parameter>=<value>…]` sets up a run that reproduces exactly (the same
 //!   fingerprint), naming only the parameters that differ from the paper's settings.
 //!
+//! - `workers=<n>` (1 to [`MAX_WORKERS`]) sets how many Web Workers evaluate: a setting
+//!   of the page, not of the run, so it never enters a run's parameters, links or
+//!   fingerprint.
+//!
 //! Both may carry the other's keys: a predator link may name the seed and parameters
 //! whose fixed start positions it is replayed from. A link is untrusted text: every
 //! key is checked against the known names and every value parsed by the same code that
@@ -19,6 +23,9 @@ use wasm_bindgen::prelude::*;
 
 /// Longer fragments are refused outright.
 const MAX_LINK: usize = 8_000;
+
+/// The most Web Workers a link may ask for.
+pub const MAX_WORKERS: u32 = 64;
 
 /// Where a shared predator is replayed from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,6 +43,8 @@ pub struct Link {
     names_run: bool,
     chromosome: Option<Chromosome>,
     start: Option<StartChoice>,
+    /// The page's worker count (`workers=`), if the link sets it.
+    workers: Option<u32>,
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -138,6 +147,13 @@ impl Link {
                         shown(&value)
                     )),
                 },
+                "workers" => match value.parse::<u32>() {
+                    Ok(n) if (1..=MAX_WORKERS).contains(&n) => link.workers = Some(n),
+                    _ => errors.push(format!(
+                        "parameter 'workers': '{}' is not a number of workers (1 to {MAX_WORKERS})",
+                        shown(&value)
+                    )),
+                },
                 k if known.iter().any(|n| n == k) => {
                     link.names_run = true;
                     if let Err(e) = link.params.try_set(k, &value) {
@@ -145,7 +161,7 @@ impl Link {
                     }
                 }
                 k => errors.push(format!(
-                    "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                    "'{}' is not a parameter of this page (known: c, start, seed, workers, and the parameter names such as population or mutation_rate)",
                     shown(k)
                 )),
             }
@@ -185,7 +201,12 @@ impl Link {
 
     /// Whether the link says nothing at all.
     pub fn is_empty(&self) -> bool {
-        !self.names_run && self.chromosome.is_none()
+        !self.names_run && self.chromosome.is_none() && self.workers.is_none()
+    }
+
+    /// How many Web Workers the page should evaluate with, if the link says.
+    pub fn workers(&self) -> Option<u32> {
+        self.workers
     }
 
     /// Whether it names a seed or parameters.

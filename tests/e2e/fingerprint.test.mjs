@@ -2,48 +2,22 @@
 // link for a small configuration is run to completion in the page; `cga experiment` with the same
 // seed and settings must print the same fingerprint, and each trial's fingerprint, best chromosome
 // per generation and final best must match the page's exported run file. It runs three ways: with
-// the evaluation in the page's Web Worker (as it normally is); in a page without Workers, where it
-// evaluates on the page's own thread; and with a worker that breaks, where the page says so and
-// carries on by itself without losing the run.
+// the evaluation in the page's Web Workers (as it normally is; workers.test.mjs varies their number);
+// in a page without Workers, where it evaluates on the page's own thread; and with workers that break,
+// where the page says so and carries on by itself without losing the run.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
-import { mkdtemp, readFile, rm } from 'node:fs/promises';
-import os from 'node:os';
+import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { setup, openApp, runHash, settledStatus, ROOT, ARTIFACTS } from './helpers.mjs';
+import { setup, openApp, runHash, settledStatus, cliExperiment, ARTIFACTS } from './helpers.mjs';
 
 const CONFIG = { population: 24, starts_per_generation: 4, fixed_positions: 8, fixed_interval: 3 };
 const TRIALS = 2;
 const GENERATIONS = 6;
 const SEED = 42;
 
-/** Runs the native CLI (CGA_BIN if set, else `cargo run --bin cga`); resolves to {stdout, runJson, csv}. */
-async function nativeRun() {
-  const out = await mkdtemp(path.join(os.tmpdir(), 'cga-e2e-'));
-  const args = ['experiment', '--trials', String(TRIALS), '--generations', String(GENERATIONS), '--seed', String(SEED),
-    ...Object.entries(CONFIG).flatMap(([k, v]) => ['--set', `${k}=${v}`]), '--out', out];
-  const [cmd, cmdArgs] = process.env.CGA_BIN
-    ? [process.env.CGA_BIN, args]
-    : ['cargo', ['run', '--quiet', '--bin', 'cga', '--', ...args]];
-  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
-  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
-    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
-    let so = ''; let se = '';
-    p.stdout.on('data', (d) => { so += d; });
-    p.stderr.on('data', (d) => { se += d; });
-    p.on('error', reject);
-    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
-  });
-  try {
-    if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
-    const runJson = JSON.parse(await readFile(path.join(out, 'run.json'), 'utf8'));
-    const csv = await readFile(path.join(out, 'generations.csv'), 'utf8');
-    return { stdout, runJson, csv };
-  } finally {
-    await rm(out, { recursive: true, force: true });
-  }
-}
+/** Runs the native CLI (see cliExperiment); resolves to {stdout, runJson, csv}. */
+const nativeRun = () => cliExperiment({ trials: TRIALS, generations: GENERATIONS, seed: SEED, config: CONFIG });
 
 let env;
 let native;

@@ -1,7 +1,10 @@
 // helpers.mjs: what every e2e test file shares: one server + Chromium per file, opening the
 // app with a URL fragment, collecting console/page errors, reading the status line, pixel
 // checks on canvases, screenshots into test-artifacts/.
-import { mkdir } from 'node:fs/promises';
+import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { mkdir, mkdtemp, readFile, rm } from 'node:fs/promises';
+import os from 'node:os';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 import { launchBrowser, startServer } from './browser.mjs';
@@ -25,6 +28,42 @@ export const SMALL = {
 export function runHash(params) {
   return '#' + Object.entries(params)
     .map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(String(v))}`).join('&');
+}
+
+/**
+ * Runs `cga experiment` with these trials, generations, seed and `--set` values: CGA_BIN if set, else
+ * target/release/cga if it is built, else `cargo run --release`. Resolves to {stdout, runJson, csv, seconds,
+ * fingerprint} (seconds: the command's wall time).
+ */
+export async function cliExperiment({ trials, generations, seed, config = {} }) {
+  const out = await mkdtemp(path.join(os.tmpdir(), 'cga-e2e-'));
+  const args = ['experiment', '--trials', String(trials), '--generations', String(generations),
+    ...(seed === undefined ? [] : ['--seed', String(seed)]),
+    ...Object.entries(config).flatMap(([k, v]) => ['--set', `${k}=${v}`]), '--out', out];
+  const release = path.join(ROOT, 'target', 'release', 'cga');
+  const [cmd, cmdArgs] = process.env.CGA_BIN ? [process.env.CGA_BIN, args]
+    : existsSync(release) ? [release, args]
+      : ['cargo', ['run', '--quiet', '--release', '--bin', 'cga', '--', ...args]];
+  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
+  const t0 = performance.now();
+  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
+    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
+    let so = ''; let se = '';
+    p.stdout.on('data', (d) => { so += d; });
+    p.stderr.on('data', (d) => { se += d; });
+    p.on('error', reject);
+    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
+  });
+  const seconds = (performance.now() - t0) / 1000;
+  try {
+    if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
+    const runJson = JSON.parse(await readFile(path.join(out, 'run.json'), 'utf8'));
+    const csv = await readFile(path.join(out, 'generations.csv'), 'utf8');
+    const fingerprint = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
+    return { stdout, runJson, csv, seconds, fingerprint };
+  } finally {
+    await rm(out, { recursive: true, force: true });
+  }
 }
 
 /** Starts the static server and Chromium; `close()` stops both. */
