@@ -280,7 +280,7 @@ fn links_round_trip_and_tampered_ones_say_why() {
         ("#seed=1&seed=2", "twice"),
         ("#c=", "chromosome"),
         ("#start=3", "needs a chromosome"),
-        ("#workers=0", "'workers': '0' is not a number of workers (1 to 64)"),
+        ("#workers=0", "'0' is not a number of workers (1 to 64)"),
         ("#workers=65", "'workers'"),
         ("#workers=two", "'workers': 'two'"),
         ("#workers=", "'workers'"),

@@ -2,10 +2,12 @@
 // Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`: the
 // run hands out a whole phase (the current generation's remaining individuals on its own starts, or on the
 // fixed positions), which is cut here into chunks that go to whichever worker is free, two at a time, so a
-// worker always has the next chunk at hand. The results are gathered in individual order and handed back
-// to the run in one piece, so the run goes on exactly as if it had evaluated them itself (the same bits, the
-// same fingerprint, with any number of workers). Where no worker can start, it evaluates here instead,
-// within a time budget per animation frame.
+// worker always has the next chunk at hand. Chunks start large and shrink as the phase runs out (few
+// messages, an even finish); a worker left without work near the end takes a copy of a chunk another one
+// still holds, and whichever answers first counts (on a busy machine a worker can stall for milliseconds).
+// The results are gathered in individual order and handed back to the run in one piece, so the run goes
+// on exactly as if it had evaluated them itself (the same bits, the same fingerprint, with any number of
+// workers). Where no worker can start, it evaluates here instead, within a time budget per animation frame.
 
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
@@ -14,15 +16,15 @@ export const MAX_BUDGET_MS = 26;
 /** The most workers the page starts (the link's `workers=` is checked against the same bound). */
 export const MAX_WORKERS = 64;
 /**
- * Individuals per chunk: about CHUNK_EPISODES episodes (16 individuals on a generation's 10 own starts,
- * well under a millisecond; 8 on the 100 fixed positions), at least MIN_CHUNK and at most MAX_CHUNK, and
- * small enough that every worker gets some.
+ * A chunk is the rest of the phase shared out over the workers' DEPTH places each (at the paper's settings
+ * with two workers, 64 individuals first), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals on
+ * a generation's 10 own starts, half a millisecond; 2 on the 100 fixed positions).
  */
-export const CHUNK_EPISODES = 160;
-export const MIN_CHUNK = 8;
-export const MAX_CHUNK = 32;
+export const SMALL_CHUNK_EPISODES = 160;
 /** Chunks a worker holds at once: the one it evaluates and the next, so it never waits for the page's thread. */
 export const DEPTH = 2;
+/** At most this many workers hold the same chunk at once (the original and one copy). */
+const COPIES = 2;
 /** Asks the run for all that is left of the current phase. */
 const WHOLE_PHASE = 0x7fffffff;
 
@@ -50,9 +52,10 @@ export function createEvolver(app) {
    */
   let pool = null;
   /**
-   * The phase being evaluated: { seq, trial, generation, fixed, first, size, chromosomes, starts, chunk,
-   * count, next, redo, results, missing, t0, ms }, or null. A new run and a Pause call `cancel`, so a reply
-   * whose `seq` is not this one's belongs to a run or a pause since replaced, and is dropped.
+   * The phase being evaluated: { seq, trial, generation, fixed, first, size, chromosomes, starts, perChromosome,
+   * small, next (the first individual not yet in a chunk), chunks: [{ lo, hi, results, copies }], answered,
+   * redo (chunks to hand out again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq`
+   * is not this one's belongs to a run or a pause since replaced, and is dropped.
    */
   let job = null;
   let seq = 0;
@@ -61,7 +64,9 @@ export function createEvolver(app) {
   /** Milliseconds each recent generation's own-start phase took, from handing it out to its last result. */
   const generationMs = [];
   /** Totals since the page opened, for the benchmark: see `stats()`. */
-  const totals = { phases: 0, chunks: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0 };
+  const totals = {
+    phases: 0, chunks: 0, copies: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
+  };
 
   function startPool() {
     pool = [];
@@ -109,7 +114,12 @@ export function createEvolver(app) {
       job = null; // nothing of the phase was applied: the page's thread evaluates it from its start
       return;
     }
-    for (const s of slot.sent) if (s.seq === job.seq) job.redo.push(s.index);
+    for (const s of slot.sent) {
+      if (s.seq !== job.seq) continue;
+      const c = job.chunks[s.index];
+      c.copies -= 1;
+      if (c.results === null && c.copies === 0) job.redo.push(s.index);
+    }
     dispatch();
   }
 
@@ -151,14 +161,13 @@ export function createEvolver(app) {
     seq += 1;
     const size = batch.size;
     const starts = batch.starts();
-    const perStart = starts.length / 8; // START_FIELDS
-    const chunk = Math.max(1, Math.min(Math.ceil(size / pool.length),
-      Math.max(MIN_CHUNK, Math.min(MAX_CHUNK, Math.round(CHUNK_EPISODES / Math.max(1, perStart))))));
-    const count = Math.ceil(size / chunk);
+    const chromosomes = batch.chromosomes();
+    const startCount = Math.max(1, starts.length / 8); // START_FIELDS numbers a start
     job = {
       seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
-      chromosomes: batch.chromosomes(), starts, chunk, count, next: 0, redo: [],
-      results: new Array(count).fill(null), missing: count, t0, ms: 0,
+      chromosomes, starts, perChromosome: chromosomes.length / size,
+      small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
+      next: 0, chunks: [], answered: 0, redo: [], t0,
     };
     batch.free();
     if (config[0] !== app.runId) config = [app.runId, run.config_json()];
@@ -172,19 +181,43 @@ export function createEvolver(app) {
     for (let depth = 1; depth <= DEPTH; depth++) {
       for (const slot of pool) {
         while (slot.sent.length < depth) {
-          const index = job.redo.length > 0 ? job.redo.shift() : job.next < job.count ? job.next++ : -1;
-          if (index < 0) return;
+          const index = nextChunk(slot);
+          if (index < 0) break;
           post(slot, index);
         }
       }
     }
   }
 
+  /** The chunk `slot` should take next: one to redo, a new one, or for an idle worker at the end a copy; -1 if none. */
+  function nextChunk(slot) {
+    if (job.redo.length > 0) return job.redo.shift();
+    if (job.next < job.size) {
+      const left = job.size - job.next;
+      const n = Math.min(left, Math.max(job.small, Math.ceil(left / (pool.length * DEPTH))));
+      job.chunks.push({ lo: job.next, hi: job.next + n, results: null, copies: 0 });
+      job.next += n;
+      return job.chunks.length - 1;
+    }
+    if (slot.sent.length > 0) return -1;
+    // The last chunks are out: take the one another worker will come to last.
+    let best = -1;
+    let place = -1;
+    for (const other of pool) {
+      if (other === slot) continue;
+      other.sent.forEach((s, k) => {
+        const c = s.seq === job.seq ? job.chunks[s.index] : null;
+        if (c && c.results === null && c.copies < COPIES && k > place) { best = s.index; place = k; }
+      });
+    }
+    if (best >= 0) totals.copies += 1;
+    return best;
+  }
+
   function post(slot, index) {
-    const per = job.chromosomes.length / job.size;
-    const lo = index * job.chunk;
-    const hi = Math.min(job.size, lo + job.chunk);
-    const chromosomes = job.chromosomes.slice(lo * per, hi * per);
+    const c = job.chunks[index];
+    const chromosomes = job.chromosomes.slice(c.lo * job.perChromosome, c.hi * job.perChromosome);
+    c.copies += 1;
     slot.sent.push({ seq: job.seq, index });
     slot.worker.postMessage({ seq: job.seq, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
       [chromosomes.buffer]);
@@ -209,10 +242,12 @@ export function createEvolver(app) {
       return;
     }
     if (msg?.seq !== sent.seq) {
+      slot.sent.unshift(sent); // so that it is handed out again
       fail(slot, `answered out of turn (${msg?.seq} for ${sent.seq})`);
       return;
     }
     if (msg.error) {
+      slot.sent.unshift(sent); // so that it is handed out again
       const left = pool.length - 1;
       drop(slot);
       app.notify(left === 0
@@ -220,11 +255,14 @@ export function createEvolver(app) {
         : `An evaluation worker stopped: ${msg.error}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
       return;
     }
-    if (job.results[sent.index] === null) job.missing -= 1;
-    job.results[sent.index] = numbers(msg.results);
-    totals.chunks += 1;
-    if (Number.isFinite(msg.ms)) job.ms += msg.ms;
-    if (job.missing > 0) {
+    const c = job.chunks[sent.index];
+    c.copies -= 1;
+    if (c.results === null) { // else a copy answered first
+      c.results = numbers(msg.results);
+      job.answered += 1;
+      totals.chunks += 1;
+    }
+    if (job.next < job.size || job.answered < job.chunks.length) {
       dispatch();
       return;
     }
@@ -236,9 +274,9 @@ export function createEvolver(app) {
     const phase = job;
     job = null;
     const t0 = performance.now();
-    const results = new Float64Array(phase.results.reduce((n, r) => n + r.length, 0));
+    const results = new Float64Array(phase.chunks.reduce((n, c) => n + c.results.length, 0));
     let at = 0;
-    for (const r of phase.results) { results.set(r, at); at += r.length; }
+    for (const c of phase.chunks) { results.set(c.results, at); at += c.results.length; }
     let n = 0;
     try {
       n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results);
@@ -317,10 +355,10 @@ export function createEvolver(app) {
     /** The milliseconds of recent generations' own-start phases, from handing out to the last result. */
     generationMs: () => generationMs.slice(),
     /**
-     * Totals since the page opened: phases completed, chunks taken and dropped (stale), milliseconds the
-     * workers spent evaluating (summed over workers), phases spent in flight, the page spent handing
-     * results to the run (breeding included) and handing phases out; each worker's busy milliseconds; and
-     * whether a phase is in flight now.
+     * Totals since the page opened: phases completed, chunks taken, copies handed out, replies dropped
+     * (stale), milliseconds the workers spent evaluating (summed over workers), phases spent in flight, the
+     * page spent handing results to the run (breeding included) and handing phases out; each worker's busy
+     * milliseconds; and whether a phase is in flight now.
      */
     stats: () => ({
       ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,

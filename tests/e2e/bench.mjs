@@ -1,29 +1,46 @@
 // bench.mjs: browser benchmark (not a test; `npm run bench:browser`). Prints a report:
 //  - generations per second overall at the paper's settings with rendering on (the page's own
 //    loop at "As fast as possible", including the generations that run the 100 fixed starts);
-//  - the wasm time of one generation's evaluation (256 × 10 × 100, no fixed evaluation): what the
+//  - the wasm time of one generation's evaluation (256 × 10 × 100, no fixed evaluation): what a
 //    page's Web Worker runs (BatchEvaluator.evaluate), timed with performance.now(), and beside it
 //    Run.step_generation() (evaluation and breeding on the page's thread);
 //  - the native time of the same work (benches/generation.rs run with GENERATION_RAW=1: the
 //    `generation/random_memo` case, one thread), and the ratio wasm / native. This VM's speed
 //    drifts by up to 1.5× within minutes, so native and wasm are timed in alternating blocks, and
 //    the ratio is the median over the blocks of each wasm block's median over the native one's;
-//  - the longest main-thread task during a run, and how many took over 50 ms.
+//  - the longest main-thread task during a run, and how many took over 50 ms;
+//  - last, the whole paper experiment (5 trials × 300 generations, fixed evaluations included) in
+//    the page at "As fast as possible", rendering on, from pressing Start to the last generation,
+//    and `cga experiment --trials 5 --generations 300` (target/release/cga, or CGA_BIN) on the same
+//    machine, in alternating pairs; both must give the same fingerprint. It says where the page's
+//    time went (the workers' busy share, the page's thread's drawing and breeding), and its last line
+//    is exactly `experiment: page S1 s, cli S2 s, ratio R` (medians over the pairs).
 //
 // Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (timed generations
 // each of native and wasm, default 60), BENCH_DEFAULT_SECONDS (the run at the default speed,
 // default 10), NATIVE_MS (skip the native timing and use this median, in ms), or the argument
-// --native-ms=<ms>. Requires a built pkg/ (bash scripts/build-wasm.sh).
+// --native-ms=<ms>. BENCH_TIMING=0 skips the wasm and native timing of one generation;
+// BENCH_EXPERIMENT=0 skips the experiment; BENCH_EXPERIMENT_RUNS (pairs of page and CLI runs,
+// default 1); BENCH_WORKERS (the page's worker count, `#workers=N`; default: one per core the
+// browser reports). The experiment line alone:
+//   BENCH_TIMING=0 BENCH_SECONDS=0 BENCH_DEFAULT_SECONDS=0 npm run bench:browser
+// Requires a built pkg/ (bash scripts/build-wasm.sh) and the CLI (cargo build --release --bin cga).
 import { spawn, spawnSync } from 'node:child_process';
 import readline from 'node:readline';
 import { writeFile, mkdir } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
-import { setup, readStatus, ROOT, ARTIFACTS } from './helpers.mjs';
+import { setup, readStatus, cliExperiment, ROOT, ARTIFACTS } from './helpers.mjs';
 
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 25);
 const DEFAULT_SECONDS = Number(process.env.BENCH_DEFAULT_SECONDS ?? 10);
 const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 60));
+const TIMING = process.env.BENCH_TIMING !== '0';
+const EXPERIMENT = process.env.BENCH_EXPERIMENT !== '0';
+const EXPERIMENT_RUNS = Math.max(1, Number(process.env.BENCH_EXPERIMENT_RUNS ?? 1));
+const WORKERS = process.env.BENCH_WORKERS ? Number(process.env.BENCH_WORKERS) : undefined;
+/** The page's link: only the worker count, when one is given (the run is the paper's, seed 1). */
+const LINK = WORKERS === undefined ? '' : `#workers=${WORKERS}`;
 /** Alternating blocks of native and wasm timings (the ratio is taken block by block). */
 const ROUNDS = 10;
 const nativeArg = process.argv.find((a) => a.startsWith('--native-ms='))?.split('=')[1];
@@ -103,7 +120,7 @@ async function pageRun(env, speed, seconds) {
       const f = (t) => { if (last) window.__frames.push(t - last); last = t; requestAnimationFrame(f); };
       requestAnimationFrame(f);
     });
-    await page.goto(env.base);
+    await page.goto(env.base + LINK);
     await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
     const s0 = await readStatus(page);
     if (s0.generations !== 300) console.error(`bench: warning: the page opened with ${s0.generations} generations, not the paper's 300`);
@@ -124,8 +141,8 @@ async function pageRun(env, speed, seconds) {
     }
     const elapsed = (Date.now() - t0) / 1000;
     if (!/finished/i.test(last.state)) await page.click('#start'); // pause
-    const [runEnd, frames, inWorker, workerMs] = await page.evaluate(() => [performance.now(), window.__frames.slice(),
-      window.predatorApp.evolver.inWorker(), window.predatorApp.evolver.generationMs()]);
+    const [runEnd, frames, inWorker, workerMs, workers] = await page.evaluate(() => [performance.now(), window.__frames.slice(),
+      window.predatorApp.evolver.inWorker(), window.predatorApp.evolver.generationMs(), window.predatorApp.evolver.workers()]);
     const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
     const gens = total(last) - total(first);
@@ -148,10 +165,71 @@ async function pageRun(env, speed, seconds) {
       tasksOver50: durations.filter((d) => d > 50).length,
       longFrames: frameBlame,
       inWorker,
+      workers,
       workerGenerationMs: median(workerMs),
       workerGenerations: workerMs.length,
       pageErrors: errors,
     };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * The whole paper experiment in the page at "As fast as possible", rendering on: from pressing Start to
+ * the last generation, timed in the page. Returns { seconds, fingerprint, stats, main } where `stats` is
+ * the evolver's (workers, their busy milliseconds, breeding) and `main` the page's thread's milliseconds
+ * in the arena replay, the rest of the frame's drawing, and the plot.
+ */
+async function pageExperiment(env) {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    await page.goto(env.base + LINK);
+    await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
+    const s0 = await readStatus(page);
+    if (s0.generations !== 300 || s0.trials !== 5) throw new Error(`the page opened with ${s0.trials} trials of ${s0.generations} generations, not the paper's 5 of 300`);
+    await page.selectOption('#speed', 'max');
+    const r = await page.evaluate(() => new Promise((resolve) => {
+      const app = window.predatorApp;
+      const main = { replayMs: 0, uiMs: 0, plotMs: 0, frames: 0 };
+      const timed = (obj, name, key, count = false) => {
+        const f = obj[name].bind(obj);
+        obj[name] = (...args) => {
+          const a = performance.now();
+          try { return f(...args); } finally { main[key] += performance.now() - a; if (count) main.frames += 1; }
+        };
+      };
+      timed(app.replay, 'tick', 'replayMs', true);
+      timed(app, 'tickUi', 'uiMs');
+      timed(app, 'drawPlot', 'plotMs');
+      const before = app.evolver.stats();
+      const onGenerations = app.onGenerations;
+      let t0 = 0;
+      app.onGenerations = (n) => {
+        onGenerations(n);
+        if (app.run.is_done() && t0 > 0) {
+          const ms = performance.now() - t0;
+          t0 = 0;
+          setTimeout(() => resolve({ ms, before, after: app.evolver.stats(), main, fingerprint: app.run.fingerprint() }), 0);
+        }
+      };
+      t0 = performance.now();
+      document.getElementById('start').click();
+    }));
+    const { before, after } = r;
+    const stats = {
+      workers: after.workers,
+      busyMs: after.busyMs.map((x, i) => x - (before.busyMs[i] ?? 0)),
+      completeMs: after.completeMs - before.completeMs,
+      sendMs: after.sendMs - before.sendMs,
+      phases: after.phases - before.phases,
+      chunks: after.chunks - before.chunks,
+    };
+    return { seconds: r.ms / 1000, fingerprint: r.fingerprint, stats, main: r.main, errors };
   } finally {
     await context.close();
   }
@@ -162,6 +240,33 @@ async function main() {
   const report = {};
   try {
     // 1. One generation's evaluation in wasm, first and on a page of its own (nothing else running).
+    if (TIMING) await timing(env, report);
+
+    // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
+    //    possible" (generations per second), then the default "1 generation per frame".
+    // (A length of 0 skips a run, for a quick look at the wasm and native timings alone.)
+    report.max = SECONDS > 0 ? await pageRun(env, 'max', SECONDS) : null;
+    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '1', DEFAULT_SECONDS) : null;
+
+    // 3. The whole experiment, page and CLI in alternating pairs.
+    report.experiment = [];
+    for (let k = 0; EXPERIMENT && k < EXPERIMENT_RUNS; k++) {
+      console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the page …`);
+      const page = await pageExperiment(env);
+      console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the page took ${fmt(page.seconds, 1)} s; the CLI …`);
+      const cli = await cliExperiment({ trials: 5, generations: 300 });
+      console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the CLI took ${fmt(cli.seconds, 1)} s`);
+      report.experiment.push({ page, cli: { seconds: cli.seconds, fingerprint: cli.fingerprint } });
+    }
+  } finally {
+    await env.close();
+  }
+  await print(report);
+}
+
+/** Section 1: one generation's evaluation, wasm against native, into `report`. */
+async function timing(env, report) {
+  {
     const ctx2 = await env.browser.newContext();
     const p2 = await ctx2.newPage();
     await p2.goto(`${env.base}pkg/`); // any same-origin document; the module is imported below
@@ -244,16 +349,11 @@ async function main() {
     report.nativeSource = native.given !== undefined ? 'given'
       : native.error ?? `benches/generation.rs (GENERATION_RAW), ${nativeTimes.length} generations in ${ROUNDS} blocks alternating with the wasm ones`;
     await ctx2.close();
-
-    // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
-    //    possible" (generations per second), then the default "1 generation per frame".
-    // (A length of 0 skips a run, for a quick look at the wasm and native timings alone.)
-    report.max = SECONDS > 0 ? await pageRun(env, 'max', SECONDS) : null;
-    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '1', DEFAULT_SECONDS) : null;
-  } finally {
-    await env.close();
   }
+}
 
+/** Prints the report (the experiment line last) and writes test-artifacts/bench.json. */
+async function print(report) {
   report.ratio = report.roundRatios?.length ? median(report.roundRatios) : report.wasmMs / report.nativeMs;
   report.loadavg = os.loadavg();
   report.cpus = os.cpus().length;
@@ -273,14 +373,10 @@ async function main() {
     `  ${label}: ${fmt(r.gps, 1)} generations/s (${r.generations} in ${fmt(r.seconds, 1)} s; the page showed a median ${fmt(r.shownSpeedMedian, 1)})${target ? `   ${ok(r.gps >= 30)} target ≥ 30` : ''}`,
     `      frames: median ${fmt(r.frameMedianMs, 1)} ms, 95th percentile ${fmt(r.frameP95Ms, 1)} ms; ${tasks(r)}   ${ok(r.tasksOver50 === 0)} target no task > 50 ms`,
     ...r.longFrames.slice(0, 5).map((f) => `      long animation frame: ${f}`),
-    `      evaluation ${r.inWorker ? `in the Web Worker: median ${fmt(r.workerGenerationMs)} ms for a generation's own starts (the evolving population, last ${r.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
+    `      evaluation ${r.inWorker ? `in ${r.workers} Web Worker${r.workers === 1 ? '' : 's'}: median ${fmt(r.workerGenerationMs)} ms for a generation's own starts, handed out to all results in (the evolving population, last ${r.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
   ]);
-  const pageErrors = [m, d].flatMap((r) => r?.pageErrors ?? []);
-  const lines = [
-    'Browser benchmark: paper settings (population 256, 10 starts × 100 steps, 100 fixed starts every 10th generation), Chromium headless',
-    `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end`,
-    ...pageLines(m, '"As fast as possible", rendering on, fixed evaluations included', true),
-    ...pageLines(d, '"1 generation per frame" (the default)', false),
+  const pageErrors = [m, d].flatMap((r) => r?.pageErrors ?? []).concat((report.experiment ?? []).flatMap((e) => e.page.errors));
+  const timingLines = report.wasmMs === undefined ? ['  wasm and native timing of one generation: skipped (BENCH_TIMING=0)'] : [
     `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; the worker's BatchEvaluator, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} generations after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
     `      (evaluated and bred on the page's thread, Run.step_generation: median ${fmt(report.wasmStepMs)} ms)`,
     `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,
@@ -288,8 +384,37 @@ async function main() {
     report.roundRatios?.length
       ? `  ratio wasm / native: ${fmt(report.ratio)}× (the median over ${report.roundRatios.length} pairs of blocks, each wasm block's median over the native block's just before it; range ${fmt(Math.min(...report.roundRatios))}–${fmt(Math.max(...report.roundRatios))}×; overall medians ${fmt(report.wasmMs / report.nativeMs)}×)   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`
       : `  ratio wasm / native (medians): ${fmt(report.ratio)}×   ${ok(report.ratio <= 1.3)} target ≤ 1.3×`,
+  ];
+  const runs = report.experiment ?? [];
+  const experimentLines = runs.length === 0 ? ['  the whole experiment: skipped (BENCH_EXPERIMENT=0)'] : [
+    `  the whole experiment (5 trials × 300 generations, fixed evaluations included), the page at "As fast as possible" against \`cga experiment\`, ${runs.length} pair${runs.length === 1 ? '' : 's'}:`,
+    ...runs.flatMap(({ page: p, cli: c }, k) => {
+      const wall = p.seconds * 1000;
+      const busy = p.stats.busyMs.reduce((a, b) => a + b, 0);
+      const workers = p.stats.workers;
+      return [
+        `    ${k + 1}. page ${fmt(p.seconds, 1)} s, cli ${fmt(c.seconds, 1)} s, ratio ${fmt(p.seconds / c.seconds)}; fingerprints ${p.fingerprint === c.fingerprint ? `the same (${p.fingerprint})` : `DIFFER: page ${p.fingerprint}, cli ${c.fingerprint}`}`,
+        workers > 0
+          ? `       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks); the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status, plot and lists ${fmt(p.main.uiMs / 1000, 2)} s (the plot ${fmt(p.main.plotMs / 1000, 2)} s) over ${p.main.frames} frames`
+          : '       evaluated on the page\'s thread (no worker started)',
+      ];
+    }),
+  ];
+  const lines = [
+    'Browser benchmark: paper settings (population 256, 10 starts × 100 steps, 100 fixed starts every 10th generation), Chromium headless',
+    `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end${WORKERS === undefined ? '' : `; the page with ${WORKERS} workers (BENCH_WORKERS)`}`,
+    ...pageLines(m, '"As fast as possible", rendering on, fixed evaluations included', true),
+    ...pageLines(d, '"1 generation per frame" (the default)', false),
+    ...timingLines,
+    ...experimentLines,
     pageErrors.length ? `  page errors: ${pageErrors.join(' | ')}` : '  page errors: none',
   ];
+  if (runs.length > 0) {
+    const page = median(runs.map((r) => r.page.seconds));
+    const cli = median(runs.map((r) => r.cli.seconds));
+    if (runs.some((r) => r.page.fingerprint !== r.cli.fingerprint)) lines.push('  NOTE: the page and the CLI gave different fingerprints');
+    lines.push(`experiment: page ${fmt(page, 1)} s, cli ${fmt(cli, 1)} s, ratio ${fmt(page / cli)}`);
+  }
   console.log(lines.join('\n'));
   await mkdir(ARTIFACTS, { recursive: true });
   await writeFile(path.join(ARTIFACTS, 'bench.json'), JSON.stringify(report, null, 2));

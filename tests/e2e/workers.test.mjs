@@ -2,7 +2,8 @@
 // never a bit of the run: with 1, 2 and 4 workers (the link's `workers=N`) the page's fingerprint is the one
 // `cga experiment` prints for the same seed and settings. Pause stops applying results (those still being
 // evaluated are dropped when they come back), and the run then goes on to the same fingerprint. A worker
-// that answers with impossible results is refused by the run's checks: the evolution stops and says why.
+// that stops leaves the others to carry on; one that answers with impossible results is refused by the
+// run's checks: the evolution stops and says why.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup, openApp, runHash, settledStatus, cliExperiment } from './helpers.mjs';
@@ -93,6 +94,35 @@ test('Pause stops applying results: chunks still being evaluated are dropped, an
     const done = await settledStatus(page);
     const { fingerprint } = await native;
     assert.equal(done.fingerprint, fingerprint, 'resumed after the pause, the run ends with the CLI\'s fingerprint');
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
+
+test('a worker that stops leaves the others to finish the run, with a notice, to the same bits', { timeout: 300_000 }, async () => {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  // The real worker, except that the second one fails on its third chunk (in turn, as a real failure would).
+  await context.route('**/evaluation-worker.js', (route) => route.fulfill({
+    status: 200, contentType: 'text/javascript',
+    body: `import './evaluation-worker.js?real';
+    const real = self.onmessage;
+    let n = 0;
+    self.onmessage = (e) => {
+      n += 1;
+      real(self.name === 'evaluation 2' && n === 3 ? { data: { ...e.data, config: 'not a configuration' } } : e);
+    };`,
+  }));
+  const { page, errors } = await openApp(env, `${HASH}&workers=2`, { context });
+  try {
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await finished(page);
+    const done = await settledStatus(page);
+    const notice = (await page.locator('#notice-text').textContent()) ?? '';
+    assert.match(notice, /An evaluation worker stopped: .*goes on in the page with 1 worker\./, `the page says so (${notice})`);
+    assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), 1, 'one worker is left');
+    const { fingerprint } = await native;
+    assert.equal(done.fingerprint, fingerprint, 'the run ends with the CLI\'s fingerprint');
     assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
   } finally {
     await context.close();
