@@ -5,7 +5,9 @@
 // worker always has the next chunk at hand. Chunks start large and shrink as the phase runs out (few
 // messages, an even finish); a worker left without work near the end takes a copy of a chunk another one
 // still holds, and whichever answers first counts (on a busy machine a worker can stall for milliseconds).
-// The results are gathered in individual order and handed back to the run in one piece, so the run goes
+// The individuals go out sorted by chromosome, so that near-identical ones share a chunk and its worker's
+// episode memo (a worker remembers only the episodes it ran itself). The results are gathered back in
+// individual order and handed back to the run in one piece, so the run goes
 // on exactly as if it had evaluated them itself (the same bits, the same fingerprint, with any number of
 // workers). Where no worker can start, it evaluates here instead, within a time budget per animation frame.
 
@@ -25,6 +27,9 @@ export const SMALL_CHUNK_EPISODES = 160;
 export const DEPTH = 2;
 /** At most this many workers hold the same chunk at once (the original and one copy). */
 const COPIES = 2;
+/** Numbers per result (Batch's RESULT_FIELDS) and per start (START_FIELDS). */
+const RESULT_FIELDS = 4;
+const START_FIELDS = 8;
 /** Asks the run for all that is left of the current phase. */
 const WHOLE_PHASE = 0x7fffffff;
 
@@ -52,9 +57,10 @@ export function createEvolver(app) {
    */
   let pool = null;
   /**
-   * The phase being evaluated: { seq, trial, generation, fixed, first, size, chromosomes, starts, perChromosome,
-   * small, next (the first individual not yet in a chunk), chunks: [{ lo, hi, results, copies }], answered,
-   * redo (chunks to hand out again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq`
+   * The phase being evaluated: { seq, trial, generation, fixed, first, size, order (the individuals in the
+   * order they go out), chromosomes (in that order), starts, perChromosome, small, next (the first place not
+   * yet in a chunk), chunks: [{ lo, hi, results, copies }] (places lo..hi), answered, redo (chunks to hand out
+   * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq`
    * is not this one's belongs to a run or a pause since replaced, and is dropped.
    */
   let job = null;
@@ -66,6 +72,7 @@ export function createEvolver(app) {
   /** Totals since the page opened, for the benchmark: see `stats()`. */
   const totals = {
     phases: 0, chunks: 0, copies: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
+    waitedBetweenMs: 0, waitedWithinMs: 0,
   };
 
   function startPool() {
@@ -78,7 +85,7 @@ export function createEvolver(app) {
     while (pool.length > n) drop(pool[pool.length - 1]);
     if (typeof Worker === 'undefined') return;
     while (pool.length < n) {
-      const slot = { worker: null, sent: [], busyMs: 0 };
+      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1 };
       try {
         slot.worker = new Worker(new URL('./evaluation-worker.js', import.meta.url),
           { type: 'module', name: `evaluation ${pool.length + 1}` });
@@ -161,11 +168,11 @@ export function createEvolver(app) {
     seq += 1;
     const size = batch.size;
     const starts = batch.starts();
-    const chromosomes = batch.chromosomes();
-    const startCount = Math.max(1, starts.length / 8); // START_FIELDS numbers a start
+    const [order, chromosomes] = sorted(batch.chromosomes(), size);
+    const startCount = Math.max(1, starts.length / START_FIELDS);
     job = {
       seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
-      chromosomes, starts, perChromosome: chromosomes.length / size,
+      order, chromosomes, starts, perChromosome: chromosomes.length / size,
       small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
       next: 0, chunks: [], answered: 0, redo: [], t0,
     };
@@ -173,6 +180,24 @@ export function createEvolver(app) {
     if (config[0] !== app.runId) config = [app.runId, run.config_json()];
     dispatch();
     totals.sendMs += performance.now() - t0;
+  }
+
+  /** The individuals in chromosome order (ties in population order), and their chromosomes in that order. */
+  function sorted(chromosomes, size) {
+    const per = chromosomes.length / size;
+    const order = Array.from({ length: size }, (_, i) => i);
+    order.sort((a, b) => {
+      const x = a * per;
+      const y = b * per;
+      for (let k = 0; k < per; k++) {
+        const d = chromosomes[x + k] - chromosomes[y + k];
+        if (d !== 0) return d;
+      }
+      return a - b;
+    });
+    const out = new Uint8Array(chromosomes.length);
+    order.forEach((i, p) => out.set(chromosomes.subarray(i * per, (i + 1) * per), p * per));
+    return [order, out];
   }
 
   /** Gives free workers chunks of the phase, breadth first, until each holds DEPTH or none is left. */
@@ -218,7 +243,10 @@ export function createEvolver(app) {
     const c = job.chunks[index];
     const chromosomes = job.chromosomes.slice(c.lo * job.perChromosome, c.hi * job.perChromosome);
     c.copies += 1;
-    slot.sent.push({ seq: job.seq, index });
+    // Whether this is the worker's first chunk of the phase (what it waited for then, it waited for the phase).
+    const opens = slot.lastSeq !== job.seq;
+    slot.lastSeq = job.seq;
+    slot.sent.push({ seq: job.seq, index, opens });
     slot.worker.postMessage({ seq: job.seq, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
       [chromosomes.buffer]);
   }
@@ -236,6 +264,7 @@ export function createEvolver(app) {
       slot.busyMs += msg.ms;
       totals.workerMs += msg.ms;
     }
+    if (Number.isFinite(msg?.waited)) totals[sent.opens ? 'waitedBetweenMs' : 'waitedWithinMs'] += msg.waited;
     if (!job || sent.seq !== job.seq) { // dropped (see `job`)
       totals.dropped += 1;
       dispatch();
@@ -274,9 +303,20 @@ export function createEvolver(app) {
     const phase = job;
     job = null;
     const t0 = performance.now();
-    const results = new Float64Array(phase.chunks.reduce((n, c) => n + c.results.length, 0));
-    let at = 0;
-    for (const c of phase.chunks) { results.set(c.results, at); at += c.results.length; }
+    // Back in population order; results of the wrong length go as they came, for the run to refuse.
+    const length = phase.chunks.reduce((n, c) => n + c.results.length, 0);
+    const results = new Float64Array(length);
+    if (length === phase.size * RESULT_FIELDS) {
+      for (const c of phase.chunks) {
+        for (let p = c.lo; p < c.hi; p++) {
+          const r = (p - c.lo) * RESULT_FIELDS;
+          results.set(c.results.subarray(r, r + RESULT_FIELDS), phase.order[p] * RESULT_FIELDS);
+        }
+      }
+    } else {
+      let at = 0;
+      for (const c of phase.chunks) { results.set(c.results, at); at += c.results.length; }
+    }
     let n = 0;
     try {
       n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results);
@@ -357,8 +397,9 @@ export function createEvolver(app) {
     /**
      * Totals since the page opened: phases completed, chunks taken, copies handed out, replies dropped
      * (stale), milliseconds the workers spent evaluating (summed over workers), phases spent in flight, the
-     * page spent handing results to the run (breeding included) and handing phases out; each worker's busy
-     * milliseconds; and whether a phase is in flight now.
+     * page spent handing results to the run (breeding included) and handing phases out, the workers waited
+     * for a phase to start and for their next chunk within one; each worker's busy milliseconds; and whether
+     * a phase is in flight now.
      */
     stats: () => ({
       ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
