@@ -416,7 +416,10 @@ async function print(report) {
   if (runs.length > 0) {
     const page = median(runs.map((r) => r.page.seconds));
     const cli = median(runs.map((r) => r.cli.seconds));
-    if (runs.some((r) => r.page.fingerprint !== r.cli.fingerprint)) lines.push('  NOTE: the page and the CLI gave different fingerprints');
+    if (runs.some((r) => r.page.fingerprint !== r.cli.fingerprint)) {
+      lines.push('  FAIL: the page and the CLI gave different fingerprints');
+      process.exitCode = 1;
+    }
     lines.push(`experiment: page ${fmt(page, 1)} s, cli ${fmt(cli, 1)} s, ratio ${fmt(page / cli)}`);
   }
   console.log(lines.join('\n'));
