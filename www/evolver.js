@@ -2,9 +2,11 @@
 // Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`: the
 // run hands out a whole phase (the current generation's remaining individuals on its own starts, or on the
 // fixed positions), which is cut here into chunks that go to whichever worker is free, two at a time, so a
-// worker always has the next chunk at hand. Chunks start large and shrink as the phase runs out (few
-// messages, an even finish); a worker left without work near the end takes a copy of a chunk another one
-// still holds, and whichever answers first counts (on a busy machine a worker can stall for milliseconds).
+// worker always has the next chunk at hand. Chunks start large and halve as the phase runs out: few
+// messages (the page's thread may take milliseconds to answer while the workers keep every core busy) and
+// an even finish. A worker left without work near the end takes over the chunk another one holds queued
+// behind the one it evaluates, and that one is told to skip it (if it starts it all the same, whichever
+// answers first counts).
 // The individuals go out sorted by chromosome, so that near-identical ones share a chunk and its worker's
 // episode memo (a worker remembers only the episodes it ran itself). The results are gathered back in
 // individual order and handed back to the run in one piece, so the run goes
@@ -18,14 +20,14 @@ export const MAX_BUDGET_MS = 26;
 /** The most workers the page starts (the link's `workers=` is checked against the same bound). */
 export const MAX_WORKERS = 64;
 /**
- * A chunk is the rest of the phase shared out over the workers' DEPTH places each (at the paper's settings
- * with two workers, 64 individuals first), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals on
- * a generation's 10 own starts, half a millisecond; 2 on the 100 fixed positions).
+ * A chunk is the rest of the phase shared out over the workers (at the paper's settings with two workers,
+ * 128 individuals first, then 64, 32, …), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals
+ * on a generation's 10 own starts, half a millisecond; 2 on the 100 fixed positions).
  */
 export const SMALL_CHUNK_EPISODES = 160;
 /** Chunks a worker holds at once: the one it evaluates and the next, so it never waits for the page's thread. */
 export const DEPTH = 2;
-/** At most this many workers hold the same chunk at once (the original and one copy). */
+/** At most this many workers hold the same chunk at once (the first and the one that takes it over). */
 const COPIES = 2;
 /** Numbers per result (Batch's RESULT_FIELDS) and per start (START_FIELDS). */
 const RESULT_FIELDS = 4;
@@ -71,7 +73,7 @@ export function createEvolver(app) {
   const generationMs = [];
   /** Totals since the page opened, for the benchmark: see `stats()`. */
   const totals = {
-    phases: 0, chunks: 0, copies: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
+    phases: 0, chunks: 0, takenOver: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
     waitedBetweenMs: 0, waitedWithinMs: 0,
   };
 
@@ -219,24 +221,29 @@ export function createEvolver(app) {
     if (job.redo.length > 0) return job.redo.shift();
     if (job.next < job.size) {
       const left = job.size - job.next;
-      const n = Math.min(left, Math.max(job.small, Math.ceil(left / (pool.length * DEPTH))));
+      const n = Math.min(left, Math.max(job.small, Math.ceil(left / pool.length)));
       job.chunks.push({ lo: job.next, hi: job.next + n, results: null, copies: 0 });
       job.next += n;
       return job.chunks.length - 1;
     }
     if (slot.sent.length > 0) return -1;
-    // The last chunks are out: take the one another worker will come to last.
+    // The last chunks are out: take over the one another worker will come to last, of those it holds queued
+    // behind the one it is evaluating (that one is not interrupted), and tell it to skip it.
     let best = -1;
-    let place = -1;
+    let place = 0;
+    let holder = null;
     for (const other of pool) {
       if (other === slot) continue;
       other.sent.forEach((s, k) => {
         const c = s.seq === job.seq ? job.chunks[s.index] : null;
-        if (c && c.results === null && c.copies < COPIES && k > place) { best = s.index; place = k; }
+        if (c && c.results === null && c.copies < COPIES && k > place) { best = s; place = k; holder = other; }
       });
     }
-    if (best >= 0) totals.copies += 1;
-    return best;
+    if (best === -1) return -1;
+    totals.takenOver += 1;
+    best.skip = true;
+    holder.worker.postMessage({ skip: job.seq, index: best.index });
+    return best.index;
   }
 
   function post(slot, index) {
@@ -247,7 +254,7 @@ export function createEvolver(app) {
     const opens = slot.lastSeq !== job.seq;
     slot.lastSeq = job.seq;
     slot.sent.push({ seq: job.seq, index, opens });
-    slot.worker.postMessage({ seq: job.seq, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
+    slot.worker.postMessage({ seq: job.seq, index, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
       [chromosomes.buffer]);
   }
 
@@ -270,9 +277,9 @@ export function createEvolver(app) {
       dispatch();
       return;
     }
-    if (msg?.seq !== sent.seq) {
+    if (msg?.seq !== sent.seq || (msg.skipped && !sent.skip)) {
       slot.sent.unshift(sent); // so that it is handed out again
-      fail(slot, `answered out of turn (${msg?.seq} for ${sent.seq})`);
+      fail(slot, msg?.seq !== sent.seq ? `answered out of turn (${msg?.seq} for ${sent.seq})` : 'skipped a chunk it was not told to');
       return;
     }
     if (msg.error) {
@@ -286,7 +293,9 @@ export function createEvolver(app) {
     }
     const c = job.chunks[sent.index];
     c.copies -= 1;
-    if (c.results === null) { // else a copy answered first
+    if (msg.skipped) { // another worker took it over
+      if (c.results === null && c.copies === 0) job.redo.push(sent.index);
+    } else if (c.results === null) { // else a copy answered first
       c.results = numbers(msg.results);
       job.answered += 1;
       totals.chunks += 1;
@@ -376,6 +385,7 @@ export function createEvolver(app) {
     cancel() {
       job = null;
       credit = 0;
+      for (const slot of pool ?? []) slot.worker.postMessage({ stale: seq });
     },
     /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
     setWorkers(n) {
@@ -395,7 +405,7 @@ export function createEvolver(app) {
     /** The milliseconds of recent generations' own-start phases, from handing out to the last result. */
     generationMs: () => generationMs.slice(),
     /**
-     * Totals since the page opened: phases completed, chunks taken, copies handed out, replies dropped
+     * Totals since the page opened: phases completed, chunks taken, chunks taken over, replies dropped
      * (stale), milliseconds the workers spent evaluating (summed over workers), phases spent in flight, the
      * page spent handing results to the run (breeding included) and handing phases out, the workers waited
      * for a phase to start and for their next chunk within one; each worker's busy milliseconds; and whether

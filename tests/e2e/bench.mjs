@@ -228,7 +228,7 @@ async function pageExperiment(env) {
       sendMs: after.sendMs - before.sendMs,
       phases: after.phases - before.phases,
       chunks: after.chunks - before.chunks,
-      copies: after.copies - before.copies,
+      takenOver: after.takenOver - before.takenOver,
       waitedBetweenMs: after.waitedBetweenMs - before.waitedBetweenMs,
       waitedWithinMs: after.waitedWithinMs - before.waitedWithinMs,
     };
@@ -398,7 +398,7 @@ async function print(report) {
       return [
         `    ${k + 1}. page ${fmt(p.seconds, 1)} s, cli ${fmt(c.seconds, 1)} s, ratio ${fmt(p.seconds / c.seconds)}; fingerprints ${p.fingerprint === c.fingerprint ? `the same (${p.fingerprint})` : `DIFFER: page ${p.fingerprint}, cli ${c.fingerprint}`}`,
         workers > 0
-          ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks, ${p.stats.copies} copies); idle, summed over the workers: ${fmt(p.stats.waitedBetweenMs / 1000, 2)} s waiting for a phase to start, ${fmt(p.stats.waitedWithinMs / 1000, 2)} s for their next chunk within one`,
+          ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks, ${p.stats.takenOver} taken over from another worker); idle, summed over the workers: ${fmt(p.stats.waitedBetweenMs / 1000, 2)} s waiting for a phase to start, ${fmt(p.stats.waitedWithinMs / 1000, 2)} s for their next chunk within one`,
             `       the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status, plot and lists ${fmt(p.main.uiMs / 1000, 2)} s (the plot ${fmt(p.main.plotMs / 1000, 2)} s) over ${p.main.frames} frames`].join('\n')
           : '       evaluated on the page\'s thread (no worker started)',
       ];

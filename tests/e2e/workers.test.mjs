@@ -109,8 +109,8 @@ test('a worker that stops leaves the others to finish the run, with a notice, to
     const real = self.onmessage;
     let n = 0;
     self.onmessage = (e) => {
-      n += 1;
-      real(self.name === 'evaluation 2' && n === 3 ? { data: { ...e.data, config: 'not a configuration' } } : e);
+      if (e.data.chromosomes) n += 1; // a chunk (not a chunk to skip, or a pause)
+      real(self.name === 'evaluation 2' && n === 3 && e.data.chromosomes ? { data: { ...e.data, config: 'not a configuration' } } : e);
     };`,
   }));
   const { page, errors } = await openApp(env, `${HASH}&workers=2`, { context });
@@ -136,10 +136,11 @@ test('a worker that answers impossible results is refused by the run\'s checks, 
   await context.route('**/evaluation-worker.js', (route) => route.fulfill({
     status: 200, contentType: 'text/javascript',
     body: `self.onmessage = (e) => {
+      if (!e.data.chromosomes) return; // not a chunk (a chunk to skip, or a pause)
       const n = e.data.chromosomes.length / 64;
       const results = new Float64Array(4 * n);
       for (let i = 0; i < n; i++) results.set([NaN, 0, 0, 4], 4 * i);
-      self.postMessage({ seq: e.data.seq, results, ms: 0 });
+      self.postMessage({ seq: e.data.seq, index: e.data.index, results, ms: 0 });
     };`,
   }));
   const { page } = await openApp(env, `${HASH}&workers=2`, { context });
