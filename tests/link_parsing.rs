@@ -104,6 +104,22 @@ fn every_problem_is_named_as_the_document_says() {
             "parameter mutation_rate: '1/x' is not a number or a fraction like 1/300",
         ),
         ("#population=%FF", "'%FF' is not valid text once decoded"),
+        (
+            "#workers=0",
+            "parameter 'workers': '0' is not a number of workers (1 to 64)",
+        ),
+        (
+            "#workers=65",
+            "parameter 'workers': '65' is not a number of workers (1 to 64)",
+        ),
+        (
+            "#workers=two",
+            "parameter 'workers': 'two' is not a number of workers (1 to 64)",
+        ),
+        (
+            "#workers=",
+            "parameter 'workers': '' is not a number of workers (1 to 64)",
+        ),
     ] {
         assert_eq!(problems(link), [says], "{link}");
     }
@@ -152,4 +168,15 @@ fn values_are_percent_encoded_so_any_text_reads_back() {
     assert_eq!(Link::parse(&link).unwrap().params(), &p);
     let l = Link::parse("#fitness=%6Citeral&population=%32%34").unwrap();
     assert_eq!(l.params().config.population, 24);
+}
+
+#[test]
+fn the_worker_count_is_a_page_setting_not_a_run_parameter() {
+    let link = Link::parse("#seed=42&workers=4").expect("parses");
+    assert_eq!(link.workers(), Some(4));
+    assert!(!run_link(link.params()).contains("workers"));
+    let only = Link::parse("#workers=64").expect("parses");
+    assert!(!only.names_run() && !only.is_empty());
+    assert_eq!(only.params(), &Params::default());
+    assert_eq!(Link::parse("").expect("empty").workers(), None);
 }

@@ -258,6 +258,15 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     let random = Link::parse(&predator_link(&policy, &Params::new(), None)).expect("parses");
     assert!(random.random_start() && random.start().is_none());
     assert!(Link::parse("").expect("empty").is_empty());
+    assert_eq!(Link::parse("").expect("empty").workers(), None);
+
+    // The worker count is a page setting: it is read, but is no parameter of the run.
+    let back = Link::parse("#seed=42&workers=4").expect("parses");
+    assert_eq!(back.workers(), Some(4));
+    assert!(back.names_run());
+    assert!(!run_link(&back.params()).contains("workers"));
+    let only = Link::parse("#workers=64").expect("parses");
+    assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(64));
 
     let e = message(Link::parse("#population=0").err().expect("refused").into());
     assert_eq!(

@@ -1,62 +1,135 @@
-// evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes batch by
-// batch to a Web Worker (evaluation-worker.js), so the page's thread only breeds, draws and answers; the
-// results come back in order and the run goes on exactly as if it had evaluated them itself (the same
-// bits, the same fingerprint). Where no worker can start, it evaluates here instead, within a time
-// budget per animation frame.
+// evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes to a pool of
+// Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`: the
+// run hands out a whole phase (the current generation's remaining individuals on its own starts, or on the
+// fixed positions), which is cut here into chunks that go to whichever worker is free, two at a time, so a
+// worker always has the next chunk at hand. Chunks start large and halve as the phase runs out: few
+// messages (the page's thread may take milliseconds to answer while the workers keep every core busy) and
+// an even finish. A worker left without work near the end takes over the chunk another one holds queued
+// behind the one it evaluates, and that one is told to skip it (if it starts it all the same, whichever
+// answers first counts).
+// The individuals go out sorted by chromosome, so that near-identical ones share a chunk and its worker's
+// episode memo (a worker remembers only the episodes it ran itself). The results are gathered back in
+// individual order and handed back to the run in one piece, so the run goes
+// on exactly as if it had evaluated them itself (the same bits, the same fingerprint, with any number of
+// workers). Where no worker can start, it evaluates here instead, within a time budget per animation frame.
 
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds without a worker (with the drawing it stays under 50 ms). */
 export const MAX_BUDGET_MS = 26;
+/** The most workers the page starts (the link's `workers=` is checked against the same bound). */
+export const MAX_WORKERS = 64;
 /**
- * Episodes per batch: a whole generation's own starts at the paper's settings (256 × 10, about 10 ms),
- * and its fixed evaluation (256 × 100) in ten parts, so the status shows its progress.
+ * A chunk is the rest of the phase shared out over the workers (at the paper's settings with two workers,
+ * 128 individuals first, then 64, 32, …), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals
+ * on a generation's 10 own starts, half a millisecond; 2 on the 100 fixed positions).
  */
-export const BATCH_EPISODES = 2560;
+export const SMALL_CHUNK_EPISODES = 160;
+/** Chunks a worker holds at once: the one it evaluates and the next, so it never waits for the page's thread. */
+export const DEPTH = 2;
+/** At most this many workers hold the same chunk at once (the first and the one that takes it over). */
+const COPIES = 2;
+/** Numbers per result (Batch's RESULT_FIELDS) and per start (START_FIELDS). */
+const RESULT_FIELDS = 4;
+const START_FIELDS = 8;
+/** Asks the run for all that is left of the current phase. */
+const WHOLE_PHASE = 0x7fffffff;
+
+/** The worker count the browser suggests: one per core it reports, at least 1. */
+export function defaultWorkers() {
+  const n = Math.floor(Number(globalThis.navigator?.hardwareConcurrency));
+  return Number.isFinite(n) && n >= 1 ? Math.min(n, MAX_WORKERS) : 1;
+}
 
 /**
  * Creates the evolver of `app` (its `run`, `running`, `stepsPending`, `speed`, `runId`, `onGenerations`,
  * `notify`, `setRunning`). `frame(now)` is called every animation frame; it returns the generations
- * completed on the page's thread (the worker's come through `app.onGenerations` as they arrive).
+ * completed on the page's thread (the workers' come through `app.onGenerations` as they arrive).
  */
 export function createEvolver(app) {
   /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed). */
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
   let completedSinceFrame = 0;
+  /** How many workers to run; the pool starts at the first frame (after the page has read its link). */
+  let workerCount = defaultWorkers();
   /**
-   * The batch at the worker: { seq, trial, generation, fixed, first }, or null. A new run and a Pause
-   * call `cancel`, so a reply whose `seq` is not this batch's belongs to a run or a pause since replaced.
+   * The workers: { worker, sent: [{ seq, index }] (its chunks not yet answered, in order), busyMs }, or
+   * null before they start. Empty once none could start or all broke: the page then evaluates itself.
    */
-  let inFlight = null;
+  let pool = null;
+  /**
+   * The phase being evaluated: { seq, trial, generation, fixed, first, size, order (the individuals in the
+   * order they go out), chromosomes (in that order), starts, perChromosome, small, next (the first place not
+   * yet in a chunk), chunks: [{ lo, hi, results, copies }] (places lo..hi), answered, redo (chunks to hand out
+   * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq`
+   * is not this one's belongs to a run or a pause since replaced, and is dropped.
+   */
+  let job = null;
   let seq = 0;
-  /** The configuration the worker is sent with each batch, read once per run: [runId, JSON]. */
+  /** The configuration sent with each chunk, read once per run: [runId, JSON]. */
   let config = [-1, ''];
-  /** Milliseconds the worker took for each recent generation's own-start batch (for the benchmark). */
+  /** Milliseconds each recent generation's own-start phase took, from handing it out to its last result. */
   const generationMs = [];
-  let worker = startWorker();
+  /** Totals since the page opened, for the benchmark: see `stats()`. */
+  const totals = {
+    phases: 0, chunks: 0, takenOver: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
+    waitedBetweenMs: 0, waitedWithinMs: 0,
+  };
 
-  function startWorker() {
-    if (typeof Worker === 'undefined') return null;
-    try {
-      const w = new Worker(new URL('./evaluation-worker.js', import.meta.url), { type: 'module', name: 'evaluation' });
-      w.onmessage = (e) => received(e.data);
-      w.onerror = (e) => {
-        e.preventDefault?.();
-        stopWorker(`The evaluation worker failed${e.message ? ` (${e.message})` : ''}; the evolution goes on in the page.`);
-      };
-      return w;
-    } catch {
-      return null;
-    }
+  function startPool() {
+    pool = [];
+    resize(workerCount);
   }
 
-  /** Evaluates on the page's thread from now on (nothing is lost: the batch in flight is simply redone here). */
-  function stopWorker(why) {
-    worker?.terminate();
-    worker = null;
-    inFlight = null;
-    if (why) app.notify(why);
+  /** Starts or stops workers until there are `n` (a pool that could not start any stays empty). */
+  function resize(n) {
+    while (pool.length > n) drop(pool[pool.length - 1]);
+    if (typeof Worker === 'undefined') return;
+    while (pool.length < n) {
+      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1 };
+      try {
+        slot.worker = new Worker(new URL('./evaluation-worker.js', import.meta.url),
+          { type: 'module', name: `evaluation ${pool.length + 1}` });
+      } catch {
+        return;
+      }
+      slot.worker.onmessage = (e) => received(slot, e.data);
+      slot.worker.onerror = (e) => {
+        e.preventDefault?.();
+        fail(slot, `failed${e.message ? ` (${e.message})` : ''}`);
+      };
+      pool.push(slot);
+    }
+    dispatch();
+  }
+
+  /** A worker broke: the others (or the page's thread) carry on, with the notice that says so. */
+  function fail(slot, what) {
+    if (!pool.includes(slot)) return;
+    drop(slot);
+    const left = pool.length;
+    app.notify(left === 0
+      ? `The evaluation worker ${what}; the evolution goes on in the page.`
+      : `An evaluation worker ${what}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
+  }
+
+  /** Stops a worker; its unanswered chunks of the phase go to the others, or the page redoes the phase. */
+  function drop(slot) {
+    slot.worker.terminate();
+    pool.splice(pool.indexOf(slot), 1);
+    if (!job) return;
+    if (pool.length === 0) {
+      job = null; // nothing of the phase was applied: the page's thread evaluates it from its start
+      return;
+    }
+    for (const s of slot.sent) {
+      if (s.seq !== job.seq) continue;
+      const c = job.chunks[s.index];
+      c.copies -= 1;
+      if (c.results === null && c.copies === 0) job.redo.push(s.index);
+    }
+    dispatch();
   }
 
   /** Whether the run wants evaluation now: running or stepping, with generations left. */
@@ -65,7 +138,7 @@ export function createEvolver(app) {
     return (app.running || app.stepsPending > 0) && !run.is_done() && !run.is_loaded();
   }
 
-  /** Whether another batch may start now (from the frame, or as soon as the last one's results are in). */
+  /** Whether another phase may start now (from the frame, or as soon as the last one's results are in). */
   function mayStart() {
     if (!wanted()) return false;
     // A generation already under way is finished at full pace, whatever the speed.
@@ -84,42 +157,189 @@ export function createEvolver(app) {
     app.onGenerations(n);
   }
 
+  /** Hands the rest of the current phase to the workers. */
   function send() {
+    const t0 = performance.now();
     const run = app.run;
     // A generation is paid for when it starts, so a frame that passes while it is being
     // evaluated still earns the next one (at one a frame, a generation a little longer than a
     // frame is followed at once by the next, not a frame later).
     if (paced() && run.progress() === 0) credit = Math.max(0, credit - 1);
-    const batch = run.next_batch(BATCH_EPISODES);
+    const batch = run.next_batch(WHOLE_PHASE);
     if (!batch) return;
     seq += 1;
-    inFlight = { seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first };
-    const chromosomes = batch.chromosomes();
+    const size = batch.size;
     const starts = batch.starts();
+    const [order, chromosomes] = sorted(batch.chromosomes(), size);
+    const startCount = Math.max(1, starts.length / START_FIELDS);
+    job = {
+      seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
+      order, chromosomes, starts, perChromosome: chromosomes.length / size,
+      small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
+      next: 0, chunks: [], answered: 0, redo: [], t0,
+    };
     batch.free();
     if (config[0] !== app.runId) config = [app.runId, run.config_json()];
-    worker.postMessage({ seq, config: config[1], fixed: inFlight.fixed, chromosomes, starts },
-      [chromosomes.buffer, starts.buffer]);
+    dispatch();
+    totals.sendMs += performance.now() - t0;
   }
 
-  function received(msg) {
-    const batch = inFlight;
-    if (!batch || msg.seq !== batch.seq) return; // dropped (see `inFlight`)
-    inFlight = null;
-    if (msg.error) {
-      stopWorker(`The evaluation worker stopped: ${msg.error}; the evolution goes on in the page.`);
+  /** The individuals in chromosome order (ties in population order), and their chromosomes in that order. */
+  function sorted(chromosomes, size) {
+    const per = chromosomes.length / size;
+    const order = Array.from({ length: size }, (_, i) => i);
+    order.sort((a, b) => {
+      const x = a * per;
+      const y = b * per;
+      for (let k = 0; k < per; k++) {
+        const d = chromosomes[x + k] - chromosomes[y + k];
+        if (d !== 0) return d;
+      }
+      return a - b;
+    });
+    const out = new Uint8Array(chromosomes.length);
+    order.forEach((i, p) => out.set(chromosomes.subarray(i * per, (i + 1) * per), p * per));
+    return [order, out];
+  }
+
+  /** Gives free workers chunks of the phase, breadth first, until each holds DEPTH or none is left. */
+  function dispatch() {
+    if (!job) return;
+    for (let depth = 1; depth <= DEPTH; depth++) {
+      for (const slot of pool) {
+        while (slot.sent.length < depth) {
+          const index = nextChunk(slot);
+          if (index < 0) break;
+          post(slot, index);
+        }
+      }
+    }
+  }
+
+  /** The chunk `slot` should take next: one to redo, a new one, or for an idle worker at the end a copy; -1 if none. */
+  function nextChunk(slot) {
+    if (job.redo.length > 0) return job.redo.shift();
+    if (job.next < job.size) {
+      const left = job.size - job.next;
+      const n = Math.min(left, Math.max(job.small, Math.ceil(left / pool.length)));
+      job.chunks.push({ lo: job.next, hi: job.next + n, results: null, copies: 0 });
+      job.next += n;
+      return job.chunks.length - 1;
+    }
+    if (slot.sent.length > 0) return -1;
+    // The last chunks are out: take over the one another worker will come to last, of those it holds queued
+    // behind the one it is evaluating (that one is not interrupted), and tell it to skip it.
+    let best = -1;
+    let place = 0;
+    let holder = null;
+    for (const other of pool) {
+      if (other === slot) continue;
+      other.sent.forEach((s, k) => {
+        const c = s.seq === job.seq ? job.chunks[s.index] : null;
+        if (c && c.results === null && c.copies < COPIES && k > place) { best = s; place = k; holder = other; }
+      });
+    }
+    if (best === -1) return -1;
+    totals.takenOver += 1;
+    best.skip = true;
+    holder.worker.postMessage({ skip: job.seq, index: best.index });
+    return best.index;
+  }
+
+  function post(slot, index) {
+    const c = job.chunks[index];
+    const chromosomes = job.chromosomes.slice(c.lo * job.perChromosome, c.hi * job.perChromosome);
+    c.copies += 1;
+    // Whether this is the worker's first chunk of the phase (what it waited for then, it waited for the phase).
+    const opens = slot.lastSeq !== job.seq;
+    slot.lastSeq = job.seq;
+    slot.sent.push({ seq: job.seq, index, opens });
+    slot.worker.postMessage({ seq: job.seq, index, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
+      [chromosomes.buffer]);
+  }
+
+  /** Numbers from a reply as they came (a malformed reply is left for the run's checks to refuse). */
+  const numbers = (x) => (x instanceof Float64Array ? x
+    : x !== null && typeof x === 'object' && Number.isInteger(x.length) ? Float64Array.from(x, Number)
+      : new Float64Array(0));
+
+  function received(slot, msg) {
+    // A worker answers its chunks in the order they were sent: this reply is for the oldest unanswered one.
+    const sent = slot.sent.shift();
+    if (!sent) return;
+    if (Number.isFinite(msg?.ms)) {
+      slot.busyMs += msg.ms;
+      totals.workerMs += msg.ms;
+    }
+    if (Number.isFinite(msg?.waited)) totals[sent.opens ? 'waitedBetweenMs' : 'waitedWithinMs'] += msg.waited;
+    if (!job || sent.seq !== job.seq) { // dropped (see `job`)
+      totals.dropped += 1;
+      dispatch();
       return;
+    }
+    if (msg?.seq !== sent.seq || (msg.skipped && !sent.skip)) {
+      slot.sent.unshift(sent); // so that it is handed out again
+      fail(slot, msg?.seq !== sent.seq ? `answered out of turn (${msg?.seq} for ${sent.seq})` : 'skipped a chunk it was not told to');
+      return;
+    }
+    if (msg.error) {
+      slot.sent.unshift(sent); // so that it is handed out again
+      const left = pool.length - 1;
+      drop(slot);
+      app.notify(left === 0
+        ? `The evaluation worker stopped: ${msg.error}; the evolution goes on in the page.`
+        : `An evaluation worker stopped: ${msg.error}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
+      return;
+    }
+    const c = job.chunks[sent.index];
+    c.copies -= 1;
+    if (msg.skipped) { // another worker took it over
+      if (c.results === null && c.copies === 0) job.redo.push(sent.index);
+    } else if (c.results === null) { // else a copy answered first
+      c.results = numbers(msg.results);
+      job.answered += 1;
+      totals.chunks += 1;
+    }
+    if (job.next < job.size || job.answered < job.chunks.length) {
+      dispatch();
+      return;
+    }
+    finish();
+  }
+
+  /** All of the phase's chunks are in: hands their results to the run, in order, in one piece. */
+  function finish() {
+    const phase = job;
+    job = null;
+    const t0 = performance.now();
+    // Back in population order; results of the wrong length go as they came, for the run to refuse.
+    const length = phase.chunks.reduce((n, c) => n + c.results.length, 0);
+    const results = new Float64Array(length);
+    if (length === phase.size * RESULT_FIELDS) {
+      for (const c of phase.chunks) {
+        for (let p = c.lo; p < c.hi; p++) {
+          const r = (p - c.lo) * RESULT_FIELDS;
+          results.set(c.results.subarray(r, r + RESULT_FIELDS), phase.order[p] * RESULT_FIELDS);
+        }
+      }
+    } else {
+      let at = 0;
+      for (const c of phase.chunks) { results.set(c.results, at); at += c.results.length; }
     }
     let n = 0;
     try {
-      n = app.run.complete_batch(batch.trial, batch.generation, batch.fixed, batch.first, msg.results);
+      n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results);
     } catch (e) {
       app.setRunning(false);
       app.notify(`The evolution stopped: ${e.message ?? e}`);
       return;
     }
-    if (!batch.fixed && batch.first === 0) {
-      generationMs.push(msg.ms);
+    const t1 = performance.now();
+    totals.completeMs += t1 - t0;
+    totals.phaseMs += t0 - phase.t0;
+    totals.phases += 1;
+    if (!phase.fixed && phase.first === 0) {
+      generationMs.push(t0 - phase.t0);
       if (generationMs.length > 400) generationMs.splice(0, 200);
     }
     completed(n);
@@ -147,11 +367,12 @@ export function createEvolver(app) {
   return {
     /** Called every animation frame: paces the run and, without a worker, evaluates its share. */
     frame(now) {
+      if (pool === null) startPool();
       completedSinceFrame = 0;
       if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
       if (!wanted()) return 0;
-      if (worker) {
-        if (!inFlight && mayStart()) send();
+      if (pool.length > 0) {
+        if (!job && mayStart()) send();
         return 0;
       }
       if (!mayStart()) return 0;
@@ -160,14 +381,38 @@ export function createEvolver(app) {
       completed(n);
       return n;
     },
-    /** Forgets the batch in flight (its results are dropped when they come): after Pause or a new run. */
+    /** Forgets the phase in flight (its results are dropped when they come): after Pause or a new run. */
     cancel() {
-      inFlight = null;
+      job = null;
       credit = 0;
+      for (const slot of pool ?? []) slot.worker.postMessage({ stale: seq });
     },
-    /** Whether evaluation runs in a Web Worker. */
-    inWorker: () => worker !== null,
-    /** The worker's milliseconds for recent generations' own-start evaluations. */
+    /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
+    setWorkers(n) {
+      workerCount = Math.max(1, Math.min(MAX_WORKERS, Math.floor(n)));
+      if (pool !== null && pool.length > 0) resize(workerCount);
+    },
+    /** Whether evaluation runs in Web Workers. */
+    inWorker: () => {
+      if (pool === null) startPool();
+      return pool.length > 0;
+    },
+    /** How many workers evaluate (0 when the page evaluates on its own thread). */
+    workers: () => {
+      if (pool === null) startPool();
+      return pool.length;
+    },
+    /** The milliseconds of recent generations' own-start phases, from handing out to the last result. */
     generationMs: () => generationMs.slice(),
+    /**
+     * Totals since the page opened: phases completed, chunks taken, chunks taken over, replies dropped
+     * (stale), milliseconds the workers spent evaluating (summed over workers), phases spent in flight, the
+     * page spent handing results to the run (breeding included) and handing phases out, the workers waited
+     * for a phase to start and for their next chunk within one; each worker's busy milliseconds; and whether
+     * a phase is in flight now.
+     */
+    stats: () => ({
+      ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
+    }),
   };
 }

@@ -50,7 +50,12 @@ pub struct Link {
     named: Vec<String>,
     chromosome: Option<Chromosome>,
     start: Option<StartChoice>,
+    /// The page's worker count (`workers=`), if the link sets it.
+    workers: Option<u32>,
 }
+
+/// The most Web Workers a link may ask for.
+pub const MAX_WORKERS: u32 = 64;
 
 /// One thing wrong with a link.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,6 +78,8 @@ pub enum LinkProblem {
     StartPastEnd { start: u32, fixed: usize },
     /// A `start` without a `c` to replay.
     StartWithoutChromosome,
+    /// A `workers` value that is not 1 to [`MAX_WORKERS`].
+    Workers { value: String },
     /// A seed or parameter value refused, or the configuration out of range as a whole.
     Parameter(ParamsError),
     /// A key that is none of the above.
@@ -120,15 +127,20 @@ impl fmt::Display for LinkProblem {
             LinkProblem::StartWithoutChromosome => {
                 write!(f, "parameter 'start' needs a chromosome ('c') to replay")
             }
+            LinkProblem::Workers { value } => write!(
+                f,
+                "parameter 'workers': '{}' is not a number of workers (1 to {MAX_WORKERS})",
+                shown(value)
+            ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                "'{}' is not a parameter of this page (known: c, start, seed, workers, and the parameter names such as population or mutation_rate)",
                 shown(name)
             ),
             LinkProblem::Parameter(e) => write!(f, "parameter {}", shown_error(e)),
             LinkProblem::Unknown { key } => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                "'{}' is not a parameter of this page (known: c, start, seed, workers, and the parameter names such as population or mutation_rate)",
                 shown(key)
             ),
         }
@@ -278,6 +290,15 @@ impl Link {
                     value: value.to_string(),
                 }),
             },
+            "workers" => match value.parse::<u32>() {
+                Ok(n) if (1..=MAX_WORKERS).contains(&n) => {
+                    self.workers = Some(n);
+                    Ok(())
+                }
+                _ => Err(LinkProblem::Workers {
+                    value: value.to_string(),
+                }),
+            },
             k if names.iter().any(|n| n == k) => {
                 self.named.push(k.to_string());
                 self.params.assign(k, value).map_err(LinkProblem::Parameter)
@@ -288,7 +309,14 @@ impl Link {
 
     /// Whether the link says nothing at all.
     pub fn is_empty(&self) -> bool {
-        !self.names_run() && self.chromosome.is_none()
+        !self.names_run() && self.chromosome.is_none() && self.workers.is_none()
+    }
+
+    /// How many Web Workers the page should evaluate with, if the link says: a setting
+    /// of the page, not of the run, so it never enters the parameters, a written link
+    /// or a fingerprint.
+    pub fn workers(&self) -> Option<u32> {
+        self.workers
     }
 
     /// Whether it names a seed or any parameter.

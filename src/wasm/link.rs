@@ -27,6 +27,11 @@ impl Link {
         self.0.is_empty()
     }
 
+    /// How many Web Workers the page should evaluate with, if the link says.
+    pub fn workers(&self) -> Option<u32> {
+        self.0.workers()
+    }
+
     /// Whether it names a seed or parameters.
     pub fn names_run(&self) -> bool {
         self.0.names_run()
