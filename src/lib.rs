@@ -9,7 +9,9 @@
 //!   and its fitness;
 //! - [`cga`]: the chromosome, its operators, the trial's generator, trials, the
 //!   experiment and its fingerprint;
-//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`].
+//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`]; the run
+//!   as a whole (progress over every trial, a finished trial's or run's summary):
+//!   [`summary`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -18,6 +20,7 @@
 pub mod cga;
 pub mod config;
 pub mod figure5;
+pub mod summary;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod world;

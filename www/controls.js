@@ -84,13 +84,20 @@ function isTyping(target) {
     && (target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(target.tagName));
 }
 
-/** Wires the toolbar, the shortcuts and the parameters form to `app`. */
-export function createControls(app) {
-  els.start.addEventListener('click', () => app.setRunning(!app.running));
-  els.step.addEventListener('click', () => app.requestStep());
-  els.reset.addEventListener('click', () => app.requestReset());
+/**
+ * Wires the toolbar, the shortcuts, the parameters form and the reset question to `store`; `ui` holds notify and
+ * the sharing helpers. Returns `{ fillParams(), ready(), mayDiscard(why) }`.
+ */
+export function createControls(wasm, store, ui) {
+  const { actions } = store;
+  const { sharing } = ui;
+  let loaded = false;
+
+  els.start.addEventListener('click', () => actions.toggleRunning());
+  els.step.addEventListener('click', () => actions.requestStep());
+  els.reset.addEventListener('click', () => requestReset());
   els.speed.addEventListener('change', () => {
-    app.speed = els.speed.value === 'max' ? Infinity : Number(els.speed.value);
+    actions.setSpeed(els.speed.value === 'max' ? Infinity : Number(els.speed.value));
   });
 
   document.addEventListener('keydown', (e) => {
@@ -101,45 +108,69 @@ export function createControls(app) {
       // Space on a focused button or link activates that control instead.
       if (e.target instanceof HTMLElement && e.target.closest('button, a, summary, [role="button"]')) return;
       e.preventDefault();
-      if (!els.start.disabled) app.setRunning(!app.running);
+      if (!els.start.disabled) actions.toggleRunning();
     } else if (key === 'n') {
       e.preventDefault();
-      if (!els.step.disabled) app.requestStep(e.repeat);
+      if (!els.step.disabled) actions.requestStep(e.repeat);
     } else if (key === 'r' && !e.repeat) {
       e.preventDefault();
-      if (!els.reset.disabled) app.requestReset();
+      if (!els.reset.disabled) requestReset();
     }
   });
 
   buildFields((name, value) => {
     try {
-      app.params.set(name, value);
+      actions.setParam(name, value);
     } catch (e) {
       return e.message ?? String(e);
     }
-    app.paramsChanged();
     return '';
   });
   els.form.addEventListener('submit', (e) => e.preventDefault());
   els.tables.addEventListener('change', () => {
     let message = '';
     try {
-      app.params.set_movement_tables(els.tables.value);
-      app.paramsChanged();
+      actions.setMovementTables(els.tables.value);
     } catch (e) {
       message = e.message ?? String(e);
     }
     els.tablesError.textContent = message;
     els.tables.setAttribute('aria-invalid', message ? 'true' : 'false');
   });
-  els.paper.addEventListener('click', () => {
-    const seed = app.params.seed();
-    app.params.free();
-    app.params = app.wasm.Params.paper();
-    app.params.set('seed', seed);
-    fillParams(app);
-    app.paramsChanged();
+  els.paper.addEventListener('click', () => actions.usePaperParams());
+
+  /** After a valid parameter change: apply at once if nothing has been evaluated, else wait for Reset. */
+  store.on('params', ({ from }) => {
+    if (from !== 'form') fillParams(store.state.params);
+    if (from === 'run') { note(''); return; }
+    const { run, params, running } = store.state;
+    const current = run.params();
+    const same = current.equals(params);
+    current.free();
+    if (same) { note(''); return; }
+    if (from === 'link') return; // the link opens a run of its own
+    if (!run.has_progress() && !run.is_loaded() && !running) {
+      newRun('');
+      note('Applied: nothing had been evaluated yet, so the run now uses these settings.');
+    } else {
+      note('Changed: press Reset to start a new run with these settings (the run in progress keeps its own).');
+    }
   });
+
+  /** A note under the parameters heading. */
+  function note(text) { els.note.textContent = text; }
+
+  /** Replaces the run with a new one of the form's parameters, saying `message`. */
+  function newRun(message) {
+    try {
+      actions.newRun();
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+      return;
+    }
+    note('');
+    if (message) sharing.say(message);
+  }
 
   /** Asks before discarding a run in progress; resolves to true when the person agrees. */
   function confirmDiscard(text) {
@@ -161,32 +192,54 @@ export function createControls(app) {
     });
   }
 
+  /** Resolves true when nothing would be lost or the person agrees to discard the run in progress. */
+  async function mayDiscard(why) {
+    const { run, running } = store.state;
+    if (!run.has_progress() || run.is_loaded()) return true;
+    actions.setRunning(false);
+    const st = run.status();
+    const yes = await confirmDiscard(`${why} The run in progress (trial ${st.trial_number}, generation ${st.latest_generation ?? 0}) will be lost; export it first if you want to keep it.`);
+    if (!yes && running) actions.setRunning(true);
+    return yes;
+  }
+
+  /** Starts a new run from the parameters form (asking before discarding one in progress). */
+  async function requestReset() {
+    if (!(await mayDiscard('Reset starts a new run with the parameters below.'))) return;
+    actions.setRunning(false);
+    newRun('A new run is ready: press Start.');
+    sharing.clear();
+  }
+
+  /** Shows the run state on the toolbar buttons. */
+  function update() {
+    const { run, running } = store.state;
+    els.start.textContent = running ? 'Pause' : 'Start';
+    els.start.disabled = !loaded || run.is_done();
+    els.step.disabled = !loaded || run.is_done();
+    els.reset.disabled = !loaded;
+    els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
+  }
+  for (const topic of ['running', 'run', 'finished']) store.on(topic, update);
+  store.on('run', () => note(''));
+
   return {
-    confirmDiscard,
-    /** Shows the run state on the toolbar buttons. */
-    update() {
-      const run = app.run;
-      els.start.textContent = app.running ? 'Pause' : 'Start';
-      els.start.disabled = run.is_done();
-      els.step.disabled = run.is_done();
-      els.reset.disabled = false;
-      els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
-    },
-    fillParams: () => fillParams(app),
-    /** A note under the parameters heading. */
-    note(text) { els.note.textContent = text; },
+    mayDiscard,
+    fillParams: () => fillParams(store.state.params),
+    /** The page has loaded: the toolbar comes alive. */
+    ready() { loaded = true; update(); },
   };
 }
 
-/** Shows `app.params` in the form and clears its errors. */
-export function fillParams(app) {
+/** Shows `params` in the form and clears its errors. */
+function fillParams(params) {
   for (const [name] of FIELDS) {
     const input = $(`param-${name}`);
-    input.value = app.params.get(name);
+    input.value = params.get(name);
     input.setAttribute('aria-invalid', 'false');
     $(`param-${name}-error`).textContent = '';
   }
-  els.tables.value = app.params.movement_tables();
+  els.tables.value = params.movement_tables();
   els.tablesError.textContent = '';
   els.tables.setAttribute('aria-invalid', 'false');
 }

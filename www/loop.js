@@ -1,6 +1,6 @@
 // loop.js: the animation loop: every frame the evolver paces the run (evaluating here only without a worker), then the arena plays and the status and plot refresh.
 
-/** Starts the loop for `app`: `app.evolver.frame(now)`, `app.replay.tick(dt, now)` and `app.tickUi(now)` every frame. */
+/** Starts the loop: `app.frame(now)` (its errors go to `app.fail`), then `app.tick(dt, now)`, every animation frame. */
 export function startLoop(app) {
   let last = performance.now();
 
@@ -8,13 +8,11 @@ export function startLoop(app) {
     const dt = Math.min(now - last, 100);
     last = now;
     try {
-      app.evolver.frame(now);
+      app.frame(now, dt);
     } catch (e) {
-      app.setRunning(false);
-      app.notify(`The evolution stopped: ${e.message ?? e}`);
+      app.fail(e);
     }
-    app.replay.tick(dt, now);
-    app.tickUi(now);
+    app.tick(dt, now);
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);

@@ -31,9 +31,12 @@ function download(name, blob) {
 /** The page's address without any fragment. */
 const base = () => `${location.origin}${location.pathname}${location.search}`;
 
-/** Wires sharing, export and import to `app`; returns the storage and link helpers. */
-export function createSharing(app) {
-  const { wasm } = app;
+/**
+ * Wires sharing, export and import to `store`; `ui` holds notify, announce, mayDiscard, the replay and the plot.
+ * Returns the storage and link helpers.
+ */
+export function createSharing(wasm, store, ui) {
+  const { actions } = store;
   let statusTimer = 0;
 
   /** A short message under the toolbar, cleared after a while. */
@@ -42,7 +45,7 @@ export function createSharing(app) {
     els.status.hidden = false;
     clearTimeout(statusTimer);
     statusTimer = setTimeout(() => { els.status.hidden = true; }, 8000);
-    app.announce(text);
+    ui.announce(text);
   }
 
   /** Copies `text` to the clipboard, or leaves it selected in the link box when that is not possible. */
@@ -59,27 +62,34 @@ export function createSharing(app) {
     }
   }
 
+  /** The link to the shown predator (from its start, in its trial's world), or null when there is none. */
+  function predatorLink() {
+    const { shown, run } = store.state;
+    if (!shown.policy) return null;
+    const params = run.params();
+    params.set('seed', run.trial_seed(shown.trial));
+    const link = wasm.predator_link(shown.policy, params, shown.start.fixed);
+    params.free();
+    return link;
+  }
+
   els.share.addEventListener('click', () => {
-    const params = app.run.params();
+    const params = store.state.run.params();
     const link = base() + wasm.run_link(params);
     params.free();
     copy(link, 'Link to this run');
   });
 
   els.sharePredator.addEventListener('click', () => {
-    const shown = app.replay.current();
-    if (!shown) { app.notify('There is no predator to share yet.'); return; }
-    const params = app.run.params();
-    params.set('seed', app.run.trial_seed(shown.trial));
-    const link = base() + wasm.predator_link(shown.policy, params, shown.start.fixed);
-    params.free();
-    copy(link, 'Link to this predator');
+    const link = predatorLink();
+    if (!link) { ui.notify('There is no predator to share yet.'); return; }
+    copy(base() + link, 'Link to this predator');
   });
 
   els.copy.addEventListener('click', () => {
-    const shown = app.replay.current();
-    if (!shown) { app.notify('There is no predator to copy yet.'); return; }
-    const text = shown.policy.text();
+    const { policy } = store.state.shown;
+    if (!policy) { ui.notify('There is no predator to copy yet.'); return; }
+    const text = policy.text();
     els.input.value = text;
     copy(text, 'Chromosome');
   });
@@ -99,30 +109,32 @@ export function createSharing(app) {
     }
     els.inputError.textContent = '';
     els.input.setAttribute('aria-invalid', 'false');
-    app.replay.showOwnPolicy(policy, 'A chromosome pasted in.');
+    actions.showOwn('pasted', policy, ui.replay.validStart({ fixed: 1 }));
   }
 
   els.exportJson.addEventListener('click', () => {
+    const { run } = store.state;
     try {
-      const text = app.run.export_json();
-      const params = app.run.params();
-      const name = `predator-cga-seed${params.seed()}-${app.run.fingerprint()}.json`;
+      const text = run.export_json();
+      const params = run.params();
+      const name = `predator-cga-seed${params.seed()}-${run.fingerprint()}.json`;
       params.free();
       download(name, new Blob([text], { type: 'application/json' }));
       say('The run was exported as JSON.');
     } catch (e) {
-      app.notify(e.message ?? String(e));
+      ui.notify(e.message ?? String(e));
     }
   });
   els.exportCsv.addEventListener('click', () => {
-    download(`predator-cga-${app.run.fingerprint()}.csv`, new Blob([app.run.export_csv()], { type: 'text/csv' }));
+    const { run } = store.state;
+    download(`predator-cga-${run.fingerprint()}.csv`, new Blob([run.export_csv()], { type: 'text/csv' }));
     say('The statistics were downloaded as CSV.');
   });
   els.exportPng.addEventListener('click', () => {
-    app.drawPlot();
+    ui.plot.draw();
     els.plot.toBlob((blob) => {
-      if (blob) { download(`figure5-${app.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
-      else app.notify('The plot could not be turned into an image.');
+      if (blob) { download(`figure5-${store.state.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
+      else ui.notify('The plot could not be turned into an image.');
     }, 'image/png');
   });
 
@@ -140,8 +152,10 @@ export function createSharing(app) {
       els.importError.textContent = e.message ?? String(e);
       return;
     }
-    if (!(await app.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
-    app.setRun(run, `Opened ${file.name}: fingerprint ${run.fingerprint()}. Replay its predators; Reset runs it again from its seed.`);
+    if (!(await ui.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
+    const fingerprint = run.fingerprint();
+    actions.setRun(run);
+    say(`Opened ${file.name}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
 
   /** Applies a link (`location.hash`); a bad one is explained and the page opens normally. */
@@ -151,21 +165,24 @@ export function createSharing(app) {
     try {
       link = wasm.Link.parse(hash);
     } catch (e) {
-      app.notify(e.message ?? String(e));
+      ui.notify(e.message ?? String(e));
       history.replaceState(null, '', base());
       return;
     }
     if (link.names_run()) {
-      app.params.free();
-      app.params = link.params();
-      app.controls.fillParams();
-      app.newRun(`Link opened: ${app.params.summary()}. Press Start to run it; the fingerprint will match the shared run's.`);
+      actions.useParams(link.params());
+      try {
+        actions.newRun();
+        say(`Link opened: ${store.state.params.summary()}. Press Start to run it; the fingerprint will match the shared run's.`);
+      } catch (e) {
+        ui.notify(e.message ?? String(e));
+      }
     }
     const policy = link.policy();
     if (policy) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
-      app.replay.showOwnPolicy(policy, 'A predator shared by a link.', start);
       els.input.value = policy.text();
+      actions.showOwn('link', policy, ui.replay.validStart(start));
     }
     link.free();
     history.replaceState(null, '', base());
@@ -175,13 +192,13 @@ export function createSharing(app) {
   let lastSave = 0;
   let generationsSinceSave = 0;
   let blocked = false;
+  let savePending = false;
+  let storageWarned = false;
 
   /** Saves the run in progress now (nothing for a file, an empty run, or while a resume question is open). */
-  let savePending = false;
-
   function save() {
     if (blocked) return;
-    const run = app.run;
+    const { run } = store.state;
     lastSave = performance.now();
     generationsSinceSave = 0;
     try {
@@ -189,7 +206,7 @@ export function createSharing(app) {
       if (!run.has_progress()) { localStorage.removeItem(STORAGE_KEY); return; }
       localStorage.setItem(STORAGE_KEY, run.state_json());
     } catch (e) {
-      if (!app.storageWarned) { app.storageWarned = true; app.notify(`The run cannot be kept in this browser: ${e.message ?? e}`); }
+      if (!storageWarned) { storageWarned = true; ui.notify(`The run cannot be kept in this browser: ${e.message ?? e}`); }
     }
   }
 
@@ -203,7 +220,7 @@ export function createSharing(app) {
       saved = wasm.Run.restore(text);
     } catch (e) {
       localStorage.removeItem(STORAGE_KEY);
-      app.notify(`A saved run was found but could not be restored, so it was removed: ${e.message ?? e}`);
+      ui.notify(`A saved run was found but could not be restored, so it was removed: ${e.message ?? e}`);
       return;
     }
     const generation = saved.latest_generation() ?? 0;
@@ -217,7 +234,9 @@ export function createSharing(app) {
       blocked = false;
       els.resumeYes.onclick = els.resumeNo.onclick = null;
       if (yes) {
-        app.setRun(saved, `Resumed the saved run at trial ${saved.trial_number()}, generation ${generation}. Press Start to continue.`);
+        const trial = saved.trial_number();
+        actions.setRun(saved);
+        say(`Resumed the saved run at trial ${trial}, generation ${generation}. Press Start to continue.`);
       } else {
         saved.free();
         localStorage.removeItem(STORAGE_KEY);
@@ -229,15 +248,24 @@ export function createSharing(app) {
     els.resumeNo.onclick = () => answer(false);
   }
 
+  // Pausing saves; a finished run is saved at once.
+  let wasRunning = false;
+  store.on('running', () => {
+    const { running } = store.state;
+    if (wasRunning && !running) save();
+    wasRunning = running;
+  });
+  store.on('finished', () => save());
+  /** After generations complete: saves every few generations or seconds, in a task of its own (not inside the frame that evolved). */
+  store.on('generations', ({ n }) => {
+    generationsSinceSave += n;
+    if (savePending || !(generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS)) return;
+    savePending = true;
+    setTimeout(() => { savePending = false; save(); }, 0);
+  });
+
   return {
     openLink, offerResume, save, say,
-    /** Called after generations complete: saves every few generations or seconds, in a task of its own (not inside the frame that evolved). */
-    generationsDone(n) {
-      generationsSinceSave += n;
-      if (savePending || !(generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS)) return;
-      savePending = true;
-      setTimeout(() => { savePending = false; save(); }, 0);
-    },
     /** Forgets the saved run (after Reset). */
     clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
   };

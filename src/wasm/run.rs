@@ -13,6 +13,8 @@ use super::runfile::RunFile;
 use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::experiment::{trial_seed, BatchKey, Experiment, ExperimentState, GenerationRecord};
 use crate::cga::fingerprint::hex;
+use crate::summary::{self, Work};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::cga::experiment::PAPER_GENERATIONS;
@@ -21,6 +23,40 @@ use crate::cga::experiment::PAPER_GENERATIONS;
 #[wasm_bindgen]
 pub fn paper_generations() -> Vec<u32> {
     PAPER_GENERATIONS.to_vec()
+}
+
+/// Where a run stands, read by the page once per refresh ([`Run::status`]): one object
+/// instead of a call per number. Optional fields are `undefined` before anything has
+/// been evaluated.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunStatus {
+    pub trials: u32,
+    pub generations: u32,
+    /// The trial in progress, 1-based (the last one when done).
+    pub trial_number: u32,
+    pub trials_started: u32,
+    /// The generation being evaluated in the trial in progress, and how much of it is done (0..1).
+    pub current_generation: u32,
+    pub progress: f64,
+    /// The latest evaluated generation and its trial (0-based), with its statistics on
+    /// its own starts.
+    pub latest_trial: Option<u32>,
+    pub latest_generation: Option<u32>,
+    pub best: Option<f64>,
+    pub mean: Option<f64>,
+    pub capture_rate: Option<f64>,
+    pub best_capture_rate: Option<f64>,
+    pub starts_per_generation: u32,
+    pub fixed_positions: u32,
+    /// Episodes of the whole experiment done and in all (fixed evaluations included).
+    pub work_done: f64,
+    pub work_total: f64,
+    /// Trials finished (all of them for an opened file).
+    pub trials_finished: u32,
+    pub done: bool,
+    pub loaded: bool,
+    pub has_progress: bool,
+    pub fingerprint: String,
 }
 
 #[derive(Clone, Debug)]
@@ -250,6 +286,62 @@ impl Run {
         exp.complete_batch(&key, &results)
             .map(|p| p.generations)
             .map_err(|e| js_error(format!("The results were not taken: {e}.")))
+    }
+
+    /// Where the run stands, as one plain object (see [`RunStatus`]).
+    pub fn status(&self) -> Result<JsValue, JsError> {
+        let c = self.config();
+        let latest = self.latest();
+        let (work, finished) = match &self.source {
+            Source::Live(e) => (Work::of(e), e.finished().len() as u32),
+            Source::Loaded(f) => {
+                let total = summary::trial_episodes(c) as f64 * f64::from(c.trials);
+                (Work { done: total, total }, f.trials.len() as u32)
+            }
+        };
+        let status = RunStatus {
+            trials: c.trials,
+            generations: c.generations,
+            trial_number: self.trial_number(),
+            trials_started: self.trials_started(),
+            current_generation: self.current_generation(),
+            progress: self.progress(),
+            latest_trial: latest.map(|(k, _)| k as u32),
+            latest_generation: latest.map(|(_, r)| r.generation),
+            best: latest.map(|(_, r)| r.stats.best),
+            mean: latest.map(|(_, r)| r.stats.mean),
+            capture_rate: latest.map(|(_, r)| r.stats.capture_rate),
+            best_capture_rate: latest.map(|(_, r)| r.stats.best_capture_rate),
+            starts_per_generation: c.starts_per_generation as u32,
+            fixed_positions: c.fixed_positions as u32,
+            work_done: work.done,
+            work_total: work.total,
+            trials_finished: finished,
+            done: self.is_done(),
+            loaded: self.is_loaded(),
+            has_progress: self.has_progress(),
+            fingerprint: self.fingerprint(),
+        };
+        serde_wasm_bindgen::to_value(&status).map_err(js_error)
+    }
+
+    /// What the finished trials `trials` (0-based; all finished ones when empty) show:
+    /// generation 0 and 50 on the fixed positions, the change from 170 to the last
+    /// generation, the best capture rate and the best predator (see
+    /// [`crate::summary`]).
+    pub fn summary(&self, trials: Vec<u32>) -> Result<JsValue, JsError> {
+        let histories = self.histories();
+        let finished = match &self.source {
+            Source::Live(e) => e.finished().len() as u32,
+            Source::Loaded(f) => f.trials.len() as u32,
+        };
+        let trials: Vec<u32> = if trials.is_empty() {
+            (0..finished).collect()
+        } else {
+            trials.into_iter().filter(|&k| k < finished).collect()
+        };
+        let s = summary::summarize(self.config(), self.seed_value(), &histories, &trials);
+        serde_wasm_bindgen::to_value(&s).map_err(js_error)
     }
 
     /// The configuration as JSON (for the worker's `BatchEvaluator`).

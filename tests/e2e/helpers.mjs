@@ -105,14 +105,14 @@ export async function waitGeneration(page, min, { trial = 1, timeout = 30_000 } 
 }
 
 /**
- * Waits until nothing is being evaluated: the status is not "Stepping" and the generation
- * text has no "(evaluating …)" part. (The status line shows generation g as soon as its
+ * Waits until nothing is being evaluated: the status is not "Stepping" and the status line
+ * has no "evaluating …" part. (The status line shows generation g as soon as its
  * selection phase is recorded, while its fixed evaluation may still be running.)
  */
 export async function waitIdle(page, timeout = 30_000) {
   await page.waitForFunction(() => {
     const state = document.getElementById('status-state')?.textContent ?? '';
-    const gen = document.getElementById('status-generation')?.textContent ?? '';
+    const gen = document.getElementById('status')?.textContent ?? '';
     return !/Stepping|Running/.test(state) && !/evaluating/.test(gen);
   }, null, { timeout, polling: 50 });
 }
@@ -124,7 +124,7 @@ export async function stepOnce(page) {
   await page.getByRole('button', { name: 'Step', exact: true }).click();
   await page.waitForFunction((fp) => {
     const state = document.getElementById('status-state')?.textContent ?? '';
-    const gen = document.getElementById('status-generation')?.textContent ?? '';
+    const gen = document.getElementById('status')?.textContent ?? '';
     return !/Stepping|Running/.test(state) && !/evaluating/.test(gen)
       && document.getElementById('fingerprint').textContent.trim() !== fp;
   }, before.fingerprint, { timeout: 30_000, polling: 50 });

@@ -1,0 +1,93 @@
+//! The run as a whole (`predator_cga::summary`): the whole-experiment work count agrees
+//! with the evaluation the trials really run (which generations have a fixed evaluation,
+//! how many episodes each takes), and a finished run's summary quotes its own records.
+
+use predator_cga::cga::experiment::Progress;
+use predator_cga::summary::{fixed_due, generation_episodes, summarize, Work};
+use predator_cga::Experiment;
+
+mod common;
+use common::small;
+
+#[test]
+fn the_work_count_follows_the_episodes_the_run_evaluates() {
+    let config = small();
+    let mut exp = Experiment::new(config.clone(), 9).unwrap();
+    let mut episodes = 0u64;
+    while !exp.is_done() {
+        let Progress { episodes: e, .. } = exp.advance(7);
+        episodes += e;
+        let w = Work::of(&exp);
+        assert_eq!(
+            w.done, episodes as f64,
+            "the work done is the episodes evaluated so far"
+        );
+    }
+    let w = Work::of(&exp);
+    assert_eq!(w.done, w.total);
+    for t in exp.finished() {
+        for r in &t.history {
+            assert_eq!(
+                r.fixed.is_some(),
+                fixed_due(&config, r.generation),
+                "generation {} has a fixed evaluation exactly when fixed_due says so",
+                r.generation
+            );
+        }
+    }
+    let per_trial: u64 = (0..=config.generations)
+        .map(|g| generation_episodes(&config, g))
+        .sum();
+    assert_eq!(w.total, (per_trial * u64::from(config.trials)) as f64);
+}
+
+#[test]
+fn a_summary_quotes_the_records_and_finds_the_best_predator() {
+    let config = small();
+    let mut exp = Experiment::new(config.clone(), 9).unwrap();
+    while !exp.is_done() {
+        exp.step_generation();
+    }
+    let histories: Vec<_> = exp
+        .finished()
+        .iter()
+        .map(|t| t.history.as_slice())
+        .collect();
+    let all: Vec<u32> = (0..config.trials).collect();
+    let s = summarize(&config, 9, &histories, &all);
+    let g0: f64 = histories
+        .iter()
+        .map(|h| h[0].fixed.unwrap().mean)
+        .sum::<f64>()
+        / histories.len() as f64;
+    assert_eq!(
+        s.start.map(|m| m.mean),
+        Some(g0),
+        "generation 0 is the mean over trials of the fixed means"
+    );
+    assert!(
+        s.rise.is_none() && s.plateau.is_none(),
+        "a short run has no generation 50 or 170"
+    );
+    let best = s.best.expect("a best predator");
+    let record = &histories[best.trial as usize][best.generation as usize];
+    assert_eq!(best.chromosome, record.best_chromosome.to_string());
+    assert!(
+        record.fixed.is_some(),
+        "the best predator comes from a generation with a fixed evaluation"
+    );
+    let max_rate = histories
+        .iter()
+        .flat_map(|h| {
+            h.iter()
+                .filter_map(|r| r.fixed.map(|f| f.best_capture_rate))
+        })
+        .fold(0.0, f64::max);
+    assert_eq!(s.best_capture_rate, Some(max_rate));
+    let one = summarize(&config, 9, &histories, &[1]);
+    assert_eq!(one.trials, [1]);
+    assert_eq!(
+        one.start.map(|m| m.mean),
+        histories[1][0].fixed.map(|f| f.mean)
+    );
+}

@@ -1,0 +1,143 @@
+// player.js: plays one recorded episode in the arena: the canvas, the transport (play, previous/next step, the step
+// slider, replay speed) and the read-out of what the predator senses and does at the step shown.
+import { GLYPHS } from './policy.js';
+
+const $ = (id) => document.getElementById(id);
+const els = {
+  canvas: $('arena'), predatorSensors: $('show-predator-sensors'), preySensors: $('show-prey-sensors'),
+  play: $('replay-play'), back: $('replay-back'), next: $('replay-next'), speed: $('replay-speed'),
+  scrub: $('replay-scrub'), scrubValue: $('replay-scrub-value'),
+  stepText: $('replay-step-text'), obstacle: $('replay-obstacle'), target: $('replay-target'),
+  state: $('replay-state'), action: $('replay-action'), preyAction: $('replay-prey-action'),
+  distance: $('replay-distance'), score: $('replay-score'),
+};
+
+/**
+ * Creates the arena's player. `names` holds the situation and action names; `onState(state)` is told the
+ * predator's state at each step shown (-1 for none); `onHandled()` is told when a person uses the transport.
+ */
+export function createPlayer(wasm, names, { onState, onHandled, notify }) {
+  const view = new wasm.ArenaView(els.canvas);
+  const p = {
+    replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1,
+  };
+
+  /** Sizes the canvas to its CSS box. */
+  function resize() {
+    view.resize(els.canvas.clientWidth || 420, window.devicePixelRatio || 1);
+    p.needsDraw = true;
+  }
+  new ResizeObserver(resize).observe(els.canvas);
+  resize();
+
+  const atEnd = () => !p.replay || p.frame >= p.replay.frames() - 1;
+
+  /** Play or pause, in words; the transport is off while there is no episode to play. */
+  function updateButtons() {
+    els.play.textContent = p.playing && !atEnd() ? 'Pause replay' : 'Play';
+    for (const el of [els.play, els.back, els.next, els.scrub]) el.disabled = !p.replay || p.still;
+  }
+
+  /** Moves to `frame` (clamped) and shows it. */
+  function goTo(frame) {
+    if (!p.replay) return;
+    p.frame = Math.max(0, Math.min(frame, p.replay.frames() - 1));
+    p.needsDraw = true;
+    updateButtons();
+  }
+
+  /** Updates the read-out of what the predator senses and does at this frame. */
+  function showSituation() {
+    const r = p.replay;
+    const f = p.frame;
+    els.scrub.max = String(r.frames() - 1);
+    els.scrub.value = String(f);
+    els.scrub.setAttribute('aria-valuetext', `step ${f} of ${r.frames() - 1}`);
+    els.scrubValue.textContent = `${f} / ${r.frames() - 1}`;
+    if (p.still) {
+      for (const el of [els.stepText, els.obstacle, els.target, els.state, els.action, els.preyAction, els.score]) el.textContent = '–';
+      els.distance.textContent = r.distance_at(0).toFixed(1);
+      onState(-1);
+      return;
+    }
+    const state = r.state_at(f);
+    const captured = r.captured_at();
+    els.stepText.textContent = `${f} of ${r.frames() - 1}${captured !== undefined ? ` (captured at step ${captured})` : ''}`;
+    els.obstacle.textContent = names.situations[state >> 3];
+    els.target.textContent = names.situations[state & 7];
+    els.state.textContent = `${state} (= 8 × ${state >> 3} + ${state & 7})`;
+    if (r.is_last(f)) {
+      els.action.textContent = captured !== undefined ? 'nothing: it caught the prey' : 'nothing: the episode is over';
+      els.preyAction.textContent = captured !== undefined ? 'nothing: it was caught' : 'nothing: the episode is over';
+    } else {
+      const a = r.action_at(f);
+      els.action.textContent = `${GLYPHS[a]} ${names.predatorActions[a]} (${a.toString(2).padStart(3, '0')})`;
+      els.preyAction.textContent = names.preyActions[r.prey_action_at(f)];
+    }
+    els.distance.textContent = r.distance_at(f).toFixed(1);
+    els.score.textContent = r.score_at(f).toFixed(1);
+    onState(state);
+  }
+
+  /** A person uses the transport: it stops following the evolution. */
+  const handled = () => onHandled();
+  els.play.addEventListener('click', () => {
+    if (!p.replay || p.still) return;
+    handled();
+    if (atEnd()) { p.frame = 0; p.playing = true; p.needsDraw = true; } else p.playing = !p.playing;
+    updateButtons();
+  });
+  els.next.addEventListener('click', () => { handled(); p.playing = false; goTo(p.frame + 1); });
+  els.back.addEventListener('click', () => { handled(); p.playing = false; goTo(p.frame - 1); });
+  els.scrub.addEventListener('input', () => { handled(); p.playing = false; goTo(Number(els.scrub.value)); });
+  for (const el of [els.predatorSensors, els.preySensors]) el.addEventListener('change', () => { p.needsDraw = true; });
+
+  return {
+    /** Plays `replay` (owned) from its start, or from the same step (`keepFrame`); `still` shows the robots only. */
+    load(replay, { still = false, playing = p.playing, keepFrame = false } = {}) {
+      const frame = p.frame;
+      p.replay?.free();
+      p.replay = replay;
+      p.still = still;
+      p.frame = keepFrame ? Math.min(frame, replay.frames() - 1) : 0;
+      p.clock = 0;
+      p.playing = playing;
+      p.lastFrameShown = -1;
+      p.needsDraw = true;
+      updateButtons();
+    },
+    /** Whether the episode has played to its end (or there is none). */
+    atEnd,
+    /** Whether it is playing, and whether it shows a still (nothing to play). */
+    playing: () => p.playing,
+    still: () => p.still,
+    /** The episode shown (borrowed). */
+    replay: () => p.replay,
+    /** The state the predator is in at the step shown (-1 for none). */
+    state: () => (p.replay && !p.still ? p.replay.state_at(p.frame) : -1),
+    /** Starts the episode again from its first step. */
+    restart() { p.frame = 0; p.clock = 0; p.playing = true; p.needsDraw = true; updateButtons(); },
+    /** One animation frame: moves on at the replay speed and draws when needed; returns true when it just ended. */
+    tick(dt, now) {
+      let ended = false;
+      if (p.replay && p.playing && !atEnd()) {
+        p.clock += (dt / 1000) * Number(els.speed.value);
+        while (p.clock >= 1 && !atEnd()) { p.frame += 1; p.clock -= 1; p.needsDraw = true; }
+        if (atEnd()) { ended = true; updateButtons(); }
+      }
+      const flashing = p.replay && atEnd() && p.replay.captured_at() !== undefined;
+      if (p.replay && (p.needsDraw || flashing)) {
+        try {
+          view.draw(p.replay, p.frame, now, els.predatorSensors.checked, els.preySensors.checked);
+        } catch (e) {
+          notify(e.message ?? String(e));
+        }
+        if (p.frame !== p.lastFrameShown) { showSituation(); p.lastFrameShown = p.frame; }
+        p.needsDraw = false;
+      }
+      return ended;
+    },
+    /** Stops at the end (a chosen predator's replay stays on its last step). */
+    pause() { p.playing = false; updateButtons(); },
+  };
+}

@@ -1,0 +1,249 @@
+// state.js: the page's one store: the parameters, the run, the running and step state, the speed, the predator the
+// arena shows and the view mode. Only the actions here change them; the panels call the actions and redraw from the
+// state when the store says what changed (STYLE point 14: no module assigns another's fields).
+
+/** Presses of Step queue at most this many generations. */
+const MAX_QUEUED_STEPS = 10;
+
+/**
+ * What the arena shows, by kind:
+ * - `none`: nothing has been evaluated yet (the robots stand at fixed start 1);
+ * - `follow`: the latest generation's best, changing as the evolution goes on;
+ * - `best`: a generation's best chosen in the replay lists;
+ * - `link`: a predator opened from a `#c=` link; `pasted`: one pasted as a chromosome;
+ * - `edited`: any of those changed by hand in the policy table (`from` says which).
+ */
+export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'edited'];
+
+/**
+ * Creates the store for the wasm module `wasm`. `state` is read-only for everyone else; `on(topic, fn)`
+ * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished'),
+ * and the actions are the only way to change anything.
+ */
+export function createStore(wasm) {
+  const params = new wasm.Params();
+  const s = {
+    params,
+    run: new wasm.Run(params),
+    /** Counts the runs this page has had (a cache keyed by it is stale once it moves). */
+    runId: 0,
+    running: false,
+    /** Generations still to complete for presses of Step (each press while one is pending queues one more). */
+    stepsPending: 0,
+    /** Generations per animation frame (Infinity: as fast as possible). */
+    speed: 1,
+    /** The predator the arena shows: { kind, trial, generation, start, policy, base?, from? } (see KINDS). */
+    shown: { kind: 'none', trial: 0, generation: -1, start: { fixed: 1 }, policy: null },
+    /** Whether the arena follows the evolution (the latest generation's best) or shows a chosen predator. */
+    following: true,
+    /** Presentation mode: the arena large, the rest of the page out of the way. */
+    present: false,
+  };
+  /** The latest recorded generation when the Step under way began ("trial/generation"): it ends with a newer one. */
+  let stepFrom = '';
+  const listeners = new Map();
+
+  /** Tells the subscribers of `topic`. */
+  function emit(topic, detail) {
+    for (const fn of listeners.get(topic) ?? []) fn(detail);
+  }
+
+  const latestKey = () => `${s.run.latest_trial()}/${s.run.latest_generation()}`;
+  const isDone = () => s.run.is_done();
+
+  /** Replaces the shown predator (the store owns its policy and frees the one it replaces). */
+  function setShown(next, detail = {}) {
+    if (s.shown.policy && s.shown.policy !== next.policy) s.shown.policy.free();
+    s.shown = Object.freeze({ ...next });
+    emit('shown', detail);
+  }
+
+  const actions = {
+    /** Starts or pauses the evolution (a finished run does not start). */
+    setRunning(on) {
+      const next = Boolean(on) && !isDone();
+      if (next === s.running) { emit('running', { changed: false }); return; }
+      s.running = next;
+      if (next) s.stepsPending = 0;
+      emit('running', { changed: true });
+    },
+    toggleRunning() { actions.setRunning(!s.running); },
+
+    /**
+     * Evaluates one more generation to its end (paced over frames), pausing a running evolution first, so the
+     * status shows one generation more; a generation under way is finished on the way. A press while a step is
+     * still pending queues one more, unless `repeat` (a held key keeps stepping without piling up steps).
+     */
+    requestStep(repeat = false) {
+      if (isDone()) return;
+      if (s.running) actions.setRunning(false);
+      if (repeat && s.stepsPending > 0) return;
+      if (s.stepsPending === 0) stepFrom = latestKey();
+      s.stepsPending = Math.min(s.stepsPending + 1, MAX_QUEUED_STEPS);
+      emit('running', { changed: true });
+    },
+
+    /**
+     * `n` generations were completed. A Step ends with a generation that was not yet shown when it began: one
+     * pressed while the shown generation was still on its fixed evaluation finishes that first, then evaluates
+     * the next, so every Step shows one generation more.
+     */
+    generationsDone(n) {
+      if (n <= 0) return;
+      let stepEnded = false;
+      if (s.stepsPending > 0 && latestKey() !== stepFrom) {
+        s.stepsPending -= 1;
+        stepFrom = latestKey();
+        stepEnded = s.stepsPending === 0;
+      }
+      emit('generations', { n, stepEnded });
+      if (stepEnded) emit('running', { changed: true });
+    },
+
+    /** Called every frame: a run that has just finished stops running. */
+    checkFinished() {
+      if ((s.running || s.stepsPending > 0) && isDone()) {
+        s.running = false;
+        s.stepsPending = 0;
+        emit('running', { changed: true });
+        emit('finished', {});
+      }
+    },
+
+    /** Sets the speed: generations per frame, or Infinity. */
+    setSpeed(speed) {
+      s.speed = speed;
+      emit('speed', {});
+    },
+
+    /** Sets parameter `name` of the parameters form; throws the reason when the value is refused. */
+    setParam(name, value) {
+      s.params.set(name, value);
+      emit('params', { from: 'form' });
+    },
+    /** Sets the movement tables from JSON; throws the reason when refused. */
+    setMovementTables(json) {
+      s.params.set_movement_tables(json);
+      emit('params', { from: 'form' });
+    },
+    /** The paper's settings, keeping the seed. */
+    usePaperParams() {
+      const seed = s.params.seed();
+      replaceParams(wasm.Params.paper());
+      s.params.set('seed', seed);
+      emit('params', { from: 'paper' });
+    },
+    /** Takes `params` (owned), e.g. from a link. */
+    useParams(params) {
+      replaceParams(params);
+      emit('params', { from: 'link' });
+    },
+
+    /** Replaces the run with a new one of the current parameters; returns false (with the reason thrown) if refused. */
+    newRun() {
+      actions.setRun(new wasm.Run(s.params));
+    },
+
+    /** Replaces the run (new, resumed or opened); the parameters become the run's. */
+    setRun(run) {
+      s.running = false;
+      s.stepsPending = 0;
+      s.run.free();
+      s.run = run;
+      s.runId += 1;
+      const p = run.params();
+      if (!p.equals(s.params)) { replaceParams(p); emit('params', { from: 'run' }); } else p.free();
+      if (s.following || s.shown.kind === 'none') {
+        s.following = true;
+        setShown({ kind: 'none', trial: run.trial_number() - 1, generation: -1, start: { fixed: 1 }, policy: null });
+      }
+      emit('run', {});
+      emit('running', { changed: true });
+    },
+
+    /** Follows the evolution again (true) or stops following it (false), keeping what is shown. */
+    setFollowing(on) {
+      if (s.following === Boolean(on)) return;
+      s.following = Boolean(on);
+      emit('shown', { following: true });
+    },
+
+    /** Shows the next episode of the evolution: the latest best (owned policy) from `start`, in follow mode. */
+    followed({ trial, generation, start, policy }) {
+      setShown({ kind: 'follow', trial, generation, start, policy });
+    },
+    /** Shows that nothing has been evaluated yet, at fixed start 1 of `trial`. */
+    nothingYet(trial) {
+      setShown({ kind: 'none', trial, generation: -1, start: { fixed: 1 }, policy: null });
+    },
+
+    /** Shows the best predator (owned policy) of `generation` in `trial` from `start`, leaving follow mode. */
+    showBest({ trial, generation, start, policy }) {
+      s.following = false;
+      setShown({ kind: 'best', trial, generation, start, policy });
+    },
+    /** Shows a predator of its own (owned policy) from a link or pasted in (`kind`), leaving follow mode. */
+    showOwn(kind, policy, start) {
+      s.following = false;
+      setShown({ kind, trial: 0, generation: -1, start, policy });
+    },
+    /** Replays the shown predator from another start. */
+    setStart(start) {
+      if (!s.shown.policy) return;
+      s.following = false;
+      setShown({ ...s.shown, kind: s.shown.kind === 'follow' ? 'best' : s.shown.kind, start, policy: s.shown.policy });
+    },
+
+    /**
+     * Changes cell `state` of the shown predator (`step` ±1, or `code` 0–7) and leaves follow mode; the cells
+     * that differ from the predator before any edit are marked. Throws the reason when there is nothing to edit.
+     */
+    edit(state, step, code) {
+      const shown = s.shown;
+      if (!shown.policy) throw new Error('There is no predator to edit yet: press Step to evaluate generation 0, or load a chromosome.');
+      const before = shown.policy.text();
+      const policy = shown.policy.clone();
+      if (code !== null) policy.set_action(state, code); else policy.cycle(state, step);
+      const edited = shown.kind === 'edited';
+      const base = edited ? shown.base : before;
+      const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation };
+      s.following = false;
+      setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, base, from }, { keepFrame: true });
+    },
+
+    /** Enters or leaves presentation mode. */
+    setPresent(on) {
+      if (s.present === Boolean(on)) return;
+      s.present = Boolean(on);
+      emit('present', {});
+    },
+  };
+
+  function replaceParams(p) {
+    if (p !== s.params) s.params.free();
+    s.params = p;
+  }
+
+  return {
+    /** The state, read-only (the fields are getters). */
+    state: Object.freeze(Object.defineProperties({}, Object.fromEntries(
+      Object.keys(s).map((k) => [k, { get: () => s[k], enumerable: true }]),
+    ))),
+    actions,
+    /** Subscribes `fn(detail)` to `topic`; returns the unsubscribe function. */
+    on(topic, fn) {
+      if (!listeners.has(topic)) listeners.set(topic, new Set());
+      listeners.get(topic).add(fn);
+      return () => listeners.get(topic).delete(fn);
+    },
+    /** Which cells of the shown predator differ from it before any edit (a Uint8Array of 64). */
+    editedCells() {
+      const edited = new Uint8Array(64);
+      const { kind, base, policy } = s.shown;
+      if (kind !== 'edited' || !policy) return edited;
+      const blocks = policy.blocks();
+      for (let i = 0; i < 64; i++) edited[i] = blocks[i] !== Number(base[i]) ? 1 : 0;
+      return edited;
+    },
+  };
+}

@@ -1,0 +1,101 @@
+// status.js: the status line (state, trial, generation, best, mean, capture rate, rate, fingerprint), drawn from one
+// `Run.status()` object per refresh, and the sentences the announcer speaks.
+
+const $ = (id) => document.getElementById(id);
+const els = {
+  state: $('status-state'), trial: $('status-trial'), generation: $('status-generation'), work: $('status-work'),
+  best: $('status-best'), mean: $('status-mean'), capture: $('status-capture'), speed: $('status-speed'),
+  fingerprint: $('fingerprint'),
+};
+
+/** The status refreshes at most this often (ms). */
+const STATUS_MS = 100;
+
+/** Number formatting for the status line. */
+export const fmt = (v, digits = 1) => (v === undefined || v === null ? '–' : v.toFixed(digits));
+export const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).toFixed(1)}%`);
+
+/** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
+export function createStatus(store, { announce }) {
+  let last = 0;
+  /** The latest `Run.status()`, read once per refresh. */
+  let status = store.state.run.status();
+  /** Generations per second, measured over windows of at least a second (`rate` is undefined until the first). */
+  let rateWindow = { start: performance.now(), generations: 0, rate: undefined };
+
+  /** A sentence about where the run is, for the announcer. */
+  function summary(st = status) {
+    const g = st.latest_generation;
+    if (g === undefined) return 'Nothing has been evaluated yet.';
+    return `Trial ${st.latest_trial + 1} of ${st.trials}, generation ${g} of ${st.generations}: best fitness ${fmt(st.best, 0)}, mean ${fmt(st.mean, 0)}, capture rate ${pct(st.capture_rate)}.`;
+  }
+
+  /**
+   * What is being evaluated now ('' when nothing is). A generation is recorded (and counted as the latest) once
+   * its own starts are done; on every fixed_interval-th generation the whole population then also runs from the
+   * fixed start positions, which is the larger part of the work. The word "evaluating" is what the end-to-end
+   * tests wait on.
+   */
+  function working(st) {
+    const { running, stepsPending } = store.state;
+    if (!(running || stepsPending > 0) || !(st.progress > 0 && st.progress < 1)) return '';
+    if (st.current_generation === st.latest_generation) {
+      // The own-start part is done: the rest of the generation is the fixed-position evaluation.
+      const own = st.starts_per_generation + st.fixed_positions > 0 ? st.starts_per_generation / (st.starts_per_generation + st.fixed_positions) : 0;
+      const share = own < 1 ? Math.max(0, (st.progress - own) / (1 - own)) : st.progress;
+      return `evaluating on the ${st.fixed_positions} fixed starts: ${Math.floor(share * 100)}%`;
+    }
+    return `evaluating generation ${st.current_generation}: ${Math.floor(st.progress * 100)}%`;
+  }
+
+  /** Redraws the status line from a fresh `Run.status()`. */
+  function refresh() {
+    last = performance.now();
+    status = store.state.run.status();
+    const st = status;
+    const { running, stepsPending } = store.state;
+    const queued = stepsPending > 1 ? ` (${stepsPending - 1} more queued)` : '';
+    let state = running ? 'Running' : stepsPending > 0 ? `Stepping${queued}` : 'Paused';
+    if (st.loaded) state = 'Opened from a file';
+    else if (st.done) state = 'Finished';
+    els.state.textContent = state;
+    const g = st.latest_generation;
+    els.trial.textContent = `Trial ${g === undefined ? st.trial_number : st.latest_trial + 1} of ${st.trials}`;
+    els.generation.textContent = g === undefined ? `Generation 0 of ${st.generations} not yet evaluated` : `Generation ${g} of ${st.generations}`;
+    els.work.textContent = working(st);
+    els.best.textContent = fmt(st.best);
+    els.mean.textContent = fmt(st.mean);
+    els.capture.textContent = st.capture_rate === undefined ? '–' : `${pct(st.capture_rate)} (best ${pct(st.best_capture_rate)})`;
+    els.speed.textContent = !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1);
+    els.fingerprint.textContent = st.fingerprint;
+  }
+
+  store.on('generations', ({ n, stepEnded }) => {
+    rateWindow.generations += n;
+    if (stepEnded) announce(summary(store.state.run.status()));
+  });
+  let wasRunning = false;
+  store.on('running', ({ changed }) => {
+    if (changed) rateWindow = { start: performance.now(), generations: 0, rate: undefined };
+    refresh();
+    const { running } = store.state;
+    if (running !== wasRunning) announce(running ? 'Evolution running.' : `Paused. ${summary()}`);
+    wasRunning = running;
+  });
+  store.on('run', refresh);
+  store.on('finished', () => announce(`The run is finished. ${summary(store.state.run.status())}`));
+
+  return {
+    /** Every frame: the generation rate, and the status line when due. */
+    tick(now) {
+      const elapsed = now - rateWindow.start;
+      if (elapsed >= 1000) rateWindow = { start: now, generations: 0, rate: (1000 * rateWindow.generations) / elapsed };
+      if (now - last >= STATUS_MS) refresh();
+    },
+    refresh,
+    /** The latest status object. */
+    current: () => status,
+    summary: () => summary(store.state.run.status()),
+    pct,
+  };
+}
