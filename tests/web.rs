@@ -262,6 +262,11 @@ fn links_round_trip_and_tampered_ones_say_why() {
     assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
     assert_eq!(back.start(), Some(5));
     assert!(Link::parse("").expect("empty").is_empty());
+    assert!(!back.present());
+    let shown = Link::parse(&format!("{link}&present")).expect("parses");
+    assert!(shown.present(), "`&present` asks for presentation mode");
+    assert_eq!(shown.start(), Some(5));
+    assert!(Link::parse("#present").expect("parses").present());
 
     for (hash, says) in [
         ("#population=0", "population"),

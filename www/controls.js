@@ -2,7 +2,7 @@
 
 const $ = (id) => document.getElementById(id);
 const els = {
-  start: $('start'), step: $('step'), reset: $('reset'), speed: $('speed'),
+  start: $('start'), step: $('step'), reset: $('reset'), speed: $('speed'), present: $('present'),
   fields: $('params-fields'), form: $('params-form'), note: $('params-note'), paper: $('params-paper'),
   tables: $('param-movement-tables'), tablesError: $('param-movement-tables-error'),
   dialog: $('confirm-reset'), discard: $('confirm-discard'), keep: $('confirm-keep'),
@@ -96,6 +96,7 @@ export function createControls(wasm, store, ui) {
   els.start.addEventListener('click', () => actions.toggleRunning());
   els.step.addEventListener('click', () => actions.requestStep());
   els.reset.addEventListener('click', () => requestReset());
+  els.present.addEventListener('click', () => actions.setPresent(!store.state.present));
   els.speed.addEventListener('change', () => {
     actions.setSpeed(els.speed.value === 'max' ? Infinity : Number(els.speed.value));
   });
@@ -115,6 +116,12 @@ export function createControls(wasm, store, ui) {
     } else if (key === 'r' && !e.repeat) {
       e.preventDefault();
       if (!els.reset.disabled) requestReset();
+    } else if (key === 'p' && !e.repeat) {
+      e.preventDefault();
+      actions.setPresent(!store.state.present);
+    } else if (key === 'Escape' && store.state.present) {
+      e.preventDefault();
+      actions.setPresent(false);
     }
   });
 
@@ -221,6 +228,12 @@ export function createControls(wasm, store, ui) {
     els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
   }
   for (const topic of ['running', 'run', 'finished']) store.on(topic, update);
+  store.on('present', () => {
+    const on = store.state.present;
+    document.body.classList.toggle('presenting', on);
+    els.present.textContent = on ? 'Leave presentation' : 'Present';
+    els.present.setAttribute('aria-keyshortcuts', on ? 'P Escape' : 'P');
+  });
   store.on('run', () => note(''));
 
   return {

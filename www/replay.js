@@ -186,6 +186,8 @@ export function createReplay(wasm, store, ui) {
   }
 
   store.on('shown', showShown);
+  // In presentation mode a chosen predator's replay starts again whenever it ends, for a class to watch.
+  store.on('present', () => { loop = store.state.present; holdUntil = 0; });
   store.on('run', () => {
     worldKey = '';
     followStart = 0;
@@ -224,8 +226,6 @@ export function createReplay(wasm, store, ui) {
     },
     refreshLists: (force) => lists.refresh(force),
     followNext,
-    /** Starts the chosen predator's replay again whenever it ends (presentation mode), or not. */
-    setLoop(on) { loop = Boolean(on); holdUntil = 0; },
     /** The world of the shown predator's trial. */
     world: () => worldFor(store.state.shown.trial),
     /** Gives the start a link or a pasted chromosome asks for, made valid for trial 1's world. */

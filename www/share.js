@@ -184,6 +184,7 @@ export function createSharing(wasm, store, ui) {
       els.input.value = policy.text();
       actions.showOwn('link', policy, ui.replay.validStart(start));
     }
+    if (link.present()) actions.setPresent(true);
     link.free();
     history.replaceState(null, '', base());
   }

@@ -5,6 +5,8 @@
 //! - `#seed=<n>[&<parameter>=<value>…]` sets up a run that reproduces exactly (the same
 //!   fingerprint), naming only the parameters that differ from the paper's settings.
 //!
+//! Either may end in `&present`, which opens the page in presentation mode.
+//!
 //! Both may carry the other's keys: a predator link may name the seed and parameters
 //! whose fixed start positions it is replayed from. A link is untrusted text: every
 //! key is checked against the known names and every value parsed by the same code that
@@ -36,6 +38,8 @@ pub struct Link {
     names_run: bool,
     chromosome: Option<Chromosome>,
     start: Option<StartChoice>,
+    /// `present`: open in presentation mode.
+    present: bool,
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -101,6 +105,10 @@ impl Link {
         let mut errors = Vec::new();
         let mut seen: Vec<String> = Vec::new();
         for piece in text.split('&').filter(|p| !p.is_empty()) {
+            if piece == "present" {
+                link.present = true;
+                continue;
+            }
             let Some((key, value)) = piece.split_once('=') else {
                 errors.push(format!(
                     "'{}' has no value (expected name=value)",
@@ -145,7 +153,7 @@ impl Link {
                     }
                 }
                 k => errors.push(format!(
-                    "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                    "'{}' is not a parameter of this page (known: c, start, present, seed, and the parameter names such as population or mutation_rate)",
                     shown(k)
                 )),
             }
@@ -209,6 +217,11 @@ impl Link {
             Some(StartChoice::Fixed(k)) => Some(k),
             _ => None,
         }
+    }
+
+    /// Whether the link asks for presentation mode (`&present`).
+    pub fn present(&self) -> bool {
+        self.present
     }
 
     /// Whether the link asks for a random start.

@@ -1,7 +1,7 @@
-// screenshots.test.mjs: screenshots at 1280×720 and 375×800 (a phone) of the main view, a run in
-// progress, the replay with the policy table, and the About panel, saved to test-artifacts/ for a
-// person to look at; plus the layout checks a machine can make: nothing wider than the viewport,
-// the main buttons visible and not overlapping, both canvases drawn at a visible size.
+// screenshots.test.mjs: screenshots at 1280×720, 1920×1080 and 390×844 (a phone) of the main view, a
+// run in progress, the replay with the policy table, the About panel and presentation mode, saved to
+// test-artifacts/ for a person to look at; plus the layout checks a machine can make: nothing wider
+// than the viewport, the main buttons visible and not overlapping, both canvases drawn at a visible size.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -14,7 +14,8 @@ after(async () => { await env?.close(); });
 
 const VIEWPORTS = [
   { name: 'desktop', width: 1280, height: 720 },
-  { name: 'phone', width: 375, height: 800 },
+  { name: 'fullhd', width: 1920, height: 1080 },
+  { name: 'phone', width: 390, height: 844 },
 ];
 
 /** Layout facts the tests assert on. */
@@ -113,6 +114,17 @@ for (const vp of VIEWPORTS) {
       const l2 = await layout(page);
       assert.ok(l2.scrollWidth <= l2.innerWidth + 1,
         `with every panel shown nothing is wider than the viewport (page is ${l2.scrollWidth}px; sticking out: ${l2.wide.join(', ') || 'none found'})`);
+
+      // 5. Presentation mode, with the replay of generation 1 looping.
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.getByRole('button', { name: 'Present', exact: true }).click();
+      await page.waitForFunction(() => document.body.classList.contains('presenting'));
+      await page.waitForTimeout(400); // the canvases follow their new size
+      await screenshot(page, `${vp.name}-5-present`);
+      const l3 = await layout(page);
+      assert.ok(l3.scrollWidth <= l3.innerWidth + 1,
+        `in presentation mode nothing is wider than the viewport (page is ${l3.scrollWidth}px; sticking out: ${l3.wide.join(', ') || 'none found'})`);
+      await page.keyboard.press('Escape');
       assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
     } finally {
       await context.close();

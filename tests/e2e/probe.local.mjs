@@ -1,0 +1,10 @@
+import { setup, openApp, runHash, SMALL, waitGeneration } from './helpers.mjs';
+const env = await setup();
+const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 60, fixed_positions: 4, fixed_interval: 20 }));
+await page.selectOption('#speed', '0.5');
+await page.click('#start');
+await waitGeneration(page, 5);
+await page.evaluate(() => window.predatorApp.replay.refreshLists());
+console.log(await page.evaluate(() => document.getElementById('replay-generation').innerHTML.slice(0, 400)));
+console.log(errors);
+await context.close(); await env.close();
