@@ -101,14 +101,33 @@ export function createControls(wasm, store, ui) {
     actions.setSpeed(els.speed.value === 'max' ? Infinity : Number(els.speed.value));
   });
 
+  /**
+   * Whether the focus came with a click or tap (not the keyboard or a script): the element a pointer went down on
+   * is remembered until the next focus change. (`:focus-visible` cannot tell: a key press makes it match.)
+   */
+  let pointerDownOn = null;
+  let focusedByPointer = false;
+  document.addEventListener('pointerdown', (e) => { pointerDownOn = e.target; }, true);
+  document.addEventListener('focusin', (e) => {
+    focusedByPointer = pointerDownOn instanceof Node && e.target instanceof Node && e.target.contains(pointerDownOn);
+    pointerDownOn = null;
+  });
+  /** Whether the Space being held was taken from a focused button (its release must not press that button). */
+  let spaceTaken = false;
+  document.addEventListener('keyup', (e) => {
+    if (e.key === ' ' && spaceTaken) { e.preventDefault(); spaceTaken = false; }
+  });
   document.addEventListener('keydown', (e) => {
     if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || isTyping(e.target)) return;
     if (els.dialog.open || document.querySelector('dialog[open]')) return;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     if (key === ' ') {
-      // Space on a focused button or link activates that control instead.
-      if (e.target instanceof HTMLElement && e.target.closest('button, a, summary, [role="button"]')) return;
+      // Space on a button or link reached with the keyboard presses it; one that merely kept the focus after a
+      // click (Step, a policy cell) does not take Space, which then starts or pauses as everywhere else.
+      const control = e.target instanceof HTMLElement && e.target.closest('button, a, summary, [role="button"]');
+      if (control && !focusedByPointer) return;
       e.preventDefault();
+      spaceTaken = Boolean(control);
       if (!els.start.disabled) actions.toggleRunning();
     } else if (key === 'n') {
       e.preventDefault();

@@ -59,16 +59,22 @@ const replay = createReplay(wasm, store, ui);
 const sharing = createSharing(wasm, store, { ...ui, replay, plot, mayDiscard: (why) => controls.mayDiscard(why) });
 const controls = createControls(wasm, store, { ...ui, sharing });
 
+/** The length of the current animation frame (ms), which turns the speed into generations per frame. */
+let frameMs = 1000 / 60;
+
 /**
  * What the evolver reads and calls (its interface predates the store): the run, the running and step state and the
- * speed, all read from the store, and the store's actions for what it reports.
+ * speed, all read from the store, and the store's actions for what it reports. The evolver paces generations per
+ * frame; the store's speed is per second, so each frame asks for speed × its length: 1, 2 and 5 a second are then
+ * as different as they read, while the page's thread could never do 2 or 5 generations a frame at the paper's
+ * settings (one takes ~10 ms).
  */
 const evolverHost = {
   get run() { return store.state.run; },
   get runId() { return store.state.runId; },
   get running() { return store.state.running; },
   get stepsPending() { return store.state.stepsPending; },
-  get speed() { return store.state.speed; },
+  get speed() { const { speed } = store.state; return speed === Infinity ? Infinity : (speed * frameMs) / 1000; },
   get plotCostMs() { return plot.costMs(); },
   plotDue: (now) => plot.due(now),
   onGenerations: (n) => actions.generationsDone(n),
@@ -82,6 +88,8 @@ store.on('running', ({ changed }) => {
   if (changed && !store.state.running) evolver.cancel();
 });
 store.on('run', () => { evolver.cancel(); els.score.textContent = ''; });
+// An evaluation's result belongs to the predator it was made for.
+store.on('shown', ({ following }) => { if (!following) els.score.textContent = ''; });
 
 els.evaluate.addEventListener('click', () => {
   const { shown } = store.state;
@@ -102,7 +110,8 @@ let lastAnnounce = 0;
 let lastLists = 0;
 /** Called every frame: the evolver paces the run, the arena plays, then the status, plot and lists refresh. */
 const app = {
-  frame(now) {
+  frame(now, dt) {
+    frameMs = Math.max(1, Math.min(dt, 100));
     actions.checkFinished();
     evolver.frame(now);
   },

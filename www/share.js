@@ -230,14 +230,19 @@ export function createSharing(wasm, store, ui) {
     params.free();
     els.resume.hidden = false;
     blocked = true;
-    const answer = (yes) => {
+    const answer = async (yes) => {
+      // A run started while the question was open is not replaced without asking.
+      if (yes && !(await ui.mayDiscard('Resuming the saved run replaces the run in progress.'))) return;
       els.resume.hidden = true;
       blocked = false;
       els.resumeYes.onclick = els.resumeNo.onclick = null;
       if (yes) {
         const trial = saved.trial_number();
+        const done = saved.is_done();
         actions.setRun(saved);
-        say(`Resumed the saved run at trial ${trial}, generation ${generation}. Press Start to continue.`);
+        say(done
+          ? `Resumed the saved run: it is finished (trial ${trial}, generation ${generation}). Replay its predators; Reset starts a new run.`
+          : `Resumed the saved run at trial ${trial}, generation ${generation}. Press Start to continue.`);
       } else {
         saved.free();
         localStorage.removeItem(STORAGE_KEY);

@@ -30,8 +30,8 @@ export function createStore(wasm) {
     running: false,
     /** Generations still to complete for presses of Step (each press while one is pending queues one more). */
     stepsPending: 0,
-    /** Generations per animation frame (Infinity: as fast as possible). */
-    speed: 1,
+    /** Generations per second (Infinity: as fast as possible). */
+    speed: 60,
     /** The predator the arena shows: { kind, trial, generation, start, policy, base?, from? } (see KINDS). */
     shown: { kind: 'none', trial: 0, generation: -1, start: { fixed: 1 }, policy: null },
     /** Whether the arena follows the evolution (the latest generation's best) or shows a chosen predator. */
@@ -110,7 +110,7 @@ export function createStore(wasm) {
       }
     },
 
-    /** Sets the speed: generations per frame, or Infinity. */
+    /** Sets the speed: generations per second, or Infinity. */
     setSpeed(speed) {
       s.speed = speed;
       emit('speed', {});

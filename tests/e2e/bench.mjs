@@ -11,7 +11,7 @@
 //  - the longest main-thread task during a run, and how many took over 50 ms.
 //
 // Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (timed generations
-// each of native and wasm, default 60), BENCH_DEFAULT_SECONDS (the run at the default speed,
+// each of native and wasm, default 60), BENCH_DEFAULT_SECONDS (the run at 60 generations a second,
 // default 10), NATIVE_MS (skip the native timing and use this median, in ms), or the argument
 // --native-ms=<ms>. Requires a built pkg/ (bash scripts/build-wasm.sh).
 import { spawn, spawnSync } from 'node:child_process';
@@ -246,10 +246,10 @@ async function main() {
     await ctx2.close();
 
     // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
-    //    possible" (generations per second), then the default "1 generation per frame".
+    //    possible" (generations per second), then the default "60 generations a second" (about one a frame).
     // (A length of 0 skips a run, for a quick look at the wasm and native timings alone.)
     report.max = SECONDS > 0 ? await pageRun(env, 'max', SECONDS) : null;
-    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '1', DEFAULT_SECONDS) : null;
+    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '60', DEFAULT_SECONDS) : null;
   } finally {
     await env.close();
   }
@@ -280,7 +280,7 @@ async function main() {
     'Browser benchmark: paper settings (population 256, 10 starts × 100 steps, 100 fixed starts every 10th generation), Chromium headless',
     `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end`,
     ...pageLines(m, '"As fast as possible", rendering on, fixed evaluations included', true),
-    ...pageLines(d, '"1 generation per frame" (the default)', false),
+    ...pageLines(d, '"60 generations a second" (about one a frame)', false),
     `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; the worker's BatchEvaluator, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} generations after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
     `      (evaluated and bred on the page's thread, Run.step_generation: median ${fmt(report.wasmStepMs)} ms)`,
     `      (cold: the very first run ${fmt(report.wasmColdFirst)} ms, median of the 30 warm-up runs ${fmt(report.wasmColdMedian)} ms)`,

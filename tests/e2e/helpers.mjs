@@ -112,7 +112,7 @@ export async function waitGeneration(page, min, { trial = 1, timeout = 30_000 } 
 export async function waitIdle(page, timeout = 30_000) {
   await page.waitForFunction(() => {
     const state = document.getElementById('status-state')?.textContent ?? '';
-    const gen = document.getElementById('status')?.textContent ?? '';
+    const gen = document.getElementById('status')?.parentElement?.textContent ?? '';
     return !/Stepping|Running/.test(state) && !/evaluating/.test(gen);
   }, null, { timeout, polling: 50 });
 }
@@ -124,7 +124,7 @@ export async function stepOnce(page) {
   await page.getByRole('button', { name: 'Step', exact: true }).click();
   await page.waitForFunction((fp) => {
     const state = document.getElementById('status-state')?.textContent ?? '';
-    const gen = document.getElementById('status')?.textContent ?? '';
+    const gen = document.getElementById('status')?.parentElement?.textContent ?? '';
     return !/Stepping|Running/.test(state) && !/evaluating/.test(gen)
       && document.getElementById('fingerprint').textContent.trim() !== fp;
   }, before.fingerprint, { timeout: 30_000, polling: 50 });

@@ -31,8 +31,8 @@ test('the generation list grows with the run, paper generations first, one list 
   const params = { ...SMALL, generations: 60, fixed_positions: 4, fixed_interval: 20 };
   const { context, page, errors } = await openApp(env, runHash(params));
   try {
-    // One generation every two frames: about 2 s a trial, slow enough to watch the list grow.
-    await page.selectOption('#speed', '0.5');
+    // 30 generations a second: about 2 s a trial, slow enough to watch the list grow.
+    await page.selectOption('#speed', '30');
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     // Watched a few times while it runs: the list always holds every generation recorded so far,
     // once each, in the order the page promises.
