@@ -166,10 +166,22 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
             label: pick("generation mean (own starts)", "mean (own starts)"),
         });
     }
-    if !data.trials.is_empty() {
+    // One entry per trial colour, so the lines can be told apart: "trial 2", or
+    // "trials 2, 7" when there are more trials than colours.
+    let n = data.trials.len();
+    for (c, colour) in TRIAL_COLOURS.iter().enumerate().take(n) {
+        let ks: Vec<String> = (c..n)
+            .step_by(TRIAL_COLOURS.len())
+            .map(|k| (k + 1).to_string())
+            .collect();
+        let label = match ks.len() {
+            1 => format!("trial {}", ks[0]),
+            2 | 3 => format!("trials {}", ks.join(", ")),
+            _ => format!("trials {}, {}, …", ks[0], ks[1]),
+        };
         out.push(Entry {
-            mark: Mark::Solid(TRIAL_COLOURS[0], 1),
-            label: (if several { "each trial" } else { "trial" }).to_string(),
+            mark: Mark::Solid(*colour, 2),
+            label,
         });
     }
     if several {
@@ -292,7 +304,7 @@ pub fn draw<DB: DrawingBackend>(
     chart
         .configure_secondary_axes()
         .y_desc("CAPTURE RATE (%)")
-        .y_labels(if narrow { 6 } else { 11 })
+        .y_labels(if narrow { 6 } else { 11 }.min(y_labels + 1))
         .y_label_formatter(&|v| format!("{v:.0}%"))
         .label_style(font)
         .axis_desc_style(font)
@@ -486,7 +498,8 @@ mod tests {
                 "the legend is below the x axis title at {size:?}"
             );
             let legend: Vec<_> = all.iter().filter(|t| attr(t.0, "y") > y).collect();
-            assert_eq!(legend.len(), 5, "five entries at {size:?}");
+            // Own-start best and mean, the three trials, their mean and the capture rate.
+            assert_eq!(legend.len(), 7, "seven entries at {size:?}");
             assert!(legend.iter().any(|t| t.1 == words), "{words:?} at {size:?}");
             for (tag, text) in legend {
                 // A generous 0.6 em a character of the size the SVG asks for.
@@ -524,7 +537,9 @@ mod tests {
             "GENERATIONS",
             "FITNESS",
             "CAPTURE RATE (%)",
-            "each trial",
+            "trial 1",
+            "trial 2",
+            "trial 3",
             "mean of 3 trials",
         ] {
             assert!(out.contains(title), "missing {title:?}");
@@ -534,6 +549,30 @@ mod tests {
         // capture rates and legend marks add more.
         let polylines = out.matches("<polyline").count();
         assert!(polylines >= data.trials.len() + 2, "{polylines} polylines");
+    }
+
+    #[test]
+    fn the_legend_tells_the_trials_apart() {
+        let mut data = sample();
+        let labels = |d: &Figure5Data| -> Vec<String> {
+            legend_entries(d, false)
+                .into_iter()
+                .map(|e| e.label)
+                .collect()
+        };
+        assert!(labels(&data).starts_with(&[
+            "generation best (own starts)".to_string(),
+            "trial 1".into(),
+            "trial 2".into(),
+            "trial 3".into(),
+            "mean of 3 trials".into(),
+        ]));
+        data.trials = vec![Vec::new(); 7];
+        let l = labels(&data);
+        assert!(l.contains(&"trials 1, 6".to_string()) && l.contains(&"trials 2, 7".to_string()));
+        assert!(l.contains(&"trial 5".to_string()) && !l.iter().any(|t| t == "trial 6"));
+        data.trials.truncate(1);
+        assert!(labels(&data).contains(&"trial 1".to_string()));
     }
 
     #[test]

@@ -153,15 +153,17 @@ fn milestone(histories: &[&[GenerationRecord]], g: u32) -> Option<Milestone> {
 }
 
 /// Summarises the trials `trials` (0-based) of a run of `config` and base `seed`,
-/// whose records are `histories` (one per trial, in trial order). The best predator
-/// is looked for among the best individuals of the generations with a fixed
-/// evaluation, each evaluated on its trial's fixed positions (a few thousand
-/// episodes a trial at the paper's settings).
+/// whose records are `histories` (one per trial, in trial order). With `find_best`,
+/// the best predator is looked for among the best individuals of the generations with
+/// a fixed evaluation, each evaluated on its trial's fixed positions (a few thousand
+/// episodes a trial at the paper's settings); without, `best` is None (a caller that
+/// has each trial's best already picks among those).
 pub fn summarize(
     config: &Config,
     seed: u64,
     histories: &[&[GenerationRecord]],
     trials: &[u32],
+    find_best: bool,
 ) -> Summary {
     let chosen: Vec<&[GenerationRecord]> = trials
         .iter()
@@ -193,7 +195,7 @@ pub fn summarize(
 
     let model = Model::new(config);
     let mut best: Option<(BestPredator, Evaluation)> = None;
-    for &k in trials {
+    for &k in trials.iter().filter(|_| find_best) {
         let Some(history) = histories.get(k as usize) else {
             continue;
         };

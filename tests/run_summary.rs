@@ -54,7 +54,7 @@ fn a_summary_quotes_the_records_and_finds_the_best_predator() {
         .map(|t| t.history.as_slice())
         .collect();
     let all: Vec<u32> = (0..config.trials).collect();
-    let s = summarize(&config, 9, &histories, &all);
+    let s = summarize(&config, 9, &histories, &all, true);
     let g0: f64 = histories
         .iter()
         .map(|h| h[0].fixed.unwrap().mean)
@@ -84,7 +84,13 @@ fn a_summary_quotes_the_records_and_finds_the_best_predator() {
         })
         .fold(0.0, f64::max);
     assert_eq!(s.best_capture_rate, Some(max_rate));
-    let one = summarize(&config, 9, &histories, &[1]);
+    assert!(
+        summarize(&config, 9, &histories, &all, false)
+            .best
+            .is_none(),
+        "the best is looked for only when asked"
+    );
+    let one = summarize(&config, 9, &histories, &[1], true);
     assert_eq!(one.trials, [1]);
     assert_eq!(
         one.start.map(|m| m.mean),

@@ -10,6 +10,7 @@ import { createReplay } from './replay.js';
 import { createSharing } from './share.js';
 import { createStatus } from './status.js';
 import { createStore } from './state.js';
+import { createSummary } from './summary.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -58,6 +59,7 @@ ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.pred
 const replay = createReplay(wasm, store, ui);
 const sharing = createSharing(wasm, store, { ...ui, replay, plot, mayDiscard: (why) => controls.mayDiscard(why) });
 const controls = createControls(wasm, store, { ...ui, sharing });
+createSummary(store, { ...ui, status, sharing });
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;

@@ -62,15 +62,28 @@ export function createSharing(wasm, store, ui) {
     }
   }
 
-  /** The link to the shown predator (from its start, in its trial's world), or null when there is none. */
-  function predatorLink() {
-    const { shown, run } = store.state;
-    if (!shown.policy) return null;
+  /** The link (fragment) to `policy` (borrowed) from `start` in the world of `trial` of the current run. */
+  function linkTo(policy, trial, start) {
+    const { run } = store.state;
     const params = run.params();
-    params.set('seed', run.trial_seed(shown.trial));
-    const link = wasm.predator_link(shown.policy, params, shown.start.fixed);
+    params.set('seed', run.trial_seed(trial));
+    const link = wasm.predator_link(policy, params, start.fixed);
     params.free();
     return link;
+  }
+
+  /** The link to the shown predator (from its start, in its trial's world), or null when there is none. */
+  function predatorLink() {
+    const { shown } = store.state;
+    return shown.policy ? linkTo(shown.policy, shown.trial, shown.start) : null;
+  }
+
+  /** Copies the link to the predator with `chromosome` (64 digits) of `trial`, from `start`. */
+  function copyPredator(chromosome, trial, start) {
+    const policy = wasm.Policy.parse(chromosome);
+    const link = linkTo(policy, trial, start);
+    policy.free();
+    copy(base() + link, 'Link to this predator');
   }
 
   els.share.addEventListener('click', () => {
@@ -271,7 +284,7 @@ export function createSharing(wasm, store, ui) {
   });
 
   return {
-    openLink, offerResume, save, say,
+    openLink, offerResume, save, say, copyPredator,
     /** Forgets the saved run (after Reset). */
     clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
   };

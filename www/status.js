@@ -1,12 +1,24 @@
-// status.js: the status line (state, trial, generation, best, mean, capture rate, rate, fingerprint), drawn from one
-// `Run.status()` object per refresh, and the sentences the announcer speaks.
+// status.js: the status line (state, trial, generation, best, mean, capture rate, rate, fingerprint) and the whole
+// experiment's progress with the time left, drawn from one `Run.status()` object per refresh; the run's running
+// time; and the sentences the announcer speaks.
 
 const $ = (id) => document.getElementById(id);
 const els = {
   state: $('status-state'), trial: $('status-trial'), generation: $('status-generation'), work: $('status-work'),
   best: $('status-best'), mean: $('status-mean'), capture: $('status-capture'), speed: $('status-speed'),
-  fingerprint: $('fingerprint'),
+  fingerprint: $('fingerprint'), progress: $('run-progress'), progressText: $('run-progress-text'),
 };
+
+/** The time left is estimated from the work done over about this long (ms). */
+const RATE_WINDOW_MS = 8000;
+
+/** A duration in words: "45 s", "3 min 20 s", "1 h 5 min". */
+export function duration(ms) {
+  const s = Math.max(0, Math.round(ms / 1000));
+  if (s < 60) return `${s} s`;
+  if (s < 3600) return `${Math.floor(s / 60)} min${s % 60 ? ` ${s % 60} s` : ''}`;
+  return `${Math.floor(s / 3600)} h ${Math.floor((s % 3600) / 60)} min`;
+}
 
 /** The status refreshes at most this often (ms). */
 const STATUS_MS = 100;
@@ -22,6 +34,38 @@ export function createStatus(store, { announce }) {
   let status = store.state.run.status();
   /** Generations per second, measured over windows of at least a second (`rate` is undefined until the first). */
   let rateWindow = { start: performance.now(), generations: 0, rate: undefined };
+  /** Milliseconds this run has been running or stepping on this page, and when that last began. */
+  let elapsed = 0;
+  let since = 0;
+  /** Recent (time, episodes done) while running, for the time left. */
+  let samples = [];
+  const busy = () => store.state.running || store.state.stepsPending > 0;
+  const elapsedNow = () => elapsed + (since ? performance.now() - since : 0);
+
+  /** The time left, in words, from the recent rate of work ('' until there is one). */
+  function timeLeft(st) {
+    const now = performance.now();
+    if (!busy()) { samples = []; return ''; }
+    samples.push([now, st.work_done]);
+    while (samples.length > 2 && now - samples[1][0] > RATE_WINDOW_MS) samples.shift();
+    const [t0, w0] = samples[0];
+    if (now - t0 < 1500 || st.work_done <= w0) return '';
+    const perMs = (st.work_done - w0) / (now - t0);
+    return ` · about ${duration((st.work_total - st.work_done) / perMs)} left`;
+  }
+
+  /** The whole experiment: how much is done (fixed evaluations included) and how long the rest should take. */
+  function showProgress(st) {
+    const share = st.work_total > 0 ? st.work_done / st.work_total : 1;
+    els.progress.value = share;
+    const pctText = `${Math.floor(100 * share)}% of the experiment`;
+    let tail = '';
+    if (st.loaded) tail = ' (opened from a file)';
+    else if (st.done) tail = elapsed > 0 ? ` · finished after ${duration(elapsedNow())} of running` : ' · finished';
+    else tail = `${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}${timeLeft(st)}`;
+    els.progressText.textContent = `${pctText} (${st.trials} × ${st.generations + 1} generations)${tail}`;
+    els.progress.setAttribute('aria-valuetext', `${pctText}${tail}`);
+  }
 
   /** A sentence about where the run is, for the announcer. */
   function summary(st = status) {
@@ -68,6 +112,7 @@ export function createStatus(store, { announce }) {
     els.capture.textContent = st.capture_rate === undefined ? '–' : `${pct(st.capture_rate)} (best ${pct(st.best_capture_rate)})`;
     els.speed.textContent = !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1);
     els.fingerprint.textContent = st.fingerprint;
+    showProgress(st);
   }
 
   store.on('generations', ({ n, stepEnded }) => {
@@ -77,12 +122,14 @@ export function createStatus(store, { announce }) {
   let wasRunning = false;
   store.on('running', ({ changed }) => {
     if (changed) rateWindow = { start: performance.now(), generations: 0, rate: undefined };
+    if (busy() && !since) since = performance.now();
+    else if (!busy() && since) { elapsed += performance.now() - since; since = 0; }
     refresh();
     const { running } = store.state;
     if (running !== wasRunning) announce(running ? 'Evolution running.' : `Paused. ${summary()}`);
     wasRunning = running;
   });
-  store.on('run', refresh);
+  store.on('run', () => { elapsed = 0; since = 0; samples = []; refresh(); });
   store.on('finished', () => announce(`The run is finished. ${summary(store.state.run.status())}`));
 
   return {
@@ -95,6 +142,8 @@ export function createStatus(store, { announce }) {
     refresh,
     /** The latest status object. */
     current: () => status,
+    /** Milliseconds this run has been running or stepping on this page. */
+    elapsed: elapsedNow,
     summary: () => summary(store.state.run.status()),
     pct,
   };

@@ -31,7 +31,7 @@ pub use arena_view::ArenaView;
 pub use batch::{Batch, BatchEvaluator};
 pub use link::{predator_link, run_link, Link};
 pub use params::Params;
-pub use plot::draw_figure5;
+pub use plot::{draw_figure5, figure5_numbers};
 pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
 pub use run::{paper_generations, Run};
 pub use world::{Replay, Score, World};

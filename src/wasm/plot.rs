@@ -8,6 +8,7 @@ use super::{js_error, Run};
 use crate::figure5::{self, Figure5Data};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -58,4 +59,55 @@ pub fn draw_figure5(
         .ok_or_else(|| js_error("The plot canvas cannot be drawn on."))?;
     let area = backend.into_drawing_area().shrink((0, 0), (width, height));
     figure5::draw(&area, &figure5_data(run)).map_err(js_error)
+}
+
+/// One point of Figure 5: a fixed-position evaluation.
+#[derive(Clone, Copy, Debug, Serialize)]
+struct FixedPoint {
+    generation: u32,
+    mean: f64,
+    capture_rate: f64,
+}
+
+/// The numbers Figure 5 draws, for its text alternative and its table.
+#[derive(Clone, Debug, Serialize)]
+struct Figure5Numbers {
+    generations: u32,
+    /// Per trial, its fixed-position evaluations.
+    trials: Vec<Vec<FixedPoint>>,
+    /// Their mean, where every trial has one (the thick line).
+    mean: Vec<FixedPoint>,
+}
+
+fn points(means: &[(u32, f64)], rates: &[(u32, f64)]) -> Vec<FixedPoint> {
+    means
+        .iter()
+        .zip(rates)
+        .map(|(&(generation, mean), &(_, capture_rate))| FixedPoint {
+            generation,
+            mean,
+            capture_rate,
+        })
+        .collect()
+}
+
+/// The numbers behind Figure 5 of `run`: `{ generations, trials: [[{ generation, mean,
+/// capture_rate }]], mean: [...] }`, the same series the plot draws.
+#[wasm_bindgen]
+pub fn figure5_numbers(run: &Run) -> Result<JsValue, JsError> {
+    let data = figure5_data(run);
+    let numbers = Figure5Numbers {
+        generations: data.generations,
+        trials: data
+            .trials
+            .iter()
+            .zip(&data.capture_rate)
+            .map(|(m, r)| points(m, r))
+            .collect(),
+        mean: points(
+            &Figure5Data::mean_over_trials(&data.trials),
+            &Figure5Data::mean_over_trials(&data.capture_rate),
+        ),
+    };
+    serde_wasm_bindgen::to_value(&numbers).map_err(js_error)
 }

@@ -327,9 +327,9 @@ impl Run {
 
     /// What the finished trials `trials` (0-based; all finished ones when empty) show:
     /// generation 0 and 50 on the fixed positions, the change from 170 to the last
-    /// generation, the best capture rate and the best predator (see
+    /// generation, the best capture rate and, with `find_best`, the best predator (see
     /// [`crate::summary`]).
-    pub fn summary(&self, trials: Vec<u32>) -> Result<JsValue, JsError> {
+    pub fn summary(&self, trials: Vec<u32>, find_best: bool) -> Result<JsValue, JsError> {
         let histories = self.histories();
         let finished = match &self.source {
             Source::Live(e) => e.finished().len() as u32,
@@ -340,7 +340,13 @@ impl Run {
         } else {
             trials.into_iter().filter(|&k| k < finished).collect()
         };
-        let s = summary::summarize(self.config(), self.seed_value(), &histories, &trials);
+        let s = summary::summarize(
+            self.config(),
+            self.seed_value(),
+            &histories,
+            &trials,
+            find_best,
+        );
         serde_wasm_bindgen::to_value(&s).map_err(js_error)
     }
 

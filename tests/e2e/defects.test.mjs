@@ -59,7 +59,7 @@ test('(b) a cell changed by hand is marked (a dashed border the unchanged cells 
   }
 });
 
-test('(c) at 1280 px nothing shifts while a run evaluates its fixed starts: cumulative layout shift < 0.1 over 10 s', { timeout: 60_000 }, async () => {
+test('(c) at 1280 px nothing shifts while a run evaluates its fixed starts: cumulative layout shift < 0.1 over 10 s', { timeout: 90_000 }, async () => {
   const { context, page, errors } = await openApp(env, '#seed=3', { viewport: { width: 1280, height: 720 } });
   try {
     await page.getByRole('button', { name: 'Start', exact: true }).click();
@@ -79,7 +79,14 @@ test('(c) at 1280 px nothing shifts while a run evaluates its fixed starts: cumu
       });
       observer.observe({ type: 'layout-shift', buffered: false });
       const sample = setInterval(() => lines.add(Math.round(status.getBoundingClientRect().height / line)), 50);
-      setTimeout(() => { observer.disconnect(); clearInterval(sample); resolve({ cls: sum, shifts, lines: [...lines] }); }, 10_000);
+      // At least 10 s, and until generation 11 (past generation 10's fixed evaluation) on a slow machine.
+      const t0 = performance.now();
+      const done = setInterval(() => {
+        const g = Number(/Generation (\d+)/.exec(document.getElementById('status-generation').textContent)?.[1] ?? 0);
+        if (performance.now() - t0 < 10_000 || (g < 11 && performance.now() - t0 < 40_000)) return;
+        clearInterval(done); observer.disconnect(); clearInterval(sample);
+        resolve({ cls: sum, shifts, lines: [...lines] });
+      }, 100);
     }));
     assert.deepEqual(lines, [1], 'the status line stays on one line');
     assert.ok(cls < 0.1, `cumulative layout shift ${cls.toFixed(4)} < 0.1 (${shifts.slice(0, 8).join('; ')})`);

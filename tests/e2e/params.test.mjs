@@ -57,6 +57,9 @@ test('CSV and PNG downloads hold the statistics and the plot', async () => {
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 30_000 });
     await settledStatus(page);
+    // The run's summary card comes over the corner of the page at the end: put it away first.
+    await page.locator('#summary').waitFor({ state: 'visible', timeout: 5_000 });
+    await page.locator('#summary-close').click();
     const save = async (id, name) => {
       const [d] = await Promise.all([page.waitForEvent('download', { timeout: 10_000 }), page.locator(id).click()]);
       const file = path.join(ARTIFACTS, name);
