@@ -38,6 +38,8 @@ const base = () => `${location.origin}${location.pathname}${location.search}`;
 export function createSharing(wasm, store, ui) {
   const { actions } = store;
   let statusTimer = 0;
+  /** Links are kept current once the page's own link has been read (start-up replaces the run first). */
+  let linkOpened = false;
 
   /** A short message under the toolbar, cleared after a while. */
   function say(text) {
@@ -173,7 +175,8 @@ export function createSharing(wasm, store, ui) {
 
   /** Applies a link (`location.hash`); a bad one is explained and the page opens normally. */
   function openLink(hash) {
-    if (!hash || hash === '#') return;
+    linkOpened = true;
+    if (!hash || hash === '#') { keepLinkCurrent(); return; }
     let link;
     try {
       link = wasm.Link.parse(hash);
@@ -199,9 +202,40 @@ export function createSharing(wasm, store, ui) {
     }
     if (link.present()) actions.setPresent(true);
     link.free();
-    history.replaceState(null, '', base());
+    keepLinkCurrent();
   }
   window.addEventListener('hashchange', () => openLink(location.hash));
+
+  /**
+   * The link that says what the page shows now: the chosen predator (`#c=…&start=…` in its trial's world), or the
+   * run (`#seed=…`, unless it is the paper's settings with the default seed, which need none); `&present` in
+   * presentation mode.
+   */
+  function currentLink() {
+    const { following, shown, run, present } = store.state;
+    let hash = '';
+    if (!following && shown.policy) {
+      hash = predatorLink();
+    } else {
+      const params = run.params();
+      const plain = new wasm.Params();
+      if (!params.equals(plain)) hash = wasm.run_link(params);
+      params.free();
+      plain.free();
+    }
+    if (present) hash = hash ? `${hash}&present` : '#present';
+    return hash;
+  }
+
+  /** The address bar keeps the link to what is shown (replaced, so the history does not fill with every change). */
+  let shownLink = null;
+  function keepLinkCurrent() {
+    const hash = currentLink();
+    if (hash === shownLink && (location.hash || '') === hash) return;
+    shownLink = hash;
+    history.replaceState(history.state, '', base() + hash);
+  }
+  for (const topic of ['shown', 'present', 'run', 'params']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
 
   let lastSave = 0;
   let generationsSinceSave = 0;

@@ -139,7 +139,7 @@ test('a share link #c=<64 digits> opens that chromosome in the policy table and 
     }
     assert.equal(await policyDigits(page), known, 'every cell matches the link\'s digits');
     assert.equal(await page.locator('#chromosome-input').inputValue(), known, 'the chromosome field shows the link\'s digits');
-    assert.equal(await page.evaluate(() => location.hash), '', 'the link is consumed (the address no longer carries it)');
+    assert.equal(await page.evaluate(() => location.hash), `#c=${known}&start=1`, 'the address keeps the link (with the start it opened at)');
 
     // The replay read-out agrees with the table: at step 0 the predator does its state's movement.
     await page.locator('#replay-scrub').fill('0');
