@@ -180,3 +180,16 @@ fn the_worker_count_is_a_page_setting_not_a_run_parameter() {
     assert_eq!(only.params(), &Params::default());
     assert_eq!(Link::parse("").expect("empty").workers(), None);
 }
+
+#[test]
+fn present_asks_for_presentation_mode_and_names_nothing_else() {
+    let link = Link::parse(
+        "#c=0000000000000000000000000000000000000000000000000000000000000000&start=5&present",
+    )
+    .expect("parses");
+    assert!(link.present());
+    assert_eq!(link.start(), Some(StartChoice::Fixed(5)));
+    let only = Link::parse("#present").expect("parses");
+    assert!(only.present() && !only.names_run());
+    assert!(!Link::parse("#seed=3").expect("parses").present());
+}

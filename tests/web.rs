@@ -259,6 +259,11 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     assert!(random.random_start() && random.start().is_none());
     assert!(Link::parse("").expect("empty").is_empty());
     assert_eq!(Link::parse("").expect("empty").workers(), None);
+    assert!(!back.present());
+    let shown = Link::parse(&format!("{link}&present")).expect("parses");
+    assert!(shown.present(), "`&present` asks for presentation mode");
+    assert_eq!(shown.start(), Some(5));
+    assert!(Link::parse("#present").expect("parses").present());
 
     // The worker count is a page setting: it is read, but is no parameter of the run.
     let back = Link::parse("#seed=42&workers=4").expect("parses");

@@ -2,7 +2,7 @@
 
 const $ = (id) => document.getElementById(id);
 const els = {
-  start: $('start'), step: $('step'), reset: $('reset'), speed: $('speed'),
+  start: $('start'), step: $('step'), reset: $('reset'), speed: $('speed'), present: $('present'),
   fields: $('params-fields'), form: $('params-form'), note: $('params-note'), paper: $('params-paper'),
   tables: $('param-movement-tables'), tablesError: $('param-movement-tables-error'),
   dialog: $('confirm-reset'), discard: $('confirm-discard'), keep: $('confirm-keep'),
@@ -84,62 +84,119 @@ function isTyping(target) {
     && (target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(target.tagName));
 }
 
-/** Wires the toolbar, the shortcuts and the parameters form to `app`. */
-export function createControls(app) {
-  els.start.addEventListener('click', () => app.setRunning(!app.running));
-  els.step.addEventListener('click', () => app.requestStep());
-  els.reset.addEventListener('click', () => app.requestReset());
+/**
+ * Wires the toolbar, the shortcuts, the parameters form and the reset question to `store`; `ui` holds notify and
+ * the sharing helpers. Returns `{ fillParams(), ready(), mayDiscard(why) }`.
+ */
+export function createControls(wasm, store, ui) {
+  const { actions } = store;
+  const { sharing } = ui;
+  let loaded = false;
+
+  els.start.addEventListener('click', () => actions.toggleRunning());
+  els.step.addEventListener('click', () => actions.requestStep());
+  els.reset.addEventListener('click', () => requestReset());
+  els.present.addEventListener('click', () => actions.setPresent(!store.state.present));
   els.speed.addEventListener('change', () => {
-    app.speed = els.speed.value === 'max' ? Infinity : Number(els.speed.value);
+    actions.setSpeed(els.speed.value === 'max' ? Infinity : Number(els.speed.value));
   });
 
+  /**
+   * Whether the focus came with a click or tap (not the keyboard or a script): the element a pointer went down on
+   * is remembered until the next focus change. (`:focus-visible` cannot tell: a key press makes it match.)
+   */
+  let pointerDownOn = null;
+  let focusedByPointer = false;
+  document.addEventListener('pointerdown', (e) => { pointerDownOn = e.target; }, true);
+  document.addEventListener('focusin', (e) => {
+    focusedByPointer = pointerDownOn instanceof Node && e.target instanceof Node && e.target.contains(pointerDownOn);
+    pointerDownOn = null;
+  });
+  /** Whether the Space being held was taken from a focused button (its release must not press that button). */
+  let spaceTaken = false;
+  document.addEventListener('keyup', (e) => {
+    if (e.key === ' ' && spaceTaken) { e.preventDefault(); spaceTaken = false; }
+  });
   document.addEventListener('keydown', (e) => {
     if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || isTyping(e.target)) return;
     if (els.dialog.open || document.querySelector('dialog[open]')) return;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     if (key === ' ') {
-      // Space on a focused button or link activates that control instead.
-      if (e.target instanceof HTMLElement && e.target.closest('button, a, summary, [role="button"]')) return;
+      // Space on a button or link reached with the keyboard presses it; one that merely kept the focus after a
+      // click (Step, a policy cell) does not take Space, which then starts or pauses as everywhere else.
+      const control = e.target instanceof HTMLElement && e.target.closest('button, a, summary, [role="button"]');
+      if (control && !focusedByPointer) return;
       e.preventDefault();
-      if (!els.start.disabled) app.setRunning(!app.running);
+      spaceTaken = Boolean(control);
+      if (!els.start.disabled) actions.toggleRunning();
     } else if (key === 'n') {
       e.preventDefault();
-      if (!els.step.disabled) app.requestStep(e.repeat);
+      if (!els.step.disabled) actions.requestStep(e.repeat);
     } else if (key === 'r' && !e.repeat) {
       e.preventDefault();
-      if (!els.reset.disabled) app.requestReset();
+      if (!els.reset.disabled) requestReset();
+    } else if (key === 'p' && !e.repeat) {
+      e.preventDefault();
+      actions.setPresent(!store.state.present);
+    } else if (key === 'Escape' && store.state.present) {
+      e.preventDefault();
+      actions.setPresent(false);
     }
   });
 
   buildFields((name, value) => {
     try {
-      app.params.set(name, value);
+      actions.setParam(name, value);
     } catch (e) {
       return e.message ?? String(e);
     }
-    app.paramsChanged();
     return '';
   });
   els.form.addEventListener('submit', (e) => e.preventDefault());
   els.tables.addEventListener('change', () => {
     let message = '';
     try {
-      app.params.set_movement_tables(els.tables.value);
-      app.paramsChanged();
+      actions.setMovementTables(els.tables.value);
     } catch (e) {
       message = e.message ?? String(e);
     }
     els.tablesError.textContent = message;
     els.tables.setAttribute('aria-invalid', message ? 'true' : 'false');
   });
-  els.paper.addEventListener('click', () => {
-    const seed = app.params.seed();
-    app.params.free();
-    app.params = app.wasm.Params.paper();
-    app.params.set('seed', seed);
-    fillParams(app);
-    app.paramsChanged();
+  els.paper.addEventListener('click', () => actions.usePaperParams());
+
+  /** After a valid parameter change: apply at once if nothing has been evaluated, else wait for Reset. */
+  store.on('params', ({ from }) => {
+    if (from !== 'form') fillParams(store.state.params);
+    if (from === 'run') { note(''); return; }
+    const { run, params, running } = store.state;
+    const current = run.params();
+    const same = current.equals(params);
+    current.free();
+    if (same) { note(''); return; }
+    if (from === 'link') return; // the link opens a run of its own
+    if (!run.has_progress() && !run.is_loaded() && !running) {
+      newRun('');
+      note('Applied: nothing had been evaluated yet, so the run now uses these settings.');
+    } else {
+      note('Changed: press Reset to start a new run with these settings (the run in progress keeps its own).');
+    }
   });
+
+  /** A note under the parameters heading. */
+  function note(text) { els.note.textContent = text; }
+
+  /** Replaces the run with a new one of the form's parameters, saying `message`. */
+  function newRun(message) {
+    try {
+      actions.newRun();
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+      return;
+    }
+    note('');
+    if (message) sharing.say(message);
+  }
 
   /** Asks before discarding a run in progress; resolves to true when the person agrees. */
   function confirmDiscard(text) {
@@ -161,32 +218,60 @@ export function createControls(app) {
     });
   }
 
+  /** Resolves true when nothing would be lost or the person agrees to discard the run in progress. */
+  async function mayDiscard(why) {
+    const { run, running } = store.state;
+    if (!run.has_progress() || run.is_loaded()) return true;
+    actions.setRunning(false);
+    const st = run.status();
+    const yes = await confirmDiscard(`${why} The run in progress (trial ${st.trial_number}, generation ${st.latest_generation ?? 0}) will be lost; export it first if you want to keep it.`);
+    if (!yes && running) actions.setRunning(true);
+    return yes;
+  }
+
+  /** Starts a new run from the parameters form (asking before discarding one in progress). */
+  async function requestReset() {
+    if (!(await mayDiscard('Reset starts a new run with the parameters below.'))) return;
+    actions.setRunning(false);
+    newRun('A new run is ready: press Start.');
+    sharing.clear();
+  }
+
+  /** Shows the run state on the toolbar buttons. */
+  function update() {
+    const { run, running } = store.state;
+    els.start.textContent = running ? 'Pause' : 'Start';
+    els.start.disabled = !loaded || run.is_done();
+    els.step.disabled = !loaded || run.is_done();
+    els.reset.disabled = !loaded;
+    els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
+  }
+  for (const topic of ['running', 'run', 'finished']) store.on(topic, update);
+  store.on('present', () => {
+    const on = store.state.present;
+    document.body.classList.toggle('presenting', on);
+    els.present.textContent = on ? 'Leave presentation' : 'Present';
+    els.present.setAttribute('aria-keyshortcuts', on ? 'P Escape' : 'P');
+  });
+  store.on('run', () => note(''));
+
   return {
-    confirmDiscard,
-    /** Shows the run state on the toolbar buttons. */
-    update() {
-      const run = app.run;
-      els.start.textContent = app.running ? 'Pause' : 'Start';
-      els.start.disabled = run.is_done();
-      els.step.disabled = run.is_done();
-      els.reset.disabled = false;
-      els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
-    },
-    fillParams: () => fillParams(app),
-    /** A note under the parameters heading. */
-    note(text) { els.note.textContent = text; },
+    mayDiscard,
+    fillParams: () => fillParams(store.state.params),
+    /** The page has loaded: the toolbar comes alive. */
+    ready() { loaded = true; update(); },
   };
 }
 
-/** Shows `app.params` in the form and clears its errors. */
-export function fillParams(app) {
+/** Shows `params` in the form and clears its errors. */
+function fillParams(params) {
   for (const [name] of FIELDS) {
     const input = $(`param-${name}`);
-    input.value = app.params.get(name);
+    input.value = params.get(name);
     input.setAttribute('aria-invalid', 'false');
     $(`param-${name}-error`).textContent = '';
   }
-  els.tables.value = app.params.movement_tables();
+  els.tables.value = params.movement_tables();
   els.tablesError.textContent = '';
   els.tables.setAttribute('aria-invalid', 'false');
 }

@@ -100,7 +100,7 @@ pub fn draw<DB: DrawingBackend>(
     chart
         .configure_secondary_axes()
         .y_desc("CAPTURE RATE (%)")
-        .y_labels(if narrow { 6 } else { 11 })
+        .y_labels(if narrow { 6 } else { 11 }.min(y_labels + 1))
         .y_label_formatter(&|v| format!("{v:.0}%"))
         .label_style(font)
         .axis_desc_style(font)
@@ -258,7 +258,8 @@ mod tests {
                 "the legend is below the x axis title at {size:?}"
             );
             let legend: Vec<_> = all.iter().filter(|t| attr(t.0, "y") > y).collect();
-            assert_eq!(legend.len(), 5, "five entries at {size:?}");
+            // Own-start best and mean, the three trials, their mean and the capture rate.
+            assert_eq!(legend.len(), 7, "seven entries at {size:?}");
             assert!(legend.iter().any(|t| t.1 == words), "{words:?} at {size:?}");
             for (tag, text) in legend {
                 // A generous 0.6 em a character of the size the SVG asks for.
@@ -279,7 +280,9 @@ mod tests {
             "GENERATIONS",
             "FITNESS",
             "CAPTURE RATE (%)",
-            "each trial",
+            "trial 1",
+            "trial 2",
+            "trial 3",
             "mean of 3 trials",
         ] {
             assert!(out.contains(title), "missing {title:?}");

@@ -42,10 +42,22 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
             label: pick("generation mean (own starts)", "mean (own starts)"),
         });
     }
-    if !data.trials.is_empty() {
+    // One entry per trial colour, so the lines can be told apart: "trial 2", or
+    // "trials 2, 7" when there are more trials than colours.
+    let n = data.trials.len();
+    for (c, colour) in TRIAL_COLOURS.iter().enumerate().take(n) {
+        let ks: Vec<String> = (c..n)
+            .step_by(TRIAL_COLOURS.len())
+            .map(|k| (k + 1).to_string())
+            .collect();
+        let label = match ks.len() {
+            1 => format!("trial {}", ks[0]),
+            2 | 3 => format!("trials {}", ks.join(", ")),
+            _ => format!("trials {}, {}, …", ks[0], ks[1]),
+        };
         out.push(Entry {
-            mark: Mark::Solid(TRIAL_COLOURS[0], 1),
-            label: (if several { "each trial" } else { "trial" }).to_string(),
+            mark: Mark::Solid(*colour, 2),
+            label,
         });
     }
     if several {
@@ -201,6 +213,34 @@ impl Legend {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_legend_tells_the_trials_apart() {
+        let mut data = Figure5Data {
+            trials: vec![Vec::new(); 3],
+            generation_best: vec![(0, 1.0)],
+            ..Figure5Data::default()
+        };
+        let labels = |d: &Figure5Data| -> Vec<String> {
+            legend_entries(d, false)
+                .into_iter()
+                .map(|e| e.label)
+                .collect()
+        };
+        assert!(labels(&data).starts_with(&[
+            "generation best (own starts)".to_string(),
+            "trial 1".into(),
+            "trial 2".into(),
+            "trial 3".into(),
+            "mean of 3 trials".into(),
+        ]));
+        data.trials = vec![Vec::new(); 7];
+        let l = labels(&data);
+        assert!(l.contains(&"trials 1, 6".to_string()) && l.contains(&"trials 2, 7".to_string()));
+        assert!(l.contains(&"trial 5".to_string()) && !l.iter().any(|t| t == "trial 6"));
+        data.trials.truncate(1);
+        assert!(labels(&data).contains(&"trial 1".to_string()));
+    }
 
     #[test]
     fn legend_grid_fits_its_width() {

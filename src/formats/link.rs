@@ -52,6 +52,8 @@ pub struct Link {
     start: Option<StartChoice>,
     /// The page's worker count (`workers=`), if the link sets it.
     workers: Option<u32>,
+    /// `present`: open the page in presentation mode.
+    present: bool,
 }
 
 /// The most Web Workers a link may ask for.
@@ -134,13 +136,13 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, workers, and the parameter names such as population or mutation_rate)",
+                "'{}' is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
                 shown(name)
             ),
             LinkProblem::Parameter(e) => write!(f, "parameter {}", shown_error(e)),
             LinkProblem::Unknown { key } => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, workers, and the parameter names such as population or mutation_rate)",
+                "'{}' is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
                 shown(key)
             ),
         }
@@ -222,6 +224,10 @@ impl Link {
         let mut problems = Vec::new();
         let mut seen: Vec<String> = Vec::new();
         for piece in text.split('&').filter(|p| !p.is_empty()) {
+            if piece == "present" {
+                link.present = true;
+                continue;
+            }
             let Some((key, value)) = piece.split_once('=') else {
                 problems.push(LinkProblem::NoValue {
                     piece: piece.to_string(),
@@ -317,6 +323,12 @@ impl Link {
     /// or a fingerprint.
     pub fn workers(&self) -> Option<u32> {
         self.workers
+    }
+
+    /// Whether the link asks for presentation mode (`&present`): a setting of the page,
+    /// like `workers`.
+    pub fn present(&self) -> bool {
+        self.present
     }
 
     /// Whether it names a seed or any parameter.

@@ -55,6 +55,11 @@ impl Link {
         }
     }
 
+    /// Whether the link asks for presentation mode (`&present`).
+    pub fn present(&self) -> bool {
+        self.0.present()
+    }
+
     /// Whether the link asks for a random start.
     pub fn random_start(&self) -> bool {
         self.0.start() == Some(StartChoice::Random)

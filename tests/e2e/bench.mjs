@@ -246,10 +246,10 @@ async function main() {
     if (TIMING) await timing(env, report);
 
     // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
-    //    possible" (generations per second), then the default "1 generation per frame".
+    //    possible" (generations per second), then the default "60 generations a second" (about one a frame).
     // (A length of 0 skips a run, for a quick look at the wasm and native timings alone.)
     report.max = SECONDS > 0 ? await pageRun(env, 'max', SECONDS) : null;
-    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '1', DEFAULT_SECONDS) : null;
+    report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '60', DEFAULT_SECONDS) : null;
 
     // 3. The whole experiment, page and CLI in alternating pairs.
     report.experiment = [];
@@ -408,7 +408,7 @@ async function print(report) {
     'Browser benchmark: paper settings (population 256, 10 starts × 100 steps, 100 fixed starts every 10th generation), Chromium headless',
     `  machine: ${report.cpus} CPUs, load average ${report.loadavg.map((x) => x.toFixed(2)).join(' / ')} (1/5/15 min) at the end${WORKERS === undefined ? '' : `; the page with ${WORKERS} workers (BENCH_WORKERS)`}`,
     ...pageLines(m, '"As fast as possible", rendering on, fixed evaluations included', true),
-    ...pageLines(d, '"1 generation per frame" (the default)', false),
+    ...pageLines(d, '"60 generations a second" (the default, about one a frame)', false),
     ...timingLines,
     ...experimentLines,
     pageErrors.length ? `  page errors: ${pageErrors.join(' | ')}` : '  page errors: none',
