@@ -52,9 +52,10 @@ after(async () => {
 });
 
 /** What the replay's generation list offers for `n` recorded generations (the paper's first). */
+/** The replay list's values: the paper's generations in a group of their own, then every generation in order. */
 const expectedGenerations = (n) => {
   const paper = [1, 50, 130, 270].filter((g) => g < n);
-  return [...paper, ...Array.from({ length: n }, (_, g) => g).filter((g) => !paper.includes(g))].map(String);
+  return [...paper, ...Array.from({ length: n }, (_, g) => g)].map(String);
 };
 
 test('the run.json of `cga experiment` opens in the page: its fingerprint, Figure 5 and its generations for replay', { timeout: 600_000 }, async () => {
@@ -97,7 +98,7 @@ test('the run.json of `cga experiment` opens in the page: its fingerprint, Figur
     const trials = await page.evaluate(() => [...document.getElementById('replay-trial').options].map((o) => o.value));
     assert.deepEqual(trials, ['0'], 'its one trial is offered');
     const generations = await page.evaluate(() => [...document.getElementById('replay-generation').options].map((o) => o.value));
-    assert.deepEqual(generations, expectedGenerations(GENERATIONS + 1), 'every generation 0…12 is offered, generation 1 (the paper\'s) first');
+    assert.deepEqual(generations, expectedGenerations(GENERATIONS + 1), 'generation 1 (the paper\'s) first in its group, then every generation 0…12');
     for (const g of [GENERATIONS, 5]) {
       const best = String(json.trials[0].history[g].best_chromosome);
       await page.selectOption('#replay-generation', String(g));
