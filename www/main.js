@@ -151,6 +151,9 @@ window.predatorApp = {
   store,
   evolver,
   replay,
+  status,
+  plot,
   get run() { return store.state.run; },
+  get running() { return store.state.running; },
   setRunning: (on) => actions.setRunning(on),
 };

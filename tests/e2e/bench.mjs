@@ -204,19 +204,18 @@ async function pageExperiment(env) {
         };
       };
       timed(app.replay, 'tick', 'replayMs', true);
-      timed(app, 'tickUi', 'uiMs');
-      timed(app, 'drawPlot', 'plotMs');
+      timed(app.status, 'tick', 'uiMs');
+      timed(app.plot, 'tick', 'plotMs');
       const before = app.evolver.stats();
-      const onGenerations = app.onGenerations;
       let t0 = 0;
-      app.onGenerations = (n) => {
-        onGenerations(n);
+      // The store says when generations are done; the last one ends the run.
+      app.store.on('generations', () => {
         if (app.run.is_done() && t0 > 0) {
           const ms = performance.now() - t0;
           t0 = 0;
           setTimeout(() => resolve({ ms, before, after: app.evolver.stats(), main, fingerprint: app.run.fingerprint() }), 0);
         }
-      };
+      });
       t0 = performance.now();
       document.getElementById('start').click();
     }));
@@ -399,7 +398,7 @@ async function print(report) {
         `    ${k + 1}. page ${fmt(p.seconds, 1)} s, cli ${fmt(c.seconds, 1)} s, ratio ${fmt(p.seconds / c.seconds)}; fingerprints ${p.fingerprint === c.fingerprint ? `the same (${p.fingerprint})` : `DIFFER: page ${p.fingerprint}, cli ${c.fingerprint}`}`,
         workers > 0
           ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks, ${p.stats.takenOver} taken over from another worker); idle, summed over the workers: ${fmt(p.stats.waitedBetweenMs / 1000, 2)} s waiting for a phase to start, ${fmt(p.stats.waitedWithinMs / 1000, 2)} s for their next chunk within one`,
-            `       the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status, plot and lists ${fmt(p.main.uiMs / 1000, 2)} s (the plot ${fmt(p.main.plotMs / 1000, 2)} s) over ${p.main.frames} frames`].join('\n')
+            `       the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status line ${fmt(p.main.uiMs / 1000, 2)} s, Figure 5 ${fmt(p.main.plotMs / 1000, 2)} s, over ${p.main.frames} frames`].join('\n')
           : '       evaluated on the page\'s thread (no worker started)',
       ];
     }),
