@@ -6,12 +6,11 @@
 // messages (the page's thread may take milliseconds to answer while the workers keep every core busy) and
 // an even finish. A worker left without work near the end takes over the chunk another one holds queued
 // behind the one it evaluates, and that one is told to skip it (if it starts it all the same, whichever
-// answers first counts).
-// The individuals go out sorted by chromosome, so that near-identical ones share a chunk and its worker's
-// episode memo (a worker remembers only the episodes it ran itself). The results are gathered back in
-// individual order and handed back to the run in one piece, so the run goes
-// on exactly as if it had evaluated them itself (the same bits, the same fingerprint, with any number of
-// workers). Where no worker can start, it evaluates here instead, within a time budget per animation frame.
+// answers first counts). The individuals go out sorted by chromosome, so that near-identical ones share a
+// chunk and its worker's episode memo (a worker remembers only the episodes it ran itself). The results are
+// put back in individual order and handed to the run in one piece, so the run goes on exactly as if it had
+// evaluated them itself (the same bits, the same fingerprint, with any number of workers). Where no worker
+// can start, it evaluates here instead, within a time budget per animation frame.
 
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
@@ -54,16 +53,17 @@ export function createEvolver(app) {
   /** How many workers to run; the pool starts at the first frame (after the page has read its link). */
   let workerCount = defaultWorkers();
   /**
-   * The workers: { worker, sent: [{ seq, index }] (its chunks not yet answered, in order), busyMs }, or
-   * null before they start. Empty once none could start or all broke: the page then evaluates itself.
+   * The workers: { worker, sent: [{ seq, index, opens, skip }] (its chunks not yet answered, in order;
+   * `opens`: its first of that phase; `skip`: another worker took it over), busyMs, lastSeq }, or null before
+   * they start. Empty once none could start or all broke: the page then evaluates itself.
    */
   let pool = null;
   /**
    * The phase being evaluated: { seq, trial, generation, fixed, first, size, order (the individuals in the
    * order they go out), chromosomes (in that order), starts, perChromosome, small, next (the first place not
    * yet in a chunk), chunks: [{ lo, hi, results, copies }] (places lo..hi), answered, redo (chunks to hand out
-   * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq`
-   * is not this one's belongs to a run or a pause since replaced, and is dropped.
+   * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq` is not this one's
+   * belongs to a run or a pause since replaced, and is dropped.
    */
   let job = null;
   let seq = 0;
@@ -216,7 +216,7 @@ export function createEvolver(app) {
     }
   }
 
-  /** The chunk `slot` should take next: one to redo, a new one, or for an idle worker at the end a copy; -1 if none. */
+  /** The chunk `slot` should take next: one to redo, a new one, or for an idle worker one to take over; -1 if none. */
   function nextChunk(slot) {
     if (job.redo.length > 0) return job.redo.shift();
     if (job.next < job.size) {
