@@ -71,12 +71,15 @@ export function createPolicyTable(table, situations, actions, onEdit) {
   let visits = new Uint32Array(64);
   let edited = new Uint8Array(64);
 
-  /** The accessible name of cell `s`. */
+  /**
+   * The accessible name of cell `s`. It begins with the cell's visible word ("Fwd: Forwards, …"), so the name a
+   * person sees is the name a speech-input user says (WCAG 2.5.3, label in name).
+   */
   function label(s) {
-    const where = `Obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s})`;
-    if (!blocks) return `${where}: no predator yet`;
+    const where = `obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s})`;
+    if (!blocks) return `No predator yet: ${where}`;
     const seen = visits[s] === 1 ? 'visited once' : `visited ${visits[s]} times`;
-    return `${where}: ${actions[blocks[s]]}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
+    return `${SHORT[blocks[s]]}: ${actions[blocks[s]]}, ${where}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
   }
 
   /** Redraws every cell whose movement, visits or marks changed. */

@@ -206,7 +206,7 @@ export async function elementShot(locator, name) {
 
 /**
  * The policy table's 64 cells in state order (8·obstacle + target): each cell's accessible
- * name (it ends ": <movement>; visited …") and its visible text (glyph + short word).
+ * name ("<short word>: <movement>, obstacle …; visited …") and its visible text (glyph + short word).
  */
 export async function policyCells(page) {
   return page.evaluate(() => {
@@ -222,10 +222,10 @@ export async function policyCells(page) {
   });
 }
 
-/** The movement code a cell's accessible name names (-1 if none): "…: Backup-Left; visited …". */
+/** The movement code a cell's accessible name names (-1 if none): "Bk L: Backup-Left, obstacle …; visited …". */
 export function cellCode(label) {
   if (label == null) return -1;
-  const m = /:\s*([A-Za-z-]+)\s*(;|$)/.exec(label);
+  const m = /^[^:]*:\s*([A-Za-z-]+)/.exec(label);
   return m ? MOVES.indexOf(m[1]) : -1;
 }
 

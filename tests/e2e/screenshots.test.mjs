@@ -1,11 +1,12 @@
 // screenshots.test.mjs: screenshots at 1280×720, 1920×1080 and 390×844 (a phone) of the main view, a
-// run in progress, the replay with the policy table, the About panel and presentation mode, saved to
+// run in progress, the replay with the policy table, the About panel, presentation mode and the card
+// that sums up a finished run, saved to
 // test-artifacts/ for a person to look at; plus the layout checks a machine can make: nothing wider
 // than the viewport, the main buttons visible and not overlapping, both canvases drawn at a visible size.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats,
+  setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL,
 } from './helpers.mjs';
 
 let env;
@@ -125,6 +126,22 @@ for (const vp of VIEWPORTS) {
       assert.ok(l3.scrollWidth <= l3.innerWidth + 1,
         `in presentation mode nothing is wider than the viewport (page is ${l3.scrollWidth}px; sticking out: ${l3.wide.join(', ') || 'none found'})`);
       await page.keyboard.press('Escape');
+
+      // 6. A small run to its end: the card that sums it up, and the numbers behind Figure 5.
+      await page.goto(env.base + runHash({ ...SMALL, generations: 20 }));
+      await page.waitForFunction(() => !document.getElementById('start').disabled);
+      await page.selectOption('#speed', 'max');
+      await page.getByRole('button', { name: 'Start', exact: true }).click();
+      await page.locator('#summary').waitFor({ state: 'visible', timeout: 30_000 });
+      await page.waitForFunction(() => /The run is finished/.test(document.getElementById('summary-title').textContent), null, { timeout: 30_000 });
+      await screenshot(page, `${vp.name}-6-summary`);
+      const card = await page.locator('#summary').boundingBox();
+      assert.ok(card.x >= 0 && card.x + card.width <= vp.width + 1 && card.y >= 0 && card.y + card.height <= vp.height + 1,
+        'the summary card fits the screen');
+      await page.locator('#summary-close').click();
+      await page.locator('#plot-data > summary').click();
+      await page.locator('#plot-panel').scrollIntoViewIfNeeded();
+      await elementShot(page.locator('#plot-panel'), `${vp.name}-6-plot-numbers`);
       assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
     } finally {
       await context.close();

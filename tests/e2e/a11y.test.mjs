@@ -1,0 +1,144 @@
+// a11y.test.mjs: accessibility. axe-core (npm, run in the page) finds no violation, its experimental rules included
+// (label-content-name-mismatch among them), at load, with every panel open and a predator in the table, in
+// presentation mode and on a phone. The keyboard's focus ring has at least 3:1 against what is around it and is
+// not the lit cell's colour (both show at once on the same cell); the arrows of the policy table have at least
+// 4.5:1 on their visit shading, the strongest included.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { setup, openApp, runHash, SMALL, stepTo } from './helpers.mjs';
+
+const require = createRequire(import.meta.url);
+const AXE = require.resolve('axe-core/axe.min.js');
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+/** Runs axe-core with every rule, the experimental ones too; returns the violations in short. */
+async function axeViolations(page) {
+  await page.addScriptTag({ path: AXE });
+  return page.evaluate(async () => {
+    const experimental = window.axe.getRules(['experimental']).map((r) => r.ruleId);
+    const result = await window.axe.run(document, { rules: Object.fromEntries(experimental.map((id) => [id, { enabled: true }])) });
+    return result.violations.map((v) => `${v.id} ×${v.nodes.length} (${v.nodes[0].target.join(' ')}: ${v.nodes[0].failureSummary.replace(/\s+/g, ' ').slice(0, 160)})`);
+  });
+}
+
+/** Relative luminance and contrast of CSS colours (rgb/rgba strings), alpha composed over `under`. */
+function parse(c) {
+  const m = /rgba?\(([^)]+)\)/.exec(c);
+  const [r, g, b, a = 1] = m[1].split(/[ ,/]+/).filter(Boolean).map(Number);
+  return [r, g, b, a];
+}
+function over([r, g, b, a], [R, G, B]) {
+  return [r * a + R * (1 - a), g * a + G * (1 - a), b * a + B * (1 - a), 1];
+}
+function luminance([r, g, b]) {
+  const f = (v) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+  return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+}
+function contrast(a, b) {
+  const [x, y] = [luminance(a), luminance(b)].sort((p, q) => q - p);
+  return (x + 0.05) / (y + 0.05);
+}
+
+test('axe-core finds no violation at load, nor with every panel open and a predator in the table', async () => {
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 2, trials: 1 }));
+  try {
+    assert.deepEqual(await axeViolations(page), [], 'at load');
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await page.locator('#summary').waitFor({ state: 'visible', timeout: 20_000 }); // the end-of-run card, too
+    await page.evaluate(() => document.querySelectorAll('details').forEach((d) => { d.open = true; }));
+    await page.selectOption('#replay-generation', '1');
+    await page.locator('#cell-5').focus();
+    await page.keyboard.press('3'); // an edited cell (the card covers the table's corner, so by the keyboard)
+    assert.deepEqual(await axeViolations(page), [], 'with every panel open');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('axe-core finds no violation in presentation mode (1920×1080) and on a phone (390×844)', async () => {
+  const { context, page, errors } = await openApp(env, `${runHash({ ...SMALL, generations: 300 })}&present`, { viewport: { width: 1920, height: 1080 } });
+  try {
+    await stepTo(page, 1);
+    assert.deepEqual(await axeViolations(page), [], 'in presentation mode');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+  const phone = await env.browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+  try {
+    const { page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }), { context: phone });
+    assert.deepEqual(await axeViolations(page), [], 'on a phone at load');
+    await stepTo(page, 1);
+    await page.evaluate(() => document.querySelectorAll('details').forEach((d) => { d.open = true; }));
+    assert.deepEqual(await axeViolations(page), [], 'on a phone with a predator and every panel open');
+    assert.deepEqual(errors, []);
+  } finally {
+    await phone.close();
+  }
+});
+
+test('the focus ring has 3:1 against its background and differs from the lit cell; arrows have 4.5:1 on their shading', async () => {
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }));
+  try {
+    await stepTo(page, 1);
+    // Keyboard focus on a toolbar button, and on the lit cell of the policy table.
+    await page.locator('h1').click();
+    await page.keyboard.press('Tab'); // Start, the first control after the heading
+    const ring = await page.evaluate(() => {
+      const el = document.activeElement;
+      const cs = getComputedStyle(el);
+      return { id: el.id, colour: cs.outlineColor, width: parseFloat(cs.outlineWidth), style: cs.outlineStyle, page: getComputedStyle(document.body).backgroundColor, root: getComputedStyle(document.documentElement).backgroundColor };
+    });
+    assert.equal(ring.id, 'start');
+    assert.equal(ring.style, 'solid');
+    assert.ok(ring.width >= 2, `a ring at least 2 px wide (${ring.width})`);
+    const paper = over(parse(ring.root), [255, 255, 255]);
+    assert.ok(contrast(parse(ring.colour), paper) >= 3, `the ring has ${contrast(parse(ring.colour), paper).toFixed(2)}:1 on the page`);
+    assert.ok(contrast(parse(ring.colour), [255, 255, 255]) >= 3, 'and on a white panel');
+
+    const lit = await page.evaluate(() => {
+      const cell = document.querySelector('#policy-table .cell.current') ?? document.getElementById('cell-0');
+      cell.tabIndex = 0;
+      return cell.id;
+    });
+    await page.locator(`#${lit}`).focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowLeft'); // the keyboard brings focus back onto it
+    const cell = await page.evaluate((id) => {
+      const el = document.getElementById(id);
+      el.classList.add('current'); // lit, as the replay lights it
+      const cs = getComputedStyle(el);
+      return { focused: document.activeElement === el, ring: cs.outlineColor, ringStyle: cs.outlineStyle, shadow: cs.boxShadow };
+    }, lit);
+    assert.ok(cell.focused, 'the cell has the keyboard focus');
+    assert.equal(cell.ringStyle, 'solid', 'and shows the focus ring');
+    const litColour = /rgba?\([^)]+\)/.exec(cell.shadow)?.[0];
+    assert.ok(litColour, `the lit cell is marked by its own ring (${cell.shadow})`);
+    assert.ok(contrast(parse(cell.ring), parse(litColour)) >= 1.5 && cell.ring !== litColour,
+      `the focus ring (${cell.ring}) is not the lit cell's (${litColour})`);
+
+    // Every arrow on its cell's shading, and on the strongest shading there can be.
+    const glyphs = await page.evaluate(() => [...document.querySelectorAll('#policy-table .cell')].map((b) => {
+      const g = b.querySelector('.glyph');
+      return { id: b.id, colour: getComputedStyle(g).color, background: getComputedStyle(b).backgroundColor };
+    }));
+    let worst = Infinity;
+    for (const g of glyphs) {
+      const bg = over(parse(g.background), [255, 255, 255]);
+      const c = contrast(parse(g.colour), bg);
+      worst = Math.min(worst, c);
+      assert.ok(c >= 4.5, `${g.id}: arrow ${g.colour} on ${g.background} has ${c.toFixed(2)}:1`);
+      const strongest = over([255, 160, 0, 0.62], [255, 255, 255]);
+      assert.ok(contrast(parse(g.colour), strongest) >= 4.5, `${g.id}: and ${contrast(parse(g.colour), strongest).toFixed(2)}:1 on the strongest shading`);
+    }
+    assert.ok(worst < Infinity);
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
