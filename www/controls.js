@@ -4,6 +4,7 @@ const $ = (id) => document.getElementById(id);
 const els = {
   start: $('start'), step: $('step'), reset: $('reset'), speed: $('speed'), present: $('present'),
   fields: $('params-fields'), form: $('params-form'), note: $('params-note'), paper: $('params-paper'),
+  newSeed: $('params-new-seed'),
   tables: $('param-movement-tables'), tablesError: $('param-movement-tables-error'),
   dialog: $('confirm-reset'), discard: $('confirm-discard'), keep: $('confirm-keep'),
 };
@@ -164,6 +165,13 @@ export function createControls(wasm, store, ui) {
     els.tables.setAttribute('aria-invalid', message ? 'true' : 'false');
   });
   els.paper.addEventListener('click', () => actions.usePaperParams());
+  els.newSeed.addEventListener('click', () => {
+    try {
+      actions.setSeed(wasm.random_seed());
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+    }
+  });
 
   /** After a valid parameter change: apply at once if nothing has been evaluated, else wait for Reset. */
   store.on('params', ({ from }) => {

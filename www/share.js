@@ -3,7 +3,7 @@
 const $ = (id) => document.getElementById(id);
 const els = {
   share: $('share'), sharePredator: $('share-predator'), output: $('share-output'), status: $('share-status'),
-  exportJson: $('export'), exportCsv: $('export-csv'), exportPng: $('export-png'), plot: $('plot'),
+  exportJson: $('export'), exportCsv: $('export-csv'), exportPng: $('export-png'), exportSvg: $('export-svg'), plot: $('plot'),
   importButton: $('import-run'), importFile: $('import-file'), importError: $('import-error'), files: $('files-panel'),
   copy: $('chromosome-copy'), load: $('chromosome-load'), input: $('chromosome-input'), inputError: $('chromosome-error'),
   resume: $('resume'), resumeText: $('resume-text'), resumeYes: $('resume-yes'), resumeNo: $('resume-no'),
@@ -151,6 +151,17 @@ export function createSharing(wasm, store, ui) {
       if (blob) { download(`figure5-${store.state.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
       else ui.notify('The plot could not be turned into an image.');
     }, 'image/png');
+  });
+
+  els.exportSvg.addEventListener('click', () => {
+    const { run } = store.state;
+    try {
+      const svg = wasm.figure5_svg(run, 900, 560);
+      download(`figure5-${run.fingerprint()}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+      say('The plot was downloaded as SVG.');
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+    }
   });
 
   els.importButton.addEventListener('click', () => els.importFile.click());

@@ -126,6 +126,11 @@ export function createStore(wasm) {
       s.params.set_movement_tables(json);
       emit('params', { from: 'form' });
     },
+    /** Sets the seed (decimal text), as the form shows it; throws the reason when refused. */
+    setSeed(seed) {
+      s.params.set('seed', seed);
+      emit('params', { from: 'seed' });
+    },
     /** The paper's settings, keeping the seed. */
     usePaperParams() {
       const seed = s.params.seed();

@@ -31,12 +31,23 @@ pub use arena_view::ArenaView;
 pub use batch::{Batch, BatchEvaluator};
 pub use link::{predator_link, run_link, Link};
 pub use params::Params;
-pub use plot::{draw_figure5, figure5_numbers};
+pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
 pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
 pub use run::{paper_generations, Run};
 pub use world::{Replay, Score, World};
 
 use wasm_bindgen::JsError;
+
+/// A fresh seed for a new run, from the browser's secure random numbers (decimal text:
+/// a u64 does not fit a JavaScript number). Only this choice of seed is random; the
+/// run it starts is fixed by it, bit for bit.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn random_seed() -> Result<String, JsError> {
+    let mut bytes = [0u8; 8];
+    getrandom::fill(&mut bytes)
+        .map_err(|e| js_error(format!("No random seed is available here: {e}.")))?;
+    Ok(u64::from_le_bytes(bytes).to_string())
+}
 
 /// A readable JavaScript error from anything that displays.
 fn js_error(message: impl std::fmt::Display) -> JsError {

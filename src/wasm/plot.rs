@@ -61,6 +61,19 @@ pub fn draw_figure5(
     figure5::draw(&area, &figure5_data(run)).map_err(js_error)
 }
 
+/// Figure 5 of `run` as an SVG document, `width`×`height` pixels (for download: the same
+/// drawing as the canvas, with its lines as vectors).
+#[wasm_bindgen]
+pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (width.max(200), height.max(150)))
+            .into_drawing_area();
+        figure5::draw(&root, &figure5_data(run)).map_err(js_error)?;
+    }
+    Ok(out)
+}
+
 /// One point of Figure 5: a fixed-position evaluation.
 #[derive(Clone, Copy, Debug, Serialize)]
 struct FixedPoint {

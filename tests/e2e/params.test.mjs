@@ -1,5 +1,5 @@
 // params.test.mjs: the parameters form validates (a message beside the field, the run unchanged)
-// and applies a good value; the CSV and PNG downloads hold what they say; before anything is
+// and applies a good value; the CSV, PNG and SVG downloads hold what they say; before anything is
 // evaluated the policy table does not pretend to show a predator.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -51,7 +51,7 @@ test('the parameters form shows why a value is refused and applies a good one', 
   }
 });
 
-test('CSV and PNG downloads hold the statistics and the plot', async () => {
+test('CSV, PNG and SVG downloads hold the statistics and the plot', async () => {
   const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 4 }));
   try {
     await page.getByRole('button', { name: 'Start', exact: true }).click();
@@ -77,6 +77,12 @@ test('CSV and PNG downloads hold the statistics and the plot', async () => {
     const bytes = await readFile(png.file);
     assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'it is a PNG file');
     assert.ok(bytes.length > 5_000, `and not an empty picture (${bytes.length} bytes)`);
+    const svg = await save('#export-svg', 'plot.svg');
+    assert.match(svg.suggested, /^figure5-[0-9a-f]{16}\.svg$/, `the SVG download is named figure5-<fingerprint>.svg (${svg.suggested})`);
+    const text = await readFile(svg.file, 'utf8');
+    assert.match(text, /^<svg[^>]*width="900"[^>]*height="560"/, 'it is a 900×560 SVG picture');
+    for (const words of ['GENERATIONS', 'FITNESS', 'trial 1', 'trial 2', 'mean of 2 trials']) assert.ok(text.includes(words), `with "${words}"`);
+    assert.ok((text.match(/<polyline/g) ?? []).length >= 4, 'and its lines');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
@@ -93,6 +99,35 @@ test('before anything is evaluated the policy table shows no movements (there is
     const named = labels.filter((l) => cellCode(l) >= 0).length;
     assert.equal(named, 0,
       `no cell names a movement while there is no predator (${named} of 64 do, e.g. "${labels[0]}", showing "${texts[0]}")`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('"New seed" draws a fresh seed (from the browser\'s random numbers) for a new run, in the form and the link', async () => {
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }));
+  try {
+    await page.locator('#params-panel > summary').click();
+    const seeds = [];
+    const prints = [];
+    for (let i = 0; i < 3; i++) {
+      await page.getByRole('button', { name: 'New seed', exact: true }).click();
+      seeds.push(await page.locator('#param-seed').inputValue());
+      await page.waitForFunction((s) => decodeURIComponent(location.hash).includes(`seed=${s}`), seeds[i], { timeout: 5_000 });
+      prints.push((await page.locator('#fingerprint').textContent()).trim());
+    }
+    for (const s of seeds) assert.match(s, /^\d+$/, `a whole number (${s})`);
+    assert.equal(new Set(seeds).size, 3, `three different seeds (${seeds.join(', ')})`);
+    assert.equal(new Set(prints).size, 3, 'each applied at once to the run not yet evaluated (its fingerprint changes)');
+    const run = await page.evaluate(() => window.predatorApp.run.params().seed());
+    assert.equal(run, seeds[2], 'the run has the last seed');
+    // Once something is evaluated, a new seed waits for Reset like any parameter.
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await page.waitForFunction(() => !/not yet evaluated/.test(document.getElementById('status-generation').textContent), null, { timeout: 10_000 });
+    await page.getByRole('button', { name: 'New seed', exact: true }).click();
+    assert.match(await page.locator('#params-note').textContent(), /press Reset/);
+    assert.equal(await page.evaluate(() => window.predatorApp.run.params().seed()), seeds[2], 'the run in progress keeps its seed');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
