@@ -8,10 +8,16 @@
 //! [`Experiment::complete_batch`](crate::cga::experiment::Experiment::complete_batch)
 //! takes the results back. Evaluation draws nothing from the generator, so the run
 //! goes on exactly as if it had evaluated in place; results that are not the ones due
-//! (trial, generation, phase, first individual, count, episodes per result) are refused.
+//! (trial, generation, population, phase, first individual, count, episodes per
+//! result) are refused.
+//!
+//! Beyond the paper (docs/model.md section 11) a batch may be of prey, or of either
+//! population of a co-evolution: its key names the population's [`Role`], and the
+//! batch carries the [`Side`] (the opponent) its individuals are evaluated on.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::evaluation::{Evaluation, Evaluators};
+use crate::cga::side::{Role, Side};
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
 use serde::{Deserialize, Serialize};
@@ -22,6 +28,10 @@ pub struct BatchKey {
     /// The trial, 0-based.
     pub trial: u32,
     pub generation: u32,
+    /// Whose population: the predators' (the paper's, and the default of a key read
+    /// without it) or the prey's.
+    #[serde(default)]
+    pub role: Role,
     /// From the trial's fixed positions (else from the generation's own starts).
     pub fixed: bool,
     /// The first individual's index in the population.
@@ -34,6 +44,8 @@ pub struct BatchKey {
 #[derive(Clone, Copy, Debug)]
 pub struct Batch<'a> {
     pub key: BatchKey,
+    /// The side the individuals are on: who they face.
+    pub side: Side,
     pub individuals: &'a [Chromosome],
     pub starts: &'a [Start],
 }
@@ -79,14 +91,37 @@ impl BatchEvaluator {
         })
     }
 
-    /// Evaluates `individuals` on `starts` (a batch's), one result per individual.
+    /// Evaluates `individuals` on `starts` (a batch's) against the rule prey, one
+    /// result per individual: a batch of the paper's experiment.
     pub fn evaluate(
         &mut self,
         fixed: bool,
         individuals: &[Chromosome],
         starts: &[Start],
     ) -> &[Evaluation] {
+        self.evaluate_as(&Side::default(), fixed, individuals, starts)
+    }
+
+    /// Evaluates `individuals` on `side` (a batch's) from `starts`, one result per
+    /// individual.
+    pub fn evaluate_as(
+        &mut self,
+        side: &Side,
+        fixed: bool,
+        individuals: &[Chromosome],
+        starts: &[Start],
+    ) -> &[Evaluation] {
         self.evaluators
-            .evaluate(&self.model, fixed, individuals, starts)
+            .evaluate(&self.model, side, fixed, individuals, starts)
+    }
+
+    /// Evaluates `batch`, one result per individual.
+    pub fn evaluate_batch(&mut self, batch: &Batch<'_>) -> &[Evaluation] {
+        self.evaluate_as(
+            &batch.side,
+            batch.key.fixed,
+            batch.individuals,
+            batch.starts,
+        )
     }
 }

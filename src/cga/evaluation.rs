@@ -7,10 +7,14 @@
 //! on all cores; both give the same bits, because the outcomes are summed in start order.
 //! A trial and a [`BatchEvaluator`](crate::cga::batch::BatchEvaluator) both evaluate
 //! through `Evaluators`, the one place that says which memo serves which starts.
+//!
+//! Either side can be evaluated ([`Side`], docs/model.md section 11): predators against
+//! a prey, or prey against a predator, each scored for its own side.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::memo::EpisodeMemo;
-use crate::world::episode::{run_episode, EpisodeOutcome, Model, Start};
+use crate::cga::side::Side;
+use crate::world::episode::{EpisodeOutcome, Model, Start};
 use serde::{Deserialize, Serialize};
 
 /// One individual's results over a set of starts.
@@ -68,9 +72,19 @@ impl Evaluation {
     }
 }
 
-/// Runs `controller` from every start.
+/// Runs `controller` from every start, against the rule prey.
 pub fn evaluate(model: &Model, controller: &Chromosome, starts: &[Start]) -> Evaluation {
-    Evaluation::of(starts.iter().map(|s| run_episode(model, controller, s)))
+    evaluate_as(model, &Side::default(), controller, starts)
+}
+
+/// Runs `individual` on `side` from every start, scored for that side.
+pub fn evaluate_as(
+    model: &Model,
+    side: &Side,
+    individual: &Chromosome,
+    starts: &[Start],
+) -> Evaluation {
+    Evaluation::of(starts.iter().map(|s| side.run(model, individual, s).0))
 }
 
 /// Evaluates a population start by start, remembering episodes ([`EpisodeMemo`]); its
@@ -120,6 +134,20 @@ impl Evaluator {
         starts: &[Start],
         out: &mut [Evaluation],
     ) {
+        self.evaluate_as(model, &Side::default(), population, starts, out);
+    }
+
+    /// [`Evaluator::evaluate`] for a population on `side` (scored for that side, as
+    /// [`evaluate_as`] does). Calls that share remembered episodes must share the side
+    /// as well as the starts: call [`Evaluator::forget`] before another opponent.
+    pub fn evaluate_as(
+        &mut self,
+        model: &Model,
+        side: &Side,
+        population: &[Chromosome],
+        starts: &[Start],
+        out: &mut [Evaluation],
+    ) {
         let n = population.len();
         if self.memos.len() < starts.len() {
             self.memos.resize_with(starts.len(), EpisodeMemo::default);
@@ -134,7 +162,7 @@ impl Evaluator {
         let run_start =
             |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
                 for ((o, c), p) in row.iter_mut().zip(population).zip(planes) {
-                    *o = memo.run(model, c, p, start);
+                    *o = memo.run_as(model, side, c, p, start);
                 }
             };
         #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
@@ -159,45 +187,50 @@ impl Evaluator {
     }
 }
 
-/// The evaluators of a generation's two evaluations: one for its own starts, one for
-/// the trial's fixed positions. Each remembers the starts its memo was built on and
+/// The evaluators of a generation's evaluations: for each side's population (a
+/// co-evolution has two), one for its own starts and one for the trial's fixed
+/// positions. Each remembers the starts and the opponent its memo was built on and
 /// forgets only when they change: so episodes from a generation's own starts are
 /// shared across its parts, and those from the fixed positions, which never change in a
-/// trial, across generations. What they remember changes the speed, never a result.
+/// trial, across generations while the opponent stays. What they remember changes the
+/// speed, never a result.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Evaluators {
-    /// Indexed by `usize::from(fixed)`.
-    memos: [MemoOfStarts; 2],
+    /// Indexed by [`Role::index`](crate::cga::side::Role), then `usize::from(fixed)`.
+    memos: [[MemoOfStarts; 2]; 2],
     out: Vec<Evaluation>,
 }
 
-/// An evaluator and the starts its memo is for.
+/// An evaluator and the starts and side its memo is for.
 #[derive(Clone, Debug, Default)]
 struct MemoOfStarts {
     starts: Vec<Start>,
+    side: Option<Side>,
     evaluator: Evaluator,
 }
 
 impl Evaluators {
-    /// Evaluates `individuals` on `starts`, the fixed positions or a generation's own
-    /// starts (`fixed`), one result per individual.
+    /// Evaluates `individuals` on `side` from `starts`, the fixed positions or a
+    /// generation's own starts (`fixed`), one result per individual.
     pub(crate) fn evaluate(
         &mut self,
         model: &Model,
+        side: &Side,
         fixed: bool,
         individuals: &[Chromosome],
         starts: &[Start],
     ) -> &[Evaluation] {
-        let memo = &mut self.memos[usize::from(fixed)];
-        if memo.starts != starts {
+        let memo = &mut self.memos[side.role().index()][usize::from(fixed)];
+        if memo.starts != starts || memo.side.as_ref() != Some(side) {
             memo.starts.clear();
             memo.starts.extend_from_slice(starts);
+            memo.side = Some(*side);
             memo.evaluator.forget(starts.len());
         }
         self.out.clear();
         self.out.resize(individuals.len(), Evaluation::default());
         memo.evaluator
-            .evaluate(model, individuals, starts, &mut self.out);
+            .evaluate_as(model, side, individuals, starts, &mut self.out);
         &self.out
     }
 }

@@ -7,8 +7,12 @@
 //! out in batches ([`Experiment::next_batch`], [`Experiment::complete_batch`], see
 //! [`crate::cga::batch`]); either way gives the same bits. Its state, the finished
 //! trials' records and the trial in progress, can be saved and resumed anywhere.
+//!
+//! The same experiment runs trials of any [`Setup`] (docs/model.md section 11): prey
+//! evolving against a fixed predator, or predators and prey co-evolving.
 
 use crate::cga::batch::{Batch, BatchError, BatchKey};
+use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::Evaluation;
 use crate::cga::fingerprint::{hex, Fingerprint};
 use crate::cga::record::GenerationRecord;
@@ -21,9 +25,13 @@ use serde::{Deserialize, Serialize};
 pub struct TrialRecord {
     pub trial: u32,
     pub seed: u64,
+    /// The records of the trial's population (in a co-evolution: of its predators).
     pub history: Vec<GenerationRecord>,
     /// 16 hex digits.
     pub fingerprint: String,
+    /// In a co-evolution, the records of its prey population; empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub prey_history: Vec<GenerationRecord>,
 }
 
 /// The seed of trial `k` (0-based) of a run with base seed `seed`: `seed + k`, wrapping
@@ -40,6 +48,7 @@ pub const PAPER_GENERATIONS: [u32; 4] = [1, 50, 130, 270];
 pub struct Experiment {
     config: Config,
     seed: u64,
+    setup: Setup,
     finished: Vec<TrialRecord>,
     current: Option<Trial>,
 }
@@ -65,16 +74,26 @@ pub fn run_fingerprint<'a>(
 pub struct ExperimentState {
     pub config: Config,
     pub seed: u64,
+    /// What every trial evolves; left out where it is the paper's experiment.
+    #[serde(default, skip_serializing_if = "Setup::is_paper")]
+    pub setup: Setup,
     pub finished: Vec<TrialRecord>,
     pub current: Option<TrialState>,
 }
 
 impl Experiment {
+    /// The paper's experiment.
     pub fn new(config: Config, seed: u64) -> Result<Self, ConfigError> {
-        let first = Trial::new(config.clone(), seed)?;
+        Experiment::with_setup(config, seed, Setup::default())
+    }
+
+    /// An experiment whose every trial evolves `setup`.
+    pub fn with_setup(config: Config, seed: u64, setup: Setup) -> Result<Self, ConfigError> {
+        let first = Trial::with_setup(config.clone(), seed, setup)?;
         Ok(Experiment {
             config,
             seed,
+            setup,
             finished: Vec::new(),
             current: Some(first),
         })
@@ -82,6 +101,11 @@ impl Experiment {
 
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    /// What every trial evolves.
+    pub fn setup(&self) -> &Setup {
+        &self.setup
     }
 
     pub fn seed(&self) -> u64 {
@@ -140,17 +164,19 @@ impl Experiment {
     /// current phase (fewer when fewer are left in it); None when the experiment is done.
     pub fn next_batch(&self, max_individuals: usize) -> Option<Batch<'_>> {
         let trial = self.current.as_ref()?;
-        let (fixed, first, individuals, starts) = trial.pending(max_individuals)?;
+        let due = trial.pending(max_individuals)?;
         Some(Batch {
             key: BatchKey {
                 trial: self.trial_index(),
                 generation: trial.generation(),
-                fixed,
-                first,
-                len: individuals.len(),
+                role: due.side.role(),
+                fixed: due.fixed,
+                first: due.first,
+                len: due.individuals.len(),
             },
-            individuals,
-            starts,
+            side: due.side,
+            individuals: due.individuals,
+            starts: due.starts,
         })
     }
 
@@ -181,7 +207,7 @@ impl Experiment {
                 results.len()
             )));
         }
-        let done = trial.deliver(key.fixed, key.first, results)?;
+        let done = trial.deliver(key.role, key.fixed, key.first, results)?;
         let episodes = results.iter().map(|e| u64::from(e.episodes)).sum();
         if trial.is_done() {
             self.finish_trial();
@@ -197,15 +223,19 @@ impl Experiment {
             return;
         };
         let k = self.finished.len() as u32;
+        let (seed, fingerprint) = (trial.seed(), hex(trial.fingerprint()));
+        let mut histories = trial.into_histories().into_iter();
         self.finished.push(TrialRecord {
             trial: k,
-            seed: trial.seed(),
-            fingerprint: hex(trial.fingerprint()),
-            history: trial.into_history(),
+            seed,
+            fingerprint,
+            history: histories.next().unwrap_or_default(),
+            prey_history: histories.next().unwrap_or_default(),
         });
         if k + 1 < self.config.trials {
             let seed = trial_seed(self.seed, k + 1);
-            self.current = Some(Trial::new(self.config.clone(), seed).expect("validated config"));
+            let next = Trial::with_setup(self.config.clone(), seed, self.setup);
+            self.current = Some(next.expect("validated config"));
         }
     }
 
@@ -227,6 +257,7 @@ impl Experiment {
         ExperimentState {
             config: self.config.clone(),
             seed: self.seed,
+            setup: self.setup,
             finished: self.finished.clone(),
             current: self.current.as_ref().map(|t| t.state().clone()),
         }
@@ -240,6 +271,12 @@ impl Experiment {
                 return Err(ConfigError::new(
                     "saved run",
                     "the trial's configuration differs from the run's",
+                ));
+            }
+            if t.setup() != &s.setup {
+                return Err(ConfigError::new(
+                    "saved run",
+                    "the trial evolves something other than the run does",
                 ));
             }
         }
@@ -262,9 +299,17 @@ impl Experiment {
                 return bad("a finished trial's number or seed does not match its position");
             }
         }
+        let coevolving = s.setup == Setup::Coevolution;
+        if s.finished
+            .iter()
+            .any(|t| t.prey_history.is_empty() == coevolving)
+        {
+            return bad("a finished trial's records do not match what the run evolves");
+        }
         Ok(Experiment {
             config: s.config,
             seed: s.seed,
+            setup: s.setup,
             finished: s.finished,
             current,
         })

@@ -8,9 +8,13 @@
 //! an evolving population many individuals share those few blocks (half of a
 //! generation's episodes after 50 generations, a quarter even in a random one), and the
 //! outcome is exactly what running them would give, bit for bit.
+//!
+//! The same holds for an evolving prey (docs/model.md section 11) through its own
+//! visited states: a memo serves one [`Side`], which says whose states it keys on.
 
 use crate::cga::chromosome::Chromosome;
-use crate::world::episode::{run_episode_visits, EpisodeOutcome, Model, Start};
+use crate::cga::side::Side;
+use crate::world::episode::{EpisodeOutcome, Model, Start};
 
 /// Remembers the episodes already run from one start position.
 #[derive(Clone, Debug, Default)]
@@ -60,7 +64,8 @@ impl EpisodeMemo {
     }
 
     /// The outcome of `controller` (whose [`Chromosome::planes`] are `planes`) from
-    /// `start`, run or remembered. A memo serves one start until it is cleared.
+    /// `start` against the rule prey, run or remembered. A memo serves one start until
+    /// it is cleared.
     #[inline]
     pub fn run(
         &mut self,
@@ -69,10 +74,25 @@ impl EpisodeMemo {
         planes: &[u64; 3],
         start: &Start,
     ) -> EpisodeOutcome {
+        self.run_as(model, &Side::default(), controller, planes, start)
+    }
+
+    /// The outcome of `individual` (whose [`Chromosome::planes`] are `planes`) on
+    /// `side` from `start`, scored for that side ([`Side::run`]), run or remembered. A
+    /// memo serves one start and one side until it is cleared.
+    #[inline]
+    pub fn run_as(
+        &mut self,
+        model: &Model,
+        side: &Side,
+        individual: &Chromosome,
+        planes: &[u64; 3],
+        start: &Start,
+    ) -> EpisodeOutcome {
         let first = *self
             .first_state
-            .get_or_insert_with(|| model.sense_predator(&start.predator, &start.prey).1.state());
-        let bucket = &mut self.buckets[controller.action(first) as usize];
+            .get_or_insert_with(|| side.first_state(model, start));
+        let bucket = &mut self.buckets[individual.action(first) as usize];
         let p = planes;
         for e in &bucket.entries {
             if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0
@@ -81,7 +101,7 @@ impl EpisodeMemo {
                 return e.outcome;
             }
         }
-        let (outcome, visited) = run_episode_visits(model, controller, start);
+        let (outcome, visited) = side.run(model, individual, start);
         let entry = MemoEntry {
             visited,
             planes: *p,

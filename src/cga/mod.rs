@@ -5,10 +5,15 @@
 //!   ([`memo`]), and what a generation leaves behind ([`record`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
-//! - the [`fingerprint`] that proves a run reproduces.
+//! - the [`fingerprint`] that proves a run reproduces;
+//! - beyond the paper (docs/model.md section 11): the [`side`] a population evolves
+//!   on, the [`coevolution`] of predators and prey, and its arms race measured
+//!   ([`ciao`]).
 
 pub mod batch;
 pub mod chromosome;
+pub mod ciao;
+pub mod coevolution;
 pub mod evaluation;
 pub mod experiment;
 pub mod fingerprint;
@@ -16,4 +21,5 @@ pub mod memo;
 pub mod operators;
 pub mod random;
 pub mod record;
+pub mod side;
 pub mod trial;

@@ -53,6 +53,17 @@ impl PopulationStats {
         }
     }
 
+    /// For a population of prey (docs/model.md section 11): the share of its episodes
+    /// in which it escaped, `1 − capture_rate`.
+    pub fn escape_rate(&self) -> f64 {
+        1.0 - self.capture_rate
+    }
+
+    /// For a population of prey: the fittest prey's escape rate.
+    pub fn best_escape_rate(&self) -> f64 {
+        1.0 - self.best_capture_rate
+    }
+
     /// Adds every statistic, as IEEE-754 bits, to a fingerprint.
     pub(crate) fn hash_into(&self, h: &mut Fingerprint) {
         h.f64(self.mean)

@@ -15,6 +15,7 @@ use crate::cga::batch::BatchKey;
 use crate::cga::experiment::{trial_seed, Experiment, ExperimentState, PAPER_GENERATIONS};
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
+use crate::cga::side::Role;
 use wasm_bindgen::prelude::*;
 
 /// The generations whose best individuals the paper's section 5 describes.
@@ -243,6 +244,8 @@ impl Run {
         let key = BatchKey {
             trial,
             generation,
+            // The page runs the paper's experiment: its one population is predators.
+            role: Role::Predator,
             fixed,
             first: first as usize,
             len: results.len(),

@@ -12,31 +12,37 @@
 //! path as a batch: the share due ([`TrialState`]'s `pending`) is evaluated by the
 //! trial's own `Evaluators`, with their memos, and delivered back like a batch's
 //! results.
+//!
+//! The same trial evolves prey against a fixed predator, or predators and prey together
+//! (its [`Setup`], docs/model.md section 11): every population is drawn after the
+//! fixed positions in the setup's order, evaluated in that order in each phase, and
+//! bred in that order before the next generation's starts are drawn.
 
+mod saved;
 mod state;
 
+pub(crate) use state::Pending;
 pub use state::TrialState;
 
 use crate::cga::batch::BatchError;
 use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::{Evaluation, Evaluators};
 use crate::cga::fingerprint::Fingerprint;
 use crate::cga::operators::{breed, random_chromosome, Roulette};
-use crate::cga::random::trial_rng;
+use crate::cga::random::{trial_rng, TrialRng};
 use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::cga::side::Role;
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
-use state::{Phase, Round, FIXED, OWN};
+use state::{Lineage, Phase, FIXED, OWN};
 
 /// One run of the CGA.
 #[derive(Clone, Debug)]
 pub struct Trial {
     state: TrialState,
     model: Model,
-    // Scratch, rebuilt every generation.
-    wheel: Roulette,
-    offspring: Vec<Chromosome>,
-    order: Vec<usize>,
+    breeder: Breeder,
     /// Remember episodes from this generation's own starts (forgotten every
     /// generation) and from the fixed positions, which never change in a trial, so
     /// what one fixed evaluation ran still serves the next ones.
@@ -53,33 +59,45 @@ pub struct Progress {
 }
 
 impl Trial {
-    /// A new trial: draws the fixed positions, generation 0 and its starts.
+    /// A new trial of the paper's experiment: draws the fixed positions, generation 0
+    /// and its starts.
     pub fn new(config: Config, seed: u64) -> Result<Self, ConfigError> {
+        Trial::with_setup(config, seed, Setup::default())
+    }
+
+    /// A new trial of `setup`: draws the fixed positions, each population's
+    /// generation 0 in the setup's order, and the generation's starts.
+    pub fn with_setup(config: Config, seed: u64, setup: Setup) -> Result<Self, ConfigError> {
         config.validate()?;
         let model = Model::new(&config);
-        let mut rng = trial_rng(seed);
-        let fixed_starts = (0..config.fixed_positions)
-            .map(|_| model.draw_start(&mut rng))
-            .collect();
-        let population = (0..config.population)
-            .map(|_| random_chromosome(&mut rng))
+        let (fixed_starts, mut rng) = draw_fixed_starts(&model, &config, seed);
+        let lineages = setup
+            .roles()
+            .iter()
+            .map(|_| Lineage {
+                population: (0..config.population)
+                    .map(|_| random_chromosome(&mut rng))
+                    .collect(),
+                results: [
+                    vec![Evaluation::default(); config.population],
+                    vec![Evaluation::default(); config.population],
+                ],
+                history: Vec::with_capacity(config.generations as usize + 1),
+            })
             .collect();
         let starts = (0..config.starts_per_generation)
             .map(|_| model.draw_start(&mut rng))
             .collect();
-        let round = |starts| Round {
-            starts,
-            results: vec![Evaluation::default(); config.population],
-        };
         let state = TrialState {
             seed,
+            setup,
             rng,
-            population,
             generation: 0,
             phase: Phase::Selection,
+            evaluating: 0,
             cursor: 0,
-            rounds: [round(starts), round(fixed_starts)],
-            history: Vec::with_capacity(config.generations as usize + 1),
+            starts: [starts, fixed_starts],
+            lineages,
             config,
         };
         Ok(Trial::with_model(state, model))
@@ -88,9 +106,11 @@ impl Trial {
     fn with_model(state: TrialState, model: Model) -> Self {
         let n = state.config.population;
         Trial {
-            wheel: Roulette::default(),
-            offspring: Vec::with_capacity(n),
-            order: Vec::with_capacity(n),
+            breeder: Breeder {
+                wheel: Roulette::default(),
+                offspring: Vec::with_capacity(n),
+                order: Vec::with_capacity(n),
+            },
             evaluators: Evaluators::default(),
             state,
             model,
@@ -110,9 +130,15 @@ impl Trial {
         &self.state
     }
 
-    /// The trial's records, once it is no longer needed.
-    pub(crate) fn into_history(self) -> Vec<GenerationRecord> {
-        self.state.history
+    /// Each population's records, in the setup's order, once the trial is no longer
+    /// needed.
+    pub(crate) fn into_histories(self) -> Vec<Vec<GenerationRecord>> {
+        self.state.lineages.into_iter().map(|l| l.history).collect()
+    }
+
+    /// What the trial evolves.
+    pub fn setup(&self) -> &Setup {
+        &self.state.setup
     }
 
     pub fn config(&self) -> &Config {
@@ -136,43 +162,57 @@ impl Trial {
         self.state.phase == Phase::Done
     }
 
-    /// The current population.
+    /// The current population (the first, in a co-evolution: the predators).
     pub fn population(&self) -> &[Chromosome] {
-        &self.state.population
+        &self.state.lineages[0].population
+    }
+
+    /// The current population of `role`, if the trial evolves one.
+    pub fn population_of(&self, role: Role) -> Option<&[Chromosome]> {
+        let p = self.state.setup.population_of(role)?;
+        Some(&self.state.lineages[p].population)
     }
 
     /// The fixed start positions of this trial.
     pub fn fixed_starts(&self) -> &[Start] {
-        &self.state.rounds[FIXED].starts
+        &self.state.starts[FIXED]
     }
 
     /// The current generation's own starts.
     pub fn starts(&self) -> &[Start] {
-        &self.state.rounds[OWN].starts
+        &self.state.starts[OWN]
     }
 
     /// One record per completed generation (and for the current one once selection has
-    /// evaluated it).
+    /// evaluated it), of the first population (in a co-evolution: the predators).
     pub fn history(&self) -> &[GenerationRecord] {
-        &self.state.history
+        &self.state.lineages[0].history
+    }
+
+    /// The records of the population of `role`, if the trial evolves one.
+    pub fn history_of(&self, role: Role) -> Option<&[GenerationRecord]> {
+        let p = self.state.setup.population_of(role)?;
+        Some(&self.state.lineages[p].history)
     }
 
     /// Fraction of the current generation's evaluation that is done, in [0, 1].
     pub fn generation_progress(&self) -> f64 {
         let s = &self.state;
-        let Some(r) = s.round() else {
+        let Some((r, p)) = s.round() else {
             return 1.0;
         };
         let n = s.config.population as f64;
+        let populations = s.lineages.len() as f64;
         let episodes = |k: usize| {
             if k == FIXED && !self.fixed_due() {
                 0.0
             } else {
-                s.rounds[k].starts.len() as f64
+                s.starts[k].len() as f64
             }
         };
-        let done = (OWN..r).map(|k| n * episodes(k)).sum::<f64>() + s.cursor as f64 * episodes(r);
-        done / (n * (episodes(OWN) + episodes(FIXED)))
+        let done = (OWN..r).map(|k| populations * n * episodes(k)).sum::<f64>()
+            + (p as f64 * n + s.cursor as f64) * episodes(r);
+        done / (populations * n * (episodes(OWN) + episodes(FIXED)))
     }
 
     fn fixed_due(&self) -> bool {
@@ -213,17 +253,22 @@ impl Trial {
     /// episodes allow (at least one individual), and delivers it as a batch's results
     /// are delivered; None when the trial is done.
     fn evaluate_some(&mut self, episode_budget: u64) -> Option<Progress> {
-        let r = self.state.round()?;
-        let per = self.state.rounds[r].starts.len() as u64;
+        let (r, _) = self.state.round()?;
+        let per = self.state.starts[r].len() as u64;
         let count = (episode_budget / per.max(1)).max(1) as usize;
-        let (fixed, first, individuals, starts) = self.state.pending(count)?;
-        let results = self
-            .evaluators
-            .evaluate(&self.model, fixed, individuals, starts);
+        let due = self.state.pending(count)?;
+        let results = self.evaluators.evaluate(
+            &self.model,
+            &due.side,
+            due.fixed,
+            due.individuals,
+            due.starts,
+        );
         let episodes = results.len() as u64 * per;
+        let (role, fixed, first) = (due.side.role(), due.fixed, due.first);
         let phase_done = self
             .state
-            .accept(fixed, first, results)
+            .accept(role, fixed, first, results)
             .expect("the share due, evaluated here");
         let generations = u32::from(phase_done && self.end_phase());
         Some(Progress {
@@ -240,101 +285,149 @@ impl Trial {
         }
     }
 
-    /// Up to `count` individuals of the current phase from the cursor, and their
-    /// starts: `(fixed, first, individuals, starts)`; None when the trial is done.
-    pub(crate) fn pending(&self, count: usize) -> Option<(bool, usize, &[Chromosome], &[Start])> {
+    /// Up to `count` individuals of the current phase from the cursor, with their
+    /// side and starts; None when the trial is done.
+    pub(crate) fn pending(&self, count: usize) -> Option<Pending<'_>> {
         self.state.pending(count)
     }
 
-    /// Takes the results of individuals `first..` of the current phase, evaluated
-    /// elsewhere; true when they complete the generation. Results that are not the ones
-    /// due, or could not come from these starts, are refused and change nothing.
+    /// Takes the results of individuals `first..` of the current phase (of the
+    /// population of `role`), evaluated elsewhere; true when they complete the
+    /// generation. Results that are not the ones due, or could not come from these
+    /// starts, are refused and change nothing.
     pub(crate) fn deliver(
         &mut self,
+        role: Role,
         fixed: bool,
         first: usize,
         results: &[Evaluation],
     ) -> Result<bool, BatchError> {
-        Ok(self.state.accept(fixed, first, results)? && self.end_phase())
+        Ok(self.state.accept(role, fixed, first, results)? && self.end_phase())
     }
 
     /// Closes the phase whose evaluation just finished; true when the generation is done.
     fn end_phase(&mut self) -> bool {
         let s = &mut self.state;
-        let Some(r) = s.round() else {
+        let Some((r, p)) = s.round() else {
             return false;
         };
         s.cursor = 0;
-        let stats = PopulationStats::of(&s.rounds[r].results);
+        let lineage = &mut s.lineages[p];
+        let stats = PopulationStats::of(&lineage.results[r]);
         if r == OWN {
-            s.history.push(GenerationRecord {
+            lineage.history.push(GenerationRecord {
                 generation: s.generation,
-                best_chromosome: s.population[stats.best_index],
+                best_chromosome: lineage.population[stats.best_index],
                 stats,
                 fixed: None,
             });
-            if self.fixed_due() {
-                self.state.phase = Phase::Fixed;
-                return false;
-            }
-        } else if let Some(last) = s.history.last_mut() {
+        } else if let Some(last) = lineage.history.last_mut() {
             last.fixed = Some(stats);
+        }
+        // The next population in this phase, or the fixed evaluation, or breeding.
+        if p + 1 < s.lineages.len() {
+            s.evaluating = p + 1;
+            return false;
+        }
+        s.evaluating = 0;
+        if r == OWN && self.fixed_due() {
+            self.state.phase = Phase::Fixed;
+            return false;
         }
         self.next_generation();
         true
     }
 
-    /// Breeds the next generation from the selection fitness, or ends the trial.
+    /// Breeds the next generation of every population (in the setup's order) from its
+    /// selection fitness and draws the generation's starts, or ends the trial.
     fn next_generation(&mut self) {
         let s = &mut self.state;
         if s.generation >= s.config.generations {
             s.phase = Phase::Done;
             return;
         }
-        let selection = &s.rounds[OWN].results;
+        for lineage in &mut s.lineages {
+            self.breeder.breed(&s.config, lineage, &mut s.rng);
+        }
+        s.generation += 1;
+        for start in s.starts[OWN].iter_mut() {
+            *start = self.model.draw_start(&mut s.rng);
+        }
+        s.phase = Phase::Selection;
+    }
+}
+
+/// The scratch of breeding, rebuilt for every population of every generation.
+#[derive(Clone, Debug, Default)]
+struct Breeder {
+    wheel: Roulette,
+    offspring: Vec<Chromosome>,
+    order: Vec<usize>,
+}
+
+impl Breeder {
+    /// Replaces `lineage`'s population by its children: the elite if any, then by
+    /// roulette, two-point crossover and mutation.
+    fn breed(&mut self, config: &Config, lineage: &mut Lineage, rng: &mut TrialRng) {
+        let selection = &lineage.results[OWN];
         self.wheel.rebuild_with(selection.iter().map(|e| e.fitness));
         self.offspring.clear();
-        if s.config.elitism > 0 {
+        if config.elitism > 0 {
             let order = &mut self.order;
             order.clear();
-            order.extend(0..s.population.len());
+            order.extend(0..lineage.population.len());
             // Fittest first; equal fitness keeps the lower index (stable sort).
             order.sort_by(|&a, &b| selection[b].fitness.total_cmp(&selection[a].fitness));
             self.offspring.extend(
                 order
                     .iter()
-                    .take(s.config.elitism)
-                    .map(|&i| s.population[i]),
+                    .take(config.elitism)
+                    .map(|&i| lineage.population[i]),
             );
         }
-        while self.offspring.len() < s.config.population {
-            let child = breed(
-                &s.population,
-                &self.wheel,
-                s.config.mutation_rate,
-                &mut s.rng,
-            );
+        while self.offspring.len() < config.population {
+            let child = breed(&lineage.population, &self.wheel, config.mutation_rate, rng);
             self.offspring.push(child);
         }
-        std::mem::swap(&mut s.population, &mut self.offspring);
-        s.generation += 1;
-        for start in s.rounds[OWN].starts.iter_mut() {
-            *start = self.model.draw_start(&mut s.rng);
-        }
-        s.phase = Phase::Selection;
+        std::mem::swap(&mut lineage.population, &mut self.offspring);
     }
+}
 
-    /// The trial's fingerprint: configuration, seed, every record and the population.
+impl Trial {
+    /// The trial's fingerprint: configuration, seed, every record and the population
+    /// (and, beyond the paper's trial, its setup and every population's).
     pub fn fingerprint(&self) -> u64 {
         let s = &self.state;
         let mut h = Fingerprint::default();
         h.str(&s.config.to_json()).u64(s.seed);
-        for r in &s.history {
-            r.hash_into(&mut h);
+        if !s.setup.is_paper() {
+            let setup = serde_json::to_string(&s.setup).expect("a setup always serialises");
+            h.str(&setup);
         }
-        for c in &s.population {
-            h.bytes(c.blocks());
+        for l in &s.lineages {
+            for r in &l.history {
+                r.hash_into(&mut h);
+            }
+            for c in &l.population {
+                h.bytes(c.blocks());
+            }
         }
         h.finish()
     }
+}
+
+/// The fixed positions a trial of `config` and `seed` draws first, and the generator
+/// after them.
+fn draw_fixed_starts(model: &Model, config: &Config, seed: u64) -> (Vec<Start>, TrialRng) {
+    let mut rng = trial_rng(seed);
+    let starts = (0..config.fixed_positions)
+        .map(|_| model.draw_start(&mut rng))
+        .collect();
+    (starts, rng)
+}
+
+/// The fixed positions of the trial of `config` and `seed` (whatever it evolves): what
+/// its fixed evaluations and its CIAO matrix run on, known without running it.
+pub fn fixed_starts(config: &Config, seed: u64) -> Vec<Start> {
+    draw_fixed_starts(&Model::new(config), config, seed).0
 }

@@ -3,18 +3,21 @@
 //! the middle of a generation's evaluation, resumes with the same results as an
 //! uninterrupted one.
 //!
-//! A generation is evaluated twice, in order: on its own starts (what selection uses)
-//! and, when due, on the trial's fixed positions (Figure 5). [`TrialState::round`] is
-//! the one place that says which of the two the current phase runs; the shares of
-//! evaluation handed out ([`TrialState::pending`]) and taken back
-//! ([`TrialState::accept`]) follow from it, whether they are evaluated in place or
-//! elsewhere.
+//! A generation is evaluated in phases, in order: each population on the generation's
+//! own starts (what selection uses), then, when due, each on the trial's fixed positions
+//! (Figure 5). The paper's trial has one population, a co-evolution two (docs/model.md
+//! section 11). [`TrialState::round`] is the one place that says which evaluation and
+//! which population the current phase runs; the shares of evaluation handed out
+//! ([`TrialState::pending`]) and taken back ([`TrialState::accept`]) follow from it,
+//! whether they are evaluated in place or elsewhere. Its saved form is in `saved`.
 
 use crate::cga::batch::BatchError;
 use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::Evaluation;
-use crate::cga::random::{GeneratorState, TrialRng};
+use crate::cga::random::TrialRng;
 use crate::cga::record::GenerationRecord;
+use crate::cga::side::{Role, Side};
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
 use serde::{Deserialize, Serialize};
@@ -22,83 +25,129 @@ use serde::{Deserialize, Serialize};
 /// Where a trial's evaluation stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub(super) enum Phase {
-    /// Evaluating the population on the generation's own starts.
+    /// Evaluating a population on the generation's own starts.
     Selection,
     /// Evaluating it on the fixed positions.
     Fixed,
     Done,
 }
 
-/// The index in [`TrialState::rounds`] of the evaluation on a generation's own starts.
+/// The index in [`TrialState::starts`] and [`Lineage::results`] of the evaluation on a
+/// generation's own starts.
 pub(super) const OWN: usize = 0;
 /// The index of the evaluation on the fixed positions: `usize::from(fixed)`, as
 /// [`Evaluators`](crate::cga::evaluation::Evaluators) indexes its memos.
 pub(super) const FIXED: usize = 1;
 
-/// One of a generation's two evaluations: its starts and each individual's results
-/// on them so far.
+/// One population of a trial and what the trial has recorded of it.
 #[derive(Clone, Debug)]
-pub(super) struct Round {
-    pub(super) starts: Vec<Start>,
-    pub(super) results: Vec<Evaluation>,
+pub(super) struct Lineage {
+    pub(super) population: Vec<Chromosome>,
+    /// Each individual's results so far on the generation's starts ([`OWN`]) and on the
+    /// fixed positions ([`FIXED`]).
+    pub(super) results: [Vec<Evaluation>; 2],
+    /// One record per generation evaluated on its own starts.
+    pub(super) history: Vec<GenerationRecord>,
+}
+
+/// The share of evaluation that is due: up to a requested number of individuals of
+/// the current phase, from the cursor, with the side they are on and their starts.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Pending<'a> {
+    pub(crate) side: Side,
+    pub(crate) fixed: bool,
+    pub(crate) first: usize,
+    pub(crate) individuals: &'a [Chromosome],
+    pub(crate) starts: &'a [Start],
 }
 
 /// Everything that defines a trial in progress; serialisable, so a run can be saved
 /// and resumed with the same results as an uninterrupted one.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(from = "SavedTrial", into = "SavedTrial")]
+#[serde(from = "super::saved::SavedTrial", into = "super::saved::SavedTrial")]
 pub struct TrialState {
     pub config: Config,
     pub seed: u64,
+    /// What the trial evolves: one population (the paper's, by default) or two.
+    pub(super) setup: Setup,
     pub(super) rng: TrialRng,
-    pub(super) population: Vec<Chromosome>,
     pub(super) generation: u32,
     pub(super) phase: Phase,
+    /// The population the current phase evaluates: an index into `lineages`.
+    pub(super) evaluating: usize,
     /// The next individual to evaluate in the current phase.
     pub(super) cursor: usize,
-    /// The generation's evaluations: [`OWN`], then [`FIXED`].
-    pub(super) rounds: [Round; 2],
-    pub(super) history: Vec<GenerationRecord>,
+    /// The generation's own starts ([`OWN`]) and the trial's fixed positions
+    /// ([`FIXED`]), shared by every population.
+    pub(super) starts: [Vec<Start>; 2],
+    /// One per role of the setup, in its order.
+    pub(super) lineages: Vec<Lineage>,
 }
 
 impl TrialState {
-    /// The evaluation the current phase runs, as an index into `rounds` ([`OWN`] or
-    /// [`FIXED`]); None when the trial is done. The one place that says, phase by
+    /// The evaluation the current phase runs, as `(round, population)`: an index into
+    /// `starts` and each lineage's `results` ([`OWN`] or [`FIXED`]), and one into
+    /// `lineages`; None when the trial is done. The one place that says, phase by
     /// phase, which starts are run, which results they fill and (through
-    /// `fixed = round == FIXED`) which evaluator and memo serve them.
-    pub(super) fn round(&self) -> Option<usize> {
+    /// `fixed = round == FIXED` and the population's side) which evaluator and memo
+    /// serve them.
+    pub(super) fn round(&self) -> Option<(usize, usize)> {
         match self.phase {
-            Phase::Selection => Some(OWN),
-            Phase::Fixed => Some(FIXED),
+            Phase::Selection => Some((OWN, self.evaluating)),
+            Phase::Fixed => Some((FIXED, self.evaluating)),
             Phase::Done => None,
         }
     }
 
-    /// Up to `count` individuals of the current phase from the cursor, and their
-    /// starts: `(fixed, first, individuals, starts)`; None when the trial is done.
-    pub(super) fn pending(&self, count: usize) -> Option<(bool, usize, &[Chromosome], &[Start])> {
-        let r = self.round()?;
-        let hi = (self.cursor + count.max(1)).min(self.config.population);
-        let individuals = &self.population[self.cursor..hi];
-        Some((r == FIXED, self.cursor, individuals, &self.rounds[r].starts))
+    /// The role of population `p`.
+    pub(super) fn role(&self, p: usize) -> Role {
+        self.setup.roles()[p]
     }
 
-    /// Stores the results of individuals `first..` of the current phase; true when
-    /// they complete it. Results that are not the ones due, or could not come from
-    /// these starts, are refused and change nothing.
+    /// The side population `p` is on in the current generation (its opponent);
+    /// None only in a state that does not hold together, which `check` refuses.
+    pub(super) fn side(&self, p: usize) -> Option<Side> {
+        self.setup.side(p, self.generation, |q, g| {
+            let record = self.lineages.get(q)?.history.get(g as usize)?;
+            Some(record.best_chromosome)
+        })
+    }
+
+    /// Up to `count` individuals of the current phase from the cursor, and their
+    /// side and starts; None when the trial is done.
+    pub(super) fn pending(&self, count: usize) -> Option<Pending<'_>> {
+        let (r, p) = self.round()?;
+        let hi = (self.cursor + count.max(1)).min(self.config.population);
+        Some(Pending {
+            side: self.side(p)?,
+            fixed: r == FIXED,
+            first: self.cursor,
+            individuals: &self.lineages[p].population[self.cursor..hi],
+            starts: &self.starts[r],
+        })
+    }
+
+    /// Stores the results of individuals `first..` of the current phase (of the
+    /// population of `role`); true when they complete it. Results that are not the ones
+    /// due, or could not come from these starts, are refused and change nothing.
     pub(super) fn accept(
         &mut self,
+        role: Role,
         fixed: bool,
         first: usize,
         results: &[Evaluation],
     ) -> Result<bool, BatchError> {
-        let Some(r) = self.round() else {
+        let Some((r, p)) = self.round() else {
             return Err(BatchError::new("the trial has already finished"));
         };
-        if fixed != (r == FIXED) || first != self.cursor {
+        if fixed != (r == FIXED) || first != self.cursor || role != self.role(p) {
             let phase = ["its own starts", "the fixed positions"][r];
+            let whose = match self.setup {
+                Setup::Coevolution => format!("the {} population's ", self.role(p).name()),
+                Setup::One(_) => String::new(),
+            };
             return Err(BatchError::new(format!(
-                "generation {} is due for individuals {}.. from {phase}",
+                "generation {} is due for {whose}individuals {}.. from {phase}",
                 self.generation, self.cursor
             )));
         }
@@ -109,20 +158,19 @@ impl TrialState {
                 results.len(),
             )));
         }
-        let round = &mut self.rounds[r];
-        let episodes = round.starts.len();
+        let episodes = self.starts[r].len();
         if !results.iter().all(|e| e.is_possible(episodes)) {
             return Err(BatchError::new(format!(
                 "a result is not one of {episodes} episodes"
             )));
         }
-        round.results[first..first + results.len()].copy_from_slice(results);
+        self.lineages[p].results[r][first..first + results.len()].copy_from_slice(results);
         self.cursor = first + results.len();
         Ok(self.cursor == n)
     }
 
-    /// Checks that the parts of a saved state fit its configuration (which is valid)
-    /// and its `model`.
+    /// Checks that the parts of a saved state fit its configuration (which is valid),
+    /// its setup and its `model`.
     pub(super) fn check(&self, model: &Model) -> Result<(), ConfigError> {
         let c = &self.config;
         let bad = |what: &str| {
@@ -131,93 +179,47 @@ impl TrialState {
                 format!("{what} does not match its configuration"),
             )
         };
-        let [own, fixed] = &self.rounds;
-        if self.population.len() != c.population
-            || own.results.len() != c.population
-            || fixed.results.len() != c.population
+        if self.lineages.len() != self.setup.roles().len() || self.evaluating >= self.lineages.len()
         {
-            return Err(bad("population size"));
+            return Err(bad("the number of populations"));
         }
-        if own.starts.len() != c.starts_per_generation || fixed.starts.len() != c.fixed_positions {
+        for l in &self.lineages {
+            if l.population.len() != c.population
+                || l.results.iter().any(|r| r.len() != c.population)
+            {
+                return Err(bad("population size"));
+            }
+        }
+        let [own, fixed] = &self.starts;
+        if own.len() != c.starts_per_generation || fixed.len() != c.fixed_positions {
             return Err(bad("number of start positions"));
         }
+        let g = self.generation as usize;
         if self.generation > c.generations
             || self.cursor > c.population
-            || self.history.len() > self.generation as usize + 1
+            || self.lineages.iter().any(|l| l.history.len() > g + 1)
         {
             return Err(bad("generation counter"));
         }
-        if !own
-            .starts
-            .iter()
-            .chain(&fixed.starts)
-            .all(|s| model.start_is_legal(s))
-        {
+        // With two populations the opponents come from the records, so they must be
+        // exactly those the phase has made: one per generation so far, and this
+        // generation's for the populations evaluated on their own starts already.
+        if self.lineages.len() > 1 {
+            for (p, l) in self.lineages.iter().enumerate() {
+                let done = self.phase != Phase::Selection || p < self.evaluating;
+                if l.history.len() != g + usize::from(done)
+                    || l.history
+                        .iter()
+                        .enumerate()
+                        .any(|(k, r)| r.generation as usize != k)
+                {
+                    return Err(bad("a population's records"));
+                }
+            }
+        }
+        if !own.iter().chain(fixed).all(|s| model.start_is_legal(s)) {
             return Err(bad("a start position"));
         }
         Ok(())
-    }
-}
-
-/// A trial's state as every saved run holds it: each evaluation's starts and results
-/// under their own names, and the generator as its [`GeneratorState`].
-#[derive(Clone, Serialize, Deserialize)]
-struct SavedTrial {
-    config: Config,
-    seed: u64,
-    rng: GeneratorState,
-    fixed_starts: Vec<Start>,
-    starts: Vec<Start>,
-    population: Vec<Chromosome>,
-    generation: u32,
-    phase: Phase,
-    cursor: usize,
-    selection: Vec<Evaluation>,
-    fixed: Vec<Evaluation>,
-    history: Vec<GenerationRecord>,
-}
-
-impl From<TrialState> for SavedTrial {
-    fn from(s: TrialState) -> Self {
-        let [own, fixed] = s.rounds;
-        SavedTrial {
-            config: s.config,
-            seed: s.seed,
-            rng: GeneratorState::of(&s.rng),
-            fixed_starts: fixed.starts,
-            starts: own.starts,
-            population: s.population,
-            generation: s.generation,
-            phase: s.phase,
-            cursor: s.cursor,
-            selection: own.results,
-            fixed: fixed.results,
-            history: s.history,
-        }
-    }
-}
-
-impl From<SavedTrial> for TrialState {
-    fn from(s: SavedTrial) -> Self {
-        TrialState {
-            config: s.config,
-            seed: s.seed,
-            rng: s.rng.generator(),
-            population: s.population,
-            generation: s.generation,
-            phase: s.phase,
-            cursor: s.cursor,
-            rounds: [
-                Round {
-                    starts: s.starts,
-                    results: s.selection,
-                },
-                Round {
-                    starts: s.fixed_starts,
-                    results: s.fixed,
-                },
-            ],
-            history: s.history,
-        }
     }
 }

@@ -1,0 +1,199 @@
+//! Measuring an arms race (docs/model.md section 11): Cliff & Miller's CIAO matrix
+//! ("current individual vs ancestral opponents") and Floreano & Nolfi's master
+//! tournament, over the champions a co-evolution recorded.
+//!
+//! For generations g and h among those with a fixed evaluation (0, 10, …, and the
+//! last), the matrix holds the capture rate of the predator champion of g against the
+//! prey champion of h on the trial's fixed positions. A champion is its population's
+//! best on its generation's own starts, the opponent the other population faced next.
+//! The master tournament reads the matrix's row means (each predator champion's capture
+//! rate against every prey champion) and column means (each prey champion's escape
+//! rate against every predator champion). An arms race that progresses shows later
+//! predators beating earlier prey (the matrix darkens to the lower left, below its
+//! diagonal) and rising tournament scores on both sides; one that cycles shows bands,
+//! later champions losing to much earlier opponents.
+//!
+//! Computing a matrix draws nothing and changes no run; it evaluates each predator
+//! champion's row as a population of prey champions against it, with the episode memo
+//! (neighbouring champions share most blocks) and, natively, on all cores.
+
+use crate::cga::chromosome::Chromosome;
+use crate::cga::evaluation::{Evaluation, Evaluator};
+use crate::cga::record::GenerationRecord;
+use crate::cga::side::Side;
+use crate::world::episode::{Model, Start};
+use serde::{Deserialize, Serialize};
+
+/// A CIAO matrix: predator champions (rows) against prey champions (columns).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ciao {
+    /// The champions' generations, for rows and columns alike, ascending.
+    pub generations: Vec<u32>,
+    /// Row-major: `capture_rates[i * n + j]` is the capture rate of the predator
+    /// champion of `generations[i]` against the prey champion of `generations[j]`.
+    pub capture_rates: Vec<f64>,
+}
+
+/// Every champion's score against every opposing champion: the CIAO matrix's row and
+/// column means.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MasterTournament {
+    /// The champions' generations, as in the matrix.
+    pub generations: Vec<u32>,
+    /// Per generation, its predator champion's mean capture rate against every prey
+    /// champion.
+    pub predator: Vec<f64>,
+    /// Per generation, its prey champion's mean escape rate against every predator
+    /// champion.
+    pub prey: Vec<f64>,
+}
+
+impl Ciao {
+    /// The matrix of `predators[i]` against `prey[j]` (the champions of
+    /// `generations[i]` and `generations[j]`) on `starts`.
+    pub fn compute(
+        model: &Model,
+        generations: Vec<u32>,
+        predators: &[Chromosome],
+        prey: &[Chromosome],
+        starts: &[Start],
+    ) -> Ciao {
+        assert!(
+            predators.len() == generations.len() && prey.len() == generations.len(),
+            "one champion of each side per generation"
+        );
+        let mut evaluator = Evaluator::default();
+        let mut out = vec![Evaluation::default(); prey.len()];
+        let mut capture_rates = Vec::with_capacity(predators.len() * prey.len());
+        for predator in predators {
+            Ciao::row(model, predator, prey, starts, &mut evaluator, &mut out);
+            capture_rates.extend(out.iter().map(Evaluation::capture_rate));
+        }
+        Ciao {
+            generations,
+            capture_rates,
+        }
+    }
+
+    /// One row: every prey of `prey` against `predator` on `starts`, into `out`
+    /// (scored for the prey; [`Evaluation::capture_rate`] is the row's entry).
+    pub fn row(
+        model: &Model,
+        predator: &Chromosome,
+        prey: &[Chromosome],
+        starts: &[Start],
+        evaluator: &mut Evaluator,
+        out: &mut [Evaluation],
+    ) {
+        // A new opponent: what the memo remembers is of no use.
+        evaluator.forget(starts.len());
+        let side = Side::Prey { against: *predator };
+        evaluator.evaluate_as(model, &side, prey, starts, out);
+    }
+
+    /// The matrix of a co-evolution's records (its predators' and its prey's, one
+    /// record per generation): the champions of every generation that both
+    /// populations evaluated on the fixed positions, on those positions (`starts`).
+    pub fn of_records(
+        model: &Model,
+        predators: &[GenerationRecord],
+        prey: &[GenerationRecord],
+        starts: &[Start],
+    ) -> Ciao {
+        let (mut generations, mut rows, mut columns) = (Vec::new(), Vec::new(), Vec::new());
+        for (p, q) in predators.iter().zip(prey) {
+            if p.fixed.is_some() && q.fixed.is_some() && p.generation == q.generation {
+                generations.push(p.generation);
+                rows.push(p.best_chromosome);
+                columns.push(q.best_chromosome);
+            }
+        }
+        Ciao::compute(model, generations, &rows, &columns, starts)
+    }
+
+    /// The number of champions per side.
+    pub fn len(&self) -> usize {
+        self.generations.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.generations.is_empty()
+    }
+
+    /// The capture rate of predator champion `i` against prey champion `j` (indices
+    /// into `generations`).
+    pub fn capture_rate(&self, i: usize, j: usize) -> f64 {
+        self.capture_rates[i * self.len() + j]
+    }
+
+    /// The master tournament: the matrix's row means (predators) and one minus its
+    /// column means (prey).
+    pub fn master(&self) -> MasterTournament {
+        let n = self.len();
+        let mean = |f: &dyn Fn(usize) -> f64| (0..n).map(f).sum::<f64>() / n as f64;
+        MasterTournament {
+            generations: self.generations.clone(),
+            predator: (0..n).map(|i| mean(&|j| self.capture_rate(i, j))).collect(),
+            prey: (0..n)
+                .map(|j| 1.0 - mean(&|i| self.capture_rate(i, j)))
+                .collect(),
+        }
+    }
+
+    /// Summary numbers of the matrix: the mean capture rate below the diagonal (later
+    /// predators against earlier prey), on it (contemporaries) and above it (earlier
+    /// predators against later prey). A race that progresses has below > above.
+    pub fn triangles(&self) -> CiaoSummary {
+        let n = self.len();
+        let mut sums = [(0.0, 0u32); 3];
+        for i in 0..n {
+            for j in 0..n {
+                let k = match i.cmp(&j) {
+                    std::cmp::Ordering::Greater => 0,
+                    std::cmp::Ordering::Equal => 1,
+                    std::cmp::Ordering::Less => 2,
+                };
+                sums[k].0 += self.capture_rate(i, j);
+                sums[k].1 += 1;
+            }
+        }
+        let mean = |(s, c): (f64, u32)| if c == 0 { 0.0 } else { s / f64::from(c) };
+        CiaoSummary {
+            later_predators: mean(sums[0]),
+            diagonal: mean(sums[1]),
+            later_prey: mean(sums[2]),
+        }
+    }
+}
+
+/// The CIAO matrix's mean capture rate in its three parts ([`Ciao::triangles`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CiaoSummary {
+    /// Predator champion of a later generation than the prey champion (below the
+    /// diagonal).
+    pub later_predators: f64,
+    /// Champions of the same generation.
+    pub diagonal: f64,
+    /// Prey champion of a later generation than the predator champion.
+    pub later_prey: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn master_and_triangles_read_the_matrix() {
+        let c = Ciao {
+            generations: vec![0, 10],
+            capture_rates: vec![0.5, 0.1, 0.9, 0.3],
+        };
+        assert_eq!(c.capture_rate(1, 0), 0.9);
+        let m = c.master();
+        assert!((m.predator[0] - 0.3).abs() < 1e-12 && (m.predator[1] - 0.6).abs() < 1e-12);
+        assert!((m.prey[0] - 0.3).abs() < 1e-12 && (m.prey[1] - 0.8).abs() < 1e-12);
+        let t = c.triangles();
+        assert_eq!((t.later_predators, t.later_prey), (0.9, 0.1));
+        assert!((t.diagonal - 0.4).abs() < 1e-12);
+    }
+}

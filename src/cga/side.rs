@@ -1,0 +1,141 @@
+//! Which side a population evolves on, and the fixed opponent its individuals face
+//! (docs/model.md section 11: the paper's section 6 names evolving the prey, then
+//! predator and prey together, as its next steps).
+//!
+//! The CGA is the same for either side (section 8): a chromosome of 64 blocks, one
+//! movement code per state. Only three things depend on the side, and they are all
+//! here: which robot the chromosome drives (the predator through its 64 states of
+//! section 4, the prey through its own 64 of section 11), what an episode scores for
+//! it (the predator's fitness of section 7, the prey's `prey_score`), and which of the
+//! two robots' visited states an episode depends on, which is what the episode memo
+//! keys on (section 6, "Remembered episodes").
+
+use crate::cga::chromosome::Chromosome;
+use crate::config::D_MAX;
+use crate::world::episode::{
+    run_match, EpisodeOutcome, EvolvedPrey, Model, PreyController, RulePrey, Start,
+};
+use crate::world::fitness::prey_score;
+use crate::world::prey_perception::prey_state;
+use serde::{Deserialize, Serialize};
+
+/// Which robot a chromosome drives.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    /// The paper's side: the hexapod predator.
+    #[default]
+    Predator,
+    /// The prey, with the states of docs/model.md section 11.
+    Prey,
+}
+
+impl Role {
+    /// `predator` or `prey`, as the CLI's files and messages name it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Predator => "predator",
+            Role::Prey => "prey",
+        }
+    }
+
+    /// The index of this role's evaluators and memos: 0 for the predator, 1 for the prey.
+    pub(crate) fn index(self) -> usize {
+        usize::from(self == Role::Prey)
+    }
+}
+
+/// The side a population evolves on and the opponent each of its individuals faces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Side {
+    /// Predators, each chasing the prey `against` (the paper: the rule prey of
+    /// section 5).
+    Predator { against: PreyController },
+    /// Prey, each fleeing the predator `against`.
+    Prey { against: Chromosome },
+}
+
+impl Default for Side {
+    /// The paper's experiment: predators against the rule prey.
+    fn default() -> Self {
+        Side::Predator {
+            against: PreyController::Rule,
+        }
+    }
+}
+
+impl Side {
+    /// Which robot the population's chromosomes drive.
+    pub fn role(&self) -> Role {
+        match self {
+            Side::Predator { .. } => Role::Predator,
+            Side::Prey { .. } => Role::Prey,
+        }
+    }
+
+    /// Whether this is the paper's side (predators against the rule prey).
+    pub fn is_paper(&self) -> bool {
+        *self == Side::default()
+    }
+
+    /// The state `individual` acts in at `start`, before the first step: every episode
+    /// from a start begins there, so its block sorts the episode memo's buckets.
+    pub(crate) fn first_state(&self, model: &Model, start: &Start) -> usize {
+        match self {
+            Side::Predator { .. } => model.sense_predator(&start.predator, &start.prey).1.state(),
+            Side::Prey { .. } => prey_state(&model.sense_prey(&start.prey, &start.predator).0),
+        }
+    }
+
+    /// Runs `individual` on this side from `start`: the episode's outcome, scored for
+    /// this side (its `score` is the predator's fitness of section 7 or the prey's
+    /// [`prey_score`]), and the set of this side's states it visited (bit s = state s).
+    /// The episode depends on `individual` only through those states' blocks.
+    #[inline]
+    pub fn run(
+        &self,
+        model: &Model,
+        individual: &Chromosome,
+        start: &Start,
+    ) -> (EpisodeOutcome, u64) {
+        match self {
+            // The paper's case first, compiled on its own as before (see `PreyPolicy`).
+            Side::Predator {
+                against: PreyController::Rule,
+            } => {
+                let (o, v) = run_match(model, individual, RulePrey, start);
+                (o, v.predator)
+            }
+            Side::Predator {
+                against: PreyController::Evolved(prey),
+            } => {
+                let (o, v) = run_match(model, individual, EvolvedPrey(*prey), start);
+                (o, v.predator)
+            }
+            Side::Prey { against } => {
+                let (o, v) = run_match(model, against, EvolvedPrey(*individual), start);
+                (for_prey(model, o), v.prey)
+            }
+        }
+    }
+}
+
+/// The capture distance: a predator nearer than this has caught the prey (D_MAX minus
+/// the capture score, 19.26 with the paper's 405).
+pub fn capture_distance(model: &Model) -> f64 {
+    D_MAX - model.capture_score
+}
+
+/// An episode's outcome with its score replaced by the prey's (docs/model.md section
+/// 11): the closest approach if it escaped, else `capture_distance · t_c / steps`.
+pub fn for_prey(model: &Model, o: EpisodeOutcome) -> EpisodeOutcome {
+    EpisodeOutcome {
+        score: prey_score(
+            o.captured_at,
+            o.closest,
+            model.steps,
+            capture_distance(model),
+        ),
+        ..o
+    }
+}
