@@ -9,13 +9,15 @@
 //!   and its fitness;
 //! - [`cga`]: the chromosome, its operators, the trial's generator, trials, the
 //!   experiment and its fingerprint;
-//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`].
+//! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`]; a
+//!   co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
 //! hasher or float formatting enters a result.
 
 pub mod cga;
+pub mod ciao_chart;
 pub mod config;
 pub mod figure5;
 #[cfg(target_arch = "wasm32")]

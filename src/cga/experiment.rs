@@ -16,6 +16,7 @@ use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::Evaluation;
 use crate::cga::fingerprint::{hex, Fingerprint};
 use crate::cga::record::GenerationRecord;
+use crate::cga::side::Role;
 use crate::cga::trial::{Progress, Trial, TrialState};
 use crate::config::{Config, ConfigError};
 use serde::{Deserialize, Serialize};
@@ -32,6 +33,16 @@ pub struct TrialRecord {
     /// In a co-evolution, the records of its prey population; empty otherwise.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub prey_history: Vec<GenerationRecord>,
+}
+
+impl TrialRecord {
+    /// The records of the population of `role` in a trial of `setup`, if it has one.
+    pub fn history_of(&self, setup: &Setup, role: Role) -> Option<&[GenerationRecord]> {
+        match setup.population_of(role)? {
+            0 => Some(&self.history),
+            _ => Some(&self.prey_history),
+        }
+    }
 }
 
 /// The seed of trial `k` (0-based) of a run with base seed `seed`: `seed + k`, wrapping

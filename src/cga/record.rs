@@ -84,6 +84,12 @@ pub struct GenerationRecord {
     pub best_chromosome: Chromosome,
     /// The population on the fixed positions, when this generation had that evaluation.
     pub fixed: Option<PopulationStats>,
+    /// The fittest individual on the fixed positions, when this generation had that
+    /// evaluation, in the trials of docs/model.md section 11 (evolving prey,
+    /// co-evolution), where it is a steadier champion than the best on 10 starts. The
+    /// paper's trial leaves it out, so its records and saved runs stay as they were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fixed_best: Option<Chromosome>,
 }
 
 impl GenerationRecord {
@@ -94,6 +100,9 @@ impl GenerationRecord {
         h.bytes(self.best_chromosome.blocks());
         if let Some(f) = &self.fixed {
             f.hash_into(h);
+        }
+        if let Some(c) = &self.fixed_best {
+            h.bytes(c.blocks());
         }
     }
 }

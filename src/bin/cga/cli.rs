@@ -5,12 +5,15 @@
 //!   configuration, the seeds and the fingerprint that proves a rerun reproduces.
 //! - `cga evaluate` scores one chromosome from given or drawn start positions.
 //! - `cga replay` prints one episode step by step.
+//! - Beyond the paper (docs/model.md section 11): `cga evolve-prey` evolves the prey
+//!   against a fixed predator, `cga coevolve` evolves both together; `evaluate` and
+//!   `replay` take `--prey` to face an evolved prey instead of the rule prey.
 //!
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
 
 use crate::error::CliError;
-use crate::{input, inspect, run};
+use crate::{coevolve, evolve_prey, input, inspect, opponent, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::{Config, FitnessVariant, Model};
@@ -46,11 +49,18 @@ enum Command {
     /// target and the action that state chose (Table 1), the prey's pose and action,
     /// the centre distance and whether this step captured. Headings are in degrees.
     Replay(ReplayArgs),
+    /// Evolve the prey against a fixed predator and write fixed.csv, generations.csv,
+    /// figure5.svg and run.json into a directory (docs/model.md section 11).
+    EvolvePrey(evolve_prey::EvolvePreyArgs),
+    /// Evolve predators and prey together and write both populations' generations,
+    /// the CIAO matrix (ciao.csv, ciao.svg), the master tournament (master.csv) and
+    /// run.json into a directory (docs/model.md section 11).
+    Coevolve(ExperimentArgs),
 }
 
 /// Configuration options shared by every command.
 #[derive(Args)]
-struct ModelArgs {
+pub(crate) struct ModelArgs {
     /// How episodes are scored: `paper` keeps the best step score and triples a capture;
     /// `literal` reads the paper's Eq. 2 literally.
     #[arg(long, value_name = "VARIANT", value_parser = ["paper", "literal"])]
@@ -86,7 +96,7 @@ impl ModelArgs {
 }
 
 #[derive(Args)]
-struct ExperimentArgs {
+pub(crate) struct ExperimentArgs {
     /// Independent trials; trial k (from 0) uses seed SEED + k [default: 5].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     trials: Option<u32>,
@@ -95,12 +105,29 @@ struct ExperimentArgs {
     generations: Option<u32>,
     /// The base seed.
     #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
-    seed: u64,
+    pub(crate) seed: u64,
     /// The directory to write into (created if missing; files in it are replaced).
     #[arg(long, value_name = "DIR")]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
     #[command(flatten)]
     model: ModelArgs,
+}
+
+impl ExperimentArgs {
+    /// The configuration: `--set` and `--fitness`, then `--trials` and
+    /// `--generations`, which win over `--set trials=…`, being the more specific
+    /// spelling.
+    pub(crate) fn config(&self) -> Result<Config, CliError> {
+        let mut config = self.model.config()?;
+        if let Some(n) = self.trials {
+            config.trials = n;
+        }
+        if let Some(n) = self.generations {
+            config.generations = n;
+        }
+        config.validate()?;
+        Ok(config)
+    }
 }
 
 #[derive(Args)]
@@ -123,6 +150,10 @@ struct EvaluateArgs {
         conflicts_with = "starts"
     )]
     seed: u64,
+    /// An evolved prey to face: 64 octal digits, digit i its movement in prey state i
+    /// [default: the rule prey].
+    #[arg(long, value_name = "DIGITS")]
+    prey: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -135,6 +166,10 @@ struct ReplayArgs {
     /// The start: predator x,y,heading then prey x,y,heading (degrees).
     #[arg(long, value_name = "px,py,ph,qx,qy,qh", allow_hyphen_values = true)]
     start: String,
+    /// An evolved prey to face: 64 octal digits, digit i its movement in prey state i
+    /// [default: the rule prey]. The trace then ends with the prey's state.
+    #[arg(long, value_name = "DIGITS")]
+    prey: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -144,27 +179,23 @@ fn stdout() -> std::io::BufWriter<std::io::StdoutLock<'static>> {
     std::io::BufWriter::new(std::io::stdout().lock())
 }
 
+/// Prints a command's report on standard output.
+fn print(report: &str) -> Result<(), CliError> {
+    let mut out = stdout();
+    out.write_all(report.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(CliError::stdout)
+}
+
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
-        Command::Experiment(a) => {
-            let mut config = a.model.config()?;
-            // The flags win over `--set trials=…`, being the more specific spelling.
-            if let Some(n) = a.trials {
-                config.trials = n;
-            }
-            if let Some(n) = a.generations {
-                config.generations = n;
-            }
-            config.validate()?;
-            let report = run::experiment(config, a.seed, &a.out)?;
-            let mut out = stdout();
-            out.write_all(report.as_bytes())
-                .and_then(|()| out.flush())
-                .map_err(CliError::stdout)
-        }
+        Command::Experiment(a) => print(&run::experiment(a.config()?, a.seed, &a.out)?),
+        Command::EvolvePrey(a) => print(&evolve_prey::run(&a)?),
+        Command::Coevolve(a) => print(&coevolve::run(&a)?),
         Command::Evaluate(a) => {
             let config = a.model.config()?;
             let controller = input::chromosome(&a.chromosome)?;
+            let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&config);
             let starts = match (&a.starts, a.positions) {
                 (Some(path), _) => input::starts_file(&model, path)?,
@@ -181,16 +212,17 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 }
             };
             let mut out = stdout();
-            inspect::evaluate_starts(&mut out, &model, &controller, &starts)?;
+            inspect::evaluate_starts(&mut out, &model, &controller, prey, &starts)?;
             out.flush().map_err(CliError::stdout)
         }
         Command::Replay(a) => {
             let config = a.model.config()?;
             let controller = input::chromosome(&a.chromosome)?;
+            let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&config);
             let start = input::start_argument(&model, &a.start)?;
             let mut out = stdout();
-            inspect::replay(&mut out, &model, &controller, &start)?;
+            inspect::replay(&mut out, &model, &controller, prey, &start)?;
             out.flush().map_err(CliError::stdout)
         }
     }

@@ -3,32 +3,36 @@
 //! `evaluate` runs a chromosome from a set of starts and prints one CSV line per
 //! start plus a summary (as `#` comment lines, so the output still loads as CSV);
 //! `replay` prints one episode step by step, in the paper's own vocabulary: the
-//! situation names of Table 2 and the movement names of Table 1.
+//! situation names of Table 2 and the movement names of Table 1. Either faces the rule
+//! prey of section 5 or an evolved one (docs/model.md section 11).
 
 use crate::error::CliError;
-use predator_cga::cga::evaluation::evaluate;
-use predator_cga::world::episode::{run_episode, Simulation};
+use predator_cga::cga::evaluation::evaluate_as;
+use predator_cga::cga::side::Side;
+use predator_cga::world::episode::{run_match, PreyController, Simulation};
 use predator_cga::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
 use predator_cga::{Chromosome, Model, Start};
 use std::io::Write;
 
-/// Runs `controller` from every start; writes `start,captured,steps,score` lines and
-/// the summary (fitness, capture rate, mean steps to capture).
+/// Runs `controller` against `prey` from every start; writes
+/// `start,captured,steps,score` lines and the summary (fitness, capture rate, mean
+/// steps to capture; against an evolved prey also the prey's fitness and escape rate).
 pub fn evaluate_starts(
     out: &mut impl Write,
     model: &Model,
     controller: &Chromosome,
+    prey: PreyController,
     starts: &[Start],
 ) -> Result<(), CliError> {
     writeln!(out, "start,captured,steps,score").map_err(CliError::stdout)?;
     for (i, s) in starts.iter().enumerate() {
-        let o = run_episode(model, controller, s);
+        let o = run_match(model, controller, prey, s).0;
         let steps = o.captured_at.unwrap_or(model.steps);
         writeln!(out, "{i},{},{steps},{}", o.captured_at.is_some(), o.score)
             .map_err(CliError::stdout)?;
     }
     // The core's own aggregation, so these numbers match what the CGA would see.
-    let e = evaluate(model, controller, starts);
+    let e = evaluate_as(model, &Side::Predator { against: prey }, controller, starts);
     let steps = e
         .mean_steps_to_capture()
         .map_or_else(|| "none (no capture)".to_string(), |s| format!("{s:.2}"));
@@ -40,29 +44,58 @@ pub fn evaluate_starts(
         e.captures,
         e.episodes
     )
-    .map_err(CliError::stdout)
+    .map_err(CliError::stdout)?;
+    if let PreyController::Evolved(program) = prey {
+        let p = evaluate_as(
+            model,
+            &Side::Prey {
+                against: *controller,
+            },
+            &program,
+            starts,
+        );
+        writeln!(
+            out,
+            "# prey fitness {:.3}\n# prey escape rate {:.1}% ({} of {})",
+            p.fitness,
+            100.0 * (1.0 - p.capture_rate()),
+            p.episodes - p.captures,
+            p.episodes
+        )
+        .map_err(CliError::stdout)?;
+    }
+    Ok(())
 }
 
-/// Prints the episode from `start` one step per line. Each line pairs what the
-/// predator sensed at the start of the step (its situations, state and the action
-/// they chose) with both poses after the step's move.
+/// Prints the episode against `prey` from `start` one step per line. Each line pairs
+/// what the predator sensed at the start of the step (its situations, state and the
+/// action they chose) with both poses after the step's move; against an evolved prey
+/// it ends with the prey state its action came from.
 pub fn replay(
     out: &mut impl Write,
     model: &Model,
     controller: &Chromosome,
+    prey: PreyController,
     start: &Start,
 ) -> Result<(), CliError> {
+    let evolved = matches!(prey, PreyController::Evolved(_));
     writeln!(
         out,
-        "t,px,py,ph,obstacle,target,state,action,qx,qy,qh,prey_action,distance,captured"
+        "t,px,py,ph,obstacle,target,state,action,qx,qy,qh,prey_action,distance,captured{}",
+        if evolved { ",prey_state" } else { "" }
     )
     .map_err(CliError::stdout)?;
-    let mut sim = Simulation::new(model, start);
+    let mut sim = Simulation::against(model, start, prey);
     while !sim.finished(model) {
         let r = sim.step(model, controller);
+        let prey_state = if evolved {
+            format!(",{}", r.prey_state)
+        } else {
+            String::new()
+        };
         writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}{prey_state}",
             r.t,
             r.predator.position.x,
             r.predator.position.y,
@@ -95,7 +128,7 @@ mod tests {
         let c = Chromosome::uniform(0);
         let start = Start::from_degrees([50.0, 50.0, 45.0, 250.0, 250.0, 0.0]);
         let mut out = Vec::new();
-        replay(&mut out, &model, &c, &start).unwrap();
+        replay(&mut out, &model, &c, PreyController::Rule, &start).unwrap();
         let text = String::from_utf8(out).unwrap();
         let trace = trace_episode(&model, &c, &start);
         assert_eq!(text.lines().count(), trace.len() + 1);

@@ -1,136 +1,45 @@
 //! `cga experiment`: the paper's section 5 experiment, written to a directory.
 //!
-//! The trials run through [`Experiment::step_generation`], one generation at a time
-//! (each generation's evaluation already uses every core with the `parallel`
-//! feature). The two CSV files are written as generations finish, so an interrupted
-//! run keeps what it did; `figure5.svg` and `run.json` are written at the end.
+//! The trials run one generation at a time ([`run_to_end`]). The two CSV files are
+//! written as generations finish, so an interrupted run keeps what it did;
+//! `figure5.svg` and `run.json` are written at the end.
 //! Trial k (from 0) uses seed `seed + k`, as the core's [`Experiment`] does.
 
+use crate::csv::PopulationCsv;
+use crate::driver::run_to_end;
 use crate::error::CliError;
-use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
-use predator_cga::cga::experiment::{trial_seed, TrialRecord};
+use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::record::{GenerationRecord, PopulationStats};
+use predator_cga::cga::side::Role;
 use predator_cga::figure5::{self, Figure5Data};
 use predator_cga::{Config, Experiment};
 use serde_json::json;
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
-
-/// The fixed-evaluation CSV's header.
-pub const FIXED_HEADER: &str =
-    "trial,seed,generation,mean,best,capture_rate,best_capture_rate,mean_steps_to_capture";
-/// The per-generation CSV's header.
-pub const GENERATIONS_HEADER: &str = "trial,generation,mean,best,capture_rate,best_chromosome";
+use std::path::Path;
 
 /// The generations the summary reports when they were evaluated: the paper's
 /// milestones (start, end of the steep rise, the plateau, the end), plus the last.
 const MILESTONES: [u32; 4] = [0, 50, 170, 300];
 
-/// A CSV file being written row by row.
-struct Csv {
-    path: PathBuf,
-    out: BufWriter<File>,
-}
-
-impl Csv {
-    fn create(path: PathBuf, header: &str) -> Result<Self, CliError> {
-        let file = File::create(&path).map_err(|e| CliError::write(&path, e))?;
-        let mut csv = Csv {
-            path,
-            out: BufWriter::new(file),
-        };
-        csv.row(format_args!("{header}"))?;
-        Ok(csv)
-    }
-
-    fn row(&mut self, line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
-        writeln!(self.out, "{line}").map_err(|e| CliError::write(&self.path, e))
-    }
-
-    fn flush(&mut self) -> Result<(), CliError> {
-        self.out.flush().map_err(|e| CliError::write(&self.path, e))
-    }
-}
-
-/// `{}` of an f64 is the shortest text that reads back to the same bits; a missing
-/// value is an empty field.
-fn opt(v: Option<f64>) -> String {
-    v.map(|v| v.to_string()).unwrap_or_default()
-}
-
-/// Writes the records of every trial that were not written yet.
-struct Writer {
-    fixed: Csv,
-    generations: Csv,
-    /// The trial whose records are being written, and how many of them are out.
-    trial: usize,
-    written: usize,
-}
-
-impl Writer {
-    fn catch_up(&mut self, exp: &Experiment) -> Result<(), CliError> {
-        loop {
-            let (history, seed, finished) = match exp.finished().get(self.trial) {
-                Some(t) => (t.history.as_slice(), t.seed, true),
-                None => match exp.current() {
-                    Some(t) => (t.history(), t.seed(), false),
-                    None => return Ok(()),
-                },
-            };
-            for r in &history[self.written.min(history.len())..] {
-                self.record(self.trial, seed, r)?;
-            }
-            self.written = history.len();
-            if !finished {
-                return Ok(());
-            }
-            self.trial += 1;
-            self.written = 0;
-        }
-    }
-
-    fn record(&mut self, trial: usize, seed: u64, r: &GenerationRecord) -> Result<(), CliError> {
-        let s = &r.stats;
-        self.generations.row(format_args!(
-            "{trial},{},{},{},{},{}",
-            r.generation, s.mean, s.best, s.capture_rate, r.best_chromosome
-        ))?;
-        if let Some(f) = &r.fixed {
-            self.fixed.row(format_args!(
-                "{trial},{seed},{},{},{},{},{},{}",
-                r.generation,
-                f.mean,
-                f.best,
-                f.capture_rate,
-                f.best_capture_rate,
-                opt(f.mean_steps_to_capture)
-            ))?;
-        }
-        Ok(())
-    }
-}
-
 /// One fixed-evaluation generation averaged over the trials that reached it.
-struct FixedSummary {
-    generation: u32,
-    mean: f64,
-    capture_rate: f64,
-    best_capture_rate: f64,
-    trials: usize,
+pub struct FixedSummary {
+    pub generation: u32,
+    pub mean: f64,
+    pub capture_rate: f64,
+    pub best_capture_rate: f64,
+    pub trials: usize,
 }
 
-/// The fixed evaluations averaged over trials, at every generation all trials have.
-fn fixed_summary(trials: &[TrialRecord]) -> Vec<FixedSummary> {
-    let fixed = |t: &TrialRecord| -> Vec<(u32, PopulationStats)> {
-        t.history
-            .iter()
+/// The fixed evaluations of one population per trial (`histories`), averaged over
+/// trials, at every generation all trials have.
+pub fn fixed_summary(histories: &[&[GenerationRecord]]) -> Vec<FixedSummary> {
+    let fixed = |t: &&[GenerationRecord]| -> Vec<(u32, PopulationStats)> {
+        t.iter()
             .filter_map(|r| r.fixed.map(|f| (r.generation, f)))
             .collect()
     };
-    let per_trial: Vec<_> = trials.iter().map(fixed).collect();
+    let per_trial: Vec<_> = histories.iter().map(fixed).collect();
     let Some(first) = per_trial.first() else {
         return Vec::new();
     };
@@ -157,61 +66,22 @@ fn fixed_summary(trials: &[TrialRecord]) -> Vec<FixedSummary> {
 /// returns the summary for standard output.
 pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliError> {
     let mut exp = Experiment::new(config.clone(), seed)?;
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::io(format!("cannot create {}: {e}", out.display())))?;
+    create_dir(out)?;
     // Opening the files first fails fast on an unwritable directory, not after a run.
-    let mut writer = Writer {
-        fixed: Csv::create(out.join("fixed.csv"), FIXED_HEADER)?,
-        generations: Csv::create(out.join("generations.csv"), GENERATIONS_HEADER)?,
-        trial: 0,
-        written: 0,
-    };
-
-    let total = u64::from(config.trials) * (u64::from(config.generations) + 1);
-    let bar = ProgressBar::new(total);
-    if let Ok(style) = ProgressStyle::with_template(
-        // wide_msg is cut to the terminal width, so the bar never wraps onto two lines.
-        "{spinner} [{elapsed_precise}] {bar:20} {pos}/{len} gen, eta {eta} {wide_msg}",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    let started = std::time::Instant::now();
-    while !exp.is_done() {
-        exp.step_generation();
-        bar.inc(1);
-        writer.catch_up(&exp)?;
-        if let Some(t) = exp.current() {
-            if let Some(r) = t.history().last() {
-                bar.set_message(format!(
-                    "· trial {}/{} gen {}: mean {:.1} best {:.1}",
-                    exp.trial_index() + 1,
-                    config.trials,
-                    r.generation,
-                    r.stats.mean,
-                    r.stats.best
-                ));
-            }
-        }
-    }
-    bar.finish_and_clear();
-    writer.fixed.flush()?;
-    writer.generations.flush()?;
-    let elapsed = started.elapsed();
+    let mut files = PopulationCsv::create(
+        Role::Predator,
+        out.join("generations.csv"),
+        Some(out.join("fixed.csv")),
+    )?;
+    let elapsed = run_to_end(&mut exp, |exp| files.catch_up(exp), progress_message)?;
+    files.flush()?;
 
     let trials = exp.finished();
     let histories: Vec<&[GenerationRecord]> = trials.iter().map(|t| t.history.as_slice()).collect();
-    let figure = out.join("figure5.svg");
-    {
-        let root = SVGBackend::new(&figure, (900, 560)).into_drawing_area();
-        figure5::draw(
-            &root,
-            &Figure5Data::from_records(config.generations, &histories),
-        )
-        .map_err(|e| CliError::io(format!("{}: {e}", figure.display())))?;
-    }
+    draw_figure5(&out.join("figure5.svg"), config.generations, &histories)?;
 
     let fingerprint = hex(exp.fingerprint());
-    let summary = fixed_summary(trials);
+    let summary = fixed_summary(&histories);
     let last = summary.last();
     let run = json!({
         "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
@@ -238,12 +108,47 @@ pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliEr
         },
         "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
     });
-    let run_path = out.join("run.json");
-    let text = serde_json::to_string_pretty(&run)
-        .map_err(|e| CliError::io(format!("cannot encode run.json: {e}")))?;
-    std::fs::write(&run_path, text + "\n").map_err(|e| CliError::write(&run_path, e))?;
+    write_json(&out.join("run.json"), &run)?;
 
     Ok(report(&config, seed, &fingerprint, &summary, out, elapsed))
+}
+
+/// Creates the output directory (and its parents) if missing.
+pub fn create_dir(out: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::io(format!("cannot create {}: {e}", out.display())))
+}
+
+/// Draws Figure 5 of one population's trials (`histories`) into an SVG file.
+pub fn draw_figure5(
+    path: &Path,
+    generations: u32,
+    histories: &[&[GenerationRecord]],
+) -> Result<(), CliError> {
+    let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
+    figure5::draw(&root, &Figure5Data::from_records(generations, histories))
+        .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
+}
+
+/// Writes `value` as pretty JSON with a final line break.
+pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<(), CliError> {
+    let name = path.file_name().unwrap_or_default().to_string_lossy();
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::io(format!("cannot encode {name}: {e}")))?;
+    std::fs::write(path, text + "\n").map_err(|e| CliError::write(path, e))
+}
+
+/// The progress bar's text: the trial and its last generation's mean and best.
+pub fn progress_message(exp: &Experiment) -> Option<String> {
+    let r = exp.current()?.history().last()?;
+    Some(format!(
+        "· trial {}/{} gen {}: mean {:.1} best {:.1}",
+        exp.trial_index() + 1,
+        exp.config().trials,
+        r.generation,
+        r.stats.mean,
+        r.stats.best
+    ))
 }
 
 /// The few lines printed at the end: the fingerprint first (scripts read it), then

@@ -320,9 +320,13 @@ impl Trial {
                 best_chromosome: lineage.population[stats.best_index],
                 stats,
                 fixed: None,
+                fixed_best: None,
             });
         } else if let Some(last) = lineage.history.last_mut() {
             last.fixed = Some(stats);
+            if !s.setup.is_paper() {
+                last.fixed_best = Some(lineage.population[stats.best_index]);
+            }
         }
         // The next population in this phase, or the fixed evaluation, or breeding.
         if p + 1 < s.lineages.len() {

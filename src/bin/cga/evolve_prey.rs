@@ -1,0 +1,127 @@
+//! `cga evolve-prey`: the paper's next step (docs/model.md section 11), the prey
+//! evolved by the same CGA against a fixed predator, written to a directory.
+//!
+//! The files are those of `cga experiment`, for the prey: `fixed.csv` (the prey's
+//! fitness and escape rate on the fixed positions every `fixed_interval`th
+//! generation), `generations.csv`, `figure5.svg` (Figure 5's chart of the prey's
+//! fitness; its dashed line is the rate at which the predator still catches it) and
+//! `run.json` (configuration, predator, seeds, fingerprint, champions).
+
+use crate::cli::ExperimentArgs;
+use crate::csv::PopulationCsv;
+use crate::driver::run_to_end;
+use crate::error::CliError;
+use crate::opponent;
+use crate::run::{create_dir, draw_figure5, fixed_summary, progress_message, write_json};
+use clap::Args;
+use predator_cga::cga::coevolution::Setup;
+use predator_cga::cga::experiment::trial_seed;
+use predator_cga::cga::fingerprint::hex;
+use predator_cga::cga::record::GenerationRecord;
+use predator_cga::cga::side::Role;
+use predator_cga::Experiment;
+use serde_json::json;
+
+#[derive(Args)]
+pub struct EvolvePreyArgs {
+    /// The fixed predator: 64 octal digits (digit i its movement in predator state i),
+    /// or a page link that holds one (…#c=DIGITS…).
+    #[arg(long, value_name = "DIGITS|LINK")]
+    against: String,
+    #[command(flatten)]
+    run: ExperimentArgs,
+}
+
+/// Runs the prey's experiment and writes its files; returns the summary for standard
+/// output.
+pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
+    let config = a.run.config()?;
+    let predator = opponent::predator(&a.against)?;
+    let (seed, out) = (a.run.seed, &a.run.out);
+    let mut exp = Experiment::with_setup(config.clone(), seed, Setup::prey_against(predator))?;
+    create_dir(out)?;
+    let mut files = PopulationCsv::create(
+        Role::Prey,
+        out.join("generations.csv"),
+        Some(out.join("fixed.csv")),
+    )?;
+    let elapsed = run_to_end(&mut exp, |exp| files.catch_up(exp), progress_message)?;
+    files.flush()?;
+
+    let trials = exp.finished();
+    let histories: Vec<&[GenerationRecord]> = trials.iter().map(|t| t.history.as_slice()).collect();
+    draw_figure5(&out.join("figure5.svg"), config.generations, &histories)?;
+    let fingerprint = hex(exp.fingerprint());
+    let summary = fixed_summary(&histories);
+    let last = summary.last();
+    let champion = |h: &[GenerationRecord], fixed: bool| {
+        let r = h.iter().rev().find(|r| !fixed || r.fixed_best.is_some())?;
+        Some(
+            if fixed {
+                r.fixed_best?
+            } else {
+                r.best_chromosome
+            }
+            .to_string(),
+        )
+    };
+    let run = json!({
+        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
+        "command": "evolve-prey",
+        "against": predator.to_string(),
+        "seed": seed,
+        "fingerprint": fingerprint,
+        "config": config,
+        "trials": trials.iter().map(|t| json!({
+            "trial": t.trial,
+            "seed": t.seed,
+            "fingerprint": t.fingerprint,
+            "final_best_chromosome": champion(&t.history, false),
+            "final_fixed_best_chromosome": champion(&t.history, true),
+        })).collect::<Vec<_>>(),
+        "summary": {
+            "fixed_mean_over_trials": summary.iter().map(|s| json!({
+                "generation": s.generation,
+                "mean": s.mean,
+                "escape_rate": 1.0 - s.capture_rate,
+                "best_escape_rate": 1.0 - s.best_capture_rate,
+                "trials": s.trials,
+            })).collect::<Vec<_>>(),
+            "last_generation": last.map(|s| s.generation),
+            "last_best_escape_rate": last.map(|s| 1.0 - s.best_capture_rate),
+            "elapsed_seconds": elapsed.as_secs_f64(),
+        },
+        "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
+    });
+    write_json(&out.join("run.json"), &run)?;
+
+    let mut s = format!("fingerprint {fingerprint}\n");
+    s += &format!(
+        "prey evolved against {predator}: {} trial(s) × {} generations, population {}, seeds {seed}..={}, {:.1} s\n",
+        config.trials,
+        config.generations,
+        config.population,
+        trial_seed(seed, config.trials - 1),
+        elapsed.as_secs_f64()
+    );
+    if !summary.is_empty() {
+        s += &format!(
+            "on the {} fixed positions, mean over trials:\n generation  mean fitness  escape rate  best's escape rate\n",
+            config.fixed_positions
+        );
+        for f in &summary {
+            s += &format!(
+                " {:>10}  {:>12.1}  {:>10.1}%  {:>17.1}%\n",
+                f.generation,
+                f.mean,
+                100.0 * (1.0 - f.capture_rate),
+                100.0 * (1.0 - f.best_capture_rate)
+            );
+        }
+    }
+    s += &format!(
+        "wrote {}/{{fixed.csv,generations.csv,figure5.svg,run.json}}\n",
+        out.display()
+    );
+    Ok(s)
+}

@@ -1,0 +1,179 @@
+//! The CIAO matrix of a co-evolution as a heatmap (docs/model.md section 11,
+//! "Measuring an arms race"): predator champions' generations up the side, prey
+//! champions' along the bottom, each cell the predator's capture rate against that
+//! prey on the trial's fixed positions, from white (never caught) to dark blue
+//! (always caught). An arms race that progresses darkens below the diagonal (later
+//! predators against earlier prey) and pales above it.
+//!
+//! [`draw`] works on any plotters backend, as Figure 5's does: the CLI draws into an
+//! SVG file. It draws one panel per matrix given (each trial, their mean), in a grid,
+//! and a colour scale in a strip below.
+
+use crate::cga::ciao::Ciao;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// The colour of a capture rate in [0, 1]: white to dark blue.
+pub fn colour(rate: f64) -> RGBColor {
+    let t = rate.clamp(0.0, 1.0);
+    let mix = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+    RGBColor(mix(255.0, 8.0), mix(255.0, 48.0), mix(255.0, 107.0))
+}
+
+fn to_text<E: std::fmt::Display>(e: E) -> String {
+    format!("cannot draw the CIAO heatmap: {e}")
+}
+
+/// The height of the colour scale's strip below the panels.
+const SCALE_STRIP: u32 = 56;
+
+/// Each cell's edges along one axis: halfway to its neighbours, the ends extended by
+/// half the neighbouring gap.
+fn edges(generations: &[u32]) -> Vec<(f64, f64)> {
+    let g: Vec<f64> = generations.iter().map(|&g| f64::from(g)).collect();
+    (0..g.len())
+        .map(|k| {
+            let left_gap = if k > 0 {
+                g[k] - g[k - 1]
+            } else {
+                g.get(1).map_or(1.0, |n| n - g[0])
+            };
+            let right_gap = if k + 1 < g.len() {
+                g[k + 1] - g[k]
+            } else {
+                left_gap
+            };
+            (g[k] - left_gap / 2.0, g[k] + right_gap / 2.0)
+        })
+        .collect()
+}
+
+/// Draws one heatmap per `(title, matrix)` onto `root` (filling it white first), in a
+/// grid of up to three columns, with the colour scale below, and presents it.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[(String, &Ciao)],
+) -> Result<(), String> {
+    root.fill(&WHITE).map_err(to_text)?;
+    let (_, height) = root.dim_in_pixel();
+    let (grid, scale) = root.split_vertically(height.saturating_sub(SCALE_STRIP).max(1));
+    let columns = panels.len().clamp(1, 3);
+    let rows = panels.len().div_ceil(columns).max(1);
+    let areas = grid.split_evenly((rows, columns));
+    for ((title, ciao), area) in panels.iter().zip(&areas) {
+        panel(area, title, ciao)?;
+    }
+    draw_scale(&scale)?;
+    root.present().map_err(to_text)
+}
+
+/// One matrix: cells, axes and title.
+fn panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    ciao: &Ciao,
+) -> Result<(), String> {
+    let cells = edges(&ciao.generations);
+    let (lo, hi) = match (cells.first(), cells.last()) {
+        (Some(first), Some(last)) => (first.0, last.1),
+        _ => (0.0, 1.0),
+    };
+    let font = ("sans-serif", 12);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 14))
+        .margin(8)
+        .x_label_area_size(34)
+        .y_label_area_size(44)
+        .build_cartesian_2d(lo..hi, lo..hi)
+        .map_err(to_text)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("prey champion's generation")
+        .y_desc("predator champion's generation")
+        .x_labels(7)
+        .y_labels(7)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .label_style(font)
+        .axis_desc_style(font)
+        .draw()
+        .map_err(to_text)?;
+    let n = ciao.len();
+    chart
+        .draw_series((0..n * n).map(|k| {
+            let (i, j) = (k / n, k % n);
+            let (x0, x1) = cells[j];
+            let (y0, y1) = cells[i];
+            Rectangle::new(
+                [(x0, y0), (x1, y1)],
+                colour(ciao.capture_rate(i, j)).filled(),
+            )
+        }))
+        .map_err(to_text)?;
+    // The diagonal: champions of the same generation.
+    chart
+        .draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))
+        .map_err(to_text)?;
+    Ok(())
+}
+
+/// The colour scale: capture rates 0 % to 100 % in ten steps, labelled.
+fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+    let (width, _) = area.dim_in_pixel();
+    let steps = 11;
+    let box_w = 36i32;
+    let left = (width as i32 - steps * box_w) / 2 - 60;
+    let style = ("sans-serif", 12).into_font().color(&BLACK);
+    area.draw_text("capture rate", &style, (left.max(4), 14))
+        .map_err(to_text)?;
+    for k in 0..steps {
+        let rate = f64::from(k) / f64::from(steps - 1);
+        let x = left + 90 + k * box_w;
+        area.draw(&Rectangle::new(
+            [(x, 8), (x + box_w, 26)],
+            colour(rate).filled(),
+        ))
+        .map_err(to_text)?;
+        area.draw(&Rectangle::new([(x, 8), (x + box_w, 26)], BLACK.mix(0.3)))
+            .map_err(to_text)?;
+        area.draw_text(&format!("{:.0}%", 100.0 * rate), &style, (x + 4, 32))
+            .map_err(to_text)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_meet_halfway_and_colours_run_white_to_blue() {
+        assert_eq!(
+            edges(&[0, 10, 20]),
+            vec![(-5.0, 5.0), (5.0, 15.0), (15.0, 25.0)]
+        );
+        assert_eq!(
+            edges(&[0, 10, 15]),
+            vec![(-5.0, 5.0), (5.0, 12.5), (12.5, 17.5)]
+        );
+        assert_eq!(edges(&[4]), vec![(3.5, 4.5)]);
+        assert_eq!(colour(0.0), RGBColor(255, 255, 255));
+        assert_eq!(colour(1.0), RGBColor(8, 48, 107));
+    }
+
+    #[test]
+    fn draws_an_svg_with_a_cell_per_pair() {
+        let ciao = Ciao {
+            generations: vec![0, 10],
+            capture_rates: vec![0.0, 0.5, 1.0, 0.25],
+        };
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, (600, 400)).into_drawing_area();
+            draw(&root, &[("trial 1".to_string(), &ciao)]).unwrap();
+        }
+        assert!(out.contains("trial 1") && out.contains("capture rate"));
+        assert!(out.matches("<rect").count() >= 4 + 11, "cells and scale");
+    }
+}
