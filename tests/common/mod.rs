@@ -56,3 +56,16 @@ pub fn angle_diff(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(360.0);
     d.min(360.0 - d)
 }
+
+/// A fixed predator for the prey to evolve against in tests: the paper's Figure 4
+/// reading (`1 5 7 3 1 4 6 …`), repeated.
+pub const FIGURE_4: &str = "1573146157314615731461573146157314615731461573146157314615731461";
+
+/// [`small`] with a fixed evaluation every 2nd generation (0, 2, 4 and the last, 5), so
+/// that a co-evolution's CIAO matrix has four champions a side.
+pub fn small_every_2() -> Config {
+    Config {
+        fixed_interval: 2,
+        ..small()
+    }
+}

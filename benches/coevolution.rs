@@ -1,0 +1,66 @@
+//! A co-evolution generation against a predator generation (docs/model.md section
+//! 11), on one core: a generation of the paper's trial evaluates 256 predators × 10
+//! starts against the rule prey and breeds them; one of a co-evolution evaluates 256
+//! predators against the prey champion and 256 prey against the predator champion,
+//! then breeds both. The target is at most 2.2× the predator generation's time.
+//!
+//! Each is measured at generation 1 (random populations) and at generation 51 (after
+//! 50 generations of breeding), neither of them a fixed evaluation's generation. A
+//! sample restores the saved state of the trial at that generation (not timed) and
+//! runs one generation through `Trial::step_generation`, the trial's own evaluators
+//! and memos included, as a run does. Evaluation stays on one core (a one-thread
+//! rayon pool), so the ratio does not depend on what else the machine runs.
+
+use criterion::{criterion_group, BatchSize, Criterion};
+use predator_cga::cga::coevolution::Setup;
+use predator_cga::cga::trial::TrialState;
+use predator_cga::{Config, Trial};
+use std::hint::black_box;
+
+/// The trial of `setup` (seed 1, the paper's settings) saved at the start of
+/// `generation`.
+fn saved_at(setup: Setup, generation: u32) -> TrialState {
+    let mut trial = Trial::with_setup(Config::default(), 1, setup).expect("valid");
+    while trial.generation() < generation {
+        trial.step_generation();
+    }
+    trial.state().clone()
+}
+
+fn generation(c: &mut Criterion) {
+    let mut group = c.benchmark_group("coevolution");
+    group.sample_size(20);
+    for at in [1, 51] {
+        for (name, setup) in [
+            ("predator", Setup::default()),
+            ("coevolution", Setup::Coevolution),
+        ] {
+            let state = saved_at(setup, at);
+            group.bench_function(format!("{name}_generation_{at}"), |b| {
+                b.iter_batched(
+                    || Trial::from_state(state.clone()).expect("a saved trial"),
+                    |mut trial| {
+                        trial.step_generation();
+                        black_box(trial)
+                    },
+                    BatchSize::LargeInput,
+                )
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, generation);
+
+fn main() {
+    #[cfg(feature = "parallel")]
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build_global()
+        .expect("the global pool is built once, before any evaluation");
+    benches();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
+}

@@ -1,0 +1,294 @@
+//! The command line beyond the paper (docs/model.md section 11), as a user meets it:
+//! `cga replay --prey` prints the episode `trace_match` runs against that prey, step
+//! by step; `cga evaluate --prey` reports the prey's escape rate as the core counts it;
+//! `cga evolve-prey` and `cga coevolve` write their files (headers, row counts, a
+//! run.json whose fingerprint is the printed one, reproduced by the same seed); and
+//! every bad argument ends with one `error: …` naming it, exit 2, never a panic.
+#![cfg(not(target_arch = "wasm32"))]
+
+use assert_cmd::Command;
+use predator_cga::cga::evaluation::evaluate_as;
+use predator_cga::cga::random::trial_rng;
+use predator_cga::cga::side::Side;
+use predator_cga::world::episode::{trace_match, PreyController};
+use predator_cga::{Chromosome, Config, Model, Start};
+use std::path::Path;
+
+mod common;
+use common::FIGURE_4;
+
+/// An evolved-looking prey: Left-Forward, Rotate-Left and Wait in turn.
+const PREY: &str = "3513513513513513513513513513513513513513513513513513513513513513";
+
+fn cga() -> Command {
+    Command::cargo_bin("cga").expect("the cga binary is built")
+}
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = cga()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    String::from_utf8(out).expect("utf-8 output")
+}
+
+#[test]
+fn replay_against_a_prey_is_the_core_trace() {
+    let model = Model::new(&Config::default());
+    let predator = Chromosome::parse(FIGURE_4).unwrap();
+    let prey = Chromosome::parse(PREY).unwrap();
+    for start in ["60,60,45,200,220,90", "250,40,180,40,250,300"] {
+        let out = stdout_of(&[
+            "replay",
+            "--chromosome",
+            FIGURE_4,
+            "--prey",
+            PREY,
+            "--start",
+            start,
+        ]);
+        let mut lines = out.lines();
+        let header = lines.next().unwrap();
+        assert!(header.ends_with(",captured,prey_state"), "{header}");
+        let v: Vec<f64> = start.split(',').map(|x| x.parse().unwrap()).collect();
+        let s = Start::from_degrees(v.try_into().unwrap());
+        let trace = trace_match(&model, &predator, PreyController::Evolved(prey), &s);
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        assert_eq!(rows.len(), trace.len(), "{start}");
+        for (row, r) in rows.iter().zip(&trace) {
+            let expected = [
+                r.t.to_string(),
+                r.predator.position.x.to_string(),
+                r.predator.position.y.to_string(),
+                r.predator.heading_degrees().to_string(),
+            ];
+            assert_eq!(row[..4], expected, "{start}, step {}", r.t);
+            assert_eq!(row[8], r.prey.position.x.to_string());
+            assert_eq!(row[9], r.prey.position.y.to_string());
+            assert_eq!(row[12], r.distance.to_string());
+            assert_eq!(row[13], r.captured.to_string());
+            assert_eq!(row[14], r.prey_state.to_string());
+            assert_eq!(prey.action(r.prey_state), r.prey_action);
+        }
+    }
+    // Without --prey the trace is the rule prey's, in the columns it always had.
+    let out = stdout_of(&[
+        "replay",
+        "--chromosome",
+        FIGURE_4,
+        "--start",
+        "60,60,45,200,220,90",
+    ]);
+    assert!(out.lines().next().unwrap().ends_with(",distance,captured"));
+}
+
+#[test]
+fn evaluate_against_a_prey_reports_its_escape_rate() {
+    let out = stdout_of(&[
+        "evaluate",
+        "--chromosome",
+        FIGURE_4,
+        "--prey",
+        PREY,
+        "--positions",
+        "30",
+        "--seed",
+        "4",
+    ]);
+    let model = Model::new(&Config::default());
+    let mut rng = trial_rng(4);
+    let starts: Vec<Start> = (0..30).map(|_| model.draw_start(&mut rng)).collect();
+    let predator = Chromosome::parse(FIGURE_4).unwrap();
+    let prey = Chromosome::parse(PREY).unwrap();
+    let e = evaluate_as(&model, &Side::Prey { against: predator }, &prey, &starts);
+    let line = format!(
+        "# prey escape rate {:.1}% ({} of 30)",
+        100.0 * (1.0 - e.capture_rate()),
+        30 - e.captures
+    );
+    assert!(out.contains(&line), "{line} in {out}");
+    assert!(
+        out.contains(&format!("# prey fitness {:.3}", e.fitness)),
+        "{out}"
+    );
+    assert!(
+        !stdout_of(&["evaluate", "--chromosome", FIGURE_4, "--positions", "3"])
+            .contains("prey fitness")
+    );
+}
+
+fn fingerprint_of(stdout: &str) -> String {
+    let line = stdout.lines().find_map(|l| l.strip_prefix("fingerprint "));
+    line.expect("a fingerprint line").trim().to_string()
+}
+
+fn run_json(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).unwrap()).unwrap()
+}
+
+const SMALL: [&str; 8] = [
+    "--trials",
+    "2",
+    "--generations",
+    "4",
+    "--set",
+    "population=12",
+    "--set",
+    "fixed_positions=4",
+];
+
+#[test]
+fn evolve_prey_writes_its_files_and_a_seed_reproduces_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let link = format!("http://127.0.0.1:8080/#c={FIGURE_4}&start=2");
+    let out_dir = dir.path().join("prey");
+    let mut args = vec!["evolve-prey", "--against", &link, "--seed", "5"];
+    args.extend(SMALL);
+    args.extend(["--out", out_dir.to_str().unwrap()]);
+    let stdout = stdout_of(&args);
+    let fixed = std::fs::read_to_string(out_dir.join("fixed.csv")).unwrap();
+    let mut lines = fixed.lines();
+    assert_eq!(
+        lines.next(),
+        Some("trial,seed,generation,mean,best,escape_rate,best_escape_rate,mean_steps_to_capture")
+    );
+    assert_eq!(lines.count(), 2 * 2, "generations 0 and 4 of 2 trials");
+    let generations = std::fs::read_to_string(out_dir.join("generations.csv")).unwrap();
+    assert!(generations.starts_with("trial,generation,mean,best,escape_rate,best_chromosome\n"));
+    assert_eq!(generations.lines().count(), 1 + 2 * 5);
+    assert!(std::fs::read_to_string(out_dir.join("figure5.svg"))
+        .unwrap()
+        .contains("<svg"));
+    let run = run_json(&out_dir);
+    assert_eq!(run["fingerprint"], fingerprint_of(&stdout));
+    assert_eq!(run["against"], FIGURE_4);
+    assert_eq!(run["command"], "evolve-prey");
+    // The same seed and predator, given as digits, reproduce the run.
+    let again = dir.path().join("again");
+    let mut args = vec!["evolve-prey", "--against", FIGURE_4, "--seed", "5"];
+    args.extend(SMALL);
+    args.extend(["--out", again.to_str().unwrap()]);
+    assert_eq!(fingerprint_of(&stdout_of(&args)), fingerprint_of(&stdout));
+}
+
+#[test]
+fn coevolve_writes_its_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("co");
+    let mut args = vec!["coevolve", "--seed", "2", "--set", "fixed_interval=2"];
+    args.extend(SMALL);
+    args.extend(["--out", out_dir.to_str().unwrap()]);
+    let stdout = stdout_of(&args);
+    let read = |name: &str| std::fs::read_to_string(out_dir.join(name)).unwrap();
+    for (role, rate) in [("predator", "capture_rate"), ("prey", "escape_rate")] {
+        let g = read(&format!("{role}_generations.csv"));
+        assert!(
+            g.starts_with(&format!("trial,generation,mean,best,{rate},")),
+            "{g}"
+        );
+        assert_eq!(g.lines().count(), 1 + 2 * 5);
+        assert_eq!(
+            read(&format!("{role}_fixed.csv")).lines().count(),
+            1 + 2 * 3
+        );
+    }
+    // Champions of generations 0, 2 and 4: 3 × 3 pairs per trial.
+    let ciao = read("ciao.csv");
+    let mut lines = ciao.lines();
+    assert_eq!(
+        lines.next(),
+        Some("trial,predator_generation,prey_generation,capture_rate")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2 * 9);
+    assert_eq!(rows[5][..3], ["0", "2", "4"]);
+    let master = read("master.csv");
+    assert!(master.starts_with("trial,generation,predator_capture_rate,prey_escape_rate\n"));
+    assert_eq!(master.lines().count(), 1 + 2 * 3);
+    assert!(read("ciao.svg").contains("mean of 2 trials"));
+    assert_eq!(run_json(&out_dir)["fingerprint"], fingerprint_of(&stdout));
+    assert!(stdout.contains("master tournament"), "{stdout}");
+}
+
+/// Runs `cga args…` and checks it fails as a usage error: exit 2, one `error: …`
+/// naming `needle`, no panic.
+fn fails_with(args: &[&str], needle: &str) {
+    let assert = cga().args(args).assert().failure();
+    let out = assert.get_output();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(needle),
+        "{args:?}: expected {needle:?} in {stderr:?}"
+    );
+    assert!(stderr.starts_with("error:"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+}
+
+#[test]
+fn bad_arguments_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let out = out.to_str().unwrap();
+    fails_with(&["evolve-prey", "--out", out], "--against");
+    fails_with(
+        &["evolve-prey", "--against", "123", "--out", out],
+        "--against: a chromosome has 64",
+    );
+    fails_with(
+        &["evolve-prey", "--against", "#seed=3&start=1", "--out", out],
+        "--against: the link holds no predator",
+    );
+    fails_with(
+        &[
+            "evolve-prey",
+            "--against",
+            FIGURE_4,
+            "--trials",
+            "0",
+            "--out",
+            out,
+        ],
+        "trials: 0 is out of range",
+    );
+    fails_with(
+        &["coevolve", "--set", "population=1", "--out", out],
+        "population: 1 is out of range",
+    );
+    fails_with(
+        &["coevolve", "--out", out, "--against", FIGURE_4],
+        "--against",
+    );
+    fails_with(&["coevolve"], "--out");
+    fails_with(
+        &[
+            "replay",
+            "--chromosome",
+            FIGURE_4,
+            "--prey",
+            "12",
+            "--start",
+            "50,50,0,200,200,0",
+        ],
+        "--prey: a chromosome has 64",
+    );
+    fails_with(
+        &[
+            "evaluate",
+            "--chromosome",
+            FIGURE_4,
+            "--prey",
+            &PREY.replace('3', "9"),
+            "--positions",
+            "2",
+        ],
+        "--prey: character 1 is '9'",
+    );
+    assert!(
+        !Path::new(out).exists(),
+        "nothing is written for a bad argument"
+    );
+}
