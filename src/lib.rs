@@ -13,13 +13,15 @@
 //!   as a whole (progress over every trial, a finished trial's or run's summary):
 //!   [`summary`];
 //! - the text and file formats the page and the command line share: [`formats`]
-//!   (links, parameters as text, the run file, start positions).
+//!   (links, parameters as text, the run file, start positions);
+//! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
 //! hasher or float formatting enters a result.
 
 pub mod cga;
+pub mod ciao_chart;
 pub mod config;
 pub mod figure5;
 pub mod formats;

@@ -53,6 +53,17 @@ impl PopulationStats {
         }
     }
 
+    /// For a population of prey (docs/model.md section 11): the share of its episodes
+    /// in which it escaped, `1 − capture_rate`.
+    pub fn escape_rate(&self) -> f64 {
+        1.0 - self.capture_rate
+    }
+
+    /// For a population of prey: the fittest prey's escape rate.
+    pub fn best_escape_rate(&self) -> f64 {
+        1.0 - self.best_capture_rate
+    }
+
     /// Adds every statistic, as IEEE-754 bits, to a fingerprint.
     pub(crate) fn hash_into(&self, h: &mut Fingerprint) {
         h.f64(self.mean)
@@ -73,6 +84,12 @@ pub struct GenerationRecord {
     pub best_chromosome: Chromosome,
     /// The population on the fixed positions, when this generation had that evaluation.
     pub fixed: Option<PopulationStats>,
+    /// The fittest individual on the fixed positions, when this generation had that
+    /// evaluation, in the trials of docs/model.md section 11 (evolving prey,
+    /// co-evolution), where it is a steadier champion than the best on 10 starts. The
+    /// paper's trial leaves it out, so its records and saved runs stay as they were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fixed_best: Option<Chromosome>,
 }
 
 impl GenerationRecord {
@@ -83,6 +100,9 @@ impl GenerationRecord {
         h.bytes(self.best_chromosome.blocks());
         if let Some(f) = &self.fixed {
             f.hash_into(h);
+        }
+        if let Some(c) = &self.fixed_best {
+            h.bytes(c.blocks());
         }
     }
 }

@@ -14,6 +14,7 @@ use crate::cga::batch::BatchKey;
 use crate::cga::experiment::{trial_seed, Experiment, ExperimentState, PAPER_GENERATIONS};
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
+use crate::cga::side::Role;
 use crate::formats::{self, RunFile};
 use crate::summary::{self, Work};
 use serde::Serialize;
@@ -282,6 +283,8 @@ impl Run {
         let key = BatchKey {
             trial,
             generation,
+            // The page runs the paper's experiment: its one population is predators.
+            role: Role::Predator,
             fixed,
             first: first as usize,
             len: results.len(),

@@ -10,17 +10,20 @@
 //!
 //! Each of the first three also takes `--link`, a link of the page, for its seed,
 //! parameters, chromosome and start (see `setup.rs`).
+//! - Beyond the paper (docs/model.md section 11): `cga evolve-prey` evolves the prey
+//!   against a fixed predator, `cga coevolve` evolves both together; `evaluate` and
+//!   `replay` take `--prey` to face an evolved prey instead of the rule prey.
 //!
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
 
 use crate::error::CliError;
 use crate::setup::{Flags, Setup};
-use crate::{input, inspect, run};
+use crate::{coevolve, evolve_prey, input, inspect, opponent, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
-use predator_cga::formats::{predator_link, run_link, StartChoice};
+use predator_cga::formats::{predator_link, run_link, Params, StartChoice};
 use predator_cga::Model;
 use std::io::Write;
 use std::path::PathBuf;
@@ -57,11 +60,18 @@ enum Command {
     /// Print the page's link (#seed=…&…) for a run of these settings, or with
     /// --chromosome the link (#c=…) that opens that predator in the page's replay.
     Link(LinkArgs),
+    /// Evolve the prey against a fixed predator and write fixed.csv, generations.csv,
+    /// figure5.svg and run.json into a directory (docs/model.md section 11).
+    EvolvePrey(evolve_prey::EvolvePreyArgs),
+    /// Evolve predators and prey together and write both populations' generations,
+    /// the CIAO matrix (ciao.csv, ciao.svg), the master tournament (master.csv) and
+    /// run.json into a directory (docs/model.md section 11).
+    Coevolve(ExperimentArgs),
 }
 
 /// Configuration options shared by every command.
 #[derive(Args)]
-struct ModelArgs {
+pub(crate) struct ModelArgs {
     /// How episodes are scored: `paper` keeps the best step score and triples a capture;
     /// `literal` reads the paper's Eq. 2 literally.
     #[arg(long, value_name = "VARIANT", value_parser = ["paper", "literal"])]
@@ -78,7 +88,7 @@ const LINK_HELP: &str = "A link of the page: the part after '#' (or the whole ad
     is refused. Keys this command does not use are ignored.";
 
 #[derive(Args)]
-struct ExperimentArgs {
+pub(crate) struct ExperimentArgs {
     /// Independent trials; trial k (from 0) uses seed SEED + k [default: 5].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     trials: Option<u32>,
@@ -87,14 +97,33 @@ struct ExperimentArgs {
     generations: Option<u32>,
     /// The base seed [default: 1].
     #[arg(long, allow_negative_numbers = true)]
-    seed: Option<u64>,
+    pub(crate) seed: Option<u64>,
     /// The directory to write into (created if missing; files in it are replaced).
     #[arg(long, value_name = "DIR")]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
     #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
-    link: Option<String>,
+    pub(crate) link: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
+}
+
+impl ExperimentArgs {
+    /// The seed and configuration: a link's, then `--seed`, `--set`, `--fitness`,
+    /// `--trials` and `--generations` (see `setup.rs`), validated as a whole.
+    pub(crate) fn params(&self) -> Result<Params, CliError> {
+        Ok(Setup::new(&self.flags())?.params)
+    }
+
+    fn flags(&self) -> Flags<'_> {
+        Flags {
+            link: self.link.as_deref(),
+            seed: self.seed,
+            set: &self.model.set,
+            fitness: self.model.fitness.as_deref(),
+            trials: self.trials,
+            generations: self.generations,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -115,6 +144,10 @@ struct EvaluateArgs {
     seed: Option<u64>,
     #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
     link: Option<String>,
+    /// An evolved prey to face: 64 octal digits, digit i its movement in prey state i
+    /// [default: the rule prey].
+    #[arg(long, value_name = "DIGITS")]
+    prey: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -134,6 +167,10 @@ struct ReplayArgs {
     start: Option<String>,
     #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
     link: Option<String>,
+    /// An evolved prey to face: 64 octal digits, digit i its movement in prey state i
+    /// [default: the rule prey]. The trace then ends with the prey's state.
+    #[arg(long, value_name = "DIGITS")]
+    prey: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -166,24 +203,22 @@ fn stdout() -> std::io::BufWriter<std::io::StdoutLock<'static>> {
     std::io::BufWriter::new(std::io::stdout().lock())
 }
 
+/// Prints a command's report on standard output.
+fn print(report: &str) -> Result<(), CliError> {
+    let mut out = stdout();
+    out.write_all(report.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(CliError::stdout)
+}
+
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Experiment(a) => {
-            let setup = Setup::new(&Flags {
-                link: a.link.as_deref(),
-                seed: a.seed,
-                set: &a.model.set,
-                fitness: a.model.fitness.as_deref(),
-                trials: a.trials,
-                generations: a.generations,
-            })?;
-            let p = setup.params;
-            let report = run::experiment(p.config, p.seed, &a.out)?;
-            let mut out = stdout();
-            out.write_all(report.as_bytes())
-                .and_then(|()| out.flush())
-                .map_err(CliError::stdout)
+            let p = a.params()?;
+            print(&run::experiment(p.config, p.seed, &a.out)?)
         }
+        Command::EvolvePrey(a) => print(&evolve_prey::run(&a)?),
+        Command::Coevolve(a) => print(&coevolve::run(&a)?),
         Command::Evaluate(a) => {
             let setup = Setup::new(&Flags {
                 link: a.link.as_deref(),
@@ -194,6 +229,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: None,
             })?;
             let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let starts = match (&a.starts, a.positions) {
                 (Some(path), _) => input::starts_file(&model, path)?,
@@ -210,7 +246,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 }
             };
             let mut out = stdout();
-            inspect::evaluate_starts(&mut out, &model, &controller, &starts)?;
+            inspect::evaluate_starts(&mut out, &model, &controller, prey, &starts)?;
             out.flush().map_err(CliError::stdout)
         }
         Command::Replay(a) => {
@@ -223,10 +259,11 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: None,
             })?;
             let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let start = setup.replay_start(&model, a.start.as_deref())?;
             let mut out = stdout();
-            inspect::replay(&mut out, &model, &controller, &start)?;
+            inspect::replay(&mut out, &model, &controller, prey, &start)?;
             out.flush().map_err(CliError::stdout)
         }
         Command::Link(a) => {
