@@ -22,8 +22,34 @@ pub(super) const GENERATION_COLOUR: RGBColor = RGBColor(150, 150, 150);
 /// The paper's fitness axis starts here; the chart goes lower only if the data does.
 const PAPER_Y_MIN: f64 = 250.0;
 
+/// No fitness of any configuration comes near this (the largest possible is
+/// 2·D_max·1000, about 850,000); values beyond it, which only a damaged or forged run
+/// could hold, are drawn at this edge. It keeps the axis range, its span and its tick
+/// computation finite for any input, where plotters would loop forever on an infinite
+/// span (a value of 1.72e308 or more gives one through the headroom below).
+const AXIS_LIMIT: f64 = 1e7;
+
+/// `v` within the axis limits (0 for what is not a number, which is never drawn).
+pub(super) fn on_axis(v: f64) -> f64 {
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(-AXIS_LIMIT, AXIS_LIMIT)
+    }
+}
+
+/// A capture rate as drawn on the secondary axis: a percentage in 0..=100.
+fn percent(rate: f64) -> f64 {
+    if rate.is_nan() {
+        0.0
+    } else {
+        100.0 * rate.clamp(0.0, 1.0)
+    }
+}
+
 /// The fitness axis range: from 250 (or lower, to a multiple of 50) up past the
-/// largest value with a little headroom, at least 100 units tall.
+/// largest value with a little headroom, at least 100 units tall; finite and within
+/// ±[`AXIS_LIMIT`] (plus headroom) whatever the data.
 fn fitness_range(data: &Figure5Data) -> (f64, f64) {
     let values = data
         .trials
@@ -32,7 +58,8 @@ fn fitness_range(data: &Figure5Data) -> (f64, f64) {
         .chain(&data.generation_best)
         .chain(&data.generation_mean)
         .map(|p| p.1)
-        .filter(|v| v.is_finite());
+        .filter(|v| v.is_finite())
+        .map(on_axis);
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
     });
@@ -111,7 +138,7 @@ pub fn draw<DB: DrawingBackend>(
     if !data.generation_best.is_empty() {
         chart
             .draw_series(LineSeries::new(
-                data.generation_best.iter().copied(),
+                data.generation_best.iter().map(|&(g, v)| (g, on_axis(v))),
                 GENERATION_COLOUR.mix(0.5),
             ))
             .map_err(to_text)?;
@@ -119,7 +146,7 @@ pub fn draw<DB: DrawingBackend>(
     if !data.generation_mean.is_empty() {
         chart
             .draw_series(DashedLineSeries::new(
-                data.generation_mean.iter().copied(),
+                data.generation_mean.iter().map(|&(g, v)| (g, on_axis(v))),
                 4,
                 3,
                 GENERATION_COLOUR.mix(0.5).into(),
@@ -131,7 +158,7 @@ pub fn draw<DB: DrawingBackend>(
     for rates in &data.capture_rate {
         chart
             .draw_secondary_series(DashedLineSeries::new(
-                rates.iter().map(|&(g, r)| (g, 100.0 * r)),
+                rates.iter().map(|&(g, r)| (g, percent(r))),
                 5,
                 4,
                 CAPTURE_COLOUR.mix(if several { 0.35 } else { 0.9 }).into(),
@@ -142,7 +169,7 @@ pub fn draw<DB: DrawingBackend>(
         let mean_rate = Figure5Data::mean_over_trials(&data.capture_rate);
         chart
             .draw_secondary_series(DashedLineSeries::new(
-                mean_rate.into_iter().map(|(g, r)| (g, 100.0 * r)),
+                mean_rate.into_iter().map(|(g, r)| (g, percent(r))),
                 6,
                 4,
                 CAPTURE_COLOUR.stroke_width(3),
@@ -154,7 +181,7 @@ pub fn draw<DB: DrawingBackend>(
         let colour = TRIAL_COLOURS[k % TRIAL_COLOURS.len()];
         chart
             .draw_series(LineSeries::new(
-                trial.iter().copied(),
+                trial.iter().map(|&(g, v)| (g, on_axis(v))),
                 colour.stroke_width(1),
             ))
             .map_err(to_text)?;
@@ -162,7 +189,9 @@ pub fn draw<DB: DrawingBackend>(
     if several {
         chart
             .draw_series(LineSeries::new(
-                Figure5Data::mean_over_trials(&data.trials),
+                Figure5Data::mean_over_trials(&data.trials)
+                    .into_iter()
+                    .map(|(g, v)| (g, on_axis(v))),
                 MEAN_COLOUR.stroke_width(3),
             ))
             .map_err(to_text)?;
@@ -307,5 +336,62 @@ mod tests {
         assert!(hi >= 1230.0);
         d.trials[0][0].1 = 180.0;
         assert_eq!(fitness_range(&d).0, 150.0);
+    }
+
+    /// Draws `data` on another thread and waits at most `limit` for it: a drawing that
+    /// never returns fails the test instead of hanging it.
+    fn draws_within(data: Figure5Data, limit: std::time::Duration) -> Result<String, String> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut out = String::new();
+            let drawn = {
+                let root = SVGBackend::with_string(&mut out, (800, 500)).into_drawing_area();
+                draw(&root, &data)
+            };
+            let _ = tx.send(drawn.map(|()| out));
+        });
+        rx.recv_timeout(limit)
+            .unwrap_or_else(|_| panic!("drawing did not return within {limit:?}"))
+    }
+
+    /// Any finite values (and the non-finite ones, which no check lets through) draw
+    /// promptly: a value of 1.72e308 or more, or a spread that overflows, once made
+    /// plotters' tick search loop forever on an infinite axis span.
+    #[test]
+    fn extreme_values_draw_promptly() {
+        let extremes = [
+            1.75e308,
+            f64::MAX,
+            -f64::MAX,
+            1e300,
+            -1e300,
+            1e17,
+            1e17 + 64.0,
+            5e-324,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for &v in &extremes {
+            for &w in &[300.0, -v, v, 1e-300] {
+                let data = Figure5Data {
+                    generations: 10,
+                    trials: vec![vec![(0, v), (10, w)], vec![(0, w), (10, v)]],
+                    capture_rate: vec![vec![(0, v), (10, w)], vec![(0, 0.5)]],
+                    generation_best: vec![(0, v), (5, w)],
+                    generation_mean: vec![(0, w), (5, v)],
+                };
+                let out = draws_within(data, std::time::Duration::from_secs(5))
+                    .unwrap_or_else(|e| panic!("{v}, {w}: {e}"));
+                assert!(out.contains("FITNESS"), "{v}, {w}");
+            }
+        }
+        let far = Figure5Data {
+            generations: u32::MAX,
+            trials: vec![vec![(0, 1.75e308), (u32::MAX, -1.75e308)]],
+            ..Figure5Data::default()
+        };
+        draws_within(far, std::time::Duration::from_secs(5)).unwrap();
     }
 }

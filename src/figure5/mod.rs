@@ -78,21 +78,34 @@ impl Figure5Data {
 
     /// The mean over trials at each generation that every trial has reached, so a
     /// trial still in progress shortens the mean instead of making it jump.
+    ///
+    /// Series are in generation order, so one pass with a cursor per series finds
+    /// each generation's points: linear in the points, where a search per point was
+    /// quadratic (2 trials of 30,001 points took 0.6 s a draw). A series out of order
+    /// gives a shorter mean, never a slow one.
     pub fn mean_over_trials(series: &[Vec<(u32, f64)>]) -> Vec<(u32, f64)> {
         let Some(first) = series.first() else {
             return Vec::new();
         };
-        first
-            .iter()
-            .filter_map(|&(g, _)| {
-                let mut sum = 0.0;
-                for s in series {
-                    // Series are short (31 points), so a linear look-up is fine.
-                    sum += s.iter().find(|p| p.0 == g)?.1;
+        let mut cursors = vec![0usize; series.len()];
+        let mut out = Vec::with_capacity(first.len());
+        for &(g, _) in first {
+            let mut sum = 0.0;
+            let mut everywhere = true;
+            for (s, c) in series.iter().zip(cursors.iter_mut()) {
+                while s.get(*c).is_some_and(|p| p.0 < g) {
+                    *c += 1;
                 }
-                Some((g, sum / series.len() as f64))
-            })
-            .collect()
+                match s.get(*c) {
+                    Some(p) if p.0 == g => sum += p.1,
+                    _ => everywhere = false,
+                }
+            }
+            if everywhere {
+                out.push((g, sum / series.len() as f64));
+            }
+        }
+        out
     }
 }
 
@@ -105,5 +118,24 @@ mod tests {
         let s = vec![vec![(0, 1.0), (10, 3.0)], vec![(0, 3.0)]];
         assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0)]);
         assert!(Figure5Data::mean_over_trials(&[]).is_empty());
+        // A generation one trial skipped is left out; the others still count.
+        let s = vec![
+            vec![(0, 1.0), (10, 3.0), (20, 5.0)],
+            vec![(0, 3.0), (20, 7.0)],
+        ];
+        assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0), (20, 6.0)]);
+    }
+
+    /// Two trials of 30,001 points each: linear, so well under a second even in a
+    /// debug build (the quadratic search took 0.6 s in release).
+    #[test]
+    fn mean_over_trials_is_linear_in_the_points() {
+        let trial = |k: f64| (0..=30_000u32).map(|g| (g, k + f64::from(g))).collect();
+        let s: Vec<Vec<(u32, f64)>> = vec![trial(0.0), trial(2.0)];
+        let t = std::time::Instant::now();
+        let mean = Figure5Data::mean_over_trials(&s);
+        assert!(t.elapsed().as_millis() < 100, "{:?}", t.elapsed());
+        assert_eq!(mean.len(), 30_001);
+        assert_eq!(mean[30_000], (30_000, 30_001.0));
     }
 }
