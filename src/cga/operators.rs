@@ -47,15 +47,25 @@ impl Roulette {
     }
 }
 
-/// Draws two distinct cut points in 1..BITS, ordered `c1 < c2`.
+/// At most this many second cuts are drawn. Each equals the first with probability
+/// 1/191, so a generation of 256 children reaches the bound with a probability below
+/// 256 · 191^-64 < 2^-477: it changes no result of any run. It is there for a source
+/// that is not random (a constant one would redraw forever).
+pub const CUT_DRAWS: u32 = 64;
+
+/// Draws two distinct cut points in 1..BITS, ordered `c1 < c2`: the second is redrawn
+/// while it equals the first, at most [`CUT_DRAWS`] times in all, after which the one
+/// after the first is taken.
 pub fn draw_cuts(rng: &mut impl RngCore) -> (usize, usize) {
     let a = 1 + below(rng, (BITS - 1) as u64) as usize;
-    loop {
+    for _ in 0..CUT_DRAWS {
         let b = 1 + below(rng, (BITS - 1) as u64) as usize;
         if b != a {
             return (a.min(b), a.max(b));
         }
     }
+    let b = a % (BITS - 1) + 1;
+    (a.min(b), a.max(b))
 }
 
 /// Two-point crossover: `a[..c1] + b[c1..c2] + a[c2..]` on the bit string.

@@ -44,17 +44,29 @@ pub fn uniform(rng: &mut impl RngCore, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * unit(rng)
 }
 
+/// At most this many of [`below`]'s draws are rejected before it takes the last one
+/// as it is. A draw is rejected with probability (2^64 mod n) / 2^64 < n / 2^64, so
+/// for the n the CGA uses (191 cut points, a population of at most 10,000, so n < 2^14)
+/// reaching the bound has a probability below 2^-50·16 = 2^-800: no generator state a
+/// run can reach meets it in the life of the universe, and the bound changes no result.
+/// It exists for a generator that is not one: a constant source (a state of 0) would
+/// otherwise be rejected forever.
+pub const BELOW_RETRIES: u32 = 16;
+
 /// A uniform integer in [0, n) without bias (Lemire's multiply-and-reject). `n > 0`.
+/// Bounded: see [`BELOW_RETRIES`].
 #[inline]
 pub fn below(rng: &mut impl RngCore, n: u64) -> u64 {
     debug_assert!(n > 0);
     let threshold = n.wrapping_neg() % n;
-    loop {
-        let m = u128::from(rng.next_u64()) * u128::from(n);
+    let mut m = u128::from(rng.next_u64()) * u128::from(n);
+    for _ in 0..BELOW_RETRIES {
         if (m as u64) >= threshold {
-            return (m >> 64) as u64;
+            break;
         }
+        m = u128::from(rng.next_u64()) * u128::from(n);
     }
+    (m >> 64) as u64
 }
 
 /// True with probability `p`.
@@ -108,9 +120,18 @@ impl<'de> Deserialize<'de> for GeneratorState {
                 "the generator state is not a decimal number",
             ));
         }
-        text.parse()
-            .map(GeneratorState)
-            .map_err(|_| D::Error::custom("the generator state does not fit in 128 bits"))
+        let state: u128 = text
+            .parse()
+            .map_err(|_| D::Error::custom("the generator state does not fit in 128 bits"))?;
+        // A multiplicative generator keeps the state's factors of 2: an even state
+        // never becomes odd, and a state of 0 or 2^127 stays where it is, so every draw
+        // is the same. `Pcg64Mcg::new` sets the low bit, so no generator is ever even.
+        if state % 2 == 0 {
+            return Err(D::Error::custom(
+                "the generator state is even, which PCG-64 MCG never is (its state is always odd)",
+            ));
+        }
+        Ok(GeneratorState(state))
     }
 }
 
@@ -152,6 +173,60 @@ mod tests {
         }
         let too_big = format!(r#"{{"rng":"{}0"}}"#, u128::MAX);
         assert!(serde_json::from_str::<Holder>(&too_big).is_err());
+    }
+
+    /// States the generator cannot be in are refused: 0 and 2^127 make it constant
+    /// (0 forever, or 2^31 forever), and no even state is ever reached.
+    #[test]
+    fn unreachable_generator_states_are_refused() {
+        let two_127 = (1u128 << 127).to_string();
+        for bad in [
+            "0",
+            "2",
+            two_127.as_str(),
+            "340282366920938463463374607431768211454",
+        ] {
+            let json = format!("\"{bad}\"");
+            let e = serde_json::from_str::<GeneratorState>(&json).unwrap_err();
+            assert!(e.to_string().contains("even"), "{bad}: {e}");
+        }
+        // The constant streams those states would give.
+        let mut zero = GeneratorState(0).generator();
+        assert_eq!((zero.next_u64(), zero.next_u64()), (0, 0));
+        let mut top = GeneratorState(1 << 127).generator();
+        assert_eq!(top.next_u64(), top.next_u64());
+        for good in ["1", "3", &u128::MAX.to_string()] {
+            let json = format!("\"{good}\"");
+            assert!(
+                serde_json::from_str::<GeneratorState>(&json).is_ok(),
+                "{good}"
+            );
+        }
+    }
+
+    /// A source that always gives the same number.
+    struct Constant(u64);
+
+    impl RngCore for Constant {
+        fn next_u32(&mut self) -> u32 {
+            self.0 as u32
+        }
+        fn next_u64(&mut self) -> u64 {
+            self.0
+        }
+        fn fill_bytes(&mut self, dest: &mut [u8]) {
+            dest.fill(self.0 as u8);
+        }
+    }
+
+    /// `below` ends even on a constant source, which its rejection loop would reject
+    /// forever (0 is below the threshold of every n that does not divide 2^64).
+    #[test]
+    fn below_ends_on_a_constant_source() {
+        for n in [191, 10_000, 3, u64::MAX] {
+            assert!(below(&mut Constant(0), n) < n);
+            assert!(below(&mut Constant(u64::MAX), n) < n);
+        }
     }
 
     #[test]

@@ -63,12 +63,22 @@ impl Model {
         }
     }
 
+    /// At most this many starts are drawn for one. The configuration keeps
+    /// `start_min_sep` at most the side s of the square the centres are drawn in, and
+    /// two uniform points in a square of side s lie s or more apart with probability
+    /// 13/6 − π + 1 ≈ 0.0251 (and more likely at any smaller separation). So all
+    /// 10,000 draws fail with a probability below 0.975^10000 < 2^-365: the bound
+    /// changes no result of any run. It is there for a source that is not random.
+    pub const START_DRAWS: u32 = 10_000;
+
     /// Draws a start position (docs/model.md section 6): predator x, y, heading, then
     /// prey x, y, heading, all six redrawn while the centres are closer than
-    /// `start_min_sep`.
+    /// `start_min_sep`, at most [`Model::START_DRAWS`] times; then the last draw's
+    /// robots are put in opposite corners, which are far enough apart.
     pub fn draw_start(&self, rng: &mut impl RngCore) -> Start {
         let (lo, hi) = (self.radius, self.arena.size - self.radius);
-        loop {
+        let mut headings = (0.0, 0.0);
+        for _ in 0..Self::START_DRAWS {
             let px = uniform(rng, lo, hi);
             let py = uniform(rng, lo, hi);
             let ph = uniform(rng, 0.0, 360.0);
@@ -79,7 +89,9 @@ impl Model {
             if start.predator.position.distance(start.prey.position) >= self.start_min_sep {
                 return start;
             }
+            headings = (ph, qh);
         }
+        Start::from_degrees([lo, lo, headings.0, hi, hi, headings.1])
     }
 
     /// The predator's readings and situation at these poses.
