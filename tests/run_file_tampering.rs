@@ -127,3 +127,51 @@ fn older_versions_and_other_json_are_refused_plainly() {
     let e = refused(&v);
     assert!(e.contains("population: 1 is out of range"), "{e}");
 }
+
+/// The records digest is no seal: anyone can recompute it. A file whose numbers no run
+/// could give is refused even with its digest made to match, naming the trial and the
+/// number: a fixed mean of 1.75e308 once opened, and Figure 5 never returned.
+#[test]
+fn numbers_no_run_can_give_are_refused_even_with_a_matching_digest() {
+    use predator_cga::formats::records_digest::records_digest;
+    use predator_cga::formats::TrialFile;
+    let forge = |edit: &dyn Fn(&mut Value)| {
+        let mut v = exported();
+        edit(&mut v);
+        // Recompute every trial's digest, as a forger would.
+        let file: predator_cga::formats::RunFile =
+            serde_json::from_value(v.clone()).expect("still a run file's shape");
+        for (k, t) in file.trials.iter().enumerate() {
+            let TrialFile {
+                seed,
+                fingerprint,
+                history,
+                ..
+            } = t;
+            v["trials"][k]["records_digest"] =
+                Value::from(records_digest(&file.config, *seed, fingerprint, history));
+        }
+        refused(&v)
+    };
+    let e = forge(&|v| v["trials"][0]["history"][0]["fixed"]["mean"] = Value::from(1.75e308));
+    assert!(
+        e.contains("trial 1") && e.contains("generation 0") && e.contains("mean fitness"),
+        "{e}"
+    );
+    let e = forge(&|v| v["trials"][1]["history"][1]["stats"]["best"] = Value::from(-1.0));
+    assert!(e.contains("trial 2") && e.contains("best fitness"), "{e}");
+    let e = forge(&|v| v["trials"][0]["history"][2]["stats"]["capture_rate"] = Value::from(7.0));
+    assert!(e.contains("capture rate"), "{e}");
+    let e = forge(&|v| {
+        v["trials"][0]["history"][3]["stats"]["mean_steps_to_capture"] = Value::from(1e9)
+    });
+    assert!(e.contains("capture step"), "{e}");
+    // A fixed evaluation where none is due (generation 1 of a run evaluated every 5th).
+    let e = forge(&|v| {
+        v["trials"][0]["history"][1]["fixed"] = v["trials"][0]["history"][0]["fixed"].clone()
+    });
+    assert!(e.contains("generation 1 has a fixed evaluation"), "{e}");
+    // And one missing where it is due, in a finished trial.
+    let e = forge(&|v| v["trials"][0]["history"][5]["fixed"] = Value::Null);
+    assert!(e.contains("lacks its fixed evaluation"), "{e}");
+}

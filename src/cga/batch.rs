@@ -7,8 +7,12 @@
 //! else evaluates it, and
 //! [`Experiment::complete_batch`](crate::cga::experiment::Experiment::complete_batch)
 //! takes the results back. Evaluation draws nothing from the generator, so the run
-//! goes on exactly as if it had evaluated in place; results that are not the ones due
-//! (trial, generation, phase, first individual, count, episodes per result) are refused.
+//! goes on exactly as if it had evaluated in place. A reply is untrusted: results that
+//! are not exactly those of the batch last handed out (trial, generation, phase, first
+//! individual, as many results as it had individuals) or that no evaluation of it could
+//! give (episodes, captures, capture steps, a fitness out of its range:
+//! [`bounds::check_evaluation`](crate::cga::bounds::check_evaluation)) are refused as
+//! a whole and change nothing.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::evaluation::{Evaluation, Evaluators};

@@ -57,15 +57,6 @@ impl Evaluation {
     pub fn mean_steps_to_capture(&self) -> Option<f64> {
         (self.captures > 0).then(|| self.capture_steps as f64 / f64::from(self.captures))
     }
-
-    /// Whether this could be the result of `episodes` episodes: the check a result
-    /// handed back from elsewhere must pass.
-    pub(crate) fn is_possible(&self, episodes: usize) -> bool {
-        self.episodes as usize == episodes
-            && self.captures <= self.episodes
-            && self.fitness.is_finite()
-            && (self.captures > 0 || self.capture_steps == 0)
-    }
 }
 
 /// Runs `controller` from every start.

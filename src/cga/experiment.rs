@@ -9,6 +9,7 @@
 //! trials' records and the trial in progress, can be saved and resumed anywhere.
 
 use crate::cga::batch::{Batch, BatchError, BatchKey};
+use crate::cga::bounds;
 use crate::cga::evaluation::Evaluation;
 use crate::cga::fingerprint::{hex, Fingerprint};
 use crate::cga::record::GenerationRecord;
@@ -42,6 +43,9 @@ pub struct Experiment {
     seed: u64,
     finished: Vec<TrialRecord>,
     current: Option<Trial>,
+    /// The batch last handed out by [`Experiment::next_batch`] and not yet completed:
+    /// the only results [`Experiment::complete_batch`] takes.
+    issued: Option<BatchKey>,
 }
 
 /// A run's fingerprint from its configuration, base seed and its trials' fingerprints
@@ -77,6 +81,7 @@ impl Experiment {
             seed,
             finished: Vec::new(),
             current: Some(first),
+            issued: None,
         })
     }
 
@@ -109,6 +114,8 @@ impl Experiment {
 
     /// Runs about `episode_budget` episodes, moving on to the next trial as each ends.
     pub fn advance(&mut self, episode_budget: u64) -> Progress {
+        // What was handed out is evaluated here instead: its results are no longer due.
+        self.issued = None;
         let mut p = Progress::default();
         while let Some(trial) = self.current.as_mut() {
             if p.episodes >= episode_budget && p.episodes > 0 {
@@ -126,6 +133,7 @@ impl Experiment {
 
     /// Completes one generation of the current trial.
     pub fn step_generation(&mut self) -> Progress {
+        self.issued = None;
         let Some(trial) = self.current.as_mut() else {
             return Progress::default();
         };
@@ -138,17 +146,23 @@ impl Experiment {
 
     /// The next share of evaluation: at most `max_individuals` individuals of the
     /// current phase (fewer when fewer are left in it); None when the experiment is done.
-    pub fn next_batch(&self, max_individuals: usize) -> Option<Batch<'_>> {
+    /// It is remembered as the batch due: [`Experiment::complete_batch`] takes the
+    /// results of exactly this batch (asking again hands out the same individuals, and
+    /// the last answer is the one due).
+    pub fn next_batch(&mut self, max_individuals: usize) -> Option<Batch<'_>> {
+        let trial_index = self.trial_index();
         let trial = self.current.as_ref()?;
         let (fixed, first, individuals, starts) = trial.pending(max_individuals)?;
+        let key = BatchKey {
+            trial: trial_index,
+            generation: trial.generation(),
+            fixed,
+            first,
+            len: individuals.len(),
+        };
+        self.issued = Some(key);
         Some(Batch {
-            key: BatchKey {
-                trial: self.trial_index(),
-                generation: trial.generation(),
-                fixed,
-                first,
-                len: individuals.len(),
-            },
+            key,
             individuals,
             starts,
         })
@@ -156,7 +170,10 @@ impl Experiment {
 
     /// Takes back the results of the batch `key` (one evaluation per individual, in
     /// order), as if it had been evaluated here, and moves on to the next trial when
-    /// the trial ends. Results for any other batch than the one due are refused.
+    /// the trial ends. Results for any other batch than the one last handed out by
+    /// [`Experiment::next_batch`] are refused, as are more or fewer results than it
+    /// had individuals, and results that no evaluation of it could give
+    /// ([`bounds::check_evaluation`]); a refusal changes nothing.
     pub fn complete_batch(
         &mut self,
         key: &BatchKey,
@@ -181,7 +198,30 @@ impl Experiment {
                 results.len()
             )));
         }
+        match &self.issued {
+            Some(due) if due == key => {}
+            Some(due) => {
+                return Err(BatchError::new(format!(
+                    "the batch handed out is individuals {}..{} of generation {} from {}, \
+                     these are {} results for individuals from {} of generation {} from {}",
+                    due.first,
+                    due.first + due.len,
+                    due.generation,
+                    starts_name(due.fixed),
+                    results.len(),
+                    key.first,
+                    key.generation,
+                    starts_name(key.fixed),
+                )))
+            }
+            None => {
+                return Err(BatchError::new(
+                    "no batch has been handed out since the last one was completed",
+                ))
+            }
+        }
         let done = trial.deliver(key.fixed, key.first, results)?;
+        self.issued = None;
         let episodes = results.iter().map(|e| u64::from(e.episodes)).sum();
         if trial.is_done() {
             self.finish_trial();
@@ -193,6 +233,7 @@ impl Experiment {
     }
 
     fn finish_trial(&mut self) {
+        self.issued = None;
         let Some(trial) = self.current.take() else {
             return;
         };
@@ -235,15 +276,17 @@ impl Experiment {
     pub fn from_state(s: ExperimentState) -> Result<Self, ConfigError> {
         s.config.validate()?;
         let current = s.current.map(Trial::from_state).transpose()?;
+        let bad = |what: &str| Err(ConfigError::new("saved run", what.to_string()));
         if let Some(t) = &current {
             if t.config() != &s.config {
-                return Err(ConfigError::new(
-                    "saved run",
-                    "the trial's configuration differs from the run's",
-                ));
+                return bad("the trial's configuration differs from the run's");
+            }
+            // A finished trial is moved to `finished` at once, so one in progress that
+            // says it is done would never move again.
+            if t.is_done() {
+                return bad("its trial in progress says it is done, but a finished trial is never left in progress");
             }
         }
-        let bad = |what: &str| Err(ConfigError::new("saved run", what.to_string()));
         let done = s.finished.len() as u64;
         match &current {
             Some(_) if done >= u64::from(s.config.trials) => {
@@ -261,12 +304,37 @@ impl Experiment {
             if u64::from(t.trial) != k as u64 || t.seed != trial_seed(s.seed, k as u32) {
                 return bad("a finished trial's number or seed does not match its position");
             }
+            let message = |what: String| {
+                ConfigError::new("saved run", format!("finished trial {}: {what}", k + 1))
+            };
+            if t.history.len() != s.config.generations as usize + 1 {
+                return Err(message(format!(
+                    "it has {} generation records, not the {} of a finished trial",
+                    t.history.len(),
+                    u64::from(s.config.generations) + 1
+                )));
+            }
+            bounds::check_history(&t.history, &s.config, false).map_err(message)?;
+            let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
+            if t.fingerprint.len() != 16 || !t.fingerprint.bytes().all(hex) {
+                return Err(message("its fingerprint is not 16 hex digits".into()));
+            }
         }
         Ok(Experiment {
             config: s.config,
             seed: s.seed,
             finished: s.finished,
             current,
+            issued: None,
         })
+    }
+}
+
+/// Which starts a batch runs from, for messages.
+fn starts_name(fixed: bool) -> &'static str {
+    if fixed {
+        "the fixed positions"
+    } else {
+        "its own starts"
     }
 }

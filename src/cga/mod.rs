@@ -5,9 +5,11 @@
 //!   ([`memo`]), and what a generation leaves behind ([`record`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
-//! - the [`fingerprint`] that proves a run reproduces.
+//! - the [`fingerprint`] that proves a run reproduces, and the [`bounds`] every
+//!   number read back from outside (a worker's results, a saved run) must lie in.
 
 pub mod batch;
+pub mod bounds;
 pub mod chromosome;
 pub mod evaluation;
 pub mod experiment;

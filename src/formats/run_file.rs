@@ -4,7 +4,10 @@
 //!
 //! An opened file is untrusted. It is parsed with serde into typed values (unknown
 //! fields refused), its configuration validated, its trials and generations checked for
-//! order and count, and two things recomputed from it:
+//! order and count, every statistic checked against what a run of its configuration
+//! can give ([`bounds`](crate::cga::bounds): a fitness in 0 to 2·D_max·multiplier, a
+//! rate in [0, 1], a capture step in 1 to `steps`, a fixed evaluation exactly where
+//! one is due), and two things recomputed from it:
 //! - each trial's **records digest** ([`records_digest`](super::records_digest)), over
 //!   every bit of its records, so a statistic or best chromosome changed by hand is
 //!   caught and its trial named;
@@ -14,9 +17,10 @@
 //!   hold, so it cannot be recomputed; the records digest covers what the file holds.
 
 use super::records_digest::records_digest;
+use crate::cga::bounds::check_history;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
 use crate::cga::fingerprint::hex;
-use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::cga::record::GenerationRecord;
 use crate::config::{Config, ConfigError};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -103,9 +107,12 @@ pub enum RunFileError {
         record: usize,
         generation: u32,
     },
-    ImpossibleStats {
+    /// Records no run of the configuration could make (a fitness, rate or step out
+    /// of its range, statistics that contradict each other, a fixed evaluation where
+    /// none is due or missing where one is).
+    ImpossibleRecords {
         trial: usize,
-        generation: usize,
+        reason: String,
     },
     NotHex {
         trial: Option<usize>,
@@ -173,9 +180,9 @@ impl fmt::Display for RunFileError {
                 "trial {trial}: record {record} is for generation {generation}, expected {}",
                 record - 1
             ),
-            E::ImpossibleStats { trial, generation } => write!(
+            E::ImpossibleRecords { trial, reason } => write!(
                 f,
-                "trial {trial}, generation {generation}: its statistics are not possible"
+                "trial {trial} holds records no run of its configuration could make: {reason}"
             ),
             E::NotHex { trial: Some(t), value } => {
                 write!(f, "trial {t}: its fingerprint '{value}' is not 16 hex digits")
@@ -345,18 +352,6 @@ impl RunFile {
                         generation: r.generation,
                     });
                 }
-                let possible = |s: &PopulationStats| {
-                    [s.mean, s.best, s.capture_rate, s.best_capture_rate]
-                        .iter()
-                        .all(|v| v.is_finite())
-                        && s.best_index < c.population
-                };
-                if !possible(&r.stats) || !r.fixed.as_ref().is_none_or(possible) {
-                    return Err(E::ImpossibleStats {
-                        trial,
-                        generation: g,
-                    });
-                }
             }
             check_hex(&t.fingerprint, Some(trial))?;
             let computed = records_digest(c, t.seed, &t.fingerprint, &t.history);
@@ -367,6 +362,11 @@ impl RunFile {
                     computed,
                 });
             }
+            // The digest is no seal (anyone can recompute it), so every number is also
+            // checked against what a run can give: Figure 5 and the replay list draw
+            // from these records.
+            check_history(&t.history, c, !t.complete)
+                .map_err(|reason| E::ImpossibleRecords { trial, reason })?;
         }
         check_hex(&self.fingerprint, None)?;
         let complete =

@@ -219,8 +219,8 @@ impl Run {
 
     /// The next share of evaluation for the Web Worker: at most `max_individuals`
     /// individuals of the current phase (undefined when done, or for an opened file).
-    pub fn next_batch(&self, max_individuals: u32) -> Option<Batch> {
-        let Source::Live(exp) = &self.source else {
+    pub fn next_batch(&mut self, max_individuals: u32) -> Option<Batch> {
+        let Source::Live(exp) = &mut self.source else {
             return None;
         };
         exp.next_batch(max_individuals as usize)
@@ -229,7 +229,9 @@ impl Run {
 
     /// Takes back the worker's results for the batch with these key fields (as read
     /// from the `Batch`); returns the generations completed (0 or 1). Results for any
-    /// other batch than the one due are refused with the reason, changing nothing.
+    /// other batch than the one `next_batch` last handed out, more or fewer results
+    /// than it had individuals, or results no evaluation could give are refused with
+    /// the reason, changing nothing.
     pub fn complete_batch(
         &mut self,
         trial: u32,

@@ -18,6 +18,7 @@ mod state;
 pub use state::TrialState;
 
 use crate::cga::batch::BatchError;
+use crate::cga::bounds;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::evaluation::{Evaluation, Evaluators};
 use crate::cga::fingerprint::Fingerprint;
@@ -176,9 +177,7 @@ impl Trial {
     }
 
     fn fixed_due(&self) -> bool {
-        let s = &self.state;
-        s.config.fixed_positions > 0
-            && (s.generation % s.config.fixed_interval == 0 || s.generation == s.config.generations)
+        bounds::fixed_due(&self.state.config, self.state.generation)
     }
 
     /// Runs evaluation until about `episode_budget` episodes have run (at least one

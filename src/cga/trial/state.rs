@@ -11,10 +11,11 @@
 //! elsewhere.
 
 use crate::cga::batch::BatchError;
+use crate::cga::bounds::{check_evaluation, check_history, fixed_due};
 use crate::cga::chromosome::Chromosome;
 use crate::cga::evaluation::Evaluation;
-use crate::cga::random::{GeneratorState, TrialRng};
-use crate::cga::record::GenerationRecord;
+use crate::cga::random::{trial_rng, GeneratorState, TrialRng};
+use crate::cga::record::{GenerationRecord, PopulationStats};
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
 use serde::{Deserialize, Serialize};
@@ -111,52 +112,139 @@ impl TrialState {
         }
         let round = &mut self.rounds[r];
         let episodes = round.starts.len();
-        if !results.iter().all(|e| e.is_possible(episodes)) {
-            return Err(BatchError::new(format!(
-                "a result is not one of {episodes} episodes"
-            )));
+        for (i, e) in results.iter().enumerate() {
+            check_evaluation(e, episodes, &self.config).map_err(|why| {
+                BatchError::new(format!(
+                    "the result for individual {} is not possible: {why}",
+                    first + i
+                ))
+            })?;
         }
         round.results[first..first + results.len()].copy_from_slice(results);
         self.cursor = first + results.len();
         Ok(self.cursor == n)
     }
 
-    /// Checks that the parts of a saved state fit its configuration (which is valid)
-    /// and its `model`.
+    /// Checks that the parts of a saved state fit its configuration (which is valid),
+    /// its `model` and each other, so that a state no run could be in is refused with
+    /// the reason instead of running on in a way no run would (or not at all: a trial
+    /// that says it is done but has generations left never moves).
+    ///
+    /// - Sizes: the population, both evaluations' results and starts.
+    /// - The fixed positions are the ones the seed draws (they are drawn first).
+    /// - Every start lies in the arena, its headings unit vectors.
+    /// - Counters: the generation within the run, the cursor inside the population.
+    /// - The phase and the history agree: while selection runs, generations
+    ///   0..generation are recorded; while the fixed evaluation runs, the current one
+    ///   is recorded too, without its fixed statistics, and only when one is due, its
+    ///   record being exactly what its own results give; a finished trial has every
+    ///   generation, and nothing left to evaluate.
+    /// - Every record and every result the trial will still use is possible
+    ///   ([`bounds`](crate::cga::bounds)).
     pub(super) fn check(&self, model: &Model) -> Result<(), ConfigError> {
         let c = &self.config;
-        let bad = |what: &str| {
-            ConfigError::new(
-                "saved run",
-                format!("{what} does not match its configuration"),
-            )
-        };
+        let bad = |what: String| ConfigError::new("saved run", what);
+        let mismatch = |what: &str| bad(format!("{what} does not match its configuration"));
         let [own, fixed] = &self.rounds;
         if self.population.len() != c.population
             || own.results.len() != c.population
             || fixed.results.len() != c.population
         {
-            return Err(bad("population size"));
+            return Err(mismatch("population size"));
         }
         if own.starts.len() != c.starts_per_generation || fixed.starts.len() != c.fixed_positions {
-            return Err(bad("number of start positions"));
+            return Err(mismatch("number of start positions"));
         }
-        if self.generation > c.generations
-            || self.cursor > c.population
-            || self.history.len() > self.generation as usize + 1
-        {
-            return Err(bad("generation counter"));
+        if self.generation > c.generations || self.cursor >= c.population {
+            return Err(mismatch("generation counter"));
         }
         if !own
             .starts
             .iter()
             .chain(&fixed.starts)
-            .all(|s| model.start_is_legal(s))
+            .all(|s| model.start_is_legal(s) && unit_headings(s))
         {
-            return Err(bad("a start position"));
+            return Err(mismatch("a start position"));
+        }
+        let mut rng = trial_rng(self.seed);
+        if !fixed
+            .starts
+            .iter()
+            .all(|s| *s == model.draw_start(&mut rng))
+        {
+            return Err(bad(format!(
+                "its fixed start positions are not the ones seed {} draws",
+                self.seed
+            )));
+        }
+        let g = self.generation as usize;
+        let recorded = self.history.len();
+        let open_last = self.phase == Phase::Fixed;
+        match self.phase {
+            Phase::Selection if recorded != g => {
+                return Err(bad(format!(
+                    "it is evaluating generation {g} on its own starts, so generations 0 to {} \
+                     should be recorded, but {recorded} are",
+                    g as i64 - 1
+                )))
+            }
+            Phase::Fixed if !fixed_due(c, self.generation) => {
+                return Err(bad(format!(
+                    "it is evaluating generation {g} on the fixed positions, which are not due then"
+                )))
+            }
+            Phase::Fixed if recorded != g + 1 => {
+                return Err(bad(format!(
+                    "it is evaluating generation {g} on the fixed positions, so generations 0 \
+                     to {g} should be recorded, but {recorded} are"
+                )))
+            }
+            Phase::Done if g != c.generations as usize || recorded != g + 1 || self.cursor != 0 => {
+                return Err(bad(format!(
+                    "it says it is done at generation {g} of {} with {recorded} generations \
+                     recorded",
+                    c.generations
+                )))
+            }
+            _ => {}
+        }
+        check_history(&self.history, c, open_last).map_err(bad)?;
+        let used = |r: &Round, n: usize| -> Result<(), ConfigError> {
+            for (i, e) in r.results[..n].iter().enumerate() {
+                check_evaluation(e, r.starts.len(), c)
+                    .map_err(|why| bad(format!("the result of individual {i}: {why}")))?;
+            }
+            Ok(())
+        };
+        match self.phase {
+            Phase::Selection => used(own, self.cursor)?,
+            Phase::Fixed => {
+                used(own, c.population)?;
+                used(fixed, self.cursor)?;
+                // The current generation's record is what its own results give.
+                let stats = PopulationStats::of(&own.results);
+                let last = &self.history[g];
+                if last.fixed.is_some()
+                    || last.stats != stats
+                    || last.best_chromosome != self.population[stats.best_index]
+                {
+                    return Err(bad(format!(
+                        "the record of generation {g} is not what its results give"
+                    )));
+                }
+            }
+            Phase::Done => {}
         }
         Ok(())
     }
+}
+
+/// Whether both of a start's headings are unit vectors, as every drawn or typed start
+/// has (a saved one could hold any two numbers).
+fn unit_headings(s: &Start) -> bool {
+    [s.predator.heading, s.prey.heading]
+        .iter()
+        .all(|h| (h.x * h.x + h.y * h.y - 1.0).abs() < 1e-9)
 }
 
 /// A trial's state as every saved run holds it: each evaluation's starts and results
