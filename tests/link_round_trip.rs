@@ -4,12 +4,15 @@
 //! configuration's canonical JSON and the run fingerprint it starts from, so a `-0`
 //! (shared as `-0`) must come back as `-0`, not `0`. Fields that bound each other
 //! (`elitism` < `population`, `obstacle_near` ≤ `obstacle_medium`, `start_min_sep` ≤
-//! 300 − 2·`robot_radius`) are drawn together, edges and `-0` included.
+//! 300 − 2·`robot_radius`) are drawn together, edges and `-0` included, and so are
+//! the counts whose product the work limits bound (`steps` is cut to fit them).
 #![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::chromosome::BLOCKS;
 use predator_cga::cga::experiment::run_fingerprint;
-use predator_cga::config::{Movement, ARENA_SIZE, D_MAX};
+use predator_cga::config::{
+    Movement, ARENA_SIZE, D_MAX, MAX_STEPS_PER_EVALUATION, MAX_STEPS_PER_GENERATION,
+};
 use predator_cga::formats::{predator_link, run_link, Link, Params, StartChoice};
 use predator_cga::{Chromosome, Config, FitnessVariant};
 use proptest::prelude::*;
@@ -91,6 +94,12 @@ fn config() -> impl Strategy<Value = Config> {
         // Within the other field's bound: 0 and the bound itself are reachable.
         let within = |lo: f64, hi: f64, u: f64| (lo + u * (hi - lo)).clamp(lo, hi);
         let max_sep = ARENA_SIZE - 2.0 * robot_radius;
+        // Steps within the work limits of one individual and one generation.
+        let episodes = starts.max(fixed).max(1);
+        let steps = steps
+            .min(MAX_STEPS_PER_EVALUATION / episodes)
+            .min(MAX_STEPS_PER_GENERATION / (episodes * population))
+            .max(1);
         Config {
             population: population as usize,
             generations: generations as u32,
@@ -200,4 +209,23 @@ fn negative_zero_is_shared_as_minus_zero() {
     assert_same(back.params(), &p, &link);
     // And it is a change: a link of the paper's settings does not name it.
     assert_eq!(run_link(&Params::paper()), "#seed=1");
+}
+
+/// Fields that bound each other read back in any order: the link names them
+/// alphabetically, so `elitism` (which must be below `population`) comes first.
+#[test]
+fn related_fields_read_back_in_the_links_order() {
+    let link = "#elitism=300&population=400";
+    let back = Link::parse(link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+    let config = &back.params().config;
+    assert_eq!((config.elitism, config.population), (300, 400));
+    assert_eq!(
+        run_link(back.params()),
+        "#seed=1&elitism=300&population=400"
+    );
+    let again = Link::parse(&run_link(back.params())).unwrap();
+    assert_same(again.params(), back.params(), link);
+    // And the other way round.
+    let swapped = Link::parse("#population=400&elitism=300").unwrap();
+    assert_same(swapped.params(), back.params(), link);
 }

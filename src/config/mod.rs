@@ -176,6 +176,18 @@ pub const ARENA_SIZE: f64 = 300.0;
 /// The largest possible centre distance, 300·√2 [paper].
 pub const D_MAX: f64 = 424.264_068_711_928_5;
 
+/// The most steps one individual's evaluation may take: episodes × `steps`, on a
+/// generation's own starts or on the fixed positions. It bounds the work of one call
+/// that cannot be split (the page's Evaluate, a worker's share of one individual):
+/// about 0.1 s in WebAssembly. The paper's settings take 1,000 and 10,000.
+pub const MAX_STEPS_PER_EVALUATION: u64 = 1_000_000;
+
+/// The most steps one generation's evaluation may take, on its own starts or on the
+/// fixed positions: `population` × episodes × `steps`. It bounds a generation to
+/// seconds natively and keeps a worker's generation finite; the paper's settings take
+/// 256,000 and 2,560,000.
+pub const MAX_STEPS_PER_GENERATION: u64 = 100_000_000;
+
 /// A configuration value that is missing, malformed or out of range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConfigError {
@@ -279,6 +291,53 @@ impl Config {
                 check_range(&format!("{table}.{code}.turn"), m.turn, -180.0, 180.0)?;
             }
         }
+        self.check_work()
+    }
+
+    /// Checks that neither evaluation of a generation (on its own starts, on the fixed
+    /// positions) exceeds [`MAX_STEPS_PER_EVALUATION`] for one individual or
+    /// [`MAX_STEPS_PER_GENERATION`] for the population: each value may be inside its
+    /// own range while their product would keep the page or a worker busy for minutes.
+    fn check_work(&self) -> Result<(), ConfigError> {
+        let steps = u64::from(self.steps);
+        let population = self.population as u64;
+        let evaluations = [
+            (
+                "starts_per_generation",
+                "starts",
+                self.starts_per_generation as u64,
+            ),
+            (
+                "fixed_positions",
+                "fixed positions",
+                self.fixed_positions as u64,
+            ),
+        ];
+        for (name, what, episodes) in evaluations {
+            let one = episodes * steps;
+            if one > MAX_STEPS_PER_EVALUATION {
+                return Err(ConfigError::new(
+                    format!("{name} × steps"),
+                    format!(
+                        "{episodes} {what} × {steps} steps = {one} steps for one individual, \
+                         more than the limit of {MAX_STEPS_PER_EVALUATION}"
+                    ),
+                ));
+            }
+        }
+        for (name, what, episodes) in evaluations {
+            let all = population * episodes * steps;
+            if all > MAX_STEPS_PER_GENERATION {
+                return Err(ConfigError::new(
+                    format!("population × {name} × steps"),
+                    format!(
+                        "{population} individuals × {episodes} {what} × {steps} steps = {all} \
+                         steps for one generation, more than the limit of \
+                         {MAX_STEPS_PER_GENERATION}"
+                    ),
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -320,6 +379,54 @@ mod tests {
         assert_eq!(c.population, 256);
         assert_eq!(c.steps, 100);
         assert!((D_MAX - 300.0 * 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    /// Values each inside their range can multiply into minutes of work for one call
+    /// (10,000 fixed positions × 100,000 steps blocked the page's Evaluate for 81 s):
+    /// the product is refused, naming it and the limit.
+    #[test]
+    fn the_work_of_one_evaluation_and_one_generation_is_bounded() {
+        let refused = |c: Config| c.validate().unwrap_err().to_string();
+        let e = refused(Config {
+            fixed_positions: 10_000,
+            steps: 100_000,
+            ..Config::default()
+        });
+        assert_eq!(
+            e,
+            "fixed_positions × steps: 10000 fixed positions × 100000 steps = 1000000000 \
+             steps for one individual, more than the limit of 1000000"
+        );
+        let e = refused(Config {
+            population: 10_000,
+            starts_per_generation: 1_000,
+            steps: 1_000,
+            ..Config::default()
+        });
+        assert!(
+            e.starts_with("population × starts_per_generation × steps: 10000 individuals")
+                && e.contains("limit of 100000000"),
+            "{e}"
+        );
+        // The edges are allowed.
+        Config {
+            population: 10_000,
+            fixed_positions: 10_000,
+            steps: 1,
+            starts_per_generation: 1_000,
+            ..Config::default()
+        }
+        .validate()
+        .unwrap();
+        Config {
+            population: 1_000,
+            fixed_positions: 100,
+            starts_per_generation: 10,
+            steps: 1_000,
+            ..Config::default()
+        }
+        .validate()
+        .unwrap();
     }
 
     #[test]
