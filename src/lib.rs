@@ -11,7 +11,8 @@
 //!   experiment and its fingerprint;
 //! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`];
 //! - the text and file formats the page and the command line share: [`formats`]
-//!   (links, parameters as text, the run file, start positions).
+//!   (links, parameters as text, the run file, start positions), and how their
+//!   errors [`quote`] the untrusted text they repeat.
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -21,6 +22,7 @@ pub mod cga;
 pub mod config;
 pub mod figure5;
 pub mod formats;
+pub mod quote;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod world;

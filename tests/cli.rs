@@ -290,6 +290,9 @@ fn fails_with(args: &[&str], needle: &str) {
     assert!(stderr.contains("error:"), "{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_ne!(out.status.code(), Some(0));
+    // One `error: …` line, as the README promises, clap's usage errors included.
+    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
+    assert!(stderr.starts_with("error: "), "{stderr:?}");
 }
 
 #[test]
@@ -341,8 +344,45 @@ fn bad_arguments_are_named() {
     fails_with(&["evaluate", "--chromosome", FORWARDS], "--starts");
     fails_with(
         &["evaluate", "--chromosome", FORWARDS, "--positions", "0"],
-        "--positions must be at least 1",
+        "--positions 0 is out of range (allowed 1 to 10000)",
     );
+    // Bounded like fixed_positions: no allocation of gigabytes of starts.
+    for n in ["4294967295", "50000000", "10001"] {
+        fails_with(
+            &["evaluate", "--chromosome", FORWARDS, "--positions", n],
+            &format!("--positions {n} is out of range (allowed 1 to 10000)"),
+        );
+    }
+    fails_with(
+        &[
+            "evaluate",
+            "--chromosome",
+            FORWARDS,
+            "--positions",
+            "200",
+            "--set",
+            "steps=5001",
+            "--set",
+            "fixed_positions=10",
+        ],
+        "200 positions × 5001 steps = 1000200 steps, more than the limit of 1000000",
+    );
+    // clap's own errors are one line too, with the code clap uses.
+    let out = cga()
+        .args(["experiment", "--bogus"])
+        .assert()
+        .code(2)
+        .get_output()
+        .clone();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "error: unexpected argument '--bogus' found (see cga --help)\n"
+    );
+    fails_with(
+        &["replay"],
+        "required arguments were not provided: --chromosome",
+    );
+    fails_with(&["bogus"], "unrecognized subcommand 'bogus'");
     fails_with(
         &["replay", "--chromosome", FORWARDS, "--start", "1,2,3"],
         "--start: expected 6 numbers",

@@ -130,7 +130,10 @@ fn all_problems_are_listed_and_long_values_are_shortened() {
     );
     let long = format!("#{}=1", "x".repeat(500));
     let e = problems(&long);
-    assert!(e[0].len() < 200 && e[0].contains('…'), "{e:?}");
+    assert!(
+        e[0].chars().count() < 260 && e[0].contains("… (420 more of 500 characters)"),
+        "{e:?}"
+    );
     let flood = format!("#population={}", "9".repeat(5000));
     assert!(problems(&flood)[0].len() < 300);
     let huge = format!("#seed={}", "1".repeat(8001));
@@ -152,4 +155,42 @@ fn values_are_percent_encoded_so_any_text_reads_back() {
     assert_eq!(Link::parse(&link).unwrap().params(), &p);
     let l = Link::parse("#fitness=%6Citeral&population=%32%34").unwrap();
     assert_eq!(l.params().config.population, 24);
+}
+
+/// A fragment that is not `name=value` pairs at all is no link: the page's own
+/// anchors (its "Skip to the experiment" link is `#main`) open the page normally
+/// instead of listing a problem. A lone parameter name is still a link without its
+/// value, and so refused.
+#[test]
+fn an_anchor_is_not_a_link() {
+    for anchor in [
+        "#main",
+        "main",
+        "#top",
+        "#figure-5",
+        "http://127.0.0.1:8080/#main",
+    ] {
+        let l = Link::parse(anchor).unwrap_or_else(|e| panic!("{anchor}: {e}"));
+        assert!(l.is_empty(), "{anchor}");
+    }
+    assert_eq!(
+        problems("#population"),
+        ["'population' has no value (expected name=value)"]
+    );
+    assert_eq!(problems("#c"), ["'c' has no value (expected name=value)"]);
+    assert_eq!(
+        problems("#main&seed=2"),
+        ["'main' has no value (expected name=value)"]
+    );
+}
+
+/// At most ten problems are listed, the rest counted: a link of 3,999 bad pieces gives
+/// a message of a few hundred characters, not 160,000.
+#[test]
+fn problems_are_capped() {
+    let e = Link::parse(&"x&".repeat(3_999)).unwrap_err();
+    assert_eq!(e.problems().len(), 11);
+    assert_eq!(e.count(), 3_999);
+    assert_eq!(e.problems()[10], LinkProblem::More { count: 3_989 }, "{e}");
+    assert!(e.to_string().len() < 1_000, "{e}");
 }

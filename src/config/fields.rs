@@ -7,6 +7,7 @@
 //! value is read as that field's type: a whole number, a number or a word.
 
 use super::{Config, ConfigError};
+use crate::quote::quoted;
 
 impl Config {
     /// Sets one field by its dotted name (`population`, `fitness`,
@@ -34,22 +35,26 @@ impl Config {
                     Err(_) if text.parse::<f64>().is_ok() => {
                         return Err(ConfigError::new(
                             name,
-                            format!("'{value}' must be a whole number of 0 or more"),
+                            format!("{} must be a whole number of 0 or more", quoted(value)),
                         ))
                     }
                     Err(_) => {
-                        return Err(ConfigError::new(name, format!("'{value}' is not a number")))
+                        return Err(ConfigError::new(
+                            name,
+                            format!("{} is not a number", quoted(value)),
+                        ))
                     }
                 }
             }
             serde_json::Value::Number(_) => {
-                let v: f64 = value
-                    .trim()
-                    .parse()
-                    .map_err(|_| ConfigError::new(name, format!("'{value}' is not a number")))?;
+                let v: f64 = value.trim().parse().map_err(|_| {
+                    ConfigError::new(name, format!("{} is not a number", quoted(value)))
+                })?;
                 serde_json::Number::from_f64(v)
                     .map(serde_json::Value::Number)
-                    .ok_or_else(|| ConfigError::new(name, format!("'{value}' is not finite")))?
+                    .ok_or_else(|| {
+                        ConfigError::new(name, format!("{} is not finite", quoted(value)))
+                    })?
             }
             serde_json::Value::String(_) => serde_json::Value::String(value.trim().to_string()),
             _ => return Err(ConfigError::new(name, "is a group, not a single value")),

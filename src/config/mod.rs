@@ -41,7 +41,10 @@ impl std::str::FromStr for FitnessVariant {
             "literal" => Ok(FitnessVariant::Literal),
             _ => Err(ConfigError::new(
                 "fitness",
-                format!("unknown fitness variant '{s}' (expected 'paper' or 'literal')"),
+                format!(
+                    "unknown fitness variant {} (expected 'paper' or 'literal')",
+                    crate::quote::quoted(s)
+                ),
             )),
         }
     }
@@ -344,10 +347,12 @@ impl Config {
     fn from_json_value(tree: serde_json::Value) -> Result<Config, ConfigError> {
         serde_json::from_value(tree).map_err(|e| {
             let text = e.to_string();
+            // The parser's message may quote the input (an unknown variant, a string
+            // where a number goes), so it is cut and escaped like any quoted text.
             let text = if text.contains("invalid type: floating point") {
                 "must be a whole number".to_string()
             } else {
-                text
+                crate::quote::shown_within(&text, 200)
             };
             ConfigError::new("config", text)
         })
@@ -355,8 +360,10 @@ impl Config {
 
     /// Parses and validates the JSON form (missing fields take their defaults).
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
-        let tree: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| ConfigError::new("config", format!("not valid JSON: {e}")))?;
+        let tree: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+            let e = crate::quote::shown_within(&e.to_string(), 200);
+            ConfigError::new("config", format!("not valid JSON: {e}"))
+        })?;
         let cfg = Config::from_json_value(tree)?;
         cfg.validate()?;
         Ok(cfg)

@@ -16,6 +16,7 @@
 use super::params::{Params, ParamsError, DEFAULT_SEED};
 use crate::cga::chromosome::{Chromosome, ChromosomeError};
 use crate::config::Config;
+use crate::quote::{quoted, shown_within};
 use percent_encoding::{percent_decode_str, utf8_percent_encode, AsciiSet, NON_ALPHANUMERIC};
 use std::fmt;
 
@@ -77,16 +78,13 @@ pub enum LinkProblem {
     Parameter(ParamsError),
     /// A key that is none of the above.
     Unknown { key: String },
+    /// How many more problems there were past the [`MAX_LISTED`] listed.
+    More { count: usize },
 }
 
-/// Shortens a value for an error message, so a tampered link cannot flood the page.
-fn shown(v: &str) -> String {
-    if v.chars().count() > 40 {
-        format!("{}…", v.chars().take(40).collect::<String>())
-    } else {
-        v.to_string()
-    }
-}
+/// At most this many problems are listed; the rest are counted
+/// ([`LinkProblem::More`]), so a link of 4,000 bad pieces gives a short message.
+pub const MAX_LISTED: usize = 10;
 
 impl fmt::Display for LinkProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -96,22 +94,22 @@ impl fmt::Display for LinkProblem {
                 "the link is {len} characters long, more than the {MAX_LINK} a link of this page can be"
             ),
             LinkProblem::NoValue { piece } => {
-                write!(f, "'{}' has no value (expected name=value)", shown(piece))
+                write!(f, "{} has no value (expected name=value)", quoted(piece))
             }
             LinkProblem::NotText { text } => {
-                write!(f, "'{}' is not valid text once decoded", shown(text))
+                write!(f, "{} is not valid text once decoded", quoted(text))
             }
-            LinkProblem::Twice { key } => write!(f, "parameter '{}' appears twice", shown(key)),
+            LinkProblem::Twice { key } => write!(f, "parameter {} appears twice", quoted(key)),
             LinkProblem::Version { value } => write!(
                 f,
-                "link version '{}' is not known (this page reads version {VERSION})",
-                shown(value)
+                "link version {} is not known (this page reads version {VERSION})",
+                quoted(value)
             ),
             LinkProblem::Chromosome(e) => write!(f, "parameter 'c' (the chromosome): {e}"),
             LinkProblem::Start { value } => write!(
                 f,
-                "parameter 'start': '{}' is not a start position (1, 2, … or random)",
-                shown(value)
+                "parameter 'start': {} is not a start position (1, 2, … or random)",
+                quoted(value)
             ),
             LinkProblem::StartPastEnd { start, fixed } => write!(
                 f,
@@ -122,26 +120,23 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
-                shown(name)
+                "{} is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                quoted(name)
             ),
-            LinkProblem::Parameter(e) => write!(f, "parameter {}", shown_error(e)),
+            // Its values are quoted already; the bound is for the message as a whole.
+            LinkProblem::Parameter(e) => {
+                write!(f, "parameter {}", shown_within(&e.to_string(), 300))
+            }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "'{}' is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
-                shown(key)
+                "{} is not a parameter of this page (known: c, start, seed, and the parameter names such as population or mutation_rate)",
+                quoted(key)
             ),
+            LinkProblem::More { count } => {
+                let s = if *count == 1 { "" } else { "s" };
+                write!(f, "and {count} more problem{s}")
+            }
         }
-    }
-}
-
-/// A parameter error with its quoted value shortened, as [`shown`] does.
-fn shown_error(e: &ParamsError) -> String {
-    let text = e.to_string();
-    if text.chars().count() > 200 {
-        format!("{}…", text.chars().take(200).collect::<String>())
-    } else {
-        text
     }
 }
 
@@ -150,8 +145,20 @@ fn shown_error(e: &ParamsError) -> String {
 pub struct LinkError(pub Vec<LinkProblem>);
 
 impl LinkError {
+    /// The problems listed: at most [`MAX_LISTED`], then [`LinkProblem::More`].
     pub fn problems(&self) -> &[LinkProblem] {
         &self.0
+    }
+
+    /// How many problems the link has, listed or not.
+    pub fn count(&self) -> usize {
+        self.0
+            .iter()
+            .map(|p| match p {
+                LinkProblem::More { count } => *count,
+                _ => 1,
+            })
+            .sum()
     }
 }
 
@@ -199,13 +206,22 @@ pub fn check_start(start: StartChoice, config: &Config) -> Result<(), LinkProble
 
 impl Link {
     /// Parses a link: the fragment with or without its `#`, or a whole address, whose
-    /// part after the first `#` is read. An empty one is an empty link.
+    /// part after the first `#` is read. An empty one is an empty link, and so is a
+    /// fragment that is not `name=value` pairs at all (no `=`, no `&`, and not a name
+    /// this format knows), such as the page's own `#main` anchor: it is no link.
     pub fn parse(text: &str) -> Result<Link, LinkError> {
         let text = text.split_once('#').map_or(text, |(_, after)| after);
         if text.len() > MAX_LINK {
             return Err(LinkError(vec![LinkProblem::TooLong { len: text.len() }]));
         }
         let names = Params::names();
+        if !text.contains(['=', '&']) {
+            let key = decode(text).unwrap_or_default();
+            let known = ["c", "start", "v"].contains(&key.as_str()) || names.contains(&key);
+            if !known {
+                return Ok(Link::default());
+            }
+        }
         let mut link = Link::default();
         let mut problems = Vec::new();
         let mut seen: Vec<String> = Vec::new();
@@ -250,6 +266,11 @@ impl Link {
         if problems.is_empty() {
             Ok(link)
         } else {
+            if problems.len() > MAX_LISTED {
+                let count = problems.len() - MAX_LISTED;
+                problems.truncate(MAX_LISTED);
+                problems.push(LinkProblem::More { count });
+            }
             Err(LinkError(problems))
         }
     }

@@ -10,6 +10,7 @@
 //! hashed into every fingerprint, tells it apart from `0`.
 
 use crate::config::{Config, ConfigError, Movement};
+use crate::quote::{quoted, shown, shown_within};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -53,19 +54,28 @@ impl ParamsError {
 impl fmt::Display for ParamsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ParamsError::Unknown { name } => write!(f, "there is no parameter '{name}'"),
+            ParamsError::Unknown { name } => {
+                write!(f, "there is no parameter {}", quoted(name))
+            }
             ParamsError::Seed { value } => write!(
                 f,
-                "seed: '{value}' is not a whole number from 0 to {}",
+                "seed: {} is not a whole number from 0 to {}",
+                quoted(value),
                 u64::MAX
             ),
             ParamsError::Fraction { name, value } => write!(
                 f,
-                "{name}: '{value}' is not a number or a fraction like 1/300"
+                "{}: {} is not a number or a fraction like 1/300",
+                shown(name),
+                quoted(value)
             ),
             ParamsError::Config(e) => write!(f, "{e}"),
             ParamsError::MovementTables { reason } => {
-                write!(f, "movement tables: not valid: {reason}")
+                write!(
+                    f,
+                    "movement tables: not valid: {}",
+                    shown_within(reason, 200)
+                )
             }
         }
     }

@@ -22,6 +22,7 @@ use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
 use crate::config::{Config, ConfigError};
+use crate::quote::{quoted, shown, shown_within};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -134,7 +135,9 @@ impl fmt::Display for RunFileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use RunFileError as E;
         match self {
-            E::NotJson { reason } => write!(f, "it is not valid JSON ({reason})"),
+            E::NotJson { reason } => {
+                write!(f, "it is not valid JSON ({})", shown_within(reason, 200))
+            }
             E::NotARun => write!(
                 f,
                 "it is not a predator-cga run (its \"format\" is not \"{FORMAT}\")"
@@ -149,9 +152,9 @@ impl fmt::Display for RunFileError {
             E::Version { found } => write!(
                 f,
                 "its version is {}, this page reads version {VERSION}",
-                found.as_deref().unwrap_or("missing")
+                found.as_deref().map_or("missing".into(), shown)
             ),
-            E::Malformed { reason } => write!(f, "{reason}"),
+            E::Malformed { reason } => write!(f, "{}", shown_within(reason, 200)),
             E::Config(e) => write!(f, "its configuration is not valid: {e}"),
             E::TooManyTrials { found, configured } => write!(
                 f,
@@ -185,17 +188,18 @@ impl fmt::Display for RunFileError {
                 "trial {trial} holds records no run of its configuration could make: {reason}"
             ),
             E::NotHex { trial: Some(t), value } => {
-                write!(f, "trial {t}: its fingerprint '{value}' is not 16 hex digits")
+                write!(f, "trial {t}: its fingerprint {} is not 16 hex digits", quoted(value))
             }
             E::NotHex { trial: None, value } => {
-                write!(f, "its fingerprint '{value}' is not 16 hex digits")
+                write!(f, "its fingerprint {} is not 16 hex digits", quoted(value))
             }
             E::CompleteFlag => write!(f, "its \"complete\" flag does not match its trials"),
             E::RecordsChanged { trial, stored, computed } => write!(
                 f,
                 "the records of trial {trial} (its statistics, best chromosomes or fixed \
                  evaluations) were changed after export: they give the digest {computed}, \
-                 the file says {stored}"
+                 the file says {}",
+                shown(stored)
             ),
             E::FingerprintChanged { stored, computed } => write!(
                 f,

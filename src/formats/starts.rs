@@ -4,6 +4,7 @@
 //! robots' centres must lie inside the arena by their radius (docs/model.md sections 1
 //! and 6). Messages name the field, the robot and, in a file, the 1-based line.
 
+use crate::quote::{quoted, shown_within};
 use crate::world::episode::{Model, Start};
 use std::fmt;
 
@@ -42,7 +43,11 @@ impl fmt::Display for StartError {
                 write!(f, "expected 6 numbers ({STARTS_HEADER}), found {found}")
             }
             StartError::NotANumber { field, text } => {
-                write!(f, "{field} is '{text}', which is not a finite number")
+                write!(
+                    f,
+                    "{field} is {}, which is not a finite number",
+                    quoted(text)
+                )
             }
             StartError::Outside {
                 robot,
@@ -86,11 +91,12 @@ pub enum StartsFileProblem {
 
 impl fmt::Display for StartsFileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let file = &self.file;
+        let file = shown_within(&self.file, 200);
         match &self.problem {
             StartsFileProblem::Header { found } => write!(
                 f,
-                "{file} line 1: the header must be exactly {STARTS_HEADER}, found '{found}'"
+                "{file} line 1: the header must be exactly {STARTS_HEADER}, found {}",
+                quoted(found)
             ),
             StartsFileProblem::Line { line, error } => write!(f, "{file} line {line}: {error}"),
             StartsFileProblem::Empty => {

@@ -16,7 +16,7 @@ impl Link {
     /// Parses `location.hash` (with or without the `#`). An empty one is an empty link.
     pub fn parse(hash: &str) -> Result<Link, JsError> {
         formats::Link::parse(hash).map(Link).map_err(|e| {
-            let n = e.problems().len();
+            let n = e.count();
             let s = if n == 1 { "" } else { "s" };
             js_error(format!("This link was not used ({n} problem{s}): {e}."))
         })

@@ -21,6 +21,7 @@ use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
 use predator_cga::formats::{predator_link, run_link, StartChoice};
+use predator_cga::quote::{quoted, shown, shown_within};
 use predator_cga::Model;
 use std::io::Write;
 use std::path::PathBuf;
@@ -107,7 +108,8 @@ struct EvaluateArgs {
     #[arg(long, value_name = "FILE.csv")]
     starts: Option<PathBuf>,
     /// Draw N start positions instead, from the generator of --seed (the first N are a
-    /// trial's fixed start positions when N is at most fixed_positions).
+    /// trial's fixed start positions when N is at most fixed_positions). N is 1 to
+    /// 10000, and N × steps at most 1000000, the limits of fixed_positions.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     positions: Option<u32>,
     /// The seed for --positions [default: 1].
@@ -197,10 +199,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let model = Model::new(&setup.params.config);
             let starts = match (&a.starts, a.positions) {
                 (Some(path), _) => input::starts_file(&model, path)?,
-                (None, Some(0)) => {
-                    return Err(CliError::usage("--positions must be at least 1"));
-                }
                 (None, Some(n)) => {
+                    let n = input::positions(n, &setup.params.config)?;
                     let mut rng = trial_rng(setup.params.seed);
                     (0..n).map(|_| model.draw_start(&mut rng)).collect()
                 }
@@ -247,7 +247,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     check_start(start, &p.config).map_err(|_| {
                         CliError::usage(format!(
                             "--start: there is no fixed start {} in a run with fixed_positions={}",
-                            a.start.as_deref().unwrap_or("1"),
+                            shown(a.start.as_deref().unwrap_or("1")),
                             p.config.fixed_positions
                         ))
                     })?;
@@ -269,20 +269,62 @@ fn link_start(text: &str) -> Result<StartChoice, CliError> {
         t => match t.parse::<u32>() {
             Ok(k) if k >= 1 => Ok(StartChoice::Fixed(k)),
             _ => Err(CliError::usage(format!(
-                "--start: '{text}' is not a start position (1, 2, … or random)"
+                "--start: {} is not a start position (1, 2, … or random)",
+                quoted(text)
             ))),
         },
     }
 }
 
+/// The most characters of an error line: its quoted values are cut already (see
+/// [`predator_cga::quote`]); this bounds what any message could add up to.
+const MAX_ERROR_LINE: usize = 2_000;
+
+/// Prints `message` as the one `error: …` line the README promises, control
+/// characters escaped, and exits with `code`.
+fn fail(message: &str, code: i32) -> ! {
+    if !message.is_empty() {
+        eprintln!("error: {}", shown_within(message, MAX_ERROR_LINE));
+    }
+    std::process::exit(code)
+}
+
+/// clap's error as one line: its first paragraph joined, without clap's own
+/// `error: ` (clap prints the usage and a tip after it, on lines of their own), and
+/// each text it quotes (the argument or value given, in single quotes) cut and
+/// escaped as [`shown`] does; then a pointer to the help.
+fn usage_line(e: &clap::Error) -> String {
+    let rendered = e.render().to_string();
+    let first: Vec<&str> = rendered
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let first = first.join(" ");
+    let line = first.strip_prefix("error: ").unwrap_or(&first);
+    // Between quotes (odd pieces) is what the user typed; outside is clap's wording.
+    let pieces: Vec<String> = line
+        .split('\'')
+        .enumerate()
+        .map(|(i, piece)| {
+            if i % 2 == 1 {
+                shown(piece)
+            } else {
+                shown_within(piece, 200)
+            }
+        })
+        .collect();
+    format!("{} (see cga --help)", pieces.join("'"))
+}
+
 pub fn main() {
-    // clap prints its own `error: …` with the usage and exits 2 (0 for --help).
-    let cli = Cli::try_parse().unwrap_or_else(|e| e.exit());
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help and --version, on stdout
+        Err(e) => fail(&usage_line(&e), 2),
+    };
     if let Err(e) = run(cli) {
-        if !e.message.is_empty() {
-            eprintln!("error: {e}");
-        }
-        std::process::exit(e.code);
+        fail(&e.message, e.code);
     }
 }
 

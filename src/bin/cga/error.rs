@@ -45,7 +45,8 @@ impl CliError {
 
     /// A write to `what` failed.
     pub fn write(what: &std::path::Path, e: std::io::Error) -> Self {
-        CliError::io(format!("cannot write {}: {e}", what.display()))
+        let what = predator_cga::quote::shown_within(&what.display().to_string(), 200);
+        CliError::io(format!("cannot write {what}: {e}"))
     }
 }
 

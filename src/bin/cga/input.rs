@@ -5,7 +5,9 @@
 //! names the argument at fault in each [`CliError`] and offers typo hints.
 
 use crate::error::CliError;
+use predator_cga::config::MAX_STEPS_PER_EVALUATION;
 use predator_cga::formats::{self, Params, ParamsError};
+use predator_cga::quote::{quoted, shown, shown_within};
 use predator_cga::{Chromosome, Config, Model, Start};
 use std::path::Path;
 
@@ -15,21 +17,24 @@ use std::path::Path;
 pub fn apply_set(params: &mut Params, assignment: &str) -> Result<(), CliError> {
     let Some((name, value)) = assignment.split_once('=') else {
         return Err(CliError::usage(format!(
-            "--set expects NAME=VALUE, got '{assignment}'"
+            "--set expects NAME=VALUE, got {}",
+            quoted(assignment)
         )));
     };
     let name = name.trim();
+    let flag = format!("--set {}", shown(assignment));
     if name == "seed" {
         return Err(CliError::usage(format!(
-            "--set {assignment}: the seed is given with --seed"
+            "{flag}: the seed is given with --seed"
         )));
     }
     params.assign(name, value).map_err(|e| match e {
         ParamsError::Unknown { .. } => CliError::usage(format!(
-            "--set {assignment}: there is no parameter '{name}'{}",
+            "{flag}: there is no parameter {}{}",
+            quoted(name),
             suggestion(name)
         )),
-        e => CliError::usage(format!("--set {assignment}: {e}")),
+        e => CliError::usage(format!("{flag}: {e}")),
     })
 }
 
@@ -83,6 +88,29 @@ pub fn parameter_help() -> String {
     )
 }
 
+/// The most start positions `--positions` draws: as many as `fixed_positions` may be.
+pub const MAX_POSITIONS: u32 = 10_000;
+
+/// Checks `--positions N` against the limits of a fixed evaluation: 1 to
+/// [`MAX_POSITIONS`] starts, and N × steps within [`MAX_STEPS_PER_EVALUATION`], so a
+/// few digits cannot ask for gigabytes of starts or hours of episodes.
+pub fn positions(n: u32, config: &Config) -> Result<usize, CliError> {
+    if n == 0 || n > MAX_POSITIONS {
+        return Err(CliError::usage(format!(
+            "--positions {n} is out of range (allowed 1 to {MAX_POSITIONS})"
+        )));
+    }
+    let work = u64::from(n) * u64::from(config.steps);
+    if work > MAX_STEPS_PER_EVALUATION {
+        return Err(CliError::usage(format!(
+            "--positions {n}: {n} positions × {} steps = {work} steps, more than the limit of \
+             {MAX_STEPS_PER_EVALUATION}",
+            config.steps
+        )));
+    }
+    Ok(n as usize)
+}
+
 /// Parses `--chromosome`: 64 octal digits.
 pub fn chromosome(text: &str) -> Result<Chromosome, CliError> {
     Chromosome::parse(text).map_err(|e| CliError::usage(format!("--chromosome: {e}")))
@@ -95,8 +123,12 @@ pub fn start_argument(model: &Model, text: &str) -> Result<Start, CliError> {
 
 /// Reads a starts file (see [`formats::starts`]); messages name the file and the line.
 pub fn starts_file(model: &Model, path: &Path) -> Result<Vec<Start>, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::io(format!("cannot read starts file {}: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::io(format!(
+            "cannot read starts file {}: {e}",
+            shown_within(&path.display().to_string(), 200)
+        ))
+    })?;
     formats::parse_starts(model, &text, &path.display().to_string())
         .map_err(|e| CliError::usage(e.to_string()))
 }

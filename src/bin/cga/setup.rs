@@ -14,6 +14,7 @@ use crate::error::CliError;
 use crate::input;
 use predator_cga::cga::trial::Trial;
 use predator_cga::formats::{Link, Params, StartChoice};
+use predator_cga::quote::shown;
 use predator_cga::{Chromosome, Model, Start};
 
 /// The flags that make up a run's parameters.
@@ -60,7 +61,11 @@ impl Setup {
             let name = assignment.split_once('=').map(|(n, _)| n.trim());
             if let Some(has) = name.and_then(named) {
                 let what = name.unwrap_or_default();
-                return Err(conflict(&format!("--set {assignment}"), what, &has));
+                return Err(conflict(
+                    &format!("--set {}", shown(assignment)),
+                    what,
+                    &has,
+                ));
             }
             input::apply_set(&mut params, assignment)?;
         }
@@ -101,7 +106,7 @@ impl Setup {
                 (_, Some((flag, _, Some(value)))) => {
                     CliError::usage(format!("{flag} {value}: {e}"))
                 }
-                (Some(a), _) => CliError::usage(format!("--set {a}: {e}")),
+                (Some(a), _) => CliError::usage(format!("--set {}: {e}", shown(a))),
                 _ => CliError::usage(e.to_string()),
             }
         })?;

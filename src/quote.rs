@@ -1,0 +1,89 @@
+//! Quoting untrusted text in messages. Every error of a format (`src/formats/`), of
+//! the configuration's fields and of the command line that repeats what it was given
+//! quotes it through [`quoted`] (or [`shown`]): at most [`QUOTED_CHARS`] characters,
+//! then `…` and how long the text was, with control characters (an ESC that would
+//! recolour a terminal, a newline that would forge a second line, bidirectional
+//! overrides that would reorder the message) written as `\u{..}`. So a 2 MB field
+//! gives a line of about a hundred characters, and a message is one line of plain
+//! text whatever it quotes.
+
+/// The most characters of a quoted text a message shows.
+pub const QUOTED_CHARS: usize = 80;
+
+/// Whether `c` is written as an escape: control characters, and the invisible ones
+/// that change how the text around them reads (line and paragraph separators,
+/// bidirectional marks, embeddings, overrides and isolates, the byte-order mark).
+fn hidden(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{feff}'
+        )
+}
+
+/// `text` as a message shows it, without quotes: control and invisible characters as
+/// `\u{..}`, and past [`QUOTED_CHARS`] characters of that, `…` and the text's length.
+pub fn shown(text: &str) -> String {
+    shown_within(text, QUOTED_CHARS)
+}
+
+/// [`shown`] with another limit, for texts that are messages themselves (a JSON
+/// parser's, which may quote its input in turn).
+pub fn shown_within(text: &str, limit: usize) -> String {
+    let mut out = String::new();
+    let mut used = 0;
+    for (i, c) in text.chars().enumerate() {
+        let piece = if hidden(c) {
+            format!("\\u{{{:x}}}", u32::from(c))
+        } else {
+            c.to_string()
+        };
+        let width = piece.chars().count();
+        if used + width > limit {
+            let total = text.chars().count();
+            out.push_str(&format!("… ({} more of {total} characters)", total - i));
+            return out;
+        }
+        used += width;
+        out.push_str(&piece);
+    }
+    out
+}
+
+/// `text` in single quotes, as [`shown`] writes it: `'abc'`, `'\u{1b}[31m'`,
+/// `'xxxx…… (1999920 more of 2000000 characters)'`.
+pub fn quoted(text: &str) -> String {
+    format!("'{}'", shown(text))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_text_is_quoted_as_it_is() {
+        assert_eq!(quoted("abc"), "'abc'");
+        assert_eq!(quoted(""), "''");
+        assert_eq!(quoted("Grüße, 北京"), "'Grüße, 北京'");
+    }
+
+    #[test]
+    fn control_and_invisible_characters_are_escaped() {
+        assert_eq!(quoted("\u{1b}[31mred"), "'\\u{1b}[31mred'");
+        assert_eq!(quoted("a\nb\r\t"), "'a\\u{a}b\\u{d}\\u{9}'");
+        assert_eq!(quoted("\u{202e}abc"), "'\\u{202e}abc'");
+        assert_eq!(quoted("\u{0}"), "'\\u{0}'");
+    }
+
+    #[test]
+    fn long_text_is_cut_to_the_limit() {
+        let big = "x".repeat(2_000_000);
+        let q = quoted(&big);
+        assert!(q.chars().count() < 140, "{q}");
+        assert!(q.contains("1999920 more of 2000000 characters"), "{q}");
+        // Escapes count by what they show.
+        let escapes = "\u{1b}".repeat(100);
+        assert!(shown(&escapes).chars().count() < 130);
+        assert_eq!(shown(&"y".repeat(80)), "y".repeat(80));
+    }
+}
