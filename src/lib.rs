@@ -13,7 +13,8 @@
 //!   as a whole (progress over every trial, a finished trial's or run's summary):
 //!   [`summary`];
 //! - the text and file formats the page and the command line share: [`formats`]
-//!   (links, parameters as text, the run file, start positions);
+//!   (links, parameters as text, the run file, start positions), and how their
+//!   errors [`quote`] the untrusted text they repeat;
 //! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
@@ -25,6 +26,7 @@ pub mod ciao_chart;
 pub mod config;
 pub mod figure5;
 pub mod formats;
+pub mod quote;
 pub mod summary;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -5,12 +5,14 @@
 //!   ([`memo`]), and what a generation leaves behind ([`record`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
-//! - the [`fingerprint`] that proves a run reproduces;
+//! - the [`fingerprint`] that proves a run reproduces, and the [`bounds`] every
+//!   number read back from outside (a worker's results, a saved run) must lie in;
 //! - beyond the paper (docs/model.md section 11): the [`side`] a population evolves
 //!   on, the [`coevolution`] of predators and prey, and its arms race measured
 //!   ([`ciao`]).
 
 pub mod batch;
+pub mod bounds;
 pub mod chromosome;
 pub mod ciao;
 pub mod coevolution;

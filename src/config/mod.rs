@@ -41,7 +41,10 @@ impl std::str::FromStr for FitnessVariant {
             "literal" => Ok(FitnessVariant::Literal),
             _ => Err(ConfigError::new(
                 "fitness",
-                format!("unknown fitness variant '{s}' (expected 'paper' or 'literal')"),
+                format!(
+                    "unknown fitness variant {} (expected 'paper' or 'literal')",
+                    crate::quote::quoted(s)
+                ),
             )),
         }
     }
@@ -176,6 +179,18 @@ pub const ARENA_SIZE: f64 = 300.0;
 /// The largest possible centre distance, 300·√2 [paper].
 pub const D_MAX: f64 = 424.264_068_711_928_5;
 
+/// The most steps one individual's evaluation may take: episodes × `steps`, on a
+/// generation's own starts or on the fixed positions. It bounds the work of one call
+/// that cannot be split (the page's Evaluate, a worker's share of one individual):
+/// about 0.1 s in WebAssembly. The paper's settings take 1,000 and 10,000.
+pub const MAX_STEPS_PER_EVALUATION: u64 = 1_000_000;
+
+/// The most steps one generation's evaluation may take, on its own starts or on the
+/// fixed positions: `population` × episodes × `steps`. It bounds a generation to
+/// seconds natively and keeps a worker's generation finite; the paper's settings take
+/// 256,000 and 2,560,000.
+pub const MAX_STEPS_PER_GENERATION: u64 = 100_000_000;
+
 /// A configuration value that is missing, malformed or out of range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConfigError {
@@ -279,16 +294,65 @@ impl Config {
                 check_range(&format!("{table}.{code}.turn"), m.turn, -180.0, 180.0)?;
             }
         }
+        self.check_work()
+    }
+
+    /// Checks that neither evaluation of a generation (on its own starts, on the fixed
+    /// positions) exceeds [`MAX_STEPS_PER_EVALUATION`] for one individual or
+    /// [`MAX_STEPS_PER_GENERATION`] for the population: each value may be inside its
+    /// own range while their product would keep the page or a worker busy for minutes.
+    fn check_work(&self) -> Result<(), ConfigError> {
+        let steps = u64::from(self.steps);
+        let population = self.population as u64;
+        let evaluations = [
+            (
+                "starts_per_generation",
+                "starts",
+                self.starts_per_generation as u64,
+            ),
+            (
+                "fixed_positions",
+                "fixed positions",
+                self.fixed_positions as u64,
+            ),
+        ];
+        for (name, what, episodes) in evaluations {
+            let one = episodes * steps;
+            if one > MAX_STEPS_PER_EVALUATION {
+                return Err(ConfigError::new(
+                    format!("{name} × steps"),
+                    format!(
+                        "{episodes} {what} × {steps} steps = {one} steps for one individual, \
+                         more than the limit of {MAX_STEPS_PER_EVALUATION}"
+                    ),
+                ));
+            }
+        }
+        for (name, what, episodes) in evaluations {
+            let all = population * episodes * steps;
+            if all > MAX_STEPS_PER_GENERATION {
+                return Err(ConfigError::new(
+                    format!("population × {name} × steps"),
+                    format!(
+                        "{population} individuals × {episodes} {what} × {steps} steps = {all} \
+                         steps for one generation, more than the limit of \
+                         {MAX_STEPS_PER_GENERATION}"
+                    ),
+                ));
+            }
+        }
         Ok(())
     }
 
     fn from_json_value(tree: serde_json::Value) -> Result<Config, ConfigError> {
         serde_json::from_value(tree).map_err(|e| {
             let text = e.to_string();
+            // The parser's message may quote the input (an unknown variant, a string
+            // where a number goes), so it is cut and escaped like any quoted text.
             let text = if text.contains("invalid type: floating point") {
                 "must be a whole number".to_string()
             } else {
-                text
+                crate::quote::shown_within(&text, 200)
             };
             ConfigError::new("config", text)
         })
@@ -296,8 +360,10 @@ impl Config {
 
     /// Parses and validates the JSON form (missing fields take their defaults).
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
-        let tree: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| ConfigError::new("config", format!("not valid JSON: {e}")))?;
+        let tree: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+            let e = crate::quote::shown_within(&e.to_string(), 200);
+            ConfigError::new("config", format!("not valid JSON: {e}"))
+        })?;
         let cfg = Config::from_json_value(tree)?;
         cfg.validate()?;
         Ok(cfg)
@@ -320,6 +386,54 @@ mod tests {
         assert_eq!(c.population, 256);
         assert_eq!(c.steps, 100);
         assert!((D_MAX - 300.0 * 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    /// Values each inside their range can multiply into minutes of work for one call
+    /// (10,000 fixed positions × 100,000 steps blocked the page's Evaluate for 81 s):
+    /// the product is refused, naming it and the limit.
+    #[test]
+    fn the_work_of_one_evaluation_and_one_generation_is_bounded() {
+        let refused = |c: Config| c.validate().unwrap_err().to_string();
+        let e = refused(Config {
+            fixed_positions: 10_000,
+            steps: 100_000,
+            ..Config::default()
+        });
+        assert_eq!(
+            e,
+            "fixed_positions × steps: 10000 fixed positions × 100000 steps = 1000000000 \
+             steps for one individual, more than the limit of 1000000"
+        );
+        let e = refused(Config {
+            population: 10_000,
+            starts_per_generation: 1_000,
+            steps: 1_000,
+            ..Config::default()
+        });
+        assert!(
+            e.starts_with("population × starts_per_generation × steps: 10000 individuals")
+                && e.contains("limit of 100000000"),
+            "{e}"
+        );
+        // The edges are allowed.
+        Config {
+            population: 10_000,
+            fixed_positions: 10_000,
+            steps: 1,
+            starts_per_generation: 1_000,
+            ..Config::default()
+        }
+        .validate()
+        .unwrap();
+        Config {
+            population: 1_000,
+            fixed_positions: 100,
+            starts_per_generation: 10,
+            steps: 1_000,
+            ..Config::default()
+        }
+        .validate()
+        .unwrap();
     }
 
     #[test]

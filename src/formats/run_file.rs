@@ -4,7 +4,10 @@
 //!
 //! An opened file is untrusted. It is parsed with serde into typed values (unknown
 //! fields refused), its configuration validated, its trials and generations checked for
-//! order and count, and two things recomputed from it:
+//! order and count, every statistic checked against what a run of its configuration
+//! can give ([`bounds`](crate::cga::bounds): a fitness in 0 to 2·D_max·multiplier, a
+//! rate in [0, 1], a capture step in 1 to `steps`, a fixed evaluation exactly where
+//! one is due), and two things recomputed from it:
 //! - each trial's **records digest** ([`records_digest`](super::records_digest)), over
 //!   every bit of its records, so a statistic or best chromosome changed by hand is
 //!   caught and its trial named;
@@ -14,10 +17,12 @@
 //!   hold, so it cannot be recomputed; the records digest covers what the file holds.
 
 use super::records_digest::records_digest;
+use crate::cga::bounds::check_history;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
 use crate::cga::fingerprint::hex;
-use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::cga::record::GenerationRecord;
 use crate::config::{Config, ConfigError};
+use crate::quote::{quoted, shown, shown_within};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -103,9 +108,12 @@ pub enum RunFileError {
         record: usize,
         generation: u32,
     },
-    ImpossibleStats {
+    /// Records no run of the configuration could make (a fitness, rate or step out
+    /// of its range, statistics that contradict each other, a fixed evaluation where
+    /// none is due or missing where one is).
+    ImpossibleRecords {
         trial: usize,
-        generation: usize,
+        reason: String,
     },
     NotHex {
         trial: Option<usize>,
@@ -127,7 +135,9 @@ impl fmt::Display for RunFileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use RunFileError as E;
         match self {
-            E::NotJson { reason } => write!(f, "it is not valid JSON ({reason})"),
+            E::NotJson { reason } => {
+                write!(f, "it is not valid JSON ({})", shown_within(reason, 200))
+            }
             E::NotARun => write!(
                 f,
                 "it is not a predator-cga run (its \"format\" is not \"{FORMAT}\")"
@@ -142,9 +152,9 @@ impl fmt::Display for RunFileError {
             E::Version { found } => write!(
                 f,
                 "its version is {}, this page reads version {VERSION}",
-                found.as_deref().unwrap_or("missing")
+                found.as_deref().map_or("missing".into(), shown)
             ),
-            E::Malformed { reason } => write!(f, "{reason}"),
+            E::Malformed { reason } => write!(f, "{}", shown_within(reason, 200)),
             E::Config(e) => write!(f, "its configuration is not valid: {e}"),
             E::TooManyTrials { found, configured } => write!(
                 f,
@@ -173,22 +183,23 @@ impl fmt::Display for RunFileError {
                 "trial {trial}: record {record} is for generation {generation}, expected {}",
                 record - 1
             ),
-            E::ImpossibleStats { trial, generation } => write!(
+            E::ImpossibleRecords { trial, reason } => write!(
                 f,
-                "trial {trial}, generation {generation}: its statistics are not possible"
+                "trial {trial} holds records no run of its configuration could make: {reason}"
             ),
             E::NotHex { trial: Some(t), value } => {
-                write!(f, "trial {t}: its fingerprint '{value}' is not 16 hex digits")
+                write!(f, "trial {t}: its fingerprint {} is not 16 hex digits", quoted(value))
             }
             E::NotHex { trial: None, value } => {
-                write!(f, "its fingerprint '{value}' is not 16 hex digits")
+                write!(f, "its fingerprint {} is not 16 hex digits", quoted(value))
             }
             E::CompleteFlag => write!(f, "its \"complete\" flag does not match its trials"),
             E::RecordsChanged { trial, stored, computed } => write!(
                 f,
                 "the records of trial {trial} (its statistics, best chromosomes or fixed \
                  evaluations) were changed after export: they give the digest {computed}, \
-                 the file says {stored}"
+                 the file says {}",
+                shown(stored)
             ),
             E::FingerprintChanged { stored, computed } => write!(
                 f,
@@ -345,18 +356,6 @@ impl RunFile {
                         generation: r.generation,
                     });
                 }
-                let possible = |s: &PopulationStats| {
-                    [s.mean, s.best, s.capture_rate, s.best_capture_rate]
-                        .iter()
-                        .all(|v| v.is_finite())
-                        && s.best_index < c.population
-                };
-                if !possible(&r.stats) || !r.fixed.as_ref().is_none_or(possible) {
-                    return Err(E::ImpossibleStats {
-                        trial,
-                        generation: g,
-                    });
-                }
             }
             check_hex(&t.fingerprint, Some(trial))?;
             let computed = records_digest(c, t.seed, &t.fingerprint, &t.history);
@@ -367,6 +366,11 @@ impl RunFile {
                     computed,
                 });
             }
+            // The digest is no seal (anyone can recompute it), so every number is also
+            // checked against what a run can give: Figure 5 and the replay list draw
+            // from these records.
+            check_history(&t.history, c, !t.complete)
+                .map_err(|reason| E::ImpossibleRecords { trial, reason })?;
         }
         check_hex(&self.fingerprint, None)?;
         let complete =

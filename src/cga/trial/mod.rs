@@ -25,6 +25,7 @@ pub(crate) use state::Pending;
 pub use state::TrialState;
 
 use crate::cga::batch::BatchError;
+use crate::cga::bounds;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::{Evaluation, Evaluators};
@@ -216,9 +217,7 @@ impl Trial {
     }
 
     fn fixed_due(&self) -> bool {
-        let s = &self.state;
-        s.config.fixed_positions > 0
-            && (s.generation % s.config.fixed_interval == 0 || s.generation == s.config.generations)
+        bounds::fixed_due(&self.state.config, self.state.generation)
     }
 
     /// Runs evaluation until about `episode_budget` episodes have run (at least one

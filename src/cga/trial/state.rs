@@ -12,11 +12,12 @@
 //! whether they are evaluated in place or elsewhere. Its saved form is in `saved`.
 
 use crate::cga::batch::BatchError;
+use crate::cga::bounds::{check_evaluation, check_history, fixed_due};
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::Evaluation;
-use crate::cga::random::TrialRng;
-use crate::cga::record::GenerationRecord;
+use crate::cga::random::{trial_rng, TrialRng};
+use crate::cga::record::{GenerationRecord, PopulationStats};
 use crate::cga::side::{Role, Side};
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
@@ -159,10 +160,13 @@ impl TrialState {
             )));
         }
         let episodes = self.starts[r].len();
-        if !results.iter().all(|e| e.is_possible(episodes)) {
-            return Err(BatchError::new(format!(
-                "a result is not one of {episodes} episodes"
-            )));
+        for (i, e) in results.iter().enumerate() {
+            check_evaluation(e, episodes, &self.config).map_err(|why| {
+                BatchError::new(format!(
+                    "the result for individual {} is not possible: {why}",
+                    first + i
+                ))
+            })?;
         }
         self.lineages[p].results[r][first..first + results.len()].copy_from_slice(results);
         self.cursor = first + results.len();
@@ -196,7 +200,7 @@ impl TrialState {
         }
         let g = self.generation as usize;
         if self.generation > c.generations
-            || self.cursor > c.population
+            || self.cursor >= c.population
             || self.lineages.iter().any(|l| l.history.len() > g + 1)
         {
             return Err(bad("generation counter"));
@@ -217,9 +221,97 @@ impl TrialState {
                 }
             }
         }
-        if !own.iter().chain(fixed).all(|s| model.start_is_legal(s)) {
+        if !own
+            .iter()
+            .chain(fixed)
+            .all(|s| model.start_is_legal(s) && unit_headings(s))
+        {
             return Err(bad("a start position"));
+        }
+        let refused = |what: String| ConfigError::new("saved run", what);
+        let mut rng = trial_rng(self.seed);
+        if !fixed.iter().all(|s| *s == model.draw_start(&mut rng)) {
+            return Err(refused(format!(
+                "its fixed start positions are not the ones seed {} draws",
+                self.seed
+            )));
+        }
+        if self.phase == Phase::Fixed && !fixed_due(c, self.generation) {
+            return Err(refused(format!(
+                "it is evaluating generation {g} on the fixed positions, which are not due then"
+            )));
+        }
+        if self.lineages.len() == 1 {
+            let recorded = self.lineages[0].history.len();
+            match self.phase {
+                Phase::Selection if recorded != g => {
+                    return Err(refused(format!(
+                        "it is evaluating generation {g} on its own starts, so generations 0 to \
+                         {} should be recorded, but {recorded} are",
+                        g as i64 - 1
+                    )))
+                }
+                Phase::Fixed if recorded != g + 1 => {
+                    return Err(refused(format!(
+                        "it is evaluating generation {g} on the fixed positions, so generations \
+                         0 to {g} should be recorded, but {recorded} are"
+                    )))
+                }
+                Phase::Done
+                    if g != c.generations as usize || recorded != g + 1 || self.cursor != 0 =>
+                {
+                    return Err(refused(format!(
+                        "it says it is done at generation {g} of {} with {recorded} generations \
+                         recorded",
+                        c.generations
+                    )))
+                }
+                _ => {}
+            }
+            // In the fixed phase, the current generation's record is what its own results give.
+            let l = &self.lineages[0];
+            if self.phase == Phase::Fixed {
+                let stats = PopulationStats::of(&l.results[0]);
+                let last = &l.history[g];
+                if last.fixed.is_some()
+                    || last.stats != stats
+                    || last.best_chromosome != l.population[stats.best_index]
+                {
+                    return Err(refused(format!(
+                        "the record of generation {g} is not what its results give"
+                    )));
+                }
+            }
+        }
+        // A population's last record may still wait for its fixed evaluation: in the
+        // fixed phase, and in a co-evolution whenever the populations are part-way through
+        // a generation (each is recorded when its own evaluation ends).
+        let open_last = self.phase == Phase::Fixed || self.lineages.len() > 1;
+        for l in &self.lineages {
+            check_history(&l.history, c, open_last).map_err(refused)?;
+        }
+        // The results already taken in the phase under way must be possible ones.
+        let r = usize::from(self.phase == Phase::Fixed);
+        if let (Some(l), false) = (
+            self.lineages.get(self.evaluating),
+            self.phase == Phase::Done,
+        ) {
+            for (i, e) in l.results[r][..self.cursor]
+                .iter()
+                .enumerate()
+            {
+                check_evaluation(e, self.starts[r].len(), c)
+                    .map_err(|why| refused(format!("the result of individual {i}: {why}")))?;
+            }
         }
         Ok(())
     }
+}
+
+/// Whether both of a start's headings are unit vectors, as every drawn or typed start
+/// has (a saved one could hold any two numbers).
+fn unit_headings(s: &Start) -> bool {
+    [s.predator.heading, s.prey.heading]
+        .iter()
+        .all(|h| (h.x * h.x + h.y * h.y - 1.0).abs() < 1e-9)
 }
