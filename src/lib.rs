@@ -11,7 +11,7 @@
 //!   experiment and its fingerprint;
 //! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`]; the run
 //!   as a whole (progress over every trial, a finished trial's or run's summary):
-//!   [`summary`].
+//!   [`summary`]; the paper's predators for the page's gallery: [`gallery`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -20,6 +20,7 @@
 pub mod cga;
 pub mod config;
 pub mod figure5;
+pub mod gallery;
 pub mod summary;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -373,3 +373,54 @@ fn help_names_the_commands_and_parameters() {
         .success()
         .stdout(predicate::str::contains("mutation_rate"));
 }
+
+#[test]
+fn gallery_prints_the_best_of_the_generations_asked_for() {
+    let small = [
+        "--set",
+        "population=16",
+        "--set",
+        "generations=4",
+        "--set",
+        "fixed_positions=5",
+    ];
+    let assert = cga()
+        .args([
+            "gallery",
+            "--seed",
+            "3",
+            "--trial",
+            "2",
+            "--generations",
+            "1,4",
+        ])
+        .args(small)
+        .assert()
+        .success();
+    let out: serde_json::Value =
+        serde_json::from_slice(&assert.get_output().stdout).expect("JSON on standard output");
+    assert_eq!(out["trial_seed"], 4, "trial 2 of seed 3 has seed 4");
+    let gens: Vec<_> = out["predators"]
+        .as_array()
+        .expect("predators")
+        .iter()
+        .map(|p| p["generation"].as_u64().unwrap())
+        .collect();
+    assert_eq!(gens, [1, 4]);
+    assert_eq!(
+        out["predators"][0]["chromosome"].as_str().map(str::len),
+        Some(64)
+    );
+    cga()
+        .args(["gallery", "--trial", "9"])
+        .args(small)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("trial"));
+    cga()
+        .args(["gallery", "--generations", "1,9"])
+        .args(small)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("9 is past"));
+}

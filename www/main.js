@@ -3,6 +3,7 @@
 import init, * as wasm from '../pkg/predator_cga.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
+import { createGallery } from './gallery.js';
 import { startLoop } from './loop.js';
 import { createPlot } from './plot.js';
 import { createPolicyTable } from './policy.js';
@@ -60,6 +61,7 @@ const replay = createReplay(wasm, store, ui);
 const sharing = createSharing(wasm, store, { ...ui, replay, plot, mayDiscard: (why) => controls.mayDiscard(why) });
 const controls = createControls(wasm, store, { ...ui, sharing });
 createSummary(store, { ...ui, status, sharing });
+createGallery(wasm, store, { ...ui, replay });
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;

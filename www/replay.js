@@ -80,14 +80,14 @@ export function createReplay(wasm, store, ui) {
   /** Where the shown predator comes from, in words (for the policy table's heading). */
   function origin(shown) {
     const best = (s) => `Best predator of generation ${s.generation} (trial ${s.trial + 1})`;
-    const own = { link: 'A predator shared by a link', pasted: 'A chromosome pasted in' };
+    const own = (s) => s.note || { link: 'A predator shared by a link', pasted: 'A chromosome pasted in' }[s.kind];
     switch (shown.kind) {
       case 'none': return 'No predator yet: generation 0 has not been evaluated.';
       case 'follow': case 'best': return `${best(shown)}.`;
-      case 'link': case 'pasted': return `${own[shown.kind]}.`;
+      case 'link': case 'pasted': case 'gallery': return `${own(shown)}.`;
       case 'edited': {
-        const from = shown.from.kind === 'best' ? best(shown.from) : own[shown.from.kind];
-        return `Edited by hand from: ${from.toLowerCase()}.`;
+        const from = shown.from.kind === 'best' ? best(shown.from) : own(shown.from);
+        return `Edited by hand from: ${from[0].toLowerCase()}${from.slice(1)}.`;
       }
       default: return '';
     }

@@ -10,10 +10,11 @@ const MAX_QUEUED_STEPS = 10;
  * - `none`: nothing has been evaluated yet (the robots stand at fixed start 1);
  * - `follow`: the latest generation's best, changing as the evolution goes on;
  * - `best`: a generation's best chosen in the replay lists;
- * - `link`: a predator opened from a `#c=` link; `pasted`: one pasted as a chromosome;
+ * - `link`: a predator opened from a `#c=` link; `pasted`: one pasted as a chromosome; `gallery`: one of the
+ *   paper's predators (www/gallery.json);
  * - `edited`: any of those changed by hand in the policy table (`from` says which).
  */
-export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'edited'];
+export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'edited'];
 
 /**
  * Creates the store for the wasm module `wasm`. `state` is read-only for everyone else; `on(topic, fn)`
@@ -187,10 +188,13 @@ export function createStore(wasm) {
       s.following = false;
       setShown({ kind: 'best', trial, generation, start, policy });
     },
-    /** Shows a predator of its own (owned policy) from a link or pasted in (`kind`), leaving follow mode. */
-    showOwn(kind, policy, start) {
+    /**
+     * Shows a predator of its own (owned policy) from a link, pasted in or from the gallery (`kind`), leaving follow
+     * mode; `note` says where it comes from, if more than its kind does.
+     */
+    showOwn(kind, policy, start, note = '') {
       s.following = false;
-      setShown({ kind, trial: 0, generation: -1, start, policy });
+      setShown({ kind, trial: 0, generation: -1, start, policy, note });
     },
     /** Replays the shown predator from another start. */
     setStart(start) {
@@ -211,7 +215,7 @@ export function createStore(wasm) {
       if (code !== null) policy.set_action(state, code); else policy.cycle(state, step);
       const edited = shown.kind === 'edited';
       const base = edited ? shown.base : before;
-      const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation };
+      const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation, note: shown.note };
       s.following = false;
       setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, base, from }, { keepFrame: true });
     },

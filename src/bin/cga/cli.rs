@@ -5,6 +5,8 @@
 //!   configuration, the seeds and the fingerprint that proves a rerun reproduces.
 //! - `cga evaluate` scores one chromosome from given or drawn start positions.
 //! - `cga replay` prints one episode step by step.
+//! - `cga gallery` prints the best predators of the paper's generations in one trial
+//!   as JSON (the page's `www/gallery.json` is its output for seed 1, trial 1).
 //!
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
@@ -13,6 +15,7 @@ use crate::error::CliError;
 use crate::{input, inspect, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
+use predator_cga::gallery::{gallery, GALLERY_GENERATIONS};
 use predator_cga::{Config, FitnessVariant, Model};
 use std::io::Write;
 use std::path::PathBuf;
@@ -46,6 +49,11 @@ enum Command {
     /// target and the action that state chose (Table 1), the prey's pose and action,
     /// the centre distance and whether this step captured. Headings are in degrees.
     Replay(ReplayArgs),
+    /// Print the best predators of chosen generations of one trial as JSON.
+    ///
+    /// Each with its fitness, capture rate and mean steps to capture on the trial's
+    /// fixed start positions. `cga gallery > www/gallery.json` makes the page's gallery.
+    Gallery(GalleryArgs),
 }
 
 /// Configuration options shared by every command.
@@ -139,6 +147,21 @@ struct ReplayArgs {
     model: ModelArgs,
 }
 
+#[derive(Args)]
+struct GalleryArgs {
+    /// The run's base seed (trial k uses SEED + k - 1).
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
+    seed: u64,
+    /// The trial, from 1.
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
+    trial: u32,
+    /// The generations, comma-separated.
+    #[arg(long, value_name = "G,G,…", value_delimiter = ',', default_values_t = GALLERY_GENERATIONS)]
+    generations: Vec<u32>,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
 /// Standard output, buffered: a trace of 100 lines is one write, not 100.
 fn stdout() -> std::io::BufWriter<std::io::StdoutLock<'static>> {
     std::io::BufWriter::new(std::io::stdout().lock())
@@ -192,6 +215,16 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let mut out = stdout();
             inspect::replay(&mut out, &model, &controller, &start)?;
             out.flush().map_err(CliError::stdout)
+        }
+        Command::Gallery(a) => {
+            let config = a.model.config()?;
+            let g = gallery(&config, a.seed, a.trial, &a.generations)?;
+            let text = serde_json::to_string_pretty(&g)
+                .map_err(|e| CliError::io(format!("cannot encode the gallery: {e}")))?;
+            let mut out = stdout();
+            writeln!(out, "{text}")
+                .and_then(|()| out.flush())
+                .map_err(CliError::stdout)
         }
     }
 }
