@@ -62,8 +62,9 @@ export function createStatus(store, { announce }) {
     let tail = '';
     if (st.loaded) tail = ' (opened from a file)';
     else if (st.done) tail = elapsed > 0 ? ` · finished after ${duration(elapsedNow())} of running` : ' · finished';
-    else tail = `${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}${timeLeft(st)}`;
-    els.progressText.textContent = `${pctText} (${st.trials} × ${st.generations + 1} generations)${tail}`;
+    else tail = `${timeLeft(st)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
+    // The time left first: on a phone the end of the line is cut.
+    els.progressText.textContent = `${pctText}${tail} · ${st.trials} × ${st.generations + 1} generations`;
     els.progress.setAttribute('aria-valuetext', `${pctText}${tail}`);
   }
 

@@ -32,7 +32,7 @@ test('the progress bar counts the whole experiment, fixed evaluations included, 
     const p0 = await progress(page);
     assert.equal(p0.value, 0);
     assert.equal(p0.status.work_total, params.trials * trialEpisodes(params), 'the whole experiment in episodes');
-    assert.match(p0.text, /^0% of the experiment \(2 × 41 generations\)/);
+    assert.match(p0.text, /^0% of the experiment · 2 × 41 generations$/);
     await page.selectOption('#speed', '10');
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await waitGeneration(page, 20, { timeout: 20_000 });
