@@ -6,8 +6,8 @@
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
-    draw_figure5, predator_link, run_link, ArenaView, BatchEvaluator, Link, Params, Policy, Run,
-    World,
+    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_link, ArenaView,
+    BatchEvaluator, Link, Params, Policy, Run, World,
 };
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -373,4 +373,58 @@ fn the_arena_and_the_plot_draw() {
     view.draw(&world.still(1).expect("still"), 0, 0.0, true, true)
         .expect("draws the start");
     draw_figure5(canvas(), &run, 600, 360, 2.0).expect("plots");
+}
+
+/// A field of a plain JavaScript object (as `Run.status()` gives them).
+fn field(o: &JsValue, name: &str) -> JsValue {
+    js_sys::Reflect::get(o, &JsValue::from_str(name)).expect("an object")
+}
+
+#[wasm_bindgen_test]
+fn the_status_summary_and_figure_come_as_plain_objects() {
+    let mut run = Run::new(&small_params()).expect("a run");
+    let st = run.status().expect("a status");
+    assert!(
+        field(&st, "latest_generation").is_undefined(),
+        "nothing evaluated yet"
+    );
+    assert_eq!(field(&st, "work_done").as_f64(), Some(0.0));
+    let total = field(&st, "work_total").as_f64().expect("a number");
+    run_to_end(&mut run);
+    let st = run.status().expect("a status");
+    assert_eq!(field(&st, "done").as_bool(), Some(true));
+    assert_eq!(
+        field(&st, "work_done").as_f64(),
+        Some(total),
+        "all the work is done"
+    );
+    assert_eq!(field(&st, "trials_finished").as_f64(), Some(2.0));
+    assert_eq!(
+        field(&st, "fingerprint").as_string().as_deref(),
+        Some(GOLDEN_SMALL)
+    );
+
+    let s = run.summary(vec![], true).expect("a summary");
+    let best = field(&s, "best");
+    assert_eq!(
+        field(&best, "chromosome").as_string().map(|c| c.len()),
+        Some(64)
+    );
+    assert!(field(&field(&s, "start"), "mean").as_f64().is_some());
+
+    let numbers = figure5_numbers(&run).expect("numbers");
+    let trials: js_sys::Array = field(&numbers, "trials").into();
+    assert_eq!(trials.length(), 2, "a series per trial");
+    let svg = figure5_svg(&run, 900, 560).expect("an SVG");
+    assert!(
+        svg.starts_with("<svg") && svg.contains("trial 2"),
+        "{}",
+        &svg[..80]
+    );
+
+    let (a, b) = (
+        random_seed().expect("a seed"),
+        random_seed().expect("a seed"),
+    );
+    assert!(a.parse::<u64>().is_ok() && a != b, "{a} {b}");
 }
