@@ -11,7 +11,7 @@
 //!   experiment and its fingerprint;
 //! - every tunable value: [`config`]; Figure 5's data and drawing: [`figure5`]; the run
 //!   as a whole (progress over every trial, a finished trial's or run's summary):
-//!   [`summary`];
+//!   [`summary`]; the paper's predators for the page's gallery: [`gallery`];
 //! - the text and file formats the page and the command line share: [`formats`]
 //!   (links, parameters as text, the run file, start positions), and how their
 //!   errors [`quote`] the untrusted text they repeat;
@@ -26,6 +26,7 @@ pub mod ciao_chart;
 pub mod config;
 pub mod figure5;
 pub mod formats;
+pub mod gallery;
 pub mod quote;
 pub mod summary;
 #[cfg(target_arch = "wasm32")]

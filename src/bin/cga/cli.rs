@@ -13,6 +13,8 @@
 //! - Beyond the paper (docs/model.md section 11): `cga evolve-prey` evolves the prey
 //!   against a fixed predator, `cga coevolve` evolves both together; `evaluate` and
 //!   `replay` take `--prey` to face an evolved prey instead of the rule prey.
+//! - `cga gallery` prints the best predators of the paper's generations in one trial
+//!   as JSON (the page's `www/gallery.json` is its output for seed 1, trial 1).
 //!
 //! Every bad argument ends with one `error: …` line naming the problem and a non-zero
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
@@ -24,6 +26,7 @@ use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
 use predator_cga::formats::{predator_link, run_link, Params, StartChoice};
+use predator_cga::gallery::{gallery, GALLERY_GENERATIONS};
 use predator_cga::quote::{quoted, shown, shown_within};
 use predator_cga::Model;
 use std::io::Write;
@@ -68,6 +71,11 @@ enum Command {
     /// the CIAO matrix (ciao.csv, ciao.svg), the master tournament (master.csv) and
     /// run.json into a directory (docs/model.md section 11).
     Coevolve(ExperimentArgs),
+    /// Print the best predators of chosen generations of one trial as JSON.
+    ///
+    /// Each with its fitness, capture rate and mean steps to capture on the trial's
+    /// fixed start positions. `cga gallery > www/gallery.json` makes the page's gallery.
+    Gallery(GalleryArgs),
 }
 
 /// Configuration options shared by every command.
@@ -200,6 +208,21 @@ struct LinkArgs {
     model: ModelArgs,
 }
 
+#[derive(Args)]
+struct GalleryArgs {
+    /// The run's base seed (trial k uses SEED + k - 1).
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
+    seed: u64,
+    /// The trial, from 1.
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
+    trial: u32,
+    /// The generations, comma-separated.
+    #[arg(long, value_name = "G,G,…", value_delimiter = ',', default_values_t = GALLERY_GENERATIONS)]
+    generations: Vec<u32>,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
 /// Standard output, buffered: a trace of 100 lines is one write, not 100.
 fn stdout() -> std::io::BufWriter<std::io::StdoutLock<'static>> {
     std::io::BufWriter::new(std::io::stdout().lock())
@@ -293,6 +316,25 @@ fn run(cli: Cli) -> Result<(), CliError> {
             };
             let mut out = stdout();
             writeln!(out, "{link}")
+                .and_then(|()| out.flush())
+                .map_err(CliError::stdout)
+        }
+        Command::Gallery(a) => {
+            let config = Setup::new(&Flags {
+                link: None,
+                seed: None,
+                set: &a.model.set,
+                fitness: a.model.fitness.as_deref(),
+                trials: None,
+                generations: None,
+            })?
+            .params
+            .config;
+            let g = gallery(&config, a.seed, a.trial, &a.generations)?;
+            let text = serde_json::to_string_pretty(&g)
+                .map_err(|e| CliError::io(format!("cannot encode the gallery: {e}")))?;
+            let mut out = stdout();
+            writeln!(out, "{text}")
                 .and_then(|()| out.flush())
                 .map_err(CliError::stdout)
         }

@@ -296,10 +296,7 @@ impl TrialState {
             self.lineages.get(self.evaluating),
             self.phase == Phase::Done,
         ) {
-            for (i, e) in l.results[r][..self.cursor]
-                .iter()
-                .enumerate()
-            {
+            for (i, e) in l.results[r][..self.cursor].iter().enumerate() {
                 check_evaluation(e, self.starts[r].len(), c)
                     .map_err(|why| refused(format!("the result of individual {i}: {why}")))?;
             }
