@@ -1,11 +1,26 @@
 // serve.mjs: static server for what the page loads (index.html, www/, pkg/) on http://127.0.0.1:$PORT (default 8080);
 // every other path of the repository (target/, src/, .git/, …) is a 404.
 // Also exports startServer() for the e2e tests. .wasm is served as application/wasm.
+// Every response carries the page's Content-Security-Policy (the one index.html also sets
+// as a meta tag, plus frame-ancestors, which only a header can set), so the worker script
+// gets it too, and the page's own files are the only script, style and WebAssembly it runs.
 import http from 'node:http';
 import { fileURLToPath } from 'node:url';
 import sirv from 'sirv';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
+
+/** The Content-Security-Policy every response carries. */
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "style-src 'self'",
+  "img-src 'self' data: blob:",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "form-action 'none'",
+  "frame-ancestors 'none'",
+].join('; ');
 
 /** Whether a request path is one of the page's own files: `/`, `/index.html`, or under `/www/` or `/pkg/`. */
 export function servesPage(url) {
@@ -24,6 +39,8 @@ export function startServer(port = 0, host = '127.0.0.1') {
   const assets = sirv(root, { dev: true }); // dev: no caching, re-reads files (pkg/ is rebuilt in place)
   const notFound = (res) => { res.statusCode = 404; res.end('not found'); };
   const server = http.createServer((req, res) => {
+    res.setHeader('Content-Security-Policy', CSP);
+    res.setHeader('X-Content-Type-Options', 'nosniff');
     if (!servesPage(req.url ?? '')) return notFound(res);
     assets(req, res, () => notFound(res));
   });

@@ -3,13 +3,145 @@
 //! The canvas holds `css size × devicePixelRatio` pixels for a sharp picture, and the
 //! context is scaled by the ratio; the chart is laid out on a drawing area of the CSS
 //! size, so its fonts and lines keep their intended size on every screen.
+//!
+//! Text is measured on the canvas itself ([`MeasuredCanvas`]): plotters' own measure
+//! in the browser adds a `<span>` to the page with an inline `style` attribute, which
+//! the page's Content-Security-Policy (`style-src 'self'`, no `'unsafe-inline'`)
+//! refuses, so it would measure the wrong font and report a violation on every draw.
 
 use super::{js_error, Run};
 use crate::figure5::{self, Figure5Data};
 use plotters::prelude::*;
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind,
+};
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// A [`CanvasBackend`] whose text is measured with the canvas's `measureText`, in the
+/// font the backend draws it in; everything else is the backend's own.
+struct MeasuredCanvas {
+    canvas: CanvasBackend,
+    context: CanvasRenderingContext2d,
+}
+
+type CanvasError = <CanvasBackend as DrawingBackend>::ErrorType;
+
+impl DrawingBackend for MeasuredCanvas {
+    type ErrorType = CanvasError;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.canvas.get_size()
+    }
+
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.ensure_prepared()
+    }
+
+    fn present(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.present()
+    }
+
+    fn draw_pixel(
+        &mut self,
+        point: BackendCoord,
+        color: BackendColor,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_pixel(point, color)
+    }
+
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_line(from, to, style)
+    }
+
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_rect(upper_left, bottom_right, style, fill)
+    }
+
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_path(path, style)
+    }
+
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_circle(center, radius, style, fill)
+    }
+
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.fill_polygon(vert, style)
+    }
+
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.canvas.draw_text(text, style, pos)
+    }
+
+    /// The text's width by `measureText` in the font `draw_text` sets (the same
+    /// `style size family` string), and its height as the font's ascent and descent:
+    /// the line box plotters' `<span>` measure gave.
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<CanvasError>> {
+        let font = format!(
+            "{} {}px {}",
+            style.style().as_str(),
+            style.size(),
+            style.family().as_str()
+        );
+        self.context.save();
+        self.context.set_font(&font);
+        let metrics = self.context.measure_text(text);
+        self.context.restore();
+        let (width, height) = match metrics {
+            Ok(m) => {
+                let height = m.font_bounding_box_ascent() + m.font_bounding_box_descent();
+                let height = if height.is_finite() && height > 0.0 {
+                    height
+                } else {
+                    1.2 * style.size()
+                };
+                (m.width(), height)
+            }
+            // A context that cannot measure: plotters' own estimate of 0.6 em a letter.
+            Err(_) => (
+                0.6 * style.size() * text.chars().count() as f64,
+                1.2 * style.size(),
+            ),
+        };
+        Ok((width.ceil().max(0.0) as u32, height.ceil().max(0.0) as u32))
+    }
+}
 
 /// The data of Figure 5 for `run`: every trial's fixed-position mean and capture rate,
 /// plus the per-generation best and mean of the latest trial.
@@ -56,6 +188,10 @@ pub fn draw_figure5(
         .map_err(|_| js_error("The plot canvas cannot be scaled."))?;
     let backend = CanvasBackend::with_canvas_object(canvas)
         .ok_or_else(|| js_error("The plot canvas cannot be drawn on."))?;
+    let backend = MeasuredCanvas {
+        canvas: backend,
+        context: ctx,
+    };
     let area = backend.into_drawing_area().shrink((0, 0), (width, height));
     figure5::draw(&area, &figure5_data(run)).map_err(js_error)
 }
