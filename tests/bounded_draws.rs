@@ -12,7 +12,6 @@ use predator_cga::cga::random::{below, trial_rng};
 use predator_cga::config::ARENA_SIZE;
 use predator_cga::{Config, Model};
 use rand::RngCore;
-use std::time::{Duration, Instant};
 
 /// A source that always gives the same number.
 struct Constant(u64);
@@ -45,7 +44,6 @@ fn every_draw_ends_on_a_constant_source() {
     let mut wheel = Roulette::default();
     wheel.rebuild(&[0.0, 0.0]);
     for value in SOURCES {
-        let t = Instant::now();
         let mut rng = Constant(value);
         assert!(below(&mut rng, 191) < 191);
         let (c1, c2) = draw_cuts(&mut rng);
@@ -54,12 +52,9 @@ fn every_draw_ends_on_a_constant_source() {
         assert!(model.start_is_legal(&s), "{value}: {s:?}");
         let d = s.predator.position.distance(s.prey.position);
         assert!(d >= config.start_min_sep, "{value}: {d}");
+        // Returning at all is the test: with an unbounded loop this constant source
+        // never ends.
         breed(&population, &wheel, 1.0 / 300.0, &mut rng);
-        assert!(
-            t.elapsed() < Duration::from_secs(2),
-            "{value}: {:?}",
-            t.elapsed()
-        );
     }
 }
 

@@ -84,29 +84,40 @@ impl Figure5Data {
     /// quadratic (2 trials of 30,001 points took 0.6 s a draw). A series out of order
     /// gives a shorter mean, never a slow one.
     pub fn mean_over_trials(series: &[Vec<(u32, f64)>]) -> Vec<(u32, f64)> {
-        let Some(first) = series.first() else {
-            return Vec::new();
-        };
-        let mut cursors = vec![0usize; series.len()];
-        let mut out = Vec::with_capacity(first.len());
-        for &(g, _) in first {
-            let mut sum = 0.0;
-            let mut everywhere = true;
-            for (s, c) in series.iter().zip(cursors.iter_mut()) {
-                while s.get(*c).is_some_and(|p| p.0 < g) {
-                    *c += 1;
-                }
-                match s.get(*c) {
-                    Some(p) if p.0 == g => sum += p.1,
-                    _ => everywhere = false,
-                }
+        mean_over_trials_reading(series, &mut 0)
+    }
+}
+
+/// [`Figure5Data::mean_over_trials`], counting in `reads` the points it looks at: one
+/// pass with a cursor per series, so at most two reads a point (where a search per
+/// generation read a number quadratic in the points).
+fn mean_over_trials_reading(series: &[Vec<(u32, f64)>], reads: &mut usize) -> Vec<(u32, f64)> {
+    let Some(first) = series.first() else {
+        return Vec::new();
+    };
+    let mut cursors = vec![0usize; series.len()];
+    let mut out = Vec::with_capacity(first.len());
+    let mut read = |s: &[(u32, f64)], c: usize| {
+        *reads += 1;
+        s.get(c).copied()
+    };
+    for &(g, _) in first {
+        let mut sum = 0.0;
+        let mut everywhere = true;
+        for (s, c) in series.iter().zip(cursors.iter_mut()) {
+            while read(s, *c).is_some_and(|p| p.0 < g) {
+                *c += 1;
             }
-            if everywhere {
-                out.push((g, sum / series.len() as f64));
+            match read(s, *c) {
+                Some(p) if p.0 == g => sum += p.1,
+                _ => everywhere = false,
             }
         }
-        out
+        if everywhere {
+            out.push((g, sum / series.len() as f64));
+        }
     }
+    out
 }
 
 #[cfg(test)]
@@ -126,15 +137,16 @@ mod tests {
         assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0), (20, 6.0)]);
     }
 
-    /// Two trials of 30,001 points each: linear, so well under a second even in a
-    /// debug build (the quadratic search took 0.6 s in release).
+    /// Two trials of 30,001 points each: the points read grow linearly with the points
+    /// (the quadratic search read about 450 million here, 0.6 s a draw in release).
     #[test]
     fn mean_over_trials_is_linear_in_the_points() {
         let trial = |k: f64| (0..=30_000u32).map(|g| (g, k + f64::from(g))).collect();
         let s: Vec<Vec<(u32, f64)>> = vec![trial(0.0), trial(2.0)];
-        let t = std::time::Instant::now();
-        let mean = Figure5Data::mean_over_trials(&s);
-        assert!(t.elapsed().as_millis() < 100, "{:?}", t.elapsed());
+        let mut reads = 0;
+        let mean = mean_over_trials_reading(&s, &mut reads);
+        assert!(reads <= 3 * 2 * 30_001, "{reads} reads");
+        assert_eq!(mean, Figure5Data::mean_over_trials(&s));
         assert_eq!(mean.len(), 30_001);
         assert_eq!(mean[30_000], (30_000, 30_001.0));
     }
