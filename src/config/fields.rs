@@ -89,8 +89,14 @@ impl Config {
         Ok(node)
     }
 
-    /// Every settable field's dotted name, for help texts and error messages.
+    /// Every settable field's dotted name, for help texts and error messages. Found
+    /// once from the JSON form (every link and `--set` checks names against it).
     pub fn parameter_names() -> Vec<String> {
+        static NAMES: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+        NAMES.get_or_init(Config::find_parameter_names).clone()
+    }
+
+    fn find_parameter_names() -> Vec<String> {
         fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
             match v {
                 serde_json::Value::Object(map) => {
