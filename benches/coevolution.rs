@@ -9,7 +9,9 @@
 //! sample restores the saved state of the trial at that generation (not timed) and
 //! runs one generation through `Trial::step_generation`, the trial's own evaluators
 //! and memos included, as a run does. Evaluation stays on one core (a one-thread
-//! rayon pool), so the ratio does not depend on what else the machine runs.
+//! rayon pool). On a shared machine whose speed drifts, `COEVOLUTION_RATIO=1` skips
+//! criterion and times the two generations alternately instead (30 pairs at each
+//! generation), printing the median of the pairs' ratios, which the drift cancels.
 
 use criterion::{criterion_group, BatchSize, Criterion};
 use predator_cga::cga::coevolution::Setup;
@@ -51,6 +53,36 @@ fn generation(c: &mut Criterion) {
     group.finish();
 }
 
+/// The time of one generation from `state`, in milliseconds.
+fn one_generation(state: &TrialState) -> f64 {
+    let mut trial = Trial::from_state(state.clone()).expect("a saved trial");
+    let t = std::time::Instant::now();
+    trial.step_generation();
+    black_box(&trial);
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// Alternating timings and the median ratio of each pair (`COEVOLUTION_RATIO=1`).
+fn ratios() {
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    for at in [1, 51] {
+        let predator = saved_at(Setup::default(), at);
+        let coevolution = saved_at(Setup::Coevolution, at);
+        let pairs: Vec<(f64, f64)> = (0..30)
+            .map(|_| (one_generation(&predator), one_generation(&coevolution)))
+            .collect();
+        println!(
+            "generation {at}: predator {:.2} ms, co-evolution {:.2} ms (medians), ratio {:.2} (median of 30 pairs)",
+            median(pairs.iter().map(|p| p.0).collect()),
+            median(pairs.iter().map(|p| p.1).collect()),
+            median(pairs.iter().map(|p| p.1 / p.0).collect())
+        );
+    }
+}
+
 criterion_group!(benches, generation);
 
 fn main() {
@@ -59,6 +91,10 @@ fn main() {
         .num_threads(1)
         .build_global()
         .expect("the global pool is built once, before any evaluation");
+    if std::env::var_os("COEVOLUTION_RATIO").is_some() {
+        ratios();
+        return;
+    }
     benches();
     criterion::Criterion::default()
         .configure_from_args()

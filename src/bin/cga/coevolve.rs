@@ -14,7 +14,7 @@ use crate::cli::ExperimentArgs;
 use crate::csv::{Csv, PopulationCsv};
 use crate::driver::run_to_end;
 use crate::error::CliError;
-use crate::run::{create_dir, write_json};
+use crate::run::{create_dir, run_json, trial_json, write_json};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use predator_cga::cga::ciao::{Ciao, CiaoSummary, MasterTournament};
 use predator_cga::cga::coevolution::Setup;
@@ -77,29 +77,27 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
             "later_prey": c.later_prey,
         })
     };
-    let run = json!({
-        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
-        "command": "coevolve",
-        "seed": seed,
-        "fingerprint": fingerprint,
-        "config": config,
-        "trials": trials.iter().zip(&matrices).map(|(t, c)| json!({
-            "trial": t.trial,
-            "seed": t.seed,
-            "fingerprint": t.fingerprint,
-            "final_predator_champion": t.history.last().map(|r| r.best_chromosome.to_string()),
-            "final_prey_champion": t.prey_history.last().map(|r| r.best_chromosome.to_string()),
-            "ciao": summary(&c.triangles()),
-        })).collect::<Vec<_>>(),
-        "summary": {
-            "ciao_mean_over_trials": mean.as_ref().map(|c| summary(&c.triangles())),
-            "elapsed_seconds": elapsed.as_secs_f64(),
-        },
-        "files": [
-            "predator_generations.csv", "predator_fixed.csv", "prey_generations.csv",
-            "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json",
-        ],
-    });
+    let run = run_json(
+        seed,
+        &fingerprint,
+        &config,
+        json!({
+            "command": "coevolve",
+            "trials": trials.iter().zip(&matrices).map(|(t, c)| trial_json(t, json!({
+                "final_predator_champion": t.history.last().map(|r| r.best_chromosome.to_string()),
+                "final_prey_champion": t.prey_history.last().map(|r| r.best_chromosome.to_string()),
+                "ciao": summary(&c.triangles()),
+            }))).collect::<Vec<_>>(),
+            "summary": {
+                "ciao_mean_over_trials": mean.as_ref().map(|c| summary(&c.triangles())),
+                "elapsed_seconds": elapsed.as_secs_f64(),
+            },
+            "files": [
+                "predator_generations.csv", "predator_fixed.csv", "prey_generations.csv",
+                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json",
+            ],
+        }),
+    );
     write_json(&out.join("run.json"), &run)?;
     Ok(report(
         &exp,

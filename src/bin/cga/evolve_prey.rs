@@ -12,7 +12,9 @@ use crate::csv::PopulationCsv;
 use crate::driver::run_to_end;
 use crate::error::CliError;
 use crate::opponent;
-use crate::run::{create_dir, draw_figure5, fixed_summary, progress_message, write_json};
+use crate::run::{
+    create_dir, draw_figure5, fixed_summary, progress_message, run_json, trial_json, write_json,
+};
 use clap::Args;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::trial_seed;
@@ -65,34 +67,32 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
             .to_string(),
         )
     };
-    let run = json!({
-        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
-        "command": "evolve-prey",
-        "against": predator.to_string(),
-        "seed": seed,
-        "fingerprint": fingerprint,
-        "config": config,
-        "trials": trials.iter().map(|t| json!({
-            "trial": t.trial,
-            "seed": t.seed,
-            "fingerprint": t.fingerprint,
-            "final_best_chromosome": champion(&t.history, false),
-            "final_fixed_best_chromosome": champion(&t.history, true),
-        })).collect::<Vec<_>>(),
-        "summary": {
-            "fixed_mean_over_trials": summary.iter().map(|s| json!({
-                "generation": s.generation,
-                "mean": s.mean,
-                "escape_rate": 1.0 - s.capture_rate,
-                "best_escape_rate": 1.0 - s.best_capture_rate,
-                "trials": s.trials,
-            })).collect::<Vec<_>>(),
-            "last_generation": last.map(|s| s.generation),
-            "last_best_escape_rate": last.map(|s| 1.0 - s.best_capture_rate),
-            "elapsed_seconds": elapsed.as_secs_f64(),
-        },
-        "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
-    });
+    let run = run_json(
+        seed,
+        &fingerprint,
+        &config,
+        json!({
+            "command": "evolve-prey",
+            "against": predator.to_string(),
+            "trials": trials.iter().map(|t| trial_json(t, json!({
+                "final_best_chromosome": champion(&t.history, false),
+                "final_fixed_best_chromosome": champion(&t.history, true),
+            }))).collect::<Vec<_>>(),
+            "summary": {
+                "fixed_mean_over_trials": summary.iter().map(|s| json!({
+                    "generation": s.generation,
+                    "mean": s.mean,
+                    "escape_rate": 1.0 - s.capture_rate,
+                    "best_escape_rate": 1.0 - s.best_capture_rate,
+                    "trials": s.trials,
+                })).collect::<Vec<_>>(),
+                "last_generation": last.map(|s| s.generation),
+                "last_best_escape_rate": last.map(|s| 1.0 - s.best_capture_rate),
+                "elapsed_seconds": elapsed.as_secs_f64(),
+            },
+            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
+        }),
+    );
     write_json(&out.join("run.json"), &run)?;
 
     let mut s = format!("fingerprint {fingerprint}\n");

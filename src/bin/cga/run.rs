@@ -9,13 +9,13 @@ use crate::csv::PopulationCsv;
 use crate::driver::run_to_end;
 use crate::error::CliError;
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
-use predator_cga::cga::experiment::trial_seed;
+use predator_cga::cga::experiment::{trial_seed, TrialRecord};
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::record::{GenerationRecord, PopulationStats};
 use predator_cga::cga::side::Role;
 use predator_cga::figure5::{self, Figure5Data};
 use predator_cga::{Config, Experiment};
-use serde_json::json;
+use serde_json::{json, Value};
 use std::path::Path;
 
 /// The generations the summary reports when they were evaluated: the paper's
@@ -83,31 +83,29 @@ pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliEr
     let fingerprint = hex(exp.fingerprint());
     let summary = fixed_summary(&histories);
     let last = summary.last();
-    let run = json!({
-        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
-        "seed": seed,
-        "fingerprint": fingerprint,
-        "config": config,
-        "trials": trials.iter().map(|t| json!({
-            "trial": t.trial,
-            "seed": t.seed,
-            "fingerprint": t.fingerprint,
-            "final_best_chromosome": t.history.last().map(|r| r.best_chromosome.to_string()),
-        })).collect::<Vec<_>>(),
-        "summary": {
-            "fixed_mean_over_trials": summary.iter().map(|s| json!({
-                "generation": s.generation,
-                "mean": s.mean,
-                "capture_rate": s.capture_rate,
-                "best_capture_rate": s.best_capture_rate,
-                "trials": s.trials,
-            })).collect::<Vec<_>>(),
-            "last_generation": last.map(|s| s.generation),
-            "last_best_capture_rate": last.map(|s| s.best_capture_rate),
-            "elapsed_seconds": elapsed.as_secs_f64(),
-        },
-        "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
-    });
+    let run = run_json(
+        seed,
+        &fingerprint,
+        &config,
+        json!({
+            "trials": trials.iter().map(|t| trial_json(t, json!({
+                "final_best_chromosome": t.history.last().map(|r| r.best_chromosome.to_string()),
+            }))).collect::<Vec<_>>(),
+            "summary": {
+                "fixed_mean_over_trials": summary.iter().map(|s| json!({
+                    "generation": s.generation,
+                    "mean": s.mean,
+                    "capture_rate": s.capture_rate,
+                    "best_capture_rate": s.best_capture_rate,
+                    "trials": s.trials,
+                })).collect::<Vec<_>>(),
+                "last_generation": last.map(|s| s.generation),
+                "last_best_capture_rate": last.map(|s| s.best_capture_rate),
+                "elapsed_seconds": elapsed.as_secs_f64(),
+            },
+            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
+        }),
+    );
     write_json(&out.join("run.json"), &run)?;
 
     Ok(report(&config, seed, &fingerprint, &summary, out, elapsed))
@@ -130,8 +128,35 @@ pub fn draw_figure5(
         .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
 }
 
+/// A run.json: the program, `seed`, `fingerprint` and `config`, and the fields of
+/// `rest` (an object).
+pub fn run_json(seed: u64, fingerprint: &str, config: &Config, rest: Value) -> Value {
+    let mut run = json!({
+        "program": format!("cga {}", env!("CARGO_PKG_VERSION")),
+        "seed": seed,
+        "fingerprint": fingerprint,
+        "config": config,
+    });
+    merge(&mut run, rest);
+    run
+}
+
+/// A finished trial's entry in a run.json: its number, seed and fingerprint, and the
+/// fields of `rest` (an object).
+pub fn trial_json(t: &TrialRecord, rest: Value) -> Value {
+    let mut entry = json!({"trial": t.trial, "seed": t.seed, "fingerprint": t.fingerprint});
+    merge(&mut entry, rest);
+    entry
+}
+
+fn merge(into: &mut Value, from: Value) {
+    if let (Value::Object(a), Value::Object(b)) = (into, from) {
+        a.extend(b);
+    }
+}
+
 /// Writes `value` as pretty JSON with a final line break.
-pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<(), CliError> {
+pub fn write_json(path: &Path, value: &Value) -> Result<(), CliError> {
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::io(format!("cannot encode {name}: {e}")))?;

@@ -18,6 +18,7 @@
 //! fixed positions in the setup's order, evaluated in that order in each phase, and
 //! bred in that order before the next generation's starts are drawn.
 
+mod breed;
 mod saved;
 mod state;
 
@@ -29,12 +30,13 @@ use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::{Evaluation, Evaluators};
 use crate::cga::fingerprint::Fingerprint;
-use crate::cga::operators::{breed, random_chromosome, Roulette};
+use crate::cga::operators::random_chromosome;
 use crate::cga::random::{trial_rng, TrialRng};
 use crate::cga::record::{GenerationRecord, PopulationStats};
 use crate::cga::side::Role;
 use crate::config::{Config, ConfigError};
 use crate::world::episode::{Model, Start};
+use breed::Breeder;
 use state::{Lineage, Phase, FIXED, OWN};
 
 /// One run of the CGA.
@@ -106,11 +108,7 @@ impl Trial {
     fn with_model(state: TrialState, model: Model) -> Self {
         let n = state.config.population;
         Trial {
-            breeder: Breeder {
-                wheel: Roulette::default(),
-                offspring: Vec::with_capacity(n),
-                order: Vec::with_capacity(n),
-            },
+            breeder: Breeder::with_capacity(n),
             evaluators: Evaluators::default(),
             state,
             model,
@@ -359,45 +357,7 @@ impl Trial {
         }
         s.phase = Phase::Selection;
     }
-}
 
-/// The scratch of breeding, rebuilt for every population of every generation.
-#[derive(Clone, Debug, Default)]
-struct Breeder {
-    wheel: Roulette,
-    offspring: Vec<Chromosome>,
-    order: Vec<usize>,
-}
-
-impl Breeder {
-    /// Replaces `lineage`'s population by its children: the elite if any, then by
-    /// roulette, two-point crossover and mutation.
-    fn breed(&mut self, config: &Config, lineage: &mut Lineage, rng: &mut TrialRng) {
-        let selection = &lineage.results[OWN];
-        self.wheel.rebuild_with(selection.iter().map(|e| e.fitness));
-        self.offspring.clear();
-        if config.elitism > 0 {
-            let order = &mut self.order;
-            order.clear();
-            order.extend(0..lineage.population.len());
-            // Fittest first; equal fitness keeps the lower index (stable sort).
-            order.sort_by(|&a, &b| selection[b].fitness.total_cmp(&selection[a].fitness));
-            self.offspring.extend(
-                order
-                    .iter()
-                    .take(config.elitism)
-                    .map(|&i| lineage.population[i]),
-            );
-        }
-        while self.offspring.len() < config.population {
-            let child = breed(&lineage.population, &self.wheel, config.mutation_rate, rng);
-            self.offspring.push(child);
-        }
-        std::mem::swap(&mut lineage.population, &mut self.offspring);
-    }
-}
-
-impl Trial {
     /// The trial's fingerprint: configuration, seed, every record and the population
     /// (and, beyond the paper's trial, its setup and every population's).
     pub fn fingerprint(&self) -> u64 {
