@@ -1,4 +1,4 @@
-// a11y.test.mjs: accessibility. axe-core (npm, run in the page) finds no violation, its experimental rules included
+// a11y.test.mjs: accessibility (axe-core is injected, so these pages bypass the CSP; csp.test.mjs checks the policy). axe-core (npm, run in the page) finds no violation, its experimental rules included
 // (label-content-name-mismatch among them), at load, with every panel open and a predator in the table, in
 // presentation mode and on a phone. The keyboard's focus ring has at least 3:1 against what is around it and is
 // not the lit cell's colour (both show at once on the same cell); the arrows of the policy table have at least
@@ -44,7 +44,7 @@ function contrast(a, b) {
 }
 
 test('axe-core finds no violation at load, nor with every panel open and a predator in the table', async () => {
-  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 2, trials: 1 }));
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 2, trials: 1 }), { bypassCSP: true });
   try {
     assert.deepEqual(await axeViolations(page), [], 'at load');
     await page.getByRole('button', { name: 'Start', exact: true }).click();
@@ -61,7 +61,7 @@ test('axe-core finds no violation at load, nor with every panel open and a preda
 });
 
 test('axe-core finds no violation in presentation mode (1920×1080) and on a phone (390×844)', async () => {
-  const { context, page, errors } = await openApp(env, `${runHash({ ...SMALL, generations: 300 })}&present`, { viewport: { width: 1920, height: 1080 } });
+  const { context, page, errors } = await openApp(env, `${runHash({ ...SMALL, generations: 300 })}&present`, { viewport: { width: 1920, height: 1080 }, bypassCSP: true });
   try {
     await stepTo(page, 1);
     assert.deepEqual(await axeViolations(page), [], 'in presentation mode');
@@ -69,7 +69,7 @@ test('axe-core finds no violation in presentation mode (1920×1080) and on a pho
   } finally {
     await context.close();
   }
-  const phone = await env.browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+  const phone = await env.browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, bypassCSP: true });
   try {
     const { page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }), { context: phone });
     assert.deepEqual(await axeViolations(page), [], 'on a phone at load');
@@ -83,7 +83,7 @@ test('axe-core finds no violation in presentation mode (1920×1080) and on a pho
 });
 
 test('the focus ring has 3:1 against its background and differs from the lit cell; arrows have 4.5:1 on their shading', async () => {
-  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }));
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }), { bypassCSP: true });
   try {
     await stepTo(page, 1);
     // Keyboard focus on a toolbar button, and on the lit cell of the policy table.

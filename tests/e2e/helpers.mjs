@@ -85,6 +85,8 @@ export async function openApp(env, hash = '', opts = {}) {
   const context = opts.context ?? await env.browser.newContext({
     viewport: opts.viewport ?? { width: 1280, height: 720 },
     permissions: ['clipboard-read', 'clipboard-write'],
+    // Only for tests that inject a script of their own (axe-core): the page's CSP refuses inline scripts.
+    bypassCSP: opts.bypassCSP ?? false,
   });
   const page = await context.newPage();
   const errors = [];
