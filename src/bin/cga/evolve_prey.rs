@@ -8,17 +8,12 @@
 //! `run.json` (configuration, predator, seeds, fingerprint, champions).
 
 use crate::cli::ExperimentArgs;
-use crate::csv::PopulationCsv;
-use crate::driver::run_to_end;
 use crate::error::CliError;
 use crate::opponent;
-use crate::run::{
-    create_dir, draw_figure5, fixed_summary, progress_message, run_json, trial_json, write_json,
-};
+use crate::run::{run_json, run_one_population, trial_json, write_json, Finished};
 use clap::Args;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::trial_seed;
-use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
 use predator_cga::Experiment;
@@ -41,20 +36,12 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
     let predator = opponent::predator(&a.against)?;
     let (config, seed, out) = (params.config, params.seed, &a.run.out);
     let mut exp = Experiment::with_setup(config.clone(), seed, Setup::prey_against(predator))?;
-    create_dir(out)?;
-    let mut files = PopulationCsv::create(
-        Role::Prey,
-        out.join("generations.csv"),
-        Some(out.join("fixed.csv")),
-    )?;
-    let elapsed = run_to_end(&mut exp, |exp| files.catch_up(exp), progress_message)?;
-    files.flush()?;
-
+    let Finished {
+        elapsed,
+        fingerprint,
+        summary,
+    } = run_one_population(&mut exp, Role::Prey, out)?;
     let trials = exp.finished();
-    let histories: Vec<&[GenerationRecord]> = trials.iter().map(|t| t.history.as_slice()).collect();
-    draw_figure5(&out.join("figure5.svg"), config.generations, &histories)?;
-    let fingerprint = hex(exp.fingerprint());
-    let summary = fixed_summary(&histories);
     let last = summary.last();
     let champion = |h: &[GenerationRecord], fixed: bool| {
         let r = h.iter().rev().find(|r| !fixed || r.fixed_best.is_some())?;

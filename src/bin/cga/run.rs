@@ -69,28 +69,59 @@ pub fn fixed_summary(histories: &[&[GenerationRecord]]) -> Vec<FixedSummary> {
 /// returns the summary for standard output.
 pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliError> {
     let mut exp = Experiment::new(config.clone(), seed)?;
-    create_dir(out)?;
-    // Opening the files first fails fast on an unwritable directory, not after a run.
-    let mut files = PopulationCsv::create(
-        Role::Predator,
-        out.join("generations.csv"),
-        Some(out.join("fixed.csv")),
-    )?;
-    let elapsed = run_to_end(&mut exp, |exp| files.catch_up(exp), progress_message)?;
-    files.flush()?;
-
-    let trials = exp.finished();
-    let histories: Vec<&[GenerationRecord]> = trials.iter().map(|t| t.history.as_slice()).collect();
-    draw_figure5(&out.join("figure5.svg"), config.generations, &histories)?;
-
-    let fingerprint = hex(exp.fingerprint());
-    let summary = fixed_summary(&histories);
+    let Finished {
+        elapsed,
+        fingerprint,
+        summary,
+    } = run_one_population(&mut exp, Role::Predator, out)?;
     // The page's run file, so the run opens in the page (Open run file…).
     let run_path = out.join("run.json");
     let text = RunFile::of(&exp).to_json();
     std::fs::write(&run_path, text + "\n").map_err(|e| CliError::write(&run_path, e))?;
 
     Ok(report(&config, seed, &fingerprint, &summary, out, elapsed))
+}
+
+/// What [`run_one_population`] reports of a finished run.
+pub struct Finished {
+    pub elapsed: std::time::Duration,
+    /// The run's fingerprint, 16 hex digits.
+    pub fingerprint: String,
+    /// The fixed evaluations averaged over the trials.
+    pub summary: Vec<FixedSummary>,
+}
+
+/// Runs `exp`, whose one population is `role`'s, to its end: generations.csv and
+/// fixed.csv in `out` grow as generations finish, figure5.svg is drawn at the end.
+pub fn run_one_population(
+    exp: &mut Experiment,
+    role: Role,
+    out: &Path,
+) -> Result<Finished, CliError> {
+    create_dir(out)?;
+    // Opening the files first fails fast on an unwritable directory, not after a run.
+    let mut files = PopulationCsv::create(
+        role,
+        out.join("generations.csv"),
+        Some(out.join("fixed.csv")),
+    )?;
+    let elapsed = run_to_end(exp, |exp| files.catch_up(exp), progress_message)?;
+    files.flush()?;
+    let histories: Vec<&[GenerationRecord]> = exp
+        .finished()
+        .iter()
+        .map(|t| t.history.as_slice())
+        .collect();
+    draw_figure5(
+        &out.join("figure5.svg"),
+        exp.config().generations,
+        &histories,
+    )?;
+    Ok(Finished {
+        elapsed,
+        fingerprint: hex(exp.fingerprint()),
+        summary: fixed_summary(&histories),
+    })
 }
 
 /// Creates the output directory (and its parents) if missing.
