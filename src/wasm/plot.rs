@@ -4,7 +4,7 @@
 //! context is scaled by the ratio; the chart is laid out on a drawing area of the CSS
 //! size, so its fonts and lines keep their intended size on every screen.
 //!
-//! Text is measured on the canvas itself ([`MeasuredCanvas`]): plotters' own measure
+//! Text is measured on a canvas ([`Measured`]): plotters' own measure
 //! in the browser adds a `<span>` to the page with an inline `style` attribute, which
 //! the page's Content-Security-Policy (`style-src 'self'`, no `'unsafe-inline'`)
 //! refuses, so it would measure the wrong font and report a violation on every draw.
@@ -20,27 +20,26 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-/// A [`CanvasBackend`] whose text is measured with the canvas's `measureText`, in the
-/// font the backend draws it in; everything else is the backend's own.
-struct MeasuredCanvas {
-    canvas: CanvasBackend,
+/// A backend (the page's [`CanvasBackend`], or the SVG one for a download) whose text
+/// is measured with a canvas's `measureText`, in the font the backend draws it in;
+/// everything else is the backend's own.
+struct Measured<B: DrawingBackend> {
+    canvas: B,
     context: CanvasRenderingContext2d,
 }
 
-type CanvasError = <CanvasBackend as DrawingBackend>::ErrorType;
-
-impl DrawingBackend for MeasuredCanvas {
-    type ErrorType = CanvasError;
+impl<B: DrawingBackend> DrawingBackend for Measured<B> {
+    type ErrorType = B::ErrorType;
 
     fn get_size(&self) -> (u32, u32) {
         self.canvas.get_size()
     }
 
-    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.ensure_prepared()
     }
 
-    fn present(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
+    fn present(&mut self) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.present()
     }
 
@@ -48,7 +47,7 @@ impl DrawingBackend for MeasuredCanvas {
         &mut self,
         point: BackendCoord,
         color: BackendColor,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_pixel(point, color)
     }
 
@@ -57,7 +56,7 @@ impl DrawingBackend for MeasuredCanvas {
         from: BackendCoord,
         to: BackendCoord,
         style: &S,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_line(from, to, style)
     }
 
@@ -67,7 +66,7 @@ impl DrawingBackend for MeasuredCanvas {
         bottom_right: BackendCoord,
         style: &S,
         fill: bool,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_rect(upper_left, bottom_right, style, fill)
     }
 
@@ -75,7 +74,7 @@ impl DrawingBackend for MeasuredCanvas {
         &mut self,
         path: I,
         style: &S,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_path(path, style)
     }
 
@@ -85,7 +84,7 @@ impl DrawingBackend for MeasuredCanvas {
         radius: u32,
         style: &S,
         fill: bool,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_circle(center, radius, style, fill)
     }
 
@@ -93,7 +92,7 @@ impl DrawingBackend for MeasuredCanvas {
         &mut self,
         vert: I,
         style: &S,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.fill_polygon(vert, style)
     }
 
@@ -102,7 +101,7 @@ impl DrawingBackend for MeasuredCanvas {
         text: &str,
         style: &S,
         pos: BackendCoord,
-    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(), DrawingErrorKind<B::ErrorType>> {
         self.canvas.draw_text(text, style, pos)
     }
 
@@ -113,7 +112,7 @@ impl DrawingBackend for MeasuredCanvas {
         &self,
         text: &str,
         style: &S,
-    ) -> Result<(u32, u32), DrawingErrorKind<CanvasError>> {
+    ) -> Result<(u32, u32), DrawingErrorKind<B::ErrorType>> {
         let font = format!(
             "{} {}px {}",
             style.style().as_str(),
@@ -189,7 +188,7 @@ pub fn draw_figure5(
         .map_err(|_| js_error("The plot canvas cannot be scaled."))?;
     let backend = CanvasBackend::with_canvas_object(canvas)
         .ok_or_else(|| js_error("The plot canvas cannot be drawn on."))?;
-    let backend = MeasuredCanvas {
+    let backend = Measured {
         canvas: backend,
         context: ctx,
     };
@@ -201,10 +200,22 @@ pub fn draw_figure5(
 /// drawing as the canvas, with its lines as vectors).
 #[wasm_bindgen]
 pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError> {
+    // A canvas of its own, never added to the page, to measure the text with.
+    let context: CanvasRenderingContext2d = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.create_element("canvas").ok())
+        .and_then(|e| e.dyn_into::<HtmlCanvasElement>().ok())
+        .and_then(|c| c.get_context("2d").ok().flatten())
+        .and_then(|c| c.dyn_into().ok())
+        .ok_or_else(|| js_error("No canvas to measure Figure 5's text with."))?;
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (width.max(200), height.max(150)))
-            .into_drawing_area();
+        let svg = SVGBackend::with_string(&mut out, (width.max(200), height.max(150)));
+        let root = Measured {
+            canvas: svg,
+            context,
+        }
+        .into_drawing_area();
         figure5::draw(&root, &figure5_data(run)).map_err(js_error)?;
     }
     Ok(out)
