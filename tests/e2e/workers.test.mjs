@@ -149,7 +149,7 @@ test('a worker that answers impossible results is refused by the run\'s checks, 
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await page.locator('#notice').waitFor({ state: 'visible', timeout: 10_000 });
     const notice = await page.locator('#notice-text').textContent();
-    assert.match(notice, /The evolution stopped: .*not taken.*not one of 4 episodes/, `the page says the results were refused (${notice})`);
+    assert.match(notice, /The evolution stopped: .*not taken.*not possible: its fitness NaN/, `the page says the results were refused (${notice})`);
     const s = await page.evaluate(() => ({
       running: window.predatorApp.running, fingerprint: window.predatorApp.run.fingerprint(),
       progress: window.predatorApp.run.progress(),
