@@ -7,7 +7,6 @@
 //! both, with exit 2.
 #![cfg(not(target_arch = "wasm32"))]
 
-use assert_cmd::Command;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::trial::Trial;
 use predator_cga::formats::{Link, Params};
@@ -20,20 +19,8 @@ const FORWARDS: &str = "00000000000000000000000000000000000000000000000000000000
 /// as the page's e2e tests spell it.
 const GOLDEN_LINK: &str = "#seed=42&population=24&generations=6&starts_per_generation=4&fixed_positions=8&fixed_interval=3&trials=2";
 
-fn cga() -> Command {
-    Command::cargo_bin("cga").expect("the cga binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = cga()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    String::from_utf8(out).expect("utf-8 output")
-}
+mod common;
+use common::cli::{cga, stdout_of};
 
 /// Runs `cga args…`, which must fail with exit 2 and one `error: …` line holding every
 /// one of `needles`.

@@ -6,7 +6,6 @@
 //! every bad argument ends with one `error: …` naming it, exit 2, never a panic.
 #![cfg(not(target_arch = "wasm32"))]
 
-use assert_cmd::Command;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::random::trial_rng;
 use predator_cga::cga::side::Side;
@@ -20,20 +19,7 @@ use common::FIGURE_4;
 /// An evolved-looking prey: Left-Forward, Rotate-Left and Wait in turn.
 const PREY: &str = "3513513513513513513513513513513513513513513513513513513513513513";
 
-fn cga() -> Command {
-    Command::cargo_bin("cga").expect("the cga binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = cga()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    String::from_utf8(out).expect("utf-8 output")
-}
+use common::cli::{cga, stdout_of};
 
 #[test]
 fn replay_against_a_prey_is_the_core_trace() {

@@ -2,6 +2,10 @@
 //! form, points placed by bearing and distance, and float comparisons.
 #![allow(dead_code)]
 
+/// The CLI tests' helpers (assert_cmd is native only).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+
 use predator_cga::world::geometry::Pose;
 use predator_cga::{Config, Model};
 
