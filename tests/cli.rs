@@ -6,16 +6,14 @@
 //! is the page's run file, so the page opens it.
 #![cfg(not(target_arch = "wasm32"))]
 
-use assert_cmd::Command;
 use predator_cga::formats::RunFile;
 use predicates::prelude::*;
 use std::path::Path;
 
 const FORWARDS: &str = "0000000000000000000000000000000000000000000000000000000000000000";
 
-fn cga() -> Command {
-    Command::cargo_bin("cga").expect("the cga binary is built")
-}
+mod common;
+use common::cli::{cga, fails_with};
 
 /// A small experiment: 2 trials × 4 generations of 16 individuals, 5 fixed positions.
 fn small_experiment(out: &Path, seed: u64) -> String {
@@ -275,24 +273,6 @@ fn replay_prints_a_trace() {
         let heading: f64 = r[3].parse().unwrap();
         assert!((0.0..360.0).contains(&heading));
     }
-}
-
-/// Runs `cga args…` and checks the failure: non-zero exit, `needle` in the message,
-/// no panic.
-fn fails_with(args: &[&str], needle: &str) {
-    let assert = cga().args(args).assert().failure();
-    let out = assert.get_output();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains(needle),
-        "{args:?}: expected {needle:?} in {stderr:?}"
-    );
-    assert!(stderr.contains("error:"), "{stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert_ne!(out.status.code(), Some(0));
-    // One `error: …` line, as the README promises, clap's usage errors included.
-    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
-    assert!(stderr.starts_with("error: "), "{stderr:?}");
 }
 
 #[test]

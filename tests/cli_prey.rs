@@ -19,7 +19,7 @@ use common::FIGURE_4;
 /// An evolved-looking prey: Left-Forward, Rotate-Left and Wait in turn.
 const PREY: &str = "3513513513513513513513513513513513513513513513513513513513513513";
 
-use common::cli::{cga, stdout_of};
+use common::cli::stdout_of;
 
 #[test]
 fn replay_against_a_prey_is_the_core_trace() {
@@ -202,16 +202,7 @@ fn coevolve_writes_its_files() {
 /// Runs `cga args…` and checks it fails as a usage error: exit 2, one `error: …`
 /// naming `needle`, no panic.
 fn fails_with(args: &[&str], needle: &str) {
-    let assert = cga().args(args).assert().failure();
-    let out = assert.get_output();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains(needle),
-        "{args:?}: expected {needle:?} in {stderr:?}"
-    );
-    assert!(stderr.starts_with("error:"), "{stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert_eq!(common::cli::fails_with(args, needle), Some(2), "{args:?}");
 }
 
 #[test]
