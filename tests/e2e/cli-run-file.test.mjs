@@ -5,12 +5,11 @@
 // are the CLI's.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { mkdtemp, readFile, rm } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 import {
-  setup, openApp, readStatus, canvasStats, policyDigits, screenshot, MOVES, ROOT,
+  setup, openApp, readStatus, canvasStats, policyDigits, screenshot, MOVES, runCga,
 } from './helpers.mjs';
 
 const GENERATIONS = 12;
@@ -18,31 +17,13 @@ const ARGS = ['experiment', '--trials', '1', '--generations', String(GENERATIONS
   '--set', 'population=16', '--set', 'starts_per_generation=3', '--set', 'fixed_positions=4',
   '--set', 'fixed_interval=4', '--set', 'mutation_rate=1/100'];
 
-/** Runs the release CLI (CGA_BIN if set, else `cargo run --release`) into `out`; resolves to its stdout. */
-async function cliExperiment(out) {
-  const args = [...ARGS, '--out', out];
-  const [cmd, cmdArgs] = process.env.CGA_BIN
-    ? [process.env.CGA_BIN, args]
-    : ['cargo', ['run', '--release', '--quiet', '--bin', 'cga', '--', ...args]];
-  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
-  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
-    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
-    let so = ''; let se = '';
-    p.stdout.on('data', (d) => { so += d; });
-    p.stderr.on('data', (d) => { se += d; });
-    p.on('error', reject);
-    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
-  });
-  if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
-  return stdout;
-}
 
 let env;
 let out;
 let cli;
 before(async () => {
   out = await mkdtemp(path.join(os.tmpdir(), 'cga-run-file-'));
-  cli = cliExperiment(out); // in parallel with the browser (cargo may have to build it first)
+  cli = runCga([...ARGS, '--out', out]); // in parallel with the browser (cargo may have to build it first)
   cli.catch(() => {}); // reported by the test
   env = await setup();
 });

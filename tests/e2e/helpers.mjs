@@ -31,6 +31,28 @@ export function runHash(params) {
 }
 
 /**
+ * Runs `cga args…`: CGA_BIN if set, else target/release/cga if it is built, else `cargo run --release`.
+ * Resolves to its stdout; rejects with its stderr's end when it fails.
+ */
+export async function runCga(args) {
+  const release = path.join(ROOT, 'target', 'release', 'cga');
+  const [cmd, cmdArgs] = process.env.CGA_BIN ? [process.env.CGA_BIN, args]
+    : existsSync(release) ? [release, args]
+      : ['cargo', ['run', '--quiet', '--release', '--bin', 'cga', '--', ...args]];
+  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
+  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
+    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
+    let so = ''; let se = '';
+    p.stdout.on('data', (d) => { so += d; });
+    p.stderr.on('data', (d) => { se += d; });
+    p.on('error', reject);
+    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
+  });
+  if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
+  return stdout;
+}
+
+/**
  * Runs `cga experiment` with these trials, generations, seed and `--set` values: CGA_BIN if set, else
  * target/release/cga if it is built, else `cargo run --release`. Resolves to {stdout, runJson, csv, seconds,
  * fingerprint} (seconds: the command's wall time).
@@ -40,23 +62,10 @@ export async function cliExperiment({ trials, generations, seed, config = {} }) 
   const args = ['experiment', '--trials', String(trials), '--generations', String(generations),
     ...(seed === undefined ? [] : ['--seed', String(seed)]),
     ...Object.entries(config).flatMap(([k, v]) => ['--set', `${k}=${v}`]), '--out', out];
-  const release = path.join(ROOT, 'target', 'release', 'cga');
-  const [cmd, cmdArgs] = process.env.CGA_BIN ? [process.env.CGA_BIN, args]
-    : existsSync(release) ? [release, args]
-      : ['cargo', ['run', '--quiet', '--release', '--bin', 'cga', '--', ...args]];
-  const env = { ...process.env, PATH: `${process.env.HOME}/.cargo/bin:${process.env.PATH}` };
   const t0 = performance.now();
-  const { code, stdout, stderr } = await new Promise((resolve, reject) => {
-    const p = spawn(cmd, cmdArgs, { cwd: ROOT, env, stdio: ['ignore', 'pipe', 'pipe'] });
-    let so = ''; let se = '';
-    p.stdout.on('data', (d) => { so += d; });
-    p.stderr.on('data', (d) => { se += d; });
-    p.on('error', reject);
-    p.on('close', (c) => resolve({ code: c, stdout: so, stderr: se }));
-  });
-  const seconds = (performance.now() - t0) / 1000;
   try {
-    if (code !== 0) throw new Error(`${cmd} ${cmdArgs.join(' ')} failed (${code}):\n${stderr.slice(-2000)}`);
+    const stdout = await runCga(args);
+    const seconds = (performance.now() - t0) / 1000;
     const runJson = JSON.parse(await readFile(path.join(out, 'run.json'), 'utf8'));
     const csv = await readFile(path.join(out, 'generations.csv'), 'utf8');
     const fingerprint = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
