@@ -1,5 +1,5 @@
-//! `cga`: the native command line (experiment, evaluate, replay, link, evolve-prey,
-//! coevolve); see `cli.rs`.
+//! `cga`: the native command line (experiment, evaluate, replay, link, gallery,
+//! evolve-prey, coevolve); see `cli.rs`.
 //!
 //! It is native only (clap, indicatif, files, threads). On wasm32 this binary is an
 //! empty stub, so that `cargo test --target wasm32-unknown-unknown` can build every
