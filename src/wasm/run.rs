@@ -148,8 +148,11 @@ impl Run {
 
     /// A run saved by `state_json`, continuing exactly where it stopped.
     pub fn restore(state_json: &str) -> Result<Run, JsError> {
-        let state: ExperimentState = serde_json::from_str(state_json)
-            .map_err(|e| js_error(format!("The saved run cannot be read: {e}")))?;
+        let state: ExperimentState = serde_json::from_str(state_json).map_err(|e| {
+            // The parser's message may quote the saved text (an unknown variant).
+            let e = crate::quote::shown_within(&e.to_string(), 200);
+            js_error(format!("The saved run cannot be read: {e}"))
+        })?;
         Experiment::from_state(state)
             .map(Run::live)
             .map_err(|e| js_error(format!("The saved run cannot be restored: {e}")))
