@@ -84,7 +84,7 @@ impl Config {
                 }
                 _ => None,
             }
-            .ok_or_else(|| ConfigError::new(name, "no such parameter"))?;
+            .ok_or_else(|| ConfigError::new(crate::quote::shown(name), "no such parameter"))?;
         }
         Ok(node)
     }
