@@ -695,10 +695,14 @@ pub fn run<T: Target>(target: &T, cases: u64, seed: u64) -> Tally {
         if case % 64 == 0 || print.is_some() {
             running(slot, target.name(), case);
         }
-        // A slow input is tried three times and its fastest time kept, so a pause of
-        // this shared machine is not taken for the parser's.
+        // A slow input is tried again, up to five times in all with a pause between,
+        // and its fastest time kept, so a pause of this shared machine (other work on
+        // its cores) is not taken for the parser's: a slow parser is slow every time.
         let mut best: Option<(Duration, Duration)> = None;
-        for _ in 0..3 {
+        for attempt in 0..5u32 {
+            if attempt > 0 {
+                std::thread::sleep(Duration::from_millis(25 * u64::from(attempt)));
+            }
             let t = Instant::now();
             let parsed = catch_unwind(AssertUnwindSafe(|| target.parse(&input)));
             let parse_time = t.elapsed();

@@ -246,15 +246,16 @@ impl TrialState {
             match self.phase {
                 Phase::Selection if recorded != g => {
                     return Err(refused(format!(
-                        "it is evaluating generation {g} on its own starts, so generations 0 to \
-                         {} should be recorded, but {recorded} are",
-                        g as i64 - 1
+                        "it is evaluating generation {g} on its own starts, so {g} generations \
+                         should be recorded (those before it), but {recorded} are"
                     )))
                 }
                 Phase::Fixed if recorded != g + 1 => {
                     return Err(refused(format!(
-                        "it is evaluating generation {g} on the fixed positions, so generations \
-                         0 to {g} should be recorded, but {recorded} are"
+                        "it is evaluating generation {g} on the fixed positions, so {} \
+                         generations should be recorded (it and those before it), but \
+                         {recorded} are",
+                        g + 1
                     )))
                 }
                 Phase::Done
