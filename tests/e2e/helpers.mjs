@@ -181,15 +181,22 @@ export async function stepOnce(page) {
   return readStatus(page);
 }
 
-/** Presses Step until the status line shows generation `target` of the current trial, complete. */
-export async function stepTo(page, target) {
+/**
+ * Presses Step until the status line shows generation `target` of trial `trial` (1-based; default 1), complete.
+ * A run already past that point (a later trial, or a later generation of that trial) is an error: the caller
+ * would compare two different points of the run.
+ */
+export async function stepTo(page, target, { trial = 1 } = {}) {
   await waitIdle(page);
-  for (let guard = 0; guard < 400; guard++) {
+  for (let guard = 0; guard < 400 * trial; guard++) {
     const s = await readStatus(page);
-    if (s.generation >= target) return s;
+    if (s.trial > trial || (s.trial === trial && s.generation > target)) {
+      throw new Error(`the run is at trial ${s.trial}, generation ${s.generation}: past trial ${trial}, generation ${target}`);
+    }
+    if (s.trial === trial && s.generation === target) return s;
     await stepOnce(page);
   }
-  throw new Error(`could not step to generation ${target}`);
+  throw new Error(`could not step to trial ${trial}, generation ${target}`);
 }
 
 /** Waits until the run is paused (the Start button says "Start" again) and the counter is still. */

@@ -21,22 +21,44 @@ async function acceptResume(page) {
   return text;
 }
 
-/** The fingerprint of a fresh, uninterrupted run of `hash`, stepped to generation `g` of trial 1. */
-async function uninterrupted(hash, g) {
+/**
+ * The status of a fresh, uninterrupted run of `hash` at generation `g` of trial `trial` (complete): stepped there
+ * with the Step button in trial 1; in a later trial (a run paused at "As fast as possible" may have gone on past
+ * trial 1) by the core's own `Run.step_generation` in a fresh page, as stepping through a whole trial by the button
+ * would take minutes.
+ */
+async function uninterrupted(hash, g, trial = 1) {
   const { context, page, errors } = await openApp(env, hash);
   try {
-    const s = await stepTo(page, g);
+    if (trial === 1) {
+      const s = await stepTo(page, g);
+      assert.deepEqual(errors, [], 'no errors in the uninterrupted run');
+      return s;
+    }
+    const fingerprint = await page.evaluate(async ([g, t]) => {
+      const wasm = await import('/pkg/predator_cga.js');
+      const run = new wasm.Run(window.predatorApp.run.params());
+      for (;;) {
+        const [rt, rg] = [(run.latest_trial() ?? -1) + 1, run.latest_generation() ?? -1];
+        if (rt > t || (rt === t && rg >= g)) return rt === t && rg === g ? run.fingerprint() : `past ${rt}/${rg}`;
+        run.step_generation();
+      }
+    }, [g, trial]);
     assert.deepEqual(errors, [], 'no errors in the uninterrupted run');
-    return s;
+    return { trial, generation: g, fingerprint };
   } finally {
     await context.close();
   }
 }
 
-test('pause, reload, resume: the run continues where it was and matches an uninterrupted run', async () => {
+// At "As fast as possible" the pause may land generations after it was asked for, even in trial 2: the comparison
+// is with an uninterrupted run at the same trial and generation.
+for (const speed of ['60', 'max']) {
+test(`pause, reload, resume (speed ${speed}): the run continues where it was and matches an uninterrupted run`, async () => {
   const hash = runHash({ ...SMALL, generations: 300 });
   const { context, page, errors } = await openApp(env, hash);
   try {
+    await page.selectOption('#speed', speed);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await waitGeneration(page, 5, { timeout: 20_000 });
     await page.getByRole('button', { name: 'Pause', exact: true }).click(); // pausing saves
@@ -56,9 +78,9 @@ test('pause, reload, resume: the run continues where it was and matches an unint
     assert.equal(resumed.generations, 300, 'and 300 generations');
 
     // Step on, then compare with a run that was never interrupted.
-    const target = before.generation + 3;
-    const continued = await stepTo(page, target);
-    const fresh = await uninterrupted(hash, target);
+    const target = Math.min(before.generation + 3, 300);
+    const continued = await stepTo(page, target, { trial: before.trial });
+    const fresh = await uninterrupted(hash, target, before.trial);
     assert.equal(continued.generation, target);
     assert.equal(fresh.generation, target);
     assert.equal(continued.fingerprint, fresh.fingerprint,
@@ -68,6 +90,7 @@ test('pause, reload, resume: the run continues where it was and matches an unint
     await context.close();
   }
 });
+}
 
 test('a reload in the middle of a running generation (paper settings) resumes bit for bit', async (t) => {
   // The paper's settings: generation 0 also runs the 100 fixed starts (~10× the work), so it
@@ -89,8 +112,8 @@ test('a reload in the middle of a running generation (paper settings) resumes bi
     assert.equal(resumed.generations, 300, 'the paper\'s settings are kept');
     // The same fingerprint as an uninterrupted run at that generation, and two generations on.
     const target = resumed.generation + 2;
-    const continued = await stepTo(page, target);
-    const fresh = await uninterrupted(hash, target);
+    const continued = await stepTo(page, target, { trial: resumed.trial });
+    const fresh = await uninterrupted(hash, target, resumed.trial);
     assert.equal(continued.fingerprint, fresh.fingerprint,
       `at generation ${target} the resumed run's fingerprint equals an uninterrupted run's`);
     assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
