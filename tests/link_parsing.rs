@@ -96,6 +96,10 @@ fn every_problem_is_named_as_the_document_says() {
         ("#population", "'population' has no value (expected name=value)"),
         ("#start=3", "parameter 'start' needs a chromosome ('c') to replay"),
         (
+            "#vs=0000000000000000000000000000000000000000000000000000000000000000",
+            "parameter 'vs' needs a chromosome ('c') to compare it with",
+        ),
+        (
             "#c=0000000000000000000000000000000000000000000000000000000000000000&start=0",
             "parameter 'start': '0' is not a start position (1, 2, … or random)",
         ),

@@ -13,7 +13,9 @@ use predator_cga::cga::experiment::run_fingerprint;
 use predator_cga::config::{
     Movement, ARENA_SIZE, D_MAX, MAX_STEPS_PER_EVALUATION, MAX_STEPS_PER_GENERATION,
 };
-use predator_cga::formats::{predator_link, run_link, Link, Params, StartChoice};
+use predator_cga::formats::{
+    comparison_link, predator_link, run_link, Link, LinkProblem, Params, StartChoice,
+};
 use predator_cga::{Chromosome, Config, FitnessVariant};
 use proptest::prelude::*;
 
@@ -189,9 +191,62 @@ proptest! {
         let link = predator_link(&c, start, &p);
         let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
         prop_assert_eq!(back.chromosome(), Some(c));
+        prop_assert_eq!(back.versus(), None);
         prop_assert_eq!(back.start(), Some(start));
         assert_same(back.params(), &p, &link);
     }
+
+    /// A comparison (`#c=…&vs=…&start=…`) reads back as both predators, the start they
+    /// share and their world.
+    #[test]
+    fn a_comparison_link_reads_back_as_both_predators_their_start_and_world(
+        p in params(),
+        c in chromosome(),
+        vs in chromosome(),
+        pick in 0.0f64..1.0,
+        random in any::<bool>(),
+    ) {
+        let n = p.config.fixed_positions as u32;
+        let start = if random || n == 0 {
+            StartChoice::Random
+        } else {
+            StartChoice::Fixed(1 + ((pick * f64::from(n)) as u32).min(n - 1))
+        };
+        let link = comparison_link(&c, &vs, start, &p);
+        let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+        prop_assert_eq!(back.chromosome(), Some(c));
+        prop_assert_eq!(back.versus(), Some(vs));
+        prop_assert_eq!(back.start(), Some(start));
+        assert_same(back.params(), &p, &link);
+    }
+}
+
+/// The comparison link's form, as docs/url-format.md gives it.
+#[test]
+fn a_comparison_link_names_both_predators_then_the_start() {
+    let c = Chromosome::parse(&"1573146".repeat(10)[..64]).unwrap();
+    let vs = Chromosome::uniform(1);
+    let link = comparison_link(&c, &vs, StartChoice::Fixed(3), &Params::paper());
+    assert_eq!(link, format!("#c={c}&vs={vs}&start=3"));
+    let mut p = Params::paper();
+    p.set("seed", "7").unwrap();
+    let link = comparison_link(&c, &vs, StartChoice::Random, &p);
+    assert_eq!(link, format!("#c={c}&vs={vs}&start=random&seed=7"));
+}
+
+/// `vs` without `c`, or one that is not a chromosome, refuses the link, saying why.
+#[test]
+fn a_comparison_needs_two_chromosomes() {
+    let vs = Chromosome::uniform(1);
+    let e = Link::parse(&format!("#vs={vs}&start=2")).unwrap_err();
+    assert!(
+        e.problems().contains(&LinkProblem::VersusWithoutChromosome),
+        "{e}"
+    );
+    assert!(e.to_string().contains("'vs' needs a chromosome ('c')"), "{e}");
+    let e = Link::parse(&format!("#c={vs}&vs=12x")).unwrap_err();
+    assert!(matches!(e.problems(), [LinkProblem::Versus(_)]), "{e}");
+    assert!(e.to_string().starts_with("parameter 'vs' (the predator compared with)"), "{e}");
 }
 
 #[test]

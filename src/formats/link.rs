@@ -5,7 +5,9 @@
 //!   fingerprint, docs/model.md section 8), naming only the parameters that differ from
 //!   the paper's settings;
 //! - `#c=<64 octal digits>[&start=<k>|random]` opens a predator in its replay, in the
-//!   world of the seed and parameters the link may also name.
+//!   world of the seed and parameters the link may also name;
+//! - `#c=<64 digits>&vs=<64 digits>[&start=…]` opens two predators side by side, both
+//!   from the same start, to compare them.
 //!
 //! A link is untrusted text: keys and values are percent-decoded, every key is checked
 //! against the known names and every value parsed by [`Params::assign`]. All values are
@@ -50,6 +52,8 @@ pub struct Link {
     /// The run keys (`seed` and parameter names) the link names, in its order.
     named: Vec<String>,
     chromosome: Option<Chromosome>,
+    /// The predator `c` is compared with (`vs=`), if any.
+    versus: Option<Chromosome>,
     start: Option<StartChoice>,
     /// The page's worker count (`workers=`), if the link sets it.
     workers: Option<u32>,
@@ -75,6 +79,10 @@ pub enum LinkProblem {
     Version { value: String },
     /// The `c` value is not a chromosome.
     Chromosome(ChromosomeError),
+    /// The `vs` value is not a chromosome.
+    Versus(ChromosomeError),
+    /// A `vs` without a `c` to compare it with.
+    VersusWithoutChromosome,
     /// The `start` value is neither a positive number nor `random`.
     Start { value: String },
     /// A fixed start past the last fixed start position of the link's configuration.
@@ -115,6 +123,12 @@ impl fmt::Display for LinkProblem {
                 quoted(value)
             ),
             LinkProblem::Chromosome(e) => write!(f, "parameter 'c' (the chromosome): {e}"),
+            LinkProblem::Versus(e) => {
+                write!(f, "parameter 'vs' (the predator compared with): {e}")
+            }
+            LinkProblem::VersusWithoutChromosome => {
+                write!(f, "parameter 'vs' needs a chromosome ('c') to compare it with")
+            }
             LinkProblem::Start { value } => write!(
                 f,
                 "parameter 'start': {} is not a start position (1, 2, … or random)",
@@ -134,7 +148,7 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, and the parameter names such as population or mutation_rate)",
                 quoted(name)
             ),
             // Its values are quoted already; the bound is for the message as a whole.
@@ -143,7 +157,7 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, and the parameter names such as population or mutation_rate)",
                 quoted(key)
             ),
             LinkProblem::More { count } => {
@@ -231,7 +245,7 @@ impl Link {
         let names = Params::names();
         if !text.contains(['=', '&']) {
             let key = decode(text).unwrap_or_default();
-            let known = ["c", "start", "v", "workers", "present"].contains(&key.as_str())
+            let known = ["c", "start", "vs", "v", "workers", "present"].contains(&key.as_str())
                 || names.contains(&key);
             if !known {
                 return Ok(Link::default());
@@ -273,6 +287,9 @@ impl Link {
                 problems.push(LinkProblem::Parameter(e));
             }
         }
+        if link.versus.is_some() && link.chromosome.is_none() {
+            problems.push(LinkProblem::VersusWithoutChromosome);
+        }
         match (link.start, &link.chromosome) {
             (Some(_), None) => problems.push(LinkProblem::StartWithoutChromosome),
             (Some(s), Some(_)) if problems.is_empty() => {
@@ -303,6 +320,10 @@ impl Link {
             }),
             "c" => {
                 self.chromosome = Some(Chromosome::parse(value).map_err(LinkProblem::Chromosome)?);
+                Ok(())
+            }
+            "vs" => {
+                self.versus = Some(Chromosome::parse(value).map_err(LinkProblem::Versus)?);
                 Ok(())
             }
             "start" if value == "random" => {
@@ -378,6 +399,12 @@ impl Link {
         self.chromosome
     }
 
+    /// The predator the shared one is compared with (`vs=`), if any: both are replayed
+    /// side by side from the same start.
+    pub fn versus(&self) -> Option<Chromosome> {
+        self.versus
+    }
+
     /// Where to replay the predator from, if the link says.
     pub fn start(&self) -> Option<StartChoice> {
         self.start
@@ -405,7 +432,26 @@ pub fn run_link(params: &Params) -> String {
 
 /// The link that opens `chromosome` in the replay from `start`, in the world of `params`.
 pub fn predator_link(chromosome: &Chromosome, start: StartChoice, params: &Params) -> String {
-    let mut parts = vec![format!("c={chromosome}")];
+    predator_parts(vec![format!("c={chromosome}")], start, params)
+}
+
+/// The link that opens `chromosome` and `versus` side by side, both replayed from
+/// `start`, in the world of `params`.
+pub fn comparison_link(
+    chromosome: &Chromosome,
+    versus: &Chromosome,
+    start: StartChoice,
+    params: &Params,
+) -> String {
+    predator_parts(
+        vec![format!("c={chromosome}"), format!("vs={versus}")],
+        start,
+        params,
+    )
+}
+
+/// `parts`, then the start and the world's seed and changed parameters.
+fn predator_parts(mut parts: Vec<String>, start: StartChoice, params: &Params) -> String {
     parts.push(match start {
         StartChoice::Fixed(k) => format!("start={k}"),
         StartChoice::Random => "start=random".to_string(),

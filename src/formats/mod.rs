@@ -20,7 +20,9 @@ pub mod run_csv;
 pub mod run_file;
 pub mod starts;
 
-pub use link::{predator_link, run_link, Link, LinkError, LinkProblem, StartChoice};
+pub use link::{
+    comparison_link, predator_link, run_link, Link, LinkError, LinkProblem, StartChoice,
+};
 pub use params::{Params, ParamsError, DEFAULT_SEED};
 pub use run_file::{RunFile, RunFileError, TrialFile};
 pub use starts::{parse_start, parse_starts, StartError, StartsFileError, STARTS_HEADER};

@@ -1,4 +1,4 @@
-//! Shareable links, mirrored for JavaScript: [`formats::Link`] and the two link writers
+//! Shareable links, mirrored for JavaScript: [`formats::Link`] and the three link writers
 //! (documented in `docs/url-format.md`). Every method delegates to the core, which
 //! parses, checks and reports every problem of a link.
 
@@ -47,6 +47,11 @@ impl Link {
         self.0.chromosome().map(Policy::of)
     }
 
+    /// The predator the shared one is compared with (`vs=`), if any.
+    pub fn versus_policy(&self) -> Option<Policy> {
+        self.0.versus().map(Policy::of)
+    }
+
     /// The fixed start (1-based) to replay from, if the link names one.
     pub fn start(&self) -> Option<u32> {
         match self.0.start() {
@@ -78,4 +83,17 @@ pub fn run_link(params: &Params) -> String {
 pub fn predator_link(policy: &Policy, params: &Params, start: Option<u32>) -> String {
     let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
     formats::predator_link(&policy.chromosome, start, &params.0)
+}
+
+/// The link that opens `policy` and `versus` side by side, both from fixed start
+/// `start` (1-based) or the same random one (undefined), in the world of `params`.
+#[wasm_bindgen]
+pub fn comparison_link(
+    policy: &Policy,
+    versus: &Policy,
+    params: &Params,
+    start: Option<u32>,
+) -> String {
+    let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
+    formats::comparison_link(&policy.chromosome, &versus.chromosome, start, &params.0)
 }

@@ -30,7 +30,7 @@ mod world;
 
 pub use arena_view::ArenaView;
 pub use batch::{Batch, BatchEvaluator};
-pub use link::{predator_link, run_link, Link};
+pub use link::{comparison_link, predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
 pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
