@@ -3,7 +3,10 @@
 
 const $ = (id) => document.getElementById(id);
 
-/** Loads the gallery and wires its buttons to `store`; `ui` holds notify and the replay (for a valid start). */
+/**
+ * Loads the gallery and wires its buttons to `store`; `ui` holds notify and the replay (for a valid start).
+ * Resolves to the gallery's data ({ seed, trial, predators }), or null when there is none.
+ */
 export async function createGallery(wasm, store, ui) {
   const box = $('gallery');
   let data;
@@ -12,7 +15,7 @@ export async function createGallery(wasm, store, ui) {
     if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
     data = await response.json();
   } catch {
-    return; // no gallery: the rest of the page works without it
+    return null; // no gallery: the rest of the page works without it
   }
   const buttons = data.predators.map((p) => {
     const b = document.createElement('button');
@@ -34,4 +37,5 @@ export async function createGallery(wasm, store, ui) {
   });
   $('gallery-buttons').replaceChildren(...buttons);
   box.hidden = false;
+  return data;
 }

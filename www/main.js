@@ -1,6 +1,7 @@
 // main.js: start-up: load the wasm module, create the store, wire the panels to it, then open a link or offer to
 // resume a saved run.
 import init, * as wasm from '../pkg/predator_cga.js';
+import { createCompare } from './compare.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
 import { createGallery } from './gallery.js';
@@ -12,6 +13,7 @@ import { createSharing } from './share.js';
 import { createStatus } from './status.js';
 import { createStore } from './state.js';
 import { createSummary } from './summary.js';
+import { createUndo } from './undo.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -64,7 +66,9 @@ const sharing = createSharing(wasm, store, {
 });
 const controls = createControls(wasm, store, { ...ui, sharing });
 createSummary(store, { ...ui, status, sharing });
-createGallery(wasm, store, { ...ui, replay });
+const gallery = createGallery(wasm, store, { ...ui, replay });
+const compare = createCompare(wasm, store, { ...ui, replay, sharing, gallery });
+createUndo(store, ui);
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;
@@ -124,6 +128,7 @@ const app = {
   },
   tick(dt, now) {
     replay.tick(dt, now);
+    compare.tick(dt, now);
     actions.checkFinished();
     status.tick(now);
     plot.tick(now);

@@ -80,6 +80,16 @@ export function createSharing(wasm, store, ui) {
     return shown.policy ? linkTo(shown.policy, shown.trial, shown.start) : null;
   }
 
+  /** The link to the comparison shown: the predator of the table `vs` the other, from its start, in its trial's world. */
+  function comparisonLink() {
+    const { shown, compare, run } = store.state;
+    const params = run.params();
+    params.set('seed', run.trial_seed(shown.trial));
+    const link = wasm.comparison_link(shown.policy, compare.policy, params, shown.start.fixed);
+    params.free();
+    return link;
+  }
+
   /** Copies the link to the predator with `chromosome` (64 digits) of `trial`, from `start`. */
   function copyPredator(chromosome, trial, start) {
     const policy = wasm.Policy.parse(chromosome);
@@ -213,6 +223,9 @@ export function createSharing(wasm, store, ui) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
       actions.showOwn('link', policy, ui.replay.validStart(start));
+      // `vs=…`: the predator it is compared with, side by side from the same start.
+      const versus = link.versus_policy();
+      if (versus) actions.compareWith(versus);
     }
     if (link.present()) actions.setPresent(true);
     link.free();
@@ -226,9 +239,11 @@ export function createSharing(wasm, store, ui) {
    * presentation mode.
    */
   function currentLink() {
-    const { following, shown, run, present } = store.state;
+    const { following, shown, run, present, compare } = store.state;
     let hash = '';
-    if (!following && shown.policy) {
+    if (!following && shown.policy && compare) {
+      hash = comparisonLink();
+    } else if (!following && shown.policy) {
       hash = predatorLink();
     } else {
       const params = run.params();
@@ -249,7 +264,7 @@ export function createSharing(wasm, store, ui) {
     shownLink = hash;
     history.replaceState(history.state, '', base() + hash);
   }
-  for (const topic of ['shown', 'present', 'run', 'params']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
+  for (const topic of ['shown', 'present', 'run', 'params', 'compare']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
 
   let lastSave = 0;
   let generationsSinceSave = 0;
@@ -333,6 +348,8 @@ export function createSharing(wasm, store, ui) {
 
   return {
     openLink, offerResume, save, say, copyPredator,
+    /** Copies the link to what the page shows now (`what` names it in the message). */
+    copyCurrent: (what) => copy(base() + currentLink(), what),
     /** Forgets the saved run (after Reset). */
     clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
   };

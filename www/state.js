@@ -18,7 +18,8 @@ export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'ed
 
 /**
  * Creates the store for the wasm module `wasm`. `state` is read-only for everyone else; `on(topic, fn)`
- * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished'),
+ * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished',
+ * 'compare'),
  * and the actions are the only way to change anything.
  */
 export function createStore(wasm) {
@@ -39,6 +40,11 @@ export function createStore(wasm) {
     following: true,
     /** Presentation mode: the arena large, the rest of the page out of the way. */
     present: false,
+    /**
+     * The predator the shown one is compared with, side by side from the same start: { policy (owned), label,
+     * role } (role 'original': an unedited copy of the shown one, which is then edited), or null.
+     */
+    compare: null,
   };
   /** The latest recorded generation when the Step under way began ("trial/generation"): it ends with a newer one. */
   let stepFrom = '';
@@ -170,6 +176,7 @@ export function createStore(wasm) {
     /** Follows the evolution again (true) or stops following it (false), keeping what is shown. */
     setFollowing(on) {
       if (s.following === Boolean(on)) return;
+      if (on) actions.endCompare(); // a comparison is of two chosen predators
       s.following = Boolean(on);
       emit('shown', { following: true });
     },
@@ -216,8 +223,46 @@ export function createStore(wasm) {
       const edited = shown.kind === 'edited';
       const base = edited ? shown.base : before;
       const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation, note: shown.note };
+      // What the predator was before each edit, for Undo.
+      const history = Object.freeze([...(edited ? shown.history : []), before]);
       s.following = false;
-      setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, base, from }, { keepFrame: true });
+      setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, base, from, history }, { keepFrame: true });
+    },
+    /** Undoes the last edit of the shown predator (the first one gives back the predator as it was); false if none. */
+    undoEdit() {
+      const shown = s.shown;
+      if (shown.kind !== 'edited' || !shown.history?.length) return false;
+      const history = shown.history.slice(0, -1);
+      const policy = wasm.Policy.parse(shown.history[shown.history.length - 1]);
+      setShown(history.length ? { ...shown, policy, history: Object.freeze(history) } : unedited(shown, policy), { keepFrame: true });
+      return true;
+    },
+    /** Gives back the shown predator as it was before any edit; false if it was not edited. */
+    revertEdit() {
+      const shown = s.shown;
+      if (shown.kind !== 'edited') return false;
+      setShown(unedited(shown, wasm.Policy.parse(shown.base)), { keepFrame: true });
+      return true;
+    },
+
+    /**
+     * Compares the shown predator with `policy` (owned), side by side from the shown one's start; `label` names it
+     * ('' to let the view name it), role 'original' marks an unedited copy of the shown one. Leaves follow mode.
+     */
+    compareWith(policy, label = '', role = '') {
+      if (!s.shown.policy) { policy.free(); throw new Error('There is no predator to compare yet: choose one to replay first.'); }
+      s.following = false;
+      if (s.shown.kind === 'follow') setShown({ ...s.shown, kind: 'best' });
+      s.compare?.policy.free();
+      s.compare = Object.freeze({ policy, label, role });
+      emit('compare', {});
+    },
+    /** Ends the comparison. */
+    endCompare() {
+      if (!s.compare) return;
+      s.compare.policy.free();
+      s.compare = null;
+      emit('compare', {});
     },
 
     /** Enters or leaves presentation mode. */
@@ -227,6 +272,12 @@ export function createStore(wasm) {
       emit('present', {});
     },
   };
+
+  /** The predator an edited one was made from, as it was shown before its first edit. */
+  function unedited(shown, policy) {
+    const { kind, trial, generation, note } = shown.from;
+    return { kind, trial, generation, note, start: shown.start, policy };
+  }
 
   function replaceParams(p) {
     if (p !== s.params) s.params.free();
