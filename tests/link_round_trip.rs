@@ -243,10 +243,17 @@ fn a_comparison_needs_two_chromosomes() {
         e.problems().contains(&LinkProblem::VersusWithoutChromosome),
         "{e}"
     );
-    assert!(e.to_string().contains("'vs' needs a chromosome ('c')"), "{e}");
+    assert!(
+        e.to_string().contains("'vs' needs a chromosome ('c')"),
+        "{e}"
+    );
     let e = Link::parse(&format!("#c={vs}&vs=12x")).unwrap_err();
     assert!(matches!(e.problems(), [LinkProblem::Versus(_)]), "{e}");
-    assert!(e.to_string().starts_with("parameter 'vs' (the predator compared with)"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("parameter 'vs' (the predator compared with)"),
+        "{e}"
+    );
 }
 
 #[test]

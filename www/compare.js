@@ -174,7 +174,10 @@ export function createCompare(wasm, store, ui) {
   els.next.addEventListener('click', () => { c.playing = false; goTo(c.frame + 1); });
   els.back.addEventListener('click', () => { c.playing = false; goTo(c.frame - 1); });
   els.scrub.addEventListener('input', () => { c.playing = false; goTo(Number(els.scrub.value)); });
-  for (const el of [els.predatorSensors, els.preySensors, els.zones]) el.addEventListener('change', () => { c.needsDraw = true; });
+  for (const el of [els.predatorSensors, els.preySensors]) el.addEventListener('change', () => { c.needsDraw = true; });
+  const zones = () => { for (const v of views) v.set_zones(els.zones.checked); c.needsDraw = true; };
+  els.zones.addEventListener('change', zones);
+  zones();
   els.close.addEventListener('click', () => { actions.endCompare(); els.open.focus(); });
   els.share.addEventListener('click', () => sharing.copyCurrent('Link to this comparison'));
 

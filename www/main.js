@@ -4,6 +4,7 @@ import init, * as wasm from '../pkg/predator_cga.js';
 import { createCompare } from './compare.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
+import { createExplain } from './explain.js';
 import { createGallery } from './gallery.js';
 import { startLoop } from './loop.js';
 import { createPlot } from './plot.js';
@@ -69,6 +70,7 @@ createSummary(store, { ...ui, status, sharing });
 const gallery = createGallery(wasm, store, { ...ui, replay });
 const compare = createCompare(wasm, store, { ...ui, replay, sharing, gallery });
 createUndo(store, ui);
+createExplain(store, ui);
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;

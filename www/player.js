@@ -4,7 +4,7 @@ import { GLYPHS } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
-  canvas: $('arena'), predatorSensors: $('show-predator-sensors'), preySensors: $('show-prey-sensors'),
+  canvas: $('arena'), predatorSensors: $('show-predator-sensors'), preySensors: $('show-prey-sensors'), zones: $('show-zones'),
   play: $('replay-play'), back: $('replay-back'), next: $('replay-next'), speed: $('replay-speed'),
   scrub: $('replay-scrub'), scrubValue: $('replay-scrub-value'),
   stepText: $('replay-step-text'), obstacle: $('replay-obstacle'), target: $('replay-target'),
@@ -91,6 +91,8 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   els.back.addEventListener('click', () => { handled(); p.playing = false; goTo(p.frame - 1); });
   els.scrub.addEventListener('input', () => { handled(); p.playing = false; goTo(Number(els.scrub.value)); });
   for (const el of [els.predatorSensors, els.preySensors]) el.addEventListener('change', () => { p.needsDraw = true; });
+  view.set_zones(els.zones.checked);
+  els.zones.addEventListener('change', () => { view.set_zones(els.zones.checked); p.needsDraw = true; });
 
   return {
     /** Plays `replay` (owned) from its start, or from the same step (`keepFrame`); `still` shows the robots only. */

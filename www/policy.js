@@ -12,6 +12,9 @@ const breakable = (name) => name.replaceAll('_', '_\u200b');
 /** Builds the table in `table`; `onEdit(state, step, code)` changes a cell (step ±1, or code 0-7). */
 export function createPolicyTable(table, situations, actions, onEdit) {
   const head = table.createTHead().insertRow();
+  /** The column headings (target situations) and row headings (obstacle situations), lit with the current state. */
+  const columnHeads = [];
+  const rowHeads = [];
   const corner = document.createElement('th');
   corner.className = 'corner';
   corner.textContent = 'obstacle ↓ target →';
@@ -24,6 +27,7 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     text.textContent = breakable(name);
     th.append(text);
     head.append(th);
+    columnHeads.push(th);
   }
   const body = table.createTBody();
   const cells = [];
@@ -33,6 +37,7 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     th.scope = 'row';
     th.textContent = breakable(situations[o]);
     row.append(th);
+    rowHeads.push(th);
     for (let t = 0; t < 8; t++) {
       const button = document.createElement('button');
       button.type = 'button';
@@ -82,6 +87,12 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     return `${SHORT[blocks[s]]}: ${actions[blocks[s]]}, ${where}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
   }
 
+  /** Lights the row of the current obstacle situation and the column of the current target situation. */
+  function lightHeadings() {
+    rowHeads.forEach((th, o) => th.classList.toggle('current', current >= 0 && o === current >> 3));
+    columnHeads.forEach((th, t) => th.classList.toggle('current', current >= 0 && t === (current & 7)));
+  }
+
   /** Redraws every cell whose movement, visits or marks changed. */
   function render() {
     let max = 0;
@@ -105,6 +116,7 @@ export function createPolicyTable(table, situations, actions, onEdit) {
       c.button.classList.toggle('edited', edited[s] === 1);
       c.button.setAttribute('aria-label', label(s));
     });
+    lightHeadings();
   }
 
   /** Moves keyboard focus (and the single tab stop) to cell `s`. */
@@ -163,6 +175,7 @@ export function createPolicyTable(table, situations, actions, onEdit) {
         cells[s].button.classList.toggle('current', s === current);
         cells[s].button.setAttribute('aria-label', label(s));
       }
+      lightHeadings();
     },
   };
 }

@@ -8,12 +8,18 @@
 //! field of view, a ray for one that looks along its axis. A sensor that detects
 //! something is drawn strong, with a dot where its axis meets the wall it measures.
 //! The canvas holds `CSS size × devicePixelRatio` pixels, so it stays sharp.
+//!
+//! On demand it also draws the predator's perception zones ([`crate::world::zones`]):
+//! the wedges of the target channel and the bands of the obstacle channel along the
+//! sensor axes, the ones in effect at the frame shown outlined and named.
 
 use super::js_error;
 use super::world::{FrameView, Replay};
 use crate::config::{ARENA_SIZE, D_MAX};
-use crate::world::geometry::Pose;
+use crate::world::geometry::{Pose, Vec2};
+use crate::world::perception::{Percept, Situation};
 use crate::world::sensors::{Reading, Sensor, SensorKind, PREDATOR_SENSORS, PREY_SENSORS};
+use crate::world::zones::{obstacle_bands, target_zones};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -57,6 +63,8 @@ pub struct ArenaView {
     solid: JsValue,
     dashed: JsValue,
     fine_dash: JsValue,
+    /// Whether to draw the predator's perception zones.
+    zones: bool,
 }
 
 fn canvas_error(_: JsValue) -> JsError {
@@ -282,6 +290,112 @@ impl ArenaView {
         self.set_dash(&self.solid)
     }
 
+    /// The predator's perception zones, the ones in effect at this frame strong; returns
+    /// where to name them (world position, name), drawn last over everything.
+    fn perception_zones(
+        &self,
+        replay: &Replay,
+        v: &FrameView,
+        percept: Percept,
+    ) -> Result<[(Vec2, &'static str); 2], JsError> {
+        let ctx = &self.ctx;
+        let u = self.unit();
+        let t = &replay.model.thresholds;
+        let rad = |deg: f64| deg.to_radians();
+        let at = |bearing: f64, d: f64| {
+            v.predator.position
+                + v.predator
+                    .heading
+                    .rotate(Vec2::from_degrees(bearing))
+                    .scale(d)
+        };
+        let mut names = [(v.predator.position, ""); 2];
+        self.robot_frame(&v.predator)?;
+        self.set_dash(&self.solid)?;
+        for z in target_zones(t) {
+            let current = z.situation == percept.target;
+            let near = matches!(
+                z.situation,
+                Situation::NearFront | Situation::NearLeft | Situation::NearRight
+            );
+            ctx.begin_path();
+            ctx.arc(0.0, 0.0, z.outer, rad(z.from), rad(z.to))
+                .map_err(canvas_error)?;
+            ctx.arc_with_anticlockwise(0.0, 0.0, z.inner, rad(z.to), rad(z.from), true)
+                .map_err(canvas_error)?;
+            ctx.close_path();
+            let base = match (z.situation, near) {
+                (Situation::FarAhead, _) => 0.07,
+                (_, true) => 0.30,
+                (_, false) => 0.14,
+            };
+            ctx.set_global_alpha(if current { base + 0.25 } else { base });
+            ctx.set_fill_style_str("rgb(230, 160, 0)");
+            ctx.fill();
+            ctx.set_global_alpha(if current { 0.95 } else { 0.35 });
+            ctx.set_line_width(if current { 2.2 * u } else { 0.7 * u });
+            ctx.set_stroke_style_str("rgb(140, 90, 0)");
+            ctx.stroke();
+            if current {
+                names[0] = (
+                    at((z.from + z.to) / 2.0, (z.inner + z.outer) / 2.0),
+                    z.situation.name(),
+                );
+            }
+        }
+        for b in obstacle_bands(t) {
+            let spec = &PREDATOR_SENSORS[b.sensor];
+            let wall = v.predator_readings[b.sensor].wall;
+            let current = b.situation == percept.obstacle && wall >= b.from && wall <= b.to;
+            let colour = match b.situation {
+                Situation::NearFront | Situation::NearLeft | Situation::NearRight => {
+                    "rgb(179, 38, 30)"
+                }
+                Situation::MediumFront => "rgb(230, 120, 0)",
+                _ => "rgb(110, 100, 80)",
+            };
+            let dir = Vec2::from_degrees(spec.bearing);
+            ctx.set_global_alpha(if current { 0.95 } else { 0.5 });
+            ctx.set_stroke_style_str(colour);
+            ctx.set_line_width(if current { 6.0 * u } else { 3.0 * u });
+            ctx.set_line_cap("butt");
+            ctx.begin_path();
+            ctx.move_to(dir.x * b.from, dir.y * b.from);
+            ctx.line_to(dir.x * b.to, dir.y * b.to);
+            ctx.stroke();
+            if current {
+                names[1] = (at(spec.bearing, (b.from + b.to) / 2.0), b.situation.name());
+            }
+        }
+        ctx.set_global_alpha(1.0);
+        Ok(names)
+    }
+
+    /// The names of the zones in effect, in CSS pixels over the arena.
+    fn zone_names(&self, names: &[(Vec2, &'static str); 2]) -> Result<(), JsError> {
+        let ctx = &self.ctx;
+        self.screen()?;
+        ctx.set_font("600 11px system-ui, sans-serif");
+        ctx.set_text_baseline("middle");
+        ctx.set_text_align("center");
+        let k = self.css / SPAN;
+        for (i, (p, name)) in names.iter().enumerate() {
+            if name.is_empty() {
+                continue;
+            }
+            let text = format!("{} {name}", if i == 0 { "target" } else { "obstacle" });
+            let w = ctx.measure_text(&text).map_err(canvas_error)?.width() + 8.0;
+            let x = ((p.x + MARGIN) * k).clamp(w / 2.0, self.css - w / 2.0);
+            let y = ((ARENA_SIZE + MARGIN - p.y) * k + if i == 0 { 0.0 } else { 14.0 })
+                .clamp(9.0, self.css - 9.0);
+            ctx.set_fill_style_str("rgba(255, 255, 255, 0.88)");
+            ctx.fill_rect(x - w / 2.0, y - 8.0, w, 16.0);
+            ctx.set_fill_style_str(if i == 0 { "#6b4400" } else { PREDATOR_DARK });
+            ctx.fill_text(&text, x, y).map_err(canvas_error)?;
+        }
+        Ok(())
+    }
+
     /// The prey's estimate of the hazard it flees from, marked ×, when it flees.
     fn prey_hazard(&self, replay: &Replay, v: &FrameView) -> Result<(), JsError> {
         let model = &replay.model;
@@ -477,6 +591,7 @@ impl ArenaView {
             solid: js_sys::Array::new().into(),
             dashed: dash(4.0, 3.0),
             fine_dash: dash(2.0, 2.0),
+            zones: false,
         })
     }
 
@@ -499,6 +614,11 @@ impl ArenaView {
         }
     }
 
+    /// Draws the predator's perception zones from now on (`true`) or not.
+    pub fn set_zones(&mut self, on: bool) {
+        self.zones = on;
+    }
+
     /// Draws `frame` of `replay`; `now_ms` animates the capture flash.
     pub fn draw(
         &self,
@@ -519,6 +639,12 @@ impl ArenaView {
             self.ctx.rect(0.0, 0.0, ARENA_SIZE, ARENA_SIZE);
             self.ctx.clip();
             let inside = (|| {
+                let names = if self.zones {
+                    let percept = Percept::from_state(usize::from(replay.state_at(frame)));
+                    Some(self.perception_zones(replay, &v, percept)?)
+                } else {
+                    None
+                };
                 self.trails(replay, frame)?;
                 if prey_sensors {
                     self.sensors(&v.prey, &PREY_SENSORS, &v.prey_readings, true)?;
@@ -527,14 +653,17 @@ impl ArenaView {
                 if predator_sensors {
                     self.sensors(&v.predator, &PREDATOR_SENSORS, &v.predator_readings, false)?;
                 }
-                Ok::<(), JsError>(())
+                Ok::<_, JsError>(names)
             })();
             self.ctx.restore();
-            inside?;
+            let names = inside?;
             let captured = replay.capture_step().is_some() && replay.is_last(frame);
             self.capture(replay, &v, captured, now_ms)?;
             self.hexapod(&v.prey, replay.model.radius, true)?;
             self.hexapod(&v.predator, replay.model.radius, false)?;
+            if let Some(names) = names {
+                self.zone_names(&names)?;
+            }
             self.captions(replay, frame)
         })();
         self.ctx.restore();

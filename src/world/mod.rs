@@ -14,3 +14,4 @@ pub mod perception;
 pub mod prey;
 pub mod prey_perception;
 pub mod sensors;
+pub mod zones;
