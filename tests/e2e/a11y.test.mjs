@@ -82,6 +82,36 @@ test('axe-core finds no violation in presentation mode (1920×1080) and on a pho
   }
 });
 
+test('axe-core finds no violation comparing two predators: the Compare dialog, the zones, the prey\'s rule, presenting, on a phone', async () => {
+  const edited = '2'.repeat(64);
+  const hash = `#c=${edited}&vs=${'0'.repeat(64)}&start=2`;
+  const { context, page, errors } = await openApp(env, hash, { viewport: { width: 1280, height: 720 }, bypassCSP: true });
+  try {
+    await page.locator('#compare-panel').waitFor({ state: 'visible' });
+    await page.locator('#show-zones').check();
+    await page.locator('#prey-rule summary').click();
+    await page.locator('#cell-9').click(); // an edit to undo, so Undo and Revert are live
+    assert.deepEqual(await axeViolations(page), [], 'comparing, with the zones and the prey\'s rule shown');
+    await page.getByRole('button', { name: 'Compare with…' }).click();
+    assert.deepEqual(await axeViolations(page), [], 'with the Compare dialog open');
+    await page.keyboard.press('Escape');
+    await page.getByRole('button', { name: 'Present', exact: true }).click();
+    assert.deepEqual(await axeViolations(page), [], 'presenting the comparison');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+  const phone = await env.browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, bypassCSP: true });
+  try {
+    const { page, errors } = await openApp(env, hash, { context: phone });
+    await page.locator('#compare-panel').waitFor({ state: 'visible' });
+    assert.deepEqual(await axeViolations(page), [], 'comparing on a phone');
+    assert.deepEqual(errors, []);
+  } finally {
+    await phone.close();
+  }
+});
+
 test('the focus ring has 3:1 against its background and differs from the lit cell; arrows have 4.5:1 on their shading', async () => {
   const { context, page, errors } = await openApp(env, runHash({ ...SMALL, generations: 300 }), { bypassCSP: true });
   try {

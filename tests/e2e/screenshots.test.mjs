@@ -1,12 +1,15 @@
 // screenshots.test.mjs: screenshots at 1280×720, 1920×1080 and 390×844 (a phone) of the main view, a
 // run in progress, the replay with the policy table, the About panel, presentation mode and the card
-// that sums up a finished run, saved to
+// that sums up a finished run, two predators compared (with the perception zones, the Compare dialog, the prey's
+// rule and presentation mode), saved to
 // test-artifacts/ for a person to look at; plus the layout checks a machine can make: nothing wider
 // than the viewport, the main buttons visible and not overlapping, both canvases drawn at a visible size.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
 import {
-  setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL,
+  ROOT, setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL,
 } from './helpers.mjs';
 
 let env;
@@ -142,6 +145,32 @@ for (const vp of VIEWPORTS) {
       await page.locator('#plot-data > summary').click();
       await page.locator('#plot-panel').scrollIntoViewIfNeeded();
       await elementShot(page.locator('#plot-panel'), `${vp.name}-6-plot-numbers`);
+
+      // 7. Two predators compared (the paper's generations 1 and 270) with the perception zones shown, and the dialog
+      // that chooses what to compare with.
+      const { predators } = JSON.parse(await readFile(path.join(ROOT, 'www', 'gallery.json'), 'utf8'));
+      const gen = (g) => predators.find((q) => q.generation === g).chromosome;
+      await page.goto(`${env.base}#c=${gen(1)}&vs=${gen(270)}&start=3`);
+      await page.reload();
+      await page.waitForFunction(() => !document.getElementById('start').disabled);
+      await page.locator('#compare-panel').waitFor({ state: 'visible' });
+      await page.locator('#show-zones').check();
+      await page.locator('#compare-scrub').fill('20');
+      await page.locator('#compare-panel').scrollIntoViewIfNeeded();
+      await page.waitForTimeout(200);
+      await screenshot(page, `${vp.name}-7-compare`);
+      const l4 = await layout(page);
+      assert.ok(l4.scrollWidth <= l4.innerWidth + 1,
+        `comparing, nothing is wider than the viewport (page is ${l4.scrollWidth}px; sticking out: ${l4.wide.join(', ') || 'none found'})`);
+      await page.getByRole('button', { name: 'Compare with…' }).click();
+      await screenshot(page, `${vp.name}-7-compare-dialog`);
+      await page.keyboard.press('Escape');
+      await page.locator('#prey-rule summary').click();
+      await page.locator('#arena-panel').scrollIntoViewIfNeeded();
+      await screenshot(page, `${vp.name}-8-zones-prey-rule`);
+      await page.getByRole('button', { name: 'Present', exact: true }).click();
+      await page.waitForTimeout(300);
+      await screenshot(page, `${vp.name}-9-compare-present`);
       assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
     } finally {
       await context.close();
