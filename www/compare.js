@@ -105,7 +105,6 @@ export function createCompare(wasm, store, ui) {
     c.holdUntil = 0;
     c.needsDraw = true;
     relabel();
-    outcome();
     update();
   }
 
@@ -119,6 +118,7 @@ export function createCompare(wasm, store, ui) {
       els.labels[i].replaceChildren(side.label, mark);
       els.canvases[i].setAttribute('aria-label', `Arena of ${side.label}: its episode from the shared start`);
     });
+    if (c.replays[0]) outcome();
   }
 
   /** How each episode ended, in one sentence. */

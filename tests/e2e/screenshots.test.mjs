@@ -150,8 +150,8 @@ for (const vp of VIEWPORTS) {
       // that chooses what to compare with.
       const { predators } = JSON.parse(await readFile(path.join(ROOT, 'www', 'gallery.json'), 'utf8'));
       const gen = (g) => predators.find((q) => q.generation === g).chromosome;
+      await page.goto('about:blank');
       await page.goto(`${env.base}#c=${gen(1)}&vs=${gen(270)}&start=3`);
-      await page.reload();
       await page.waitForFunction(() => !document.getElementById('start').disabled);
       await page.locator('#compare-panel').waitFor({ state: 'visible' });
       await page.locator('#show-zones').check();
@@ -168,6 +168,7 @@ for (const vp of VIEWPORTS) {
       await page.locator('#prey-rule summary').click();
       await page.locator('#arena-panel').scrollIntoViewIfNeeded();
       await screenshot(page, `${vp.name}-8-zones-prey-rule`);
+      await page.evaluate(() => window.scrollTo(0, 0));
       await page.getByRole('button', { name: 'Present', exact: true }).click();
       await page.waitForTimeout(300);
       await screenshot(page, `${vp.name}-9-compare-present`);
