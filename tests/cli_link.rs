@@ -280,3 +280,51 @@ fn set_reads_parameters_as_links_do() {
     );
     refused(&["link", "--set", "seed=4"], &["--set seed=4", "--seed"]);
 }
+
+#[test]
+fn a_comparison_link_replays_or_evaluates_the_predator_pick_names() {
+    const ROTATE: &str = "4444444444444444444444444444444444444444444444444444444444444444";
+    let pair = format!("#c={FORWARDS}&vs={ROTATE}&start=2&seed=5");
+    // Each pick is the replay of that predator's own link.
+    for (pick, digits) in [("c", FORWARDS), ("vs", ROTATE)] {
+        let picked = stdout_of(&["replay", "--link", &pair, "--pick", pick]);
+        let alone = stdout_of(&["replay", "--link", &format!("#c={digits}&start=2&seed=5")]);
+        assert_eq!(picked, alone, "--pick {pick}");
+        let scored = stdout_of(&[
+            "evaluate",
+            "--link",
+            &pair,
+            "--pick",
+            pick,
+            "--positions",
+            "3",
+        ]);
+        let by_hand = stdout_of(&[
+            "evaluate",
+            "--chromosome",
+            digits,
+            "--seed",
+            "5",
+            "--positions",
+            "3",
+        ]);
+        assert_eq!(scored, by_hand, "--pick {pick}");
+    }
+    // Two predators and no pick: refused, not the first one silently.
+    refused(&["replay", "--link", &pair], &["--pick c", "--pick vs"]);
+    refused(
+        &["evaluate", "--link", &pair, "--positions", "3"],
+        &["--pick"],
+    );
+    // A pick without two predators to pick from.
+    refused(
+        &[
+            "replay",
+            "--link",
+            &format!("#c={FORWARDS}"),
+            "--pick",
+            "vs",
+        ],
+        &["--pick vs", "comparison link"],
+    );
+}

@@ -20,7 +20,7 @@
 //! exit (2 for bad input, as clap does for usage errors; 1 for file failures).
 
 use crate::error::CliError;
-use crate::setup::{Flags, Setup};
+use crate::setup::{Flags, Pick, Setup};
 use crate::{coevolve, evolve_prey, input, inspect, opponent, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
@@ -158,6 +158,11 @@ struct EvaluateArgs {
     /// [default: the rule prey].
     #[arg(long, value_name = "DIGITS")]
     prey: Option<String>,
+    /// Which predator of a comparison link (`c=…&vs=…`, two predators side by side in
+    /// the page) to use: c (the shared one) or vs (the one compared with). A comparison
+    /// link needs it; another link or --chromosome has one predator and refuses it.
+    #[arg(long, value_enum, value_name = "c|vs")]
+    pick: Option<Pick>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -181,6 +186,11 @@ struct ReplayArgs {
     /// [default: the rule prey]. The trace then ends with the prey's state.
     #[arg(long, value_name = "DIGITS")]
     prey: Option<String>,
+    /// Which predator of a comparison link (`c=…&vs=…`, two predators side by side in
+    /// the page) to use: c (the shared one) or vs (the one compared with). A comparison
+    /// link needs it; another link or --chromosome has one predator and refuses it.
+    #[arg(long, value_enum, value_name = "c|vs")]
+    pick: Option<Pick>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -253,7 +263,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 trials: None,
                 generations: None,
             })?;
-            let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let controller = setup.chromosome(a.chromosome.as_deref(), a.pick)?;
             let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let starts = match (&a.starts, a.positions) {
@@ -281,7 +291,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 trials: None,
                 generations: None,
             })?;
-            let controller = setup.chromosome(a.chromosome.as_deref())?;
+            let controller = setup.chromosome(a.chromosome.as_deref(), a.pick)?;
             let prey = opponent::prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let start = setup.replay_start(&model, a.start.as_deref())?;

@@ -27,6 +27,24 @@ pub struct Flags<'a> {
     pub generations: Option<u32>,
 }
 
+/// Which predator of a comparison link a command takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Pick {
+    /// The shared predator (`c=`).
+    C,
+    /// The predator it is compared with (`vs=`).
+    Vs,
+}
+
+impl Pick {
+    fn name(self) -> &'static str {
+        match self {
+            Pick::C => "c",
+            Pick::Vs => "vs",
+        }
+    }
+}
+
 /// The parameters a command runs with, and the link they came from.
 pub struct Setup {
     pub params: Params,
@@ -113,9 +131,31 @@ impl Setup {
         Ok(Setup { params, link })
     }
 
-    /// The chromosome of `--chromosome` or of the link's `c`.
-    pub fn chromosome(&self, flag: Option<&str>) -> Result<Chromosome, CliError> {
-        let linked = self.link.as_ref().and_then(Link::chromosome);
+    /// The chromosome of `--chromosome` or of the link's `c`; of a comparison link
+    /// (`c=…&vs=…`), the one `--pick` names.
+    pub fn chromosome(
+        &self,
+        flag: Option<&str>,
+        pick: Option<Pick>,
+    ) -> Result<Chromosome, CliError> {
+        let link = self.link.as_ref();
+        let linked = link.and_then(Link::chromosome);
+        match (link.and_then(Link::versus), pick) {
+            (Some(_), None) => {
+                return Err(CliError::usage(
+                    "--link compares two predators (c=… and vs=…); add --pick c or --pick vs \
+                     to say which one",
+                ))
+            }
+            (Some(vs), Some(Pick::Vs)) => return Ok(vs),
+            (None, Some(p)) => {
+                return Err(CliError::usage(format!(
+                    "--pick {}: only a comparison link (c=…&vs=…) has two predators to pick from",
+                    p.name()
+                )))
+            }
+            _ => {}
+        }
         match (flag, linked) {
             (Some(_), Some(c)) => Err(conflict(
                 "--chromosome",
