@@ -86,16 +86,16 @@ function isTyping(target) {
 }
 
 /**
- * Wires the toolbar, the shortcuts, the parameters form and the reset question to `store`; `ui` holds notify and
- * the sharing helpers. Returns `{ fillParams(), ready(), mayDiscard(why) }`.
+ * Wires the toolbar, the shortcuts, the parameters form and the reset question to `store`; `ui` holds notify, the
+ * sharing helpers and the saved run. Returns `{ fillParams(), ready(), mayDiscard(why) }`.
  */
 export function createControls(wasm, store, ui) {
   const { actions } = store;
-  const { sharing } = ui;
+  const { sharing, saved } = ui;
   let loaded = false;
 
-  els.start.addEventListener('click', () => actions.toggleRunning());
-  els.step.addEventListener('click', () => actions.requestStep());
+  els.start.addEventListener('click', () => toggleRunning());
+  els.step.addEventListener('click', () => requestStep());
   els.reset.addEventListener('click', () => requestReset());
   els.present.addEventListener('click', () => actions.setPresent(!store.state.present));
   els.speed.addEventListener('change', () => {
@@ -129,10 +129,10 @@ export function createControls(wasm, store, ui) {
       if (control && !focusedByPointer) return;
       e.preventDefault();
       spaceTaken = Boolean(control);
-      if (!els.start.disabled) actions.toggleRunning();
+      if (!els.start.disabled) toggleRunning();
     } else if (key === 'n') {
       e.preventDefault();
-      if (!els.step.disabled) actions.requestStep(e.repeat);
+      if (!els.step.disabled) requestStep(e.repeat);
     } else if (key === 'r' && !e.repeat) {
       e.preventDefault();
       if (!els.reset.disabled) requestReset();
@@ -206,9 +206,10 @@ export function createControls(wasm, store, ui) {
     if (message) sharing.say(message);
   }
 
-  /** Asks before discarding a run in progress; resolves to true when the person agrees. */
-  function confirmDiscard(text) {
+  /** Asks before discarding a run (`title`: the question); resolves to true when the person agrees. */
+  function confirmDiscard(text, title = 'Discard this run?') {
     return new Promise((resolve) => {
+      $('confirm-reset-title').textContent = title;
       $('confirm-reset-text').textContent = text;
       const done = (answer) => {
         els.discard.removeEventListener('click', yes);
@@ -224,6 +225,32 @@ export function createControls(wasm, store, ui) {
       els.dialog.addEventListener('cancel', no);
       els.dialog.showModal();
     });
+  }
+
+  /**
+   * Runs `go` (which evaluates the run in progress) once the resume offer is out of the way: while a saved run waits
+   * for an answer the run in progress is not saved, so evaluating it first asks whether the saved run may go.
+   */
+  function whenOfferSettled(go) {
+    const waiting = saved.offered();
+    const { run } = store.state;
+    if (!waiting || run.is_loaded() || run.is_done()) { go(); return; }
+    confirmDiscard(`Starting this run discards the saved run (${waiting}), which is waiting to be resumed: from then on this run is the one kept in this browser. To continue the saved run instead, keep it and press Resume.`,
+      'Discard the saved run?').then((yes) => {
+      if (!yes) return;
+      saved.discardOffer();
+      go();
+    });
+  }
+
+  /** Start/Pause (starting waits for the resume offer, see whenOfferSettled). */
+  function toggleRunning() {
+    if (store.state.running) actions.setRunning(false);
+    else whenOfferSettled(() => actions.setRunning(true));
+  }
+  /** Step (as Start). */
+  function requestStep(repeat = false) {
+    whenOfferSettled(() => actions.requestStep(repeat));
   }
 
   /** Resolves true when nothing would be lost or the person agrees to discard the run in progress. */
@@ -242,7 +269,7 @@ export function createControls(wasm, store, ui) {
     if (!(await mayDiscard('Reset starts a new run with the parameters below.'))) return;
     actions.setRunning(false);
     newRun('A new run is ready: press Start.');
-    sharing.clear();
+    saved.clear();
   }
 
   /** Shows the run state on the toolbar buttons. */

@@ -8,6 +8,7 @@ import { startLoop } from './loop.js';
 import { createPlot } from './plot.js';
 import { createPolicyTable } from './policy.js';
 import { createReplay } from './replay.js';
+import { createSavedRun } from './saved-run.js';
 import { createSharing } from './share.js';
 import { createStatus } from './status.js';
 import { createStore } from './state.js';
@@ -58,11 +59,13 @@ ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.pred
   announce(`State ${state} now does ${names.predatorActions[store.state.shown.policy.action(state)]}.`);
 });
 const replay = createReplay(wasm, store, ui);
-// `setWorkers` is called only when a link is opened, after the evolver below exists.
+// `setWorkers`, `forgetSaved` and `mayDiscard` are called only once the page runs, after the modules below exist.
+const mayDiscard = (why) => controls.mayDiscard(why);
 const sharing = createSharing(wasm, store, {
-  ...ui, replay, plot, mayDiscard: (why) => controls.mayDiscard(why), setWorkers: (n) => evolver.setWorkers(n),
+  ...ui, replay, plot, mayDiscard, forgetSaved: () => saved.clear(), setWorkers: (n) => evolver.setWorkers(n),
 });
-const controls = createControls(wasm, store, { ...ui, sharing });
+const saved = createSavedRun(wasm, store, { ...ui, say: sharing.say, mayDiscard });
+const controls = createControls(wasm, store, { ...ui, sharing, saved });
 createSummary(store, { ...ui, status, sharing });
 createGallery(wasm, store, { ...ui, replay });
 
@@ -139,11 +142,11 @@ const app = {
 controls.fillParams();
 actions.newRun();
 
-window.addEventListener('pagehide', () => sharing.save());
-document.addEventListener('visibilitychange', () => { if (document.hidden) sharing.save(); });
+window.addEventListener('pagehide', () => saved.save());
+document.addEventListener('visibilitychange', () => { if (document.hidden) saved.save(); });
 
 sharing.openLink(location.hash);
-sharing.offerResume();
+saved.offerResume();
 els.loading.hidden = true;
 controls.ready();
 startLoop(app);

@@ -1,4 +1,5 @@
-// share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG), opening a run file, and the saved run in localStorage.
+// share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
+// opening a run file. (The saved run in localStorage is saved-run.js's.)
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -6,15 +7,7 @@ const els = {
   exportJson: $('export'), exportCsv: $('export-csv'), exportPng: $('export-png'), exportSvg: $('export-svg'), plot: $('plot'),
   importButton: $('import-run'), importFile: $('import-file'), importError: $('import-error'), files: $('files-panel'),
   copy: $('chromosome-copy'), load: $('chromosome-load'), input: $('chromosome-input'), inputError: $('chromosome-error'),
-  resume: $('resume'), resumeText: $('resume-text'), resumeYes: $('resume-yes'), resumeNo: $('resume-no'),
 };
-
-/** The localStorage key of the run in progress. */
-export const STORAGE_KEY = 'predator-cga.run.v1';
-
-/** Saves at most this often (milliseconds) while running, and every this many generations. */
-const SAVE_MS = 5000;
-const SAVE_GENERATIONS = 10;
 
 /** Offers a file for download. */
 function download(name, blob) {
@@ -32,8 +25,8 @@ function download(name, blob) {
 const base = () => `${location.origin}${location.pathname}${location.search}`;
 
 /**
- * Wires sharing, export and import to `store`; `ui` holds notify, announce, mayDiscard, the replay and the plot.
- * Returns the storage and link helpers.
+ * Wires sharing, export and import to `store`; `ui` holds notify, announce, mayDiscard, forgetSaved (the saved run
+ * goes with a run replaced by a link), setWorkers, the replay and the plot. Returns the link helpers and `say`.
  */
 export function createSharing(wasm, store, ui) {
   const { actions } = store;
@@ -184,25 +177,28 @@ export function createSharing(wasm, store, ui) {
     say(`Opened ${file.name}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
 
-  /** Applies a link (`location.hash`); a bad one is explained and the page opens normally. */
-  function openLink(hash) {
-    linkOpened = true;
-    if (!hash || hash === '#') { keepLinkCurrent(); return; }
-    let link;
+  /** Reads a link (`location.hash`); a bad one is explained and gives null. */
+  function parseLink(hash) {
+    if (!hash || hash === '#') return null;
     try {
-      link = wasm.Link.parse(hash);
+      return wasm.Link.parse(hash);
     } catch (e) {
       ui.notify(e.message ?? String(e));
-      history.replaceState(null, '', base());
-      return;
+      return null;
     }
+  }
+
+  /** Applies a parsed link (owned): its page setting, run, predator and presentation mode; returns whether it replaced the run. */
+  function applyLink(link) {
     // A page setting, not the run's: it changes how fast the run goes, never what it gives.
     const workers = link.workers();
     if (workers !== undefined) ui.setWorkers(workers);
+    let replaced = false;
     if (link.names_run()) {
       actions.useParams(link.params());
       try {
         actions.newRun();
+        replaced = true;
         say(`Link opened: ${store.state.params.summary()}. Press Start to run it; the fingerprint will match the shared run's.`);
       } catch (e) {
         ui.notify(e.message ?? String(e));
@@ -216,9 +212,42 @@ export function createSharing(wasm, store, ui) {
     }
     if (link.present()) actions.setPresent(true);
     link.free();
+    return replaced;
+  }
+
+  /** Opens the page's own link at start-up (there is no run in progress yet); a bad one leaves the page as it opens. */
+  function openLink(hash) {
+    linkOpened = true;
+    const link = parseLink(hash);
+    if (link) applyLink(link);
     keepLinkCurrent();
   }
-  window.addEventListener('hashchange', () => openLink(location.hash));
+
+  /** Whether the question for a link opened in the address bar is open (it then answers for the newest address). */
+  let linkAsking = false;
+  /**
+   * A link opened in the address bar of the open page (`hashchange`). One that names a run replaces the run in
+   * progress only when the person agrees, as for Reset, and its saved copy then goes with it; declined, nothing
+   * changes and the address names what is shown again. (A newer address typed while the question is open is the
+   * one opened when the answer is yes.)
+   */
+  async function linkChanged() {
+    if (linkAsking) return;
+    const hash = location.hash;
+    let link = parseLink(hash);
+    if (link?.names_run()) {
+      linkAsking = true;
+      const yes = await ui.mayDiscard('Opening this link replaces the run in progress with a new run.');
+      linkAsking = false;
+      if (!yes || location.hash !== hash) {
+        link.free();
+        link = yes ? parseLink(location.hash) : null;
+      }
+    }
+    if (link && applyLink(link)) ui.forgetSaved();
+    keepLinkCurrent();
+  }
+  window.addEventListener('hashchange', () => { linkChanged(); });
 
   /**
    * The link that says what the page shows now: the chosen predator (`#c=…&start=…` in its trial's world), or the
@@ -251,89 +280,5 @@ export function createSharing(wasm, store, ui) {
   }
   for (const topic of ['shown', 'present', 'run', 'params']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
 
-  let lastSave = 0;
-  let generationsSinceSave = 0;
-  let blocked = false;
-  let savePending = false;
-  let storageWarned = false;
-
-  /** Saves the run in progress now (nothing for a file, an empty run, or while a resume question is open). */
-  function save() {
-    if (blocked) return;
-    const { run } = store.state;
-    lastSave = performance.now();
-    generationsSinceSave = 0;
-    try {
-      if (run.is_loaded()) return;
-      if (!run.has_progress()) { localStorage.removeItem(STORAGE_KEY); return; }
-      localStorage.setItem(STORAGE_KEY, run.state_json());
-    } catch (e) {
-      if (!storageWarned) { storageWarned = true; ui.notify(`The run cannot be kept in this browser: ${e.message ?? e}`); }
-    }
-  }
-
-  /** Offers to resume a saved run; saving waits until the question is answered. */
-  function offerResume() {
-    let text;
-    try { text = localStorage.getItem(STORAGE_KEY); } catch { return; }
-    if (!text) return;
-    let saved;
-    try {
-      saved = wasm.Run.restore(text);
-    } catch (e) {
-      localStorage.removeItem(STORAGE_KEY);
-      ui.notify(`A saved run was found but could not be restored, so it was removed: ${e.message ?? e}`);
-      return;
-    }
-    const generation = saved.latest_generation() ?? 0;
-    const params = saved.params();
-    els.resumeText.textContent = `Resume run at trial ${saved.trial_number()}, generation ${generation}? (${params.summary()}, fingerprint ${saved.fingerprint()})`;
-    params.free();
-    els.resume.hidden = false;
-    blocked = true;
-    const answer = async (yes) => {
-      // A run started while the question was open is not replaced without asking.
-      if (yes && !(await ui.mayDiscard('Resuming the saved run replaces the run in progress.'))) return;
-      els.resume.hidden = true;
-      blocked = false;
-      els.resumeYes.onclick = els.resumeNo.onclick = null;
-      if (yes) {
-        const trial = saved.trial_number();
-        const done = saved.is_done();
-        actions.setRun(saved);
-        say(done
-          ? `Resumed the saved run: it is finished (trial ${trial}, generation ${generation}). Replay its predators; Reset starts a new run.`
-          : `Resumed the saved run at trial ${trial}, generation ${generation}. Press Start to continue.`);
-      } else {
-        saved.free();
-        localStorage.removeItem(STORAGE_KEY);
-        save();
-      }
-      $('start').focus();
-    };
-    els.resumeYes.onclick = () => answer(true);
-    els.resumeNo.onclick = () => answer(false);
-  }
-
-  // Pausing saves; a finished run is saved at once.
-  let wasRunning = false;
-  store.on('running', () => {
-    const { running } = store.state;
-    if (wasRunning && !running) save();
-    wasRunning = running;
-  });
-  store.on('finished', () => save());
-  /** After generations complete: saves every few generations or seconds, in a task of its own (not inside the frame that evolved). */
-  store.on('generations', ({ n }) => {
-    generationsSinceSave += n;
-    if (savePending || !(generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS)) return;
-    savePending = true;
-    setTimeout(() => { savePending = false; save(); }, 0);
-  });
-
-  return {
-    openLink, offerResume, save, say, copyPredator,
-    /** Forgets the saved run (after Reset). */
-    clear() { if (!blocked) { try { localStorage.removeItem(STORAGE_KEY); } catch { /* storage unavailable */ } } },
-  };
+  return { openLink, say, copyPredator };
 }

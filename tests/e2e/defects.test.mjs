@@ -2,9 +2,9 @@
 // (a) Play before any evolution no longer leaves the arena stuck on "nothing has been evaluated"; (b) hand-edited
 // policy cells are marked; (c) the page does not shift while a run evaluates its fixed starts; (d) Space starts and
 // pauses after a click on Step or on a policy cell; (e) an evaluation's result goes when another predator is
-// chosen; (f) a resumed finished run does not say "Press Start"; (g) Resume asks before replacing a run started
-// while the offer was shown; (i) the key hint is not shown on phones; (j) the speeds give different rates.
-// (h), the generation list's groups, is in replay-lists.test.mjs.
+// chosen; (f) a resumed finished run does not say "Press Start"; (g) Start while the resume offer is shown asks
+// first, so no run is started beside it (run-loss.test.mjs has the rest); (i) the key hint is not shown on phones;
+// (j) the speeds give different rates. (h), the generation list's groups, is in replay-lists.test.mjs.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -186,28 +186,24 @@ test('(f) a resumed finished run does not say "Press Start to continue" while St
   }
 });
 
-test('(g) Start while the resume offer is shown, then Resume: the page asks before replacing the new run', async () => {
+test('(g) Start while the resume offer is shown asks first; "Keep it", then Resume, resumes the saved run', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
     await stepTo(page, 1);
     await reloadAndOffer(page);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, 3, { timeout: 20_000 });
-    await page.getByRole('button', { name: 'Resume', exact: true }).click();
     const dialog = page.locator('#confirm-reset');
     await dialog.waitFor({ state: 'visible', timeout: 3_000 }).catch(() => {});
-    assert.equal(await dialog.isVisible(), true, 'Resume asks before discarding the run in progress');
-    const kept = await readStatus(page);
+    assert.equal(await dialog.isVisible(), true, 'Start asks before the saved run is discarded');
     await page.locator('#confirm-keep').click();
     await dialog.waitFor({ state: 'hidden', timeout: 3_000 });
-    const after = await settledStatus(page);
-    assert.ok(after.generation >= kept.generation, `"Keep it" keeps the new run (generation ${after.generation})`);
-    // Asked again, "Discard run" resumes the saved one (at generation 1).
-    if (!(await page.locator('#resume').isVisible())) return; // the offer may close once answered
+    assert.equal((await settledStatus(page)).generation, -1, '"Keep it": nothing was started');
+    // Nothing is in progress, so Resume asks nothing and resumes the saved run (at generation 1).
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
-    await page.locator('#confirm-discard').click();
+    await page.locator('#resume').waitFor({ state: 'hidden', timeout: 3_000 });
+    assert.equal(await dialog.isVisible(), false);
     const resumed = await settledStatus(page);
-    assert.equal(resumed.generation, 1, 'discarding it resumes the saved run');
+    assert.equal(resumed.generation, 1, 'the saved run is resumed');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
