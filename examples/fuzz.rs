@@ -28,7 +28,8 @@ fn main() {
         );
     }
     let t = std::time::Instant::now();
-    let tallies = fuzz::run_all(cases, seed, threads);
+    // What a person waits, as the limit says (the test suite times CPU instead).
+    let tallies = fuzz::run_all(cases, seed, threads, fuzz::Timing::Wall);
     let ok = fuzz::report(&tallies);
     println!(
         "{} parsers, {cases} inputs each (seed {seed}), {:.0} s on {threads} threads: {}",

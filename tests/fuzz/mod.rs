@@ -22,6 +22,11 @@
 //! A case fails on a panic, when parsing takes more than the time limit (100 ms in a
 //! release build), when one call of its next step does, or when the next step finds
 //! the accepted input inconsistent (a property above that does not hold).
+//!
+//! Time is measured in one of two ways ([`Timing`]): `npm run fuzz` times what a person
+//! would wait (wall-clock time, the 100 ms); the normal test suite times the
+//! CPU time the process spends, which other work on a shared machine does not inflate,
+//! so a busy machine cannot fail it while a parser slow on its own still does.
 
 #![allow(dead_code)]
 
@@ -528,6 +533,84 @@ pub fn time_limit() -> Duration {
     }
 }
 
+/// What the time limit is measured in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Timing {
+    /// Wall-clock time: how long a person waits (`npm run fuzz`). On a shared machine
+    /// it includes the time the thread waited for a core, hence the retries in [`run`].
+    Wall,
+    /// The CPU time the whole process spends during the call (the normal test suite):
+    /// what the parser costs, whatever else the machine runs. Every thread counts, so
+    /// work handed to the evaluation's thread pool is not missed; so does the other
+    /// harness thread's work in the meantime, which at most multiplies a call's own
+    /// cost by the harness's threads. Wall-clock time where the platform has no such
+    /// clock.
+    Cpu,
+}
+
+/// A moment, as [`Timing`] measures it.
+#[derive(Clone, Copy)]
+pub struct Mark {
+    wall: Instant,
+    cpu: Option<Duration>,
+}
+
+impl Mark {
+    pub fn now(timing: Timing) -> Mark {
+        Mark {
+            wall: Instant::now(),
+            cpu: if timing == Timing::Cpu {
+                process_cpu()
+            } else {
+                None
+            },
+        }
+    }
+
+    /// The wall-clock time since this mark.
+    pub fn wall(&self) -> Duration {
+        self.wall.elapsed()
+    }
+
+    /// The time since this mark: CPU time if it was taken with it, else wall-clock.
+    pub fn elapsed(&self) -> Duration {
+        match (self.cpu, process_cpu().filter(|_| self.cpu.is_some())) {
+            (Some(then), Some(now)) => now.saturating_sub(then),
+            _ => self.wall.elapsed(),
+        }
+    }
+}
+
+/// The CPU time this process has used so far, all its threads together.
+pub fn process_cpu() -> Option<Duration> {
+    #[cfg(unix)]
+    return cpu_clock(libc::CLOCK_PROCESS_CPUTIME_ID);
+    #[cfg(not(unix))]
+    return None;
+}
+
+/// The CPU time the calling thread has used so far.
+pub fn thread_cpu() -> Option<Duration> {
+    #[cfg(unix)]
+    return cpu_clock(libc::CLOCK_THREAD_CPUTIME_ID);
+    #[cfg(not(unix))]
+    return None;
+}
+
+#[cfg(unix)]
+fn cpu_clock(clock: libc::clockid_t) -> Option<Duration> {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime only writes the one timespec it is given a pointer to,
+    // which lives on this stack frame for the whole call.
+    let ok = unsafe { libc::clock_gettime(clock, &mut ts) } == 0;
+    let secs = u64::try_from(ts.tv_sec).ok()?;
+    let nanos = u32::try_from(ts.tv_nsec).ok()?;
+    ok.then(|| Duration::new(secs, nanos))
+}
+
 /// What went wrong with one input.
 #[derive(Debug)]
 pub struct Failure {
@@ -542,7 +625,9 @@ pub struct Tally {
     pub inputs: u64,
     pub accepted: u64,
     pub panics: u64,
+    /// The slowest parse or next-step call, as [`Tally::timing`] measures.
     pub slowest: Duration,
+    pub timing: Option<Timing>,
     pub failures: Vec<Failure>,
     /// The parser's whole run, input generation included.
     pub elapsed: Duration,
@@ -560,10 +645,15 @@ impl Tally {
             String::new()
         };
         let line = format!(
-            "{name}: {} inputs, {} panics, slowest {:.1} ms ({} accepted, {:.1} s)",
+            "{name}: {} inputs, {} panics, slowest {:.1} ms{} ({} accepted, {:.1} s)",
             self.inputs,
             self.panics,
             self.slowest.as_secs_f64() * 1e3,
+            if self.timing == Some(Timing::Cpu) {
+                " of CPU time"
+            } else {
+                ""
+            },
             self.accepted,
             self.elapsed.as_secs_f64()
         );
@@ -593,15 +683,22 @@ pub trait Target: Sync {
     fn next(&self, accepted: Self::Accepted, clock: &mut Clock) -> Result<(), String>;
 }
 
-/// Times the calls of a next step; the slowest one counts.
-#[derive(Default)]
+/// Times the calls of a next step (as `timing` says); the slowest one counts.
 pub struct Clock {
+    timing: Timing,
     slowest: Duration,
 }
 
 impl Clock {
+    pub fn new(timing: Timing) -> Clock {
+        Clock {
+            timing,
+            slowest: Duration::ZERO,
+        }
+    }
+
     pub fn time<T>(&mut self, f: impl FnOnce() -> T) -> T {
-        let t = Instant::now();
+        let t = Mark::now(self.timing);
         let out = f();
         self.slowest = self.slowest.max(t.elapsed());
         out
@@ -662,11 +759,24 @@ fn slot() -> usize {
         .unwrap_or(0)
 }
 
-/// Runs `cases` inputs of `target` from the generator of `seed`.
-pub fn run<T: Target>(target: &T, cases: u64, seed: u64) -> Tally {
+/// Runs `cases` inputs of `target` from the generator of `seed`, timed as `timing` says.
+pub fn run<T: Target>(target: &T, cases: u64, seed: u64, timing: Timing) -> Tally {
+    run_within(target, cases, seed, timing, time_limit())
+}
+
+/// [`run`] with a time limit of its own.
+pub fn run_within<T: Target>(
+    target: &T,
+    cases: u64,
+    seed: u64,
+    timing: Timing,
+    limit: Duration,
+) -> Tally {
     let mut g = trial_rng(seed);
-    let mut tally = Tally::default();
-    let limit = time_limit();
+    let mut tally = Tally {
+        timing: Some(timing),
+        ..Tally::default()
+    };
     let print = to_print()
         .filter(|(p, _)| p == target.name())
         .map(|(_, c)| c);
@@ -703,10 +813,10 @@ pub fn run<T: Target>(target: &T, cases: u64, seed: u64) -> Tally {
             if attempt > 0 {
                 std::thread::sleep(Duration::from_millis(25 * u64::from(attempt)));
             }
-            let t = Instant::now();
+            let t = Mark::now(timing);
             let parsed = catch_unwind(AssertUnwindSafe(|| target.parse(&input)));
             let parse_time = t.elapsed();
-            tally.phases[1] += parse_time;
+            tally.phases[1] += t.wall();
             let accepted = match parsed {
                 Err(p) => {
                     tally.panics += 1;
@@ -720,7 +830,7 @@ pub fn run<T: Target>(target: &T, cases: u64, seed: u64) -> Tally {
                 }
                 Ok(a) => a,
             };
-            let mut clock = Clock::default();
+            let mut clock = Clock::new(timing);
             let stepped = Instant::now();
             if let Some(a) = accepted {
                 if best.is_none() {
@@ -763,10 +873,18 @@ pub fn run<T: Target>(target: &T, cases: u64, seed: u64) -> Tally {
         if let Some((parse_time, next_time)) = best {
             tally.slowest = tally.slowest.max(parse_time).max(next_time);
             if parse_time > limit || next_time > limit {
-                let what = if parse_time > limit {
-                    format!("parsing took {:.1} ms", parse_time.as_secs_f64() * 1e3)
+                let of = if timing == Timing::Cpu {
+                    " of CPU time"
                 } else {
-                    format!("the next step took {:.1} ms", next_time.as_secs_f64() * 1e3)
+                    ""
+                };
+                let what = if parse_time > limit {
+                    format!("parsing took {:.1} ms{of}", parse_time.as_secs_f64() * 1e3)
+                } else {
+                    format!(
+                        "the next step took {:.1} ms{of}",
+                        next_time.as_secs_f64() * 1e3
+                    )
                 };
                 tally.failures.push(Failure {
                     parser: target.name(),
@@ -1535,8 +1653,14 @@ impl Target for ReplyTarget {
     }
 }
 
-/// Every parser's tally, in the order of the table above, run on `threads` threads.
-pub fn run_all(cases: u64, seed: u64, threads: usize) -> Vec<(&'static str, Tally)> {
+/// Every parser's tally, in the order of the table above, run on `threads` threads and
+/// timed as `timing` says.
+pub fn run_all(
+    cases: u64,
+    seed: u64,
+    threads: usize,
+    timing: Timing,
+) -> Vec<(&'static str, Tally)> {
     // The harness counts panics itself; the default hook would print each one. Only
     // panics on the harness's threads are silenced, so a failing test still reports.
     let hook = std::sync::Arc::new(std::panic::take_hook());
@@ -1551,13 +1675,33 @@ pub fn run_all(cases: u64, seed: u64, threads: usize) -> Vec<(&'static str, Tall
     }));
     type Job = Box<dyn FnOnce() -> (&'static str, Tally) + Send>;
     let jobs: Vec<Job> = vec![
-        Box::new(move || ("link", run(&LinkTarget::new(), cases, seed))),
-        Box::new(move || ("chromosome", run(&ChromosomeTarget::new(), cases, seed + 1))),
-        Box::new(move || ("set", run(&SetTarget::new(), cases, seed + 2))),
-        Box::new(move || ("run_file", run(&RunFileTarget::new(), cases, seed + 3))),
-        Box::new(move || ("saved_run", run(&SavedRunTarget::new(), cases, seed + 4))),
-        Box::new(move || ("starts", run(&StartsTarget::new(), cases, seed + 5))),
-        Box::new(move || ("worker_reply", run(&ReplyTarget::new(), cases, seed + 6))),
+        Box::new(move || ("link", run(&LinkTarget::new(), cases, seed, timing))),
+        Box::new(move || {
+            (
+                "chromosome",
+                run(&ChromosomeTarget::new(), cases, seed + 1, timing),
+            )
+        }),
+        Box::new(move || ("set", run(&SetTarget::new(), cases, seed + 2, timing))),
+        Box::new(move || {
+            (
+                "run_file",
+                run(&RunFileTarget::new(), cases, seed + 3, timing),
+            )
+        }),
+        Box::new(move || {
+            (
+                "saved_run",
+                run(&SavedRunTarget::new(), cases, seed + 4, timing),
+            )
+        }),
+        Box::new(move || ("starts", run(&StartsTarget::new(), cases, seed + 5, timing))),
+        Box::new(move || {
+            (
+                "worker_reply",
+                run(&ReplyTarget::new(), cases, seed + 6, timing),
+            )
+        }),
     ];
     // `FUZZ_ONLY=run_file,link` runs only those.
     let only = std::env::var("FUZZ_ONLY").ok();
