@@ -48,6 +48,13 @@ async function pause(page) {
   return settledStatus(page);
 }
 
+/** Starts, runs to generation ≥ `g` and pauses (pausing saves); returns the status. */
+async function runTo(page, g) {
+  await page.getByRole('button', { name: 'Start', exact: true }).click();
+  await waitGeneration(page, g, { timeout: 20_000 });
+  return pause(page);
+}
+
 test('a run link opened in the address bar asks first; "Keep it" keeps the run, its saved copy and its address', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
@@ -128,9 +135,7 @@ test('Start while the resume offer is unanswered asks before the saved run goes;
 test('a save that fails (storage full) is said at the time, and a reload says the offered save is older', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, 2, { timeout: 20_000 });
-    const first = await pause(page); // saved
+    const first = await runTo(page, 2);
     assert.ok(await saved(page), 'the paused run is saved');
     // Fill the rest of this origin's localStorage, so that the next (larger) save does not fit.
     const filled = await page.evaluate(() => {
@@ -142,9 +147,7 @@ test('a save that fails (storage full) is said at the time, and a reload says th
       return i;
     });
     assert.ok(filled > 0);
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, first.generation + 3, { timeout: 20_000 });
-    const reached = await pause(page); // this save fails
+    const reached = await runTo(page, first.generation + 3); // this save fails
     await page.locator('#notice').waitFor({ state: 'visible', timeout: 5_000 });
     const notice = (await page.locator('#notice-text').textContent()).trim();
     await screenshot(page, 'run-loss-save-failed');
@@ -165,9 +168,7 @@ test('a save that fails (storage full) is said at the time, and a reload says th
 test('with only the run refused by the storage, the note of the failed save stays in localStorage: a new tab says it too', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, 2, { timeout: 20_000 });
-    const first = await pause(page); // saved
+    const first = await runTo(page, 2);
     // From now on the browser refuses the run (as a full storage would), and only the run.
     await page.evaluate((k) => {
       const setItem = Storage.prototype.setItem;
@@ -176,9 +177,7 @@ test('with only the run refused by the storage, the note of the failed save stay
         return setItem.call(this, key, value);
       };
     }, KEY);
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, first.generation + 2, { timeout: 20_000 });
-    const reached = await pause(page);
+    const reached = await runTo(page, first.generation + 2);
     assert.match(await page.locator('#notice-text').textContent(), /could not be saved.*storage for this page is full/i);
     // A new tab (no sessionStorage of its own) is told as well.
     const tab = await context.newPage();

@@ -1674,34 +1674,23 @@ pub fn run_all(
         }
     }));
     type Job = Box<dyn FnOnce() -> (&'static str, Tally) + Send>;
+    /// Parser `name`'s run, its target made on the thread that runs it.
+    fn job<T: Target + 'static>(name: &'static str, make: fn() -> T, at: Settings) -> Job {
+        Box::new(move || (name, run(&make(), at.0, at.1, at.2)))
+    }
+    type Settings = (u64, u64, Timing);
     let jobs: Vec<Job> = vec![
-        Box::new(move || ("link", run(&LinkTarget::new(), cases, seed, timing))),
-        Box::new(move || {
-            (
-                "chromosome",
-                run(&ChromosomeTarget::new(), cases, seed + 1, timing),
-            )
-        }),
-        Box::new(move || ("set", run(&SetTarget::new(), cases, seed + 2, timing))),
-        Box::new(move || {
-            (
-                "run_file",
-                run(&RunFileTarget::new(), cases, seed + 3, timing),
-            )
-        }),
-        Box::new(move || {
-            (
-                "saved_run",
-                run(&SavedRunTarget::new(), cases, seed + 4, timing),
-            )
-        }),
-        Box::new(move || ("starts", run(&StartsTarget::new(), cases, seed + 5, timing))),
-        Box::new(move || {
-            (
-                "worker_reply",
-                run(&ReplyTarget::new(), cases, seed + 6, timing),
-            )
-        }),
+        job("link", LinkTarget::new, (cases, seed, timing)),
+        job(
+            "chromosome",
+            ChromosomeTarget::new,
+            (cases, seed + 1, timing),
+        ),
+        job("set", SetTarget::new, (cases, seed + 2, timing)),
+        job("run_file", RunFileTarget::new, (cases, seed + 3, timing)),
+        job("saved_run", SavedRunTarget::new, (cases, seed + 4, timing)),
+        job("starts", StartsTarget::new, (cases, seed + 5, timing)),
+        job("worker_reply", ReplyTarget::new, (cases, seed + 6, timing)),
     ];
     // `FUZZ_ONLY=run_file,link` runs only those.
     let only = std::env::var("FUZZ_ONLY").ok();
