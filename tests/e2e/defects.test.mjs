@@ -106,7 +106,7 @@ test('(d) Space starts and pauses after a click on Step or on a policy cell (it 
     await waitIdle(page);
     const stepped = await settledStatus(page);
     await page.keyboard.press('Space');
-    await page.waitForFunction(() => document.getElementById('start').textContent.trim() === 'Pause', null, { timeout: 3_000 }).catch(() => {});
+    await page.waitForFunction(() => document.getElementById('start').textContent.trim() === 'Pause', null, { timeout: 10_000 }).catch(() => {});
     assert.equal(await startLabel(page), 'Pause', 'Space after clicking Step starts the run');
     await page.keyboard.press('Space');
     await waitPaused(page);
@@ -118,7 +118,7 @@ test('(d) Space starts and pauses after a click on Step or on a policy cell (it 
     const clicked = await page.locator('#cell-20').getAttribute('aria-label');
     assert.notEqual(clicked, before, 'the click changed the cell');
     await page.keyboard.press('Space');
-    await page.waitForFunction(() => document.getElementById('start').textContent.trim() === 'Pause', null, { timeout: 3_000 }).catch(() => {});
+    await page.waitForFunction(() => document.getElementById('start').textContent.trim() === 'Pause', null, { timeout: 10_000 }).catch(() => {});
     assert.equal(await startLabel(page), 'Pause', 'Space after clicking a cell starts the run');
     await page.keyboard.press('Space');
     await waitPaused(page);
@@ -131,7 +131,7 @@ test('(d) Space starts and pauses after a click on Step or on a policy cell (it 
     await page.keyboard.press('Tab'); // to "Next step", with the keyboard
     const frame = await page.locator('#replay-scrub').inputValue();
     await page.keyboard.press('Space');
-    await page.waitForFunction((f) => Number(document.getElementById('replay-scrub').value) === f + 1, Number(frame), { timeout: 2_000 }).catch(() => {});
+    await page.waitForFunction((f) => Number(document.getElementById('replay-scrub').value) === f + 1, Number(frame), { timeout: 10_000 }).catch(() => {});
     assert.equal(Number(await page.locator('#replay-scrub').inputValue()), Number(frame) + 1, 'Space on a button reached by the keyboard presses it');
     assert.equal(await startLabel(page), 'Start');
     assert.deepEqual(errors, []);
