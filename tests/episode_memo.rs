@@ -1,15 +1,20 @@
 //! Remembered episodes (`memo::EpisodeMemo`, through `evaluation::Evaluator`) change no
 //! result, and are really used: an individual that agrees with an earlier one on every
 //! state that earlier episode visited gets exactly the outcome that simulating it would
-//! give, including once the memory is full and old episodes give way, and across
-//! evaluations that share starts; and in a population of near-copies, or a second pass
-//! over the same population, the memo does answer (docs/model.md section 6, "Remembered
+//! give, including once the tree is full and grown again, and across evaluations that
+//! share starts; one that parts from an earlier episode part-way simulates only the
+//! steps after it parts; and in a population of near-copies, or a second pass over the
+//! same population, the memo does answer (docs/model.md section 6, "Remembered
 //! episodes").
 
-use predator_cga::cga::evaluation::{evaluate, Evaluation, Evaluator};
+use predator_cga::cga::evaluation::{evaluate, evaluate_as, Evaluation, Evaluator};
+use predator_cga::cga::memo::EpisodeMemo;
 use predator_cga::cga::operators::{mutate, random_chromosome};
 use predator_cga::cga::random::trial_rng;
+use predator_cga::cga::side::Side;
+use predator_cga::world::episode::{run_episode, trace_episode, PreyController};
 use predator_cga::{Chromosome, Config, Model, Start};
+use rand::RngCore;
 
 /// A population of near-copies of a few parents, as selection makes: many episodes
 /// are shared, many are not.
@@ -85,8 +90,8 @@ fn a_second_pass_is_answered_from_memory() {
 
 #[test]
 fn a_full_memory_still_gives_exact_outcomes() {
-    // More distinct episodes than one start remembers (1024), in pieces, as the
-    // browser evaluates them.
+    // More episodes than one start's tree keeps, in pieces, as the browser evaluates
+    // them: the tree is forgotten and grown again, and every outcome stays exact.
     let model = Model::new(&Config::default());
     let mut rng = trial_rng(9);
     let starts = vec![model.draw_start(&mut rng)];
@@ -96,7 +101,102 @@ fn a_full_memory_still_gives_exact_outcomes() {
     for chunk in pop.chunks(300) {
         check(&model, chunk, &starts, &mut ev);
     }
-    // The first chunk again: some of its episodes were replaced, some are remembered.
-    let hits = check(&model, &pop[..300], &starts, &mut ev);
-    assert!(0 < hits && hits < 300, "{hits} of 300 remembered");
+    check(&model, &pop[..300], &starts, &mut ev);
+    // The same through one memo, watching its size.
+    let mut memo = EpisodeMemo::default();
+    let (mut regrown, mut last) = (0, 0);
+    let more: Vec<Chromosome> = (0..4000).map(|_| random_chromosome(&mut rng)).collect();
+    for c in pop.iter().chain(&more) {
+        let o = memo.run(&model, c, &starts[0]);
+        let plain = run_episode(&model, c, &starts[0]);
+        assert_eq!(o, plain);
+        assert_eq!(o.score.to_bits(), plain.score.to_bits());
+        assert!(memo.nodes() <= EpisodeMemo::NODE_CAPACITY + 64);
+        regrown += usize::from(memo.nodes() < last);
+        last = memo.nodes();
+    }
+    assert!(regrown > 0, "the tree never filled up ({last} nodes)");
+}
+
+/// The steps at which `c`'s episode from `start` first meets each state, in order
+/// (0-based: the step acts in that state).
+fn first_visits(model: &Model, c: &Chromosome, start: &Start) -> Vec<(usize, u32)> {
+    let mut seen = 0u64;
+    let mut out = Vec::new();
+    for r in trace_episode(model, c, start) {
+        let s = r.percept.state();
+        if seen & (1 << s) == 0 {
+            seen |= 1 << s;
+            out.push((s, r.t - 1));
+        }
+    }
+    out
+}
+
+#[test]
+fn an_individual_that_parts_late_runs_only_the_rest() {
+    // Two individuals that agree on the states an episode meets up to step t run the
+    // same first t steps: the second resumes the first's episode there (the tree of
+    // episodes), simulating only its own rest, and still gets the exact outcome.
+    let model = Model::new(&Config::default());
+    let mut rng = trial_rng(21);
+    let mut checked = 0;
+    while checked < 40 {
+        let a = random_chromosome(&mut rng);
+        let start = model.draw_start(&mut rng);
+        let visits = first_visits(&model, &a, &start);
+        let Some(&(state, t)) = visits.get(2) else {
+            continue;
+        };
+        let mut b = a;
+        b.set_action(
+            state,
+            (a.action(state) + 1 + (rng.next_u32() % 7) as u8) % 8,
+        );
+        let mut alone = EpisodeMemo::default();
+        alone.run(&model, &b, &start);
+        let mut memo = EpisodeMemo::default();
+        memo.run(&model, &a, &start);
+        let before = memo.steps();
+        let o = memo.run(&model, &b, &start);
+        assert_eq!(o, run_episode(&model, &b, &start));
+        assert_eq!(memo.steps() - before, alone.steps() - u64::from(t));
+        assert_eq!(memo.hits(), 0);
+        // And each is now remembered whole.
+        memo.run(&model, &a, &start);
+        memo.run(&model, &b, &start);
+        assert_eq!(memo.hits(), 2);
+        checked += 1;
+    }
+}
+
+#[test]
+fn remembered_outcomes_are_exact_on_either_side() {
+    // Predators against an evolved prey, and prey against a predator: the tree branches
+    // on the evolving side's own states, and its outcomes equal plain simulation.
+    let model = Model::new(&Config::default());
+    let mut rng = trial_rng(31);
+    let starts: Vec<Start> = (0..3).map(|_| model.draw_start(&mut rng)).collect();
+    let opponent = random_chromosome(&mut rng);
+    for side in [
+        Side::Predator {
+            against: PreyController::Evolved(opponent),
+        },
+        Side::Prey { against: opponent },
+    ] {
+        let pop = related_population(120, 40);
+        let plain: Vec<Evaluation> = pop
+            .iter()
+            .map(|c| evaluate_as(&model, &side, c, &starts))
+            .collect();
+        let mut ev = Evaluator::single_threaded();
+        ev.forget(starts.len());
+        let mut out = vec![Evaluation::default(); pop.len()];
+        ev.evaluate_as(&model, &side, &pop, &starts, &mut out);
+        for (i, (a, b)) in plain.iter().zip(&out).enumerate() {
+            assert_eq!(a, b, "{side:?} individual {i}");
+            assert_eq!(a.fitness.to_bits(), b.fitness.to_bits());
+        }
+        assert!(ev.memo_hits() > 0);
+    }
 }

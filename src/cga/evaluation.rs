@@ -85,8 +85,6 @@ pub struct Evaluator {
     memos: Vec<EpisodeMemo>,
     /// Outcomes, one row per start.
     outcomes: Vec<EpisodeOutcome>,
-    /// Each individual's [`Chromosome::planes`].
-    planes: Vec<[u64; 3]>,
     /// Stay on the calling thread even where the `parallel` feature is on.
     single_threaded: bool,
 }
@@ -146,14 +144,10 @@ impl Evaluator {
         self.outcomes.clear();
         self.outcomes
             .resize(n * starts.len(), EpisodeOutcome::default());
-        self.planes.clear();
-        self.planes
-            .extend(population.iter().map(Chromosome::planes));
-        let planes = &self.planes;
         let run_start =
             |(row, (memo, start)): (&mut [EpisodeOutcome], (&mut EpisodeMemo, &Start))| {
-                for ((o, c), p) in row.iter_mut().zip(population).zip(planes) {
-                    *o = memo.run_as(model, side, c, p, start);
+                for (o, c) in row.iter_mut().zip(population) {
+                    *o = memo.run_as(model, side, c, start);
                 }
             };
         #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]

@@ -2,59 +2,76 @@
 //! that cannot change a result").
 //!
 //! An episode depends on the chromosome only through the blocks of the states it
-//! visits: each step's pose pair fixes the state, the state's block fixes the move. So a
-//! chromosome that agrees with an earlier one on every state that earlier episode
-//! visited would run it step for step, and its outcome is known without running it. In
-//! an evolving population many individuals share those few blocks (half of a
-//! generation's episodes after 50 generations, a quarter even in a random one), and the
-//! outcome is exactly what running them would give, bit for bit.
+//! visits: each step's pose pair fixes the state, the state's block fixes the move. So
+//! two individuals run the same steps from a start up to the first state in which their
+//! blocks differ, and an individual that agrees with an earlier one on every state that
+//! earlier episode visited runs it step for step to the same outcome.
+//!
+//! An [`EpisodeMemo`] keeps the episodes from one start as a tree: a node is where an
+//! episode first meets a state (the poses just before that step), with one branch per
+//! movement an individual may have in that state; a branch leads to the node of the
+//! next new state, or to the episode's outcome. An individual walks down by its own
+//! blocks; where a branch is missing it resumes the episode from that node's poses,
+//! simulating only the steps after the point where it parts from every earlier
+//! individual, and adds what it ran to the tree. In an evolving population many
+//! individuals share a long start (evolved generations simulate about a third of their
+//! steps, a random one three quarters), and every outcome is exactly what running the
+//! whole episode gives, bit for bit.
 //!
 //! The same holds for an evolving prey (docs/model.md section 11) through its own
-//! visited states: a memo serves one [`Side`], which says whose states it keys on.
+//! states: a memo serves one [`Side`], which says whose states the tree branches on.
 
 use crate::cga::chromosome::Chromosome;
-use crate::cga::side::Side;
-use crate::world::episode::{EpisodeOutcome, Model, Start};
+use crate::cga::side::{for_prey, Side};
+use crate::world::episode::{
+    EpisodeOutcome, EvolvedPrey, Model, Player, PredatorPlayer, PreyController, PreyPlayer,
+    RulePrey, Simulation, Snapshot, Start,
+};
 
-/// Remembers the episodes already run from one start position.
+/// A branch that leads nowhere yet. The root is never a branch's target, so index 0
+/// is free to mean none.
+const NONE: u32 = 0;
+/// A branch whose target is an outcome (`leaves`), not a node.
+const LEAF: u32 = 1 << 31;
+
+/// Remembers the episodes already run from one start position, as a tree.
 #[derive(Clone, Debug, Default)]
 pub struct EpisodeMemo {
-    /// Every episode from a start begins in the same state, so the movement an
-    /// individual makes there sorts the remembered episodes into eight buckets, and a
-    /// lookup searches one of them.
-    first_state: Option<usize>,
-    buckets: [MemoBucket; 8],
+    /// The root (the start, node 0) and every point where an episode met a state for the
+    /// first time on its path.
+    nodes: Vec<Node>,
+    /// The outcomes at the ends of the branches, scored for the memo's side.
+    leaves: Vec<EpisodeOutcome>,
     /// Episodes answered from memory rather than run, since the memo was made.
     hits: u64,
-}
-
-#[derive(Clone, Debug, Default)]
-struct MemoBucket {
-    entries: Vec<MemoEntry>,
-    /// Where the next episode goes once `entries` is full (the oldest is replaced).
-    next: usize,
+    /// Steps simulated, since the memo was made.
+    steps: u64,
 }
 
 #[derive(Clone, Copy, Debug)]
-struct MemoEntry {
-    visited: u64,
-    planes: [u64; 3],
-    outcome: EpisodeOutcome,
+struct Node {
+    /// The episode just before the step that acts in `state`.
+    at: Snapshot,
+    /// The states whose blocks the path to this node fixed (not `state`).
+    known: u64,
+    state: u8,
+    /// By the individual's movement in `state`: the next node, a leaf (`LEAF | i`), or
+    /// `NONE`.
+    next: [u32; 8],
 }
 
 impl EpisodeMemo {
-    /// At most this many episodes are remembered per bucket (the oldest give way),
-    /// which bounds both the memory and the cost of a lookup.
-    const BUCKET_CAPACITY: usize = 128;
+    /// At most about this many nodes are kept (one episode may add up to 64 past it);
+    /// when a new episode finds that many, the tree is forgotten and grown again. It
+    /// bounds the memory (about 150 bytes a node) and keeps the tree to the episodes of
+    /// the recent population: one generation of 256 adds about 700 nodes to a start.
+    pub const NODE_CAPACITY: usize = 2048;
 
-    /// Forgets every episode (for a new start position); [`EpisodeMemo::hits`] keeps
-    /// counting.
+    /// Forgets every episode (for a new start position); [`EpisodeMemo::hits`] and
+    /// [`EpisodeMemo::steps`] keep counting.
     pub fn clear(&mut self) {
-        self.first_state = None;
-        for b in &mut self.buckets {
-            b.entries.clear();
-            b.next = 0;
-        }
+        self.nodes.clear();
+        self.leaves.clear();
     }
 
     /// How many episodes this memo has answered from memory instead of running them,
@@ -63,56 +80,122 @@ impl EpisodeMemo {
         self.hits
     }
 
-    /// The outcome of `controller` (whose [`Chromosome::planes`] are `planes`) from
-    /// `start` against the rule prey, run or remembered. A memo serves one start until
-    /// it is cleared.
-    #[inline]
-    pub fn run(
-        &mut self,
-        model: &Model,
-        controller: &Chromosome,
-        planes: &[u64; 3],
-        start: &Start,
-    ) -> EpisodeOutcome {
-        self.run_as(model, &Side::default(), controller, planes, start)
+    /// How many nodes the tree holds now: the start and every point where a
+    /// remembered episode met a state first on its path.
+    pub fn nodes(&self) -> usize {
+        self.nodes.len()
     }
 
-    /// The outcome of `individual` (whose [`Chromosome::planes`] are `planes`) on
-    /// `side` from `start`, scored for that side ([`Side::run`]), run or remembered. A
-    /// memo serves one start and one side until it is cleared.
+    /// How many steps this memo has simulated since it was made (episodes resumed
+    /// part-way count only the steps run), for tests and measurements.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The outcome of `controller` from `start` against the rule prey, run or
+    /// remembered. A memo serves one start until it is cleared.
+    #[inline]
+    pub fn run(&mut self, model: &Model, controller: &Chromosome, start: &Start) -> EpisodeOutcome {
+        self.run_as(model, &Side::default(), controller, start)
+    }
+
+    /// The outcome of `individual` on `side` from `start`, scored for that side
+    /// ([`Side::run`]), run or remembered. A memo serves one start and one side until
+    /// it is cleared.
     #[inline]
     pub fn run_as(
         &mut self,
         model: &Model,
         side: &Side,
         individual: &Chromosome,
-        planes: &[u64; 3],
         start: &Start,
     ) -> EpisodeOutcome {
-        let first = *self
-            .first_state
-            .get_or_insert_with(|| side.first_state(model, start));
-        let bucket = &mut self.buckets[individual.action(first) as usize];
-        let p = planes;
-        for e in &bucket.entries {
-            if ((e.planes[0] ^ p[0]) | (e.planes[1] ^ p[1]) | (e.planes[2] ^ p[2])) & e.visited == 0
-            {
-                self.hits += 1;
-                return e.outcome;
+        match side {
+            // The paper's case first, compiled on its own (see `PreyPolicy`).
+            Side::Predator {
+                against: PreyController::Rule,
+            } => self.run_player(model, PredatorPlayer(RulePrey), individual, start),
+            Side::Predator {
+                against: PreyController::Evolved(prey),
+            } => self.run_player(model, PredatorPlayer(EvolvedPrey(*prey)), individual, start),
+            Side::Prey { against } => {
+                let o = self.run_player(model, PreyPlayer(*against), individual, start);
+                for_prey(model, o)
             }
         }
-        let (outcome, visited) = side.run(model, individual, start);
-        let entry = MemoEntry {
-            visited,
-            planes: *p,
-            outcome,
-        };
-        if bucket.entries.len() < Self::BUCKET_CAPACITY {
-            bucket.entries.push(entry);
-        } else {
-            bucket.entries[bucket.next] = entry;
-            bucket.next = (bucket.next + 1) % Self::BUCKET_CAPACITY;
+    }
+
+    /// The episode of `individual` as `player` from `start` (unscored for the prey).
+    #[inline(never)]
+    fn run_player<L: Player>(
+        &mut self,
+        model: &Model,
+        player: L,
+        individual: &Chromosome,
+        start: &Start,
+    ) -> EpisodeOutcome {
+        if self.nodes.len() >= Self::NODE_CAPACITY {
+            self.clear();
         }
+        if self.nodes.is_empty() {
+            let sim = Simulation::against(model, start, player.prey_policy());
+            if sim.finished(model) {
+                return sim.outcome();
+            }
+            let (state, _) = player.sense(model, &sim);
+            self.nodes.push(Node {
+                at: sim.snapshot(),
+                known: 0,
+                state: state as u8,
+                next: [NONE; 8],
+            });
+        }
+        // Down the tree by the individual's own blocks.
+        let mut n = 0;
+        let action = loop {
+            let node = &self.nodes[n];
+            let action = individual.action(usize::from(node.state));
+            match node.next[usize::from(action)] {
+                NONE => break action,
+                b if b & LEAF != 0 => {
+                    self.hits += 1;
+                    return self.leaves[(b & !LEAF) as usize];
+                }
+                b => n = b as usize,
+            }
+        };
+        // Where it parts from every earlier individual: resume the episode there.
+        let node = self.nodes[n];
+        let mut sim = Simulation::resume(model, &node.at, player.prey_policy());
+        let mut known = node.known | 1 << node.state;
+        // The branch the next node or the outcome hangs from.
+        let mut link = (n, action);
+        let t0 = sim.t;
+        loop {
+            // The node's own state is known, so the first step adds no node.
+            let (state, sensed) = player.sense(model, &sim);
+            if known & (1 << state) == 0 {
+                let id = self.nodes.len() as u32;
+                self.nodes.push(Node {
+                    at: sim.snapshot(),
+                    known,
+                    state: state as u8,
+                    next: [NONE; 8],
+                });
+                self.nodes[link.0].next[usize::from(link.1)] = id;
+                link = (id as usize, individual.action(state));
+                known |= 1 << state;
+            }
+            let before = (sim.predator, sim.prey);
+            player.step(model, &mut sim, individual, state, sensed);
+            if sim.finished(model) || sim.froze(before) {
+                break;
+            }
+        }
+        self.steps += u64::from(sim.t - t0);
+        let outcome = sim.outcome();
+        self.nodes[link.0].next[usize::from(link.1)] = LEAF | self.leaves.len() as u32;
+        self.leaves.push(outcome);
         outcome
     }
 }

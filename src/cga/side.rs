@@ -16,7 +16,6 @@ use crate::world::episode::{
     run_match, EpisodeOutcome, EvolvedPrey, Model, PreyController, RulePrey, Start,
 };
 use crate::world::fitness::prey_score;
-use crate::world::prey_perception::prey_state;
 use serde::{Deserialize, Serialize};
 
 /// Which robot a chromosome drives.
@@ -76,15 +75,6 @@ impl Side {
     /// Whether this is the paper's side (predators against the rule prey).
     pub fn is_paper(&self) -> bool {
         *self == Side::default()
-    }
-
-    /// The state `individual` acts in at `start`, before the first step: every episode
-    /// from a start begins there, so its block sorts the episode memo's buckets.
-    pub(crate) fn first_state(&self, model: &Model, start: &Start) -> usize {
-        match self {
-            Side::Predator { .. } => model.sense_predator(&start.predator, &start.prey).1.state(),
-            Side::Prey { .. } => prey_state(&model.sense_prey(&start.prey, &start.predator).0),
-        }
     }
 
     /// Runs `individual` on this side from `start`: the episode's outcome, scored for

@@ -144,11 +144,18 @@ impl Model {
         rel: Vec2,
         dist: f64,
     ) -> (u8, u64) {
+        let state = self.prey_state_at(prey, rel, dist);
+        (program.action(state), 1 << state)
+    }
+
+    /// The prey's state (docs/model.md section 11), with `rel` the predator's offset
+    /// from it and `dist` its length.
+    #[inline(always)]
+    fn prey_state_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> usize {
         let mut r = [Reading::NOTHING; 8];
         self.prey_sensors
             .read_within(&self.arena, prey, rel, dist, f64::INFINITY, &mut r);
-        let state = prey_state(&r);
-        (program.action(state), 1 << state)
+        prey_state(&r)
     }
 
     #[inline(always)]
@@ -401,6 +408,169 @@ impl<P: PreyPolicy> Simulation<P> {
     }
 }
 
+/// An episode between two steps, before it ended: everything that changes as it runs,
+/// without the prey's policy. A tree of episodes (`EpisodeMemo`) keeps one where
+/// episodes part, and resumes from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Snapshot {
+    pub predator: Pose,
+    pub prey: Pose,
+    pub t: u32,
+    /// The episode's score so far ([`EpisodeScore::value`]); there was no capture.
+    pub best: f64,
+    pub distance: f64,
+    pub closest: f64,
+}
+
+impl<P: PreyPolicy> Simulation<P> {
+    /// Where the episode stands. Only an episode that has not finished is resumed, so a
+    /// capture is not kept.
+    #[inline(always)]
+    pub fn snapshot(&self) -> Snapshot {
+        debug_assert!(!self.captured);
+        Snapshot {
+            predator: self.predator,
+            prey: self.prey,
+            t: self.t,
+            best: self.score.value(),
+            distance: self.distance,
+            closest: self.closest,
+        }
+    }
+
+    /// The episode of `snapshot`, against `prey_policy`: it runs on as the episode it
+    /// was taken from would have, bit for bit.
+    #[inline(always)]
+    pub fn resume(model: &Model, snapshot: &Snapshot, prey_policy: P) -> Self {
+        let score = EpisodeScore::new(model.fitness, model.capture_score, model.capture_multiplier);
+        Simulation {
+            predator: snapshot.predator,
+            prey: snapshot.prey,
+            prey_policy,
+            t: snapshot.t,
+            score: score.resumed_at(snapshot.best),
+            captured: false,
+            distance: snapshot.distance,
+            closest: snapshot.closest,
+        }
+    }
+
+    /// Whether the last step moved neither robot: a step is a function of the two poses
+    /// alone, so every later step would repeat it and the episode's outcome is already
+    /// final (see [`run_match`]).
+    #[inline(always)]
+    pub fn froze(&self, before: (Pose, Pose)) -> bool {
+        self.predator == before.0 && self.prey == before.1
+    }
+}
+
+/// The robot whose program is being evaluated, as a tree of episodes steps it
+/// (`EpisodeMemo`): its state at the current poses is read first, so that the tree can
+/// see where individuals that chose differently in that state part; then the step is
+/// run with the individual's movement for it. Stepping this way gives the same episode
+/// as [`run_match`], bit for bit.
+pub trait Player: Copy {
+    /// Who moves the prey in the simulation.
+    type Prey: PreyPolicy;
+    /// What reading the state computed that the step reuses.
+    type Sensed: Copy;
+    /// The prey's policy for a simulation of this player.
+    fn prey_policy(&self) -> Self::Prey;
+    /// The player's state at the simulation's poses.
+    fn sense(&self, model: &Model, sim: &Simulation<Self::Prey>) -> (usize, Self::Sensed);
+    /// One step in which the player acts in `state` (from [`Player::sense`] at the
+    /// current poses) with `individual`'s movement for it.
+    fn step(
+        &self,
+        model: &Model,
+        sim: &mut Simulation<Self::Prey>,
+        individual: &Chromosome,
+        state: usize,
+        sensed: Self::Sensed,
+    );
+}
+
+/// A predator individual, chasing the prey `P`.
+#[derive(Clone, Copy, Debug)]
+pub struct PredatorPlayer<P: PreyPolicy>(pub P);
+
+impl<P: PreyPolicy> Player for PredatorPlayer<P> {
+    type Prey = P;
+    type Sensed = Vec2;
+
+    #[inline(always)]
+    fn prey_policy(&self) -> P {
+        self.0
+    }
+
+    #[inline(always)]
+    fn sense(&self, model: &Model, sim: &Simulation<P>) -> (usize, Vec2) {
+        let rel = sim.prey.position - sim.predator.position;
+        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
+        (percept.state(), rel)
+    }
+
+    #[inline(always)]
+    fn step(
+        &self,
+        model: &Model,
+        sim: &mut Simulation<P>,
+        individual: &Chromosome,
+        state: usize,
+        rel: Vec2,
+    ) {
+        sim.act(model, individual, state, rel);
+    }
+}
+
+/// A prey individual, fleeing the predator program it holds.
+#[derive(Clone, Copy, Debug)]
+pub struct PreyPlayer(pub Chromosome);
+
+/// A prey whose movement for the coming step is already chosen ([`PreyPlayer`] reads
+/// its state before the step).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ChosenPrey(u8);
+
+impl PreyPolicy for ChosenPrey {
+    #[inline(always)]
+    fn act(&self, _: &Model, _: &Pose, _: Vec2, _: f64) -> (u8, u64) {
+        (self.0, 0)
+    }
+}
+
+impl Player for PreyPlayer {
+    type Prey = ChosenPrey;
+    type Sensed = Vec2;
+
+    #[inline(always)]
+    fn prey_policy(&self) -> ChosenPrey {
+        ChosenPrey::default()
+    }
+
+    #[inline(always)]
+    fn sense(&self, model: &Model, sim: &Simulation<ChosenPrey>) -> (usize, Vec2) {
+        let rel = sim.prey.position - sim.predator.position;
+        // What `EvolvedPrey` reads in the step, from the same offset and distance.
+        let state = model.prey_state_at(&sim.prey, rel.scale(-1.0), sim.distance);
+        (state, rel)
+    }
+
+    #[inline(always)]
+    fn step(
+        &self,
+        model: &Model,
+        sim: &mut Simulation<ChosenPrey>,
+        individual: &Chromosome,
+        state: usize,
+        rel: Vec2,
+    ) {
+        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
+        sim.prey_policy = ChosenPrey(individual.action(state));
+        sim.act(model, &self.0, percept.state(), rel);
+    }
+}
+
 /// How an episode ended.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct EpisodeOutcome {
@@ -459,7 +629,7 @@ pub fn run_match<P: PreyPolicy>(
         // (a predator pushing into a wall, a prey at rest), every later step repeats
         // this one: the distance stays, so neither variant's maximum can change and no
         // capture can come. The rest of the episode is known without running it.
-        if sim.predator == predator_pose && sim.prey == prey_pose {
+        if sim.froze((predator_pose, prey_pose)) {
             break;
         }
     }

@@ -56,6 +56,17 @@ impl EpisodeScore {
         captured
     }
 
+    /// This score with its best so far set to `best` and no capture: an episode
+    /// resumed from a snapshot taken before it ended ([`crate::world::episode::Snapshot`]).
+    #[inline]
+    pub fn resumed_at(self, best: f64) -> Self {
+        EpisodeScore {
+            best,
+            captured_at: None,
+            ..self
+        }
+    }
+
     /// The episode's fitness so far.
     pub fn value(&self) -> f64 {
         self.best
