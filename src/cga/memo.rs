@@ -30,9 +30,9 @@ use crate::world::episode::{
 
 /// A branch that leads nowhere yet. The root is never a branch's target, so index 0
 /// is free to mean none.
-const NONE: u32 = 0;
+const NONE: u16 = 0;
 /// A branch whose target is an outcome (`leaves`), not a node.
-const LEAF: u32 = 1 << 31;
+const LEAF: u16 = 1 << 15;
 
 /// Remembers the episodes already run from one start position, as a tree.
 #[derive(Clone, Debug, Default)]
@@ -57,15 +57,18 @@ struct Node {
     state: u8,
     /// By the individual's movement in `state`: the next node, a leaf (`LEAF | i`), or
     /// `NONE`.
-    next: [u32; 8],
+    next: [u16; 8],
 }
 
 impl EpisodeMemo {
     /// At most about this many nodes are kept (one episode may add up to 64 past it);
     /// when a new episode finds that many, the tree is forgotten and grown again. It
-    /// bounds the memory (about 150 bytes a node) and keeps the tree to the episodes of
-    /// the recent population: one generation of 256 adds about 700 nodes to a start.
-    pub const NODE_CAPACITY: usize = 2048;
+    /// bounds the memory (120 bytes a node, and a leaf of 32 bytes for each of at most
+    /// eight branches a node) and keeps the tree to the episodes of the recent
+    /// population: one generation of 256 adds about 700 nodes to a start. Every branch
+    /// is set once, so the leaves are fewer than eight times the nodes, and both fit
+    /// the 15 bits of a branch.
+    pub const NODE_CAPACITY: usize = 1024;
 
     /// Forgets every episode (for a new start position); [`EpisodeMemo::hits`] and
     /// [`EpisodeMemo::steps`] keep counting.
@@ -159,9 +162,9 @@ impl EpisodeMemo {
                 NONE => break action,
                 b if b & LEAF != 0 => {
                     self.hits += 1;
-                    return self.leaves[(b & !LEAF) as usize];
+                    return self.leaves[usize::from(b & !LEAF)];
                 }
-                b => n = b as usize,
+                b => n = usize::from(b),
             }
         };
         // Where it parts from every earlier individual: resume the episode there.
@@ -175,7 +178,7 @@ impl EpisodeMemo {
             // The node's own state is known, so the first step adds no node.
             let (state, sensed) = player.sense(model, &sim);
             if known & (1 << state) == 0 {
-                let id = self.nodes.len() as u32;
+                let id = self.nodes.len() as u16;
                 self.nodes.push(Node {
                     at: sim.snapshot(),
                     known,
@@ -194,8 +197,21 @@ impl EpisodeMemo {
         }
         self.steps += u64::from(sim.t - t0);
         let outcome = sim.outcome();
-        self.nodes[link.0].next[usize::from(link.1)] = LEAF | self.leaves.len() as u32;
+        self.nodes[link.0].next[usize::from(link.1)] = LEAF | self.leaves.len() as u16;
         self.leaves.push(outcome);
         outcome
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_node_is_as_small_as_its_capacity_says() {
+        assert!(std::mem::size_of::<Node>() <= 120);
+        // Every node and leaf index fits a branch's 15 bits.
+        let most = EpisodeMemo::NODE_CAPACITY + 64;
+        assert!(8 * most < usize::from(LEAF));
     }
 }

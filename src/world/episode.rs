@@ -418,7 +418,6 @@ pub struct Snapshot {
     pub t: u32,
     /// The episode's score so far ([`EpisodeScore::value`]); there was no capture.
     pub best: f64,
-    pub distance: f64,
     pub closest: f64,
 }
 
@@ -433,7 +432,6 @@ impl<P: PreyPolicy> Simulation<P> {
             prey: self.prey,
             t: self.t,
             best: self.score.value(),
-            distance: self.distance,
             closest: self.closest,
         }
     }
@@ -450,7 +448,8 @@ impl<P: PreyPolicy> Simulation<P> {
             t: snapshot.t,
             score: score.resumed_at(snapshot.best),
             captured: false,
-            distance: snapshot.distance,
+            // What the step that led here computed, from the same poses.
+            distance: snapshot.predator.position.distance(snapshot.prey.position),
             closest: snapshot.closest,
         }
     }
