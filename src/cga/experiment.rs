@@ -275,6 +275,44 @@ impl Experiment {
         })
     }
 
+    /// Trial `k` of this experiment as it begins, to be run to its end elsewhere (on
+    /// another thread, say: trials are independent) and handed back, in trial order,
+    /// to [`Experiment::complete_trial`]. None past the last trial.
+    pub fn new_trial(&self, k: u32) -> Option<Trial> {
+        (k < self.config.trials).then(|| {
+            Trial::with_setup(self.config.clone(), trial_seed(self.seed, k), self.setup)
+                .expect("validated config")
+        })
+    }
+
+    /// Takes back the trial in progress run to its end elsewhere (from
+    /// [`Experiment::new_trial`]), as if it had been run here: the experiment moves on
+    /// to the next trial, with the same bits. A trial that is not finished, or is not
+    /// the one in progress (another seed, configuration or setup), is refused and
+    /// changes nothing.
+    pub fn complete_trial(&mut self, trial: Trial) -> Result<(), BatchError> {
+        let Some(current) = self.current.as_ref() else {
+            return Err(BatchError::new("every trial has finished"));
+        };
+        if !trial.is_done() {
+            return Err(BatchError::new("the trial has not finished"));
+        }
+        if trial.seed() != current.seed()
+            || trial.config() != &self.config
+            || trial.setup() != &self.setup
+        {
+            return Err(BatchError::new(format!(
+                "the trial has seed {}, but the trial in progress is trial {} with seed {}",
+                trial.seed(),
+                self.trial_index() + 1,
+                current.seed()
+            )));
+        }
+        self.current = Some(trial);
+        self.finish_trial();
+        Ok(())
+    }
+
     fn finish_trial(&mut self) {
         self.issued = None;
         let Some(trial) = self.current.take() else {

@@ -112,11 +112,27 @@ pub(crate) struct ExperimentArgs {
     pub(crate) out: PathBuf,
     #[arg(long, value_name = "LINK", allow_hyphen_values = true, long_help = LINK_HELP)]
     pub(crate) link: Option<String>,
+    /// Threads to run on [default: one per core]. Trials run side by side, each
+    /// finished trial joining the files in trial order; every file and the fingerprint
+    /// are the same, byte for byte, with any number of threads.
+    #[arg(
+        long,
+        value_name = "N",
+        allow_negative_numbers = true,
+        value_parser = clap::value_parser!(u16).range(1..=1024)
+    )]
+    threads: Option<u16>,
     #[command(flatten)]
     model: ModelArgs,
 }
 
 impl ExperimentArgs {
+    /// The threads to run on: `--threads`, or one per core.
+    pub(crate) fn threads(&self) -> usize {
+        self.threads
+            .map_or_else(crate::driver::default_threads, usize::from)
+    }
+
     /// The seed and configuration: a link's, then `--seed`, `--set`, `--fitness`,
     /// `--trials` and `--generations` (see `setup.rs`), validated as a whole.
     pub(crate) fn params(&self) -> Result<Params, CliError> {
@@ -240,7 +256,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Experiment(a) => {
             let p = a.params()?;
-            print(&run::experiment(p.config, p.seed, &a.out)?)
+            print(&run::experiment(p.config, p.seed, &a.out, a.threads())?)
         }
         Command::EvolvePrey(a) => print(&evolve_prey::run(&a)?),
         Command::Coevolve(a) => print(&coevolve::run(&a)?),

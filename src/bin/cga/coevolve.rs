@@ -45,6 +45,7 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
     let mut matrices: Vec<Ciao> = Vec::new();
     let elapsed = run_to_end(
         &mut exp,
+        a.threads(),
         |exp| {
             for p in &mut populations {
                 p.catch_up(exp)?;

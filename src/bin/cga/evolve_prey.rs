@@ -40,7 +40,7 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
         elapsed,
         fingerprint,
         summary,
-    } = run_one_population(&mut exp, Role::Prey, out)?;
+    } = run_one_population(&mut exp, Role::Prey, out, a.run.threads())?;
     let trials = exp.finished();
     let last = summary.last();
     let champion = |h: &[GenerationRecord], fixed: bool| {

@@ -1,7 +1,8 @@
 //! `cga experiment`: the paper's section 5 experiment, written to a directory.
 //!
-//! The trials run one generation at a time ([`run_to_end`]). The two CSV files are
-//! written as generations finish, so an interrupted run keeps what it did;
+//! The trials run one generation at a time, or side by side on `--threads` threads
+//! ([`run_to_end`]). The two CSV files are written as generations (on more threads:
+//! trials, in order) finish, so an interrupted run keeps what it did;
 //! `figure5.svg` and `run.json` are written at the end.
 //! `run.json` is the page's run file ([`RunFile`]): the configuration, the seeds, every
 //! generation's statistics and best chromosome, and the fingerprints; it opens in the page.
@@ -67,13 +68,18 @@ pub fn fixed_summary(histories: &[&[GenerationRecord]]) -> Vec<FixedSummary> {
 
 /// Runs the experiment and writes `out/{fixed.csv,generations.csv,figure5.svg,run.json}`;
 /// returns the summary for standard output.
-pub fn experiment(config: Config, seed: u64, out: &Path) -> Result<String, CliError> {
+pub fn experiment(
+    config: Config,
+    seed: u64,
+    out: &Path,
+    threads: usize,
+) -> Result<String, CliError> {
     let mut exp = Experiment::new(config.clone(), seed)?;
     let Finished {
         elapsed,
         fingerprint,
         summary,
-    } = run_one_population(&mut exp, Role::Predator, out)?;
+    } = run_one_population(&mut exp, Role::Predator, out, threads)?;
     // The page's run file, so the run opens in the page (Open run file…).
     let run_path = out.join("run.json");
     let text = RunFile::of(&exp).to_json();
@@ -97,6 +103,7 @@ pub fn run_one_population(
     exp: &mut Experiment,
     role: Role,
     out: &Path,
+    threads: usize,
 ) -> Result<Finished, CliError> {
     create_dir(out)?;
     // Opening the files first fails fast on an unwritable directory, not after a run.
@@ -105,7 +112,7 @@ pub fn run_one_population(
         out.join("generations.csv"),
         Some(out.join("fixed.csv")),
     )?;
-    let elapsed = run_to_end(exp, |exp| files.catch_up(exp), progress_message)?;
+    let elapsed = run_to_end(exp, threads, |exp| files.catch_up(exp), progress_message)?;
     files.flush()?;
     let histories: Vec<&[GenerationRecord]> = exp
         .finished()
