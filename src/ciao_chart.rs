@@ -6,8 +6,9 @@
 //! predators against earlier prey) and pales above it.
 //!
 //! [`draw`] works on any plotters backend, as Figure 5's does: the CLI draws into an
-//! SVG file. It draws one panel per matrix given (each trial, their mean), in a grid,
-//! and a colour scale in a strip below.
+//! SVG file, the page on a canvas (`src/wasm/ciao.rs`). It draws one panel per matrix
+//! given (each trial, their mean), in a grid, and a colour scale in a strip below, and
+//! returns where each panel's cells landed ([`CellMap`]) so a pointer can find one.
 
 use crate::cga::ciao::Ciao;
 use plotters::coord::Shift;
@@ -48,23 +49,53 @@ fn edges(generations: &[u32]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// Where a panel's cells are drawn: its plotting area in the backend's pixels and the
+/// cells' edges in generations (as [`edges`] gives them, for rows and columns alike).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CellMap {
+    /// Left, right, top, bottom of the plotting area, in pixels.
+    pub pixels: (i32, i32, i32, i32),
+    /// The generations at the area's edges: low (left and bottom), high (right and top).
+    pub range: (f64, f64),
+    cells: Vec<(f64, f64)>,
+}
+
+impl CellMap {
+    /// The cell (row i: predator champion, column j: prey champion) under pixel
+    /// (`x`, `y`), if any.
+    pub fn cell_at(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        let (left, right, top, bottom) = self.pixels;
+        let (lo, hi) = self.range;
+        if right <= left || bottom <= top {
+            return None;
+        }
+        let gx = lo + (x - f64::from(left)) / f64::from(right - left) * (hi - lo);
+        let gy = hi - (y - f64::from(top)) / f64::from(bottom - top) * (hi - lo);
+        let find = |g: f64| self.cells.iter().position(|&(a, b)| a <= g && g < b);
+        Some((find(gy)?, find(gx)?))
+    }
+}
+
 /// Draws one heatmap per `(title, matrix)` onto `root` (filling it white first), in a
-/// grid of up to three columns, with the colour scale below, and presents it.
+/// grid of up to three columns, with the colour scale below, and presents it; returns
+/// each panel's [`CellMap`].
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     panels: &[(String, &Ciao)],
-) -> Result<(), String> {
+) -> Result<Vec<CellMap>, String> {
     root.fill(&WHITE).map_err(to_text)?;
     let (_, height) = root.dim_in_pixel();
     let (grid, scale) = root.split_vertically(height.saturating_sub(SCALE_STRIP).max(1));
     let columns = panels.len().clamp(1, 3);
     let rows = panels.len().div_ceil(columns).max(1);
     let areas = grid.split_evenly((rows, columns));
+    let mut maps = Vec::with_capacity(panels.len());
     for ((title, ciao), area) in panels.iter().zip(&areas) {
-        panel(area, title, ciao)?;
+        maps.push(panel(area, title, ciao)?);
     }
     draw_scale(&scale)?;
-    root.present().map_err(to_text)
+    root.present().map_err(to_text)?;
+    Ok(maps)
 }
 
 /// One matrix: cells, axes and title.
@@ -72,7 +103,7 @@ fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     ciao: &Ciao,
-) -> Result<(), String> {
+) -> Result<CellMap, String> {
     let cells = edges(&ciao.generations);
     let (lo, hi) = match (cells.first(), cells.last()) {
         (Some(first), Some(last)) => (first.0, last.1),
@@ -115,7 +146,12 @@ fn panel<DB: DrawingBackend>(
     chart
         .draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))
         .map_err(to_text)?;
-    Ok(())
+    let (xs, ys) = chart.plotting_area().get_pixel_range();
+    Ok(CellMap {
+        pixels: (xs.start, xs.end, ys.start, ys.end),
+        range: (lo, hi),
+        cells,
+    })
 }
 
 /// The colour scale: capture rates 0 % to 100 % in ten steps, labelled.
@@ -160,6 +196,27 @@ mod tests {
         assert_eq!(edges(&[4]), vec![(3.5, 4.5)]);
         assert_eq!(colour(0.0), RGBColor(255, 255, 255));
         assert_eq!(colour(1.0), RGBColor(8, 48, 107));
+    }
+
+    #[test]
+    fn a_pixel_finds_the_cell_drawn_under_it() {
+        let ciao = Ciao {
+            generations: vec![0, 10, 20],
+            capture_rates: vec![0.0; 9],
+        };
+        let mut out = String::new();
+        let root = SVGBackend::with_string(&mut out, (400, 400)).into_drawing_area();
+        let maps = draw(&root, &[("trial 1".to_string(), &ciao)]).unwrap();
+        let m = &maps[0];
+        let (left, right, top, bottom) = m.pixels;
+        let (w, h) = (f64::from(right - left), f64::from(bottom - top));
+        // The lower left third is row 0 (generation 0's predator), column 0.
+        let at = |fx: f64, fy: f64| m.cell_at(f64::from(left) + fx * w, f64::from(top) + fy * h);
+        assert_eq!(at(0.1, 0.9), Some((0, 0)));
+        assert_eq!(at(0.9, 0.1), Some((2, 2)));
+        assert_eq!(at(0.9, 0.9), Some((0, 2)), "the lower right: the first predator against the last prey");
+        assert_eq!(at(0.5, 0.1), Some((2, 1)));
+        assert_eq!(at(-0.2, 0.5), None, "left of the plot");
     }
 
     #[test]

@@ -1,5 +1,6 @@
 // evaluation-worker.js: one of the page's evaluation Web Workers (see evolver.js, which hands each worker
-// chunks of a phase's individuals). It gets chunks { seq, index, config, fixed, chromosomes, starts } and
+// chunks of a phase's individuals). It gets chunks { seq, index, config, fixed, chromosomes, starts, role, opponent }
+// (`role`: whose population, predator or prey; `opponent`: the 64 movement codes they face, empty for the rule prey) and
 // answers each, in the order they came, with { seq, index, results, ms, waited }, { seq, index, error } or,
 // for a chunk no longer wanted, { seq, index, skipped: true } (`ms`: the evaluation's milliseconds; `waited`:
 // those it had nothing to do before it, for the benchmark). Two messages say what is no longer wanted:
@@ -56,7 +57,7 @@ async function turn() {
   }
 }
 
-async function answer({ seq, index, config, fixed, chromosomes, starts }) {
+async function answer({ seq, index, config, fixed, chromosomes, starts, role, opponent }) {
   for (const s of skipped.keys()) if (s < seq) skipped.delete(s); // chunks come in seq order
   if (seq <= staleUpTo || skipped.get(seq)?.delete(index)) {
     self.postMessage({ seq, index, skipped: true });
@@ -71,7 +72,7 @@ async function answer({ seq, index, config, fixed, chromosomes, starts }) {
       evaluatorConfig = config;
     }
     const t0 = performance.now();
-    const results = evaluator.evaluate(fixed, chromosomes, starts);
+    const results = evaluator.evaluate(fixed, chromosomes, starts, role, opponent);
     const t1 = performance.now();
     const waited = lastEnd === null ? 0 : Math.max(0, t0 - lastEnd);
     lastEnd = t1;

@@ -59,7 +59,7 @@ export function createEvolver(app) {
    */
   let pool = null;
   /**
-   * The phase being evaluated: { seq, trial, generation, fixed, first, size, order (the individuals in the
+   * The phase being evaluated: { seq, trial, generation, fixed, first, size, role, opponent, order (the individuals in the
    * order they go out), chromosomes (in that order), starts, perChromosome, small, next (the first place not
    * yet in a chunk), chunks: [{ lo, hi, results, copies }] (places lo..hi), answered, redo (chunks to hand out
    * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq` is not this one's
@@ -174,6 +174,8 @@ export function createEvolver(app) {
     const startCount = Math.max(1, starts.length / START_FIELDS);
     job = {
       seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
+      // Beyond the paper (www/mode.js): whose population this is and the opponent it faces (empty: the rule prey).
+      role: batch.role, opponent: batch.opponent(),
       order, chromosomes, starts, perChromosome: chromosomes.length / size,
       small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
       next: 0, chunks: [], answered: 0, redo: [], t0,
@@ -254,7 +256,10 @@ export function createEvolver(app) {
     const opens = slot.lastSeq !== job.seq;
     slot.lastSeq = job.seq;
     slot.sent.push({ seq: job.seq, index, opens });
-    slot.worker.postMessage({ seq: job.seq, index, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts },
+    slot.worker.postMessage({
+      seq: job.seq, index, config: config[1], fixed: job.fixed, chromosomes, starts: job.starts,
+      role: job.role, opponent: job.opponent,
+    },
       [chromosomes.buffer]);
   }
 
@@ -328,7 +333,7 @@ export function createEvolver(app) {
     }
     let n = 0;
     try {
-      n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results);
+      n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results, phase.role);
     } catch (e) {
       app.setRunning(false);
       app.notify(`The evolution stopped: ${e.message ?? e}`);

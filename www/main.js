@@ -3,8 +3,10 @@
 import init, * as wasm from '../pkg/predator_cga.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
+import { createCiao } from './ciao.js';
 import { createGallery } from './gallery.js';
 import { startLoop } from './loop.js';
+import { createMode } from './mode.js';
 import { createPlot } from './plot.js';
 import { createPolicyTable } from './policy.js';
 import { createReplay } from './replay.js';
@@ -57,6 +59,11 @@ ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.pred
   }
   announce(`State ${state} now does ${names.predatorActions[store.state.shown.policy.action(state)]}.`);
 });
+// What evolves (www/mode.js) and the evolved prey's table; its discard question and messages come from the controls
+// and the sharing below, which exist by the time a person can choose.
+ui.preyTable = createMode(wasm, store, {
+  ...ui, mayDiscard: (why) => controls.mayDiscard(why), say: (text) => sharing.say(text), clear: () => sharing.clear(),
+});
 const replay = createReplay(wasm, store, ui);
 // `setWorkers` is called only when a link is opened, after the evolver below exists.
 const sharing = createSharing(wasm, store, {
@@ -65,6 +72,7 @@ const sharing = createSharing(wasm, store, {
 const controls = createControls(wasm, store, { ...ui, sharing });
 createSummary(store, { ...ui, status, sharing });
 createGallery(wasm, store, { ...ui, replay });
+const ciao = createCiao(wasm, store, { ...ui, replay });
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;
@@ -127,6 +135,7 @@ const app = {
     actions.checkFinished();
     status.tick(now);
     plot.tick(now);
+    ciao.tick(now);
     if (now - lastLists >= LISTS_MS) { lastLists = now; replay.refreshLists(); }
     if (store.state.running && now - lastAnnounce >= ANNOUNCE_MS) { lastAnnounce = now; announce(status.summary()); }
   },
@@ -155,6 +164,7 @@ window.predatorApp = {
   replay,
   status,
   plot,
+  ciao,
   get run() { return store.state.run; },
   get running() { return store.state.running; },
   setRunning: (on) => actions.setRunning(on),

@@ -9,14 +9,24 @@ const KIND = ['fwd', 'back', 'fwd', 'fwd', 'rot', 'rot', 'back', 'back'];
 /** A situation name with break opportunities after its underscores (it stays the paper's word). */
 const breakable = (name) => name.replaceAll('_', '_\u200b');
 
-/** Builds the table in `table`; `onEdit(state, step, code)` changes a cell (step ±1, or code 0-7). */
-export function createPolicyTable(table, situations, actions, onEdit) {
+/**
+ * Builds the table in `table`; `onEdit(state, step, code)` changes a cell (step ±1, or code 0-7). The predator's
+ * table by default; `options` make another robot's (the evolved prey's, www/mode.js): `columns` (names, the rows'
+ * by default), `rowWord`/`columnWord` (for cell names), `corner`, `glyphs`/`short` (by code), `idPrefix` (cell ids),
+ * `unreachable(state)` (a reason the state never occurs, or '': its cell is greyed and says why) and `what` (the
+ * robot, for names).
+ */
+export function createPolicyTable(table, situations, actions, onEdit, options = {}) {
+  const {
+    columns = situations, rowWord = 'obstacle', columnWord = 'target', corner: cornerText = 'obstacle ↓ target →',
+    glyphs = GLYPHS, short = SHORT, kinds = KIND, idPrefix = 'cell-', unreachable = () => '', what = 'predator',
+  } = options;
   const head = table.createTHead().insertRow();
   const corner = document.createElement('th');
   corner.className = 'corner';
-  corner.textContent = 'obstacle ↓ target →';
+  corner.textContent = cornerText;
   head.append(corner);
-  for (const name of situations) {
+  for (const name of columns) {
     const th = document.createElement('th');
     th.scope = 'col';
     // In a span so narrow screens can turn it upright (see style.css).
@@ -37,7 +47,8 @@ export function createPolicyTable(table, situations, actions, onEdit) {
       const button = document.createElement('button');
       button.type = 'button';
       button.className = 'cell';
-      button.id = `cell-${8 * o + t}`;
+      button.id = `${idPrefix}${8 * o + t}`;
+      if (unreachable(8 * o + t)) button.classList.add('unreachable');
       button.dataset.state = String(8 * o + t);
       button.tabIndex = o === 0 && t === 0 ? 0 : -1;
       const glyph = document.createElement('span');
@@ -55,9 +66,9 @@ export function createPolicyTable(table, situations, actions, onEdit) {
   const key = document.createElement('p');
   key.className = 'glyph-key';
   key.setAttribute('aria-hidden', 'true');
-  key.append(...GLYPHS.map((g, code) => {
+  key.append(...glyphs.map((g, code) => {
     const item = document.createElement('span');
-    item.className = `key-item ${KIND[code]}`;
+    item.className = `key-item ${kinds[code]}`;
     const glyph = document.createElement('b');
     glyph.textContent = g;
     item.append(glyph, ` ${actions[code]}`);
@@ -76,10 +87,11 @@ export function createPolicyTable(table, situations, actions, onEdit) {
    * person sees is the name a speech-input user says (WCAG 2.5.3, label in name).
    */
   function label(s) {
-    const where = `obstacle ${situations[s >> 3]}, target ${situations[s & 7]} (state ${s})`;
-    if (!blocks) return `No predator yet: ${where}`;
-    const seen = visits[s] === 1 ? 'visited once' : `visited ${visits[s]} times`;
-    return `${SHORT[blocks[s]]}: ${actions[blocks[s]]}, ${where}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
+    const where = `${rowWord} ${situations[s >> 3]}, ${columnWord} ${columns[s & 7]} (state ${s})`;
+    if (!blocks) return `No ${what} yet: ${where}`;
+    const never = unreachable(s);
+    const seen = never ? `never occurs: ${never}` : visits[s] === 1 ? 'visited once' : `visited ${visits[s]} times`;
+    return `${short[blocks[s]]}: ${actions[blocks[s]]}, ${where}; ${seen}${s === current ? '; current state' : ''}${edited[s] ? '; changed by hand' : ''}`;
   }
 
   /** Redraws every cell whose movement, visits or marks changed. */
@@ -90,10 +102,10 @@ export function createPolicyTable(table, situations, actions, onEdit) {
     cells.forEach((c, s) => {
       const code = blocks ? blocks[s] : -1;
       if (c.code !== code) {
-        c.glyph.textContent = code < 0 ? '' : GLYPHS[code];
-        c.word.textContent = code < 0 ? '' : SHORT[code];
-        c.button.classList.remove('fwd', 'back', 'rot');
-        if (code >= 0) c.button.classList.add(KIND[code]);
+        c.glyph.textContent = code < 0 ? '' : glyphs[code];
+        c.word.textContent = code < 0 ? '' : short[code];
+        c.button.classList.remove('fwd', 'back', 'rot', 'wait');
+        if (code >= 0) c.button.classList.add(kinds[code]);
         // Cells are too narrow for the short word on a phone: the full name shows on hover.
         if (code < 0) c.button.removeAttribute('title'); else c.button.title = actions[code];
         c.button.disabled = code < 0;

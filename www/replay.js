@@ -25,7 +25,7 @@ export function createReplay(wasm, store, ui) {
   let loop = false;
 
   const player = createPlayer(wasm, names, {
-    onState: (state) => policyTable.light(state),
+    onState: (state) => { policyTable.light(state); ui.preyTable?.light(player.preyState()); },
     onHandled: () => actions.setFollowing(false),
     notify,
   });
@@ -52,16 +52,29 @@ export function createReplay(wasm, store, ui) {
     },
   });
 
+  /**
+   * The pair the arena replays for `generation` of `trial`: the predator (a predator run's best, a prey run's fixed
+   * predator, a co-evolution's champion) and the prey (null: the rule prey; else a prey run's best or a co-evolution's
+   * champion). Throws when the generation has no record.
+   */
+  function pairOf(trial, generation) {
+    const { run } = store.state;
+    const policy = run.predator_of(trial, generation);
+    let prey;
+    try { prey = run.prey_of(trial, generation) ?? null; } catch (e) { policy.free(); throw e; }
+    return { policy, prey };
+  }
+
   /** Shows the best of `generation` in `trial` from `start`. */
   function showBest(trial, generation, start) {
-    let policy;
+    let pair;
     try {
-      policy = store.state.run.best_policy(trial, generation);
+      pair = pairOf(trial, generation);
     } catch (e) {
       notify(e.message ?? String(e));
       return;
     }
-    actions.showBest({ trial, generation, start, policy });
+    actions.showBest({ trial, generation, start, ...pair });
   }
 
   /** Words for a start. */
@@ -84,7 +97,7 @@ export function createReplay(wasm, store, ui) {
     switch (shown.kind) {
       case 'none': return 'No predator yet: generation 0 has not been evaluated.';
       case 'follow': case 'best': return `${best(shown)}.`;
-      case 'link': case 'pasted': case 'gallery': return `${own(shown)}.`;
+      case 'link': case 'pasted': case 'gallery': case 'pair': return `${own(shown)}.`;
       case 'edited': {
         const from = shown.from.kind === 'best' ? best(shown.from) : own(shown.from);
         return `Edited by hand from: ${from[0].toLowerCase()}${from.slice(1)}.`;
@@ -122,12 +135,13 @@ export function createReplay(wasm, store, ui) {
   /** Follows the evolution: the latest best predator from the next fixed start (or says there is none yet). */
   function followNext() {
     const run = store.state.run;
-    const policy = run.latest_policy();
-    if (!policy) {
+    const trial = run.latest_trial();
+    let pair = null;
+    try { if (trial !== undefined) pair = pairOf(trial, run.latest_generation()); } catch { pair = null; }
+    if (!pair) {
       actions.nothingYet(run.trial_number() - 1);
       return;
     }
-    const trial = run.latest_trial();
     const n = worldFor(trial).fixed_count();
     let start;
     if (n > 0) {
@@ -136,7 +150,7 @@ export function createReplay(wasm, store, ui) {
     } else {
       start = { random: (Math.random() * 2 ** 32) >>> 0 };
     }
-    actions.followed({ trial, generation: run.latest_generation(), start, policy });
+    actions.followed({ trial, generation: run.latest_generation(), start, ...pair });
   }
 
   /** Records and plays what the store shows now. */
@@ -153,7 +167,12 @@ export function createReplay(wasm, store, ui) {
         replay = w.still(1);
       } else {
         const start = validStart(shown.start, shown.trial);
-        replay = start.random !== undefined ? w.replay_random(shown.policy, start.random) : w.replay(shown.policy, start.fixed);
+        if (shown.prey) {
+          replay = start.random !== undefined ? w.replay_random_against(shown.policy, shown.prey, start.random)
+            : w.replay_against(shown.policy, shown.prey, start.fixed);
+        } else {
+          replay = start.random !== undefined ? w.replay_random(shown.policy, start.random) : w.replay(shown.policy, start.fixed);
+        }
       }
     } catch (e) {
       notify(e.message ?? String(e));
@@ -170,6 +189,7 @@ export function createReplay(wasm, store, ui) {
   /** Shows the current policy in the table with the chosen visit counts. */
   function showPolicy() {
     const { shown } = store.state;
+    ui.preyTable?.show(shown, player, worldFor(shown.trial));
     if (!shown.policy) { policyTable.show(null); els.origin.textContent = origin(shown); return; }
     policyTable.show(shown.policy.blocks(), visits(), store.editedCells());
     policyTable.light(player.state());
@@ -181,7 +201,9 @@ export function createReplay(wasm, store, ui) {
     const replay = player.replay();
     if (!replay || player.still()) return new Uint32Array(64);
     const w = worldFor(shown.trial);
-    if (els.visitsSource.value === 'fixed' && w.fixed_count() > 0) return w.fixed_visits(shown.policy);
+    if (els.visitsSource.value === 'fixed' && w.fixed_count() > 0) {
+      return shown.prey ? w.fixed_visits_against(shown.policy, shown.prey, false) : w.fixed_visits(shown.policy);
+    }
     return replay.visits();
   }
 
@@ -225,6 +247,11 @@ export function createReplay(wasm, store, ui) {
       if (player.tick(dt, now) && !following && !loop) player.pause();
     },
     refreshLists: (force) => lists.refresh(force),
+    /** The pair of `generation` in `trial` (see pairOf; owned policies), and shows one (the CIAO matrix's cells). */
+    pairOf,
+    showPair: (pair) => actions.showPair({ ...pair, start: validStart(pair.start ?? { fixed: 1 }, pair.trial) }),
+    /** The episode shown and its step (the prey's table lights the prey's state). */
+    player: () => player,
     followNext,
     /** The world of the shown predator's trial. */
     world: () => worldFor(store.state.shown.trial),

@@ -65,11 +65,11 @@ export function createSharing(wasm, store, ui) {
   }
 
   /** The link (fragment) to `policy` (borrowed) from `start` in the world of `trial` of the current run. */
-  function linkTo(policy, trial, start) {
+  function linkTo(policy, trial, start, prey = null) {
     const { run } = store.state;
     const params = run.params();
     params.set('seed', run.trial_seed(trial));
-    const link = wasm.predator_link(policy, params, start.fixed);
+    const link = wasm.predator_link(policy, params, start.fixed, prey?.text());
     params.free();
     return link;
   }
@@ -77,7 +77,7 @@ export function createSharing(wasm, store, ui) {
   /** The link to the shown predator (from its start, in its trial's world), or null when there is none. */
   function predatorLink() {
     const { shown } = store.state;
-    return shown.policy ? linkTo(shown.policy, shown.trial, shown.start) : null;
+    return shown.policy ? linkTo(shown.policy, shown.trial, shown.start, shown.prey) : null;
   }
 
   /** Copies the link to the predator with `chromosome` (64 digits) of `trial`, from `start`. */
@@ -88,9 +88,12 @@ export function createSharing(wasm, store, ui) {
     copy(base() + link, 'Link to this predator');
   }
 
+  /** The link that reproduces `run`: its seed, parameters and what it evolves. */
+  const runLink = (run, params) => wasm.run_link(params, run.mode(), run.against());
+
   els.share.addEventListener('click', () => {
     const params = store.state.run.params();
-    const link = base() + wasm.run_link(params);
+    const link = base() + runLink(store.state.run, params);
     params.free();
     copy(link, 'Link to this run');
   });
@@ -200,6 +203,9 @@ export function createSharing(wasm, store, ui) {
     const workers = link.workers();
     if (workers !== undefined) ui.setWorkers(workers);
     if (link.names_run()) {
+      // What the run evolves: the link's `mode` (docs/url-format.md), else the paper's experiment.
+      const mode = link.mode() ?? 'predator';
+      actions.setMode({ kind: mode, against: link.against() ?? null, from: 'the link' });
       actions.useParams(link.params());
       try {
         actions.newRun();
@@ -212,7 +218,7 @@ export function createSharing(wasm, store, ui) {
     if (policy) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
-      actions.showOwn('link', policy, ui.replay.validStart(start));
+      actions.showOwn('link', policy, ui.replay.validStart(start), '', link.prey_policy() ?? null);
     }
     if (link.present()) actions.setPresent(true);
     link.free();
@@ -233,7 +239,7 @@ export function createSharing(wasm, store, ui) {
     } else {
       const params = run.params();
       const plain = new wasm.Params();
-      if (!params.equals(plain)) hash = wasm.run_link(params);
+      if (!params.equals(plain) || run.mode() !== 'predator') hash = runLink(run, params);
       params.free();
       plain.free();
     }

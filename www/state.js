@@ -12,13 +12,16 @@ const MAX_QUEUED_STEPS = 10;
  * - `best`: a generation's best chosen in the replay lists;
  * - `link`: a predator opened from a `#c=` link; `pasted`: one pasted as a chromosome; `gallery`: one of the
  *   paper's predators (www/gallery.json);
+ * - `pair`: a predator and a prey of a run chosen together (a cell of the CIAO matrix, www/ciao.js);
  * - `edited`: any of those changed by hand in the policy table (`from` says which).
+ * Beside its predator (`policy`) the shown pair has its prey (`prey`): null for the paper's rule prey, or an evolved
+ * prey's policy (a prey run's or a co-evolution's champion, a `&prey=` link's; docs/model.md section 11).
  */
-export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'edited'];
+export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'pair', 'edited'];
 
 /**
  * Creates the store for the wasm module `wasm`. `state` is read-only for everyone else; `on(topic, fn)`
- * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished'),
+ * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished', 'mode'),
  * and the actions are the only way to change anything.
  */
 export function createStore(wasm) {
@@ -39,6 +42,11 @@ export function createStore(wasm) {
     following: true,
     /** Presentation mode: the arena large, the rest of the page out of the way. */
     present: false,
+    /**
+     * What a new run evolves (www/mode.js): { kind: 'predator' (the paper's), 'prey' (against the fixed predator
+     * `against`, 64 digits) or 'coevolve', against, from (words for where `against` came from) }.
+     */
+    mode: Object.freeze({ kind: 'predator', against: null, from: '' }),
   };
   /** The latest recorded generation when the Step under way began ("trial/generation"): it ends with a newer one. */
   let stepFrom = '';
@@ -55,7 +63,8 @@ export function createStore(wasm) {
   /** Replaces the shown predator (the store owns its policy and frees the one it replaces). */
   function setShown(next, detail = {}) {
     if (s.shown.policy && s.shown.policy !== next.policy) s.shown.policy.free();
-    s.shown = Object.freeze({ ...next });
+    if (s.shown.prey && s.shown.prey !== next.prey) s.shown.prey.free();
+    s.shown = Object.freeze({ prey: null, ...next });
     emit('shown', detail);
   }
 
@@ -147,7 +156,15 @@ export function createStore(wasm) {
 
     /** Replaces the run with a new one of the current parameters; returns false (with the reason thrown) if refused. */
     newRun() {
-      actions.setRun(new wasm.Run(s.params));
+      const { kind, against } = s.mode;
+      actions.setRun(kind === 'prey' ? wasm.Run.prey(s.params, against)
+        : kind === 'coevolve' ? wasm.Run.coevolution(s.params) : new wasm.Run(s.params));
+    },
+
+    /** Sets what a new run evolves (see `mode`); the run in progress keeps its own until `newRun`. */
+    setMode({ kind, against = null, from = '' }) {
+      s.mode = Object.freeze({ kind, against: kind === 'prey' ? against : null, from: kind === 'prey' ? from : '' });
+      emit('mode', {});
     },
 
     /** Replaces the run (new, resumed or opened); the parameters become the run's. */
@@ -159,6 +176,13 @@ export function createStore(wasm) {
       s.runId += 1;
       const p = run.params();
       if (!p.equals(s.params)) { replaceParams(p); emit('params', { from: 'run' }); } else p.free();
+      // A resumed or opened run says what it evolves.
+      const kind = run.mode();
+      const against = run.against() ?? null;
+      if (kind !== s.mode.kind || against !== s.mode.against) {
+        s.mode = Object.freeze({ kind, against, from: against === s.mode.against ? s.mode.from : 'the run' });
+        emit('mode', {});
+      }
       if (s.following || s.shown.kind === 'none') {
         s.following = true;
         setShown({ kind: 'none', trial: run.trial_number() - 1, generation: -1, start: { fixed: 1 }, policy: null });
@@ -174,9 +198,9 @@ export function createStore(wasm) {
       emit('shown', { following: true });
     },
 
-    /** Shows the next episode of the evolution: the latest best (owned policy) from `start`, in follow mode. */
-    followed({ trial, generation, start, policy }) {
-      setShown({ kind: 'follow', trial, generation, start, policy });
+    /** Shows the next episode of the evolution: the latest best (owned policy, and prey) from `start`, in follow mode. */
+    followed({ trial, generation, start, policy, prey = null }) {
+      setShown({ kind: 'follow', trial, generation, start, policy, prey });
     },
     /** Shows that nothing has been evaluated yet, at fixed start 1 of `trial`. */
     nothingYet(trial) {
@@ -184,40 +208,51 @@ export function createStore(wasm) {
     },
 
     /** Shows the best predator (owned policy) of `generation` in `trial` from `start`, leaving follow mode. */
-    showBest({ trial, generation, start, policy }) {
+    showBest({ trial, generation, start, policy, prey = null }) {
       s.following = false;
-      setShown({ kind: 'best', trial, generation, start, policy });
+      setShown({ kind: 'best', trial, generation, start, policy, prey });
     },
     /**
      * Shows a predator of its own (owned policy) from a link, pasted in or from the gallery (`kind`), leaving follow
      * mode; `note` says where it comes from, if more than its kind does.
      */
-    showOwn(kind, policy, start, note = '') {
+    showOwn(kind, policy, start, note = '', prey = null) {
       s.following = false;
-      setShown({ kind, trial: 0, generation: -1, start, policy, note });
+      setShown({ kind, trial: 0, generation: -1, start, policy, note, prey });
+    },
+    /** Shows a pair of `trial` (owned policies: the predator and the prey) from `start`, leaving follow mode; `note` says which. */
+    showPair({ trial, generation, start, policy, prey, note }) {
+      s.following = false;
+      setShown({ kind: 'pair', trial, generation, start, policy, prey, note });
     },
     /** Replays the shown predator from another start. */
     setStart(start) {
       if (!s.shown.policy) return;
       s.following = false;
-      setShown({ ...s.shown, kind: s.shown.kind === 'follow' ? 'best' : s.shown.kind, start, policy: s.shown.policy });
+      setShown({ ...s.shown, kind: s.shown.kind === 'follow' ? 'best' : s.shown.kind, start, policy: s.shown.policy, prey: s.shown.prey });
     },
 
     /**
      * Changes cell `state` of the shown predator (`step` ±1, or `code` 0–7) and leaves follow mode; the cells
      * that differ from the predator before any edit are marked. Throws the reason when there is nothing to edit.
      */
-    edit(state, step, code) {
+    edit(state, step, code, side = 'predator') {
       const shown = s.shown;
-      if (!shown.policy) throw new Error('There is no predator to edit yet: press Step to evaluate generation 0, or load a chromosome.');
-      const before = shown.policy.text();
-      const policy = shown.policy.clone();
-      if (code !== null) policy.set_action(state, code); else policy.cycle(state, step);
+      const ofPrey = side === 'prey';
+      const target = ofPrey ? shown.prey : shown.policy;
+      if (!target) throw new Error(`There is no ${ofPrey ? 'evolved prey' : 'predator'} to edit yet: press Step to evaluate generation 0, or load a chromosome.`);
+      const before = target.text();
+      let policy = shown.policy;
+      let prey = shown.prey;
+      const changed = target.clone();
+      if (code !== null) changed.set_action(state, code); else changed.cycle(state, step);
+      if (ofPrey) prey = changed; else policy = changed;
       const edited = shown.kind === 'edited';
-      const base = edited ? shown.base : before;
+      const base = edited ? shown.base : (ofPrey ? shown.policy.text() : before);
+      const preyBase = edited ? shown.preyBase : (ofPrey ? before : shown.prey?.text() ?? null);
       const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation, note: shown.note };
       s.following = false;
-      setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, base, from }, { keepFrame: true });
+      setShown({ kind: 'edited', trial: shown.trial, generation: shown.generation, start: shown.start, policy, prey, base, preyBase, from }, { keepFrame: true });
     },
 
     /** Enters or leaves presentation mode. */
@@ -245,11 +280,12 @@ export function createStore(wasm) {
       listeners.get(topic).add(fn);
       return () => listeners.get(topic).delete(fn);
     },
-    /** Which cells of the shown predator differ from it before any edit (a Uint8Array of 64). */
-    editedCells() {
+    /** Which cells of the shown predator (or with `side` 'prey' its prey) differ from it before any edit (a Uint8Array of 64). */
+    editedCells(side = 'predator') {
       const edited = new Uint8Array(64);
-      const { kind, base, policy } = s.shown;
-      if (kind !== 'edited' || !policy) return edited;
+      const { kind } = s.shown;
+      const [base, policy] = side === 'prey' ? [s.shown.preyBase, s.shown.prey] : [s.shown.base, s.shown.policy];
+      if (kind !== 'edited' || !policy || !base) return edited;
       const blocks = policy.blocks();
       for (let i = 0; i < 64; i++) edited[i] = blocks[i] !== Number(base[i]) ? 1 : 0;
       return edited;

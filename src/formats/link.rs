@@ -5,7 +5,11 @@
 //!   fingerprint, docs/model.md section 8), naming only the parameters that differ from
 //!   the paper's settings;
 //! - `#c=<64 octal digits>[&start=<k>|random]` opens a predator in its replay, in the
-//!   world of the seed and parameters the link may also name.
+//!   world of the seed and parameters the link may also name; with `&prey=<64 digits>`
+//!   it replays that predator against an evolved prey (docs/model.md section 11);
+//! - `mode=prey&against=<64 digits>` or `mode=coevolve` beside a run's keys says what
+//!   the run evolves (prey against that fixed predator, or both together); without
+//!   `mode` it is the paper's experiment.
 //!
 //! A link is untrusted text: keys and values are percent-decoded, every key is checked
 //! against the known names and every value parsed by [`Params::assign`]. All values are
@@ -15,6 +19,8 @@
 
 use super::params::{Params, ParamsError, DEFAULT_SEED};
 use crate::cga::chromosome::{Chromosome, ChromosomeError};
+use crate::cga::coevolution::Setup;
+use crate::cga::side::Side;
 use crate::config::Config;
 use crate::quote::{quoted, shown_within};
 use percent_encoding::{percent_decode_str, utf8_percent_encode, AsciiSet, NON_ALPHANUMERIC};
@@ -55,6 +61,20 @@ pub struct Link {
     workers: Option<u32>,
     /// `present`: open the page in presentation mode.
     present: bool,
+    /// `mode`: what the run evolves, if the link says (`against` is read into it).
+    mode: Option<Mode>,
+    /// `against`: the fixed predator of a prey run.
+    against: Option<Chromosome>,
+    /// `prey`: the evolved prey the predator `c` is replayed against.
+    prey: Option<Chromosome>,
+}
+
+/// The `mode` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Mode {
+    Predator,
+    Prey,
+    Coevolve,
 }
 
 /// The most Web Workers a link may ask for.
@@ -85,6 +105,16 @@ pub enum LinkProblem {
     Workers { value: String },
     /// A seed or parameter value refused, or the configuration out of range as a whole.
     Parameter(ParamsError),
+    /// A `mode` other than predator, prey or coevolve.
+    Mode { value: String },
+    /// The `against` or `prey` value is not a chromosome.
+    Opponent { key: &'static str, error: ChromosomeError },
+    /// `mode=prey` without the predator to evolve against.
+    AgainstMissing,
+    /// `against` without `mode=prey`.
+    AgainstWithoutPrey,
+    /// `prey` without a predator (`c`) to replay against it.
+    PreyWithoutChromosome,
     /// A key that is none of the above.
     Unknown { key: String },
     /// How many more problems there were past the [`MAX_LISTED`] listed.
@@ -134,7 +164,7 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, prey, start, seed, mode, against, workers, present, and the parameter names such as population or mutation_rate)",
                 quoted(name)
             ),
             // Its values are quoted already; the bound is for the message as a whole.
@@ -143,8 +173,26 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, prey, start, seed, mode, against, workers, present, and the parameter names such as population or mutation_rate)",
                 quoted(key)
+            ),
+            LinkProblem::Mode { value } => write!(
+                f,
+                "parameter 'mode': {} is not a mode (predator, prey or coevolve)",
+                quoted(value)
+            ),
+            LinkProblem::Opponent { key, error } => write!(f, "parameter '{key}': {error}"),
+            LinkProblem::AgainstMissing => write!(
+                f,
+                "parameter 'mode': prey evolve against a fixed predator, which the link must give (against=64 digits)"
+            ),
+            LinkProblem::AgainstWithoutPrey => write!(
+                f,
+                "parameter 'against' is the predator a prey run evolves against: it needs mode=prey"
+            ),
+            LinkProblem::PreyWithoutChromosome => write!(
+                f,
+                "parameter 'prey' needs a predator ('c') to replay against it"
             ),
             LinkProblem::More { count } => {
                 let s = if *count == 1 { "" } else { "s" };
@@ -231,7 +279,8 @@ impl Link {
         let names = Params::names();
         if !text.contains(['=', '&']) {
             let key = decode(text).unwrap_or_default();
-            let known = ["c", "start", "v", "workers", "present"].contains(&key.as_str())
+            let known = ["c", "start", "v", "workers", "present", "mode", "against", "prey"]
+                .contains(&key.as_str())
                 || names.contains(&key);
             if !known {
                 return Ok(Link::default());
@@ -273,6 +322,16 @@ impl Link {
                 problems.push(LinkProblem::Parameter(e));
             }
         }
+        match (link.mode, link.against) {
+            (Some(Mode::Prey), None) => problems.push(LinkProblem::AgainstMissing),
+            (Some(Mode::Predator | Mode::Coevolve) | None, Some(_)) => {
+                problems.push(LinkProblem::AgainstWithoutPrey)
+            }
+            _ => {}
+        }
+        if link.prey.is_some() && link.chromosome.is_none() {
+            problems.push(LinkProblem::PreyWithoutChromosome);
+        }
         match (link.start, &link.chromosome) {
             (Some(_), None) => problems.push(LinkProblem::StartWithoutChromosome),
             (Some(s), Some(_)) if problems.is_empty() => {
@@ -303,6 +362,30 @@ impl Link {
             }),
             "c" => {
                 self.chromosome = Some(Chromosome::parse(value).map_err(LinkProblem::Chromosome)?);
+                Ok(())
+            }
+            "mode" => {
+                self.mode = Some(match value {
+                    "predator" => Mode::Predator,
+                    "prey" => Mode::Prey,
+                    "coevolve" => Mode::Coevolve,
+                    _ => {
+                        return Err(LinkProblem::Mode {
+                            value: value.to_string(),
+                        })
+                    }
+                });
+                Ok(())
+            }
+            "against" | "prey" => {
+                let key = if key == "prey" { "prey" } else { "against" };
+                let c = Chromosome::parse(value)
+                    .map_err(|error| LinkProblem::Opponent { key, error })?;
+                if key == "prey" {
+                    self.prey = Some(c);
+                } else {
+                    self.against = Some(c);
+                }
                 Ok(())
             }
             "start" if value == "random" => {
@@ -353,9 +436,24 @@ impl Link {
         self.present
     }
 
-    /// Whether it names a seed or any parameter.
+    /// Whether it names a seed, any parameter or what the run evolves.
     pub fn names_run(&self) -> bool {
-        !self.named.is_empty()
+        !self.named.is_empty() || self.mode.is_some()
+    }
+
+    /// What the run evolves, if the link says (`mode=`): the paper's experiment, prey
+    /// against the fixed predator `against`, or a co-evolution.
+    pub fn setup(&self) -> Option<Setup> {
+        Some(match self.mode? {
+            Mode::Predator => Setup::default(),
+            Mode::Prey => Setup::prey_against(self.against?),
+            Mode::Coevolve => Setup::Coevolution,
+        })
+    }
+
+    /// The evolved prey the shared predator is replayed against (`prey=`), if any.
+    pub fn prey(&self) -> Option<Chromosome> {
+        self.prey
     }
 
     /// The run keys it names (`seed` and parameter names), in its order.
@@ -400,12 +498,42 @@ fn run_part(params: &Params, always_seed: bool) -> Vec<String> {
 
 /// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters.
 pub fn run_link(params: &Params) -> String {
-    format!("#{}", run_part(params, true).join("&"))
+    run_link_of(params, &Setup::default())
+}
+
+/// The link that reproduces a run of `params` evolving `setup`: `#seed=…`, then
+/// `mode=prey&against=<64 digits>` or `mode=coevolve` (nothing for the paper's
+/// experiment), then the changed parameters.
+pub fn run_link_of(params: &Params, setup: &Setup) -> String {
+    let mut parts = run_part(params, true);
+    let mode = match setup {
+        Setup::One(Side::Predator { .. }) => None,
+        Setup::One(Side::Prey { against }) => Some(format!("mode=prey&against={against}")),
+        Setup::Coevolution => Some("mode=coevolve".to_string()),
+    };
+    if let Some(m) = mode {
+        parts.insert(1, m);
+    }
+    format!("#{}", parts.join("&"))
 }
 
 /// The link that opens `chromosome` in the replay from `start`, in the world of `params`.
 pub fn predator_link(chromosome: &Chromosome, start: StartChoice, params: &Params) -> String {
+    pair_link(chromosome, None, start, params)
+}
+
+/// The link that opens `chromosome` in the replay against the evolved prey `prey`
+/// (the rule prey when None) from `start`, in the world of `params`.
+pub fn pair_link(
+    chromosome: &Chromosome,
+    prey: Option<&Chromosome>,
+    start: StartChoice,
+    params: &Params,
+) -> String {
     let mut parts = vec![format!("c={chromosome}")];
+    if let Some(p) = prey {
+        parts.push(format!("prey={p}"));
+    }
     parts.push(match start {
         StartChoice::Fixed(k) => format!("start={k}"),
         StartChoice::Random => "start=random".to_string(),

@@ -11,7 +11,8 @@
 //! - [`run_file`]: an exported run, tamper-evident: each trial's
 //!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
 //!   statistics as CSV;
-//! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them.
+//! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them;
+//! - [`trace`]: an episode one step per line, as `cga replay` prints it.
 
 pub mod link;
 pub mod params;
@@ -19,8 +20,11 @@ pub mod records_digest;
 pub mod run_csv;
 pub mod run_file;
 pub mod starts;
+pub mod trace;
 
-pub use link::{predator_link, run_link, Link, LinkError, LinkProblem, StartChoice};
+pub use link::{
+    pair_link, predator_link, run_link, run_link_of, Link, LinkError, LinkProblem, StartChoice,
+};
 pub use params::{Params, ParamsError, DEFAULT_SEED};
 pub use run_file::{RunFile, RunFileError, TrialFile};
 pub use starts::{parse_start, parse_starts, StartError, StartsFileError, STARTS_HEADER};

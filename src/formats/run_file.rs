@@ -18,7 +18,9 @@
 
 use super::records_digest::records_digest;
 use crate::cga::bounds::check_history;
+use crate::cga::coevolution::Setup;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
+use crate::cga::side::Role;
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
 use crate::config::{Config, ConfigError};
@@ -44,6 +46,10 @@ pub struct RunFile {
     pub fingerprint: String,
     /// Whether every trial had finished.
     pub complete: bool,
+    /// What the run evolves (docs/model.md section 11); left out for the paper's
+    /// experiment, so its files read as before.
+    #[serde(default, skip_serializing_if = "Setup::is_paper")]
+    pub setup: Setup,
     pub trials: Vec<TrialFile>,
 }
 
@@ -59,7 +65,26 @@ pub struct TrialFile {
     /// [`records_digest`] of this trial, 16 hex digits.
     pub records_digest: String,
     pub complete: bool,
+    /// The records of the trial's one population (in a co-evolution: its predators').
     pub history: Vec<GenerationRecord>,
+    /// In a co-evolution, the records of its prey population; left out otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub prey_history: Vec<GenerationRecord>,
+    /// In a co-evolution, [`prey_records_digest`] of `prey_history`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prey_records_digest: Option<String>,
+}
+
+/// The digest of a co-evolution trial's prey records: [`records_digest`] bound to the
+/// prey's side (its fingerprint argument names it), so the two populations' records
+/// cannot be swapped unnoticed.
+pub fn prey_records_digest(
+    config: &Config,
+    seed: u64,
+    fingerprint: &str,
+    history: &[GenerationRecord],
+) -> String {
+    records_digest(config, seed, &format!("{fingerprint} prey"), history)
 }
 
 /// Why a run file cannot be opened. Trials are numbered from 1 in messages.
@@ -120,6 +145,11 @@ pub enum RunFileError {
         value: String,
     },
     CompleteFlag,
+    /// The prey records of a trial do not fit what the run evolves: missing in a
+    /// co-evolution, present otherwise, or not one per generation of the predators'.
+    PreyRecords {
+        trial: usize,
+    },
     RecordsChanged {
         trial: usize,
         stored: String,
@@ -201,6 +231,11 @@ impl fmt::Display for RunFileError {
                  the file says {}",
                 shown(stored)
             ),
+            E::PreyRecords { trial } => write!(
+                f,
+                "trial {trial}: its prey records do not fit what the run evolves (a co-evolution \
+                 has one prey record per predator record and a prey digest, any other run none)"
+            ),
             E::FingerprintChanged { stored, computed } => write!(
                 f,
                 "its fingerprint {stored} does not match its contents (they give {computed}): it was changed after export"
@@ -225,7 +260,10 @@ impl TrialFile {
         fingerprint: String,
         complete: bool,
         history: Vec<GenerationRecord>,
+        prey_history: Vec<GenerationRecord>,
     ) -> TrialFile {
+        let prey_records_digest = (!prey_history.is_empty())
+            .then(|| prey_records_digest(config, seed, &fingerprint, &prey_history));
         TrialFile {
             trial,
             seed,
@@ -233,6 +271,8 @@ impl TrialFile {
             fingerprint,
             complete,
             history,
+            prey_history,
+            prey_records_digest,
         }
     }
 }
@@ -246,12 +286,17 @@ impl RunFile {
             .iter()
             .map(|t| {
                 let fp = t.fingerprint.clone();
-                TrialFile::new(config, t.trial, t.seed, fp, true, t.history.clone())
+                let (h, q) = (t.history.clone(), t.prey_history.clone());
+                TrialFile::new(config, t.trial, t.seed, fp, true, h, q)
             })
             .collect();
         if let Some(t) = exp.current() {
             let fp = hex(t.fingerprint());
             let history = t.history().to_vec();
+            let prey_history = match exp.setup() {
+                Setup::Coevolution => t.history_of(Role::Prey).unwrap_or_default().to_vec(),
+                Setup::One(_) => Vec::new(),
+            };
             trials.push(TrialFile::new(
                 config,
                 exp.trial_index(),
@@ -259,6 +304,7 @@ impl RunFile {
                 fp,
                 false,
                 history,
+                prey_history,
             ));
         }
         RunFile {
@@ -268,6 +314,7 @@ impl RunFile {
             seed: exp.seed(),
             fingerprint: hex(exp.fingerprint()),
             complete: exp.is_done(),
+            setup: *exp.setup(),
             trials,
         }
     }
@@ -371,6 +418,7 @@ impl RunFile {
             // from these records.
             check_history(&t.history, c, !t.complete)
                 .map_err(|reason| E::ImpossibleRecords { trial, reason })?;
+            self.check_prey(trial, t)?;
         }
         check_hex(&self.fingerprint, None)?;
         let complete =
@@ -390,6 +438,43 @@ impl RunFile {
             });
         }
         Ok(())
+    }
+}
+
+impl RunFile {
+    /// A trial's prey records: in a co-evolution one per predator record, numbered
+    /// alike, with their digest, and possible; in any other run none.
+    fn check_prey(&self, trial: usize, t: &TrialFile) -> Result<(), RunFileError> {
+        use RunFileError as E;
+        let c = &self.config;
+        if self.setup != Setup::Coevolution {
+            return if t.prey_history.is_empty() && t.prey_records_digest.is_none() {
+                Ok(())
+            } else {
+                Err(E::PreyRecords { trial })
+            };
+        }
+        let Some(stored) = &t.prey_records_digest else {
+            return Err(E::PreyRecords { trial });
+        };
+        // The prey are evaluated after the predators: an unfinished trial's last
+        // generation may have the predators' record and not yet the prey's.
+        let (n, m) = (t.history.len(), t.prey_history.len());
+        if !(m == n || (!t.complete && m + 1 == n))
+            || t.prey_history.iter().zip(&t.history).any(|(q, p)| q.generation != p.generation)
+        {
+            return Err(E::PreyRecords { trial });
+        }
+        let computed = prey_records_digest(c, t.seed, &t.fingerprint, &t.prey_history);
+        if &computed != stored {
+            return Err(E::RecordsChanged {
+                trial,
+                stored: stored.clone(),
+                computed,
+            });
+        }
+        check_history(&t.prey_history, c, !t.complete)
+            .map_err(|reason| E::ImpossibleRecords { trial, reason })
     }
 }
 

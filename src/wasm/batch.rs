@@ -12,7 +12,8 @@ use super::js_error;
 use crate::cga::batch::{self, BatchKey};
 use crate::cga::chromosome::{Chromosome, BLOCKS};
 use crate::cga::evaluation::Evaluation;
-use crate::world::episode::Start;
+use crate::cga::side::{Role, Side};
+use crate::world::episode::{PreyController, Start};
 use crate::world::geometry::{Pose, Vec2};
 use crate::Config;
 use wasm_bindgen::prelude::*;
@@ -29,6 +30,8 @@ pub struct Batch {
     key: BatchKey,
     chromosomes: Vec<u8>,
     starts: Vec<f64>,
+    /// The opponent's 64 movement codes, empty for the rule prey.
+    opponent: Vec<u8>,
 }
 
 impl Batch {
@@ -41,6 +44,15 @@ impl Batch {
                 .flat_map(|c| c.blocks().iter().copied())
                 .collect(),
             starts: batch.starts.iter().flat_map(encode_start).collect(),
+            opponent: match batch.side {
+                Side::Predator {
+                    against: PreyController::Rule,
+                } => Vec::new(),
+                Side::Predator {
+                    against: PreyController::Evolved(c),
+                }
+                | Side::Prey { against: c } => c.blocks().to_vec(),
+            },
         }
     }
 }
@@ -74,6 +86,18 @@ impl Batch {
     #[wasm_bindgen(getter)]
     pub fn size(&self) -> u32 {
         self.key.len as u32
+    }
+
+    /// Whose population the individuals are: `predator` or `prey`.
+    #[wasm_bindgen(getter)]
+    pub fn role(&self) -> String {
+        self.key.role.name().to_string()
+    }
+
+    /// The opponent every individual faces: its 64 movement codes (a `Uint8Array`),
+    /// empty for the rule prey of the paper.
+    pub fn opponent(&self) -> Vec<u8> {
+        self.opponent.clone()
     }
 
     /// Their chromosomes, 64 movement codes each (a `Uint8Array`).
@@ -184,15 +208,39 @@ impl BatchEvaluator {
         })
     }
 
-    /// Evaluates a batch (`Batch.fixed`, `Batch.chromosomes()`, `Batch.starts()`);
-    /// returns [`RESULT_FIELDS`] numbers per individual (a `Float64Array`).
+    /// Evaluates a batch (`Batch.fixed`, `Batch.chromosomes()`, `Batch.starts()`, and
+    /// beyond the paper `Batch.role` and `Batch.opponent()`: left out, predators
+    /// against the rule prey); returns [`RESULT_FIELDS`] numbers per individual (a
+    /// `Float64Array`).
     pub fn evaluate(
         &mut self,
         fixed: bool,
         chromosomes: &[u8],
         starts: &[f64],
+        role: Option<String>,
+        opponent: Option<Vec<u8>>,
     ) -> Result<Vec<f64>, JsError> {
         let bad = |what: String| js_error(format!("The batch cannot be evaluated: {what}."));
+        let opponent = match opponent.as_deref() {
+            None | Some([]) => None,
+            Some(blocks) => {
+                let blocks: [u8; BLOCKS] = blocks.try_into().map_err(|_| {
+                    bad(format!(
+                        "the opponent has {} movement codes, not {BLOCKS}",
+                        blocks.len()
+                    ))
+                })?;
+                Some(Chromosome::from_blocks(blocks).map_err(|e| bad(e.to_string()))?)
+            }
+        };
+        let side = match (super::run::parse_role(role.as_deref())?, opponent) {
+            (Role::Predator, None) => Side::default(),
+            (Role::Predator, Some(prey)) => Side::Predator {
+                against: PreyController::Evolved(prey),
+            },
+            (Role::Prey, Some(predator)) => Side::Prey { against: predator },
+            (Role::Prey, None) => return Err(bad("prey need a predator to face".into())),
+        };
         if chromosomes.is_empty() || chromosomes.len() % BLOCKS != 0 {
             return Err(bad(format!(
                 "{} movement codes are not whole chromosomes of {BLOCKS}",
@@ -219,7 +267,7 @@ impl BatchEvaluator {
             .extend(starts.chunks_exact(START_FIELDS).map(decode_start));
         let results = self
             .evaluator
-            .evaluate(fixed, &self.individuals, &self.starts);
+            .evaluate_as(&side, fixed, &self.individuals, &self.starts);
         Ok(encode_results(results))
     }
 }

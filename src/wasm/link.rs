@@ -3,6 +3,9 @@
 //! parses, checks and reports every problem of a link.
 
 use super::{js_error, Params, Policy};
+use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::Setup;
+use crate::cga::side::Side;
 use crate::formats::{self, StartChoice};
 use wasm_bindgen::prelude::*;
 
@@ -60,22 +63,80 @@ impl Link {
         self.0.present()
     }
 
+    /// What the run evolves, if the link says (`mode=`): `predator`, `prey` or
+    /// `coevolve`.
+    pub fn mode(&self) -> Option<String> {
+        self.0.setup().map(|s| super::run::mode_name(&s).to_string())
+    }
+
+    /// The fixed predator of a prey run (`against=`, 64 digits), if the link gives one.
+    pub fn against(&self) -> Option<String> {
+        match self.0.setup() {
+            Some(Setup::One(Side::Prey { against })) => Some(against.to_string()),
+            _ => None,
+        }
+    }
+
+    /// The evolved prey the shared predator is replayed against (`prey=`), if any.
+    pub fn prey_policy(&self) -> Option<Policy> {
+        self.0.prey().map(Policy::of)
+    }
+
     /// Whether the link asks for a random start.
     pub fn random_start(&self) -> bool {
         self.0.start() == Some(StartChoice::Random)
     }
 }
 
-/// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters.
+/// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters;
+/// with `mode` (`prey`, with the fixed predator `against`, or `coevolve`) also what it
+/// evolves.
 #[wasm_bindgen]
-pub fn run_link(params: &Params) -> String {
-    formats::run_link(&params.0)
+pub fn run_link(
+    params: &Params,
+    mode: Option<String>,
+    against: Option<String>,
+) -> Result<String, JsError> {
+    let setup = match mode.as_deref() {
+        None | Some("predator") => Setup::default(),
+        Some("coevolve") => Setup::Coevolution,
+        Some("prey") => {
+            let against = against.as_deref().unwrap_or_default();
+            let c = Chromosome::parse(against).map_err(|e| {
+                js_error(format!("The predator to evolve against is not a chromosome: {e}."))
+            })?;
+            Setup::prey_against(c)
+        }
+        Some(other) => {
+            return Err(js_error(format!(
+                "{} is not a mode (predator, prey or coevolve).",
+                crate::quote::quoted(other)
+            )))
+        }
+    };
+    Ok(formats::run_link_of(&params.0, &setup))
 }
 
 /// The link that opens `policy` in the replay, from fixed start `start` (1-based) or
 /// a random one (undefined), in the world of `params`.
+/// With `prey` (64 digits) the link replays the predator against that evolved prey.
 #[wasm_bindgen]
-pub fn predator_link(policy: &Policy, params: &Params, start: Option<u32>) -> String {
+pub fn predator_link(
+    policy: &Policy,
+    params: &Params,
+    start: Option<u32>,
+    prey: Option<String>,
+) -> Result<String, JsError> {
     let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
-    formats::predator_link(&policy.chromosome, start, &params.0)
+    let prey = prey
+        .as_deref()
+        .map(Chromosome::parse)
+        .transpose()
+        .map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))?;
+    Ok(formats::pair_link(
+        &policy.chromosome,
+        prey.as_ref(),
+        start,
+        &params.0,
+    ))
 }

@@ -11,6 +11,7 @@
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
+//! - [`CiaoGrid`]: a co-evolution's CIAO matrix, growing as champions come;
 //! - [`Link`]: a [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
 //!   (see `docs/url-format.md`).
 //!
@@ -21,6 +22,7 @@
 
 mod arena_view;
 mod batch;
+mod ciao;
 mod link;
 mod params;
 mod plot;
@@ -30,10 +32,14 @@ mod world;
 
 pub use arena_view::ArenaView;
 pub use batch::{Batch, BatchEvaluator};
+pub use ciao::CiaoGrid;
 pub use link::{predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
-pub use policy::{predator_action_names, prey_action_names, situation_names, Policy};
+pub use policy::{
+    predator_action_names, prey_action_names, prey_band_names, prey_sector_names,
+    prey_state_reachable, situation_names, Policy,
+};
 pub use run::{paper_generations, Run};
 pub use world::{Replay, Score, World};
 

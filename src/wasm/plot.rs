@@ -23,9 +23,16 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 /// A backend (the page's [`CanvasBackend`], or the SVG one for a download) whose text
 /// is measured with a canvas's `measureText`, in the font the backend draws it in;
 /// everything else is the backend's own.
-struct Measured<B: DrawingBackend> {
+pub(crate) struct Measured<B: DrawingBackend> {
     canvas: B,
     context: CanvasRenderingContext2d,
+}
+
+impl<B: DrawingBackend> Measured<B> {
+    /// `canvas`, its text measured on `context`.
+    pub(crate) fn new(canvas: B, context: CanvasRenderingContext2d) -> Self {
+        Measured { canvas, context }
+    }
 }
 
 impl<B: DrawingBackend> DrawingBackend for Measured<B> {

@@ -6,6 +6,7 @@ use super::js_error;
 use crate::cga::chromosome::{Chromosome, BLOCKS};
 use crate::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
 use crate::world::perception::SITUATION_NAMES;
+use crate::world::prey_perception::{self, BAND_NAMES, SECTOR_NAMES};
 use wasm_bindgen::prelude::*;
 
 /// A chromosome handle.
@@ -111,4 +112,22 @@ pub fn predator_action_names() -> Vec<String> {
 #[wasm_bindgen]
 pub fn prey_action_names() -> Vec<String> {
     PREY_ACTIONS.iter().map(|s| s.to_string()).collect()
+}
+
+/// The prey's sector names (the rows of its policy table, docs/model.md section 11).
+#[wasm_bindgen]
+pub fn prey_sector_names() -> Vec<String> {
+    SECTOR_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// The prey's distance band names (the columns of its policy table).
+#[wasm_bindgen]
+pub fn prey_band_names() -> Vec<String> {
+    BAND_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// Whether the prey's state can occur (0 and 8–56; 1–7 and 57–63 never run).
+#[wasm_bindgen]
+pub fn prey_state_reachable(state: usize) -> bool {
+    prey_perception::prey_state_reachable(state)
 }

@@ -11,10 +11,12 @@
 use super::batch::{decode_results, Batch};
 use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::batch::BatchKey;
+use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::Setup;
 use crate::cga::experiment::{trial_seed, Experiment, ExperimentState, PAPER_GENERATIONS};
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
-use crate::cga::side::Role;
+use crate::cga::side::{Role, Side};
 use crate::formats::{self, RunFile};
 use crate::summary::{self, Work};
 use serde::Serialize;
@@ -58,6 +60,14 @@ pub struct RunStatus {
     pub loaded: bool,
     pub has_progress: bool,
     pub fingerprint: String,
+    /// What the run evolves: `predator` (the paper's), `prey` (against a fixed
+    /// predator) or `coevolve` (see [`Run::mode`]).
+    pub mode: &'static str,
+    /// In a co-evolution, the latest prey record's best and mean fitness and capture
+    /// rate (the predators' are `best`, `mean` and `capture_rate`).
+    pub prey_best: Option<f64>,
+    pub prey_mean: Option<f64>,
+    pub prey_capture_rate: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -94,8 +104,16 @@ impl Run {
         }
     }
 
+    /// What the run evolves.
+    pub(crate) fn setup(&self) -> Setup {
+        match &self.source {
+            Source::Live(e) => *e.setup(),
+            Source::Loaded(f) => f.setup,
+        }
+    }
+
     /// Every trial's generation records so far, in trial order (the trial in progress
-    /// last, possibly empty).
+    /// last, possibly empty): of its one population, or of a co-evolution's predators.
     pub(crate) fn histories(&self) -> Vec<&[GenerationRecord]> {
         match &self.source {
             Source::Live(e) => e
@@ -105,6 +123,28 @@ impl Run {
                 .chain(e.current().map(|t| t.history()))
                 .collect(),
             Source::Loaded(f) => f.trials.iter().map(|t| t.history.as_slice()).collect(),
+        }
+    }
+
+    /// Like [`Run::histories`], of the population of `role` (none if the run has none).
+    pub(crate) fn histories_of(&self, role: Role) -> Vec<&[GenerationRecord]> {
+        let setup = self.setup();
+        match setup.population_of(role) {
+            None => Vec::new(),
+            Some(0) => self.histories(),
+            Some(_) => match &self.source {
+                Source::Live(e) => e
+                    .finished()
+                    .iter()
+                    .map(|t| t.prey_history.as_slice())
+                    .chain(e.current().and_then(|t| t.history_of(role)))
+                    .collect(),
+                Source::Loaded(f) => f
+                    .trials
+                    .iter()
+                    .map(|t| t.prey_history.as_slice())
+                    .collect(),
+            },
         }
     }
 
@@ -118,7 +158,24 @@ impl Run {
     }
 
     fn record(&self, trial: u32, generation: u32) -> Result<&GenerationRecord, JsError> {
-        let h = self.histories();
+        self.record_of(self.first_role(), trial, generation)
+    }
+
+    /// The role of the run's first population (the one [`Run::histories`] holds).
+    fn first_role(&self) -> Role {
+        self.setup().roles()[0]
+    }
+
+    fn record_of(
+        &self,
+        role: Role,
+        trial: u32,
+        generation: u32,
+    ) -> Result<&GenerationRecord, JsError> {
+        let h = self.histories_of(role);
+        if self.setup().population_of(role).is_none() {
+            return Err(js_error(format!("This run evolves no {}.", role.name())));
+        }
         let started = h.len();
         let history = h.get(trial as usize).copied().ok_or_else(|| {
             js_error(format!(
@@ -144,6 +201,42 @@ impl Run {
         Experiment::new(params.0.config.clone(), params.0.seed)
             .map(Run::live)
             .map_err(|e| js_error(format!("Cannot start a run: {e}")))
+    }
+
+    /// A new run of prey evolving against the fixed predator `predator` (64 octal
+    /// digits), not yet evaluated (docs/model.md section 11).
+    pub fn prey(params: &Params, predator: &str) -> Result<Run, JsError> {
+        let predator = Chromosome::parse(predator)
+            .map_err(|e| js_error(format!("The predator to evolve against is not a chromosome: {e}.")))?;
+        Experiment::with_setup(
+            params.0.config.clone(),
+            params.0.seed,
+            Setup::prey_against(predator),
+        )
+        .map(Run::live)
+        .map_err(|e| js_error(format!("Cannot start a run: {e}")))
+    }
+
+    /// A new co-evolution of predators and prey, not yet evaluated (docs/model.md
+    /// section 11).
+    pub fn coevolution(params: &Params) -> Result<Run, JsError> {
+        Experiment::with_setup(params.0.config.clone(), params.0.seed, Setup::Coevolution)
+            .map(Run::live)
+            .map_err(|e| js_error(format!("Cannot start a run: {e}")))
+    }
+
+    /// What the run evolves: `predator` (the paper's predators against the rule
+    /// prey), `prey` (prey against the fixed predator [`Run::against`]) or `coevolve`.
+    pub fn mode(&self) -> String {
+        mode_name(&self.setup()).to_string()
+    }
+
+    /// The fixed predator a prey run evolves against (64 octal digits), if it is one.
+    pub fn against(&self) -> Option<String> {
+        match self.setup() {
+            Setup::One(Side::Prey { against }) => Some(against.to_string()),
+            _ => None,
+        }
     }
 
     /// A run saved by `state_json`, continuing exactly where it stopped.
@@ -268,7 +361,7 @@ impl Run {
     }
 
     /// Takes back the worker's results for the batch with these key fields (as read
-    /// from the `Batch`); returns the generations completed (0 or 1). Results for any
+    /// from the `Batch`; `role` is its population's, `predator` when left out); returns the generations completed (0 or 1). Results for any
     /// other batch than the one `next_batch` last handed out, more or fewer results
     /// than it had individuals, or results no evaluation could give are refused with
     /// the reason, changing nothing.
@@ -279,7 +372,9 @@ impl Run {
         fixed: bool,
         first: u32,
         results: &[f64],
+        role: Option<String>,
     ) -> Result<u32, JsError> {
+        let role = parse_role(role.as_deref())?;
         let Source::Live(exp) = &mut self.source else {
             return Err(js_error("A run opened from a file is not evaluated."));
         };
@@ -288,8 +383,7 @@ impl Run {
         let key = BatchKey {
             trial,
             generation,
-            // The page runs the paper's experiment: its one population is predators.
-            role: Role::Predator,
+            role,
             fixed,
             first: first as usize,
             len: results.len(),
@@ -303,6 +397,11 @@ impl Run {
     pub fn status(&self) -> Result<JsValue, JsError> {
         let c = self.config();
         let latest = self.latest();
+        let prey_histories = match self.setup() {
+            Setup::Coevolution => self.histories_of(Role::Prey),
+            Setup::One(_) => Vec::new(),
+        };
+        let prey = prey_histories.iter().rev().find_map(|h| h.last());
         let (work, finished) = match &self.source {
             Source::Live(e) => (Work::of(e), e.finished().len() as u32),
             Source::Loaded(f) => {
@@ -332,6 +431,10 @@ impl Run {
             loaded: self.is_loaded(),
             has_progress: self.has_progress(),
             fingerprint: self.fingerprint(),
+            mode: mode_name(&self.setup()),
+            prey_best: prey.map(|r| r.stats.best),
+            prey_mean: prey.map(|r| r.stats.mean),
+            prey_capture_rate: prey.map(|r| r.stats.capture_rate),
         };
         serde_wasm_bindgen::to_value(&status).map_err(js_error)
     }
@@ -483,6 +586,60 @@ impl Run {
             .map(|r| Policy::of(r.best_chromosome))
     }
 
+    /// The best individual of `generation` in `trial` (0-based) of the population of
+    /// `role` (`predator` or `prey`): in a co-evolution, that generation's champion.
+    pub fn champion(&self, role: &str, trial: u32, generation: u32) -> Result<Policy, JsError> {
+        let role = parse_role(Some(role))?;
+        self.record_of(role, trial, generation)
+            .map(|r| Policy::of(r.best_chromosome))
+    }
+
+    /// The predator the arena replays for `generation` of `trial` (0-based): the best
+    /// of that generation in a predator run or a co-evolution (its predator champion),
+    /// the fixed predator in a prey run.
+    pub fn predator_of(&self, trial: u32, generation: u32) -> Result<Policy, JsError> {
+        match self.setup() {
+            Setup::One(Side::Prey { against }) => {
+                self.record(trial, generation)?;
+                Ok(Policy::of(against))
+            }
+            _ => self.champion("predator", trial, generation),
+        }
+    }
+
+    /// The prey the arena replays for `generation` of `trial` (0-based): undefined in
+    /// a predator run (the rule prey), the best of that generation in a prey run, and
+    /// in a co-evolution its prey champion (while the prey of the generation in
+    /// progress are not evaluated yet, the previous generation's, which the
+    /// predators of this one face).
+    pub fn prey_of(&self, trial: u32, generation: u32) -> Result<Option<Policy>, JsError> {
+        match self.setup() {
+            Setup::One(Side::Predator { .. }) => Ok(None),
+            Setup::One(Side::Prey { .. }) => self.best_policy(trial, generation).map(Some),
+            Setup::Coevolution => {
+                let n = self.history_len_of("prey", trial)?;
+                let g = generation.min(n.saturating_sub(1));
+                if n == 0 {
+                    return Err(js_error(format!(
+                        "The prey of trial {} have not been evaluated yet.",
+                        trial + 1
+                    )));
+                }
+                self.champion("prey", trial, g).map(Some)
+            }
+        }
+    }
+
+    /// Generations recorded in `trial` (0-based) for the population of `role` (0 if
+    /// the run has none).
+    pub fn history_len_of(&self, role: &str, trial: u32) -> Result<u32, JsError> {
+        let role = parse_role(Some(role))?;
+        Ok(self
+            .histories_of(role)
+            .get(trial as usize)
+            .map_or(0, |h| h.len() as u32))
+    }
+
     /// `[best, mean, capture rate]` of `generation` in `trial` on its own starts.
     pub fn generation_stats(&self, trial: u32, generation: u32) -> Result<Vec<f64>, JsError> {
         self.record(trial, generation)
@@ -525,5 +682,26 @@ impl Run {
             Source::Loaded(_) => None,
         };
         World::for_trial(self.config(), seed, fixed).map_err(js_error)
+    }
+}
+
+/// The page's name of what a run evolves.
+pub(crate) fn mode_name(setup: &Setup) -> &'static str {
+    match setup {
+        Setup::One(side) if side.role() == Role::Predator => "predator",
+        Setup::One(_) => "prey",
+        Setup::Coevolution => "coevolve",
+    }
+}
+
+/// A population's role as the page names it (`predator` when left out).
+pub(crate) fn parse_role(role: Option<&str>) -> Result<Role, JsError> {
+    match role {
+        None | Some("predator") => Ok(Role::Predator),
+        Some("prey") => Ok(Role::Prey),
+        Some(other) => Err(js_error(format!(
+            "{} is not a side: it is predator or prey.",
+            crate::quote::quoted(other)
+        ))),
     }
 }

@@ -12,7 +12,9 @@ use crate::cga::evaluation::{evaluate, Evaluation};
 use crate::cga::random::trial_rng;
 use crate::cga::trial::Trial;
 use crate::config::{Config, ConfigError};
-use crate::world::episode::{Model, Simulation, Start, StepRecord};
+use crate::cga::side::Side;
+use crate::world::episode::{Model, PreyController, Simulation, Start, StepRecord};
+use crate::world::prey_perception::prey_state;
 use crate::world::geometry::Pose;
 use crate::world::sensors::Reading;
 use wasm_bindgen::prelude::*;
@@ -43,6 +45,11 @@ impl World {
             seed,
             fixed,
         })
+    }
+
+    /// The trial's fixed start positions.
+    pub(crate) fn fixed_starts(&self) -> &[Start] {
+        &self.fixed
     }
 
     fn start(&self, start: usize) -> Result<&Start, JsError> {
@@ -97,9 +104,82 @@ impl World {
         Ok(Replay::record(
             &self.model,
             policy.chromosome,
+            PreyController::Rule,
             s,
             StartKind::Fixed(start as u32),
         ))
+    }
+
+    /// Records `policy`'s episode against the evolved prey `prey` from fixed start
+    /// `start` (1-based): the pair a prey run or a co-evolution replays
+    /// (docs/model.md section 11).
+    pub fn replay_against(
+        &self,
+        policy: &Policy,
+        prey: &Policy,
+        start: usize,
+    ) -> Result<Replay, JsError> {
+        let s = *self.start(start)?;
+        Ok(Replay::record(
+            &self.model,
+            policy.chromosome,
+            PreyController::Evolved(prey.chromosome),
+            s,
+            StartKind::Fixed(start as u32),
+        ))
+    }
+
+    /// [`World::replay_against`] from a random start (as [`World::replay_random`]).
+    pub fn replay_random_against(&self, policy: &Policy, prey: &Policy, draw: u32) -> Replay {
+        let mut rng = trial_rng(u64::from(draw));
+        let s = self.model.draw_start(&mut rng);
+        Replay::record(
+            &self.model,
+            policy.chromosome,
+            PreyController::Evolved(prey.chromosome),
+            s,
+            StartKind::Random(draw),
+        )
+    }
+
+    /// `policy` against the evolved prey `prey` over the fixed start positions,
+    /// scored for the predator (its capture rate is the pair's).
+    pub fn evaluate_against(&self, policy: &Policy, prey: &Policy) -> Result<Score, JsError> {
+        if self.fixed.is_empty() {
+            return Err(js_error(
+                "This run has no fixed start positions (fixed_positions is 0) to evaluate on.",
+            ));
+        }
+        let side = Side::Predator {
+            against: PreyController::Evolved(prey.chromosome),
+        };
+        Ok(Score(crate::cga::evaluation::evaluate_as(
+            &self.model,
+            &side,
+            &policy.chromosome,
+            &self.fixed,
+        )))
+    }
+
+    /// The prey `prey` against the predator `predator` over the fixed start
+    /// positions, scored for the prey (docs/model.md section 11: its fitness is the
+    /// closest approach, or less when caught; one minus its capture rate is its
+    /// escape rate).
+    pub fn evaluate_prey(&self, prey: &Policy, predator: &Policy) -> Result<Score, JsError> {
+        if self.fixed.is_empty() {
+            return Err(js_error(
+                "This run has no fixed start positions (fixed_positions is 0) to evaluate on.",
+            ));
+        }
+        let side = Side::Prey {
+            against: predator.chromosome,
+        };
+        Ok(Score(crate::cga::evaluation::evaluate_as(
+            &self.model,
+            &side,
+            &prey.chromosome,
+            &self.fixed,
+        )))
     }
 
     /// Records `policy`'s episode from a random start, drawn from its own generator
@@ -107,7 +187,13 @@ impl World {
     pub fn replay_random(&self, policy: &Policy, draw: u32) -> Replay {
         let mut rng = trial_rng(u64::from(draw));
         let s = self.model.draw_start(&mut rng);
-        Replay::record(&self.model, policy.chromosome, s, StartKind::Random(draw))
+        Replay::record(
+            &self.model,
+            policy.chromosome,
+            PreyController::Rule,
+            s,
+            StartKind::Random(draw),
+        )
     }
 
     /// The robots standing at fixed start `start` (1-based), before anything moves.
@@ -118,6 +204,7 @@ impl World {
         let mut r = Replay::record(
             &model,
             Chromosome::uniform(0),
+            PreyController::Rule,
             s,
             StartKind::Fixed(start as u32),
         );
@@ -142,12 +229,38 @@ impl World {
     /// How often `policy` is in each of the 64 states over all fixed starts (a
     /// `Uint32Array`, counting the states it acted in).
     pub fn fixed_visits(&self, policy: &Policy) -> Vec<u32> {
+        self.fixed_visits_of(policy.chromosome, PreyController::Rule, false)
+    }
+
+    /// How often the pair `policy` (predator) and `prey` is in each of the 64 states
+    /// of the predator (`of_prey` false) or of the prey (true) over all fixed starts.
+    pub fn fixed_visits_against(&self, policy: &Policy, prey: &Policy, of_prey: bool) -> Vec<u32> {
+        self.fixed_visits_of(
+            policy.chromosome,
+            PreyController::Evolved(prey.chromosome),
+            of_prey,
+        )
+    }
+}
+
+impl World {
+    fn fixed_visits_of(
+        &self,
+        predator: Chromosome,
+        prey: PreyController,
+        of_prey: bool,
+    ) -> Vec<u32> {
         let mut visits = vec![0u32; BLOCKS];
         for s in &self.fixed {
-            let mut sim = Simulation::new(&self.model, s);
+            let mut sim = Simulation::against(&self.model, s, prey);
             while !sim.finished(&self.model) {
-                let r = sim.step(&self.model, &policy.chromosome);
-                visits[r.percept.state()] += 1;
+                let r = sim.step(&self.model, &predator);
+                let state = if of_prey {
+                    r.prey_state
+                } else {
+                    r.percept.state()
+                };
+                visits[state] += 1;
             }
         }
         visits
@@ -195,6 +308,7 @@ enum StartKind {
 pub struct Replay {
     pub(crate) model: Model,
     chromosome: Chromosome,
+    prey: PreyController,
     start: Start,
     kind: StartKind,
     trace: Vec<StepRecord>,
@@ -202,7 +316,10 @@ pub struct Replay {
     states: Vec<u8>,
     actions: Vec<u8>,
     prey_actions: Vec<u8>,
+    /// Per frame: the prey's state (docs/model.md section 11).
+    prey_states: Vec<u8>,
     visits: [u32; BLOCKS],
+    prey_visits: [u32; BLOCKS],
 }
 
 /// What the arena shows at one frame.
@@ -214,8 +331,14 @@ pub(crate) struct FrameView {
 }
 
 impl Replay {
-    fn record(model: &Model, chromosome: Chromosome, start: Start, kind: StartKind) -> Replay {
-        let mut sim = Simulation::new(model, &start);
+    fn record(
+        model: &Model,
+        chromosome: Chromosome,
+        prey: PreyController,
+        start: Start,
+        kind: StartKind,
+    ) -> Replay {
+        let mut sim = Simulation::against(model, &start, prey);
         let steps = model.steps as usize;
         let mut trace = Vec::with_capacity(steps);
         let (mut states, mut actions, mut prey_actions) = (
@@ -223,32 +346,44 @@ impl Replay {
             Vec::with_capacity(steps + 1),
             Vec::with_capacity(steps + 1),
         );
+        let mut prey_states = Vec::with_capacity(steps + 1);
         let mut visits = [0u32; BLOCKS];
+        let mut prey_visits = [0u32; BLOCKS];
         while !sim.finished(model) {
             let r = sim.step(model, &chromosome);
             let state = r.percept.state();
             visits[state] += 1;
+            prey_visits[r.prey_state] += 1;
             states.push(state as u8);
             actions.push(r.predator_action);
             prey_actions.push(r.prey_action);
+            prey_states.push(r.prey_state as u8);
             trace.push(r);
         }
-        // The last frame: what the predator would sense and do next.
+        // The last frame: what each robot would sense and do next.
         let (_, percept) = model.sense_predator(&sim.predator, &sim.prey);
-        let (_, prey_action) = model.sense_prey(&sim.prey, &sim.predator);
+        let (prey_readings, rule_action) = model.sense_prey(&sim.prey, &sim.predator);
+        let last_prey_state = prey_state(&prey_readings);
         states.push(percept.state() as u8);
         actions.push(chromosome.action(percept.state()));
-        prey_actions.push(prey_action);
+        prey_actions.push(match prey {
+            PreyController::Rule => rule_action,
+            PreyController::Evolved(program) => program.action(last_prey_state),
+        });
+        prey_states.push(last_prey_state as u8);
         Replay {
             model: model.clone(),
             chromosome,
+            prey,
             start,
             kind,
             trace,
             states,
             actions,
             prey_actions,
+            prey_states,
             visits,
+            prey_visits,
         }
     }
 
@@ -354,6 +489,31 @@ impl Replay {
             b.position.y,
             b.heading_degrees(),
         ]
+    }
+
+    /// The prey's state (8·sector + band, docs/model.md section 11) at `frame`.
+    pub fn prey_state_at(&self, frame: u32) -> u8 {
+        self.prey_states[self.clamp(frame)]
+    }
+
+    /// How often each of the prey's 64 states was acted in during this episode.
+    pub fn prey_visits(&self) -> Vec<u32> {
+        self.prey_visits.to_vec()
+    }
+
+    /// The evolved prey being replayed (undefined for the rule prey).
+    pub fn prey_policy(&self) -> Option<Policy> {
+        match self.prey {
+            PreyController::Rule => None,
+            PreyController::Evolved(c) => Some(Policy::of(c)),
+        }
+    }
+
+    /// The episode one step per line, as `cga replay` prints it (with `--prey` for an
+    /// evolved prey): the same columns, so a page's episode can be compared with the
+    /// command line's step for step.
+    pub fn trace_csv(&self) -> String {
+        crate::formats::trace::trace_csv(&self.trace, self.prey)
     }
 
     /// How often each of the 64 states was acted in during this episode (`Uint32Array`).

@@ -21,11 +21,12 @@
 
 use crate::error::CliError;
 use crate::setup::{Flags, Setup};
-use crate::{coevolve, evolve_prey, input, inspect, opponent, run};
+use crate::{coevolve, evolve_prey, input, inspect, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
-use predator_cga::formats::{predator_link, run_link, Params, StartChoice};
+use predator_cga::cga::coevolution::Setup as Evolves;
+use predator_cga::formats::{pair_link, run_link_of, Params, StartChoice};
 use predator_cga::gallery::{gallery, GALLERY_GENERATIONS};
 use predator_cga::quote::{quoted, shown, shown_within};
 use predator_cga::Model;
@@ -61,8 +62,9 @@ enum Command {
     /// target and the action that state chose (Table 1), the prey's pose and action,
     /// the centre distance and whether this step captured. Headings are in degrees.
     Replay(ReplayArgs),
-    /// Print the page's link (#seed=…&…) for a run of these settings, or with
-    /// --chromosome the link (#c=…) that opens that predator in the page's replay.
+    /// Print the page's link (#seed=…&…) for a run of these settings (with --mode, of
+    /// what it evolves), or with --chromosome the link (#c=…) that opens that predator
+    /// in the page's replay (with --prey, against that evolved prey).
     Link(LinkArgs),
     /// Evolve the prey against a fixed predator and write fixed.csv, generations.csv,
     /// figure5.svg and run.json into a directory (docs/model.md section 11).
@@ -117,13 +119,9 @@ pub(crate) struct ExperimentArgs {
 }
 
 impl ExperimentArgs {
-    /// The seed and configuration: a link's, then `--seed`, `--set`, `--fitness`,
-    /// `--trials` and `--generations` (see `setup.rs`), validated as a whole.
-    pub(crate) fn params(&self) -> Result<Params, CliError> {
-        Ok(Setup::new(&self.flags())?.params)
-    }
-
-    fn flags(&self) -> Flags<'_> {
+    /// The seed and configuration flags: a link's, then `--seed`, `--set`, `--fitness`,
+    /// `--trials` and `--generations` (see `setup.rs`).
+    pub(crate) fn flags(&self) -> Flags<'_> {
         Flags {
             link: self.link.as_deref(),
             seed: self.seed,
@@ -204,6 +202,17 @@ struct LinkArgs {
     /// fixed_positions) or random [default: 1].
     #[arg(long, value_name = "K|random", requires = "chromosome")]
     start: Option<String>,
+    /// With --chromosome: an evolved prey to replay the predator against (64 octal
+    /// digits; the link's prey=…).
+    #[arg(long, value_name = "DIGITS", requires = "chromosome")]
+    prey: Option<String>,
+    /// What the linked run evolves: predator (the paper's experiment), prey (against
+    /// --against) or coevolve (the link's mode=…) [default: predator].
+    #[arg(long, value_parser = ["predator", "prey", "coevolve"], conflicts_with = "chromosome")]
+    mode: Option<String>,
+    /// With --mode prey: the predator the prey evolve against (64 octal digits).
+    #[arg(long, value_name = "DIGITS")]
+    against: Option<String>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -239,7 +248,9 @@ fn print(report: &str) -> Result<(), CliError> {
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Experiment(a) => {
-            let p = a.params()?;
+            let setup = Setup::new(&a.flags())?;
+            setup.check_mode("cga experiment", Some(Evolves::default()))?;
+            let p = setup.params;
             print(&run::experiment(p.config, p.seed, &a.out)?)
         }
         Command::EvolvePrey(a) => print(&evolve_prey::run(&a)?),
@@ -254,7 +265,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: None,
             })?;
             let controller = setup.chromosome(a.chromosome.as_deref())?;
-            let prey = opponent::prey(a.prey.as_deref())?;
+            let prey = setup.prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let starts = match (&a.starts, a.positions) {
                 (Some(path), _) => input::starts_file(&model, path)?,
@@ -282,7 +293,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: None,
             })?;
             let controller = setup.chromosome(a.chromosome.as_deref())?;
-            let prey = opponent::prey(a.prey.as_deref())?;
+            let prey = setup.prey(a.prey.as_deref())?;
             let model = Model::new(&setup.params.config);
             let start = setup.replay_start(&model, a.start.as_deref())?;
             let mut out = stdout();
@@ -299,8 +310,23 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: a.generations,
             })?;
             let p = &setup.params;
+            let evolves = match (a.mode.as_deref(), &a.against) {
+                (Some("prey"), Some(text)) => Evolves::prey_against(input::chromosome(text)?),
+                (Some("prey"), None) => {
+                    return Err(CliError::usage(
+                        "--mode prey: give --against DIGITS, the predator the prey evolve against",
+                    ))
+                }
+                (_, Some(_)) => {
+                    return Err(CliError::usage(
+                        "--against is the predator a prey run evolves against: it needs --mode prey",
+                    ))
+                }
+                (Some("coevolve"), None) => Evolves::Coevolution,
+                _ => Evolves::default(),
+            };
             let link = match &a.chromosome {
-                None => run_link(p),
+                None => run_link_of(p, &evolves),
                 Some(text) => {
                     let chromosome = input::chromosome(text)?;
                     let start = link_start(a.start.as_deref().unwrap_or("1"))?;
@@ -311,7 +337,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
                             p.config.fixed_positions
                         ))
                     })?;
-                    predator_link(&chromosome, start, p)
+                    let prey = a.prey.as_deref().map(input::chromosome).transpose()?;
+                    pair_link(&chromosome, prey.as_ref(), start, p)
                 }
             };
             let mut out = stdout();

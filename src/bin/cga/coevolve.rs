@@ -34,7 +34,9 @@ pub const MASTER_HEADER: &str = "trial,generation,predator_capture_rate,prey_esc
 /// Runs the co-evolution and writes its files; returns the summary for standard
 /// output.
 pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
-    let params = a.params()?;
+    let setup = crate::setup::Setup::new(&a.flags())?;
+    setup.check_mode("cga coevolve", Some(Setup::Coevolution))?;
+    let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, a.out.as_path());
     let mut exp = Experiment::with_setup(config.clone(), seed, Setup::Coevolution)?;
     create_dir(out)?;
@@ -185,7 +187,9 @@ fn draw(path: &Path, mean: Option<&Ciao>, matrices: &[Ciao]) -> Result<(), CliEr
     let columns = panels.len().clamp(1, 3) as u32;
     let size = (400 * columns, 380 * rows + 56);
     let root = SVGBackend::new(path, size).into_drawing_area();
-    ciao_chart::draw(&root, &panels).map_err(|e| CliError::io(format!("{}: {e}", path.display())))
+    ciao_chart::draw(&root, &panels)
+        .map(|_| ())
+        .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
 }
 
 /// The lines printed at the end: the fingerprint first (scripts read it), then each

@@ -9,7 +9,7 @@
 
 use crate::cli::ExperimentArgs;
 use crate::error::CliError;
-use crate::opponent;
+use crate::setup::Setup as Flagged;
 use crate::run::{run_json, run_one_population, trial_json, write_json, Finished};
 use clap::Args;
 use predator_cga::cga::coevolution::Setup;
@@ -22,9 +22,10 @@ use serde_json::json;
 #[derive(Args)]
 pub struct EvolvePreyArgs {
     /// The fixed predator: 64 octal digits (digit i its movement in predator state i),
-    /// or a page link that holds one (…#c=DIGITS…).
-    #[arg(long, value_name = "DIGITS|LINK")]
-    against: String,
+    /// or a page link that holds one (…#c=DIGITS…). A --link of a prey run
+    /// (mode=prey&against=…) gives it instead.
+    #[arg(long, value_name = "DIGITS|LINK", required_unless_present = "link")]
+    against: Option<String>,
     #[command(flatten)]
     run: ExperimentArgs,
 }
@@ -32,8 +33,10 @@ pub struct EvolvePreyArgs {
 /// Runs the prey's experiment and writes its files; returns the summary for standard
 /// output.
 pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
-    let params = a.run.params()?;
-    let predator = opponent::predator(&a.against)?;
+    let setup = Flagged::new(&a.run.flags())?;
+    setup.check_mode("cga evolve-prey", None)?;
+    let predator = setup.against(a.against.as_deref())?;
+    let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, &a.run.out);
     let mut exp = Experiment::with_setup(config.clone(), seed, Setup::prey_against(predator))?;
     let Finished {

@@ -10,7 +10,7 @@ use crate::error::CliError;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::side::Side;
 use predator_cga::world::episode::{run_match, PreyController, Simulation};
-use predator_cga::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
+use predator_cga::formats::trace::{trace_header, trace_line};
 use predator_cga::{Chromosome, Model, Start};
 use std::io::Write;
 
@@ -78,40 +78,11 @@ pub fn replay(
     prey: PreyController,
     start: &Start,
 ) -> Result<(), CliError> {
-    let evolved = matches!(prey, PreyController::Evolved(_));
-    writeln!(
-        out,
-        "t,px,py,ph,obstacle,target,state,action,qx,qy,qh,prey_action,distance,captured{}",
-        if evolved { ",prey_state" } else { "" }
-    )
-    .map_err(CliError::stdout)?;
+    writeln!(out, "{}", trace_header(prey)).map_err(CliError::stdout)?;
     let mut sim = Simulation::against(model, start, prey);
     while !sim.finished(model) {
         let r = sim.step(model, controller);
-        let prey_state = if evolved {
-            format!(",{}", r.prey_state)
-        } else {
-            String::new()
-        };
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}{prey_state}",
-            r.t,
-            r.predator.position.x,
-            r.predator.position.y,
-            r.predator.heading_degrees(),
-            r.percept.obstacle.name(),
-            r.percept.target.name(),
-            r.percept.state(),
-            PREDATOR_ACTIONS[usize::from(r.predator_action)],
-            r.prey.position.x,
-            r.prey.position.y,
-            r.prey.heading_degrees(),
-            PREY_ACTIONS[usize::from(r.prey_action)],
-            r.distance,
-            r.captured
-        )
-        .map_err(CliError::stdout)?;
+        writeln!(out, "{}", trace_line(&r, prey)).map_err(CliError::stdout)?;
     }
     Ok(())
 }

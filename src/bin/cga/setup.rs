@@ -12,7 +12,10 @@
 
 use crate::error::CliError;
 use crate::input;
+use predator_cga::cga::coevolution::Setup as Evolves;
+use predator_cga::cga::side::Side;
 use predator_cga::cga::trial::Trial;
+use predator_cga::world::episode::PreyController;
 use predator_cga::formats::{Link, Params, StartChoice};
 use predator_cga::quote::shown;
 use predator_cga::{Chromosome, Model, Start};
@@ -111,6 +114,60 @@ impl Setup {
             }
         })?;
         Ok(Setup { params, link })
+    }
+
+    /// What the link's run evolves (`mode=`), checked against the command that runs it
+    /// (`command` names it, `wanted` is what it evolves: `None` for the prey against
+    /// any predator): a link for another command is refused, naming the right one.
+    pub fn check_mode(&self, command: &str, wanted: Option<Evolves>) -> Result<(), CliError> {
+        let Some(linked) = self.link.as_ref().and_then(Link::setup) else {
+            return Ok(());
+        };
+        let matches = match wanted {
+            Some(w) => linked == w,
+            None => matches!(linked, Evolves::One(Side::Prey { .. })),
+        };
+        if matches {
+            return Ok(());
+        }
+        let right = match linked {
+            Evolves::Coevolution => "cga coevolve",
+            Evolves::One(Side::Prey { .. }) => "cga evolve-prey",
+            Evolves::One(Side::Predator { .. }) => "cga experiment",
+        };
+        Err(CliError::usage(format!(
+            "--link: the link's run is for {right} (its mode), not {command}"
+        )))
+    }
+
+    /// The fixed predator of `--against` or of the link's `against` (with `mode=prey`).
+    pub fn against(&self, flag: Option<&str>) -> Result<Chromosome, CliError> {
+        let linked = match self.link.as_ref().and_then(Link::setup) {
+            Some(Evolves::One(Side::Prey { against })) => Some(against),
+            _ => None,
+        };
+        match (flag, linked) {
+            (Some(_), Some(c)) => Err(conflict(
+                "--against",
+                "the predator to evolve against",
+                &format!("against={c}"),
+            )),
+            (Some(text), None) => crate::opponent::predator(text),
+            (None, Some(c)) => Ok(c),
+            (None, None) => Err(CliError::usage(
+                "give --against DIGITS, or a --link that names one (mode=prey&against=…)",
+            )),
+        }
+    }
+
+    /// The prey of `--prey` or of the link's `prey` (the rule prey without either).
+    pub fn prey(&self, flag: Option<&str>) -> Result<PreyController, CliError> {
+        let linked = self.link.as_ref().and_then(Link::prey);
+        match (flag, linked) {
+            (Some(_), Some(c)) => Err(conflict("--prey", "the prey", &format!("prey={c}"))),
+            (None, Some(c)) => Ok(PreyController::Evolved(c)),
+            (flag, None) => crate::opponent::prey(flag),
+        }
     }
 
     /// The chromosome of `--chromosome` or of the link's `c`.

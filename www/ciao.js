@@ -1,0 +1,199 @@
+// ciao.js: a co-evolution's arms race, live (docs/model.md section 11): the CIAO matrix (Cliff & Miller's "current
+// individual vs ancestral opponents") of one trial, drawn beside Figure 5 as it grows. Every time both populations
+// have a champion evaluated on the fixed positions (every 10th generation at the paper's settings), the matrix gains a
+// row and a column; the core computes the new cells a few milliseconds a frame (src/wasm/ciao.rs) and draws them with
+// the drawing of the command line's ciao.svg. Pressing a cell, or choosing a pair in the list (the keyboard's and
+// screen reader's way), replays that predator champion against that prey champion in the arena. The text alternative
+// is a sentence for screen readers and a table of every cell.
+
+import { pct } from './status.js';
+
+/** How often the matrix takes new champions and redraws (ms). */
+const REDRAW_MS = 300;
+/** Milliseconds a frame may spend computing cells. */
+const CELL_BUDGET_MS = 3;
+
+const $ = (id) => document.getElementById(id);
+
+/** Wires the CIAO panel to `store`; `ui` holds notify and the replay. Returns `{ tick(now), grid() }`. */
+export function createCiao(wasm, store, ui) {
+  const els = {
+    panel: $('ciao-panel'), canvas: $('ciao'), text: $('ciao-text'), table: $('ciao-table'), trial: $('ciao-trial'),
+    cell: $('ciao-cell'),
+  };
+  /** The matrix shown: { key: "runId/trial", trial, grid } or null. */
+  let shown = null;
+  /** The trial chosen in the list, or null to follow the latest. */
+  let chosenTrial = null;
+  let last = 0;
+  let drawn = -1;
+
+  const active = () => store.state.run.mode() === 'coevolve';
+
+  /** The trial to show: the chosen one, else the latest with records. */
+  function trial() {
+    const { run } = store.state;
+    const latest = Math.max(0, run.trials_started() - 1);
+    return chosenTrial === null ? latest : Math.min(chosenTrial, latest);
+  }
+
+  /** The grid of the current run and trial (a new one when either changed). */
+  function grid() {
+    const { run, runId } = store.state;
+    const t = trial();
+    const key = `${runId}/${t}`;
+    if (shown?.key !== key) {
+      shown?.grid.free();
+      shown = null;
+      try {
+        shown = { key, trial: t, grid: new wasm.CiaoGrid(run, t) };
+      } catch (e) {
+        ui.notify(e.message ?? String(e));
+        return null;
+      }
+      drawn = -1;
+    }
+    return shown.grid;
+  }
+
+  function fillTrials() {
+    const n = store.state.run.trials_started();
+    if (els.trial.options.length === n + 1) return;
+    const options = [new Option('The latest', 'latest')];
+    for (let k = 0; k < n; k++) options.push(new Option(`Trial ${k + 1}`, String(k)));
+    els.trial.replaceChildren(...options);
+    els.trial.value = chosenTrial === null ? 'latest' : String(chosenTrial);
+  }
+  els.trial.addEventListener('change', () => {
+    chosenTrial = els.trial.value === 'latest' ? null : Number(els.trial.value);
+    drawn = -1;
+  });
+
+  /** Redraws the matrix and its text alternative when more of it is computed. */
+  function draw(g) {
+    const k = g.computed();
+    if (k === drawn) return;
+    drawn = k;
+    try {
+      g.draw(els.canvas, els.canvas.clientWidth || 420, els.canvas.clientHeight || 400, window.devicePixelRatio || 1);
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+    }
+    describe(g);
+  }
+
+  /** The sentence, the table and the list of pairs for the computed square. */
+  function describe(g) {
+    const k = g.computed();
+    const gens = g.generations();
+    const t = shown.trial + 1;
+    if (k === 0) {
+      els.text.textContent = `Trial ${t}: no champions to compare yet (the first come with generation 0's fixed evaluation).`;
+      els.table.replaceChildren(els.table.caption ?? document.createElement('caption'));
+      els.cell.replaceChildren(new Option('No pair yet', ''));
+      return;
+    }
+    const mean = (cells) => (cells.length ? cells.reduce((a, b) => a + b, 0) / cells.length : NaN);
+    const below = [];
+    const diagonal = [];
+    const above = [];
+    for (let i = 0; i < k; i++) {
+      for (let j = 0; j < k; j++) (i > j ? below : i === j ? diagonal : above).push(g.capture_rate(i, j));
+    }
+    const part = (name, cells) => (cells.length ? `${name} ${pct(mean(cells))}` : '');
+    els.text.textContent = `Trial ${t}, CIAO matrix of ${k} champions per side (generations ${gens[0]} to ${gens[k - 1]}): `
+      + `mean capture rate ${[part('of later predators against earlier prey', below), part('within the same generation', diagonal),
+        part('of earlier predators against later prey', above)].filter(Boolean).join(', ')}.`;
+    // The table: predator champions down the side, prey champions along the top.
+    const caption = els.table.caption;
+    const head = document.createElement('thead');
+    const hr = head.insertRow();
+    const corner = document.createElement('th');
+    corner.textContent = 'predator ↓ prey →';
+    hr.append(corner);
+    for (let j = 0; j < k; j++) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.textContent = String(gens[j]);
+      hr.append(th);
+    }
+    const body = document.createElement('tbody');
+    for (let i = k - 1; i >= 0; i--) {
+      const row = body.insertRow();
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = String(gens[i]);
+      row.append(th);
+      for (let j = 0; j < k; j++) row.insertCell().textContent = pct(g.capture_rate(i, j));
+    }
+    els.table.replaceChildren(caption, head, body);
+    const options = [new Option('Choose a pair…', '')];
+    for (let i = 0; i < k; i++) {
+      for (let j = 0; j < k; j++) {
+        options.push(new Option(`Predator of generation ${gens[i]} against prey of generation ${gens[j]}: caught ${pct(g.capture_rate(i, j))}`, `${i},${j}`));
+      }
+    }
+    els.cell.replaceChildren(...options);
+  }
+
+  /** Replays the pair of cell (i, j) in the arena. */
+  function replayCell(i, j) {
+    const g = shown?.grid;
+    if (!g) return;
+    const gens = g.generations();
+    let policy;
+    let prey;
+    try {
+      policy = g.predator(i);
+      prey = g.prey(j);
+    } catch (e) {
+      policy?.free();
+      ui.notify(e.message ?? String(e));
+      return;
+    }
+    const note = `The predator champion of generation ${gens[i]} against the prey champion of generation ${gens[j]} (trial ${shown.trial + 1}), caught on ${pct(g.capture_rate(i, j))} of the fixed starts`;
+    ui.replay.showPair({ trial: shown.trial, generation: gens[i], start: { fixed: 1 }, policy, prey, note });
+    ui.announce?.(`${note}: replaying it in the arena.`);
+  }
+
+  els.canvas.addEventListener('click', (e) => {
+    const g = shown?.grid;
+    if (!g) return;
+    const rect = els.canvas.getBoundingClientRect();
+    const cell = g.cell_at(e.clientX - rect.left, e.clientY - rect.top);
+    if (cell.length === 2) replayCell(cell[0], cell[1]);
+  });
+  els.cell.addEventListener('change', () => {
+    if (!els.cell.value) return;
+    const [i, j] = els.cell.value.split(',').map(Number);
+    replayCell(i, j);
+  });
+
+  store.on('run', () => {
+    chosenTrial = null;
+    drawn = -1;
+    els.panel.hidden = !active();
+    document.body.classList.toggle('with-ciao', active());
+  });
+  new ResizeObserver(() => { drawn = -1; }).observe(els.canvas);
+
+  return {
+    /** One animation frame: take new champions, compute a few cells, redraw now and then. */
+    tick(now) {
+      if (!active()) return;
+      const g = grid();
+      if (!g) return;
+      if (now - last >= REDRAW_MS || drawn < 0) {
+        last = now;
+        fillTrials();
+        g.sync(store.state.run);
+        draw(g);
+      }
+      if (!g.is_complete()) g.advance(CELL_BUDGET_MS);
+    },
+    /** The matrix shown (for tests): borrowed. */
+    grid: () => shown?.grid ?? null,
+    /** Replays the pair of cell (i, j) of the matrix shown. */
+    replayCell,
+  };
+}

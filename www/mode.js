@@ -1,0 +1,184 @@
+// mode.js: beyond the paper (docs/model.md section 11): what a run evolves, chosen in the page: the predator (the
+// paper's experiment, the default), the prey against a chosen predator (one of the paper's from the gallery, a link's,
+// or the current run's best), or predator and prey together. Changing it starts a new run (asking before one in
+// progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states
+// that never occur greyed and explained, editable like the predator's.
+import { createPolicyTable } from './policy.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** The prey's movements (Table 1, prey column: 001 is Wait): arrow glyphs, short words, colour kinds. */
+const PREY_GLYPHS = ['↑', '•', '↗', '↖', '↻', '↺', '↘', '↙'];
+const PREY_SHORT = ['Fwd', 'Wait', 'R-Fwd', 'L-Fwd', 'Rot R', 'Rot L', 'Bk R', 'Bk L'];
+const PREY_KINDS = ['fwd', 'wait', 'fwd', 'fwd', 'rot', 'rot', 'back', 'back'];
+
+/** Why a prey state never occurs ('' when it does): see src/world/prey_perception.rs. */
+function unreachable(state) {
+  if (state >= 1 && state <= 7) return 'sector "nothing" means nothing is sensed, so it has no distance band';
+  if (state >= 57) return 'an antenna only touches what is nearer than 10, so it is never in a farther band';
+  return '';
+}
+
+/** What each mode is called, for notes and messages. */
+const MODE_WORDS = {
+  predator: 'the predator evolves against the rule prey (the paper)',
+  prey: 'the prey evolves against a fixed predator',
+  coevolve: 'predator and prey evolve together',
+};
+
+/**
+ * Wires the mode choice and the prey's table to `store`; `ui` holds notify, announce, names, mayDiscard (asks before a
+ * run in progress is lost), say and clear (the saved run). Returns the prey table (for the replay).
+ */
+export function createMode(wasm, store, ui) {
+  const { actions } = store;
+  const els = {
+    radios: [...document.querySelectorAll('input[name="mode"]')], against: $('mode-against'), note: $('mode-note'),
+    panel: $('prey-panel'), origin: $('prey-origin'), table: $('prey-table'), visitsSource: $('visits-source'),
+  };
+  /** The predators to evolve the prey against: value → { label, digits() }. */
+  const choices = new Map();
+  /** The latest predator a link opened, as 64 digits. */
+  let linkPredator = null;
+
+  function option(value, label, digits) {
+    choices.set(value, { label, digits });
+    let o = [...els.against.options].find((x) => x.value === value);
+    if (!o) { o = new Option(label, value); els.against.append(o); }
+    o.textContent = label;
+  }
+
+  option('best', "The current run's best predator so far", () => {
+    const { run } = store.state;
+    if (run.mode() !== 'predator' || run.latest_trial() === undefined) return null;
+    const p = run.predator_of(run.latest_trial(), run.latest_generation());
+    const text = p.text();
+    p.free();
+    return text;
+  });
+
+  // The paper's predators (www/gallery.json), the default: the best of generation 300.
+  (async () => {
+    let data;
+    try {
+      const response = await fetch(new URL('./gallery.json', import.meta.url));
+      if (!response.ok) return;
+      data = await response.json();
+    } catch {
+      return; // no gallery: the other choices remain
+    }
+    const before = els.against.options[0];
+    for (const p of [...data.predators].reverse()) {
+      const value = `gallery-${p.generation}`;
+      choices.set(value, { label: `The paper's generation ${p.generation} (seed ${data.seed}, trial ${data.trial})`, digits: () => p.chromosome });
+      const o = new Option(choices.get(value).label, value);
+      els.against.insertBefore(o, before);
+    }
+    els.against.value = `gallery-${data.predators[data.predators.length - 1].generation}`;
+    render();
+  })();
+
+  /** Remembers a link's predator as a choice. */
+  store.on('shown', () => {
+    const { shown } = store.state;
+    if (shown.kind === 'link' && shown.policy) {
+      linkPredator = shown.policy.text();
+      option('link', 'The predator of the link', () => linkPredator);
+    }
+  });
+
+  const chosenKind = () => els.radios.find((r) => r.checked)?.value ?? 'predator';
+
+  /** Starts a new run of `kind` (against the chosen predator for prey), asking first if a run would be lost. */
+  async function choose(kind) {
+    let against = null;
+    let from = '';
+    if (kind === 'prey') {
+      const choice = choices.get(els.against.value);
+      against = choice?.digits() ?? null;
+      if (!against) {
+        ui.notify('There is no such predator yet: evolve the predator first (or choose one of the paper\'s).');
+        render();
+        return;
+      }
+      from = choice.label.replace(/^The /, 'the ');
+    }
+    const { mode } = store.state;
+    if (kind === mode.kind && against === mode.against) return;
+    if (!(await ui.mayDiscard('Changing what evolves starts a new run.'))) { render(); return; }
+    actions.setMode({ kind, against, from });
+    try {
+      actions.newRun();
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+      return;
+    }
+    ui.clear();
+    ui.say(`A new run is ready: ${MODE_WORDS[kind]}. Press Start.`);
+  }
+
+  for (const r of els.radios) r.addEventListener('change', () => { if (r.checked) choose(r.value); });
+  els.against.addEventListener('change', () => { if (chosenKind() === 'prey') choose('prey'); });
+
+  /** Shows the store's mode in the controls. */
+  function render() {
+    const { mode } = store.state;
+    for (const r of els.radios) r.checked = r.value === mode.kind;
+    els.against.disabled = false;
+    if (mode.kind === 'prey') {
+      // The run's predator may be none of the listed ones (a link's, a resumed run's): it is listed as its own.
+      const listed = [...choices.entries()].find(([value, c]) => value !== 'best' && c.digits() === mode.against);
+      if (listed) els.against.value = listed[0];
+      else {
+        option('run', `This run's predator (from ${mode.from || 'the run'})`, () => mode.against);
+        els.against.value = 'run';
+      }
+      els.note.textContent = `The prey evolve against ${mode.from || 'this predator'}: ${mode.against}.`;
+    } else {
+      els.note.textContent = mode.kind === 'coevolve'
+        ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; the matrix under Figure 5 pits every 10th generation\'s champions against each other.'
+        : 'The paper\'s experiment: predators evolve against the rule prey.';
+    }
+    document.body.dataset.mode = mode.kind;
+  }
+  store.on('mode', render);
+  store.on('run', render);
+  render();
+
+  // The evolved prey's table.
+  const names = { sectors: wasm.prey_sector_names(), bands: wasm.prey_band_names() };
+  const table = createPolicyTable(els.table, names.sectors, ui.names.preyActions, (state, step, code) => {
+    try {
+      actions.edit(state, step, code, 'prey');
+    } catch (e) {
+      ui.notify(e.message ?? String(e));
+      return;
+    }
+    ui.announce(`Prey state ${state} now does ${ui.names.preyActions[store.state.shown.prey.action(state)]}.`);
+  }, {
+    columns: names.bands, rowWord: 'nearest in', columnWord: 'at distance', corner: 'nearest ↓ distance →',
+    glyphs: PREY_GLYPHS, short: PREY_SHORT, kinds: PREY_KINDS, idPrefix: 'prey-cell-', unreachable, what: 'evolved prey',
+  });
+
+  return {
+    /** Shows the prey of the shown pair (borrowed from the store) with its visits in `player`'s episode or over `world`'s fixed starts. */
+    show(shown, player, world) {
+      els.panel.hidden = !shown.prey;
+      if (!shown.prey) return;
+      const replay = player.replay();
+      let visits = new Uint32Array(64);
+      if (replay && !player.still()) {
+        visits = els.visitsSource.value === 'fixed' && world.fixed_count() > 0
+          ? world.fixed_visits_against(shown.policy, shown.prey, true) : replay.prey_visits();
+      }
+      table.show(shown.prey.blocks(), visits, store.editedCells('prey'));
+      table.light(player.preyState());
+      const run = store.state.run;
+      const where = shown.kind === 'follow' || shown.kind === 'best'
+        ? `${run.mode() === 'coevolve' ? 'The prey champion' : 'The best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`
+        : shown.kind === 'edited' ? 'The prey, edited by hand' : shown.kind === 'link' ? 'The prey shared by the link' : 'The prey of the pair chosen';
+      els.origin.textContent = `${where}: ${shown.prey.text()}.`;
+    },
+    light: (state) => table.light(state),
+  };
+}
