@@ -183,13 +183,15 @@ export function createCiao(wasm, store, ui) {
       if (!active()) return;
       const g = grid();
       if (!g) return;
-      if (now - last >= REDRAW_MS || drawn < 0) {
+      const due = now - last >= REDRAW_MS || drawn < 0;
+      if (due) {
         last = now;
         fillTrials();
         g.sync(store.state.run);
-        draw(g);
       }
       if (!g.is_complete()) g.advance(CELL_BUDGET_MS);
+      // Redrawn now and then while it grows, and at once when it is complete.
+      if (due || g.is_complete()) draw(g);
     },
     /** The matrix shown (for tests): borrowed. */
     grid: () => shown?.grid ?? null,

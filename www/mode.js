@@ -124,7 +124,6 @@ export function createMode(wasm, store, ui) {
   function render() {
     const { mode } = store.state;
     for (const r of els.radios) r.checked = r.value === mode.kind;
-    els.against.disabled = false;
     if (mode.kind === 'prey') {
       // The run's predator may be none of the listed ones (a link's, a resumed run's): it is listed as its own.
       const listed = [...choices.entries()].find(([value, c]) => value !== 'best' && c.digits() === mode.against);
@@ -140,6 +139,7 @@ export function createMode(wasm, store, ui) {
         : 'The paper\'s experiment: predators evolve against the rule prey.';
     }
     document.body.dataset.mode = mode.kind;
+    els.against.closest('.mode-against').hidden = mode.kind !== 'prey';
   }
   store.on('mode', render);
   store.on('run', render);

@@ -41,9 +41,13 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     // The link's predator to evolve against: opened as a predator link, then chosen in the mode's list.
     await page.evaluate((c) => { location.hash = `#c=${c}`; }, FIGURE_4);
     await page.waitForFunction(() => [...document.getElementById('mode-against').options].some((o) => o.value === 'link'));
-    await page.selectOption('#mode-against', 'link');
+    assert.equal(await page.locator('#mode-against').isVisible(), false, 'the list of predators shows only for the prey');
     await page.getByLabel('Evolve the prey against a chosen predator').check();
     await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
+    const gallery = await page.evaluate(() => window.predatorApp.run.against());
+    assert.match(await page.locator('#mode-against option:checked').textContent(), /The paper's generation 300/, 'the paper\'s champion by default');
+    await page.selectOption('#mode-against', 'link');
+    await page.waitForFunction((g) => window.predatorApp.run.against() !== g, gallery);
     assert.equal(await page.evaluate(() => window.predatorApp.run.against()), FIGURE_4, 'the prey evolve against the link\'s predator');
     assert.match(await page.locator('#mode-note').textContent(), /The prey evolve against the predator of the link/);
     assert.equal(await page.locator('#param-population').inputValue(), '16', 'the parameters stay the link\'s');
@@ -126,10 +130,13 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
       assert.equal(matrix.rates[i][j], Number(rate), `cell (${g}, ${h}) equals ciao.csv's`);
     }
     // Its text alternative names the champions; its table has a row per predator champion.
-    assert.match(await page.locator('#ciao-text').textContent(), /CIAO matrix of \d+ champions per side/);
+    await page.waitForFunction((n) => document.getElementById('ciao-text').textContent.includes(`CIAO matrix of ${n} champions per side`),
+      matrix.gens.length, { timeout: 10_000 });
     assert.equal(await page.locator('#ciao-table tbody tr').count(), matrix.gens.length);
 
     // Pressing a cell replays that pair: the predator champion of its row against the prey champion of its column.
+    if (await page.locator('#summary').isVisible()) await page.locator('#summary-close').click();
+    await page.locator('#ciao').scrollIntoViewIfNeeded();
     const box = await page.locator('#ciao').boundingBox();
     const cellPoint = await page.evaluate(({ w, h }) => {
       const g = window.predatorApp.ciao.grid();

@@ -26,7 +26,7 @@ use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
 use predator_cga::cga::coevolution::Setup as Evolves;
-use predator_cga::formats::{pair_link, run_link_of, Params, StartChoice};
+use predator_cga::formats::{pair_link, run_link_of, StartChoice};
 use predator_cga::gallery::{gallery, GALLERY_GENERATIONS};
 use predator_cga::quote::{quoted, shown, shown_within};
 use predator_cga::Model;
