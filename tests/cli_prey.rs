@@ -6,10 +6,12 @@
 //! every bad argument ends with one `error: …` naming it, exit 2, never a panic.
 #![cfg(not(target_arch = "wasm32"))]
 
+use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::random::trial_rng;
 use predator_cga::cga::side::Side;
 use predator_cga::world::episode::{trace_match, PreyController};
+use predator_cga::formats::RunFile;
 use predator_cga::{Chromosome, Config, Model, Start};
 use std::path::Path;
 
@@ -148,10 +150,22 @@ fn evolve_prey_writes_its_files_and_a_seed_reproduces_them() {
     assert!(std::fs::read_to_string(out_dir.join("figure5.svg"))
         .unwrap()
         .contains("<svg"));
-    let run = run_json(&out_dir);
-    assert_eq!(run["fingerprint"], fingerprint_of(&stdout));
-    assert_eq!(run["against"], FIGURE_4);
-    assert_eq!(run["command"], "evolve-prey");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["fingerprint"], fingerprint_of(&stdout));
+    assert_eq!(summary["against"], FIGURE_4);
+    assert_eq!(summary["command"], "evolve-prey");
+    // run.json is the page's run file, and it holds the predator the prey faced.
+    let text = std::fs::read_to_string(out_dir.join("run.json")).unwrap();
+    let file = RunFile::parse(&text).unwrap_or_else(|e| panic!("run.json does not open: {e}"));
+    assert_eq!(file.fingerprint, fingerprint_of(&stdout));
+    assert_eq!(
+        file.setup,
+        Setup::prey_against(FIGURE_4.parse().unwrap())
+    );
+    assert_eq!(file.trials.len(), 2);
+    assert!(file.trials.iter().all(|t| t.prey_history.is_empty()));
     // The same seed and predator, given as digits, reproduce the run.
     let again = dir.path().join("again");
     let mut args = vec!["evolve-prey", "--against", FIGURE_4, "--seed", "5"];
@@ -197,6 +211,15 @@ fn coevolve_writes_its_files() {
     assert!(read("ciao.svg").contains("mean of 2 trials"));
     assert_eq!(run_json(&out_dir)["fingerprint"], fingerprint_of(&stdout));
     assert!(stdout.contains("master tournament"), "{stdout}");
+    // run.json opens as the page's run file, with both populations' records.
+    let file = RunFile::parse(&read("run.json")).unwrap_or_else(|e| panic!("run.json: {e}"));
+    assert_eq!(file.setup, Setup::Coevolution);
+    assert!(file
+        .trials
+        .iter()
+        .all(|t| t.prey_history.len() == t.history.len() && t.history.len() == 5));
+    let summary: serde_json::Value = serde_json::from_str(&read("summary.json")).unwrap();
+    assert_eq!(summary["command"], "coevolve");
 }
 
 /// Runs `cga args…` and checks it fails as a usage error: exit 2, one `error: …`
@@ -268,4 +291,68 @@ fn bad_arguments_are_named() {
         !Path::new(out).exists(),
         "nothing is written for a bad argument"
     );
+}
+
+/// The evolved prey of docs/model.md section 11.
+const EVOLVED: &str = "2360271330706422004022270040003776227500302053673330656737675712";
+
+#[test]
+fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let small = "trials=2&generations=4&population=12&fixed_positions=4";
+    // A prey run's link (as the page writes it) reproduces the run of the same flags.
+    let link = format!("http://127.0.0.1:8080/#seed=5&mode=prey&against={FIGURE_4}&{small}");
+    let by_link = stdout_of(&["evolve-prey", "--link", &link, "--out", &out("a")]);
+    let mut args = vec!["evolve-prey", "--against", FIGURE_4, "--seed", "5"];
+    args.extend(SMALL);
+    let b = out("b");
+    args.extend(["--out", &b]);
+    assert_eq!(fingerprint_of(&by_link), fingerprint_of(&stdout_of(&args)));
+    // The CLI writes the same link for that run.
+    let printed = stdout_of(&[
+        "link", "--seed", "5", "--mode", "prey", "--against", FIGURE_4, "--trials", "2",
+        "--generations", "4", "--set", "population=12", "--set", "fixed_positions=4",
+    ]);
+    assert_eq!(
+        printed.trim(),
+        format!("#seed=5&mode=prey&against={FIGURE_4}&fixed_positions=4&generations=4&population=12&trials=2")
+    );
+    // A co-evolution's link.
+    let co = format!("#seed=2&mode=coevolve&{small}");
+    let by_link = stdout_of(&["coevolve", "--link", &co, "--out", &out("c")]);
+    let mut args = vec!["coevolve", "--seed", "2"];
+    args.extend(SMALL);
+    let d = out("d");
+    args.extend(["--out", &d]);
+    assert_eq!(fingerprint_of(&by_link), fingerprint_of(&stdout_of(&args)));
+    assert_eq!(
+        stdout_of(&["link", "--seed", "2", "--mode", "coevolve"]).trim(),
+        "#seed=2&mode=coevolve"
+    );
+    // A link for another command is refused, naming the right one; so is a predator twice.
+    let e = out("e");
+    fails_with(&["experiment", "--link", &co, "--out", &e], "cga coevolve");
+    fails_with(&["coevolve", "--link", &link, "--out", &e], "cga evolve-prey");
+    fails_with(&["evolve-prey", "--link", &co, "--out", &e], "cga coevolve");
+    fails_with(
+        &["evolve-prey", "--link", &link, "--against", FIGURE_4, "--out", &e],
+        "--against and --link both give the predator to evolve against",
+    );
+    fails_with(&["link", "--mode", "prey"], "--mode prey: give --against");
+    fails_with(&["link", "--against", FIGURE_4], "it needs --mode prey");
+}
+
+#[test]
+fn a_pair_link_replays_the_predator_against_its_prey() {
+    let pair = format!("#c={FIGURE_4}&prey={EVOLVED}&start=2");
+    let by_link = stdout_of(&["replay", "--link", &pair]);
+    let by_flag = stdout_of(&["replay", "--link", &format!("#c={FIGURE_4}&start=2"), "--prey", EVOLVED]);
+    assert_eq!(by_link, by_flag);
+    assert!(by_link.lines().next().unwrap().ends_with(",prey_state"));
+    assert_eq!(
+        stdout_of(&["link", "--chromosome", FIGURE_4, "--prey", EVOLVED, "--start", "2"]).trim(),
+        pair
+    );
+    fails_with(&["replay", "--link", &pair, "--prey", EVOLVED], "--prey and --link both give the prey");
 }

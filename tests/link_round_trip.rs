@@ -2,7 +2,10 @@
 //! back the link the page writes gives exactly what was written. `parse(run_link(p))`
 //! is `p`, and `parse(predator_link(c, start, p))` is `(c, start, p)`, compared by the
 //! configuration's canonical JSON and the run fingerprint it starts from, so a `-0`
-//! (shared as `-0`) must come back as `-0`, not `0`. Fields that bound each other
+//! (shared as `-0`) must come back as `-0`, not `0`. Beyond the paper (docs/model.md
+//! section 11) `parse(run_link_of(p, setup))` is `(p, setup)` for a prey run against
+//! any predator and a co-evolution, and `parse(pair_link(c, prey, start, p))` gives the
+//! prey back. Fields that bound each other
 //! (`elitism` < `population`, `obstacle_near` ≤ `obstacle_medium`, `start_min_sep` ≤
 //! 300 − 2·`robot_radius`) are drawn together, edges and `-0` included, and so are
 //! the counts whose product the work limits bound (`steps` is cut to fit them).
@@ -13,7 +16,10 @@ use predator_cga::cga::experiment::run_fingerprint;
 use predator_cga::config::{
     Movement, ARENA_SIZE, D_MAX, MAX_STEPS_PER_EVALUATION, MAX_STEPS_PER_GENERATION,
 };
-use predator_cga::formats::{predator_link, run_link, Link, Params, StartChoice};
+use predator_cga::cga::coevolution::Setup;
+use predator_cga::formats::{
+    pair_link, predator_link, run_link, run_link_of, Link, Params, StartChoice,
+};
 use predator_cga::{Chromosome, Config, FitnessVariant};
 use proptest::prelude::*;
 
@@ -192,6 +198,64 @@ proptest! {
         prop_assert_eq!(back.start(), Some(start));
         assert_same(back.params(), &p, &link);
     }
+
+    #[test]
+    fn a_run_link_of_any_setup_reads_back_as_its_parameters_and_setup(
+        p in params(),
+        against in chromosome(),
+        which in 0u8..3,
+    ) {
+        let setup = match which {
+            0 => Setup::default(),
+            1 => Setup::prey_against(against),
+            _ => Setup::Coevolution,
+        };
+        let link = run_link_of(&p, &setup);
+        let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+        prop_assert!(back.names_run());
+        // The paper's experiment is written without a mode, and read as none.
+        let expected = (which > 0).then_some(setup);
+        prop_assert_eq!(back.setup(), expected, "{}", link);
+        assert_same(back.params(), &p, &link);
+    }
+
+    #[test]
+    fn a_pair_link_reads_back_as_its_predator_and_prey(
+        p in params(),
+        c in chromosome(),
+        prey in chromosome(),
+    ) {
+        let start = StartChoice::Random;
+        let link = pair_link(&c, Some(&prey), start, &p);
+        let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
+        prop_assert_eq!(back.chromosome(), Some(c));
+        prop_assert_eq!(back.prey(), Some(prey));
+        prop_assert_eq!(back.start(), Some(start));
+        prop_assert_eq!(back.setup(), None);
+        assert_same(back.params(), &p, &link);
+    }
+}
+
+#[test]
+fn a_mode_needs_what_it_names() {
+    let c = "1573146157314615731461573146157314615731461573146157314615731461";
+    let refused = |link: &str, needle: &str| {
+        let e = Link::parse(link).expect_err(link).to_string();
+        assert!(e.contains(needle), "{link}: {e}");
+    };
+    refused("#mode=prey", "against=64 digits");
+    refused(&format!("#against={c}"), "needs mode=prey");
+    refused(&format!("#mode=coevolve&against={c}"), "needs mode=prey");
+    refused(&format!("#prey={c}"), "needs a predator ('c')");
+    refused("#mode=hunt", "'hunt' is not a mode");
+    refused(&format!("#mode=prey&against={}", &c[..10]), "parameter 'against'");
+    let ok = Link::parse(&format!("#mode=prey&against={c}&seed=4")).unwrap();
+    assert_eq!(
+        ok.setup(),
+        Some(Setup::prey_against(c.parse().unwrap()))
+    );
+    assert_eq!(ok.params().seed, 4);
+    assert_eq!(Link::parse("#mode=coevolve").unwrap().setup(), Some(Setup::Coevolution));
 }
 
 #[test]

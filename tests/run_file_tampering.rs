@@ -175,3 +175,41 @@ fn numbers_no_run_can_give_are_refused_even_with_a_matching_digest() {
     let e = forge(&|v| v["trials"][0]["history"][5]["fixed"] = Value::Null);
     assert!(e.contains("lacks its fixed evaluation"), "{e}");
 }
+
+/// A finished small co-evolution (docs/model.md section 11), exported.
+fn coevolution() -> Value {
+    use predator_cga::cga::coevolution::Setup;
+    let mut e = Experiment::with_setup(common::small(), 3, Setup::Coevolution).unwrap();
+    while !e.is_done() {
+        e.advance(500);
+    }
+    serde_json::from_str(&RunFile::of(&e).to_json()).unwrap()
+}
+
+#[test]
+fn a_coevolution_run_file_opens_with_both_populations_and_refuses_changes_to_either() {
+    use predator_cga::cga::coevolution::Setup;
+    let v = coevolution();
+    let file = open(&v).expect("an exported co-evolution opens");
+    assert_eq!(file.setup, Setup::Coevolution);
+    assert_eq!(file.fingerprint, "913a641afe183ac9", "tests/coevolution.rs GOLDEN_COEVOLUTION");
+    assert!(file.trials.iter().all(|t| t.prey_history.len() == t.history.len()));
+    // A prey statistic changed by hand: the prey digest no longer matches.
+    let mut w = v.clone();
+    let best = &mut w["trials"][1]["prey_history"][2]["stats"]["best"];
+    *best = Value::from(best.as_f64().unwrap() + 1.0);
+    assert!(refused(&w).contains("trial 2"), "{}", refused(&w));
+    // The prey records taken away, or swapped for the predators'.
+    let mut w = v.clone();
+    w["trials"][0].as_object_mut().unwrap().remove("prey_history");
+    assert!(refused(&w).contains("prey records"), "{}", refused(&w));
+    let mut w = v.clone();
+    let predators = w["trials"][0]["history"].clone();
+    w["trials"][0]["history"] = w["trials"][0]["prey_history"].clone();
+    w["trials"][0]["prey_history"] = predators;
+    assert!(open(&w).is_err(), "swapped populations are refused");
+    // The same records said to be a predator run.
+    let mut w = v;
+    w.as_object_mut().unwrap().remove("setup");
+    assert!(refused(&w).contains("prey records"), "{}", refused(&w));
+}

@@ -164,7 +164,7 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "{} is not a parameter of this page (known: c, prey, start, seed, mode, against, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, start, seed, workers, present, prey, mode, against, and the parameter names such as population)",
                 quoted(name)
             ),
             // Its values are quoted already; the bound is for the message as a whole.
@@ -173,7 +173,7 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "{} is not a parameter of this page (known: c, prey, start, seed, mode, against, workers, present, and the parameter names such as population or mutation_rate)",
+                "{} is not a parameter of this page (known: c, start, seed, workers, present, prey, mode, against, and the parameter names such as population)",
                 quoted(key)
             ),
             LinkProblem::Mode { value } => write!(

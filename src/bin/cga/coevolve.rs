@@ -7,8 +7,10 @@
 //! matrix (every 10th generation's predator champion against every 10th generation's
 //! prey champion on the trial's fixed positions) goes to `ciao.csv` and its master
 //! tournament (the matrix's row and column means) to `master.csv`; `ciao.svg` draws
-//! the matrices, their mean first, and `run.json` holds the configuration, seeds,
-//! fingerprint, final champions and the matrices' summaries.
+//! the matrices, their mean first; `run.json` is the page's run file (both
+//! populations' records: the page's Open shows the run and its CIAO matrix) and
+//! `summary.json` holds the configuration, seeds, fingerprint, final champions and the
+//! matrices' summaries.
 
 use crate::cli::ExperimentArgs;
 use crate::csv::{Csv, PopulationCsv};
@@ -23,6 +25,7 @@ use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::side::Role;
 use predator_cga::cga::trial::fixed_starts;
 use predator_cga::{ciao_chart, Experiment, Model};
+use predator_cga::formats::RunFile;
 use serde_json::json;
 use std::path::Path;
 
@@ -96,11 +99,15 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
             },
             "files": [
                 "predator_generations.csv", "predator_fixed.csv", "prey_generations.csv",
-                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json",
+                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json", "summary.json",
             ],
         }),
     );
-    write_json(&out.join("run.json"), &run)?;
+    write_json(&out.join("summary.json"), &run)?;
+    // run.json is the page's run file: its Open shows this run and replays its pairs.
+    let run_path = out.join("run.json");
+    std::fs::write(&run_path, RunFile::of(&exp).to_json() + "\n")
+        .map_err(|e| CliError::write(&run_path, e))?;
     Ok(report(
         &exp,
         &fingerprint,
@@ -243,7 +250,7 @@ fn report(
         }
     }
     s += &format!(
-        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, ciao.csv, ciao.svg, master.csv, run.json\n",
+        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, ciao.csv, ciao.svg, master.csv, run.json, summary.json\n",
         out.display()
     );
     s

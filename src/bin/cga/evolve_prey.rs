@@ -4,8 +4,10 @@
 //! The files are those of `cga experiment`, for the prey: `fixed.csv` (the prey's
 //! fitness and escape rate on the fixed positions every `fixed_interval`th
 //! generation), `generations.csv`, `figure5.svg` (Figure 5's chart of the prey's
-//! fitness; its dashed line is the rate at which the predator still catches it) and
-//! `run.json` (configuration, predator, seeds, fingerprint, champions).
+//! fitness; its dashed line is the rate at which the predator still catches it),
+//! `run.json` (the page's run file, which holds the predator too: the page's Open
+//! replays its prey against it) and `summary.json` (configuration, predator, seeds,
+//! fingerprint, final champions, the fixed evaluations' means).
 
 use crate::cli::ExperimentArgs;
 use crate::error::CliError;
@@ -17,6 +19,7 @@ use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
 use predator_cga::Experiment;
+use predator_cga::formats::RunFile;
 use serde_json::json;
 
 #[derive(Args)]
@@ -80,10 +83,14 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
                 "last_best_escape_rate": last.map(|s| 1.0 - s.best_capture_rate),
                 "elapsed_seconds": elapsed.as_secs_f64(),
             },
-            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
+            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json", "summary.json"],
         }),
     );
-    write_json(&out.join("run.json"), &run)?;
+    write_json(&out.join("summary.json"), &run)?;
+    // run.json is the page's run file: its Open shows this run and replays its pairs.
+    let run_path = out.join("run.json");
+    std::fs::write(&run_path, RunFile::of(&exp).to_json() + "\n")
+        .map_err(|e| CliError::write(&run_path, e))?;
 
     let mut s = format!("fingerprint {fingerprint}\n");
     s += &format!(
@@ -110,7 +117,7 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
         }
     }
     s += &format!(
-        "wrote {}/{{fixed.csv,generations.csv,figure5.svg,run.json}}\n",
+        "wrote {}/{{fixed.csv,generations.csv,figure5.svg,run.json,summary.json}}\n",
         out.display()
     );
     Ok(s)
