@@ -293,7 +293,8 @@ export function createSharing(wasm, store, ui) {
     }
     const generation = saved.latest_generation() ?? 0;
     const params = saved.params();
-    els.resumeText.textContent = `Resume run at trial ${saved.trial_number()}, generation ${generation}? (${params.summary()}, fingerprint ${saved.fingerprint()})`;
+    const evolves = { prey: 'the prey against a fixed predator, ', coevolve: 'predator and prey co-evolving, ' }[saved.mode()] ?? '';
+    els.resumeText.textContent = `Resume run at trial ${saved.trial_number()}, generation ${generation}? (${evolves}${params.summary()}, fingerprint ${saved.fingerprint()})`;
     params.free();
     els.resume.hidden = false;
     blocked = true;

@@ -6,7 +6,7 @@
 // grows live and a cell replays its pair; the links carry the mode and the pair and round-trip.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, settledStatus, runCga } from './helpers.mjs';
+import { setup, openApp, runHash, settledStatus, runCga, stepTo } from './helpers.mjs';
 
 /** tests/common/mod.rs: `small()` (2 trials of 5 generations), seed 3, the Figure 4 predator. */
 const SMALL = { population: 16, generations: 5, starts_per_generation: 3, fixed_positions: 5, trials: 2 };
@@ -213,6 +213,67 @@ test('run links carry the mode: the page writes them and `cga link --link` reads
     await page.getByLabel('Evolve the predator').check();
     await page.waitForFunction(() => window.predatorApp.run.mode() === 'predator');
     assert.equal(await page.evaluate(() => location.hash), '#seed=9&population=12');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('the run.json of `cga coevolve` opens in the page: its fingerprint, both populations and its CIAO matrix', { timeout: 300_000 }, async () => {
+  const os = await import('node:os');
+  const { rm } = await import('node:fs/promises');
+  const dir = `${os.tmpdir()}/cga-e2e-co-file-${process.pid}`;
+  const stdout = await runCga(['coevolve', ...cliFlags(), '--out', dir]);
+  const { page, errors, context } = await openApp(env);
+  try {
+    await page.locator('#import-file').setInputFiles(`${dir}/run.json`);
+    await page.waitForFunction(() => window.predatorApp.run.is_loaded());
+    const st = await settledStatus(page);
+    assert.equal(st.fingerprint, fingerprintOf(stdout), 'the page shows the CLI\'s fingerprint');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and knows it is a co-evolution');
+    assert.equal(await page.getByLabel('Co-evolve predator and prey').isChecked(), true);
+    // The replay list's generation 5 is the pair of champions of generation 5.
+    await page.selectOption('#replay-generation', '5');
+    const pair = await page.evaluate(() => {
+      const { shown, run } = window.predatorApp.store.state;
+      const p = run.champion('predator', shown.trial, 5);
+      const q = run.champion('prey', shown.trial, 5);
+      const r = { predator: shown.policy.text(), prey: shown.prey?.text(), p: p.text(), q: q.text() };
+      p.free(); q.free();
+      return r;
+    });
+    assert.equal(pair.predator, pair.p);
+    assert.equal(pair.prey, pair.q);
+    assert.equal(await page.locator('#prey-panel').isHidden(), false, 'the prey\'s table is shown');
+    await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().champions() === 2,
+      null, { timeout: 30_000 });
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+    await rm(dir, { recursive: true, force: true });
+  }
+});
+
+test('a co-evolution kept in the browser resumes bit for bit', { timeout: 300_000 }, async () => {
+  const hash = runHash({ seed: SEED, mode: 'coevolve', ...SMALL, generations: 40 });
+  const { page, errors, context } = await openApp(env, hash);
+  try {
+    const before = await stepTo(page, 3);
+    await page.reload();
+    await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
+    assert.match(await page.locator('#resume-text').textContent(), /predator and prey co-evolving/);
+    await page.getByRole('button', { name: 'Resume', exact: true }).click();
+    const resumed = await settledStatus(page);
+    assert.equal(resumed.fingerprint, before.fingerprint, 'the resumed run has the same fingerprint');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and is a co-evolution');
+    const continued = await stepTo(page, 5);
+    const fresh = await openApp(env, hash);
+    try {
+      const straight = await stepTo(fresh.page, 5);
+      assert.equal(continued.fingerprint, straight.fingerprint, 'stepping on gives the fingerprint of a run never interrupted');
+    } finally {
+      await fresh.context.close();
+    }
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
