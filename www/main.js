@@ -70,7 +70,7 @@ const sharing = createSharing(wasm, store, {
   ...ui, replay, plot, mayDiscard: (why) => controls.mayDiscard(why), setWorkers: (n) => evolver.setWorkers(n),
 });
 const controls = createControls(wasm, store, { ...ui, sharing });
-createSummary(store, { ...ui, status, sharing });
+createSummary(store, { ...ui, status, sharing, replay });
 createGallery(wasm, store, { ...ui, replay });
 const ciao = createCiao(wasm, store, { ...ui, replay });
 

@@ -102,14 +102,15 @@ export function createSummary(store, ui) {
   els.close.addEventListener('click', () => { els.card.hidden = true; });
   els.replay.addEventListener('click', () => {
     if (!best) return;
-    let policy;
+    let pair;
     try {
-      policy = store.state.run.best_policy(best.trial, best.generation);
+      // The pair of that generation (beyond the paper, a prey run's best prey faces its fixed predator).
+      pair = ui.replay.pairOf(best.trial, best.generation);
     } catch (e) {
       ui.notify(e.message ?? String(e));
       return;
     }
-    actions.showBest({ trial: best.trial, generation: best.generation, start: { fixed: 1 }, policy });
+    actions.showBest({ trial: best.trial, generation: best.generation, start: { fixed: 1 }, ...pair });
     els.arena.scrollIntoView({ block: 'start', behavior: 'smooth' });
   });
   els.share.addEventListener('click', () => {
