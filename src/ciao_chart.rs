@@ -214,7 +214,11 @@ mod tests {
         let at = |fx: f64, fy: f64| m.cell_at(f64::from(left) + fx * w, f64::from(top) + fy * h);
         assert_eq!(at(0.1, 0.9), Some((0, 0)));
         assert_eq!(at(0.9, 0.1), Some((2, 2)));
-        assert_eq!(at(0.9, 0.9), Some((0, 2)), "the lower right: the first predator against the last prey");
+        assert_eq!(
+            at(0.9, 0.9),
+            Some((0, 2)),
+            "the lower right: the first predator against the last prey"
+        );
         assert_eq!(at(0.5, 0.1), Some((2, 1)));
         assert_eq!(at(-0.2, 0.5), None, "left of the plot");
     }

@@ -10,8 +10,8 @@ use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::random::trial_rng;
 use predator_cga::cga::side::Side;
-use predator_cga::world::episode::{trace_match, PreyController};
 use predator_cga::formats::RunFile;
+use predator_cga::world::episode::{trace_match, PreyController};
 use predator_cga::{Chromosome, Config, Model, Start};
 use std::path::Path;
 
@@ -160,10 +160,7 @@ fn evolve_prey_writes_its_files_and_a_seed_reproduces_them() {
     let text = std::fs::read_to_string(out_dir.join("run.json")).unwrap();
     let file = RunFile::parse(&text).unwrap_or_else(|e| panic!("run.json does not open: {e}"));
     assert_eq!(file.fingerprint, fingerprint_of(&stdout));
-    assert_eq!(
-        file.setup,
-        Setup::prey_against(FIGURE_4.parse().unwrap())
-    );
+    assert_eq!(file.setup, Setup::prey_against(FIGURE_4.parse().unwrap()));
     assert_eq!(file.trials.len(), 2);
     assert!(file.trials.iter().all(|t| t.prey_history.is_empty()));
     // The same seed and predator, given as digits, reproduce the run.
@@ -311,8 +308,21 @@ fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
     assert_eq!(fingerprint_of(&by_link), fingerprint_of(&stdout_of(&args)));
     // The CLI writes the same link for that run.
     let printed = stdout_of(&[
-        "link", "--seed", "5", "--mode", "prey", "--against", FIGURE_4, "--trials", "2",
-        "--generations", "4", "--set", "population=12", "--set", "fixed_positions=4",
+        "link",
+        "--seed",
+        "5",
+        "--mode",
+        "prey",
+        "--against",
+        FIGURE_4,
+        "--trials",
+        "2",
+        "--generations",
+        "4",
+        "--set",
+        "population=12",
+        "--set",
+        "fixed_positions=4",
     ]);
     assert_eq!(
         printed.trim(),
@@ -333,10 +343,21 @@ fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
     // A link for another command is refused, naming the right one; so is a predator twice.
     let e = out("e");
     fails_with(&["experiment", "--link", &co, "--out", &e], "cga coevolve");
-    fails_with(&["coevolve", "--link", &link, "--out", &e], "cga evolve-prey");
+    fails_with(
+        &["coevolve", "--link", &link, "--out", &e],
+        "cga evolve-prey",
+    );
     fails_with(&["evolve-prey", "--link", &co, "--out", &e], "cga coevolve");
     fails_with(
-        &["evolve-prey", "--link", &link, "--against", FIGURE_4, "--out", &e],
+        &[
+            "evolve-prey",
+            "--link",
+            &link,
+            "--against",
+            FIGURE_4,
+            "--out",
+            &e,
+        ],
         "--against and --link both give the predator to evolve against",
     );
     fails_with(&["link", "--mode", "prey"], "--mode prey: give --against");
@@ -347,12 +368,30 @@ fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
 fn a_pair_link_replays_the_predator_against_its_prey() {
     let pair = format!("#c={FIGURE_4}&prey={EVOLVED}&start=2");
     let by_link = stdout_of(&["replay", "--link", &pair]);
-    let by_flag = stdout_of(&["replay", "--link", &format!("#c={FIGURE_4}&start=2"), "--prey", EVOLVED]);
+    let by_flag = stdout_of(&[
+        "replay",
+        "--link",
+        &format!("#c={FIGURE_4}&start=2"),
+        "--prey",
+        EVOLVED,
+    ]);
     assert_eq!(by_link, by_flag);
     assert!(by_link.lines().next().unwrap().ends_with(",prey_state"));
     assert_eq!(
-        stdout_of(&["link", "--chromosome", FIGURE_4, "--prey", EVOLVED, "--start", "2"]).trim(),
+        stdout_of(&[
+            "link",
+            "--chromosome",
+            FIGURE_4,
+            "--prey",
+            EVOLVED,
+            "--start",
+            "2"
+        ])
+        .trim(),
         pair
     );
-    fails_with(&["replay", "--link", &pair, "--prey", EVOLVED], "--prey and --link both give the prey");
+    fails_with(
+        &["replay", "--link", &pair, "--prey", EVOLVED],
+        "--prey and --link both give the prey",
+    );
 }

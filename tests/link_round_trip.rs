@@ -12,11 +12,11 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::chromosome::BLOCKS;
+use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::run_fingerprint;
 use predator_cga::config::{
     Movement, ARENA_SIZE, D_MAX, MAX_STEPS_PER_EVALUATION, MAX_STEPS_PER_GENERATION,
 };
-use predator_cga::cga::coevolution::Setup;
 use predator_cga::formats::{
     pair_link, predator_link, run_link, run_link_of, Link, Params, StartChoice,
 };
@@ -248,14 +248,17 @@ fn a_mode_needs_what_it_names() {
     refused(&format!("#mode=coevolve&against={c}"), "needs mode=prey");
     refused(&format!("#prey={c}"), "needs a predator ('c')");
     refused("#mode=hunt", "'hunt' is not a mode");
-    refused(&format!("#mode=prey&against={}", &c[..10]), "parameter 'against'");
-    let ok = Link::parse(&format!("#mode=prey&against={c}&seed=4")).unwrap();
-    assert_eq!(
-        ok.setup(),
-        Some(Setup::prey_against(c.parse().unwrap()))
+    refused(
+        &format!("#mode=prey&against={}", &c[..10]),
+        "parameter 'against'",
     );
+    let ok = Link::parse(&format!("#mode=prey&against={c}&seed=4")).unwrap();
+    assert_eq!(ok.setup(), Some(Setup::prey_against(c.parse().unwrap())));
     assert_eq!(ok.params().seed, 4);
-    assert_eq!(Link::parse("#mode=coevolve").unwrap().setup(), Some(Setup::Coevolution));
+    assert_eq!(
+        Link::parse("#mode=coevolve").unwrap().setup(),
+        Some(Setup::Coevolution)
+    );
 }
 
 #[test]

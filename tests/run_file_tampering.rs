@@ -192,8 +192,14 @@ fn a_coevolution_run_file_opens_with_both_populations_and_refuses_changes_to_eit
     let v = coevolution();
     let file = open(&v).expect("an exported co-evolution opens");
     assert_eq!(file.setup, Setup::Coevolution);
-    assert_eq!(file.fingerprint, "913a641afe183ac9", "tests/coevolution.rs GOLDEN_COEVOLUTION");
-    assert!(file.trials.iter().all(|t| t.prey_history.len() == t.history.len()));
+    assert_eq!(
+        file.fingerprint, "913a641afe183ac9",
+        "tests/coevolution.rs GOLDEN_COEVOLUTION"
+    );
+    assert!(file
+        .trials
+        .iter()
+        .all(|t| t.prey_history.len() == t.history.len()));
     // A prey statistic changed by hand: the prey digest no longer matches.
     let mut w = v.clone();
     let best = &mut w["trials"][1]["prey_history"][2]["stats"]["best"];
@@ -201,7 +207,10 @@ fn a_coevolution_run_file_opens_with_both_populations_and_refuses_changes_to_eit
     assert!(refused(&w).contains("trial 2"), "{}", refused(&w));
     // The prey records taken away, or swapped for the predators'.
     let mut w = v.clone();
-    w["trials"][0].as_object_mut().unwrap().remove("prey_history");
+    w["trials"][0]
+        .as_object_mut()
+        .unwrap()
+        .remove("prey_history");
     assert!(refused(&w).contains("prey records"), "{}", refused(&w));
     let mut w = v.clone();
     let predators = w["trials"][0]["history"].clone();

@@ -108,7 +108,10 @@ pub enum LinkProblem {
     /// A `mode` other than predator, prey or coevolve.
     Mode { value: String },
     /// The `against` or `prey` value is not a chromosome.
-    Opponent { key: &'static str, error: ChromosomeError },
+    Opponent {
+        key: &'static str,
+        error: ChromosomeError,
+    },
     /// `mode=prey` without the predator to evolve against.
     AgainstMissing,
     /// `against` without `mode=prey`.
@@ -279,8 +282,10 @@ impl Link {
         let names = Params::names();
         if !text.contains(['=', '&']) {
             let key = decode(text).unwrap_or_default();
-            let known = ["c", "start", "v", "workers", "present", "mode", "against", "prey"]
-                .contains(&key.as_str())
+            let known = [
+                "c", "start", "v", "workers", "present", "mode", "against", "prey",
+            ]
+            .contains(&key.as_str())
                 || names.contains(&key);
             if !known {
                 return Ok(Link::default());

@@ -20,9 +20,9 @@ use super::records_digest::records_digest;
 use crate::cga::bounds::check_history;
 use crate::cga::coevolution::Setup;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
-use crate::cga::side::Role;
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
+use crate::cga::side::Role;
 use crate::config::{Config, ConfigError};
 use crate::quote::{quoted, shown, shown_within};
 use serde::{Deserialize, Serialize};
@@ -461,7 +461,10 @@ impl RunFile {
         // generation may have the predators' record and not yet the prey's.
         let (n, m) = (t.history.len(), t.prey_history.len());
         if !(m == n || (!t.complete && m + 1 == n))
-            || t.prey_history.iter().zip(&t.history).any(|(q, p)| q.generation != p.generation)
+            || t.prey_history
+                .iter()
+                .zip(&t.history)
+                .any(|(q, p)| q.generation != p.generation)
         {
             return Err(E::PreyRecords { trial });
         }

@@ -275,7 +275,8 @@ impl CiaoGrid {
     /// Whether the row and column of champion `done` are all computed.
     fn done_row(&self) -> bool {
         let (n, k) = (self.n(), self.done);
-        k < n && (0..=k).all(|j| self.rates[k * n + j].is_some())
+        k < n
+            && (0..=k).all(|j| self.rates[k * n + j].is_some())
             && (0..k).all(|i| self.rates[i * n + k].is_some())
     }
 }

@@ -66,7 +66,9 @@ impl Link {
     /// What the run evolves, if the link says (`mode=`): `predator`, `prey` or
     /// `coevolve`.
     pub fn mode(&self) -> Option<String> {
-        self.0.setup().map(|s| super::run::mode_name(&s).to_string())
+        self.0
+            .setup()
+            .map(|s| super::run::mode_name(&s).to_string())
     }
 
     /// The fixed predator of a prey run (`against=`, 64 digits), if the link gives one.
@@ -103,7 +105,9 @@ pub fn run_link(
         Some("prey") => {
             let against = against.as_deref().unwrap_or_default();
             let c = Chromosome::parse(against).map_err(|e| {
-                js_error(format!("The predator to evolve against is not a chromosome: {e}."))
+                js_error(format!(
+                    "The predator to evolve against is not a chromosome: {e}."
+                ))
             })?;
             Setup::prey_against(c)
         }

@@ -139,11 +139,7 @@ impl Run {
                     .map(|t| t.prey_history.as_slice())
                     .chain(e.current().and_then(|t| t.history_of(role)))
                     .collect(),
-                Source::Loaded(f) => f
-                    .trials
-                    .iter()
-                    .map(|t| t.prey_history.as_slice())
-                    .collect(),
+                Source::Loaded(f) => f.trials.iter().map(|t| t.prey_history.as_slice()).collect(),
             },
         }
     }
@@ -206,8 +202,11 @@ impl Run {
     /// A new run of prey evolving against the fixed predator `predator` (64 octal
     /// digits), not yet evaluated (docs/model.md section 11).
     pub fn prey(params: &Params, predator: &str) -> Result<Run, JsError> {
-        let predator = Chromosome::parse(predator)
-            .map_err(|e| js_error(format!("The predator to evolve against is not a chromosome: {e}.")))?;
+        let predator = Chromosome::parse(predator).map_err(|e| {
+            js_error(format!(
+                "The predator to evolve against is not a chromosome: {e}."
+            ))
+        })?;
         Experiment::with_setup(
             params.0.config.clone(),
             params.0.seed,

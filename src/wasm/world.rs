@@ -10,12 +10,12 @@ use super::{js_error, Params, Policy};
 use crate::cga::chromosome::{Chromosome, BLOCKS};
 use crate::cga::evaluation::{evaluate, Evaluation};
 use crate::cga::random::trial_rng;
+use crate::cga::side::Side;
 use crate::cga::trial::Trial;
 use crate::config::{Config, ConfigError};
-use crate::cga::side::Side;
 use crate::world::episode::{Model, PreyController, Simulation, Start, StepRecord};
-use crate::world::prey_perception::prey_state;
 use crate::world::geometry::Pose;
+use crate::world::prey_perception::prey_state;
 use crate::world::sensors::Reading;
 use wasm_bindgen::prelude::*;
 

@@ -23,9 +23,9 @@ use crate::error::CliError;
 use crate::setup::{Flags, Setup};
 use crate::{coevolve, evolve_prey, input, inspect, run};
 use clap::{Args, Parser, Subcommand};
+use predator_cga::cga::coevolution::Setup as Evolves;
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
-use predator_cga::cga::coevolution::Setup as Evolves;
 use predator_cga::formats::{pair_link, run_link_of, StartChoice};
 use predator_cga::gallery::{gallery, GALLERY_GENERATIONS};
 use predator_cga::quote::{quoted, shown, shown_within};
@@ -317,11 +317,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
                         "--mode prey: give --against DIGITS, the predator the prey evolve against",
                     ))
                 }
-                (_, Some(_)) => {
-                    return Err(CliError::usage(
-                        "--against is the predator a prey run evolves against: it needs --mode prey",
-                    ))
-                }
+                (_, Some(_)) => return Err(CliError::usage(
+                    "--against is the predator a prey run evolves against: it needs --mode prey",
+                )),
                 (Some("coevolve"), None) => Evolves::Coevolution,
                 _ => Evolves::default(),
             };

@@ -24,8 +24,8 @@ use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::side::Role;
 use predator_cga::cga::trial::fixed_starts;
-use predator_cga::{ciao_chart, Experiment, Model};
 use predator_cga::formats::RunFile;
+use predator_cga::{ciao_chart, Experiment, Model};
 use serde_json::json;
 use std::path::Path;
 

@@ -11,15 +11,15 @@
 
 use crate::cli::ExperimentArgs;
 use crate::error::CliError;
-use crate::setup::Setup as Flagged;
 use crate::run::{run_json, run_one_population, trial_json, write_json, Finished};
+use crate::setup::Setup as Flagged;
 use clap::Args;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
-use predator_cga::Experiment;
 use predator_cga::formats::RunFile;
+use predator_cga::Experiment;
 use serde_json::json;
 
 #[derive(Args)]

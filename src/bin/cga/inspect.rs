@@ -9,8 +9,8 @@
 use crate::error::CliError;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::side::Side;
-use predator_cga::world::episode::{run_match, PreyController, Simulation};
 use predator_cga::formats::trace::{trace_header, trace_line};
+use predator_cga::world::episode::{run_match, PreyController, Simulation};
 use predator_cga::{Chromosome, Model, Start};
 use std::io::Write;
 

@@ -15,9 +15,9 @@ use crate::input;
 use predator_cga::cga::coevolution::Setup as Evolves;
 use predator_cga::cga::side::Side;
 use predator_cga::cga::trial::Trial;
-use predator_cga::world::episode::PreyController;
 use predator_cga::formats::{Link, Params, StartChoice};
 use predator_cga::quote::shown;
+use predator_cga::world::episode::PreyController;
 use predator_cga::{Chromosome, Model, Start};
 
 /// The flags that make up a run's parameters.
