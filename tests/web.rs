@@ -72,7 +72,13 @@ fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
     let mut batches = 0;
     while let Some(batch) = run.next_batch(7) {
         let results = worker
-            .evaluate(batch.fixed(), &batch.chromosomes(), &batch.starts())
+            .evaluate(
+                batch.fixed(),
+                &batch.chromosomes(),
+                &batch.starts(),
+                None,
+                None,
+            )
             .expect("a batch evaluates");
         assert_eq!(results.len(), 4 * batch.size() as usize);
         generations += run
@@ -82,6 +88,7 @@ fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
                 batch.fixed(),
                 batch.first(),
                 &results,
+                None,
             )
             .expect("the results are due");
         batches += 1;
@@ -110,23 +117,28 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
     ] {
         let e = message(
             worker
-                .evaluate(false, chromosomes, starts)
+                .evaluate(false, chromosomes, starts, None, None)
                 .unwrap_err()
                 .into(),
         );
         assert!(e.contains("cannot be evaluated"), "{e}");
     }
-    let results = worker.evaluate(false, &c, &s).expect("evaluates");
+    let results = worker
+        .evaluate(false, &c, &s, None, None)
+        .expect("evaluates");
     let before = run.fingerprint();
-    let stale = run.complete_batch(0, 1, false, 0, &results).unwrap_err();
+    let stale = run
+        .complete_batch(0, 1, false, 0, &results, None)
+        .unwrap_err();
     assert!(message(stale.into()).contains("not taken"));
     let torn = run
-        .complete_batch(0, 0, false, 0, &results[..5])
+        .complete_batch(0, 0, false, 0, &results[..5], None)
         .unwrap_err();
     assert!(message(torn.into()).contains("Unreadable"));
     assert_eq!(run.fingerprint(), before);
     assert_eq!(
-        run.complete_batch(0, 0, false, 0, &results).expect("due"),
+        run.complete_batch(0, 0, false, 0, &results, None)
+            .expect("due"),
         0
     );
     assert!(
@@ -242,20 +254,21 @@ fn refused_parameters_are_js_errors_naming_the_field_and_change_nothing() {
 #[wasm_bindgen_test]
 fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     let p = small_params();
-    let link = run_link(&p);
+    let link = run_link(&p, None, None).expect("a link");
     assert!(link.starts_with("#seed=42&"), "{link}");
     let back = Link::parse(&link).expect("parses");
     assert!(back.names_run() && !back.is_empty());
     assert!(back.params().equals(&p));
 
     let policy = Policy::uniform(3).expect("a policy");
-    let link = predator_link(&policy, &Params::new(), Some(5));
+    let link = predator_link(&policy, &Params::new(), Some(5), None).expect("a link");
     assert_eq!(link, format!("#c={}&start=5", "3".repeat(64)));
     let back = Link::parse(&link).expect("parses");
     assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
     assert_eq!(back.start(), Some(5));
     assert!(!back.random_start());
-    let random = Link::parse(&predator_link(&policy, &Params::new(), None)).expect("parses");
+    let random = Link::parse(&predator_link(&policy, &Params::new(), None, None).expect("a link"))
+        .expect("parses");
     assert!(random.random_start() && random.start().is_none());
     assert!(Link::parse("").expect("empty").is_empty());
     assert_eq!(Link::parse("").expect("empty").workers(), None);
@@ -269,7 +282,9 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     let back = Link::parse("#seed=42&workers=4").expect("parses");
     assert_eq!(back.workers(), Some(4));
     assert!(back.names_run());
-    assert!(!run_link(&back.params()).contains("workers"));
+    assert!(!run_link(&back.params(), None, None)
+        .expect("a link")
+        .contains("workers"));
     let only = Link::parse("#workers=64").expect("parses");
     assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(64));
 

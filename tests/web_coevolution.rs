@@ -9,6 +9,7 @@ use predator_cga::cga::ciao::Ciao;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::trial::fixed_starts;
+use predator_cga::wasm::{BatchEvaluator, CiaoGrid, Params, Run};
 use predator_cga::{Chromosome, Config, Experiment, Model};
 use wasm_bindgen_test::*;
 
@@ -64,6 +65,89 @@ fn ciao_matrices_match_the_native_ones() {
             for (j, &captures) in row.iter().enumerate() {
                 assert_eq!(ciao.capture_rate(i, j), f64::from(captures) / 20.0);
             }
+        }
+    }
+}
+
+/// The page's way: the wasm `Run` of each mode hands out batches, a separate
+/// `BatchEvaluator` (the page's Web Worker) evaluates them against the opponent each
+/// names, and the results go back with their population's role.
+fn run_in_batches(mut run: Run) -> Run {
+    let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
+    let mut roles = std::collections::BTreeSet::new();
+    while let Some(batch) = run.next_batch(5) {
+        roles.insert(batch.role());
+        let results = worker
+            .evaluate(
+                batch.fixed(),
+                &batch.chromosomes(),
+                &batch.starts(),
+                Some(batch.role()),
+                Some(batch.opponent()),
+            )
+            .expect("a batch evaluates");
+        run.complete_batch(
+            batch.trial(),
+            batch.generation(),
+            batch.fixed(),
+            batch.first(),
+            &results,
+            Some(batch.role()),
+        )
+        .expect("the results are due");
+    }
+    assert!(run.is_done());
+    let expected: &[&str] = match run.mode().as_str() {
+        "coevolve" => &["predator", "prey"],
+        _ => &["prey"],
+    };
+    assert_eq!(
+        roles.iter().map(String::as_str).collect::<Vec<_>>(),
+        expected
+    );
+    run
+}
+
+fn small_params() -> Params {
+    let mut p = Params::new();
+    for (k, v) in [
+        ("population", "16"),
+        ("generations", "5"),
+        ("starts_per_generation", "3"),
+        ("fixed_positions", "5"),
+        ("trials", "2"),
+        ("seed", "3"),
+    ] {
+        p.set(k, v).expect("a valid parameter");
+    }
+    p
+}
+
+#[wasm_bindgen_test]
+fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints() {
+    let prey = run_in_batches(Run::prey(&small_params(), FIGURE_4).expect("a prey run"));
+    assert_eq!(prey.fingerprint(), GOLDEN_PREY);
+    assert_eq!(prey.against().as_deref(), Some(FIGURE_4));
+    let co = run_in_batches(Run::coevolution(&small_params()).expect("a co-evolution"));
+    assert_eq!(co.fingerprint(), GOLDEN_COEVOLUTION);
+    // Its live CIAO matrix, cell by cell, is the core's.
+    let mut grid = CiaoGrid::new(&co, 1).expect("a co-evolution's matrix");
+    assert_eq!(grid.sync(&co), 2, "generations 0 and 5");
+    while !grid.is_complete() {
+        grid.advance(1.0);
+    }
+    let e = finish(small(), 3, Setup::Coevolution);
+    let t = &e.finished()[1];
+    let starts = fixed_starts(&small(), t.seed);
+    let ciao = Ciao::of_records(&Model::new(&small()), &t.history, &t.prey_history, &starts);
+    assert_eq!(grid.generations(), ciao.generations);
+    for i in 0..ciao.len() {
+        for j in 0..ciao.len() {
+            assert_eq!(
+                grid.capture_rate(i, j),
+                Some(ciao.capture_rate(i, j)),
+                "cell ({i}, {j})"
+            );
         }
     }
 }
