@@ -33,7 +33,7 @@ const MODE_WORDS = {
 export function createMode(wasm, store, ui) {
   const { actions } = store;
   const els = {
-    radios: [...document.querySelectorAll('input[name="mode"]')], against: $('mode-against'), note: $('mode-note'),
+    mode: $('mode'), details: $('mode-details'), against: $('mode-against'), note: $('mode-note'),
     panel: $('prey-panel'), origin: $('prey-origin'), table: $('prey-table'), visitsSource: $('visits-source'),
   };
   /** The predators to evolve the prey against: value → { label, digits() }. */
@@ -87,7 +87,6 @@ export function createMode(wasm, store, ui) {
     }
   });
 
-  const chosenKind = () => els.radios.find((r) => r.checked)?.value ?? 'predator';
 
   /** Starts a new run of `kind` (against the chosen predator for prey), asking first if a run would be lost. */
   async function choose(kind) {
@@ -117,13 +116,15 @@ export function createMode(wasm, store, ui) {
     ui.say(`A new run is ready: ${MODE_WORDS[kind]}. Press Start.`);
   }
 
-  for (const r of els.radios) r.addEventListener('change', () => { if (r.checked) choose(r.value); });
-  els.against.addEventListener('change', () => { if (chosenKind() === 'prey') choose('prey'); });
+  els.mode.addEventListener('change', () => choose(els.mode.value));
+  els.against.addEventListener('change', () => { if (els.mode.value === 'prey') choose('prey'); });
 
   /** Shows the store's mode in the controls. */
   function render() {
     const { mode } = store.state;
-    for (const r of els.radios) r.checked = r.value === mode.kind;
+    els.mode.value = mode.kind;
+    // Beyond the paper the line under the toolbar says what runs (the paper's view keeps its layout).
+    els.details.hidden = mode.kind === 'predator';
     if (mode.kind === 'prey') {
       // The run's predator may be none of the listed ones (a link's, a resumed run's): it is listed as its own.
       const listed = [...choices.entries()].find(([value, c]) => value !== 'best' && c.digits() === mode.against);

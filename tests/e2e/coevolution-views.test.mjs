@@ -74,7 +74,7 @@ for (const vp of VIEWPORTS) {
       assert.deepEqual(await axeViolations(page), [], 'axe-core: the co-evolution with every panel open');
 
       // A prey run against the paper's champion.
-      await page.getByLabel('Evolve the prey against a chosen predator').check();
+      await page.selectOption('#mode', 'prey');
       const dialog = page.locator('#confirm-reset');
       await dialog.waitFor({ state: 'visible' });
       await page.locator('#confirm-discard').click();

@@ -42,7 +42,7 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     await page.evaluate((c) => { location.hash = `#c=${c}`; }, FIGURE_4);
     await page.waitForFunction(() => [...document.getElementById('mode-against').options].some((o) => o.value === 'link'));
     assert.equal(await page.locator('#mode-against').isVisible(), false, 'the list of predators shows only for the prey');
-    await page.getByLabel('Evolve the prey against a chosen predator').check();
+    await page.selectOption('#mode', 'prey');
     await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
     const gallery = await page.evaluate(() => window.predatorApp.run.against());
     assert.match(await page.locator('#mode-against option:checked').textContent(), /The paper's generation 300/, 'the paper\'s champion by default');
@@ -102,7 +102,7 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
   const { page, errors, context } = await openApp(env, runHash({ seed: SEED, mode: 'coevolve', ...SMALL }));
   try {
     assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'the link\'s mode=coevolve');
-    assert.equal(await page.getByLabel('Co-evolve predator and prey').isChecked(), true, 'and the choice shows it');
+    assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve', 'and the choice shows it');
     assert.equal(await page.locator('#ciao-panel').isHidden(), false, 'the CIAO matrix is shown');
     const done = await runToEnd(page);
     const printed = fingerprintOf(await cli);
@@ -210,7 +210,7 @@ test('run links carry the mode: the page writes them and `cga link --link` reads
     const cli = await runCga(['link', '--seed', '9', '--set', 'population=12', '--mode', 'prey', '--against', FIGURE_4]);
     assert.equal(cli.trim(), hash);
     // Back to the paper's experiment: the link loses its mode.
-    await page.getByLabel('Evolve the predator').check();
+    await page.selectOption('#mode', 'predator');
     await page.waitForFunction(() => window.predatorApp.run.mode() === 'predator');
     assert.equal(await page.evaluate(() => location.hash), '#seed=9&population=12');
     assert.deepEqual(errors, []);
@@ -231,7 +231,7 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
     const st = await settledStatus(page);
     assert.equal(st.fingerprint, fingerprintOf(stdout), 'the page shows the CLI\'s fingerprint');
     assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and knows it is a co-evolution');
-    assert.equal(await page.getByLabel('Co-evolve predator and prey').isChecked(), true);
+    assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve');
     // The replay list's generation 5 is the pair of champions of generation 5.
     await page.selectOption('#replay-generation', '5');
     const pair = await page.evaluate(() => {
