@@ -110,10 +110,11 @@ els.evaluate.addEventListener('click', () => {
   const { shown } = store.state;
   if (!shown.policy) { notify('There is no predator to evaluate yet.'); return; }
   try {
-    const s = replay.world().evaluate(shown.policy);
+    // Against the evolved prey shown beside it, if any (docs/model.md section 11), else the rule prey.
+    const s = shown.prey ? replay.world().evaluate_against(shown.policy, shown.prey) : replay.world().evaluate(shown.policy);
     const steps = s.mean_steps_to_capture();
     els.score.textContent = `On the ${s.episodes()} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness().toFixed(1)}, `
-      + `captured the prey in ${s.captures()} of ${s.episodes()} episodes (${status.pct(s.capture_rate())})`
+      + `captured ${shown.prey ? 'the evolved prey' : 'the prey'} in ${s.captures()} of ${s.episodes()} episodes (${status.pct(s.capture_rate())})`
       + `${steps === undefined ? '' : `, after ${steps.toFixed(1)} steps on average`}.`;
     s.free();
   } catch (e) {

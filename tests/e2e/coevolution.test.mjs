@@ -190,6 +190,22 @@ test('a prey chromosome replayed in the page gives the episode of `cga replay --
     const native = await runCga(['replay', '--chromosome', FIGURE_4, '--prey', PREY, '--start', page1.start.join(',')]);
     assert.equal(page1.trace, native, 'the same episode, line for line');
     assert.match(native.split('\n')[0], /,prey_state$/, 'with the prey\'s state in each step');
+    // Evaluate scores the predator against this prey, as `cga evaluate --prey` does on the same starts.
+    await page.getByRole('button', { name: 'Evaluate on the fixed starts' }).click();
+    const score = await page.locator('#policy-score').textContent();
+    const starts = await page.evaluate(() => {
+      const w = window.predatorApp.replay.world();
+      return Array.from({ length: w.fixed_count() }, (_, k) => [...w.start_values(k + 1)].join(','));
+    });
+    const os = await import('node:os');
+    const { writeFile, rm } = await import('node:fs/promises');
+    const file = `${os.tmpdir()}/cga-e2e-starts-${process.pid}.csv`;
+    await writeFile(file, `px,py,ph,qx,qy,qh\n${starts.join('\n')}\n`);
+    const evaluated = await runCga(['evaluate', '--chromosome', FIGURE_4, '--prey', PREY, '--starts', file]);
+    await rm(file, { force: true });
+    const fitness = /^# fitness ([0-9.]+)/m.exec(evaluated)?.[1];
+    assert.ok(fitness, evaluated.slice(-400));
+    assert.match(score, new RegExp(`fitness ${Number(fitness).toFixed(1)}, captured the evolved prey`), `${score} / ${fitness}`);
     // Round trip: the page keeps the pair's link in its address.
     const hash = await page.evaluate(() => location.hash);
     assert.match(hash, new RegExp(`c=${FIGURE_4}&prey=${PREY}&start=3`));
