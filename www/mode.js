@@ -48,14 +48,18 @@ export function createMode(wasm, store, ui) {
     o.textContent = label;
   }
 
-  option('best', "The current run's best predator so far", () => {
+  /** The latest best of the last predator run (kept when a prey run replaces it), as 64 digits. */
+  let predatorBest = null;
+  function keepPredatorBest() {
     const { run } = store.state;
-    if (run.mode() !== 'predator' || run.latest_trial() === undefined) return null;
+    if (run.mode() !== 'predator' || run.latest_trial() === undefined) return;
     const p = run.predator_of(run.latest_trial(), run.latest_generation());
-    const text = p.text();
+    predatorBest = p.text();
     p.free();
-    return text;
-  });
+  }
+  store.on('generations', keepPredatorBest);
+  store.on('run', keepPredatorBest);
+  option('best', "The predator run's best so far", () => predatorBest);
 
   // The paper's predators (www/gallery.json), the default: the best of generation 300.
   (async () => {

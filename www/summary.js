@@ -22,12 +22,17 @@ export function createSummary(store, ui) {
 
   /** The summary of trial `k`, computed once. */
   function trialSummary(k) {
-    if (!trials.has(k)) trials.set(k, { ...store.state.run.summary(Uint32Array.of(k), true), elapsedMs: undefined });
+    // The best predator is looked for in the paper's experiment only (it is scored against the rule prey).
+    if (!trials.has(k)) trials.set(k, { ...store.state.run.summary(Uint32Array.of(k), paperRun()), elapsedMs: undefined });
     return trials.get(k);
   }
 
+  /** Whether the run is the paper's experiment (beyond it, docs/model.md section 11, the paper's figures do not apply). */
+  const paperRun = () => store.state.run.mode() === 'predator';
+
   /** A row of the card. */
-  function row(term, value, paper) {
+  function row(term, value, paperValue) {
+    const paper = paperRun() ? paperValue : undefined;
     const dt = document.createElement('dt');
     dt.textContent = term;
     const dd = document.createElement('dd');
@@ -53,13 +58,18 @@ export function createSummary(store, ui) {
       row(`Generation 170 → ${g}`, summary.plateau
         ? `${summary.plateau.change_percent >= 0 ? '+' : ''}${summary.plateau.change_percent.toFixed(1)}%`
         : missing(170), '"did not improve significantly"'),
-      row('Best capture rate', summary.best_capture_rate === undefined ? '–' : `${pct(summary.best_capture_rate)} (a generation's fittest, on the fixed starts)`),
+      row({ predator: 'Best capture rate', prey: 'Capture rate of the fittest prey', coevolve: 'Best capture rate of the predators' }[store.state.run.mode()],
+        summary.best_capture_rate === undefined ? '–' : `${pct(summary.best_capture_rate)} (a generation's fittest, on the fixed starts)`),
       row('Running time', elapsedMs === undefined ? '–' : duration(elapsedMs)),
     ];
-    best = summary.best ?? null;
-    rows.push(row('Best predator', best
-      ? `trial ${best.trial + 1}, generation ${best.generation}: captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness ${best.fitness.toFixed(1)})`
-      : '–'));
+    best = paperRun() ? summary.best ?? null : null;
+    if (paperRun()) {
+      rows.push(row('Best predator', best
+        ? `trial ${best.trial + 1}, generation ${best.generation}: captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness ${best.fitness.toFixed(1)})`
+        : '–'));
+    } else {
+      rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.mode() === 'coevolve' ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
+    }
     els.title.textContent = title;
     els.list.replaceChildren(...rows.flat());
     els.replay.disabled = els.share.disabled = !best;

@@ -295,3 +295,36 @@ test('a co-evolution kept in the browser resumes bit for bit', { timeout: 300_00
     await context.close();
   }
 });
+
+test('the prey may evolve against the last predator run\'s best; a finished prey run\'s card is about the prey', { timeout: 300_000 }, async () => {
+  const { page, errors, context } = await openApp(env, runHash({ seed: SEED, ...SMALL, trials: 1, generations: 2 }));
+  try {
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await page.waitForFunction(() => window.predatorApp.run.latest_generation() !== undefined);
+    const best = await page.evaluate(() => {
+      const run = window.predatorApp.run;
+      const p = run.predator_of(run.latest_trial(), run.latest_generation());
+      const t = p.text();
+      p.free();
+      return t;
+    });
+    await page.selectOption('#mode', 'prey');
+    // The predator run has a generation to lose: the page asks first.
+    await page.locator('#confirm-reset').waitFor({ state: 'visible' });
+    await page.locator('#confirm-discard').click();
+    await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
+    // The predator run is gone, but its best is remembered as a choice.
+    await page.selectOption('#mode-against', 'best');
+    await page.waitForFunction((b) => window.predatorApp.run.against() === b, best);
+    assert.match(await page.locator('#mode-note').textContent(), /the predator run's best so far/);
+    const done = await runToEnd(page);
+    assert.equal(done.generation, 2);
+    await page.locator('#summary').waitFor({ state: 'visible' });
+    const card = await page.locator('#summary-list').textContent();
+    assert.match(card, /Capture rate of the fittest prey/);
+    assert.doesNotMatch(card, /paper:|Best predator/, 'the paper\'s figures are for the predator');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
