@@ -1,6 +1,6 @@
 //! `--threads`: the trials of `cga experiment`, `evolve-prey` and `coevolve` run side
 //! by side, and every file they write and everything they print but the time taken
-//! (on standard output and in `run.json`'s `elapsed_seconds`) is the same, byte for
+//! (on standard output and in `elapsed_seconds` of `run.json` and `summary.json`) is the same, byte for
 //! byte, as on one thread (docs/model.md section 6; README
 //! "Performance").
 #![cfg(not(target_arch = "wasm32"))]
@@ -39,7 +39,7 @@ fn run(args: &[&str], threads: u32, out: &Path) -> (String, BTreeMap<String, Vec
             let e = e.expect("a directory entry");
             let name = e.file_name().to_string_lossy().into_owned();
             let mut bytes = std::fs::read(e.path()).expect("a written file");
-            if name == "run.json" {
+            if name == "run.json" || name == "summary.json" {
                 // The one field that is not a result: how long the run took.
                 let text = String::from_utf8(bytes).expect("utf-8");
                 bytes = text
@@ -103,7 +103,7 @@ fn evolving_the_prey_is_the_same_on_any_number_of_threads() {
         .into_iter()
         .chain(SMALL)
         .collect();
-    same_on_any_threads(&args, 4);
+    same_on_any_threads(&args, 5);
 }
 
 #[test]
@@ -112,7 +112,7 @@ fn a_coevolution_is_the_same_on_any_number_of_threads() {
         .into_iter()
         .chain(SMALL)
         .collect();
-    same_on_any_threads(&args, 8);
+    same_on_any_threads(&args, 9);
 }
 
 #[test]

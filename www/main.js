@@ -1,12 +1,14 @@
 // main.js: start-up: load the wasm module, create the store, wire the panels to it, then open a link or offer to
 // resume a saved run.
 import init, * as wasm from '../pkg/predator_cga.js';
+import { createCiao } from './ciao.js';
 import { createCompare } from './compare.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
 import { createExplain } from './explain.js';
 import { createGallery } from './gallery.js';
 import { startLoop } from './loop.js';
+import { createMode } from './mode.js';
 import { createPlot } from './plot.js';
 import { createPolicyTable } from './policy.js';
 import { createReplay } from './replay.js';
@@ -61,6 +63,11 @@ ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.pred
   }
   announce(`State ${state} now does ${names.predatorActions[store.state.shown.policy.action(state)]}.`);
 });
+// What evolves (www/mode.js) and the evolved prey's table; its discard question and messages come from the controls
+// and the sharing below, which exist by the time a person can choose.
+ui.preyTable = createMode(wasm, store, {
+  ...ui, mayDiscard: (why) => controls.mayDiscard(why), say: (text) => sharing.say(text), clear: () => sharing.clear(),
+});
 const replay = createReplay(wasm, store, ui);
 // `setWorkers`, `forgetSaved` and `mayDiscard` are called only once the page runs, after the modules below exist.
 const mayDiscard = (why) => controls.mayDiscard(why);
@@ -69,11 +76,12 @@ const sharing = createSharing(wasm, store, {
 });
 const saved = createSavedRun(wasm, store, { ...ui, say: sharing.say, mayDiscard });
 const controls = createControls(wasm, store, { ...ui, sharing, saved });
-createSummary(store, { ...ui, status, sharing });
+createSummary(store, { ...ui, status, sharing, replay });
 const gallery = createGallery(wasm, store, { ...ui, replay });
 const compare = createCompare(wasm, store, { ...ui, replay, sharing, gallery });
 createUndo(store, ui);
 createExplain(store, ui);
+const ciao = createCiao(wasm, store, { ...ui, replay });
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;
@@ -111,10 +119,11 @@ els.evaluate.addEventListener('click', () => {
   const { shown } = store.state;
   if (!shown.policy) { notify('There is no predator to evaluate yet.'); return; }
   try {
-    const s = replay.world().evaluate(shown.policy);
+    // Against the evolved prey shown beside it, if any (docs/model.md section 11), else the rule prey.
+    const s = shown.prey ? replay.world().evaluate_against(shown.policy, shown.prey) : replay.world().evaluate(shown.policy);
     const steps = s.mean_steps_to_capture();
     els.score.textContent = `On the ${s.episodes()} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness().toFixed(1)}, `
-      + `captured the prey in ${s.captures()} of ${s.episodes()} episodes (${status.pct(s.capture_rate())})`
+      + `captured ${shown.prey ? 'the evolved prey' : 'the prey'} in ${s.captures()} of ${s.episodes()} episodes (${status.pct(s.capture_rate())})`
       + `${steps === undefined ? '' : `, after ${steps.toFixed(1)} steps on average`}.`;
     s.free();
   } catch (e) {
@@ -137,6 +146,7 @@ const app = {
     actions.checkFinished();
     status.tick(now);
     plot.tick(now);
+    ciao.tick(now);
     if (now - lastLists >= LISTS_MS) { lastLists = now; replay.refreshLists(); }
     if (store.state.running && now - lastAnnounce >= ANNOUNCE_MS) { lastAnnounce = now; announce(status.summary()); }
   },
@@ -165,6 +175,7 @@ window.predatorApp = {
   replay,
   status,
   plot,
+  ciao,
   get run() { return store.state.run; },
   get running() { return store.state.running; },
   setRunning: (on) => actions.setRunning(on),

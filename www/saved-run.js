@@ -151,7 +151,8 @@ export function createSavedRun(wasm, store, ui) {
       : '';
     if (!stale) dropNote();
     const params = saved.params();
-    els.resumeText.textContent = `Resume run at ${where(at)}? (${params.summary()}, fingerprint ${at.fingerprint})${stale}`;
+    const evolves = { prey: 'the prey against a fixed predator, ', coevolve: 'predator and prey co-evolving, ' }[saved.mode()] ?? '';
+    els.resumeText.textContent = `Resume run at ${where(at)}? (${evolves}${params.summary()}, fingerprint ${at.fingerprint})${stale}`;
     params.free();
     els.resume.hidden = false;
     offer = { saved, at };

@@ -7,8 +7,10 @@
 //! matrix (every 10th generation's predator champion against every 10th generation's
 //! prey champion on the trial's fixed positions) goes to `ciao.csv` and its master
 //! tournament (the matrix's row and column means) to `master.csv`; `ciao.svg` draws
-//! the matrices, their mean first, and `run.json` holds the configuration, seeds,
-//! fingerprint, final champions and the matrices' summaries.
+//! the matrices, their mean first; `run.json` is the page's run file (both
+//! populations' records: the page's Open shows the run and its CIAO matrix) and
+//! `summary.json` holds the configuration, seeds, fingerprint, final champions and the
+//! matrices' summaries.
 
 use crate::cli::ExperimentArgs;
 use crate::csv::{Csv, PopulationCsv};
@@ -22,6 +24,7 @@ use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::side::Role;
 use predator_cga::cga::trial::fixed_starts;
+use predator_cga::formats::RunFile;
 use predator_cga::{ciao_chart, Experiment, Model};
 use serde_json::json;
 use std::path::Path;
@@ -34,7 +37,9 @@ pub const MASTER_HEADER: &str = "trial,generation,predator_capture_rate,prey_esc
 /// Runs the co-evolution and writes its files; returns the summary for standard
 /// output.
 pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
-    let params = a.params()?;
+    let setup = crate::setup::Setup::new(&a.flags())?;
+    setup.check_mode("cga coevolve", Some(Setup::Coevolution))?;
+    let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, a.out.as_path());
     let mut exp = Experiment::with_setup(config.clone(), seed, Setup::Coevolution)?;
     create_dir(out)?;
@@ -95,11 +100,15 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
             },
             "files": [
                 "predator_generations.csv", "predator_fixed.csv", "prey_generations.csv",
-                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json",
+                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json", "summary.json",
             ],
         }),
     );
-    write_json(&out.join("run.json"), &run)?;
+    write_json(&out.join("summary.json"), &run)?;
+    // run.json is the page's run file: its Open shows this run and replays its pairs.
+    let run_path = out.join("run.json");
+    std::fs::write(&run_path, RunFile::of(&exp).to_json() + "\n")
+        .map_err(|e| CliError::write(&run_path, e))?;
     Ok(report(
         &exp,
         &fingerprint,
@@ -186,7 +195,9 @@ fn draw(path: &Path, mean: Option<&Ciao>, matrices: &[Ciao]) -> Result<(), CliEr
     let columns = panels.len().clamp(1, 3) as u32;
     let size = (400 * columns, 380 * rows + 56);
     let root = SVGBackend::new(path, size).into_drawing_area();
-    ciao_chart::draw(&root, &panels).map_err(|e| CliError::io(format!("{}: {e}", path.display())))
+    ciao_chart::draw(&root, &panels)
+        .map(|_| ())
+        .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
 }
 
 /// The lines printed at the end: the fingerprint first (scripts read it), then each
@@ -240,7 +251,7 @@ fn report(
         }
     }
     s += &format!(
-        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, ciao.csv, ciao.svg, master.csv, run.json\n",
+        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, ciao.csv, ciao.svg, master.csv, run.json, summary.json\n",
         out.display()
     );
     s

@@ -4,27 +4,31 @@
 //! The files are those of `cga experiment`, for the prey: `fixed.csv` (the prey's
 //! fitness and escape rate on the fixed positions every `fixed_interval`th
 //! generation), `generations.csv`, `figure5.svg` (Figure 5's chart of the prey's
-//! fitness; its dashed line is the rate at which the predator still catches it) and
-//! `run.json` (configuration, predator, seeds, fingerprint, champions).
+//! fitness; its dashed line is the rate at which the predator still catches it),
+//! `run.json` (the page's run file, which holds the predator too: the page's Open
+//! replays its prey against it) and `summary.json` (configuration, predator, seeds,
+//! fingerprint, final champions, the fixed evaluations' means).
 
 use crate::cli::ExperimentArgs;
 use crate::error::CliError;
-use crate::opponent;
 use crate::run::{run_json, run_one_population, trial_json, write_json, Finished};
+use crate::setup::Setup as Flagged;
 use clap::Args;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
+use predator_cga::formats::RunFile;
 use predator_cga::Experiment;
 use serde_json::json;
 
 #[derive(Args)]
 pub struct EvolvePreyArgs {
     /// The fixed predator: 64 octal digits (digit i its movement in predator state i),
-    /// or a page link that holds one (…#c=DIGITS…).
-    #[arg(long, value_name = "DIGITS|LINK")]
-    against: String,
+    /// or a page link that holds one (…#c=DIGITS…). A --link of a prey run
+    /// (mode=prey&against=…) gives it instead.
+    #[arg(long, value_name = "DIGITS|LINK", required_unless_present = "link")]
+    against: Option<String>,
     #[command(flatten)]
     run: ExperimentArgs,
 }
@@ -32,8 +36,10 @@ pub struct EvolvePreyArgs {
 /// Runs the prey's experiment and writes its files; returns the summary for standard
 /// output.
 pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
-    let params = a.run.params()?;
-    let predator = opponent::predator(&a.against)?;
+    let setup = Flagged::new(&a.run.flags())?;
+    setup.check_mode("cga evolve-prey", None)?;
+    let predator = setup.against(a.against.as_deref())?;
+    let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, &a.run.out);
     let mut exp = Experiment::with_setup(config.clone(), seed, Setup::prey_against(predator))?;
     let Finished {
@@ -77,10 +83,14 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
                 "last_best_escape_rate": last.map(|s| 1.0 - s.best_capture_rate),
                 "elapsed_seconds": elapsed.as_secs_f64(),
             },
-            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json"],
+            "files": ["fixed.csv", "generations.csv", "figure5.svg", "run.json", "summary.json"],
         }),
     );
-    write_json(&out.join("run.json"), &run)?;
+    write_json(&out.join("summary.json"), &run)?;
+    // run.json is the page's run file: its Open shows this run and replays its pairs.
+    let run_path = out.join("run.json");
+    std::fs::write(&run_path, RunFile::of(&exp).to_json() + "\n")
+        .map_err(|e| CliError::write(&run_path, e))?;
 
     let mut s = format!("fingerprint {fingerprint}\n");
     s += &format!(
@@ -107,7 +117,7 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
         }
     }
     s += &format!(
-        "wrote {}/{{fixed.csv,generations.csv,figure5.svg,run.json}}\n",
+        "wrote {}/{{fixed.csv,generations.csv,figure5.svg,run.json,summary.json}}\n",
         out.display()
     );
     Ok(s)
