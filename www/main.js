@@ -66,7 +66,7 @@ ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.pred
 // What evolves (www/mode.js) and the evolved prey's table; its discard question and messages come from the controls
 // and the sharing below, which exist by the time a person can choose.
 ui.preyTable = createMode(wasm, store, {
-  ...ui, mayDiscard: (why) => controls.mayDiscard(why), say: (text) => sharing.say(text), clear: () => sharing.clear(),
+  ...ui, mayDiscard: (why) => controls.mayDiscard(why), say: (text) => sharing.say(text), clear: () => saved.clear(),
 });
 const replay = createReplay(wasm, store, ui);
 // `setWorkers`, `forgetSaved` and `mayDiscard` are called only once the page runs, after the modules below exist.
