@@ -307,7 +307,7 @@ fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
     args.extend(["--out", &b]);
     assert_eq!(fingerprint_of(&by_link), fingerprint_of(&stdout_of(&args)));
     // The CLI writes the same link for that run.
-    let printed = stdout_of(&[
+    let args: Vec<&str> = [
         "link",
         "--seed",
         "5",
@@ -315,15 +315,11 @@ fn a_page_link_says_what_evolves_and_the_cli_reads_it() {
         "prey",
         "--against",
         FIGURE_4,
-        "--trials",
-        "2",
-        "--generations",
-        "4",
-        "--set",
-        "population=12",
-        "--set",
-        "fixed_positions=4",
-    ]);
+    ]
+    .into_iter()
+    .chain(SMALL)
+    .collect();
+    let printed = stdout_of(&args);
     assert_eq!(
         printed.trim(),
         format!("#seed=5&mode=prey&against={FIGURE_4}&fixed_positions=4&generations=4&population=12&trials=2")

@@ -167,6 +167,17 @@ fn assert_same(back: &Params, p: &Params, link: &str) {
     );
 }
 
+/// A start a link of `p` may name: random, or the fixed start `pick` of the way
+/// through its fixed start positions (random when it has none).
+fn start_of(p: &Params, pick: f64, random: bool) -> StartChoice {
+    let n = p.config.fixed_positions as u32;
+    if random || n == 0 {
+        StartChoice::Random
+    } else {
+        StartChoice::Fixed(1 + ((pick * f64::from(n)) as u32).min(n - 1))
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
@@ -187,12 +198,7 @@ proptest! {
         pick in 0.0f64..1.0,
         random in any::<bool>(),
     ) {
-        let n = p.config.fixed_positions as u32;
-        let start = if random || n == 0 {
-            StartChoice::Random
-        } else {
-            StartChoice::Fixed(1 + ((pick * f64::from(n)) as u32).min(n - 1))
-        };
+        let start = start_of(&p, pick, random);
         let link = predator_link(&c, start, &p);
         let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
         prop_assert_eq!(back.chromosome(), Some(c));
@@ -211,12 +217,7 @@ proptest! {
         pick in 0.0f64..1.0,
         random in any::<bool>(),
     ) {
-        let n = p.config.fixed_positions as u32;
-        let start = if random || n == 0 {
-            StartChoice::Random
-        } else {
-            StartChoice::Fixed(1 + ((pick * f64::from(n)) as u32).min(n - 1))
-        };
+        let start = start_of(&p, pick, random);
         let link = comparison_link(&c, &vs, start, &p);
         let back = Link::parse(&link).unwrap_or_else(|e| panic!("{link} is refused: {e}"));
         prop_assert_eq!(back.chromosome(), Some(c));

@@ -8,7 +8,7 @@
 //! CLI, with the same cell values. It is drawn by [`crate::ciao_chart`], the drawing
 //! the CLI's `ciao.svg` uses, on a canvas.
 
-use super::plot::Measured;
+use super::plot::canvas_area;
 use super::{js_error, now_ms, Policy, Run};
 use crate::cga::chromosome::Chromosome;
 use crate::cga::ciao::Ciao;
@@ -17,10 +17,8 @@ use crate::cga::evaluation::{Evaluation, Evaluator};
 use crate::cga::side::Role;
 use crate::ciao_chart::{self, CellMap};
 use crate::world::episode::{Model, Start};
-use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::HtmlCanvasElement;
 
 /// One trial's CIAO matrix, growing as its co-evolution records champions.
 #[wasm_bindgen]
@@ -227,33 +225,7 @@ impl CiaoGrid {
         height: u32,
         dpr: f64,
     ) -> Result<(), JsError> {
-        let (width, height) = (width.max(120), height.max(120));
-        let dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
-        let (pw, ph) = (
-            (f64::from(width) * dpr).round() as u32,
-            (f64::from(height) * dpr).round() as u32,
-        );
-        if canvas.width() != pw || canvas.height() != ph {
-            canvas.set_width(pw);
-            canvas.set_height(ph);
-        }
-        let no_context = || js_error("The CIAO canvas has no 2D context.");
-        let ctx: CanvasRenderingContext2d = canvas
-            .get_context("2d")
-            .map_err(|_| no_context())?
-            .ok_or_else(no_context)?
-            .dyn_into()
-            .map_err(|_| no_context())?;
-        ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)
-            .map_err(|_| js_error("The CIAO canvas cannot be scaled."))?;
-        let backend = CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| js_error("The CIAO canvas cannot be drawn on."))?;
-        let backend = Measured::new(backend, ctx);
-        let area = backend.into_drawing_area().shrink((0, 0), (width, height));
+        let area = canvas_area(canvas, width.max(120), height.max(120), dpr, "CIAO")?;
         let square = self.square();
         let title = format!("trial {}", self.trial + 1);
         self.cells = ciao_chart::draw(&area, &[(title, &square)]).map_err(js_error)?;

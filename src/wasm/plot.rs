@@ -171,7 +171,21 @@ pub fn draw_figure5(
     height: u32,
     dpr: f64,
 ) -> Result<(), JsError> {
-    let (width, height) = (width.max(50), height.max(50));
+    let area = canvas_area(canvas, width.max(50), height.max(50), dpr, "plot")?;
+    figure5::draw(&area, &figure5_data(run)).map_err(js_error)
+}
+
+/// The drawing area of `canvas`, `width`×`height` CSS pixels at `dpr` device pixels per
+/// CSS pixel (resized when those change, `dpr` taken as 1 unless finite and positive,
+/// and at most 4), with text measured on the canvas ([`Measured`]). `what` names the
+/// canvas in the errors.
+pub(crate) fn canvas_area(
+    canvas: HtmlCanvasElement,
+    width: u32,
+    height: u32,
+    dpr: f64,
+    what: &str,
+) -> Result<DrawingArea<Measured<CanvasBackend>, plotters::coord::Shift>, JsError> {
     let dpr = if dpr.is_finite() && dpr > 0.0 {
         dpr.min(4.0)
     } else {
@@ -185,22 +199,20 @@ pub fn draw_figure5(
         canvas.set_width(pw);
         canvas.set_height(ph);
     }
+    let no_context = || js_error(format!("The {what} canvas has no 2D context."));
     let ctx: CanvasRenderingContext2d = canvas
         .get_context("2d")
-        .map_err(|_| js_error("The plot canvas has no 2D context."))?
-        .ok_or_else(|| js_error("The plot canvas has no 2D context."))?
+        .map_err(|_| no_context())?
+        .ok_or_else(no_context)?
         .dyn_into()
-        .map_err(|_| js_error("The plot canvas has no 2D context."))?;
+        .map_err(|_| no_context())?;
     ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)
-        .map_err(|_| js_error("The plot canvas cannot be scaled."))?;
+        .map_err(|_| js_error(format!("The {what} canvas cannot be scaled.")))?;
     let backend = CanvasBackend::with_canvas_object(canvas)
-        .ok_or_else(|| js_error("The plot canvas cannot be drawn on."))?;
-    let backend = Measured {
-        canvas: backend,
-        context: ctx,
-    };
-    let area = backend.into_drawing_area().shrink((0, 0), (width, height));
-    figure5::draw(&area, &figure5_data(run)).map_err(js_error)
+        .ok_or_else(|| js_error(format!("The {what} canvas cannot be drawn on.")))?;
+    Ok(Measured::new(backend, ctx)
+        .into_drawing_area()
+        .shrink((0, 0), (width, height)))
 }
 
 /// Figure 5 of `run` as an SVG document, `width`×`height` pixels (for download: the same
