@@ -235,10 +235,13 @@ test('(j) speeds 1, 2, 5 and "As fast as possible" give visibly different rates 
       await page.selectOption('#speed', speed);
       await page.getByRole('button', { name: 'Start', exact: true }).click();
       await waitGeneration(page, 0, { timeout: 20_000 });
-      const g0 = (await readStatus(page)).generation;
+      // Generations since the run began (at full speed a trial of 301 ends within the 4 s, and the count of the
+      // next trial starts again from 0).
+      const done = (st) => (st.trial - 1) * (st.generations + 1) + st.generation;
+      const g0 = done(await readStatus(page));
       const t0 = Date.now();
       await page.waitForTimeout(4000);
-      const g1 = (await readStatus(page)).generation;
+      const g1 = done(await readStatus(page));
       rates[speed] = (g1 - g0) / ((Date.now() - t0) / 1000);
       assert.deepEqual(errors, []);
     } finally {

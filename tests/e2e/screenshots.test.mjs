@@ -131,8 +131,12 @@ for (const vp of VIEWPORTS) {
       await page.keyboard.press('Escape');
 
       // 6. A small run to its end: the card that sums it up, and the numbers behind Figure 5.
+      // Opened in the address bar of the open page, a run link asks before it replaces the run in progress.
       await page.goto(env.base + runHash({ ...SMALL, generations: 20 }));
-      await page.waitForFunction(() => !document.getElementById('start').disabled);
+      await page.locator('#confirm-reset').waitFor({ state: 'visible', timeout: 10_000 });
+      await page.locator('#confirm-discard').click();
+      await page.waitForFunction(() => !document.getElementById('start').disabled
+        && /of 20\b/.test(document.getElementById('status-generation').textContent));
       await page.selectOption('#speed', 'max');
       await page.getByRole('button', { name: 'Start', exact: true }).click();
       await page.locator('#summary').waitFor({ state: 'visible', timeout: 30_000 });
