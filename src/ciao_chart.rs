@@ -142,6 +142,15 @@ fn panel<DB: DrawingBackend>(
             )
         }))
         .map_err(to_text)?;
+    // A faint outline on every cell, so a capture rate of 0% (white) still shows as a
+    // cell measured, not as a gap.
+    chart
+        .draw_series((0..n * n).map(|k| {
+            let (x0, x1) = cells[k % n];
+            let (y0, y1) = cells[k / n];
+            Rectangle::new([(x0, y0), (x1, y1)], BLACK.mix(0.15))
+        }))
+        .map_err(to_text)?;
     // The diagonal: champions of the same generation.
     chart
         .draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))
