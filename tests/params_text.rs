@@ -19,6 +19,19 @@ fn bad_parameters_are_refused_and_change_nothing() {
     assert_eq!(e.to_string(), "mutation_rate: 'lots' is not a number");
     let e = p.set("population", "12.5").unwrap_err();
     assert!(e.to_string().contains("whole number"), "{e}");
+    assert!(e.to_string().contains("(allowed 2 to 10000)"), "{e}");
+    // A negative count is out of the same range as 0, with the same words.
+    let e = p.set("population", "-4").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "population: '-4' is out of range (allowed 2 to 10000)"
+    );
+    let e = p.set("elitism", "-1").unwrap_err();
+    assert!(
+        e.to_string()
+            .ends_with("is out of range (allowed 0 to 255)"),
+        "{e}"
+    );
     assert!(matches!(
         p.set("no_such_thing", "1"),
         Err(ParamsError::Unknown { .. })

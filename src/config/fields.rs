@@ -33,10 +33,21 @@ impl Config {
                 match text.parse::<u64>() {
                     Ok(v) => serde_json::Value::from(v),
                     Err(_) if text.parse::<f64>().is_ok() => {
-                        return Err(ConfigError::new(
-                            name,
-                            format!("{} must be a whole number of 0 or more", quoted(value)),
-                        ))
+                        // A negative or fractional number: refused with the range a value
+                        // out of it gets, so -4 and 0 get one message.
+                        let why = match self.counts().iter().find(|c| c.0 == name) {
+                            Some(&(_, _, lo, hi)) if text.starts_with('-') => {
+                                format!("{} is out of range (allowed {lo} to {hi})", quoted(value))
+                            }
+                            Some(&(_, _, lo, hi)) => format!(
+                                "{} is not a whole number (allowed {lo} to {hi})",
+                                quoted(value)
+                            ),
+                            None => {
+                                format!("{} must be a whole number of 0 or more", quoted(value))
+                            }
+                        };
+                        return Err(ConfigError::new(name, why));
                     }
                     Err(_) => {
                         return Err(ConfigError::new(

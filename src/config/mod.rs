@@ -244,27 +244,37 @@ impl Config {
         Config::default()
     }
 
+    /// The whole-number fields with their values and allowed ranges, in the order
+    /// [`Config::validate`] checks them (the elitism's bound follows the population).
+    pub(crate) fn counts(&self) -> [(&'static str, u64, u64, u64); 8] {
+        [
+            ("population", self.population as u64, 2, 10_000),
+            ("generations", self.generations.into(), 0, 100_000),
+            (
+                "starts_per_generation",
+                self.starts_per_generation as u64,
+                1,
+                1_000,
+            ),
+            ("steps", self.steps.into(), 1, 100_000),
+            ("fixed_positions", self.fixed_positions as u64, 0, 10_000),
+            ("fixed_interval", self.fixed_interval.into(), 1, 100_000),
+            ("trials", self.trials.into(), 1, 1_000),
+            (
+                "elitism",
+                self.elitism as u64,
+                0,
+                (self.population as u64).saturating_sub(1),
+            ),
+        ]
+    }
+
     /// Checks every field; the first offending one is named in the error.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        check_count("population", self.population as u64, 2, 10_000)?;
-        check_count("generations", self.generations.into(), 0, 100_000)?;
-        check_count(
-            "starts_per_generation",
-            self.starts_per_generation as u64,
-            1,
-            1_000,
-        )?;
-        check_count("steps", self.steps.into(), 1, 100_000)?;
+        for (field, v, lo, hi) in self.counts() {
+            check_count(field, v, lo, hi)?;
+        }
         check_range("mutation_rate", self.mutation_rate, 0.0, 1.0)?;
-        check_count("fixed_positions", self.fixed_positions as u64, 0, 10_000)?;
-        check_count("fixed_interval", self.fixed_interval.into(), 1, 100_000)?;
-        check_count("trials", self.trials.into(), 1, 1_000)?;
-        check_count(
-            "elitism",
-            self.elitism as u64,
-            0,
-            self.population as u64 - 1,
-        )?;
         check_range("capture_score", self.capture_score, 0.0, D_MAX)?;
         check_range("capture_multiplier", self.capture_multiplier, 0.0, 1_000.0)?;
         check_range("robot_radius", self.robot_radius, 0.0, 50.0)?;

@@ -21,6 +21,9 @@ test('the parameters form shows why a value is refused and applies a good one', 
     for (const [name, value, mention] of [
       ['population', '1', /population.*(range|2)/i],
       ['population', '12.5', /population/i],
+      // 0 and -4 are refused alike, naming the allowed range (defect 9 of the classroom issue).
+      ['population', '0', /population: 0 is out of range \(allowed 2 to 10000\)/],
+      ['population', '-4', /population: '-4' is out of range \(allowed 2 to 10000\)/],
       ['mutation_rate', '2', /mutation_rate.*(range|1)/i],
       ['seed', '-4', /seed/i],
       ['generations', 'many', /generations/i],
