@@ -5,25 +5,12 @@
 // 4.5:1 on their visit shading, the strongest included.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { createRequire } from 'node:module';
-import { setup, openApp, runHash, SMALL, stepTo } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, stepTo, axeViolations } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const AXE = require.resolve('axe-core/axe.min.js');
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
-
-/** Runs axe-core with every rule, the experimental ones too; returns the violations in short. */
-async function axeViolations(page) {
-  await page.addScriptTag({ path: AXE });
-  return page.evaluate(async () => {
-    const experimental = window.axe.getRules(['experimental']).map((r) => r.ruleId);
-    const result = await window.axe.run(document, { rules: Object.fromEntries(experimental.map((id) => [id, { enabled: true }])) });
-    return result.violations.map((v) => `${v.id} ×${v.nodes.length} (${v.nodes[0].target.join(' ')}: ${v.nodes[0].failureSummary.replace(/\s+/g, ' ').slice(0, 160)})`);
-  });
-}
 
 /** Relative luminance and contrast of CSS colours (rgb/rgba strings), alpha composed over `under`. */
 function parse(c) {

@@ -6,32 +6,14 @@
 // experimental rules included.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { createRequire } from 'node:module';
-import { setup, openApp, runHash, screenshot, elementShot, canvasStats } from './helpers.mjs';
+import { setup, openApp, runHash, screenshot, elementShot, canvasStats, axeViolations, VIEWPORTS } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const AXE = require.resolve('axe-core/axe.min.js');
 const SMALL = { seed: 3, population: 16, generations: 30, starts_per_generation: 3, fixed_positions: 5, trials: 1, fixed_interval: 5 };
 const FIGURE_4 = '1573146157314615731461573146157314615731461573146157314615731461';
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
-
-const VIEWPORTS = [
-  { name: 'fullhd', width: 1920, height: 1080 },
-  { name: 'desktop', width: 1280, height: 720 },
-  { name: 'phone', width: 390, height: 844 },
-];
-
-async function axeViolations(page) {
-  await page.addScriptTag({ path: AXE });
-  return page.evaluate(async () => {
-    const experimental = window.axe.getRules(['experimental']).map((r) => r.ruleId);
-    const result = await window.axe.run(document, { rules: Object.fromEntries(experimental.map((id) => [id, { enabled: true }])) });
-    return result.violations.map((v) => `${v.id} ×${v.nodes.length} (${v.nodes[0].target.join(' ')}: ${v.nodes[0].failureSummary.replace(/\s+/g, ' ').slice(0, 160)})`);
-  });
-}
 
 /** Elements sticking out past the viewport's right edge (scroll boxes' contents aside). */
 const tooWide = (page) => page.evaluate(() => [...document.querySelectorAll('body *')]

@@ -2,6 +2,7 @@
 // app with a URL fragment, collecting console/page errors, reading the status line, pixel
 // checks on canvases, screenshots into test-artifacts/.
 import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
 import { mkdir, mkdtemp, readFile, rm } from 'node:fs/promises';
 import os from 'node:os';
@@ -17,6 +18,28 @@ export const MOVES = [
   'Forwards', 'Backwards', 'Right-Forward', 'Left-Forward',
   'Rotate-Right', 'Rotate-Left', 'Backup-Right', 'Backup-Left',
 ];
+
+/** The screens every view is looked at on: a laptop, a projector (1920×1080) and a phone. */
+export const VIEWPORTS = [
+  { name: 'desktop', width: 1280, height: 720 },
+  { name: 'fullhd', width: 1920, height: 1080 },
+  { name: 'phone', width: 390, height: 844 },
+];
+
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+/**
+ * Runs axe-core in `page` with every rule, the experimental ones too; returns the violations in short. The page's
+ * context must bypass the CSP (`openApp(…, { bypassCSP: true })` or a context made so), as the script is injected.
+ */
+export async function axeViolations(page) {
+  await page.addScriptTag({ path: AXE });
+  return page.evaluate(async () => {
+    const experimental = window.axe.getRules(['experimental']).map((r) => r.ruleId);
+    const result = await window.axe.run(document, { rules: Object.fromEntries(experimental.map((id) => [id, { enabled: true }])) });
+    return result.violations.map((v) => `${v.id} ×${v.nodes.length} (${v.nodes[0].target.join(' ')}: ${v.nodes[0].failureSummary.replace(/\s+/g, ' ').slice(0, 160)})`);
+  });
+}
 
 /** A small run (seconds, not minutes) for tests that do not need the paper's settings. */
 export const SMALL = {

@@ -9,18 +9,12 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import {
-  ROOT, setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL,
+  ROOT, setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL, VIEWPORTS,
 } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
-
-const VIEWPORTS = [
-  { name: 'desktop', width: 1280, height: 720 },
-  { name: 'fullhd', width: 1920, height: 1080 },
-  { name: 'phone', width: 390, height: 844 },
-];
 
 /** Layout facts the tests assert on. */
 async function layout(page) {
