@@ -30,6 +30,16 @@ impl RngCore for Constant {
 
 const SOURCES: [u64; 5] = [0, 1, 1 << 31, u64::MAX, 0x8000_0000_0000_0000];
 
+/// `below` ends even on a constant source, which its rejection loop would reject
+/// forever (0 is below the threshold of every n that does not divide 2^64).
+#[test]
+fn below_ends_on_a_constant_source() {
+    for n in [191, 10_000, 3, u64::MAX] {
+        assert!(below(&mut Constant(0), n) < n);
+        assert!(below(&mut Constant(u64::MAX), n) < n);
+    }
+}
+
 #[test]
 fn every_draw_ends_on_a_constant_source() {
     // The strictest separation the configuration allows, and a large robot.

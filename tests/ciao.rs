@@ -8,32 +8,14 @@ use predator_cga::cga::ciao::Ciao;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::trial::fixed_starts;
 use predator_cga::world::episode::{run_match, EvolvedPrey};
-use predator_cga::{Config, Experiment, Model};
+use predator_cga::{Experiment, Model};
 
-/// The pinned co-evolution: 2 trials of 24 predators and 24 prey, 12 generations of
-/// 5 starts, 20 fixed positions evaluated every 4th generation.
-fn pinned() -> Config {
-    Config {
-        population: 24,
-        generations: 12,
-        starts_per_generation: 5,
-        fixed_positions: 20,
-        fixed_interval: 4,
-        trials: 2,
-        ..Config::default()
-    }
-}
-
-/// Captures out of the 20 fixed positions, predator champion of generation 0, 4, 8, 12
-/// (rows) against prey champion of the same generations (columns), trials 1 and 2.
-const GOLDEN: [[[u32; 4]; 4]; 2] = [
-    [[0, 0, 0, 0], [1, 1, 0, 0], [2, 2, 1, 1], [2, 1, 0, 0]],
-    [[1, 3, 2, 2], [0, 1, 0, 0], [4, 4, 3, 4], [0, 4, 3, 2]],
-];
+mod common;
+use common::{ciao_pinned, CIAO_SEED, GOLDEN_CIAO};
 
 fn matrices() -> Vec<Ciao> {
-    let config = pinned();
-    let mut e = Experiment::with_setup(config.clone(), 21, Setup::Coevolution).unwrap();
+    let config = ciao_pinned();
+    let mut e = Experiment::with_setup(config.clone(), CIAO_SEED, Setup::Coevolution).unwrap();
     while !e.is_done() {
         e.step_generation();
     }
@@ -49,9 +31,9 @@ fn matrices() -> Vec<Ciao> {
 
 #[test]
 fn the_pinned_matrix_is_golden_and_is_what_episodes_give() {
-    let config = pinned();
+    let config = ciao_pinned();
     let model = Model::new(&config);
-    let mut e = Experiment::with_setup(config.clone(), 21, Setup::Coevolution).unwrap();
+    let mut e = Experiment::with_setup(config.clone(), CIAO_SEED, Setup::Coevolution).unwrap();
     while !e.is_done() {
         e.step_generation();
     }
@@ -85,7 +67,10 @@ fn the_pinned_matrix_is_golden_and_is_what_episodes_give() {
         }
         counts.push(trial);
     }
-    assert_eq!(counts, GOLDEN, "the pinned co-evolution's CIAO matrices");
+    assert_eq!(
+        counts, GOLDEN_CIAO,
+        "the pinned co-evolution's CIAO matrices"
+    );
 }
 
 #[test]

@@ -14,7 +14,7 @@ use predator_cga::{Chromosome, Config, Experiment, Model};
 use wasm_bindgen_test::*;
 
 mod common;
-use common::{small, FIGURE_4};
+use common::{ciao_pinned, small, CIAO_SEED, FIGURE_4, GOLDEN_CIAO};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -22,12 +22,6 @@ wasm_bindgen_test_configure!(run_in_browser);
 const GOLDEN_PREY: &str = "cacc44284553621c";
 /// tests/coevolution.rs, `GOLDEN_COEVOLUTION`.
 const GOLDEN_COEVOLUTION: &str = "913a641afe183ac9";
-/// tests/ciao.rs, `GOLDEN`: captures out of 20 per pair of champions, per trial.
-const GOLDEN_CIAO: [[[u32; 4]; 4]; 2] = [
-    [[0, 0, 0, 0], [1, 1, 0, 0], [2, 2, 1, 1], [2, 1, 0, 0]],
-    [[1, 3, 2, 2], [0, 1, 0, 0], [4, 4, 3, 4], [0, 4, 3, 2]],
-];
-
 fn finish(config: Config, seed: u64, setup: Setup) -> Experiment {
     let mut e = Experiment::with_setup(config, seed, setup).expect("a valid experiment");
     while !e.is_done() {
@@ -47,16 +41,8 @@ fn prey_and_coevolution_runs_match_the_native_fingerprints() {
 
 #[wasm_bindgen_test]
 fn ciao_matrices_match_the_native_ones() {
-    let config = Config {
-        population: 24,
-        generations: 12,
-        starts_per_generation: 5,
-        fixed_positions: 20,
-        fixed_interval: 4,
-        trials: 2,
-        ..Config::default()
-    };
-    let e = finish(config.clone(), 21, Setup::Coevolution);
+    let config = ciao_pinned();
+    let e = finish(config.clone(), CIAO_SEED, Setup::Coevolution);
     let model = Model::new(&config);
     for (t, golden) in e.finished().iter().zip(GOLDEN_CIAO) {
         let starts = fixed_starts(&config, t.seed);

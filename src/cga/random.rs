@@ -204,31 +204,6 @@ mod tests {
         }
     }
 
-    /// A source that always gives the same number.
-    struct Constant(u64);
-
-    impl RngCore for Constant {
-        fn next_u32(&mut self) -> u32 {
-            self.0 as u32
-        }
-        fn next_u64(&mut self) -> u64 {
-            self.0
-        }
-        fn fill_bytes(&mut self, dest: &mut [u8]) {
-            dest.fill(self.0 as u8);
-        }
-    }
-
-    /// `below` ends even on a constant source, which its rejection loop would reject
-    /// forever (0 is below the threshold of every n that does not divide 2^64).
-    #[test]
-    fn below_ends_on_a_constant_source() {
-        for n in [191, 10_000, 3, u64::MAX] {
-            assert!(below(&mut Constant(0), n) < n);
-            assert!(below(&mut Constant(u64::MAX), n) < n);
-        }
-    }
-
     #[test]
     fn saved_text_reads_back_as_the_decimal_digits_of_the_state() {
         // The format of every run saved so far: the state's decimal digits as a string.

@@ -73,3 +73,29 @@ pub fn small_every_2() -> Config {
         ..small()
     }
 }
+
+/// The pinned co-evolution of the CIAO golden value (tests/ciao.rs, natively, and
+/// tests/web_coevolution.rs, in WebAssembly): seed [`CIAO_SEED`], 2 trials of 24 predators and 24
+/// prey, 12 generations of 5 starts, 20 fixed positions evaluated every 4th generation.
+pub const CIAO_SEED: u64 = 21;
+
+/// The configuration of that co-evolution.
+pub fn ciao_pinned() -> Config {
+    Config {
+        population: 24,
+        generations: 12,
+        starts_per_generation: 5,
+        fixed_positions: 20,
+        fixed_interval: 4,
+        trials: 2,
+        ..Config::default()
+    }
+}
+
+/// Its CIAO matrices: captures out of the 20 fixed positions, predator champion of
+/// generation 0, 4, 8, 12 (rows) against prey champion of the same generations
+/// (columns), trials 1 and 2.
+pub const GOLDEN_CIAO: [[[u32; 4]; 4]; 2] = [
+    [[0, 0, 0, 0], [1, 1, 0, 0], [2, 2, 1, 1], [2, 1, 0, 0]],
+    [[1, 3, 2, 2], [0, 1, 0, 0], [4, 4, 3, 4], [0, 4, 3, 2]],
+];
