@@ -83,6 +83,15 @@ function nativeTimer() {
   };
 }
 
+/** A new page in `context`, with the page errors and console errors it reports collected in `errors`. */
+async function benchPage(context) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  return { page, errors };
+}
+
 /**
  * Opens the page (paper settings), picks speed `speed`, runs `seconds`, pauses. Returns
  * generations per second, the page's own shown rate, and the long tasks during the run.
@@ -90,10 +99,7 @@ function nativeTimer() {
 async function pageRun(env, speed, seconds) {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
   try {
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    const { page, errors } = await benchPage(context);
     await page.addInitScript(() => {
       window.__longtasks = [];
       window.__frames = [];
@@ -184,10 +190,7 @@ async function pageRun(env, speed, seconds) {
 async function pageExperiment(env) {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
   try {
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    const { page, errors } = await benchPage(context);
     await page.goto(env.base + LINK);
     await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
     const s0 = await readStatus(page);
