@@ -13,6 +13,7 @@
 use crate::cga::ciao::Ciao;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The colour of a capture rate in [0, 1]: white to dark blue.
 pub fn colour(rate: f64) -> RGBColor {
@@ -163,29 +164,65 @@ fn panel<DB: DrawingBackend>(
     })
 }
 
-/// The colour scale: capture rates 0 % to 100 % in ten steps, labelled.
+/// The colour scale: capture rates 0 % to 100 % in ten steps, labelled. Where the
+/// strip is narrower than the title and eleven 36 px boxes (a phone, or the matrix
+/// beside Figure 5 on a laptop), the title goes above boxes that share the width, and
+/// only every other box is labelled, so no label is cut or crowds its neighbour.
 fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Result<(), String> {
     let (width, _) = area.dim_in_pixel();
+    let width = width as i32;
     let steps = 11;
-    let box_w = 36i32;
-    let left = (width as i32 - steps * box_w) / 2 - 60;
     let style = ("sans-serif", 12).into_font().color(&BLACK);
+    if width < 460 {
+        let box_w = ((width - 16) / steps).clamp(6, 36);
+        let left = (width - steps * box_w) / 2;
+        area.draw_text("capture rate", &style, (left, 0))
+            .map_err(to_text)?;
+        let every = if box_w < 34 { 2 } else { 1 };
+        let centred = style.pos(Pos::new(HPos::Center, VPos::Top));
+        for k in 0..steps {
+            let rate = f64::from(k) / f64::from(steps - 1);
+            let x = left + k * box_w;
+            scale_box(area, x, 16, box_w, rate)?;
+            if k % every == 0 {
+                area.draw_text(
+                    &format!("{:.0}%", 100.0 * rate),
+                    &centred,
+                    (x + box_w / 2, 38),
+                )
+                .map_err(to_text)?;
+            }
+        }
+        return Ok(());
+    }
+    let box_w = 36i32;
+    let left = (width - steps * box_w) / 2 - 60;
     area.draw_text("capture rate", &style, (left.max(4), 14))
         .map_err(to_text)?;
     for k in 0..steps {
         let rate = f64::from(k) / f64::from(steps - 1);
         let x = left + 90 + k * box_w;
-        area.draw(&Rectangle::new(
-            [(x, 8), (x + box_w, 26)],
-            colour(rate).filled(),
-        ))
-        .map_err(to_text)?;
-        area.draw(&Rectangle::new([(x, 8), (x + box_w, 26)], BLACK.mix(0.3)))
-            .map_err(to_text)?;
+        scale_box(area, x, 8, box_w, rate)?;
         area.draw_text(&format!("{:.0}%", 100.0 * rate), &style, (x + 4, 32))
             .map_err(to_text)?;
     }
     Ok(())
+}
+
+/// One box of the colour scale: `rate`'s colour, outlined, `w` wide and 18 tall at
+/// (`x`, `y`).
+fn scale_box<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    x: i32,
+    y: i32,
+    w: i32,
+    rate: f64,
+) -> Result<(), String> {
+    let corners = [(x, y), (x + w, y + 18)];
+    area.draw(&Rectangle::new(corners, colour(rate).filled()))
+        .map_err(to_text)?;
+    area.draw(&Rectangle::new(corners, BLACK.mix(0.3)))
+        .map_err(to_text)
 }
 
 #[cfg(test)]
@@ -245,5 +282,58 @@ mod tests {
         }
         assert!(out.contains("trial 1") && out.contains("capture rate"));
         assert!(out.matches("<rect").count() >= 4 + 11, "cells and scale");
+    }
+
+    /// On a phone, or beside Figure 5 on a laptop (about 300 px), the colour scale's
+    /// labels all lie within the picture and apart from each other.
+    #[test]
+    fn the_colour_scale_fits_a_narrow_picture() {
+        let ciao = Ciao {
+            generations: vec![0, 10],
+            capture_rates: vec![0.0, 0.5, 1.0, 0.25],
+        };
+        for width in [260u32, 300, 340, 420, 459, 460, 600] {
+            let mut out = String::new();
+            {
+                let root = SVGBackend::with_string(&mut out, (width, 380)).into_drawing_area();
+                draw(&root, &[("trial 1".to_string(), &ciao)]).unwrap();
+            }
+            // The scale's percentages: (left, right) of each, at 0.6 em a character
+            // of the SVG's font size (a generous width for sans-serif digits).
+            let mut spans: Vec<(f64, f64)> = out
+                .split("<text")
+                .skip(1)
+                .filter_map(|t| {
+                    let (tag, rest) = t.split_once('>')?;
+                    let text = rest.split("</text>").next()?.trim();
+                    text.ends_with('%').then_some(())?;
+                    let num = |k: &str| -> f64 {
+                        let from = tag.find(&format!(" {k}=\"")).unwrap() + k.len() + 3;
+                        tag[from..].split('"').next().unwrap().parse().unwrap()
+                    };
+                    let w = 0.6 * num("font-size") * text.len() as f64;
+                    let x = num("x");
+                    Some(if tag.contains("text-anchor=\"middle\"") {
+                        (x - w / 2.0, x + w / 2.0)
+                    } else {
+                        (x, x + w)
+                    })
+                })
+                .collect();
+            spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert!(spans.len() >= 6, "{width}: {spans:?}");
+            assert!(spans[0].0 >= 0.0, "{width}: the first label is cut");
+            let last = spans[spans.len() - 1];
+            assert!(
+                last.1 <= f64::from(width),
+                "{width}: the last label is cut ({last:?})"
+            );
+            for pair in spans.windows(2) {
+                assert!(
+                    pair[0].1 <= pair[1].0 + 1.0,
+                    "{width}: labels overlap: {pair:?}"
+                );
+            }
+        }
     }
 }

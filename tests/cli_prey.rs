@@ -147,9 +147,8 @@ fn evolve_prey_writes_its_files_and_a_seed_reproduces_them() {
     let generations = std::fs::read_to_string(out_dir.join("generations.csv")).unwrap();
     assert!(generations.starts_with("trial,generation,mean,best,escape_rate,best_chromosome\n"));
     assert_eq!(generations.lines().count(), 1 + 2 * 5);
-    assert!(std::fs::read_to_string(out_dir.join("figure5.svg"))
-        .unwrap()
-        .contains("<svg"));
+    let figure5 = std::fs::read_to_string(out_dir.join("figure5.svg")).unwrap();
+    assert!(figure5.contains("ESCAPE RATE (%)") && !figure5.contains("CAPTURE RATE"));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap())
             .unwrap();
@@ -163,6 +162,11 @@ fn evolve_prey_writes_its_files_and_a_seed_reproduces_them() {
     assert_eq!(file.setup, Setup::prey_against(FIGURE_4.parse().unwrap()));
     assert_eq!(file.trials.len(), 2);
     assert!(file.trials.iter().all(|t| t.prey_history.is_empty()));
+    assert_eq!(
+        figure5,
+        core_figure5(&file),
+        "figure5.svg is the core's chart of the run"
+    );
     // The same seed and predator, given as digits, reproduce the run.
     let again = dir.path().join("again");
     let mut args = vec!["evolve-prey", "--against", FIGURE_4, "--seed", "5"];
@@ -217,6 +221,47 @@ fn coevolve_writes_its_files() {
         .all(|t| t.prey_history.len() == t.history.len() && t.history.len() == 5));
     let summary: serde_json::Value = serde_json::from_str(&read("summary.json")).unwrap();
     assert_eq!(summary["command"], "coevolve");
+    // Figure 5 of both populations, drawn by the page's chart code.
+    let figure5 = read("figure5.svg");
+    for words in [
+        "Predators: population mean fitness on the fixed positions",
+        "Prey: population mean fitness on the fixed positions",
+        "CAPTURE RATE (%)",
+        "ESCAPE RATE (%)",
+    ] {
+        assert!(figure5.contains(words), "figure5.svg lacks {words:?}");
+    }
+    assert_eq!(
+        figure5,
+        core_figure5(&file),
+        "figure5.svg is the core's chart of the run"
+    );
+}
+
+/// Figure 5 of `file` as the core draws it (the page's chart): a panel per population,
+/// 900 × 560 px each, as `cga` writes figure5.svg.
+fn core_figure5(file: &RunFile) -> String {
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+    use predator_cga::figure5::{draw_panels, Figure5Data};
+    let panels = Figure5Data::panels(
+        &file.setup,
+        file.config.generations,
+        |role| {
+            let prey = file.setup.population_of(role) == Some(1);
+            file.trials
+                .iter()
+                .map(|t| if prey { &t.prey_history } else { &t.history }.as_slice())
+                .collect()
+        },
+        None,
+    );
+    let mut out = String::new();
+    {
+        let size = (900, 560 * panels.len() as u32);
+        let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+        draw_panels(&root, &panels).unwrap();
+    }
+    out
 }
 
 /// Runs `cga args…` and checks it fails as a usage error: exit 2, one `error: …`

@@ -438,7 +438,13 @@ fn the_status_summary_and_figure_come_as_plain_objects() {
     assert!(field(&field(&s, "start"), "mean").as_f64().is_some());
 
     let numbers = figure5_numbers(&run).expect("numbers");
-    let trials: js_sys::Array = field(&numbers, "trials").into();
+    let panels: js_sys::Array = field(&numbers, "panels").into();
+    assert_eq!(panels.length(), 1, "one panel: the predators'");
+    assert_eq!(
+        field(&panels.get(0), "rate_name").as_string().as_deref(),
+        Some("capture rate")
+    );
+    let trials: js_sys::Array = field(&panels.get(0), "trials").into();
     assert_eq!(trials.length(), 2, "a series per trial");
     let svg = figure5_svg(&run, 900, 560).expect("an SVG");
     assert!(

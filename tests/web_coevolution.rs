@@ -9,7 +9,7 @@ use predator_cga::cga::ciao::Ciao;
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::trial::fixed_starts;
-use predator_cga::wasm::{BatchEvaluator, CiaoGrid, Params, Run};
+use predator_cga::wasm::{figure5_numbers, BatchEvaluator, CiaoGrid, Params, Run};
 use predator_cga::{Chromosome, Config, Experiment, Model};
 use wasm_bindgen_test::*;
 
@@ -94,6 +94,20 @@ fn run_in_batches(mut run: Run) -> Run {
     run
 }
 
+/// A field of a plain JavaScript object.
+fn field(o: &wasm_bindgen::JsValue, name: &str) -> wasm_bindgen::JsValue {
+    js_sys::Reflect::get(o, &wasm_bindgen::JsValue::from_str(name)).expect("an object")
+}
+
+/// The populations of Figure 5's panels for `run`, in order.
+fn panel_roles(run: &Run) -> Vec<String> {
+    let numbers = figure5_numbers(run).expect("Figure 5's numbers");
+    js_sys::Array::from(&field(&numbers, "panels"))
+        .iter()
+        .map(|p| field(&p, "role").as_string().expect("a role"))
+        .collect()
+}
+
 fn small_params() -> Params {
     let mut p = Params::new();
     for (k, v) in [
@@ -114,8 +128,18 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
     let prey = run_in_batches(Run::prey(&small_params(), FIGURE_4).expect("a prey run"));
     assert_eq!(prey.fingerprint(), GOLDEN_PREY);
     assert_eq!(prey.against().as_deref(), Some(FIGURE_4));
+    assert_eq!(
+        panel_roles(&prey),
+        ["prey"],
+        "Figure 5 of a prey run is the prey's"
+    );
     let co = run_in_batches(Run::coevolution(&small_params()).expect("a co-evolution"));
     assert_eq!(co.fingerprint(), GOLDEN_COEVOLUTION);
+    assert_eq!(
+        panel_roles(&co),
+        ["predator", "prey"],
+        "Figure 5 of both populations"
+    );
     // Its live CIAO matrix, cell by cell, is the core's.
     let mut grid = CiaoGrid::new(&co, 1).expect("a co-evolution's matrix");
     assert_eq!(grid.sync(&co), 2, "generations 0 and 5");
@@ -123,6 +147,29 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
         grid.advance(1.0);
     }
     let e = finish(small(), 3, Setup::Coevolution);
+    // Figure 5's prey panel: every trial's fixed evaluations of the prey, their rate the
+    // escape rate.
+    let numbers = figure5_numbers(&co).expect("Figure 5's numbers");
+    let prey_panel = js_sys::Array::from(&field(&numbers, "panels")).get(1);
+    assert_eq!(
+        field(&prey_panel, "rate_name").as_string().as_deref(),
+        Some("escape rate")
+    );
+    let trials = js_sys::Array::from(&field(&prey_panel, "trials"));
+    for (k, t) in e.finished().iter().enumerate() {
+        let points = js_sys::Array::from(&trials.get(k as u32));
+        let fixed: Vec<_> = t
+            .prey_history
+            .iter()
+            .filter_map(|r| r.fixed.map(|f| (r.generation, f)))
+            .collect();
+        assert_eq!(points.length() as usize, fixed.len(), "trial {k}");
+        for (p, (g, f)) in points.iter().zip(&fixed) {
+            assert_eq!(field(&p, "generation").as_f64(), Some(f64::from(*g)));
+            assert_eq!(field(&p, "mean").as_f64(), Some(f.mean));
+            assert_eq!(field(&p, "rate").as_f64(), Some(f.escape_rate()));
+        }
+    }
     let t = &e.finished()[1];
     let starts = fixed_starts(&small(), t.seed);
     let ciao = Ciao::of_records(&Model::new(&small()), &t.history, &t.prey_history, &starts);

@@ -1,10 +1,38 @@
 // gallery.js: the paper's predators (the best of generations 1, 50, 130, 270 and 300 of seed 1, trial 1), one click
-// each to watch. Their chromosomes come from www/gallery.json, which `cga gallery` writes (see README).
+// each to watch. Their chromosomes come from www/gallery.json, which `cga gallery` writes (see README). In the paper's
+// mode they chase the rule prey, as in the paper; when the run evolves the prey or co-evolves (docs/model.md section
+// 11) they face the prey the arena shows (the run's prey champion of the shown generation, a link's prey), in that
+// prey's trial, and the caption says which.
 
 const $ = (id) => document.getElementById(id);
 
 /**
- * Loads the gallery and wires its buttons to `store`; `ui` holds notify and the replay (for a valid start).
+ * The prey a gallery predator faces now: in the paper's mode none (the rule prey); else the prey the arena shows, or
+ * while it shows none the run's latest prey champion, or none yet. Returns `{ prey (owned, or null), trial, words }`,
+ * `words` naming it for the caption ('' in the paper's mode).
+ */
+function preyToFace(store, preyFrom) {
+  const { run, shown } = store.state;
+  if (run.mode() === 'predator') return { prey: null, trial: 0, words: '' };
+  if (shown.prey) return { prey: shown.prey.clone(), trial: shown.trial, words: preyFrom(shown) };
+  const trial = run.latest_trial();
+  if (trial !== undefined) {
+    try {
+      const prey = run.prey_of(trial, run.latest_generation());
+      if (prey) {
+        const what = run.mode() === 'coevolve' ? 'the prey champion' : 'the best prey';
+        return { prey, trial, words: `${what} of generation ${run.latest_generation()} (trial ${trial + 1})` };
+      }
+    } catch {
+      // no prey evaluated yet: the rule prey below
+    }
+  }
+  return { prey: null, trial: 0, words: 'the rule prey (no prey has been evolved yet)' };
+}
+
+/**
+ * Loads the gallery and wires its buttons to `store`; `ui` holds notify, the replay (for a valid start) and the prey
+ * table (whose `preyFrom` names the prey shown).
  * Resolves to the gallery's data ({ seed, trial, predators }), or null when there is none.
  */
 export async function createGallery(wasm, store, ui) {
@@ -30,12 +58,22 @@ export async function createGallery(wasm, store, ui) {
         ui.notify(e.message ?? String(e));
         return;
       }
-      const note = `The paper's generation ${p.generation}: the best predator of generation ${p.generation} of seed ${data.seed}, trial ${data.trial}`;
-      store.actions.showOwn('gallery', policy, ui.replay.validStart({ fixed: 1 }), note);
+      const { prey, trial, words } = preyToFace(store, ui.preyTable.preyFrom);
+      const against = words ? `, against ${words}` : '';
+      const note = `The paper's generation ${p.generation}: the best predator of generation ${p.generation} of seed ${data.seed}, trial ${data.trial}${against}`;
+      store.actions.showOwn('gallery', policy, ui.replay.validStart({ fixed: 1 }, trial), note, prey, trial, words);
     });
     return b;
   });
   $('gallery-buttons').replaceChildren(...buttons);
+  // Beyond the paper the title says whom they face.
+  const title = $('gallery-title');
+  const paper = `The paper's predators (seed ${data.seed}, trial ${data.trial})`;
+  const retitle = () => {
+    title.textContent = store.state.run.mode() === 'predator' ? `${paper}:` : `${paper}, against the prey shown:`;
+  };
+  store.on('run', retitle);
+  retitle();
   box.hidden = false;
   return data;
 }

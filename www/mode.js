@@ -140,7 +140,7 @@ export function createMode(wasm, store, ui) {
       els.note.textContent = `The prey evolve against ${mode.from || 'this predator'}: ${mode.against}.`;
     } else {
       els.note.textContent = mode.kind === 'coevolve'
-        ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; the matrix under Figure 5 pits every 10th generation\'s champions against each other.'
+        ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; Figure 5 shows both populations, and the matrix beside it pits every 10th generation\'s champions against each other.'
         : 'The paper\'s experiment: predators evolve against the rule prey.';
     }
     document.body.dataset.mode = mode.kind;
@@ -165,6 +165,18 @@ export function createMode(wasm, store, ui) {
     glyphs: PREY_GLYPHS, short: PREY_SHORT, kinds: PREY_KINDS, idPrefix: 'prey-cell-', unreachable, what: 'evolved prey',
   });
 
+  /** Where the shown pair's prey (which it must have) comes from, in words: "the prey champion of generation 5 (trial 1)". */
+  function preyFrom(shown) {
+    if (shown.preyNote) return shown.preyNote;
+    switch (shown.kind) {
+      case 'follow': case 'best':
+        return `${store.state.run.mode() === 'coevolve' ? 'the prey champion' : 'the best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`;
+      case 'edited': return 'the prey, edited by hand';
+      case 'link': return 'the prey shared by the link';
+      default: return 'the prey of the pair chosen';
+    }
+  }
+
   return {
     /** Shows the prey of the shown pair (borrowed from the store) with its visits in `player`'s episode or over `world`'s fixed starts. */
     show(shown, player, world) {
@@ -178,12 +190,10 @@ export function createMode(wasm, store, ui) {
       }
       table.show(shown.prey.blocks(), visits, store.editedCells('prey'));
       table.light(player.preyState());
-      const run = store.state.run;
-      const where = shown.kind === 'follow' || shown.kind === 'best'
-        ? `${run.mode() === 'coevolve' ? 'The prey champion' : 'The best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`
-        : shown.kind === 'edited' ? 'The prey, edited by hand' : shown.kind === 'link' ? 'The prey shared by the link' : 'The prey of the pair chosen';
-      els.origin.textContent = `${where}: ${shown.prey.text()}.`;
+      const where = preyFrom(shown);
+      els.origin.textContent = `${where[0].toUpperCase()}${where.slice(1)}: ${shown.prey.text()}.`;
     },
     light: (state) => table.light(state),
+    preyFrom,
   };
 }

@@ -255,7 +255,7 @@ export function createReplay(wasm, store, ui) {
     followNext,
     /** The world of the shown predator's trial. */
     world: () => worldFor(store.state.shown.trial),
-    /** Gives the start a link or a pasted chromosome asks for, made valid for trial 1's world. */
-    validStart: (start) => validStart(start, 0),
+    /** Gives the start a link, a pasted chromosome or the gallery asks for, made valid for `trial`'s world (trial 1's). */
+    validStart: (start, trial = 0) => validStart(start, trial),
   };
 }

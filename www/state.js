@@ -221,11 +221,13 @@ export function createStore(wasm) {
     },
     /**
      * Shows a predator of its own (owned policy) from a link, pasted in or from the gallery (`kind`), leaving follow
-     * mode; `note` says where it comes from, if more than its kind does.
+     * mode; `note` says where it comes from, if more than its kind does. Beside it `prey` (owned; null: the rule
+     * prey), from `trial`'s world (the first one's unless a run's prey comes from another), `preyNote` saying which
+     * prey it is when its kind does not.
      */
-    showOwn(kind, policy, start, note = '', prey = null) {
+    showOwn(kind, policy, start, note = '', prey = null, trial = 0, preyNote = '') {
       s.following = false;
-      setShown({ kind, trial: 0, generation: -1, start, policy, note, prey });
+      setShown({ kind, trial, generation: -1, start, policy, note, prey, preyNote });
     },
     /** Shows a pair of `trial` (owned policies: the predator and the prey) from `start`, leaving follow mode; `note` says which. */
     showPair({ trial, generation, start, policy, prey, note }) {
@@ -257,7 +259,9 @@ export function createStore(wasm) {
       const edited = shown.kind === 'edited';
       const base = edited ? shown.base : (ofPrey ? shown.policy.text() : before);
       const preyBase = edited ? shown.preyBase : (ofPrey ? before : shown.prey?.text() ?? null);
-      const from = edited ? shown.from : { kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation, note: shown.note };
+      const from = edited ? shown.from : {
+        kind: shown.kind === 'follow' ? 'best' : shown.kind, trial: shown.trial, generation: shown.generation, note: shown.note, preyNote: shown.preyNote,
+      };
       // What the predator (and the prey, in a pair) were before each edit, for Undo.
       const history = Object.freeze([...(edited ? shown.history : []),
         Object.freeze({ policy: shown.policy.text(), prey: shown.prey?.text() ?? null })]);
@@ -315,8 +319,8 @@ export function createStore(wasm) {
   /** The predator an edited one was made from, as it was shown before its first edit. */
   /** The predator shown as it was before any edit: `policy` (and the pair's `prey`, owned) with its own kind. */
   function unedited(shown, policy, prey = null) {
-    const { kind, trial, generation, note } = shown.from;
-    return { kind, trial, generation, note, start: shown.start, policy, prey };
+    const { kind, trial, generation, note, preyNote } = shown.from;
+    return { kind, trial, generation, note, preyNote, start: shown.start, policy, prey };
   }
 
   function replaceParams(p) {

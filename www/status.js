@@ -1,11 +1,15 @@
 // status.js: the status line (state, trial, generation, best, mean, capture rate, rate, fingerprint) and the whole
 // experiment's progress with the time left, drawn from one `Run.status()` object per refresh; the run's running
-// time; and the sentences the announcer speaks.
+// time; and the sentences the announcer speaks. Beyond the paper (docs/model.md section 11) a prey run's line gives
+// the prey's escape rate, and a co-evolution's names both populations: the predators' best, mean and capture rate
+// (their champion's in brackets), then the prey's best, mean and escape rate (their champion's in brackets).
 
 const $ = (id) => document.getElementById(id);
 const els = {
   state: $('status-state'), trial: $('status-trial'), generation: $('status-generation'), work: $('status-work'),
   best: $('status-best'), mean: $('status-mean'), capture: $('status-capture'), speed: $('status-speed'),
+  side: $('status-side'), rateName: $('status-rate-name'), prey: $('status-prey'), preyBest: $('status-prey-best'),
+  preyMean: $('status-prey-mean'), preyEscape: $('status-prey-escape'),
   fingerprint: $('fingerprint'), progress: $('run-progress'), progressText: $('run-progress-text'),
 };
 
@@ -26,6 +30,10 @@ const STATUS_MS = 100;
 /** Number formatting for the status line. */
 export const fmt = (v, digits = 1) => (v === undefined || v === null ? '–' : v.toFixed(digits));
 export const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).toFixed(1)}%`);
+/** An escape rate from a capture rate (undefined stays undefined). */
+const escape = (capture) => (capture === undefined || capture === null ? capture : 1 - capture);
+/** A population's rate and its champion's, as the status line shows them: "40.0% (best 55.0%)". */
+const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (best ${pct(best)})`);
 
 /** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
 export function createStatus(store, { announce }) {
@@ -72,7 +80,16 @@ export function createStatus(store, { announce }) {
   function summary(st = status) {
     const g = st.latest_generation;
     if (g === undefined) return 'Nothing has been evaluated yet.';
-    return `Trial ${st.latest_trial + 1} of ${st.trials}, generation ${g} of ${st.generations}: best fitness ${fmt(st.best, 0)}, mean ${fmt(st.mean, 0)}, capture rate ${pct(st.capture_rate)}.`;
+    const where = `Trial ${st.latest_trial + 1} of ${st.trials}, generation ${g} of ${st.generations}`;
+    if (st.mode === 'prey') {
+      return `${where}: the prey's best fitness ${fmt(st.best, 0)}, mean ${fmt(st.mean, 0)}, escape rate ${pct(escape(st.capture_rate))}.`;
+    }
+    if (st.mode === 'coevolve') {
+      const prey = st.prey_best === undefined ? 'the prey not yet evaluated'
+        : `the prey's best fitness ${fmt(st.prey_best, 0)}, escape rate ${pct(escape(st.prey_capture_rate))} (their champion's ${pct(escape(st.prey_best_capture_rate))})`;
+      return `${where}: the predators' best fitness ${fmt(st.best, 0)}, capture rate ${pct(st.capture_rate)} (their champion's ${pct(st.best_capture_rate)}); ${prey}.`;
+    }
+    return `${where}: best fitness ${fmt(st.best, 0)}, mean ${fmt(st.mean, 0)}, capture rate ${pct(st.capture_rate)}.`;
   }
 
   /**
@@ -110,7 +127,19 @@ export function createStatus(store, { announce }) {
     els.work.textContent = working(st);
     els.best.textContent = fmt(st.best);
     els.mean.textContent = fmt(st.mean);
-    els.capture.textContent = st.capture_rate === undefined ? '–' : `${pct(st.capture_rate)} (best ${pct(st.best_capture_rate)})`;
+    // A prey population's rate is its escape rate; a co-evolution shows the prey's beside the predators'.
+    const prey = st.mode === 'prey';
+    const co = st.mode === 'coevolve';
+    els.rateName.textContent = prey ? 'escape rate' : 'capture rate';
+    els.capture.textContent = prey ? rates(escape(st.capture_rate), escape(st.best_capture_rate)) : rates(st.capture_rate, st.best_capture_rate);
+    els.side.hidden = !(prey || co);
+    els.side.textContent = prey ? 'prey:' : 'predators:';
+    els.prey.hidden = !co;
+    if (co) {
+      els.preyBest.textContent = fmt(st.prey_best);
+      els.preyMean.textContent = fmt(st.prey_mean);
+      els.preyEscape.textContent = rates(escape(st.prey_capture_rate), escape(st.prey_best_capture_rate));
+    }
     els.speed.textContent = !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1);
     els.fingerprint.textContent = st.fingerprint;
     showProgress(st);

@@ -1,9 +1,11 @@
 //! Figure 5's chart: the fitness axis with one thin line per trial and their mean
-//! thick, the capture rate dashed on a secondary axis, the faint per-generation series
-//! behind them, and the legend ([`super::legend`]) in a strip below.
+//! thick, the capture rate (a prey's: its escape rate) dashed on a secondary axis, the
+//! faint per-generation series behind them, and the legend ([`super::legend`]) in a
+//! strip below. [`draw_panels`] stacks several such panels, one per population.
 
 use super::legend::Legend;
 use super::Figure5Data;
+use crate::cga::side::Role;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -17,10 +19,23 @@ pub(super) const TRIAL_COLOURS: [RGBColor; 5] = [
 ];
 pub(super) const MEAN_COLOUR: RGBColor = RGBColor(0, 0, 0);
 pub(super) const CAPTURE_COLOUR: RGBColor = RGBColor(214, 39, 40);
+/// A prey's escape rate: orange, apart from the predators' red and every trial colour.
+pub(super) const ESCAPE_COLOUR: RGBColor = RGBColor(217, 95, 2);
 pub(super) const GENERATION_COLOUR: RGBColor = RGBColor(150, 150, 150);
 
 /// The paper's fitness axis starts here; the chart goes lower only if the data does.
 const PAPER_Y_MIN: f64 = 250.0;
+/// A prey's fitness axis starts here (its fitness is never negative: docs/model.md
+/// section 11, a capture at step t scores 19.26·t/100).
+const PREY_Y_MIN: f64 = 0.0;
+
+/// The colour of the rate `role`'s panel draws dashed.
+pub(super) fn rate_colour(role: Role) -> RGBColor {
+    match role {
+        Role::Predator => CAPTURE_COLOUR,
+        Role::Prey => ESCAPE_COLOUR,
+    }
+}
 
 /// No fitness of any configuration comes near this (the largest possible is
 /// 2·D_max·1000, about 850,000); values beyond it, which only a damaged or forged run
@@ -38,7 +53,7 @@ pub(super) fn on_axis(v: f64) -> f64 {
     }
 }
 
-/// A capture rate as drawn on the secondary axis: a percentage in 0..=100.
+/// A rate as drawn on the secondary axis: a percentage in 0..=100.
 fn percent(rate: f64) -> f64 {
     if rate.is_nan() {
         0.0
@@ -47,10 +62,14 @@ fn percent(rate: f64) -> f64 {
     }
 }
 
-/// The fitness axis range: from 250 (or lower, to a multiple of 50) up past the
-/// largest value with a little headroom, at least 100 units tall; finite and within
-/// ±[`AXIS_LIMIT`] (plus headroom) whatever the data.
+/// The fitness axis range: from 250 (a prey's: from 0; or lower, to a multiple of 50)
+/// up past the largest value with a little headroom, at least 100 units tall; finite
+/// and within ±[`AXIS_LIMIT`] (plus headroom) whatever the data.
 fn fitness_range(data: &Figure5Data) -> (f64, f64) {
+    let floor = match data.role {
+        Role::Predator => PAPER_Y_MIN,
+        Role::Prey => PREY_Y_MIN,
+    };
     let values = data
         .trials
         .iter()
@@ -64,15 +83,29 @@ fn fitness_range(data: &Figure5Data) -> (f64, f64) {
         (lo.min(v), hi.max(v))
     });
     if !lo.is_finite() {
-        return (PAPER_Y_MIN, 500.0);
+        return (floor, floor + 250.0);
     }
-    let lo = PAPER_Y_MIN.min((lo / 50.0).floor() * 50.0);
+    let lo = floor.min((lo / 50.0).floor() * 50.0);
     let hi = ((hi + 0.05 * (hi - lo).max(1.0)) / 50.0).ceil() * 50.0;
     (lo, hi.max(lo + 100.0))
 }
 
 pub(super) fn to_text<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw Figure 5: {e}")
+}
+
+/// The chart's title for `data`, alone in the picture or one of `several` panels;
+/// `narrow` picks shorter words.
+fn caption(data: &Figure5Data, several: bool, narrow: bool) -> &'static str {
+    match (data.role, several, narrow) {
+        (Role::Predator, false, _) => "Population mean fitness on the fixed positions",
+        (Role::Predator, true, false) => {
+            "Predators: population mean fitness on the fixed positions"
+        }
+        (Role::Predator, true, true) => "Predators: mean fitness, fixed positions",
+        (Role::Prey, _, false) => "Prey: population mean fitness on the fixed positions",
+        (Role::Prey, _, true) => "Prey: mean fitness, fixed positions",
+    }
 }
 
 /// Draws Figure 5 onto `root` (filling it white first) and presents it.
@@ -83,7 +116,31 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     data: &Figure5Data,
 ) -> Result<(), String> {
+    draw_panels(root, std::slice::from_ref(data))
+}
+
+/// Draws one Figure 5 panel per population in `panels` onto `root`, stacked in equal
+/// shares of its height (each with its own axes, title and legend: a co-evolution's
+/// predators above its prey), fills it white first and presents it.
+pub fn draw_panels<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Figure5Data],
+) -> Result<(), String> {
     root.fill(&WHITE).map_err(to_text)?;
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    for (area, data) in areas.iter().zip(panels) {
+        draw_panel(area, data, panels.len() > 1)?;
+    }
+    root.present().map_err(to_text)
+}
+
+/// Draws one population's panel onto `root` (already white); `several_panels` when it
+/// shares the picture with others.
+fn draw_panel<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    data: &Figure5Data,
+    several_panels: bool,
+) -> Result<(), String> {
     let (width, height) = root.dim_in_pixel();
     let narrow = width < 520;
     let x_max = data.generations.max(1);
@@ -97,10 +154,15 @@ pub fn draw<DB: DrawingBackend>(
     let (chart_area, legend_area) = root.split_vertically((height as i32 - strip).max(1));
     // About one fitness label per 30 px of plot, so a short chart does not crowd its axes.
     let y_labels = ((height as i32 - strip - 90) / 30).clamp(3, 10) as usize;
+    let rate_colour = rate_colour(data.role);
+    let rate_axis = match data.role {
+        Role::Predator => "CAPTURE RATE (%)",
+        Role::Prey => "ESCAPE RATE (%)",
+    };
 
     let mut chart = ChartBuilder::on(&chart_area)
         .caption(
-            "Population mean fitness on the fixed positions",
+            caption(data, several_panels, narrow),
             ("sans-serif", if narrow { 14 } else { 16 }),
         )
         .margin(margin)
@@ -126,7 +188,7 @@ pub fn draw<DB: DrawingBackend>(
         .map_err(to_text)?;
     chart
         .configure_secondary_axes()
-        .y_desc("CAPTURE RATE (%)")
+        .y_desc(rate_axis)
         .y_labels(if narrow { 6 } else { 11 }.min(y_labels + 1))
         .y_label_formatter(&|v| format!("{v:.0}%"))
         .label_style(font)
@@ -158,10 +220,10 @@ pub fn draw<DB: DrawingBackend>(
     for rates in &data.capture_rate {
         chart
             .draw_secondary_series(DashedLineSeries::new(
-                rates.iter().map(|&(g, r)| (g, percent(r))),
+                rates.iter().map(|&(g, r)| (g, percent(data.shown_rate(r)))),
                 5,
                 4,
-                CAPTURE_COLOUR.mix(if several { 0.35 } else { 0.9 }).into(),
+                rate_colour.mix(if several { 0.35 } else { 0.9 }).into(),
             ))
             .map_err(to_text)?;
     }
@@ -169,10 +231,12 @@ pub fn draw<DB: DrawingBackend>(
         let mean_rate = Figure5Data::mean_over_trials(&data.capture_rate);
         chart
             .draw_secondary_series(DashedLineSeries::new(
-                mean_rate.into_iter().map(|(g, r)| (g, percent(r))),
+                mean_rate
+                    .into_iter()
+                    .map(|(g, r)| (g, percent(data.shown_rate(r)))),
                 6,
                 4,
-                CAPTURE_COLOUR.stroke_width(3),
+                rate_colour.stroke_width(3),
             ))
             .map_err(to_text)?;
     }
@@ -197,8 +261,7 @@ pub fn draw<DB: DrawingBackend>(
             .map_err(to_text)?;
     }
 
-    legend.draw(&legend_area, width)?;
-    root.present().map_err(to_text)
+    legend.draw(&legend_area, width)
 }
 #[cfg(test)]
 mod tests {
@@ -226,6 +289,137 @@ mod tests {
             capture_rate: (0..3).map(rate).collect(),
             generation_best: (0..=300).map(|g| (g, 400.0 + f64::from(g))).collect(),
             generation_mean: Vec::new(),
+            role: Role::Predator,
+        }
+    }
+
+    /// A prey population's data: fitness 20 to 220 (so the axis must start at 0), capture
+    /// rates falling from 90% to 15%.
+    fn prey_sample() -> Figure5Data {
+        let trial = (0..=30)
+            .map(|i| (i * 10, 20.0 + 200.0 * f64::from(i) / 30.0))
+            .collect::<Vec<_>>();
+        let rate = (0..=30)
+            .map(|i| (i * 10, 0.9 - 0.75 * f64::from(i) / 30.0))
+            .collect::<Vec<_>>();
+        Figure5Data {
+            generations: 300,
+            trials: vec![trial],
+            capture_rate: vec![rate],
+            ..Figure5Data::default()
+        }
+        .of_role(Role::Prey)
+    }
+
+    /// The points of the SVG's polylines drawn in `colour` (as `rgb(r,g,b)`), in pixels.
+    fn polylines_in(out: &str, colour: RGBColor) -> Vec<Vec<(f64, f64)>> {
+        let stroke = format!(
+            "stroke=\"#{:02X}{:02X}{:02X}\"",
+            colour.0, colour.1, colour.2
+        );
+        out.split("<polyline")
+            .skip(1)
+            .filter(|p| p.split("/>").next().unwrap().contains(&stroke))
+            .map(|p| {
+                let from = p.find("points=\"").unwrap() + 8;
+                let len = p[from..].find('"').unwrap();
+                p[from..from + len]
+                    .split_whitespace()
+                    .map(|xy| {
+                        let (x, y) = xy.split_once(',').unwrap();
+                        (x.parse().unwrap(), y.parse().unwrap())
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_prey_panel_shows_its_escape_rate_on_an_axis_from_zero() {
+        let data = prey_sample();
+        assert_eq!(
+            fitness_range(&data).0,
+            0.0,
+            "the prey's fitness axis starts at 0"
+        );
+        let out = svg(&data);
+        for words in [
+            "Prey: population mean fitness on the fixed positions",
+            "ESCAPE RATE (%)",
+            "escape rate (right axis)",
+            "FITNESS",
+        ] {
+            assert!(out.contains(words), "missing {words:?}");
+        }
+        assert!(
+            !out.contains("CAPTURE"),
+            "a prey's panel names no capture rate"
+        );
+        // The escape rate (orange) rises as the capture rate falls: 10% to 85%, so its
+        // line climbs (SVG y grows downwards).
+        let lines = polylines_in(&out, ESCAPE_COLOUR);
+        let rate = lines
+            .iter()
+            .find(|l| l.len() > 2)
+            .expect("the escape rate's line");
+        assert!(rate[0].1 > rate[rate.len() - 1].1, "{rate:?}");
+        assert!(polylines_in(&out, CAPTURE_COLOUR).is_empty());
+    }
+
+    /// Two panels, the predators' above the prey's, each with its own title, both axes'
+    /// titles and its legend, in one picture.
+    #[test]
+    fn panels_stack_the_predators_above_the_prey() {
+        for size in [(900, 1000), (340, 640)] {
+            let mut out = String::new();
+            {
+                let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+                draw_panels(&root, &[sample(), prey_sample()]).unwrap();
+            }
+            let all = texts(&out);
+            let y_of = |words: &str| {
+                all.iter()
+                    .filter(|t| t.1 == words)
+                    .map(|t| attr(t.0, "y"))
+                    .collect::<Vec<_>>()
+            };
+            let narrow = size.0 < 520;
+            let (top, bottom) = if narrow {
+                (
+                    "Predators: mean fitness, fixed positions",
+                    "Prey: mean fitness, fixed positions",
+                )
+            } else {
+                (
+                    "Predators: population mean fitness on the fixed positions",
+                    "Prey: population mean fitness on the fixed positions",
+                )
+            };
+            let (top, bottom) = (y_of(top), y_of(bottom));
+            assert!(
+                top.len() == 1 && bottom.len() == 1,
+                "one title each at {size:?}"
+            );
+            let half = f64::from(size.1) / 2.0;
+            assert!(
+                top[0] < half && bottom[0] > half,
+                "{top:?} {bottom:?} at {size:?}"
+            );
+            assert_eq!(y_of("GENERATIONS").len(), 2, "two x axes at {size:?}");
+            assert_eq!(y_of("FITNESS").len(), 2, "two fitness axes at {size:?}");
+            assert_eq!(y_of("CAPTURE RATE (%)").len(), 1);
+            assert_eq!(y_of("ESCAPE RATE (%)").len(), 1);
+            // Each panel's legend lies within its half of the picture.
+            let (mean, escape) = if narrow {
+                ("mean capture %", "escape % (right)")
+            } else {
+                ("mean capture rate (right axis)", "escape rate (right axis)")
+            };
+            assert!(
+                y_of(mean)[0] < half && y_of(escape)[0] > half,
+                "legends at {size:?}"
+            );
+            assert!(y_of(escape)[0] < f64::from(size.1));
         }
     }
 
@@ -384,6 +578,7 @@ mod tests {
                     capture_rate: vec![vec![(0, v), (10, w)], vec![(0, 0.5)]],
                     generation_best: vec![(0, v), (5, w)],
                     generation_mean: vec![(0, w), (5, v)],
+                    role: if v > 0.0 { Role::Prey } else { Role::Predator },
                 };
                 let out = draws_within(data, std::time::Duration::from_secs(5))
                     .unwrap_or_else(|e| panic!("{v}, {w}: {e}"));

@@ -3,8 +3,9 @@
 //! per-generation series or not); their widths come from the backend's text estimate
 //! with a margin, and they are set in as many columns as fit.
 
-use super::chart::{to_text, CAPTURE_COLOUR, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
+use super::chart::{rate_colour, to_text, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
 use super::Figure5Data;
+use crate::cga::side::Role;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -60,19 +61,31 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
             label,
         });
     }
+    // A predator's rate is its capture rate, a prey's its escape rate.
+    let (rate, short) = match data.role {
+        Role::Predator => ("capture rate", "capture"),
+        Role::Prey => ("escape rate", "escape"),
+    };
+    let colour = rate_colour(data.role);
     if several {
         out.push(Entry {
             mark: Mark::Solid(MEAN_COLOUR, 3),
             label: format!("mean of {} trials", data.trials.len()),
         });
         out.push(Entry {
-            mark: Mark::Dashed(CAPTURE_COLOUR, 3, 6, 4),
-            label: pick("mean capture rate (right axis)", "mean capture %"),
+            mark: Mark::Dashed(colour, 3, 6, 4),
+            label: pick(
+                &format!("mean {rate} (right axis)"),
+                &format!("mean {short} %"),
+            ),
         });
     } else if !data.capture_rate.is_empty() {
         out.push(Entry {
-            mark: Mark::Dashed(CAPTURE_COLOUR, 1, 5, 4),
-            label: pick("capture rate (right axis)", "capture % (right)"),
+            mark: Mark::Dashed(colour, 1, 5, 4),
+            label: pick(
+                &format!("{rate} (right axis)"),
+                &format!("{short} % (right)"),
+            ),
         });
     }
     out

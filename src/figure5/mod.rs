@@ -1,6 +1,12 @@
 //! The paper's Figure 5: the population's mean fitness on the 100 fixed start
 //! positions against the generation, each trial thin and the mean over trials thick.
 //!
+//! Beyond the paper (docs/model.md section 11) a population of prey is drawn the same
+//! way, its dashed line the rate at which it escapes; a co-evolution draws both
+//! populations, each in a panel of its own ([`draw_panels`]), because the prey's
+//! fitness has a scale of its own (at most 424, any escape above any capture) and
+//! sharing an axis with the predator's (up to about 1,230 a capture) would flatten it.
+//!
 //! The paper plots only fitness (rising from about 260–290 to about 430 in the first
 //! ~50 generations, then slowly). Under its ×3 capture reward a population that
 //! captures often scores well above the paper's level (docs/model.md section 9), so
@@ -20,9 +26,11 @@
 mod chart;
 mod legend;
 
-pub use chart::draw;
+pub use chart::{draw, draw_panels};
 
+use crate::cga::coevolution::Setup;
 use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::cga::side::Role;
 
 /// What Figure 5 shows. Each series is `(generation, value)` in generation order.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -39,6 +47,9 @@ pub struct Figure5Data {
     /// The mean fitness of each generation of the current trial on its own starts;
     /// drawn faint, may be empty.
     pub generation_mean: Vec<(u32, f64)>,
+    /// Whose population it is: a predator's rate is its capture rate, a prey's the
+    /// rate at which it escapes (`1 − capture_rate`); the prey's fitness axis starts at 0.
+    pub role: Role,
 }
 
 impl Figure5Data {
@@ -59,6 +70,45 @@ impl Figure5Data {
                 .collect(),
             generation_best: Vec::new(),
             generation_mean: Vec::new(),
+            role: Role::Predator,
+        }
+    }
+
+    /// Figure 5's panels for a run of `setup`, one per population in its order (a
+    /// co-evolution's predators, then its prey): `histories(role)` gives that
+    /// population's records, trial by trial; with `latest` (a trial's index) the
+    /// per-generation series of that trial are added.
+    pub fn panels<'a>(
+        setup: &Setup,
+        generations: u32,
+        histories: impl Fn(Role) -> Vec<&'a [GenerationRecord]>,
+        latest: Option<usize>,
+    ) -> Vec<Figure5Data> {
+        setup
+            .roles()
+            .iter()
+            .map(|&role| {
+                let h = histories(role);
+                let current = latest.and_then(|k| h.get(k).copied()).unwrap_or(&[]);
+                Figure5Data::from_records(generations, &h)
+                    .of_role(role)
+                    .with_generation_series(current)
+            })
+            .collect()
+    }
+
+    /// The same data as the population of `role`'s.
+    pub fn of_role(mut self, role: Role) -> Self {
+        self.role = role;
+        self
+    }
+
+    /// The rate the chart draws for a capture rate: the capture rate itself for
+    /// predators, the escape rate for prey.
+    pub fn shown_rate(&self, capture_rate: f64) -> f64 {
+        match self.role {
+            Role::Predator => capture_rate,
+            Role::Prey => 1.0 - capture_rate,
         }
     }
 

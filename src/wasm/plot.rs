@@ -10,6 +10,7 @@
 //! refuses, so it would measure the wrong font and report a violation on every draw.
 
 use super::{js_error, Run};
+use crate::cga::side::Role;
 use crate::figure5::{self, Figure5Data};
 use plotters::prelude::*;
 use plotters_backend::{
@@ -150,15 +151,16 @@ impl<B: DrawingBackend> DrawingBackend for Measured<B> {
     }
 }
 
-/// The data of Figure 5 for `run`: every trial's fixed-position mean and capture rate,
-/// plus the per-generation best and mean of the latest trial.
-pub(crate) fn figure5_data(run: &Run) -> Figure5Data {
-    let histories = run.histories();
-    let latest = run
-        .latest()
-        .and_then(|(k, _)| histories.get(k).copied())
-        .unwrap_or(&[]);
-    Figure5Data::from_records(run.generations(), &histories).with_generation_series(latest)
+/// The panels of Figure 5 for `run`, one per population (a co-evolution's predators,
+/// then its prey): every trial's fixed-position mean and capture rate, plus the
+/// per-generation best and mean of the latest trial.
+pub(crate) fn figure5_panels(run: &Run) -> Vec<Figure5Data> {
+    Figure5Data::panels(
+        &run.setup(),
+        run.generations(),
+        |role| run.histories_of(role),
+        run.latest().map(|(k, _)| k),
+    )
 }
 
 /// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr` device
@@ -172,7 +174,7 @@ pub fn draw_figure5(
     dpr: f64,
 ) -> Result<(), JsError> {
     let area = canvas_area(canvas, width.max(50), height.max(50), dpr, "plot")?;
-    figure5::draw(&area, &figure5_data(run)).map_err(js_error)
+    figure5::draw_panels(&area, &figure5_panels(run)).map_err(js_error)
 }
 
 /// The drawing area of `canvas`, `width`×`height` CSS pixels at `dpr` device pixels per
@@ -215,8 +217,9 @@ pub(crate) fn canvas_area(
         .shrink((0, 0), (width, height)))
 }
 
-/// Figure 5 of `run` as an SVG document, `width`×`height` pixels (for download: the same
-/// drawing as the canvas, with its lines as vectors).
+/// Figure 5 of `run` as an SVG document, `width`×`height` pixels a panel (a
+/// co-evolution's two stacked: twice as tall), for download: the same drawing as the
+/// canvas, with its lines as vectors, and as `cga`'s figure5.svg at 900×560.
 #[wasm_bindgen]
 pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError> {
     // A canvas of its own, never added to the page, to measure the text with.
@@ -227,15 +230,17 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
         .and_then(|c| c.get_context("2d").ok().flatten())
         .and_then(|c| c.dyn_into().ok())
         .ok_or_else(|| js_error("No canvas to measure Figure 5's text with."))?;
+    let panels = figure5_panels(run);
+    let tall = height.max(150).saturating_mul(panels.len().max(1) as u32);
     let mut out = String::new();
     {
-        let svg = SVGBackend::with_string(&mut out, (width.max(200), height.max(150)));
+        let svg = SVGBackend::with_string(&mut out, (width.max(200), tall));
         let root = Measured {
             canvas: svg,
             context,
         }
         .into_drawing_area();
-        figure5::draw(&root, &figure5_data(run)).map_err(js_error)?;
+        figure5::draw_panels(&root, &panels).map_err(js_error)?;
     }
     Ok(out)
 }
@@ -246,19 +251,32 @@ struct FixedPoint {
     generation: u32,
     mean: f64,
     capture_rate: f64,
+    /// The rate the panel draws: the capture rate for predators, the escape rate for prey.
+    rate: f64,
 }
 
-/// The numbers Figure 5 draws, for its text alternative and its table.
+/// The numbers of one panel: one population's.
 #[derive(Clone, Debug, Serialize)]
-struct Figure5Numbers {
-    generations: u32,
+struct PanelNumbers {
+    /// `predator` or `prey`.
+    role: &'static str,
+    /// What `rate` is: `capture rate` or `escape rate`.
+    rate_name: &'static str,
     /// Per trial, its fixed-position evaluations.
     trials: Vec<Vec<FixedPoint>>,
     /// Their mean, where every trial has one (the thick line).
     mean: Vec<FixedPoint>,
 }
 
-fn points(means: &[(u32, f64)], rates: &[(u32, f64)]) -> Vec<FixedPoint> {
+/// The numbers Figure 5 draws, for its text alternative and its table.
+#[derive(Clone, Debug, Serialize)]
+struct Figure5Numbers {
+    generations: u32,
+    /// One per panel, in the panels' order (a co-evolution's predators, then its prey).
+    panels: Vec<PanelNumbers>,
+}
+
+fn points(data: &Figure5Data, means: &[(u32, f64)], rates: &[(u32, f64)]) -> Vec<FixedPoint> {
     means
         .iter()
         .zip(rates)
@@ -266,27 +284,40 @@ fn points(means: &[(u32, f64)], rates: &[(u32, f64)]) -> Vec<FixedPoint> {
             generation,
             mean,
             capture_rate,
+            rate: data.shown_rate(capture_rate),
         })
         .collect()
 }
 
-/// The numbers behind Figure 5 of `run`: `{ generations, trials: [[{ generation, mean,
-/// capture_rate }]], mean: [...] }`, the same series the plot draws.
+/// The numbers behind Figure 5 of `run`: `{ generations, panels: [{ role, rate_name,
+/// trials: [[{ generation, mean, capture_rate, rate }]], mean: [...] }] }`, the same
+/// series the plot draws, a panel per population.
 #[wasm_bindgen]
 pub fn figure5_numbers(run: &Run) -> Result<JsValue, JsError> {
-    let data = figure5_data(run);
+    let panels = figure5_panels(run)
+        .iter()
+        .map(|data| PanelNumbers {
+            role: data.role.name(),
+            rate_name: match data.role {
+                Role::Predator => "capture rate",
+                Role::Prey => "escape rate",
+            },
+            trials: data
+                .trials
+                .iter()
+                .zip(&data.capture_rate)
+                .map(|(m, r)| points(data, m, r))
+                .collect(),
+            mean: points(
+                data,
+                &Figure5Data::mean_over_trials(&data.trials),
+                &Figure5Data::mean_over_trials(&data.capture_rate),
+            ),
+        })
+        .collect();
     let numbers = Figure5Numbers {
-        generations: data.generations,
-        trials: data
-            .trials
-            .iter()
-            .zip(&data.capture_rate)
-            .map(|(m, r)| points(m, r))
-            .collect(),
-        mean: points(
-            &Figure5Data::mean_over_trials(&data.trials),
-            &Figure5Data::mean_over_trials(&data.capture_rate),
-        ),
+        generations: run.generations(),
+        panels,
     };
     serde_wasm_bindgen::to_value(&numbers).map_err(js_error)
 }

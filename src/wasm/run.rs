@@ -68,6 +68,9 @@ pub struct RunStatus {
     pub prey_best: Option<f64>,
     pub prey_mean: Option<f64>,
     pub prey_capture_rate: Option<f64>,
+    /// In a co-evolution, the capture rate of the latest prey champion (one minus its
+    /// escape rate).
+    pub prey_best_capture_rate: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -434,6 +437,7 @@ impl Run {
             prey_best: prey.map(|r| r.stats.best),
             prey_mean: prey.map(|r| r.stats.mean),
             prey_capture_rate: prey.map(|r| r.stats.capture_rate),
+            prey_best_capture_rate: prey.map(|r| r.stats.best_capture_rate),
         };
         serde_wasm_bindgen::to_value(&status).map_err(js_error)
     }

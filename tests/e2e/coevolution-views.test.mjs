@@ -1,8 +1,8 @@
 // coevolution-views.test.mjs: the views beyond the paper (docs/model.md section 11) for a person and for
 // assistive technology: screenshots of a finished co-evolution (the CIAO matrix beside Figure 5, the pair in the
 // arena, the prey's table) and of a prey run, at 1920×1080, 1280×720 and 390×844, saved to test-artifacts/ for a
-// person to look at, with the layout checks a machine can make (nothing wider than the viewport, the matrix drawn at
-// a visible size); and axe-core (injected, so these pages bypass the CSP) finds no violation in them, its
+// person to look at, with the layout checks a machine can make (nothing wider than the viewport, the matrix beside
+// Figure 5 on a laptop's and a projector's screen and under it on a phone, both drawn at a visible size); and axe-core (injected, so these pages bypass the CSP) finds no violation in them, its
 // experimental rules included.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -49,6 +49,20 @@ for (const vp of VIEWPORTS) {
       await screenshot(page, `coevolution-${vp.name}-2-page`, { fullPage: true });
       await elementShot(page.locator('#ciao-panel'), `coevolution-${vp.name}-3-ciao`);
       await elementShot(page.locator('#prey-panel'), `coevolution-${vp.name}-4-prey-table`);
+      await elementShot(page.locator('.figures'), `coevolution-${vp.name}-5-figures`);
+      // The CIAO matrix grows beside Figure 5 on a laptop's and a projector's screen, under it on a phone.
+      const [plot, matrix] = await page.evaluate(() => ['plot-panel', 'ciao-panel'].map((id) => {
+        const r = document.getElementById(id).getBoundingClientRect();
+        return { left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+      }));
+      if (phone) {
+        assert.ok(matrix.top >= plot.bottom, `the matrix is below Figure 5 on a phone (${JSON.stringify({ plot, matrix })})`);
+      } else {
+        assert.ok(matrix.left >= plot.right && matrix.top < plot.bottom && Math.abs(matrix.top - plot.top) < 2,
+          `the matrix is beside Figure 5, tops aligned (${JSON.stringify({ plot, matrix })})`);
+      }
+      const plotStats = await canvasStats(page, 'plot');
+      assert.ok(plotStats.height >= 2 * 280, `Figure 5's two panels have room (${JSON.stringify(plotStats)})`);
       const stats = await canvasStats(page, 'ciao');
       assert.ok(stats.width >= 200 && stats.distinct > 20, `the matrix is drawn at a visible size (${JSON.stringify(stats)})`);
       assert.deepEqual(await tooWide(page), [], 'nothing is wider than the viewport');

@@ -7,7 +7,9 @@
 //! matrix (every 10th generation's predator champion against every 10th generation's
 //! prey champion on the trial's fixed positions) goes to `ciao.csv` and its master
 //! tournament (the matrix's row and column means) to `master.csv`; `ciao.svg` draws
-//! the matrices, their mean first; `run.json` is the page's run file (both
+//! the matrices, their mean first; `figure5.svg` is the page's Figure 5 of the run
+//! (the predators' panel above the prey's, drawn by the same chart code, `figure5`);
+//! `run.json` is the page's run file (both
 //! populations' records: the page's Open shows the run and its CIAO matrix) and
 //! `summary.json` holds the configuration, seeds, fingerprint, final champions and the
 //! matrices' summaries.
@@ -16,7 +18,7 @@ use crate::cli::ExperimentArgs;
 use crate::csv::{Csv, PopulationCsv};
 use crate::driver::run_to_end;
 use crate::error::CliError;
-use crate::run::{create_dir, run_json, trial_json, write_json};
+use crate::run::{create_dir, draw_figure5, run_json, trial_json, write_json};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use predator_cga::cga::ciao::{Ciao, CiaoSummary, MasterTournament};
 use predator_cga::cga::coevolution::Setup;
@@ -74,6 +76,7 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
 
     let mean = mean_matrix(&matrices);
     draw(&out.join("ciao.svg"), mean.as_ref(), &matrices)?;
+    draw_figure5(&out.join("figure5.svg"), &exp)?;
     let fingerprint = hex(exp.fingerprint());
     let trials = exp.finished();
     let summary = |c: &CiaoSummary| {
@@ -100,7 +103,8 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
             },
             "files": [
                 "predator_generations.csv", "predator_fixed.csv", "prey_generations.csv",
-                "prey_fixed.csv", "ciao.csv", "ciao.svg", "master.csv", "run.json", "summary.json",
+                "prey_fixed.csv", "figure5.svg", "ciao.csv", "ciao.svg", "master.csv", "run.json",
+                "summary.json",
             ],
         }),
     );
@@ -251,7 +255,7 @@ fn report(
         }
     }
     s += &format!(
-        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, ciao.csv, ciao.svg, master.csv, run.json, summary.json\n",
+        "wrote {}/{{predator,prey}}_{{generations,fixed}}.csv, figure5.svg, ciao.csv, ciao.svg, master.csv, run.json, summary.json\n",
         out.display()
     );
     s

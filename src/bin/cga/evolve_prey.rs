@@ -4,7 +4,7 @@
 //! The files are those of `cga experiment`, for the prey: `fixed.csv` (the prey's
 //! fitness and escape rate on the fixed positions every `fixed_interval`th
 //! generation), `generations.csv`, `figure5.svg` (Figure 5's chart of the prey's
-//! fitness; its dashed line is the rate at which the predator still catches it),
+//! fitness, the page's chart: its dashed line is the prey's escape rate, right axis),
 //! `run.json` (the page's run file, which holds the predator too: the page's Open
 //! replays its prey against it) and `summary.json` (configuration, predator, seeds,
 //! fingerprint, final champions, the fixed evaluations' means).

@@ -119,11 +119,7 @@ pub fn run_one_population(
         .iter()
         .map(|t| t.history.as_slice())
         .collect();
-    draw_figure5(
-        &out.join("figure5.svg"),
-        exp.config().generations,
-        &histories,
-    )?;
+    draw_figure5(&out.join("figure5.svg"), exp)?;
     Ok(Finished {
         elapsed,
         fingerprint: hex(exp.fingerprint()),
@@ -137,14 +133,24 @@ pub fn create_dir(out: &Path) -> Result<(), CliError> {
         .map_err(|e| CliError::io(format!("cannot create {}: {e}", out.display())))
 }
 
-/// Draws Figure 5 of one population's trials (`histories`) into an SVG file.
-pub fn draw_figure5(
-    path: &Path,
-    generations: u32,
-    histories: &[&[GenerationRecord]],
-) -> Result<(), CliError> {
-    let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
-    figure5::draw(&root, &Figure5Data::from_records(generations, histories))
+/// Draws Figure 5 of `exp`'s finished trials into an SVG file, as the page draws it:
+/// a panel per population (a co-evolution's predators above its prey), 560 px tall each.
+pub fn draw_figure5(path: &Path, exp: &Experiment) -> Result<(), CliError> {
+    let setup = exp.setup();
+    let panels = Figure5Data::panels(
+        setup,
+        exp.config().generations,
+        |role| {
+            exp.finished()
+                .iter()
+                .filter_map(|t| t.history_of(setup, role))
+                .collect()
+        },
+        None,
+    );
+    let height = 560 * panels.len().max(1) as u32;
+    let root = SVGBackend::new(path, (900, height)).into_drawing_area();
+    figure5::draw_panels(&root, &panels)
         .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
 }
 
