@@ -155,7 +155,6 @@ test('the gallery\'s predators face the prey shown in a co-evolution (the episod
   const { page, errors, context } = await openApp(env, runHash({ seed: SEED, mode: 'coevolve', ...SMALL }));
   try {
     await page.waitForFunction(() => !document.getElementById('gallery').hidden);
-    assert.match(await page.locator('#gallery-title').textContent(), /against the prey shown/);
     await runToEnd(page);
     // The pair of generation 5 of the last trial, then the paper's generation 50 against its prey.
     await page.selectOption('#replay-trial', String(SMALL.trials - 1));
@@ -179,6 +178,7 @@ test('the gallery\'s predators face the prey shown in a co-evolution (the episod
     assert.equal(shown.prey, shown.champion, 'against the prey champion of the generation shown');
     assert.match(shown.caption, new RegExp(`The paper's generation 50: .*, against the prey champion of generation 5 \\(trial ${SMALL.trials}\\), from fixed start 1`));
     assert.match(shown.origin, /^The prey champion of generation 5 \(trial 2\): /);
+    assert.match(await page.locator('#gallery-title').textContent(), /against the prey shown/);
     // The pair's link (Share predator) replayed by the CLI: the same predator, prey, world and start.
     await page.locator('#share-predator').click();
     await page.waitForFunction(() => document.getElementById('share-output').value.includes('&prey='));
