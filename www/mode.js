@@ -140,7 +140,7 @@ export function createMode(wasm, store, ui) {
       els.note.textContent = `The prey evolve against ${mode.from || 'this predator'}: ${mode.against}.`;
     } else {
       els.note.textContent = mode.kind === 'coevolve'
-        ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; Figure 5 shows both populations, and the matrix beside it pits every 10th generation\'s champions against each other.'
+        ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; Figure 5 shows both populations, and the matrix beside it (under it on a narrow screen) pits every 10th generation\'s champions against each other.'
         : 'The paper\'s experiment: predators evolve against the rule prey.';
     }
     document.body.dataset.mode = mode.kind;
