@@ -1,16 +1,23 @@
 // evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes to a pool of
-// Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`: the
-// run hands out a whole phase (the current generation's remaining individuals on its own starts, or on the
-// fixed positions), which is cut here into chunks that go to whichever worker is free, two at a time, so a
-// worker always has the next chunk at hand. Chunks start large and halve as the phase runs out: few
-// messages (the page's thread may take milliseconds to answer while the workers keep every core busy) and
-// an even finish. A worker left without work near the end takes over the chunk another one holds queued
-// behind the one it evaluates, and that one is told to skip it (if it starts it all the same, whichever
-// answers first counts). The individuals go out sorted by chromosome, so that near-identical ones share a
-// chunk and its worker's episode memo (a worker remembers only the episodes it ran itself). The results are
-// put back in individual order and handed to the run in one piece, so the run goes on exactly as if it had
-// evaluated them itself (the same bits, the same fingerprint, with any number of workers). Where no worker
-// can start, it evaluates here instead, within a time budget per animation frame.
+// Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`.
+// At "As fast as possible" every worker evolves a whole trial (trial-pool.js): the trial the run is on and the
+// ones after it, side by side, as `cga experiment` runs them on threads; the run takes in the latest state of
+// its trial in progress every frame, and moves on when it ends. The workers then never wait for the page's
+// thread, each sees a whole trial (its episode memo serves every generation of it), and the page's thread only
+// takes states in and draws.
+// At the paced speeds (1–60 generations a second) and for Step, the run hands out a whole phase (the current
+// generation's remaining individuals on its own starts, or on the fixed positions), which is cut here into
+// chunks that go to whichever worker is free, two at a time, so a worker always has the next chunk at hand.
+// Chunks start large and halve as the phase runs out: few messages and an even finish. A worker left without
+// work near the end takes over the chunk another one holds queued behind the one it evaluates, and that one is
+// told to skip it (if it starts it all the same, whichever answers first counts). The individuals go out
+// sorted by chromosome, so that near-identical ones share a chunk and its worker's episode memo. The results
+// are put back in individual order and handed to the run in one piece, so the run goes on exactly as if it had
+// evaluated them itself.
+// Either way the bits are the same, with any number of workers, and the run is always at a state it could save.
+// A worker that fails or answers what the run refuses is dropped with a notice; the others carry on. Where no
+// worker can start, it evaluates here instead, within a time budget per animation frame.
+import { createTrialPool } from './trial-pool.js';
 
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
@@ -77,6 +84,14 @@ export function createEvolver(app) {
     waitedBetweenMs: 0, waitedWithinMs: 0,
   };
 
+  /** Whole trials at full speed (trial-pool.js), on the same workers. */
+  const trials = createTrialPool({
+    app,
+    slots: () => pool ?? [],
+    fail: (slot, what) => fail(slot, what),
+    completed: (n) => completed(n),
+  });
+
   function startPool() {
     pool = [];
     resize(workerCount);
@@ -87,7 +102,7 @@ export function createEvolver(app) {
     while (pool.length > n) drop(pool[pool.length - 1]);
     if (typeof Worker === 'undefined') return;
     while (pool.length < n) {
-      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1 };
+      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1, memory: 0 };
       try {
         slot.worker = new Worker(new URL('./evaluation-worker.js', import.meta.url),
           { type: 'module', name: `evaluation ${pool.length + 1}` });
@@ -101,6 +116,7 @@ export function createEvolver(app) {
       };
       pool.push(slot);
     }
+    trials.stop(true); // handed out again, over the workers there are now
     dispatch();
   }
 
@@ -118,6 +134,7 @@ export function createEvolver(app) {
   function drop(slot) {
     slot.worker.terminate();
     pool.splice(pool.indexOf(slot), 1);
+    trials.stop(true); // its trial is handed out again from the latest state known of it
     if (!job) return;
     if (pool.length === 0) {
       job = null; // nothing of the phase was applied: the page's thread evaluates it from its start
@@ -269,6 +286,11 @@ export function createEvolver(app) {
       : new Float64Array(0));
 
   function received(slot, msg) {
+    if (Number.isFinite(msg?.memory)) slot.memory = msg.memory;
+    if (msg?.trial) {
+      trials.received(slot, msg.trial);
+      return;
+    }
     // A worker answers its chunks in the order they were sent: this reply is for the oldest unanswered one.
     const sent = slot.sent.shift();
     if (!sent) return;
@@ -369,12 +391,25 @@ export function createEvolver(app) {
     return max < 1 ? 0 : run.advance(budget, max);
   }
 
+  /** Forgets the phase in flight (its chunks' replies are dropped when they come). */
+  function cancelPhase() {
+    job = null;
+    for (const slot of pool ?? []) slot.worker.postMessage({ stale: seq });
+  }
+
   return {
     /** Called every animation frame: paces the run and, without a worker, evaluates its share. */
     frame(now) {
       if (pool === null) startPool();
       completedSinceFrame = 0;
       if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
+      const fullSpeed = wanted() && app.running && app.speed === Infinity && pool.length > 0;
+      if (fullSpeed) {
+        if (job) cancelPhase(); // the phase under way is evolved further by a whole trial instead
+        trials.frame();
+        return 0;
+      }
+      if (trials.active()) trials.stop(); // a slower speed: the run goes on from the last state it took in
       if (!wanted()) return 0;
       if (pool.length > 0) {
         if (!job && mayStart()) send();
@@ -386,11 +421,11 @@ export function createEvolver(app) {
       completed(n);
       return n;
     },
-    /** Forgets the phase in flight (its results are dropped when they come): after Pause or a new run. */
+    /** Forgets the phase in flight and every worker's trial (what they send later is dropped): after Pause or a new run. */
     cancel() {
-      job = null;
+      cancelPhase();
       credit = 0;
-      for (const slot of pool ?? []) slot.worker.postMessage({ stale: seq });
+      trials.stop();
     },
     /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
     setWorkers(n) {
@@ -413,11 +448,13 @@ export function createEvolver(app) {
      * Totals since the page opened: phases completed, chunks taken, chunks taken over, replies dropped
      * (stale), milliseconds the workers spent evaluating (summed over workers), phases spent in flight, the
      * page spent handing results to the run (breeding included) and handing phases out, the workers waited
-     * for a phase to start and for their next chunk within one; each worker's busy milliseconds; and whether
-     * a phase is in flight now.
+     * for a phase to start and for their next chunk within one; each worker's busy milliseconds (chunks and
+     * whole trials); whether a phase is in flight now; the whole trials' totals (trial-pool.js) and whether
+     * trials are out; and each worker's wasm memory in bytes, as it last said.
      */
     stats: () => ({
       ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
+      trials: trials.stats(), trialsActive: trials.active(), workerMemory: (pool ?? []).map((s) => s.memory),
     }),
   };
 }

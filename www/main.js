@@ -29,7 +29,7 @@ const els = {
 const ANNOUNCE_MS = 15000;
 const LISTS_MS = 1000;
 
-await init();
+const wasmExports = await init();
 
 const store = createStore(wasm);
 const { actions } = store;
@@ -179,4 +179,6 @@ window.predatorApp = {
   get run() { return store.state.run; },
   get running() { return store.state.running; },
   setRunning: (on) => actions.setRunning(on),
+  /** The bytes of the page's wasm memory (the workers' are in `evolver.stats().workerMemory`). */
+  wasmMemory: () => wasmExports.memory.buffer.byteLength,
 };

@@ -96,6 +96,17 @@ pub struct ExperimentState {
     pub current: Option<TrialState>,
 }
 
+/// What fixes every trial of an experiment: its configuration, base seed and setup.
+/// Enough to make any of its trials elsewhere ([`Experiment::new_trial`],
+/// [`Experiment::resume_trial`]) without its records.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ExperimentSpec {
+    pub config: Config,
+    pub seed: u64,
+    #[serde(default, skip_serializing_if = "Setup::is_paper")]
+    pub setup: Setup,
+}
+
 impl Experiment {
     /// The paper's experiment.
     pub fn new(config: Config, seed: u64) -> Result<Self, ConfigError> {
@@ -117,6 +128,20 @@ impl Experiment {
 
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    /// An experiment of `spec`, at its beginning.
+    pub fn from_spec(spec: ExperimentSpec) -> Result<Self, ConfigError> {
+        Experiment::with_setup(spec.config, spec.seed, spec.setup)
+    }
+
+    /// What fixes its trials.
+    pub fn spec(&self) -> ExperimentSpec {
+        ExperimentSpec {
+            config: self.config.clone(),
+            seed: self.seed,
+            setup: self.setup,
+        }
     }
 
     /// What every trial evolves.
@@ -291,25 +316,82 @@ impl Experiment {
     /// the one in progress (another seed, configuration or setup), is refused and
     /// changes nothing.
     pub fn complete_trial(&mut self, trial: Trial) -> Result<(), BatchError> {
-        let Some(current) = self.current.as_ref() else {
+        if self.current.is_none() {
             return Err(BatchError::new("every trial has finished"));
-        };
+        }
         if !trial.is_done() {
             return Err(BatchError::new("the trial has not finished"));
         }
-        if trial.seed() != current.seed()
-            || trial.config() != &self.config
-            || trial.setup() != &self.setup
-        {
-            return Err(BatchError::new(format!(
-                "the trial has seed {}, but the trial in progress is trial {} with seed {}",
-                trial.seed(),
-                self.trial_index() + 1,
-                current.seed()
-            )));
-        }
+        self.check_is_trial(self.trial_index(), &trial)?;
         self.current = Some(trial);
         self.finish_trial();
+        Ok(())
+    }
+
+    /// Trial `k` of this experiment continued from `state` (saved, or sent back from
+    /// where it was run: [`Experiment::adopt_trial`]), to be run on elsewhere. A state
+    /// of another trial (seed, configuration or setup), or one that does not hold
+    /// together, is refused.
+    pub fn resume_trial(&self, k: u32, state: TrialState) -> Result<Trial, BatchError> {
+        if k >= self.config.trials {
+            return Err(BatchError::new(format!(
+                "trial {} does not exist: the run has {}",
+                k + 1,
+                self.config.trials
+            )));
+        }
+        let trial = Trial::from_state(state).map_err(|e| BatchError::new(e.to_string()))?;
+        self.check_is_trial(k, &trial)?;
+        Ok(trial)
+    }
+
+    /// Takes the trial in progress as it was run further elsewhere (from
+    /// [`Experiment::new_trial`] or [`Experiment::resume_trial`]; its state, sent
+    /// back at any point): it replaces the trial in progress, and when it has finished
+    /// the experiment moves on to the next trial, as with
+    /// [`Experiment::complete_trial`]. Returns the generations this completed. A state
+    /// that is not of the trial in progress (seed, configuration, setup), that goes
+    /// back, whose records do not begin with those already taken, or that does not
+    /// hold together is refused and changes nothing.
+    pub fn adopt_trial(&mut self, state: TrialState) -> Result<u32, BatchError> {
+        let Some(current) = self.current.as_ref() else {
+            return Err(BatchError::new("every trial has finished"));
+        };
+        let trial = self.resume_trial(self.trial_index(), state)?;
+        current
+            .check_continued_by(&trial)
+            .map_err(BatchError::new)?;
+        let generations = trial.generation() - current.generation() + u32::from(trial.is_done());
+        self.issued = None;
+        let done = trial.is_done();
+        self.current = Some(trial);
+        if done {
+            self.finish_trial();
+        }
+        Ok(generations)
+    }
+
+    /// Refuses `trial` unless it is trial `k` of this experiment: its seed,
+    /// configuration and setup.
+    fn check_is_trial(&self, k: u32, trial: &Trial) -> Result<(), BatchError> {
+        let seed = trial_seed(self.seed, k);
+        if trial.seed() != seed {
+            return Err(BatchError::new(format!(
+                "the trial has seed {}, but trial {} has seed {seed}",
+                trial.seed(),
+                k + 1,
+            )));
+        }
+        if trial.config() != &self.config {
+            return Err(BatchError::new(
+                "the trial's configuration differs from the run's",
+            ));
+        }
+        if trial.setup() != &self.setup {
+            return Err(BatchError::new(
+                "the trial evolves something other than the run does",
+            ));
+        }
         Ok(())
     }
 

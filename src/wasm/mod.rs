@@ -5,9 +5,10 @@
 //! parameters as text, the run file) live in [`crate::formats`], shared with the CLI:
 //! - [`Params`]: a [`formats::Params`](crate::formats::Params), a configuration and a
 //!   seed being edited;
-//! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in a
-//!   Web Worker ([`Batch`], [`BatchEvaluator`]) or within a per-frame time budget, or a
-//!   run opened from an exported [run file](crate::formats::RunFile) (read-only);
+//! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in
+//!   Web Workers ([`Batch`], [`BatchEvaluator`]), a whole trial in each
+//!   ([`TrialRunner`], at full speed), or within a per-frame time budget, or a run
+//!   opened from an exported [run file](crate::formats::RunFile) (read-only);
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
@@ -28,6 +29,7 @@ mod params;
 mod plot;
 mod policy;
 mod run;
+mod trial;
 mod world;
 
 pub use arena_view::ArenaView;
@@ -41,6 +43,7 @@ pub use policy::{
     prey_state_reachable, situation_names, Policy,
 };
 pub use run::{paper_generations, Run};
+pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};
 
 use wasm_bindgen::JsError;

@@ -392,6 +392,41 @@ impl Run {
             .map_err(|e| js_error(format!("The results were not taken: {e}.")))
     }
 
+    /// What a Web Worker needs to run any of this run's trials (`TrialRunner.start`,
+    /// `TrialRunner.resume`): its configuration, seed and setup, as JSON.
+    pub fn trial_spec_json(&self) -> Result<String, JsError> {
+        match &self.source {
+            Source::Live(e) => serde_json::to_string(&e.spec()).map_err(js_error),
+            Source::Loaded(_) => Err(js_error("A run opened from a file is not evaluated.")),
+        }
+    }
+
+    /// The state of the trial in progress as JSON, for `TrialRunner.resume` (undefined
+    /// when every trial has finished, or for an opened file).
+    pub fn trial_state_json(&self) -> Result<Option<String>, JsError> {
+        let Source::Live(e) = &self.source else {
+            return Ok(None);
+        };
+        e.current()
+            .map(|t| serde_json::to_string(t.state()).map_err(js_error))
+            .transpose()
+    }
+
+    /// Takes in the trial in progress as a worker ran it further (its
+    /// `TrialRunner.state_json()`): the run replaces its trial in progress with it and,
+    /// when it has finished, moves on to the next trial; returns the generations this
+    /// completed. A state that cannot be read, is not of the trial in progress, goes
+    /// back, rewrites records already taken or does not hold together is refused with
+    /// the reason, changing nothing.
+    pub fn adopt_trial_state(&mut self, state_json: &str) -> Result<u32, JsError> {
+        let Source::Live(exp) = &mut self.source else {
+            return Err(js_error("A run opened from a file is not evaluated."));
+        };
+        let state = super::trial::parse_trial_state(state_json)?;
+        exp.adopt_trial(state)
+            .map_err(|e| js_error(format!("The trial state was not taken: {e}.")))
+    }
+
     /// Where the run stands, as one plain object (see [`RunStatus`]).
     pub fn status(&self) -> Result<JsValue, JsError> {
         let c = self.config();

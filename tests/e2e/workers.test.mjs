@@ -1,9 +1,12 @@
 // workers.test.mjs: the page's pool of evaluation Web Workers. The number of workers changes the speed and
 // never a bit of the run: with 1, 2 and 4 workers (the link's `workers=N`) the page's fingerprint is the one
-// `cga experiment` prints for the same seed and settings. Pause stops applying results (those still being
-// evaluated are dropped when they come back), and the run then goes on to the same fingerprint. A worker
-// that stops leaves the others to carry on; one that answers with impossible results is refused by the
-// run's checks: the evolution stops and says why.
+// `cga experiment` prints for the same seed and settings, at "As fast as possible" (every worker evolves a whole
+// trial, and the run takes in their states: trial-pool.js) and at a paced speed (phases cut into chunks).
+// Pause stops applying work: at a paced speed chunks still being evaluated are dropped when they come back; at
+// full speed the run stays at the generation it shows, whatever the workers send after; either way the run then
+// goes on to the same fingerprint. A worker that stops leaves the others to carry on; one that answers with
+// impossible results is refused by the run's checks: the evolution stops and says why; one that sends a forged
+// or garbled trial state is refused, dropped with a notice, and the others finish the run to the same bits.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup, openApp, runHash, settledStatus, cliExperiment } from './helpers.mjs';
@@ -15,11 +18,19 @@ const GENERATIONS = 6;
 const SEED = 7;
 const HASH = runHash({ seed: SEED, generations: GENERATIONS, trials: TRIALS, ...CONFIG });
 
+// Trials long enough (a few hundred ms in a worker) that the run takes in states part-way through them.
+const LONG = { population: 200, starts_per_generation: 10, fixed_positions: 20, fixed_interval: 3 };
+const LONG_GENERATIONS = 30;
+const LONG_HASH = runHash({ seed: SEED, generations: LONG_GENERATIONS, trials: TRIALS, ...LONG });
+
 let env;
 let native;
+let nativeLong;
 before(async () => {
   native = cliExperiment({ trials: TRIALS, generations: GENERATIONS, seed: SEED, config: CONFIG });
   native.catch(() => {}); // reported by the tests
+  nativeLong = cliExperiment({ trials: TRIALS, generations: LONG_GENERATIONS, seed: SEED, config: LONG });
+  nativeLong.catch(() => {});
   env = await setup();
 });
 after(async () => { await env?.close(); });
@@ -27,19 +38,28 @@ after(async () => { await env?.close(); });
 const finished = (page) => page.waitForFunction(
   () => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 120_000 });
 
+/** Opens the run with `workers` workers at `speed` ('max' or generations a second) and presses Start. */
+async function startRun(hash, speed, opts = {}) {
+  const opened = await openApp(env, hash, opts);
+  await opened.page.selectOption('#speed', speed);
+  await opened.page.getByRole('button', { name: 'Start', exact: true }).click();
+  return opened;
+}
+
 for (const workers of [1, 2, 4]) {
-  test(`with ${workers} worker${workers === 1 ? '' : 's'} the page's fingerprint equals the CLI's`, { timeout: 300_000 }, async () => {
-    const { context, page, errors } = await openApp(env, `${HASH}&workers=${workers}`);
+  test(`with ${workers} worker${workers === 1 ? '' : 's'} at "As fast as possible", each evolving whole trials, the page's fingerprint equals the CLI's`, { timeout: 300_000 }, async () => {
+    const { context, page, errors } = await startRun(`${HASH}&workers=${workers}`, 'max');
     try {
       assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), workers, `the link started ${workers} workers`);
-      await page.getByRole('button', { name: 'Start', exact: true }).click();
       await finished(page);
       const done = await settledStatus(page);
       const stats = await page.evaluate(() => window.predatorApp.evolver.stats());
       assert.equal(stats.workers, workers, 'every worker is still there at the end');
-      assert.ok(stats.phases >= TRIALS * (GENERATIONS + 1), `every phase went through the workers (${stats.phases})`);
-      if (workers > 1) assert.ok(stats.chunks > stats.phases, `phases were cut into chunks (${stats.chunks} chunks, ${stats.phases} phases)`);
-      assert.ok(stats.busyMs.every((ms) => ms > 0), `every worker evaluated something (${stats.busyMs.map((x) => x.toFixed(1))} ms)`);
+      assert.equal(stats.phases, 0, 'no phase was cut into chunks');
+      assert.ok(stats.trials.handedOut >= TRIALS, `every trial went to a worker (${stats.trials.handedOut})`);
+      assert.ok(stats.trials.adopted >= TRIALS, `the run took in every trial's end (${stats.trials.adopted} states)`);
+      const used = stats.busyMs.filter((ms) => ms > 0).length;
+      assert.equal(used, Math.min(workers, TRIALS), `as many workers evolved a trial as there are trials to share (${stats.busyMs.map((x) => x.toFixed(1))} ms)`);
       const { fingerprint } = await native;
       assert.match(fingerprint ?? '', /^[0-9a-f]{16}$/, 'cga experiment printed a fingerprint');
       assert.equal(done.fingerprint, fingerprint, 'the page\'s fingerprint equals the CLI\'s');
@@ -51,7 +71,113 @@ for (const workers of [1, 2, 4]) {
   });
 }
 
-test('Pause stops applying results: chunks still being evaluated are dropped, and the run goes on to the same bits', { timeout: 300_000 }, async () => {
+for (const workers of [1, 2]) {
+  test(`with ${workers} worker${workers === 1 ? '' : 's'} at 60 generations a second, phases cut into chunks, the page's fingerprint equals the CLI's`, { timeout: 300_000 }, async () => {
+    const { context, page, errors } = await startRun(`${HASH}&workers=${workers}`, '60');
+    try {
+      await finished(page);
+      const done = await settledStatus(page);
+      const stats = await page.evaluate(() => window.predatorApp.evolver.stats());
+      assert.equal(stats.trials.handedOut, 0, 'no whole trial was handed out');
+      assert.ok(stats.phases >= TRIALS * (GENERATIONS + 1), `every phase went through the workers (${stats.phases})`);
+      if (workers > 1) assert.ok(stats.chunks > stats.phases, `phases were cut into chunks (${stats.chunks} chunks, ${stats.phases} phases)`);
+      assert.ok(stats.busyMs.every((ms) => ms > 0), `every worker evaluated something (${stats.busyMs.map((x) => x.toFixed(1))} ms)`);
+      const { fingerprint } = await native;
+      assert.equal(done.fingerprint, fingerprint, 'the page\'s fingerprint equals the CLI\'s');
+      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    } finally {
+      await context.close();
+    }
+  });
+}
+
+test('Pause at "As fast as possible" leaves the run at the generation it shows; resumed, it ends with the CLI\'s fingerprint', { timeout: 300_000 }, async () => {
+  const { context, page, errors } = await openApp(env, `${LONG_HASH}&workers=2`);
+  try {
+    await page.selectOption('#speed', 'max');
+    // Pause in the very task that sees the run take in a state part-way through the first trial, so the
+    // workers are still evolving (theirs come after the pause).
+    const paused = await page.evaluate(() => new Promise((resolve) => {
+      const app = window.predatorApp;
+      let done = false;
+      app.store.on('generations', () => {
+        if (done || app.run.current_generation() < 1 || app.run.trial_number() !== 1 || app.run.is_done()) return;
+        done = true;
+        document.getElementById('start').click(); // Pause
+        resolve({
+          running: app.running, fingerprint: app.run.fingerprint(), generation: app.run.current_generation(),
+          trial: app.run.trial_number(), dropped: app.evolver.stats().trials.dropped,
+          shown: document.getElementById('status-generation').textContent,
+        });
+      });
+      document.getElementById('start').click();
+    }));
+    assert.equal(paused.running, false, 'paused');
+    // The workers were told to stop; what they send from the generation they were on is dropped.
+    await page.waitForTimeout(1500);
+    const after = await page.evaluate(() => {
+      const app = window.predatorApp;
+      return {
+        running: app.running, fingerprint: app.run.fingerprint(), generation: app.run.current_generation(),
+        trial: app.run.trial_number(), stats: app.evolver.stats(),
+      };
+    });
+    assert.equal(after.fingerprint, paused.fingerprint, 'nothing was taken in after the pause: the same fingerprint');
+    assert.equal(after.generation, paused.generation, 'the same generation');
+    assert.equal(after.trial, paused.trial, 'the same trial');
+    assert.equal(after.stats.trialsActive, false, 'no trial is out');
+    assert.equal(await page.getByRole('button', { name: 'Start', exact: true }).isVisible(), true, 'the button offers Start again');
+
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await finished(page);
+    const done = await settledStatus(page);
+    const { fingerprint } = await nativeLong;
+    assert.equal(done.fingerprint, fingerprint, 'resumed after the pause, the run ends with the CLI\'s fingerprint');
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
+
+for (const [what, forge] of [
+  ['garbled', 'state.slice(0, state.length / 2)'],
+  ['forged (another seed)', 'state.replace(/"seed":(\\d+)/, (m, x) => `"seed":${Number(x) + 1}`)'],
+]) {
+  test(`a worker that sends a ${what} trial state is refused and dropped with a notice; the other finishes the run to the same bits`, { timeout: 300_000 }, async () => {
+    const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+    // The real worker, except that the second one (evolving trial 2) spoils the state it sends at the trial's end
+    // (the page keeps only the latest state of a trial, so an earlier one would be replaced before it is taken in).
+    await context.route('**/evaluation-worker.js', (route) => route.fulfill({
+      status: 200, contentType: 'text/javascript',
+      body: `const post = self.postMessage.bind(self);
+      let n = 0;
+      self.postMessage = (m, t) => {
+        if (m?.trial?.done && self.name === 'evaluation 2' && ++n === 1) {
+          const { state } = m.trial;
+          m = { ...m, trial: { ...m.trial, state: ${forge} } };
+        }
+        post(m, t);
+      };
+      await import('./evaluation-worker.js?real');`,
+    }));
+    const { page, errors } = await startRun(`${LONG_HASH}&workers=2`, 'max', { context });
+    try {
+      await finished(page);
+      const done = await settledStatus(page);
+      const notice = (await page.locator('#notice-text').textContent()) ?? '';
+      assert.match(notice, /An evaluation worker sent a trial state the run refused \(The trial state (cannot be read|was not taken): .*\); the evolution goes on in the page with 1 worker\./,
+        `the page says so (${notice})`);
+      assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), 1, 'one worker is left');
+      const { fingerprint } = await nativeLong;
+      assert.equal(done.fingerprint, fingerprint, 'the run ends with the CLI\'s fingerprint');
+      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    } finally {
+      await context.close();
+    }
+  });
+}
+
+test('Pause at a paced speed stops applying results: chunks still being evaluated are dropped, and the run goes on to the same bits', { timeout: 300_000 }, async () => {
   const { context, page, errors } = await openApp(env, `${HASH}&workers=2`);
   try {
     // Pause in the very task that sees a phase in flight, so that its chunks come back after the pause.

@@ -194,6 +194,23 @@ impl Trial {
         Some(&self.state.lineages[p].history)
     }
 
+    /// Why `later` is not this trial run further, if it is not: it must be at this
+    /// point or past it, and every population's records must begin with these (the
+    /// seed, configuration and setup are the caller's to compare).
+    pub(crate) fn check_continued_by(&self, later: &Trial) -> Result<(), String> {
+        let (now, then) = (self.state.position(), later.state.position());
+        if then < now {
+            return Err(format!(
+                "it is at generation {}, before generation {} already reached",
+                then.0, now.0
+            ));
+        }
+        if !later.state.extends(&self.state) {
+            return Err("its records do not begin with the records already taken".into());
+        }
+        Ok(())
+    }
+
     /// Fraction of the current generation's evaluation that is done, in [0, 1].
     pub fn generation_progress(&self) -> f64 {
         let s = &self.state;

@@ -100,6 +100,29 @@ impl TrialState {
         }
     }
 
+    /// How far the trial has got, in the order its evaluation goes: generation, phase
+    /// (selection, fixed, done), population, individual. A later state of the same
+    /// trial is never lower.
+    pub(super) fn position(&self) -> (u32, u8, usize, usize) {
+        let phase = match self.phase {
+            Phase::Selection => 0,
+            Phase::Fixed => 1,
+            Phase::Done => 2,
+        };
+        (self.generation, phase, self.evaluating, self.cursor)
+    }
+
+    /// Whether every population's records here begin with `earlier`'s, as they do in a
+    /// later state of the same trial.
+    pub(super) fn extends(&self, earlier: &TrialState) -> bool {
+        self.lineages.len() == earlier.lineages.len()
+            && self
+                .lineages
+                .iter()
+                .zip(&earlier.lineages)
+                .all(|(l, e)| l.history.starts_with(&e.history))
+    }
+
     /// The role of population `p`.
     pub(super) fn role(&self, p: usize) -> Role {
         self.setup.roles()[p]
