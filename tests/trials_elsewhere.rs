@@ -137,25 +137,23 @@ fn trial_states_adopted_as_they_come_give_the_same_experiment() {
     }
 }
 
+/// What a refusal must leave as it was: the fingerprint, the trial and its whole state.
+fn snapshot(exp: &Experiment) -> (u64, u32, Option<String>) {
+    let current = exp.state().current;
+    (
+        exp.fingerprint(),
+        exp.trial_index(),
+        current.map(|t| serde_json::to_string(&t).unwrap()),
+    )
+}
+
 /// Asserts that `state` is refused by `exp` with a message containing `why`, changing nothing.
 #[track_caller]
 fn refused(exp: &mut Experiment, state: TrialState, why: &str) {
-    let before = (
-        exp.fingerprint(),
-        exp.trial_index(),
-        exp.state()
-            .current
-            .map(|t| serde_json::to_string(&t).unwrap()),
-    );
+    let before = snapshot(exp);
     let e = exp.adopt_trial(state).expect_err(why).to_string();
     assert!(e.contains(why), "{why}: {e}");
-    let after = (
-        exp.fingerprint(),
-        exp.trial_index(),
-        exp.state()
-            .current
-            .map(|t| serde_json::to_string(&t).unwrap()),
-    );
+    let after = snapshot(exp);
     assert_eq!(after, before, "{why}: a refused state changes nothing");
 }
 

@@ -9,7 +9,8 @@
 // A whole trial (trial-pool.js, at "As fast as possible"): { trial: { epoch, k, spec, state, every } } starts trial
 // k of the run `spec` (from `state`, the trial's state as JSON, when given) in a TrialRunner, which evolves it a
 // generation at a time and sends { trial: { epoch, k, state, generation, done, ms, waited, postMs } } after a
-// generation at most every `every` ms, and always at its end; { every, epoch, k } changes how often, and
+// generation at most every `every` ms (and less often where writing the state would cost more than 1/POST_SHARE
+// of its time), and always at its end; { every, epoch, k } changes how often, and
 // { stopTrials: epoch } drops the trial of that epoch or before (a Pause, a slower speed, a new run).
 // Between two chunks or generations it lets those messages in. Every reply carries `memory`: the bytes of its wasm
 // memory, for the benchmark.
@@ -31,7 +32,12 @@ const queue = [];
 /** Chunks not wanted any more: every seq up to `staleUpTo`, and those `skipped` (seq → indices). */
 let staleUpTo = -Infinity;
 const skipped = new Map();
-/** The trial being evolved: { epoch, k, runner, every, lastPost, ms, waited } or null. */
+/**
+ * Writing a trial's state costs milliseconds (about 130 KB of JSON half-way through a trial at the paper's
+ * settings): the states go at most as often as keeps that cost to 1/POST_SHARE of the worker's time.
+ */
+const POST_SHARE = 20;
+/** The trial being evolved: { epoch, k, runner, every, lastPost, postMs, ms, waited } or null. */
 let trial = null;
 /** Trials of this epoch or before are no longer wanted. */
 let trialsStaleUpTo = -Infinity;
@@ -112,7 +118,7 @@ async function startTrial({ epoch, k, spec, state, every }) {
   try {
     await ready;
     const runner = state === undefined ? TrialRunner.start(spec, k) : TrialRunner.resume(spec, k, state);
-    trial = { epoch, k, runner, every, lastPost: performance.now(), ms: 0, waited: 0 };
+    trial = { epoch, k, runner, every, lastPost: performance.now(), postMs: 0, ms: 0, waited: 0 };
   } catch (err) {
     self.postMessage({ trial: { epoch, k, error: String(err?.message ?? err) }, memory: memoryBytes() });
     return;
@@ -141,7 +147,7 @@ function trialGeneration() {
   lastEnd = t1;
   t.ms += t1 - t0;
   const done = t.runner.is_done();
-  if (!done && t1 - t.lastPost < t.every) return;
+  if (!done && t1 - t.lastPost < Math.max(t.every, POST_SHARE * t.postMs)) return;
   const state = t.runner.state_json();
   const t2 = performance.now();
   lastEnd = t2;
@@ -152,6 +158,7 @@ function trialGeneration() {
     memory: memoryBytes(),
   });
   t.lastPost = t2;
+  t.postMs = t2 - t1;
   t.ms = 0;
   t.waited = 0;
   if (done) endTrial();

@@ -2,8 +2,9 @@
 // wasm, src/wasm/trial.rs), as `cga experiment` runs its trials side by side on threads. The trial the page's run
 // is on (the one it shows) goes to one worker, the trials after it to the others, one each; a worker whose trial
 // ends gets the next one not yet handed out. A worker sends its trial's state after a generation, at most every
-// SHOWN_MS for the shown trial (every BACKGROUND_MS for the others) and always at the trial's end; the page keeps
-// only the latest state of each trial. Every animation frame the run takes in (`Run.adopt_trial_state`, which
+// SHOWN_MS for the shown trial (every BACKGROUND_MS for the others; less often where writing it would cost more
+// than a twentieth of the worker's time) and always at the trial's end; the page keeps only the latest state of
+// each trial. Every animation frame the run takes in (`Run.adopt_trial_state`, which
 // checks it as it checks any reply) the latest state of its trial in progress; when that state is the trial's end,
 // the run moves on to the next trial, whose latest state is taken in at once. So the run is always at a real,
 // saveable state, and the bits are those of the run evolved in one piece, with any number of workers.
@@ -34,7 +35,7 @@ export function createTrialPool(host) {
   /** The run's spec for the workers (`Run.trial_spec_json()`), read once per run: [runId, JSON]. */
   let spec = [-1, ''];
   /** Totals since the page opened, for the benchmark. */
-  const totals = { handedOut: 0, states: 0, adopted: 0, adoptMs: 0, dropped: 0, postMs: 0 };
+  const totals = { handedOut: 0, states: 0, adopted: 0, adoptMs: 0, dropped: 0, postMs: 0, waitedMs: 0 };
 
   /** The trial the run is on, 0-based (undefined when it is done). */
   const current = () => (host.app.run.is_done() ? undefined : host.app.run.trial_number() - 1);
@@ -128,6 +129,7 @@ export function createTrialPool(host) {
       }
       if (Number.isFinite(m.ms)) slot.busyMs += m.ms;
       if (Number.isFinite(m.postMs)) totals.postMs += m.postMs;
+      if (Number.isFinite(m.waited)) totals.waitedMs += m.waited;
       if (m.error !== undefined) {
         host.fail(slot, `stopped: ${m.error}`);
         return;
@@ -157,7 +159,10 @@ export function createTrialPool(host) {
       assigned.clear();
       for (const slot of host.slots()) slot.worker.postMessage({ stopTrials: epoch });
     },
-    /** Totals since the page opened: trials handed out, states received, taken in, dropped; ms taking them in. */
+    /**
+     * Totals since the page opened: trials handed out, states received, taken in and dropped; the page's ms taking
+     * them in, the workers' ms writing them, and the ms the workers waited between generations (for a trial).
+     */
     stats: () => ({ ...totals }),
   };
 }

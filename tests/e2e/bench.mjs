@@ -22,7 +22,9 @@
 // --native-ms=<ms>. BENCH_TIMING=0 skips the wasm and native timing of one generation;
 // BENCH_EXPERIMENT=0 skips the experiment; BENCH_EXPERIMENT_RUNS (pairs of page and CLI runs,
 // default 1); BENCH_WORKERS (the page's worker count, `#workers=N`; default: one per core the
-// browser reports). The experiment line alone:
+// browser reports); BENCH_MEMORY_MINUTES (default 0: skipped) cycles small experiments at "As fast as possible"
+// for that long and reports the wasm memory of the page and of each worker after the first minute and at the
+// end. The experiment line alone:
 //   BENCH_TIMING=0 BENCH_SECONDS=0 BENCH_DEFAULT_SECONDS=0 npm run bench:browser
 // Requires a built pkg/ (bash scripts/build-wasm.sh) and the CLI (cargo build --release --bin cga).
 import { spawn, spawnSync } from 'node:child_process';
@@ -38,6 +40,7 @@ const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 60));
 const TIMING = process.env.BENCH_TIMING !== '0';
 const EXPERIMENT = process.env.BENCH_EXPERIMENT !== '0';
 const EXPERIMENT_RUNS = Math.max(1, Number(process.env.BENCH_EXPERIMENT_RUNS ?? 1));
+const MEMORY_MINUTES = Number(process.env.BENCH_MEMORY_MINUTES ?? 0);
 const WORKERS = process.env.BENCH_WORKERS ? Number(process.env.BENCH_WORKERS) : undefined;
 /** The page's link: only the worker count, when one is given (the run is the paper's, seed 1). */
 const LINK = WORKERS === undefined ? '' : `#workers=${WORKERS}`;
@@ -147,8 +150,9 @@ async function pageRun(env, speed, seconds) {
     }
     const elapsed = (Date.now() - t0) / 1000;
     if (!/finished/i.test(last.state)) await page.click('#start'); // pause
-    const [runEnd, frames, inWorker, workerMs, workers] = await page.evaluate(() => [performance.now(), window.__frames.slice(),
-      window.predatorApp.evolver.inWorker(), window.predatorApp.evolver.generationMs(), window.predatorApp.evolver.workers()]);
+    const [runEnd, frames, inWorker, workerMs, workers, trials] = await page.evaluate(() => [performance.now(), window.__frames.slice(),
+      window.predatorApp.evolver.inWorker(), window.predatorApp.evolver.generationMs(), window.predatorApp.evolver.workers(),
+      window.predatorApp.evolver.stats().trials]);
     const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
     const gens = total(last) - total(first);
@@ -174,6 +178,7 @@ async function pageRun(env, speed, seconds) {
       workers,
       workerGenerationMs: median(workerMs),
       workerGenerations: workerMs.length,
+      trials,
       pageErrors: errors,
     };
   } finally {
@@ -223,7 +228,9 @@ async function pageExperiment(env) {
       document.getElementById('start').click();
     }));
     const { before, after } = r;
+    const trials = Object.fromEntries(Object.keys(after.trials).map((k) => [k, after.trials[k] - before.trials[k]]));
     const stats = {
+      trials,
       workers: after.workers,
       busyMs: after.busyMs.map((x, i) => x - (before.busyMs[i] ?? 0)),
       completeMs: after.completeMs - before.completeMs,
@@ -235,6 +242,49 @@ async function pageExperiment(env) {
       waitedWithinMs: after.waitedWithinMs - before.waitedWithinMs,
     };
     return { seconds: r.ms / 1000, fingerprint: r.fingerprint, stats, main: r.main, errors };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * Cycles small experiments (2 trials × 20 generations, population 64) at "As fast as possible" for `minutes`,
+ * each a new run once the last has finished; returns the wasm memory (bytes) of the page and of each worker after
+ * the first minute and at the end, the JS heap, and the runs finished.
+ */
+async function memoryRun(env, minutes) {
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  try {
+    const { page, errors } = await benchPage(context);
+    const small = '#seed=3&trials=2&generations=20&population=64&starts_per_generation=4&fixed_positions=8&fixed_interval=5';
+    await page.goto(env.base + small + (WORKERS === undefined ? '' : `&workers=${WORKERS}`));
+    await page.waitForFunction(() => !document.getElementById('start')?.disabled, null, { timeout: 30_000 });
+    await page.selectOption('#speed', 'max');
+    // In the page: a new run of the same parameters each time the last one finishes.
+    await page.evaluate(() => {
+      const app = window.predatorApp;
+      window.__runs = 0;
+      app.store.on('finished', () => {
+        window.__runs += 1;
+        setTimeout(() => { app.store.actions.newRun(); app.setRunning(true); }, 0);
+      });
+      app.setRunning(true);
+    });
+    const read = () => page.evaluate(() => ({
+      page: window.predatorApp.wasmMemory(),
+      workers: window.predatorApp.evolver.stats().workerMemory,
+      heap: performance.memory?.usedJSHeapSize ?? NaN,
+      runs: window.__runs,
+    }));
+    const t0 = Date.now();
+    await page.waitForTimeout(Math.min(60_000, minutes * 60_000));
+    const first = await read();
+    const samples = [first];
+    while (Date.now() - t0 < minutes * 60_000) {
+      await page.waitForTimeout(Math.min(30_000, minutes * 60_000 - (Date.now() - t0)));
+      samples.push(await read());
+    }
+    return { minutes, first, last: samples.at(-1), samples, errors };
   } finally {
     await context.close();
   }
@@ -252,6 +302,7 @@ async function main() {
     // (A length of 0 skips a run, for a quick look at the wasm and native timings alone.)
     report.max = SECONDS > 0 ? await pageRun(env, 'max', SECONDS) : null;
     report.perFrame = DEFAULT_SECONDS > 0 ? await pageRun(env, '60', DEFAULT_SECONDS) : null;
+    report.memory = MEMORY_MINUTES > 0 ? await memoryRun(env, MEMORY_MINUTES) : null;
 
     // 3. The whole experiment, page and CLI in alternating pairs.
     report.experiment = [];
@@ -357,6 +408,21 @@ async function timing(env, report) {
   }
 }
 
+/** The memory run's lines (see memoryRun). */
+function memoryLines(m) {
+  if (!m) return ['  wasm memory over a long run: skipped (BENCH_MEMORY_MINUTES=0)'];
+  const mib = (b) => `${fmt(b / 2 ** 20, 1)} MiB`;
+  const change = (a, b) => `${b >= a ? '+' : ''}${fmt((100 * (b - a)) / a, 1)}%`;
+  const within = [m.first.page, ...m.first.workers].every((a, i) => {
+    const b = i === 0 ? m.last.page : m.last.workers[i - 1];
+    return Math.abs(b - a) <= 0.05 * a;
+  });
+  return [
+    `  wasm memory, small experiments one after the other at "As fast as possible" for ${m.minutes} min (${m.last.runs} runs):`,
+    `      the page ${mib(m.first.page)} after the first minute, ${mib(m.last.page)} at the end (${change(m.first.page, m.last.page)}); the workers ${m.first.workers.map(mib).join(', ')} → ${m.last.workers.map(mib).join(', ')} (${m.first.workers.map((a, i) => change(a, m.last.workers[i])).join(', ')}); JS heap ${mib(m.first.heap)} → ${mib(m.last.heap)}   ${within ? 'OK  ' : 'MISS'} target ± 5%`,
+  ];
+}
+
 /** Prints the report (the experiment line last) and writes test-artifacts/bench.json. */
 async function print(report) {
   report.ratio = report.roundRatios?.length ? median(report.roundRatios) : report.wasmMs / report.nativeMs;
@@ -378,9 +444,11 @@ async function print(report) {
     `  ${label}: ${fmt(r.gps, 1)} generations/s (${r.generations} in ${fmt(r.seconds, 1)} s; the page showed a median ${fmt(r.shownSpeedMedian, 1)})${target ? `   ${ok(r.gps >= 30)} target ≥ 30` : ''}`,
     `      frames: median ${fmt(r.frameMedianMs, 1)} ms, 95th percentile ${fmt(r.frameP95Ms, 1)} ms; ${tasks(r)}   ${ok(r.tasksOver50 === 0)} target no task > 50 ms`,
     ...r.longFrames.slice(0, 5).map((f) => `      long animation frame: ${f}`),
-    `      evaluation ${r.inWorker ? `in ${r.workers} Web Worker${r.workers === 1 ? '' : 's'}: median ${fmt(r.workerGenerationMs)} ms for a generation's own starts, handed out to all results in (the evolving population, last ${r.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
+    r.trials?.handedOut > 0
+      ? `      evaluation in ${r.workers} Web Worker${r.workers === 1 ? '' : 's'}, each evolving whole trials: ${r.trials.handedOut} handed out, ${r.trials.adopted} states taken in (${fmt(r.trials.adoptMs / Math.max(1, r.trials.adopted))} ms each on the page's thread)`
+      : `      evaluation ${r.inWorker ? `in ${r.workers} Web Worker${r.workers === 1 ? '' : 's'}: median ${fmt(r.workerGenerationMs)} ms for a generation's own starts, handed out to all results in (the evolving population, last ${r.workerGenerations} generations)` : 'on the page\'s thread (no worker started)'}`,
   ]);
-  const pageErrors = [m, d].flatMap((r) => r?.pageErrors ?? []).concat((report.experiment ?? []).flatMap((e) => e.page.errors));
+  const pageErrors = [m, d].flatMap((r) => r?.pageErrors ?? []).concat((report.experiment ?? []).flatMap((e) => e.page.errors), report.memory?.errors ?? []);
   const timingLines = report.wasmMs === undefined ? ['  wasm and native timing of one generation: skipped (BENCH_TIMING=0)'] : [
     `  wasm, one generation's evaluation (256 × 10 × 100, no fixed; the worker's BatchEvaluator, seed 1 generation 0): median ${fmt(report.wasmMs)} ms, min ${fmt(report.wasmMin)} ms over ${report.wasmReps} generations after a warm-up of 30   ${ok(report.wasmMs <= 12)} target ≤ 12 ms`,
     `      (evaluated and bred on the page's thread, Run.step_generation: median ${fmt(report.wasmStepMs)} ms)`,
@@ -397,9 +465,13 @@ async function print(report) {
       const wall = p.seconds * 1000;
       const busy = p.stats.busyMs.reduce((a, b) => a + b, 0);
       const workers = p.stats.workers;
+      const t = p.stats.trials;
       return [
         `    ${k + 1}. page ${fmt(p.seconds, 1)} s, cli ${fmt(c.seconds, 1)} s, ratio ${fmt(p.seconds / c.seconds)}; fingerprints ${p.fingerprint === c.fingerprint ? `the same (${p.fingerprint})` : `DIFFER: page ${p.fingerprint}, cli ${c.fingerprint}`}`,
-        workers > 0
+        workers > 0 && t.handedOut > 0
+          ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}), evolving whole trials: ${t.handedOut} handed out, ${t.states} states sent (writing them: ${fmt(t.postMs / 1000, 2)} s of the workers' time), ${t.adopted} taken in, ${t.dropped} dropped; the workers waited ${fmt(t.waitedMs / 1000, 2)} s between generations`,
+            `       the page's thread: taking the states in ${fmt(t.adoptMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status line ${fmt(p.main.uiMs / 1000, 2)} s, Figure 5 ${fmt(p.main.plotMs / 1000, 2)} s, over ${p.main.frames} frames`].join('\n')
+          : workers > 0
           ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks, ${p.stats.takenOver} taken over from another worker); idle, summed over the workers: ${fmt(p.stats.waitedBetweenMs / 1000, 2)} s waiting for a phase to start, ${fmt(p.stats.waitedWithinMs / 1000, 2)} s for their next chunk within one`,
             `       the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status line ${fmt(p.main.uiMs / 1000, 2)} s, Figure 5 ${fmt(p.main.plotMs / 1000, 2)} s, over ${p.main.frames} frames`].join('\n')
           : '       evaluated on the page\'s thread (no worker started)',
@@ -413,6 +485,7 @@ async function print(report) {
     ...pageLines(d, '"60 generations a second" (the default, about one a frame)', false),
     ...timingLines,
     ...experimentLines,
+    ...memoryLines(report.memory),
     pageErrors.length ? `  page errors: ${pageErrors.join(' | ')}` : '  page errors: none',
   ];
   if (runs.length > 0) {

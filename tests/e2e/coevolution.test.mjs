@@ -24,10 +24,16 @@ let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
-/** Runs the page's run to its end with Start; resolves to its settled status. */
+/**
+ * Runs the page's run to its end with Start at "As fast as possible", where its workers evolve whole trials
+ * (www/trial-pool.js); resolves to its settled status.
+ */
 async function runToEnd(page) {
+  await page.selectOption('#speed', 'max');
   await page.getByRole('button', { name: 'Start', exact: true }).click();
   await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 120_000 });
+  const trials = await page.evaluate(() => window.predatorApp.evolver.stats().trials);
+  assert.ok(trials.adopted >= 1, `the workers evolved whole trials, and the run took their states in (${JSON.stringify(trials)})`);
   return settledStatus(page);
 }
 

@@ -2,7 +2,8 @@
 // link for a small configuration is run to completion in the page; `cga experiment` with the same
 // seed and settings must print the same fingerprint, and each trial's fingerprint, best chromosome
 // per generation and final best must match the page's exported run file. It runs three ways: with
-// the evaluation in the page's Web Workers (as it normally is; workers.test.mjs varies their number);
+// the evaluation in the page's Web Workers at "As fast as possible", each evolving whole trials (workers.test.mjs
+// varies their number and the speed);
 // in a page without Workers, where it evaluates on the page's own thread; and with workers that break,
 // where the page says so and carries on by itself without losing the run.
 import { test, before, after } from 'node:test';
@@ -53,8 +54,15 @@ for (const [mode, where] of Object.entries(MODES)) {
       }
       assert.equal(await page.locator('#param-population').inputValue(), '24', 'the link set population 24');
       assert.equal(await page.locator('#param-seed').inputValue(), String(SEED), 'and seed 42');
+      // At "As fast as possible" the workers evolve whole trials (www/trial-pool.js; workers.test.mjs also runs the
+      // paced speeds' chunks); without them the page evaluates within a budget per frame.
+      await page.selectOption('#speed', 'max');
       await page.getByRole('button', { name: 'Start', exact: true }).click();
       await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 60_000 });
+      if (inWorker) {
+        const trials = await page.evaluate(() => window.predatorApp.evolver.stats().trials);
+        assert.ok(trials.adopted >= TRIALS, `the workers evolved whole trials (${JSON.stringify(trials)})`);
+      }
       const done = await settledStatus(page);
       assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), inWorker,
         inWorker ? 'and still does at the end (the worker never failed)' : 'the run was evaluated on the page\'s thread');

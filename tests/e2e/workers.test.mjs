@@ -38,6 +38,32 @@ after(async () => { await env?.close(); });
 const finished = (page) => page.waitForFunction(
   () => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 120_000 });
 
+/**
+ * Waits for the run in `page` to finish after one of its two workers was dropped: the notice matches `notice`, one
+ * worker is left, the fingerprint is the CLI's (`cli`, a cliExperiment promise) and nothing went to the console.
+ */
+async function endsWithOneWorker(page, errors, notice, cli) {
+  await finished(page);
+  const done = await settledStatus(page);
+  const text = (await page.locator('#notice-text').textContent()) ?? '';
+  assert.match(text, notice, `the page says so (${text})`);
+  assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), 1, 'one worker is left');
+  const { fingerprint } = await cli;
+  assert.equal(done.fingerprint, fingerprint, 'the run ends with the CLI\'s fingerprint');
+  assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+}
+
+/** After a Pause: Start is offered again, and pressed, the run ends with the CLI's fingerprint (`cli`). */
+async function resumesToTheEnd(page, errors, cli) {
+  assert.equal(await page.getByRole('button', { name: 'Start', exact: true }).isVisible(), true, 'the button offers Start again');
+  await page.getByRole('button', { name: 'Start', exact: true }).click();
+  await finished(page);
+  const done = await settledStatus(page);
+  const { fingerprint } = await cli;
+  assert.equal(done.fingerprint, fingerprint, 'resumed after the pause, the run ends with the CLI\'s fingerprint');
+  assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+}
+
 /** Opens the run with `workers` workers at `speed` ('max' or generations a second) and presses Start. */
 async function startRun(hash, speed, opts = {}) {
   const opened = await openApp(env, hash, opts);
@@ -126,14 +152,7 @@ test('Pause at "As fast as possible" leaves the run at the generation it shows; 
     assert.equal(after.generation, paused.generation, 'the same generation');
     assert.equal(after.trial, paused.trial, 'the same trial');
     assert.equal(after.stats.trialsActive, false, 'no trial is out');
-    assert.equal(await page.getByRole('button', { name: 'Start', exact: true }).isVisible(), true, 'the button offers Start again');
-
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await finished(page);
-    const done = await settledStatus(page);
-    const { fingerprint } = await nativeLong;
-    assert.equal(done.fingerprint, fingerprint, 'resumed after the pause, the run ends with the CLI\'s fingerprint');
-    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    await resumesToTheEnd(page, errors, nativeLong);
   } finally {
     await context.close();
   }
@@ -162,15 +181,8 @@ for (const [what, forge] of [
     }));
     const { page, errors } = await startRun(`${LONG_HASH}&workers=2`, 'max', { context });
     try {
-      await finished(page);
-      const done = await settledStatus(page);
-      const notice = (await page.locator('#notice-text').textContent()) ?? '';
-      assert.match(notice, /An evaluation worker sent a trial state the run refused \(The trial state (cannot be read|was not taken): .*\); the evolution goes on in the page with 1 worker\./,
-        `the page says so (${notice})`);
-      assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), 1, 'one worker is left');
-      const { fingerprint } = await nativeLong;
-      assert.equal(done.fingerprint, fingerprint, 'the run ends with the CLI\'s fingerprint');
-      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+      await endsWithOneWorker(page, errors, /An evaluation worker sent a trial state the run refused \(The trial state (cannot be read|was not taken): .*\); the evolution goes on in the page with 1 worker\./,
+        nativeLong);
     } finally {
       await context.close();
     }
@@ -213,14 +225,7 @@ test('Pause at a paced speed stops applying results: chunks still being evaluate
     assert.equal(after.progress, paused.progress, 'the same progress');
     assert.equal(after.generation, paused.generation, 'the same generation');
     assert.equal(after.trial, paused.trial, 'the same trial');
-    assert.equal(await page.getByRole('button', { name: 'Start', exact: true }).isVisible(), true, 'the button offers Start again');
-
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await finished(page);
-    const done = await settledStatus(page);
-    const { fingerprint } = await native;
-    assert.equal(done.fingerprint, fingerprint, 'resumed after the pause, the run ends with the CLI\'s fingerprint');
-    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    await resumesToTheEnd(page, errors, native);
   } finally {
     await context.close();
   }
@@ -242,14 +247,7 @@ test('a worker that stops leaves the others to finish the run, with a notice, to
   const { page, errors } = await openApp(env, `${HASH}&workers=2`, { context });
   try {
     await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await finished(page);
-    const done = await settledStatus(page);
-    const notice = (await page.locator('#notice-text').textContent()) ?? '';
-    assert.match(notice, /An evaluation worker stopped: .*goes on in the page with 1 worker\./, `the page says so (${notice})`);
-    assert.equal(await page.evaluate(() => window.predatorApp.evolver.workers()), 1, 'one worker is left');
-    const { fingerprint } = await native;
-    assert.equal(done.fingerprint, fingerprint, 'the run ends with the CLI\'s fingerprint');
-    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+    await endsWithOneWorker(page, errors, /An evaluation worker stopped: .*goes on in the page with 1 worker\./, native);
   } finally {
     await context.close();
   }
