@@ -8,6 +8,9 @@
 // checks it as it checks any reply) the latest state of its trial in progress; when that state is the trial's end,
 // the run moves on to the next trial, whose latest state is taken in at once. So the run is always at a real,
 // saveable state, and the bits are those of the run evolved in one piece, with any number of workers.
+// A worker left with no trial to run (the last trials are out) helps one still running: the page gives the two a
+// MessageChannel, and the trial's worker shares each phase with it directly (evaluation-worker.js), with the same
+// bits, so the last trial does not leave a core idle.
 // Pause, a slower speed, Step, Reset and a new run drop every worker's trial (`stop`): nothing evaluated after it
 // is taken in, and the run stays at the last state it took. The workers themselves (starting them, their failure
 // and their notice) are evolver.js's; this module only hands out trials and takes their states back.
@@ -30,12 +33,16 @@ export function createTrialPool(host) {
   const assigned = new Map();
   /** The latest state of each trial not yet taken in: k → { state (JSON), done, slot }. */
   const latest = new Map();
+  /** The worker helping each worker's trial in this epoch: owner → helper. */
+  const helpers = new Map();
   /** The next trial to hand out. */
   let next = 0;
   /** The run's spec for the workers (`Run.trial_spec_json()`), read once per run: [runId, JSON]. */
   let spec = [-1, ''];
   /** Totals since the page opened, for the benchmark. */
-  const totals = { handedOut: 0, states: 0, adopted: 0, adoptMs: 0, dropped: 0, postMs: 0, waitedMs: 0 };
+  const totals = {
+    handedOut: 0, states: 0, adopted: 0, adoptMs: 0, adoptMaxMs: 0, dropped: 0, postMs: 0, waitedMs: 0, helpers: 0, sharedPhases: 0,
+  };
 
   /** The trial the run is on, 0-based (undefined when it is done). */
   const current = () => (host.app.run.is_done() ? undefined : host.app.run.trial_number() - 1);
@@ -59,6 +66,18 @@ export function createTrialPool(host) {
     return next < trials ? next++ : undefined;
   }
 
+  /** Gives `slot`, which has no trial, to the first trial still running that has no helper, to help it. */
+  function offerHelp(slot) {
+    const owner = [...assigned].filter(([o]) => o !== slot && !helpers.has(o)).sort((a, b) => a[1] - b[1])[0];
+    if (!owner) return;
+    const [ownerSlot, k] = owner;
+    const channel = new MessageChannel();
+    helpers.set(ownerSlot, slot);
+    totals.helpers += 1;
+    ownerSlot.worker.postMessage({ help: { epoch, k }, port: channel.port1 }, [channel.port1]);
+    slot.worker.postMessage({ helping: { epoch }, port: channel.port2 }, [channel.port2]);
+  }
+
   /** Hands the trial the run is on and the ones after it to the workers, one each. */
   function start() {
     const k = current();
@@ -68,10 +87,11 @@ export function createTrialPool(host) {
     assigned.clear();
     if (spec[0] !== host.app.runId) spec = [host.app.runId, host.app.run.trial_spec_json()];
     next = k;
+    helpers.clear();
     for (const slot of host.slots()) {
       const t = nextTrial();
-      if (t === undefined) break;
-      assign(slot, t);
+      if (t === undefined) offerHelp(slot);
+      else assign(slot, t);
     }
   }
 
@@ -92,7 +112,9 @@ export function createTrialPool(host) {
         refuse(got.slot, `sent a trial state the run refused (${e.message ?? e})`);
         break;
       } finally {
-        totals.adoptMs += performance.now() - t0;
+        const ms = performance.now() - t0;
+        totals.adoptMs += ms;
+        totals.adoptMaxMs = Math.max(totals.adoptMaxMs, ms);
       }
       totals.adopted += 1;
       if (!got.done) break;
@@ -128,6 +150,9 @@ export function createTrialPool(host) {
         return;
       }
       if (Number.isFinite(m.ms)) slot.busyMs += m.ms;
+      const helper = helpers.get(slot);
+      if (helper && Number.isFinite(m.helperMs)) helper.busyMs += m.helperMs;
+      if (Number.isFinite(m.shared)) totals.sharedPhases += m.shared;
       if (Number.isFinite(m.postMs)) totals.postMs += m.postMs;
       if (Number.isFinite(m.waited)) totals.waitedMs += m.waited;
       if (m.error !== undefined) {
@@ -142,8 +167,12 @@ export function createTrialPool(host) {
       latest.set(m.k, { state: m.state, done: m.done === true, slot });
       if (m.done === true) {
         assigned.delete(slot);
+        helpers.delete(slot);
         const t = nextTrial();
         if (t !== undefined) assign(slot, t);
+        else offerHelp(slot);
+        // Its helper (if it had one) is free too.
+        if (helper) offerHelp(helper);
       }
     },
     /**
@@ -157,11 +186,13 @@ export function createTrialPool(host) {
       active = false;
       epoch += 1;
       assigned.clear();
+      helpers.clear();
       for (const slot of host.slots()) slot.worker.postMessage({ stopTrials: epoch });
     },
     /**
      * Totals since the page opened: trials handed out, states received, taken in and dropped; the page's ms taking
-     * them in, the workers' ms writing them, and the ms the workers waited between generations (for a trial).
+     * them in (in all, and the longest), the workers' ms writing them, and the ms the workers waited between
+     * generations (for a trial); helpers given to a trial, and the phases they shared.
      */
     stats: () => ({ ...totals }),
   };

@@ -32,8 +32,9 @@ async function runToEnd(page) {
   await page.selectOption('#speed', 'max');
   await page.getByRole('button', { name: 'Start', exact: true }).click();
   await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 120_000 });
-  const trials = await page.evaluate(() => window.predatorApp.evolver.stats().trials);
+  const { trials, workers } = await page.evaluate(() => window.predatorApp.evolver.stats());
   assert.ok(trials.adopted >= 1, `the workers evolved whole trials, and the run took their states in (${JSON.stringify(trials)})`);
+  if (workers > SMALL.trials) assert.ok(trials.sharedPhases > 0, `the workers without a trial helped (${JSON.stringify(trials)})`);
   return settledStatus(page);
 }
 
@@ -41,7 +42,8 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
   const out = await import('node:os').then((os) => os.tmpdir());
   const cli = runCga(['evolve-prey', '--against', FIGURE_4, ...cliFlags(), '--out', `${out}/cga-e2e-prey-${process.pid}`]);
   cli.catch(() => {});
-  const { page, errors, context } = await openApp(env, runHash({ seed: SEED, ...SMALL }));
+  // Four workers for two trials: two evolve a trial each, the other two help them (www/trial-pool.js).
+  const { page, errors, context } = await openApp(env, runHash({ seed: SEED, ...SMALL, workers: 4 }));
   try {
     assert.equal(await page.evaluate(() => window.predatorApp.evolver.inWorker()), true, 'the page evaluates in its workers');
     // The link's predator to evolve against: opened as a predator link, then chosen in the mode's list.
@@ -105,7 +107,8 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
   const dir = `${out}/cga-e2e-co-${process.pid}`;
   const cli = runCga(['coevolve', ...cliFlags(), '--out', dir]);
   cli.catch(() => {});
-  const { page, errors, context } = await openApp(env, runHash({ seed: SEED, mode: 'coevolve', ...SMALL }));
+  // Four workers for two trials: two evolve a trial each, the other two help them (www/trial-pool.js).
+  const { page, errors, context } = await openApp(env, runHash({ seed: SEED, mode: 'coevolve', ...SMALL, workers: 4 }));
   try {
     assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'the link\'s mode=coevolve');
     assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve', 'and the choice shows it');

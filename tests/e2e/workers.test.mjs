@@ -1,7 +1,8 @@
 // workers.test.mjs: the page's pool of evaluation Web Workers. The number of workers changes the speed and
 // never a bit of the run: with 1, 2 and 4 workers (the link's `workers=N`) the page's fingerprint is the one
 // `cga experiment` prints for the same seed and settings, at "As fast as possible" (every worker evolves a whole
-// trial, and the run takes in their states: trial-pool.js) and at a paced speed (phases cut into chunks).
+// trial, and the run takes in their states: trial-pool.js; with more workers than trials, the others help, each
+// sharing a trial's phases) and at a paced speed (phases cut into chunks).
 // Pause stops applying work: at a paced speed chunks still being evaluated are dropped when they come back; at
 // full speed the run stays at the generation it shows, whatever the workers send after; either way the run then
 // goes on to the same fingerprint. A worker that stops leaves the others to carry on; one that answers with
@@ -84,8 +85,11 @@ for (const workers of [1, 2, 4]) {
       assert.equal(stats.phases, 0, 'no phase was cut into chunks');
       assert.ok(stats.trials.handedOut >= TRIALS, `every trial went to a worker (${stats.trials.handedOut})`);
       assert.ok(stats.trials.adopted >= TRIALS, `the run took in every trial's end (${stats.trials.adopted} states)`);
-      const used = stats.busyMs.filter((ms) => ms > 0).length;
-      assert.equal(used, Math.min(workers, TRIALS), `as many workers evolved a trial as there are trials to share (${stats.busyMs.map((x) => x.toFixed(1))} ms)`);
+      assert.ok(stats.busyMs.every((ms) => ms > 0), `every worker evolved a trial or helped one (${stats.busyMs.map((x) => x.toFixed(1))} ms)`);
+      if (workers > TRIALS) {
+        assert.ok(stats.trials.helpers >= workers - TRIALS, `the workers without a trial helped one (${stats.trials.helpers} helpers)`);
+        assert.ok(stats.trials.sharedPhases > 0, `phases were shared with a helper (${stats.trials.sharedPhases})`);
+      }
       const { fingerprint } = await native;
       assert.match(fingerprint ?? '', /^[0-9a-f]{16}$/, 'cga experiment printed a fingerprint');
       assert.equal(done.fingerprint, fingerprint, 'the page\'s fingerprint equals the CLI\'s');

@@ -291,6 +291,22 @@ impl Trial {
         })
     }
 
+    /// Evaluates here, with the trial's own memos, the individuals of the current phase
+    /// from `skip` past the cursor to the phase's end, without taking their results in:
+    /// a phase shared with an evaluator elsewhere, which evaluates the first `skip`.
+    /// Both are then [`Trial::deliver`]ed in order. None when the trial is done.
+    pub(crate) fn evaluate_after(&mut self, skip: usize) -> Option<Vec<Evaluation>> {
+        let due = self.state.pending(usize::MAX)?;
+        let individuals = due.individuals.get(skip..).unwrap_or_default();
+        if individuals.is_empty() {
+            return Some(Vec::new());
+        }
+        let results =
+            self.evaluators
+                .evaluate(&self.model, &due.side, due.fixed, individuals, due.starts);
+        Some(results.to_vec())
+    }
+
     /// Runs the trial to its end, calling `on_generation` after each generation.
     pub fn run(&mut self, mut on_generation: impl FnMut(&Trial)) {
         while !self.is_done() {
@@ -410,4 +426,54 @@ fn draw_fixed_starts(model: &Model, config: &Config, seed: u64) -> (Vec<Start>, 
 /// its fixed evaluations and its CIAO matrix run on, known without running it.
 pub fn fixed_starts(config: &Config, seed: u64) -> Vec<Start> {
     draw_fixed_starts(&Model::new(config), config, seed).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cga::coevolution::Setup;
+
+    /// A trial whose every phase is shared: the first part evaluated "elsewhere" (a
+    /// [`crate::cga::batch::BatchEvaluator`], as a helping worker does), the rest by
+    /// [`Trial::evaluate_after`], both delivered in order, ends as one run in place.
+    #[test]
+    fn a_trial_with_its_phases_shared_ends_as_one_run_in_place() {
+        let config = Config {
+            population: 20,
+            generations: 4,
+            starts_per_generation: 3,
+            fixed_positions: 4,
+            fixed_interval: 2,
+            ..Config::default()
+        };
+        for setup in [Setup::default(), Setup::Coevolution] {
+            let mut here = Trial::with_setup(config.clone(), 5, setup).unwrap();
+            here.run(|_| {});
+            let mut shared = Trial::with_setup(config.clone(), 5, setup).unwrap();
+            let mut helper = crate::cga::batch::BatchEvaluator::new(&config).unwrap();
+            let mut parts = [1usize, 7, 13, 0].into_iter().cycle();
+            while !shared.is_done() {
+                let h = parts.next().unwrap();
+                let due = shared.pending(h.max(1)).unwrap();
+                let (role, fixed, first) = (due.side.role(), due.fixed, due.first);
+                let theirs = if h == 0 {
+                    Vec::new()
+                } else {
+                    helper
+                        .evaluate_as(&due.side, fixed, due.individuals, due.starts)
+                        .to_vec()
+                };
+                let ours = shared.evaluate_after(theirs.len()).unwrap();
+                if !theirs.is_empty() {
+                    shared.deliver(role, fixed, first, &theirs).unwrap();
+                }
+                if !ours.is_empty() {
+                    shared
+                        .deliver(role, fixed, first + theirs.len(), &ours)
+                        .unwrap();
+                }
+            }
+            assert_eq!(shared.fingerprint(), here.fingerprint(), "{setup:?}");
+        }
+    }
 }
