@@ -160,6 +160,11 @@ async function startTrial({ epoch, k, spec, state, every }) {
   await ready.catch(() => {});
   if (epoch <= trialsStaleUpTo) return;
   endTrial();
+  // The chunks' evaluator (and its memo) is not needed while a trial runs here: freed, its memory serves the
+  // trial's, so a worker that was a helper does not hold both at once.
+  evaluator?.free();
+  evaluator = null;
+  evaluatorConfig = null;
   try {
     await ready;
     const runner = state === undefined ? TrialRunner.start(spec, k) : TrialRunner.resume(spec, k, state);

@@ -1,10 +1,10 @@
 // evolver.js: runs the evolution at the chosen speed. The evaluation (nearly all the work) goes to a pool of
 // Web Workers (evaluation-worker.js), one per core the browser reports unless the link says `workers=N`.
 // At "As fast as possible" every worker evolves a whole trial (trial-pool.js): the trial the run is on and the
-// ones after it, side by side, as `cga experiment` runs them on threads; the run takes in the latest state of
-// its trial in progress every frame, and moves on when it ends. The workers then never wait for the page's
-// thread, each sees a whole trial (its episode memo serves every generation of it), and the page's thread only
-// takes states in and draws.
+// ones after it, side by side, as `cga experiment` runs them on threads (a worker left without one helps one
+// still running, sharing its phases directly); the run takes in the latest state of its trial in progress every
+// frame, and moves on when it ends. The workers then never wait for the page's thread, each sees a whole trial
+// (its episode memo serves every generation of it), and the page's thread only takes states in and draws.
 // At the paced speeds (1–60 generations a second) and for Step, the run hands out a whole phase (the current
 // generation's remaining individuals on its own starts, or on the fixed positions), which is cut here into
 // chunks that go to whichever worker is free, two at a time, so a worker always has the next chunk at hand.

@@ -4,10 +4,11 @@
 // ends gets the next one not yet handed out. A worker sends its trial's state after a generation, at most every
 // SHOWN_MS for the shown trial (every BACKGROUND_MS for the others; less often where writing it would cost more
 // than a twentieth of the worker's time) and always at the trial's end; the page keeps only the latest state of
-// each trial. Every animation frame the run takes in (`Run.adopt_trial_state`, which
-// checks it as it checks any reply) the latest state of its trial in progress; when that state is the trial's end,
-// the run moves on to the next trial, whose latest state is taken in at once. So the run is always at a real,
-// saveable state, and the bits are those of the run evolved in one piece, with any number of workers.
+// each trial. Every animation frame the run takes in (`Run.adopt_trial_state`, which checks it as it checks any
+// reply) the latest state of its trial in progress; when that state is the trial's end, the run moves on to the
+// next trial, whose latest state is taken in the next frame (one state a frame keeps the frame short). So the run
+// is always at a real, saveable state, and the bits are those of the run evolved in one piece, with any number of
+// workers.
 // A worker left with no trial to run (the last trials are out) helps one still running: the page gives the two a
 // MessageChannel, and the trial's worker shares each phase with it directly (evaluation-worker.js), with the same
 // bits, so the last trial does not leave a core idle.
@@ -122,9 +123,11 @@ export function createTrialPool(host) {
         refuse(got.slot, `said trial ${k + 1} had ended, but its state does not`);
         break;
       }
-      // The next trial is the one shown now: its worker sends its state as often as the shown trial's.
+      // The next trial is the one shown now: its worker sends its state as often as the shown trial's. Its
+      // latest state is taken in next frame: one state a frame (a trial's end is ~200 KB of JSON to read).
       const shown = current();
       holder(shown)?.worker.postMessage({ every: SHOWN_MS, epoch, k: shown });
+      break;
     }
     host.completed(n);
   }
