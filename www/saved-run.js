@@ -13,8 +13,13 @@ export const STORAGE_KEY = 'predator-cga.run.v1';
  */
 export const UNSAVED_KEY = 'predator-cga.run.v1.unsaved';
 
-/** Saves at most this often (milliseconds) while running, and every this many generations. */
+/**
+ * While running, saves every SAVE_GENERATIONS generations, but not twice within SAVE_MIN_MS (at full speed a save,
+ * the whole run as JSON into localStorage, is tens of milliseconds of the page's thread: at most one a second), and
+ * at least every SAVE_MS.
+ */
 const SAVE_MS = 5000;
+const SAVE_MIN_MS = 1000;
 const SAVE_GENERATIONS = 10;
 /** A failure's reason is quoted up to this many characters. */
 const REASON_CHARS = 120;
@@ -196,7 +201,8 @@ export function createSavedRun(wasm, store, ui) {
   /** After generations complete: saves every few generations or seconds, in a task of its own (not inside the frame that evolved). */
   store.on('generations', ({ n }) => {
     generationsSinceSave += n;
-    if (savePending || !(generationsSinceSave >= SAVE_GENERATIONS || performance.now() - lastSave > SAVE_MS)) return;
+    const since = performance.now() - lastSave;
+    if (savePending || !((generationsSinceSave >= SAVE_GENERATIONS && since >= SAVE_MIN_MS) || since > SAVE_MS)) return;
     savePending = true;
     setTimeout(() => { savePending = false; save(); }, 0);
   });
