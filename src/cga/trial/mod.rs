@@ -194,6 +194,23 @@ impl Trial {
         Some(&self.state.lineages[p].history)
     }
 
+    /// Why `later` is not this trial run further, if it is not: it must be at this
+    /// point or past it, and every population's records must begin with these (the
+    /// seed, configuration and setup are the caller's to compare).
+    pub(crate) fn check_continued_by(&self, later: &Trial) -> Result<(), String> {
+        let (now, then) = (self.state.position(), later.state.position());
+        if then < now {
+            return Err(format!(
+                "it is at generation {}, before generation {} already reached",
+                then.0, now.0
+            ));
+        }
+        if !later.state.extends(&self.state) {
+            return Err("its records do not begin with the records already taken".into());
+        }
+        Ok(())
+    }
+
     /// Fraction of the current generation's evaluation that is done, in [0, 1].
     pub fn generation_progress(&self) -> f64 {
         let s = &self.state;
@@ -272,6 +289,24 @@ impl Trial {
             generations,
             episodes,
         })
+    }
+
+    /// Evaluates here, with the trial's own memos, the individuals of the current phase
+    /// from `skip` past the cursor to the phase's end, without taking their results in:
+    /// a phase shared with an evaluator elsewhere, which evaluates the first `skip`.
+    /// Both are then [`Trial::deliver`]ed in order. None when the trial is done.
+    // Used by the browser binding's `TrialRunner` (a worker helped by another) and the tests.
+    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+    pub(crate) fn evaluate_after(&mut self, skip: usize) -> Option<Vec<Evaluation>> {
+        let due = self.state.pending(usize::MAX)?;
+        let individuals = due.individuals.get(skip..).unwrap_or_default();
+        if individuals.is_empty() {
+            return Some(Vec::new());
+        }
+        let results =
+            self.evaluators
+                .evaluate(&self.model, &due.side, due.fixed, individuals, due.starts);
+        Some(results.to_vec())
     }
 
     /// Runs the trial to its end, calling `on_generation` after each generation.
@@ -393,4 +428,54 @@ fn draw_fixed_starts(model: &Model, config: &Config, seed: u64) -> (Vec<Start>, 
 /// its fixed evaluations and its CIAO matrix run on, known without running it.
 pub fn fixed_starts(config: &Config, seed: u64) -> Vec<Start> {
     draw_fixed_starts(&Model::new(config), config, seed).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cga::coevolution::Setup;
+
+    /// A trial whose every phase is shared: the first part evaluated "elsewhere" (a
+    /// [`crate::cga::batch::BatchEvaluator`], as a helping worker does), the rest by
+    /// [`Trial::evaluate_after`], both delivered in order, ends as one run in place.
+    #[test]
+    fn a_trial_with_its_phases_shared_ends_as_one_run_in_place() {
+        let config = Config {
+            population: 20,
+            generations: 4,
+            starts_per_generation: 3,
+            fixed_positions: 4,
+            fixed_interval: 2,
+            ..Config::default()
+        };
+        for setup in [Setup::default(), Setup::Coevolution] {
+            let mut here = Trial::with_setup(config.clone(), 5, setup).unwrap();
+            here.run(|_| {});
+            let mut shared = Trial::with_setup(config.clone(), 5, setup).unwrap();
+            let mut helper = crate::cga::batch::BatchEvaluator::new(&config).unwrap();
+            let mut parts = [1usize, 7, 13, 0].into_iter().cycle();
+            while !shared.is_done() {
+                let h = parts.next().unwrap();
+                let due = shared.pending(h.max(1)).unwrap();
+                let (role, fixed, first) = (due.side.role(), due.fixed, due.first);
+                let theirs = if h == 0 {
+                    Vec::new()
+                } else {
+                    helper
+                        .evaluate_as(&due.side, fixed, due.individuals, due.starts)
+                        .to_vec()
+                };
+                let ours = shared.evaluate_after(theirs.len()).unwrap();
+                if !theirs.is_empty() {
+                    shared.deliver(role, fixed, first, &theirs).unwrap();
+                }
+                if !ours.is_empty() {
+                    shared
+                        .deliver(role, fixed, first + theirs.len(), &ours)
+                        .unwrap();
+                }
+            }
+            assert_eq!(shared.fingerprint(), here.fingerprint(), "{setup:?}");
+        }
+    }
 }
