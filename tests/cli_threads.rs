@@ -112,7 +112,7 @@ fn a_coevolution_is_the_same_on_any_number_of_threads() {
         .into_iter()
         .chain(SMALL)
         .collect();
-    same_on_any_threads(&args, 9);
+    same_on_any_threads(&args, 10);
 }
 
 #[test]
