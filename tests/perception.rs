@@ -280,3 +280,56 @@ fn the_thresholds_come_from_the_configuration() {
     let (_, percept) = Model::new(&cfg).sense_predator(&predator, &prey);
     assert_eq!(percept.obstacle, Situation::NearFront);
 }
+
+/// The state the evaluation reads (`Model::predator_state`, which reads only the
+/// sensors the situation needs) is the state of the full readings, for poses all over
+/// the arena, near the walls and the prey, and on the sensors' edges.
+#[test]
+fn the_state_read_alone_is_the_state_of_the_full_readings() {
+    use predator_cga::world::geometry::{Pose, Vec2};
+    let m = Model::new(&Config::default());
+    let mut k = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = || {
+        k = k
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (k >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut states = std::collections::HashSet::new();
+    for i in 0..200_000 {
+        let (lo, hi) = (6.0, 294.0);
+        // Half of the predators hug a wall, so that every short sensor reads one.
+        let x = if i % 2 == 0 {
+            lo + 20.0 * next()
+        } else {
+            lo + (hi - lo) * next()
+        };
+        let predator = Pose::from_degrees(x, lo + (hi - lo) * next(), 360.0 * next());
+        // The prey near the predator, at a sensor's edge or anywhere.
+        let prey = match i % 3 {
+            0 => {
+                let b = [0.0, 30.0, -30.0, 45.0, -45.0, 7.5, -7.5][i % 7];
+                let d = [29.999, 30.0, 59.0, 60.0, 149.0, 150.0, 151.0][(i / 7) % 7];
+                let dir = predator.heading.rotate(Vec2::from_degrees(b));
+                Pose {
+                    position: predator.position + dir.scale(d),
+                    heading: predator.heading,
+                }
+            }
+            1 => Pose::from_degrees(
+                predator.position.x + 120.0 * (next() - 0.5),
+                predator.position.y + 120.0 * (next() - 0.5),
+                0.0,
+            ),
+            _ => Pose::from_degrees(lo + (hi - lo) * next(), lo + (hi - lo) * next(), 0.0),
+        };
+        let full = m.sense_predator(&predator, &prey).1.state();
+        assert_eq!(
+            m.predator_state(&predator, &prey),
+            full,
+            "{predator:?} {prey:?}"
+        );
+        states.insert(full);
+    }
+    assert!(states.len() >= 40, "only {} states met", states.len());
+}

@@ -15,7 +15,7 @@ use crate::world::arena::Arena;
 use crate::world::fitness::EpisodeScore;
 use crate::world::geometry::{min, Pose, Vec2};
 use crate::world::movement::{prepare, Move, WAIT};
-use crate::world::perception::{perceive, Percept, Thresholds};
+use crate::world::perception::{perceive, state_at, Percept, Thresholds};
 use crate::world::prey;
 use crate::world::prey_perception::prey_state;
 use crate::world::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
@@ -109,6 +109,26 @@ impl Model {
         self.predator_sensors
             .read_within(&self.arena, predator, rel, dist, f64::INFINITY, &mut r);
         (r, perceive(&self.thresholds, &r))
+    }
+
+    /// The predator's state at these poses: [`Percept::state`] of
+    /// [`Model::sense_predator`], bit for bit, reading only what the state needs.
+    pub fn predator_state(&self, predator: &Pose, prey: &Pose) -> usize {
+        let rel = prey.position - predator.position;
+        self.predator_state_at(predator, rel, rel.length())
+    }
+
+    /// [`Model::predator_state`], with `rel` the prey's offset and `dist` its length.
+    #[inline(always)]
+    fn predator_state_at(&self, predator: &Pose, rel: Vec2, dist: f64) -> usize {
+        state_at(
+            &self.thresholds,
+            &self.predator_sensors,
+            &self.arena,
+            predator,
+            rel,
+            dist,
+        )
     }
 
     /// The prey's full readings (every sensor to its range) and chosen movement.
@@ -362,8 +382,7 @@ impl<P: PreyPolicy> Simulation<P> {
     #[inline(always)]
     fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8, u64) {
         let rel = self.prey.position - self.predator.position;
-        let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
-        let state = percept.state();
+        let state = model.predator_state_at(&self.predator, rel, self.distance);
         let (predator_action, prey_action, prey_visit) = self.act(model, controller, state, rel);
         (state, predator_action, prey_action, prey_visit)
     }
@@ -505,8 +524,10 @@ impl<P: PreyPolicy> Player for PredatorPlayer<P> {
     #[inline(always)]
     fn sense(&self, model: &Model, sim: &Simulation<P>) -> (usize, Vec2) {
         let rel = sim.prey.position - sim.predator.position;
-        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
-        (percept.state(), rel)
+        (
+            model.predator_state_at(&sim.predator, rel, sim.distance),
+            rel,
+        )
     }
 
     #[inline(always)]
@@ -564,9 +585,9 @@ impl Player for PreyPlayer {
         state: usize,
         rel: Vec2,
     ) {
-        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
+        let predator_state = model.predator_state_at(&sim.predator, rel, sim.distance);
         sim.prey_policy = ChosenPrey(individual.action(state));
-        sim.act(model, &self.0, percept.state(), rel);
+        sim.act(model, &self.0, predator_state, rel);
     }
 }
 

@@ -42,14 +42,18 @@ pub struct Move {
     pub left: f64,
     /// Unit vector of the heading change.
     pub turn: Vec2,
+    /// No displacement and no turn (the prey's Wait): the move leaves the pose as it is.
+    pub still: bool,
 }
 
 impl Move {
     pub fn new(m: &Movement) -> Self {
+        let turn = Vec2::from_degrees(m.turn);
         Move {
             forward: m.forward,
             left: m.left,
-            turn: Vec2::from_degrees(m.turn),
+            turn,
+            still: m.forward == 0.0 && m.left == 0.0 && turn == Vec2::new(1.0, 0.0),
         }
     }
 
@@ -66,6 +70,13 @@ impl Move {
     /// The pose after this move, or the pose unchanged when the movement check fails.
     #[inline]
     pub fn apply_checked(&self, p: &Pose, arena: &Arena, radius: f64) -> Pose {
+        // A still move gives the pose back bit for bit, so it is not computed: each
+        // coordinate gains a product with zero (±0, which leaves a positive centre
+        // coordinate as it is), and a heading rotated by (1, 0) keeps its bits unless
+        // a component is ±0, which the full computation handles.
+        if self.still && p.heading.x != 0.0 && p.heading.y != 0.0 {
+            return *p;
+        }
         let next = self.apply(p);
         if arena.contains(next.position, radius) {
             next

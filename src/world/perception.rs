@@ -6,7 +6,9 @@
 //! from a wall); the target channel sees the prey only. The distance thresholds are
 //! [chosen] values of [`crate::config::Config`].
 
-use crate::world::sensors::{predator as p, Reading};
+use crate::world::arena::Arena;
+use crate::world::geometry::{Pose, Vec2};
+use crate::world::sensors::{predator as p, Reading, SensorArray};
 use serde::{Deserialize, Serialize};
 
 /// One situation of Table 2. The same eight names index both channels.
@@ -87,14 +89,37 @@ pub struct Thresholds {
 #[inline(always)]
 pub fn perceive(t: &Thresholds, r: &[Reading; 7]) -> Percept {
     Percept {
-        obstacle: nearest_obstacle(t, r),
-        target: target(t, r),
+        obstacle: nearest_obstacle(t, |i| r[i].wall),
+        target: target(t, |i| r[i].robot),
     }
 }
 
+/// The predator's state ([`Percept::state`]) at `pose`, with `rel` the prey's offset
+/// and `dist` its length: what [`perceive`] makes of the readings of
+/// [`SensorArray::read`], bit for bit, reading only what the situation needs. The
+/// walls' readings serve the obstacle, the prey's the target, and the SONAR's view of
+/// the prey is read only when neither light sensor sees it.
+#[inline(always)]
+pub fn state_at(
+    t: &Thresholds,
+    sensors: &SensorArray<7>,
+    arena: &Arena,
+    pose: &Pose,
+    rel: Vec2,
+    dist: f64,
+) -> usize {
+    let clearance = arena.clearance(pose.position);
+    Percept {
+        obstacle: nearest_obstacle(t, |i| sensors.wall(i, arena, pose, clearance)),
+        target: target(t, |i| sensors.robot(i, pose, rel, dist)),
+    }
+    .state()
+}
+
+/// The nearest obstacle, from each sensor's wall reading (`wall(i)` for sensor i).
 // Always inlined (see `Model::sense_predator_at`).
 #[inline(always)]
-fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
+fn nearest_obstacle(t: &Thresholds, wall: impl Fn(usize) -> f64) -> Situation {
     let mut best = (f64::INFINITY, Situation::None);
     let mut offer = |d: f64, s: Situation| {
         // Strictly nearer only: candidates come front, left, right, so ties keep that order.
@@ -102,7 +127,7 @@ fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
             best = (d, s);
         }
     };
-    let sonar = r[p::SONAR].wall;
+    let sonar = wall(p::SONAR);
     offer(
         sonar,
         if sonar < t.obstacle_near {
@@ -127,17 +152,18 @@ fn nearest_obstacle(t: &Thresholds, r: &[Reading; 7]) -> Situation {
             Situation::FarRight,
         ),
     ] {
-        offer(r[antenna].wall, near);
-        let d = r[ir].wall;
+        offer(wall(antenna), near);
+        let d = wall(ir);
         offer(d, if d < t.obstacle_near { near } else { far });
     }
     best.1
 }
 
+/// The target, from each sensor's reading of the prey (`robot(i)` for sensor i).
 #[inline(always)]
-fn target(t: &Thresholds, r: &[Reading; 7]) -> Situation {
-    let left = r[p::LIGHT_LEFT].robot;
-    let right = r[p::LIGHT_RIGHT].robot;
+fn target(t: &Thresholds, robot: impl Fn(usize) -> f64) -> Situation {
+    let left = robot(p::LIGHT_LEFT);
+    let right = robot(p::LIGHT_RIGHT);
     let near = |d: f64| d < t.target_near;
     match (left.is_finite(), right.is_finite()) {
         (true, true) if near(left) => Situation::NearFront,
@@ -146,7 +172,7 @@ fn target(t: &Thresholds, r: &[Reading; 7]) -> Situation {
         (true, false) => Situation::FarLeft,
         (false, true) if near(right) => Situation::NearRight,
         (false, true) => Situation::FarRight,
-        (false, false) if r[p::SONAR].robot.is_finite() => Situation::FarAhead,
+        (false, false) if robot(p::SONAR).is_finite() => Situation::FarAhead,
         (false, false) => Situation::None,
     }
 }

@@ -240,12 +240,17 @@ impl Reading {
 const FOV_EPS: f64 = 1e-9;
 
 /// A robot's sensor table prepared for reading: axes as unit vectors, field-of-view
-/// edges as cosines.
+/// edges as cosines, and each sensor's kinds folded into its ranges.
 #[derive(Clone, Copy, Debug)]
 pub struct SensorArray<const N: usize> {
     pub specs: [Sensor; N],
     axis: [Vec2; N],
     cos_half: [f64; N],
+    /// The range for walls, or -∞ for a sensor that measures none: one comparison
+    /// with the clearance says whether a wall may be in range.
+    wall_range: [f64; N],
+    /// The range for the other robot, or -∞ for a sensor that sees none.
+    robot_range: [f64; N],
 }
 
 impl<const N: usize> SensorArray<N> {
@@ -254,6 +259,61 @@ impl<const N: usize> SensorArray<N> {
             specs,
             axis: std::array::from_fn(|i| Vec2::from_degrees(specs[i].bearing)),
             cos_half: std::array::from_fn(|i| libm::cos(specs[i].half_fov.to_radians())),
+            wall_range: std::array::from_fn(|i| {
+                if specs[i].walls {
+                    specs[i].range
+                } else {
+                    f64::NEG_INFINITY
+                }
+            }),
+            robot_range: std::array::from_fn(|i| {
+                if specs[i].robot {
+                    specs[i].range
+                } else {
+                    f64::NEG_INFINITY
+                }
+            }),
+        }
+    }
+
+    /// Sensor `i`'s wall reading as [`SensorArray::read`] gives it, for a robot at
+    /// `pose` whose nearest wall is `clearance` away: one sensor alone, for a reader
+    /// that needs only some of them (the predator's state).
+    #[inline(always)]
+    pub fn wall(&self, i: usize, arena: &Arena, pose: &Pose, clearance: f64) -> f64 {
+        self.wall_within(i, arena, pose, clearance, f64::INFINITY)
+    }
+
+    /// Sensor `i`'s reading of the other robot as [`SensorArray::read`] gives it, with
+    /// `rel` the other robot's offset and `dist` its length.
+    #[inline(always)]
+    pub fn robot(&self, i: usize, pose: &Pose, rel: Vec2, dist: f64) -> f64 {
+        self.robot_within(i, pose, rel, dist, f64::INFINITY)
+    }
+
+    /// [`SensorArray::wall`] within `limit` as well as the sensor's range.
+    #[inline(always)]
+    fn wall_within(&self, i: usize, arena: &Arena, pose: &Pose, clearance: f64, limit: f64) -> f64 {
+        // Along any axis a wall is at least as far as the nearest wall, so a sensor
+        // whose range falls short of that clearance sees no wall, whatever its axis.
+        if self.wall_range[i] >= clearance && limit >= clearance {
+            let range = min_positive(self.specs[i].range, limit);
+            arena.ray_to_wall_within(pose.position, self.axis(i, pose), range)
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// [`SensorArray::robot`] within `limit` as well as the sensor's range.
+    #[inline(always)]
+    fn robot_within(&self, i: usize, pose: &Pose, rel: Vec2, dist: f64, limit: f64) -> f64 {
+        let seen = dist <= self.robot_range[i]
+            && dist <= limit
+            && rel.dot(self.axis(i, pose)) >= (self.cos_half[i] - FOV_EPS) * dist;
+        if seen {
+            dist
+        } else {
+            f64::INFINITY
         }
     }
 
@@ -286,27 +346,14 @@ impl<const N: usize> SensorArray<N> {
         limit: f64,
         out: &mut [Reading; N],
     ) {
-        // Along any axis a wall is at least as far as the nearest wall, so a sensor
-        // whose range falls short of that clearance sees no wall, whatever its axis.
         let clearance = arena.clearance(pose.position);
         // Walls first, then the other robot: two short loops that LLVM unrolls, where
         // one long loop stays a loop in WebAssembly (each reading is the same either way).
         for (i, r) in out.iter_mut().enumerate() {
-            let s = &self.specs[i];
-            let range = min_positive(s.range, limit);
-            r.wall = if s.walls && range >= clearance {
-                arena.ray_to_wall_within(pose.position, self.axis(i, pose), range)
-            } else {
-                f64::INFINITY
-            };
+            r.wall = self.wall_within(i, arena, pose, clearance, limit);
         }
         for (i, r) in out.iter_mut().enumerate() {
-            let s = &self.specs[i];
-            let range = min_positive(s.range, limit);
-            let seen = s.robot
-                && dist <= range
-                && rel.dot(self.axis(i, pose)) >= (self.cos_half[i] - FOV_EPS) * dist;
-            r.robot = if seen { dist } else { f64::INFINITY };
+            r.robot = self.robot_within(i, pose, rel, dist, limit);
         }
     }
 }
