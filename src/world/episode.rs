@@ -144,9 +144,31 @@ impl Model {
     /// so far from every wall and from the predator it waits without reading at all.
     #[inline(always)]
     fn prey_action_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> u8 {
-        // A wall along any axis is at least as far as the nearest wall.
-        if dist >= self.prey_hazard && self.arena.clearance(prey.position) >= self.prey_hazard {
-            return WAIT;
+        self.prey_action_calm(prey, rel, dist, &mut None)
+    }
+
+    /// [`Model::prey_action_at`], remembering in `calm` a pose at which the prey found
+    /// every wall at or beyond the hazard distance and waited. The walls' readings are
+    /// a function of the prey's pose alone, so at that pose, with the predator at the
+    /// hazard distance or farther, it waits again without reading.
+    #[inline(always)]
+    fn prey_action_calm(&self, prey: &Pose, rel: Vec2, dist: f64, calm: &mut Option<Pose>) -> u8 {
+        if dist >= self.prey_hazard {
+            // A wall along any axis is at least as far as the nearest wall.
+            if self.arena.clearance(prey.position) >= self.prey_hazard || *calm == Some(*prey) {
+                return WAIT;
+            }
+            // The predator, at the hazard distance or farther, reads at least that far
+            // (or not at all), so it cannot be the nearest reading under the hazard
+            // distance: the walls alone decide.
+            let mut r = [Reading::NOTHING; 8];
+            self.prey_sensors
+                .read_walls_within(&self.arena, prey, self.prey_hazard, &mut r);
+            let action = self.prey_decide(prey, &r);
+            if action == WAIT {
+                *calm = Some(*prey);
+            }
+            return action;
         }
         let mut r = [Reading::NOTHING; 8];
         self.prey_sensors
@@ -244,6 +266,22 @@ pub trait PreyPolicy: Copy {
     /// The prey's movement code at `prey`, with `rel` the predator's offset from it and
     /// `dist` its length, and the bit of the prey state it acted in (0 without states).
     fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64);
+
+    /// [`PreyPolicy::act`] in a simulation, where `calm` may remember what this policy
+    /// learnt at a pose (the rule prey: that every wall was beyond its hazard distance
+    /// there). The same movement and state as `act`, bit for bit.
+    #[inline(always)]
+    fn act_in(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        calm: &mut Option<Pose>,
+    ) -> (u8, u64) {
+        let _ = calm;
+        self.act(model, prey, rel, dist)
+    }
 }
 
 /// The rule prey of docs/model.md section 5.
@@ -254,6 +292,18 @@ impl PreyPolicy for RulePrey {
     #[inline(always)]
     fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
         (model.prey_action_at(prey, rel, dist), 0)
+    }
+
+    #[inline(always)]
+    fn act_in(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        calm: &mut Option<Pose>,
+    ) -> (u8, u64) {
+        (model.prey_action_calm(prey, rel, dist, calm), 0)
     }
 }
 
@@ -316,6 +366,9 @@ pub struct Simulation<P: PreyPolicy = RulePrey> {
     pub distance: f64,
     /// The smallest centre distance after any step so far (the start is not scored).
     pub closest: f64,
+    /// What the prey's policy remembers of a pose ([`PreyPolicy::act_in`]); it changes
+    /// the speed only, never a step.
+    pub prey_calm: Option<Pose>,
 }
 
 impl Simulation<RulePrey> {
@@ -337,6 +390,7 @@ impl<P: PreyPolicy> Simulation<P> {
             captured: false,
             distance: start.predator.position.distance(start.prey.position),
             closest: f64::INFINITY,
+            prey_calm: None,
         }
     }
 
@@ -398,9 +452,13 @@ impl<P: PreyPolicy> Simulation<P> {
         rel: Vec2,
     ) -> (u8, u8, u64) {
         let predator_action = controller.action(state);
-        let (prey_action, prey_visit) =
-            self.prey_policy
-                .act(model, &self.prey, rel.scale(-1.0), self.distance);
+        let (prey_action, prey_visit) = self.prey_policy.act_in(
+            model,
+            &self.prey,
+            rel.scale(-1.0),
+            self.distance,
+            &mut self.prey_calm,
+        );
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
             &model.arena,
@@ -470,6 +528,7 @@ impl<P: PreyPolicy> Simulation<P> {
             // What the step that led here computed, from the same poses.
             distance: snapshot.predator.position.distance(snapshot.prey.position),
             closest: snapshot.closest,
+            prey_calm: None,
         }
     }
 

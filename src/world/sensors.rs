@@ -346,14 +346,27 @@ impl<const N: usize> SensorArray<N> {
         limit: f64,
         out: &mut [Reading; N],
     ) {
-        let clearance = arena.clearance(pose.position);
         // Walls first, then the other robot: two short loops that LLVM unrolls, where
         // one long loop stays a loop in WebAssembly (each reading is the same either way).
-        for (i, r) in out.iter_mut().enumerate() {
-            r.wall = self.wall_within(i, arena, pose, clearance, limit);
-        }
+        self.read_walls_within(arena, pose, limit, out);
         for (i, r) in out.iter_mut().enumerate() {
             r.robot = self.robot_within(i, pose, rel, dist, limit);
+        }
+    }
+
+    /// The wall readings of [`SensorArray::read_within`] alone; the robot readings are
+    /// left as they are.
+    #[inline(always)]
+    pub fn read_walls_within(
+        &self,
+        arena: &Arena,
+        pose: &Pose,
+        limit: f64,
+        out: &mut [Reading; N],
+    ) {
+        let clearance = arena.clearance(pose.position);
+        for (i, r) in out.iter_mut().enumerate() {
+            r.wall = self.wall_within(i, arena, pose, clearance, limit);
         }
     }
 }
