@@ -182,3 +182,41 @@ fn the_chosen_move_always_passes_the_movement_check() {
         }
     }
 }
+
+/// In an episode, where the simulation remembers a calm pose and lets the walls alone
+/// decide with the predator far, the prey moves as its full readings say, every step;
+/// and a still move (Wait) leaves the pose exactly as moving by it does.
+#[test]
+fn the_prey_in_an_episode_moves_as_its_full_readings_say() {
+    use predator_cga::cga::operators::random_chromosome;
+    use predator_cga::cga::random::trial_rng;
+    use predator_cga::world::episode::Simulation;
+    let m = model();
+    let mut rng = trial_rng(21);
+    let (mut calm_waits, mut flights) = (0, 0);
+    for _ in 0..400 {
+        let c = random_chromosome(&mut rng);
+        let start = m.draw_start(&mut rng);
+        let mut sim = Simulation::new(&m, &start);
+        while !sim.finished(&m) {
+            let (_, want) = m.sense_prey(&sim.prey, &sim.predator);
+            let remembered = sim.prey_calm == Some(sim.prey);
+            let prey = sim.prey;
+            let (_, got) = sim.advance(&m, &c);
+            assert_eq!(got, want, "at step {} of {start:?}", sim.t);
+            if got == WAIT {
+                let moved = m.prey_moves[usize::from(WAIT)].apply(&prey);
+                let moved = if m.arena.contains(moved.position, m.radius) {
+                    moved
+                } else {
+                    prey
+                };
+                assert_eq!(format!("{:?}", sim.prey), format!("{moved:?}"));
+                calm_waits += usize::from(remembered);
+            } else {
+                flights += 1;
+            }
+        }
+    }
+    assert!(calm_waits > 1000 && flights > 100, "{calm_waits} {flights}");
+}
