@@ -15,7 +15,7 @@ use crate::world::arena::Arena;
 use crate::world::fitness::EpisodeScore;
 use crate::world::geometry::{min, Pose, Vec2};
 use crate::world::movement::{prepare, Move, WAIT};
-use crate::world::perception::{perceive, Percept, Thresholds};
+use crate::world::perception::{perceive, state_at, Percept, Thresholds};
 use crate::world::prey;
 use crate::world::prey_perception::prey_state;
 use crate::world::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
@@ -111,6 +111,26 @@ impl Model {
         (r, perceive(&self.thresholds, &r))
     }
 
+    /// The predator's state at these poses: [`Percept::state`] of
+    /// [`Model::sense_predator`], bit for bit, reading only what the state needs.
+    pub fn predator_state(&self, predator: &Pose, prey: &Pose) -> usize {
+        let rel = prey.position - predator.position;
+        self.predator_state_at(predator, rel, rel.length())
+    }
+
+    /// [`Model::predator_state`], with `rel` the prey's offset and `dist` its length.
+    #[inline(always)]
+    fn predator_state_at(&self, predator: &Pose, rel: Vec2, dist: f64) -> usize {
+        state_at(
+            &self.thresholds,
+            &self.predator_sensors,
+            &self.arena,
+            predator,
+            rel,
+            dist,
+        )
+    }
+
     /// The prey's full readings (every sensor to its range) and chosen movement.
     pub fn sense_prey(&self, prey: &Pose, predator: &Pose) -> ([Reading; 8], u8) {
         let mut r = [Reading::NOTHING; 8];
@@ -124,9 +144,31 @@ impl Model {
     /// so far from every wall and from the predator it waits without reading at all.
     #[inline(always)]
     fn prey_action_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> u8 {
-        // A wall along any axis is at least as far as the nearest wall.
-        if dist >= self.prey_hazard && self.arena.clearance(prey.position) >= self.prey_hazard {
-            return WAIT;
+        self.prey_action_calm(prey, rel, dist, &mut None)
+    }
+
+    /// [`Model::prey_action_at`], remembering in `calm` a pose at which the prey found
+    /// every wall at or beyond the hazard distance and waited. The walls' readings are
+    /// a function of the prey's pose alone, so at that pose, with the predator at the
+    /// hazard distance or farther, it waits again without reading.
+    #[inline(always)]
+    fn prey_action_calm(&self, prey: &Pose, rel: Vec2, dist: f64, calm: &mut Option<Pose>) -> u8 {
+        if dist >= self.prey_hazard {
+            // A wall along any axis is at least as far as the nearest wall.
+            if self.arena.clearance(prey.position) >= self.prey_hazard || *calm == Some(*prey) {
+                return WAIT;
+            }
+            // The predator, at the hazard distance or farther, reads at least that far
+            // (or not at all), so it cannot be the nearest reading under the hazard
+            // distance: the walls alone decide.
+            let mut r = [Reading::NOTHING; 8];
+            self.prey_sensors
+                .read_walls_within(&self.arena, prey, self.prey_hazard, &mut r);
+            let action = self.prey_decide(prey, &r);
+            if action == WAIT {
+                *calm = Some(*prey);
+            }
+            return action;
         }
         let mut r = [Reading::NOTHING; 8];
         self.prey_sensors
@@ -224,6 +266,22 @@ pub trait PreyPolicy: Copy {
     /// The prey's movement code at `prey`, with `rel` the predator's offset from it and
     /// `dist` its length, and the bit of the prey state it acted in (0 without states).
     fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64);
+
+    /// [`PreyPolicy::act`] in a simulation, where `calm` may remember what this policy
+    /// learnt at a pose (the rule prey: that every wall was beyond its hazard distance
+    /// there). The same movement and state as `act`, bit for bit.
+    #[inline(always)]
+    fn act_in(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        calm: &mut Option<Pose>,
+    ) -> (u8, u64) {
+        let _ = calm;
+        self.act(model, prey, rel, dist)
+    }
 }
 
 /// The rule prey of docs/model.md section 5.
@@ -234,6 +292,18 @@ impl PreyPolicy for RulePrey {
     #[inline(always)]
     fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
         (model.prey_action_at(prey, rel, dist), 0)
+    }
+
+    #[inline(always)]
+    fn act_in(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        calm: &mut Option<Pose>,
+    ) -> (u8, u64) {
+        (model.prey_action_calm(prey, rel, dist, calm), 0)
     }
 }
 
@@ -296,6 +366,9 @@ pub struct Simulation<P: PreyPolicy = RulePrey> {
     pub distance: f64,
     /// The smallest centre distance after any step so far (the start is not scored).
     pub closest: f64,
+    /// What the prey's policy remembers of a pose ([`PreyPolicy::act_in`]); it changes
+    /// the speed only, never a step.
+    pub prey_calm: Option<Pose>,
 }
 
 impl Simulation<RulePrey> {
@@ -317,6 +390,7 @@ impl<P: PreyPolicy> Simulation<P> {
             captured: false,
             distance: start.predator.position.distance(start.prey.position),
             closest: f64::INFINITY,
+            prey_calm: None,
         }
     }
 
@@ -362,8 +436,7 @@ impl<P: PreyPolicy> Simulation<P> {
     #[inline(always)]
     fn advance_state(&mut self, model: &Model, controller: &Chromosome) -> (usize, u8, u8, u64) {
         let rel = self.prey.position - self.predator.position;
-        let (_, percept) = model.sense_predator_at(&self.predator, rel, self.distance);
-        let state = percept.state();
+        let state = model.predator_state_at(&self.predator, rel, self.distance);
         let (predator_action, prey_action, prey_visit) = self.act(model, controller, state, rel);
         (state, predator_action, prey_action, prey_visit)
     }
@@ -379,9 +452,13 @@ impl<P: PreyPolicy> Simulation<P> {
         rel: Vec2,
     ) -> (u8, u8, u64) {
         let predator_action = controller.action(state);
-        let (prey_action, prey_visit) =
-            self.prey_policy
-                .act(model, &self.prey, rel.scale(-1.0), self.distance);
+        let (prey_action, prey_visit) = self.prey_policy.act_in(
+            model,
+            &self.prey,
+            rel.scale(-1.0),
+            self.distance,
+            &mut self.prey_calm,
+        );
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
             &model.arena,
@@ -451,6 +528,7 @@ impl<P: PreyPolicy> Simulation<P> {
             // What the step that led here computed, from the same poses.
             distance: snapshot.predator.position.distance(snapshot.prey.position),
             closest: snapshot.closest,
+            prey_calm: None,
         }
     }
 
@@ -505,8 +583,10 @@ impl<P: PreyPolicy> Player for PredatorPlayer<P> {
     #[inline(always)]
     fn sense(&self, model: &Model, sim: &Simulation<P>) -> (usize, Vec2) {
         let rel = sim.prey.position - sim.predator.position;
-        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
-        (percept.state(), rel)
+        (
+            model.predator_state_at(&sim.predator, rel, sim.distance),
+            rel,
+        )
     }
 
     #[inline(always)]
@@ -564,9 +644,9 @@ impl Player for PreyPlayer {
         state: usize,
         rel: Vec2,
     ) {
-        let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
+        let predator_state = model.predator_state_at(&sim.predator, rel, sim.distance);
         sim.prey_policy = ChosenPrey(individual.action(state));
-        sim.act(model, &self.0, percept.state(), rel);
+        sim.act(model, &self.0, predator_state, rel);
     }
 }
 
