@@ -3,10 +3,11 @@
 //! each antenna, nothing sensed, an antenna past its length, and equal nearest
 //! readings going to the lowest sector, whether the lower one is a wall or the
 //! predator. The readings are the episode's own (`Model::sense_prey`), so these pin
-//! the mapping from poses, not only from readings.
+//! the mapping from poses, not only from readings; each state is also the episode's
+//! fast path's (`Model::prey_state`).
 
 use predator_cga::world::geometry::Pose;
-use predator_cga::world::prey_perception::{prey_state, BAND_EDGES};
+use predator_cga::world::prey_perception::{prey_state, PreyWalls, BAND_EDGES};
 use predator_cga::Model;
 
 mod common;
@@ -15,8 +16,13 @@ use common::{model, pose, pose_toward};
 /// The SONARs' bearings, by sector 1..6.
 const SONARS: [f64; 6] = [30.0, 90.0, 150.0, 210.0, 270.0, 330.0];
 
+/// The state from the full readings, checked against the episode's fast path
+/// (`Model::prey_state`; tests/prey_fast_state.rs tries it on random poses).
 fn state(m: &Model, prey: &Pose, predator: &Pose) -> usize {
-    prey_state(&m.sense_prey(prey, predator).0)
+    let plain = prey_state(&m.sense_prey(prey, predator).0);
+    let fast = m.prey_state(prey, predator, &mut PreyWalls::default());
+    assert_eq!(fast, plain, "the fast path at {prey:?}, {predator:?}");
+    plain
 }
 
 /// Far from the prey in a corner, outside every SONAR's range from the centre.

@@ -141,11 +141,11 @@ impl EpisodeMemo {
             self.clear();
         }
         if self.nodes.is_empty() {
-            let sim = Simulation::against(model, start, player.prey_policy());
+            let mut sim = Simulation::against(model, start, player.prey_policy());
             if sim.finished(model) {
                 return sim.outcome();
             }
-            let (state, _) = player.sense(model, &sim);
+            let (state, _) = player.sense(model, &mut sim);
             self.nodes.push(Node {
                 at: sim.snapshot(),
                 known: 0,
@@ -176,7 +176,7 @@ impl EpisodeMemo {
         let t0 = sim.t;
         loop {
             // The node's own state is known, so the first step adds no node.
-            let (state, sensed) = player.sense(model, &sim);
+            let (state, sensed) = player.sense(model, &mut sim);
             if known & (1 << state) == 0 {
                 let id = self.nodes.len() as u16;
                 self.nodes.push(Node {

@@ -17,7 +17,7 @@ use crate::world::geometry::{min, Pose, Vec2};
 use crate::world::movement::{prepare, Move, WAIT};
 use crate::world::perception::{perceive, Percept, Thresholds};
 use crate::world::prey;
-use crate::world::prey_perception::prey_state;
+use crate::world::prey_perception::{fast_prey_state, prey_state, PreyWalls};
 use crate::world::sensors::{Reading, SensorArray, PREDATOR_SENSORS, PREY_SENSORS};
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
@@ -143,19 +143,26 @@ impl Model {
         prey: &Pose,
         rel: Vec2,
         dist: f64,
+        walls: &mut PreyWalls,
     ) -> (u8, u64) {
-        let state = self.prey_state_at(prey, rel, dist);
+        let state = self.prey_state_at(prey, rel, dist, walls);
         (program.action(state), 1 << state)
     }
 
-    /// The prey's state (docs/model.md section 11), with `rel` the predator's offset
-    /// from it and `dist` its length.
+    /// The prey's state (docs/model.md section 11) at these poses: `prey_state` of
+    /// [`Model::sense_prey`]'s readings, computed by the fast path of
+    /// [`fast_prey_state`], with `walls` the prey's nearest wall reading kept from
+    /// earlier calls (a new `PreyWalls` for none).
+    pub fn prey_state(&self, prey: &Pose, predator: &Pose, walls: &mut PreyWalls) -> usize {
+        let rel = predator.position - prey.position;
+        self.prey_state_at(prey, rel, rel.length(), walls)
+    }
+
+    /// [`Model::prey_state`], with `rel` the predator's offset from the prey and `dist`
+    /// its length.
     #[inline(always)]
-    fn prey_state_at(&self, prey: &Pose, rel: Vec2, dist: f64) -> usize {
-        let mut r = [Reading::NOTHING; 8];
-        self.prey_sensors
-            .read_within(&self.arena, prey, rel, dist, f64::INFINITY, &mut r);
-        prey_state(&r)
+    fn prey_state_at(&self, prey: &Pose, rel: Vec2, dist: f64, walls: &mut PreyWalls) -> usize {
+        fast_prey_state(&self.prey_sensors, &self.arena, prey, rel, dist, walls)
     }
 
     #[inline(always)]
@@ -221,9 +228,20 @@ pub enum PreyController {
 /// How a prey decides, as the episode's inner loop calls it. Generic, so that the loop
 /// against the rule prey is compiled on its own, with no branch on the kind of prey.
 pub trait PreyPolicy: Copy {
+    /// What the prey keeps from step to step to decide faster (an evolved prey's
+    /// nearest wall reading, [`PreyWalls`]; nothing for the rule prey). It never
+    /// changes a decision.
+    type Memory: Copy + Default + std::fmt::Debug;
     /// The prey's movement code at `prey`, with `rel` the predator's offset from it and
     /// `dist` its length, and the bit of the prey state it acted in (0 without states).
-    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64);
+    fn act(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        memory: &mut Self::Memory,
+    ) -> (u8, u64);
 }
 
 /// The rule prey of docs/model.md section 5.
@@ -231,8 +249,10 @@ pub trait PreyPolicy: Copy {
 pub struct RulePrey;
 
 impl PreyPolicy for RulePrey {
+    type Memory = ();
+
     #[inline(always)]
-    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
+    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64, _: &mut ()) -> (u8, u64) {
         (model.prey_action_at(prey, rel, dist), 0)
     }
 }
@@ -242,19 +262,37 @@ impl PreyPolicy for RulePrey {
 pub struct EvolvedPrey(pub Chromosome);
 
 impl PreyPolicy for EvolvedPrey {
+    type Memory = PreyWalls;
+
     #[inline(always)]
-    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
-        model.evolved_prey_action_at(&self.0, prey, rel, dist)
+    fn act(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        walls: &mut PreyWalls,
+    ) -> (u8, u64) {
+        model.evolved_prey_action_at(&self.0, prey, rel, dist, walls)
     }
 }
 
 impl PreyPolicy for PreyController {
+    type Memory = PreyWalls;
+
     #[inline(always)]
-    fn act(&self, model: &Model, prey: &Pose, rel: Vec2, dist: f64) -> (u8, u64) {
+    fn act(
+        &self,
+        model: &Model,
+        prey: &Pose,
+        rel: Vec2,
+        dist: f64,
+        walls: &mut PreyWalls,
+    ) -> (u8, u64) {
         match self {
-            PreyController::Rule => RulePrey.act(model, prey, rel, dist),
+            PreyController::Rule => RulePrey.act(model, prey, rel, dist, &mut ()),
             PreyController::Evolved(program) => {
-                model.evolved_prey_action_at(program, prey, rel, dist)
+                model.evolved_prey_action_at(program, prey, rel, dist, walls)
             }
         }
     }
@@ -289,6 +327,8 @@ pub struct Simulation<P: PreyPolicy = RulePrey> {
     pub prey: Pose,
     /// Who moves the prey.
     pub prey_policy: P,
+    /// What the prey keeps from step to step ([`PreyPolicy::Memory`]).
+    pub prey_memory: P::Memory,
     pub t: u32,
     pub score: EpisodeScore,
     pub captured: bool,
@@ -312,6 +352,7 @@ impl<P: PreyPolicy> Simulation<P> {
             predator: start.predator,
             prey: start.prey,
             prey_policy,
+            prey_memory: P::Memory::default(),
             t: 0,
             score: EpisodeScore::new(model.fitness, model.capture_score, model.capture_multiplier),
             captured: false,
@@ -379,9 +420,13 @@ impl<P: PreyPolicy> Simulation<P> {
         rel: Vec2,
     ) -> (u8, u8, u64) {
         let predator_action = controller.action(state);
-        let (prey_action, prey_visit) =
-            self.prey_policy
-                .act(model, &self.prey, rel.scale(-1.0), self.distance);
+        let (prey_action, prey_visit) = self.prey_policy.act(
+            model,
+            &self.prey,
+            rel.scale(-1.0),
+            self.distance,
+            &mut self.prey_memory,
+        );
         self.predator = model.predator_moves[predator_action as usize].apply_checked(
             &self.predator,
             &model.arena,
@@ -445,6 +490,7 @@ impl<P: PreyPolicy> Simulation<P> {
             predator: snapshot.predator,
             prey: snapshot.prey,
             prey_policy,
+            prey_memory: P::Memory::default(),
             t: snapshot.t,
             score: score.resumed_at(snapshot.best),
             captured: false,
@@ -475,8 +521,9 @@ pub trait Player: Copy {
     type Sensed: Copy;
     /// The prey's policy for a simulation of this player.
     fn prey_policy(&self) -> Self::Prey;
-    /// The player's state at the simulation's poses.
-    fn sense(&self, model: &Model, sim: &Simulation<Self::Prey>) -> (usize, Self::Sensed);
+    /// The player's state at the simulation's poses (the simulation's prey memory may
+    /// learn from it).
+    fn sense(&self, model: &Model, sim: &mut Simulation<Self::Prey>) -> (usize, Self::Sensed);
     /// One step in which the player acts in `state` (from [`Player::sense`] at the
     /// current poses) with `individual`'s movement for it.
     fn step(
@@ -503,7 +550,7 @@ impl<P: PreyPolicy> Player for PredatorPlayer<P> {
     }
 
     #[inline(always)]
-    fn sense(&self, model: &Model, sim: &Simulation<P>) -> (usize, Vec2) {
+    fn sense(&self, model: &Model, sim: &mut Simulation<P>) -> (usize, Vec2) {
         let rel = sim.prey.position - sim.predator.position;
         let (_, percept) = model.sense_predator_at(&sim.predator, rel, sim.distance);
         (percept.state(), rel)
@@ -532,8 +579,11 @@ pub struct PreyPlayer(pub Chromosome);
 pub struct ChosenPrey(u8);
 
 impl PreyPolicy for ChosenPrey {
+    /// The nearest wall reading of the prey whose state [`PreyPlayer`] reads.
+    type Memory = PreyWalls;
+
     #[inline(always)]
-    fn act(&self, _: &Model, _: &Pose, _: Vec2, _: f64) -> (u8, u64) {
+    fn act(&self, _: &Model, _: &Pose, _: Vec2, _: f64, _: &mut PreyWalls) -> (u8, u64) {
         (self.0, 0)
     }
 }
@@ -548,10 +598,15 @@ impl Player for PreyPlayer {
     }
 
     #[inline(always)]
-    fn sense(&self, model: &Model, sim: &Simulation<ChosenPrey>) -> (usize, Vec2) {
+    fn sense(&self, model: &Model, sim: &mut Simulation<ChosenPrey>) -> (usize, Vec2) {
         let rel = sim.prey.position - sim.predator.position;
         // What `EvolvedPrey` reads in the step, from the same offset and distance.
-        let state = model.prey_state_at(&sim.prey, rel.scale(-1.0), sim.distance);
+        let state = model.prey_state_at(
+            &sim.prey,
+            rel.scale(-1.0),
+            sim.distance,
+            &mut sim.prey_memory,
+        );
         (state, rel)
     }
 

@@ -9,7 +9,9 @@
 //! [`BAND_EDGES`]). Equal nearest readings go to the lowest sector. With nothing sensed
 //! the state is 0, so states 1–7 and 57–63 never run: 50 states are reachable.
 
-use crate::world::sensors::Reading;
+use crate::world::arena::Arena;
+use crate::world::geometry::{Pose, Vec2};
+use crate::world::sensors::{Reading, SensorArray};
 
 /// The upper edges of the distance bands 0..7: [0,10), [10,20), [20,30), [30,40),
 /// [40,60), [60,90), [90,120), [120,150]. The last is inclusive: a SONAR's range is 150.
@@ -67,6 +69,112 @@ pub fn prey_state(readings: &[Reading; 8]) -> usize {
     }
     if nearest.0.is_finite() {
         8 * sector_of(nearest.1) + band_of(nearest.0)
+    } else {
+        0
+    }
+}
+
+/// The nearest of the prey's wall readings at one pose, kept while the prey stays
+/// there: the walls' part of every reading depends on the prey's pose alone, and a
+/// prey that Waits (or whose move the walls block) keeps its pose, often for many
+/// steps. An episode holds one ([`fast_prey_state`]); a new one matches no pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PreyWalls {
+    /// The pose read, as the bits of x, y and the heading's two components. A pose's
+    /// numbers are never NaN, so the empty cache's all-ones bits match none.
+    at: [u64; 4],
+    /// The nearest wall reading (`INFINITY` when no sensor reads a wall).
+    nearest: f64,
+    /// The first sensor that reads `nearest`.
+    sensor: u8,
+}
+
+impl Default for PreyWalls {
+    fn default() -> Self {
+        PreyWalls {
+            at: [u64::MAX; 4],
+            nearest: f64::INFINITY,
+            sensor: 0,
+        }
+    }
+}
+
+impl PreyWalls {
+    /// The nearest wall reading at `pose` and the first sensor reading it, read again
+    /// only when `pose` is not the pose last read (bit for bit).
+    #[inline(always)]
+    fn at(
+        &mut self,
+        sensors: &SensorArray<8>,
+        arena: &Arena,
+        pose: &Pose,
+        clearance: f64,
+    ) -> (f64, usize) {
+        let at = [
+            pose.position.x.to_bits(),
+            pose.position.y.to_bits(),
+            pose.heading.x.to_bits(),
+            pose.heading.y.to_bits(),
+        ];
+        if at != self.at {
+            let mut nearest = (f64::INFINITY, 0);
+            for i in 0..8 {
+                let d = sensors.wall(i, arena, pose, clearance, f64::INFINITY);
+                // Strictly nearer: the first sensor keeps a tie, as in `prey_state`.
+                if d < nearest.0 {
+                    nearest = (d, i);
+                }
+            }
+            *self = PreyWalls {
+                at,
+                nearest: nearest.0,
+                sensor: nearest.1 as u8,
+            };
+        }
+        (self.nearest, usize::from(self.sensor))
+    }
+}
+
+/// A wall reading is the gap to a wall (at least the clearance) divided by one
+/// component of a unit axis. Rounding can leave a heading's length a little off 1
+/// after many turns (about 1e-16 a step); a predator nearer than the clearance by this
+/// factor is nearer than every wall reading whatever the axes.
+const CLEARANCE_MARGIN: f64 = 1.0 + 1e-6;
+
+/// The prey's state at `prey`, with `rel` the predator's offset from it and `dist` its
+/// length: [`prey_state`] of the readings `sensors.read_within(arena, prey, rel, dist,
+/// INFINITY, ..)` gives, bit for bit, computing only the readings that can be nearest
+/// (docs/model.md section 11, "Speed"). The walls' nearest reading comes from `walls`
+/// while the prey keeps its pose; the predator is looked for only where it is within
+/// reach (a SONAR's field holds it) and no nearer than the nearest wall; and a
+/// predator nearer than the clearance wins without any wall being read.
+#[inline(always)]
+pub fn fast_prey_state(
+    sensors: &SensorArray<8>,
+    arena: &Arena,
+    prey: &Pose,
+    rel: Vec2,
+    dist: f64,
+    walls: &mut PreyWalls,
+) -> usize {
+    // The first sensor that sees the predator, if one does: the lowest sector wins a tie.
+    let seen_by = || (0..8).find(|&i| sensors.sees(i, prey, rel, dist, f64::INFINITY));
+    let clearance = arena.clearance(prey.position);
+    if dist * CLEARANCE_MARGIN < clearance {
+        if let Some(i) = seen_by() {
+            return 8 * sector_of(i) + band_of(dist);
+        }
+    }
+    let (wall, wall_sensor) = walls.at(sensors, arena, prey, clearance);
+    if dist <= wall {
+        if let Some(i) = seen_by() {
+            // On a tie with the wall, the lower sensor's sector.
+            let i = if dist < wall { i } else { i.min(wall_sensor) };
+            return 8 * sector_of(i) + band_of(dist);
+        }
+    }
+    if wall.is_finite() {
+        8 * sector_of(wall_sensor) + band_of(wall)
     } else {
         0
     }

@@ -1,0 +1,152 @@
+//! Where a co-evolution generation's time goes (docs/model.md section 11, "Speed"):
+//! for the benchmark's generations (`benches/coevolution.rs`: 1 and 51 of seed 1), the
+//! steps each evaluation simulates with the tree of episodes against every step of
+//! every episode (plain), for the paper's predators against the rule prey and for both
+//! populations of a co-evolution; and, over the plain episodes with an evolved prey,
+//! how often the prey's state is read at a pose it already had in the step before (it
+//! waited, or pushed into a wall), and how often the predator is within a SONAR's range.
+//! `cargo run --release --example coevolution_steps`.
+
+use predator_cga::cga::coevolution::Setup;
+use predator_cga::cga::memo::EpisodeMemo;
+use predator_cga::cga::side::{Role, Side};
+use predator_cga::world::episode::{EvolvedPrey, PreyController, PreyPolicy, Simulation};
+use predator_cga::world::movement::WAIT;
+use predator_cga::{Chromosome, Config, Model, Start, Trial};
+
+/// Counts over the plain episodes of one evaluation.
+#[derive(Default)]
+struct Counts {
+    plain: u64,
+    tree: u64,
+    /// Steps with an evolved prey at the pose it had the step before.
+    prey_still: u64,
+    /// Steps with the predator within 150 of an evolved prey.
+    predator_near: u64,
+    /// Steps in which a move of the prey (not Wait) or of the predator (any) was
+    /// blocked by a wall, leaving the robot where it was.
+    prey_blocked: u64,
+    predator_blocked: u64,
+    /// Times a tree was forgotten at its capacity, and the most nodes one held.
+    clears: u64,
+    most_nodes: usize,
+}
+
+fn plain<P: PreyPolicy>(
+    model: &Model,
+    predator: &Chromosome,
+    prey: P,
+    start: &Start,
+    evolved: bool,
+    c: &mut Counts,
+) {
+    let mut sim = Simulation::against(model, start, prey);
+    let mut last = None;
+    while !sim.finished(model) {
+        let before = (sim.predator, sim.prey);
+        if evolved {
+            c.prey_still += u64::from(last == Some(sim.prey));
+            c.predator_near += u64::from(sim.distance <= 150.0);
+        }
+        last = Some(sim.prey);
+        let (_, prey_action) = sim.advance(model, predator);
+        c.plain += 1;
+        c.prey_blocked += u64::from(prey_action != WAIT && sim.prey == before.1);
+        // The predator has no Wait: not moving is always a blocked move.
+        c.predator_blocked += u64::from(sim.predator == before.0);
+        if sim.froze(before) {
+            break;
+        }
+    }
+}
+
+fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], starts: &[Start]) {
+    let mut c = Counts::default();
+    for start in starts {
+        let mut memo = EpisodeMemo::default();
+        for individual in population {
+            let before = memo.nodes();
+            memo.run_as(model, side, individual, start);
+            c.clears += u64::from(memo.nodes() < before);
+            c.most_nodes = c.most_nodes.max(memo.nodes());
+            match side {
+                Side::Predator {
+                    against: PreyController::Rule,
+                } => plain(
+                    model,
+                    individual,
+                    PreyController::Rule,
+                    start,
+                    false,
+                    &mut c,
+                ),
+                Side::Predator {
+                    against: PreyController::Evolved(prey),
+                } => plain(model, individual, EvolvedPrey(*prey), start, true, &mut c),
+                Side::Prey { against } => plain(
+                    model,
+                    against,
+                    EvolvedPrey(*individual),
+                    start,
+                    true,
+                    &mut c,
+                ),
+            }
+        }
+        c.tree += memo.steps();
+    }
+    let pc = |n: u64, of: u64| 100.0 * n as f64 / of.max(1) as f64;
+    println!(
+        "{name}: {} steps plain, {} ({:.1}%) with the tree; evolved prey still in {:.1}% of the plain steps, predator within 150 in {:.1}%; {} trees forgotten at capacity, at most {} nodes; moves blocked: prey {:.1}%, predator {:.1}%",
+        c.plain,
+        c.tree,
+        pc(c.tree, c.plain),
+        pc(c.prey_still, c.plain),
+        pc(c.predator_near, c.plain),
+        c.clears,
+        c.most_nodes,
+        pc(c.prey_blocked, c.plain),
+        pc(c.predator_blocked, c.plain),
+    );
+}
+
+fn at(setup: Setup, generation: u32) -> Trial {
+    let mut trial = Trial::with_setup(Config::default(), 1, setup).expect("valid");
+    while trial.generation() < generation {
+        trial.step_generation();
+    }
+    trial
+}
+
+fn main() {
+    for g in [1, 51] {
+        let paper = at(Setup::default(), g);
+        count(
+            &format!("generation {g}, predators against the rule prey"),
+            paper.model(),
+            &Side::default(),
+            paper.population(),
+            paper.starts(),
+        );
+        let co = at(Setup::Coevolution, g);
+        let champion =
+            |role| co.history_of(role).expect("both populations")[g as usize - 1].best_chromosome;
+        let (predator, prey) = (champion(Role::Predator), champion(Role::Prey));
+        count(
+            &format!("generation {g}, co-evolution's predators against the prey champion"),
+            co.model(),
+            &Side::Predator {
+                against: PreyController::Evolved(prey),
+            },
+            co.population_of(Role::Predator).expect("predators"),
+            co.starts(),
+        );
+        count(
+            &format!("generation {g}, co-evolution's prey against the predator champion"),
+            co.model(),
+            &Side::Prey { against: predator },
+            co.population_of(Role::Prey).expect("prey"),
+            co.starts(),
+        );
+    }
+}
