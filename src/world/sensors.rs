@@ -292,19 +292,29 @@ impl<const N: usize> SensorArray<N> {
         // Walls first, then the other robot: two short loops that LLVM unrolls, where
         // one long loop stays a loop in WebAssembly (each reading is the same either way).
         for (i, r) in out.iter_mut().enumerate() {
-            r.wall = self.wall(i, arena, pose, clearance, limit);
-        }
-        for (i, r) in out.iter_mut().enumerate() {
-            r.robot = if self.sees(i, pose, rel, dist, limit) {
-                dist
+            let s = &self.specs[i];
+            let range = min_positive(s.range, limit);
+            r.wall = if s.walls && range >= clearance {
+                arena.ray_to_wall_within(pose.position, self.axis(i, pose), range)
             } else {
                 f64::INFINITY
             };
         }
+        for (i, r) in out.iter_mut().enumerate() {
+            let s = &self.specs[i];
+            let range = min_positive(s.range, limit);
+            let seen = s.robot
+                && dist <= range
+                && rel.dot(self.axis(i, pose)) >= (self.cos_half[i] - FOV_EPS) * dist;
+            r.robot = if seen { dist } else { f64::INFINITY };
+        }
     }
 
     /// Sensor `i`'s wall reading within `limit`, for a robot at `pose` whose clearance
-    /// ([`Arena::clearance`]) is `clearance`: what [`SensorArray::read_within`] reports.
+    /// ([`Arena::clearance`]) is `clearance`: what [`SensorArray::read_within`] reports,
+    /// for a reader that needs only some sensors (the evolved prey's fast state).
+    /// `read_within` keeps its own loops: calling this and [`SensorArray::sees`] there
+    /// compiles to 1.5% more instructions on the paper's generation (callgrind).
     #[inline(always)]
     pub fn wall(&self, i: usize, arena: &Arena, pose: &Pose, clearance: f64, limit: f64) -> f64 {
         let s = &self.specs[i];

@@ -16,6 +16,12 @@
 //    time went (the workers' busy share, the page's thread's drawing and breeding), and its last line
 //    is exactly `experiment: page S1 s, cli S2 s, ratio R` (medians over the pairs).
 //
+// With BENCH_COEVOLUTION=1, also the wasm time of a co-evolution generation against a predator
+// generation of the paper's experiment (docs/model.md section 11, "Speed"; benches/coevolution.rs
+// is the native one): at generations 1 and 51 of seed 1, each restored from its saved state and
+// stepped once (Run.step_generation: both populations evaluated and bred), in 30 alternating
+// pairs, the ratio being the median of the pairs' ratios. Alone:
+//   BENCH_COEVOLUTION=1 BENCH_TIMING=0 BENCH_SECONDS=0 BENCH_DEFAULT_SECONDS=0 BENCH_EXPERIMENT=0 npm run bench:browser
 // Options (environment): BENCH_SECONDS (run length, default 25), BENCH_REPS (timed generations
 // each of native and wasm, default 60), BENCH_DEFAULT_SECONDS (the run at the default speed,
 // default 10), NATIVE_MS (skip the native timing and use this median, in ms), or the argument
@@ -37,6 +43,9 @@ const DEFAULT_SECONDS = Number(process.env.BENCH_DEFAULT_SECONDS ?? 10);
 const REPS = Math.max(20, Number(process.env.BENCH_REPS ?? 60));
 const TIMING = process.env.BENCH_TIMING !== '0';
 const EXPERIMENT = process.env.BENCH_EXPERIMENT !== '0';
+const COEVOLUTION = process.env.BENCH_COEVOLUTION === '1';
+/** Alternating pairs of a predator and a co-evolution generation, at each generation timed. */
+const COEVOLUTION_PAIRS = 30;
 const EXPERIMENT_RUNS = Math.max(1, Number(process.env.BENCH_EXPERIMENT_RUNS ?? 1));
 const WORKERS = process.env.BENCH_WORKERS ? Number(process.env.BENCH_WORKERS) : undefined;
 /** The page's link: only the worker count, when one is given (the run is the paper's, seed 1). */
@@ -246,6 +255,7 @@ async function main() {
   try {
     // 1. One generation's evaluation in wasm, first and on a page of its own (nothing else running).
     if (TIMING) await timing(env, report);
+    if (COEVOLUTION) report.coevolution = await coevolutionTiming(env);
 
     // 2. The page's own loop at the paper's settings, rendering on: first "As fast as
     //    possible" (generations per second), then the default "60 generations a second" (about one a frame).
@@ -357,6 +367,60 @@ async function timing(env, report) {
   }
 }
 
+/**
+ * A co-evolution generation against a predator generation in wasm, on a page of its own: for
+ * generations 1 and 51 of seed 1, the medians of each and the median of the 30 pairs' ratios.
+ */
+async function coevolutionTiming(env) {
+  const context = await env.browser.newContext();
+  const page = await context.newPage();
+  await page.goto(`${env.base}pkg/`); // any same-origin document; the module is imported below
+  const result = await page.evaluate(async (pairs) => {
+    const wasm = await import('/pkg/predator_cga.js');
+    await wasm.default();
+    const params = new wasm.Params();
+    params.set('seed', '1');
+    const median = (xs) => { const v = [...xs].sort((a, b) => a - b); return v[v.length >> 1]; };
+    /** The saved state of a run of `make` at the start of `generation` of its first trial. */
+    const savedAt = (make, generation) => {
+      const run = make();
+      while (run.current_generation() < generation) run.step_generation();
+      const state = run.state_json();
+      run.free();
+      return state;
+    };
+    /** One generation from `state`, in milliseconds (restoring it is not timed). */
+    const one = (state) => {
+      const run = wasm.Run.restore(state);
+      const a = performance.now();
+      const g = run.step_generation();
+      const b = performance.now();
+      run.free();
+      if (g !== 1) throw new Error(`step_generation completed ${g} generations`);
+      return b - a;
+    };
+    const out = [];
+    for (const at of [1, 51]) {
+      const predator = savedAt(() => new wasm.Run(params), at);
+      const coevolution = savedAt(() => wasm.Run.coevolution(params), at);
+      for (let k = 0; k < 5; k++) { one(predator); one(coevolution); } // V8's tiering up
+      const p = [];
+      const c = [];
+      for (let k = 0; k < pairs; k++) {
+        p.push(one(predator));
+        c.push(one(coevolution));
+        await new Promise((r) => setTimeout(r, 0));
+      }
+      const ratios = p.map((x, k) => c[k] / x);
+      out.push({ at, predatorMs: median(p), coevolutionMs: median(c), ratio: median(ratios),
+        min: Math.min(...ratios), max: Math.max(...ratios) });
+    }
+    return out;
+  }, COEVOLUTION_PAIRS);
+  await context.close();
+  return result;
+}
+
 /** Prints the report (the experiment line last) and writes test-artifacts/bench.json. */
 async function print(report) {
   report.ratio = report.roundRatios?.length ? median(report.roundRatios) : report.wasmMs / report.nativeMs;
@@ -412,6 +476,7 @@ async function print(report) {
     ...pageLines(m, '"As fast as possible", rendering on, fixed evaluations included', true),
     ...pageLines(d, '"60 generations a second" (the default, about one a frame)', false),
     ...timingLines,
+    ...(report.coevolution ?? []).map((g) => `  wasm, a co-evolution generation against a predator generation at generation ${g.at} (seed 1, one core): predator ${fmt(g.predatorMs)} ms, co-evolution ${fmt(g.coevolutionMs)} ms (medians), ratio ${fmt(g.ratio)} (median of ${COEVOLUTION_PAIRS} pairs, range ${fmt(g.min)}–${fmt(g.max)})   ${ok(g.ratio <= 2.2)} target ≤ 2.2`),
     ...experimentLines,
     pageErrors.length ? `  page errors: ${pageErrors.join(' | ')}` : '  page errors: none',
   ];
