@@ -1,11 +1,12 @@
-//! Where a co-evolution generation's time goes (docs/model.md section 11, "Speed"):
-//! for the benchmark's generations (`benches/coevolution.rs`: 1 and 51 of seed 1), the
-//! steps each evaluation simulates with the tree of episodes against every step of
-//! every episode (plain), for the paper's predators against the rule prey and for both
-//! populations of a co-evolution; and, over the plain episodes with an evolved prey,
-//! how often the prey's state is read at a pose it already had in the step before (it
-//! waited, or pushed into a wall), and how often the predator is within a SONAR's range.
-//! `cargo run --release --example coevolution_steps`.
+//! Where a co-evolution generation's time goes (docs/model.md section 11, "What a
+//! co-evolution generation costs"): for the benchmark's generations
+//! (`benches/coevolution.rs`: 1 and 51 of seed 1), the steps each evaluation simulates
+//! with the tree of episodes against every step of every episode (plain), for the
+//! paper's predators against the rule prey and for both populations of a co-evolution;
+//! and, over the plain episodes with an evolved prey, how often the prey's state is
+//! read at a pose it already had in the step before (it waited, or pushed into a wall),
+//! and how often the predator is within a SONAR's range. `cargo run --release --example
+//! coevolution_steps`.
 
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::memo::EpisodeMemo;

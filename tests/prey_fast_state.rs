@@ -1,13 +1,13 @@
-//! The evolved prey's fast state (docs/model.md section 11, "Speed"): what an episode
-//! computes through `Model::prey_state` (the walls' nearest reading kept while the prey
-//! keeps its pose, the predator looked for only where it can be nearest) is
-//! `prey_state` of the prey's full readings, over random poses and the places where a
-//! shortcut could slip: the predator on the seam of two SONARs, at a band's edge or
-//! just inside it, as near as a wall (exactly, with whole-numbered poses facing along an
-//! axis), nearer than the clearance by a hair, two walls equally near, antennas at a
-//! wall, headings whose length rounding has moved off 1; and one prey memory carried
-//! across a sequence of poses, so that a kept reading is used where it is still valid
-//! and read again where it is not.
+//! The evolved prey's fast state (docs/model.md section 11, "What a co-evolution
+//! generation costs"): what an episode computes through `Model::prey_state` (the walls'
+//! nearest reading kept while the prey keeps its pose, the predator looked for only
+//! where it can be nearest) is `prey_state` of the prey's full readings, over random
+//! poses and the places where a shortcut could slip: the predator on the seam of two
+//! SONARs, at a band's edge or just inside it, as near as a wall (exactly, with
+//! whole-numbered poses facing along an axis), nearer than the clearance by a hair, two
+//! walls equally near, antennas at a wall, headings whose length rounding has moved off
+//! 1; and one prey memory carried across a sequence of poses, so that a kept reading is
+//! used where it is still valid and read again where it is not.
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;

@@ -292,7 +292,7 @@ impl PreyPolicy for PreyController {
         match self {
             PreyController::Rule => RulePrey.act(model, prey, rel, dist, &mut ()),
             PreyController::Evolved(program) => {
-                model.evolved_prey_action_at(program, prey, rel, dist, walls)
+                EvolvedPrey(*program).act(model, prey, rel, dist, walls)
             }
         }
     }

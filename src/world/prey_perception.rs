@@ -144,10 +144,11 @@ const CLEARANCE_MARGIN: f64 = 1.0 + 1e-6;
 /// The prey's state at `prey`, with `rel` the predator's offset from it and `dist` its
 /// length: [`prey_state`] of the readings `sensors.read_within(arena, prey, rel, dist,
 /// INFINITY, ..)` gives, bit for bit, computing only the readings that can be nearest
-/// (docs/model.md section 11, "Speed"). The walls' nearest reading comes from `walls`
-/// while the prey keeps its pose; the predator is looked for only where it is within
-/// reach (a SONAR's field holds it) and no nearer than the nearest wall; and a
-/// predator nearer than the clearance wins without any wall being read.
+/// (docs/model.md section 11, "What a co-evolution generation costs"). The walls'
+/// nearest reading comes from `walls` while the prey keeps its pose; the predator is
+/// looked for only where it is within reach (a SONAR's field holds it) and no farther
+/// than the nearest wall; and a predator nearer than the clearance wins without any
+/// wall being read.
 #[inline(always)]
 pub fn fast_prey_state(
     sensors: &SensorArray<8>,
