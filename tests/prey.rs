@@ -200,7 +200,7 @@ fn the_prey_in_an_episode_moves_as_its_full_readings_say() {
         let mut sim = Simulation::new(&m, &start);
         while !sim.finished(&m) {
             let (_, want) = m.sense_prey(&sim.prey, &sim.predator);
-            let remembered = sim.prey_calm == Some(sim.prey);
+            let remembered = sim.prey_memory == Some(sim.prey);
             let prey = sim.prey;
             let (_, got) = sim.advance(&m, &c);
             assert_eq!(got, want, "at step {} of {start:?}", sim.t);
