@@ -125,6 +125,8 @@ test('a comparison link opens the comparison, and a reload keeps it', async () =
   const { context, page, errors } = await openApp(env, hash);
   try {
     await waitDrawn(page);
+    // The caption names the paper's generation once www/gallery.json has loaded (it relabels then).
+    await page.waitForFunction(() => /paper's generation/.test(document.getElementById('compare-label-1').textContent));
     let c = await readCompare(page);
     assert.equal(c.visible, true);
     assert.deepEqual(c.labels, ['the shared predator · in the policy table', 'the paper\'s generation 130']);
