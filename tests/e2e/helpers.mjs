@@ -165,16 +165,22 @@ export async function readStatus(page) {
   });
 }
 
-/** Waits until the status line shows generation ≥ `min` (of trial ≥ `trial`, if given). */
-export async function waitGeneration(page, min, { trial = 1, timeout = 30_000 } = {}) {
-  await page.waitForFunction(([lo, tr]) => {
+/** Waits until the status line shows generation ≥ `min` (of trial ≥ `trial`, if given); with `pause`, presses Pause then. */
+export async function waitGeneration(page, min, { trial = 1, timeout = 30_000, pause = false } = {}) {
+  await page.waitForFunction(([lo, tr, stop]) => {
     const s = document.getElementById('status-generation')?.textContent ?? '';
     const t = Number(/(\d+)/.exec(document.getElementById('status-trial')?.textContent ?? '')?.[1]);
     const m = /(\d+)/.exec(s);
     if (!m) return false;
     const g = /not yet evaluated/.test(s) ? -1 : Number(m[1]);
-    return t > tr || (t === tr && g >= lo);
-  }, [min, trial], { timeout, polling: 50 });
+    const reached = t > tr || (t === tr && g >= lo);
+    if (!reached || !stop) return reached;
+    // `pause`: press Pause in the same frame (the run must still be running then).
+    const b = document.getElementById('start');
+    if (b.disabled || b.textContent.trim() !== 'Pause') throw new Error(`no Pause to press at ${s}`);
+    b.click();
+    return true;
+  }, [min, trial, pause], { timeout, polling: pause ? 'raf' : 50 });
 }
 
 /**

@@ -55,13 +55,15 @@ async function uninterrupted(hash, g, trial = 1) {
 // is with an uninterrupted run at the same trial and generation.
 for (const speed of ['60', 'max']) {
 test(`pause, reload, resume (speed ${speed}): the run continues where it was and matches an uninterrupted run`, async () => {
-  const hash = runHash({ ...SMALL, generations: 300 });
+  // At full speed every worker evolves a whole trial, and 2 trials of 300 small generations can end in under a
+  // second: the run is longer there, and Pause is pressed in the page the moment generation 5 shows (a click from
+  // here could come after the run had finished).
+  const hash = runHash({ ...SMALL, generations: speed === 'max' ? 1000 : 300 });
   const { context, page, errors } = await openApp(env, hash);
   try {
     await page.selectOption('#speed', speed);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
-    await waitGeneration(page, 5, { timeout: 20_000 });
-    await page.getByRole('button', { name: 'Pause', exact: true }).click(); // pausing saves
+    await waitGeneration(page, 5, { timeout: 20_000, pause: true }); // pausing saves
     const before = await settledStatus(page);
     assert.ok(before.generation >= 5, `ran to generation ≥ 5 (got ${before.generation})`);
 
@@ -75,10 +77,10 @@ test(`pause, reload, resume (speed ${speed}): the run continues where it was and
     assert.equal(resumed.generation, before.generation, 'the resumed run shows the same generation');
     assert.equal(resumed.fingerprint, before.fingerprint, 'the resumed run shows the same fingerprint');
     assert.equal(resumed.trials, 2, 'and keeps its settings (2 trials)');
-    assert.equal(resumed.generations, 300, 'and 300 generations');
+    assert.equal(resumed.generations, speed === 'max' ? 1000 : 300, 'and its generations');
 
     // Step on, then compare with a run that was never interrupted.
-    const target = Math.min(before.generation + 3, 300);
+    const target = Math.min(before.generation + 3, resumed.generations);
     const continued = await stepTo(page, target, { trial: before.trial });
     const fresh = await uninterrupted(hash, target, before.trial);
     assert.equal(continued.generation, target);
