@@ -14,6 +14,7 @@ use predator_cga::cga::side::{Role, Side};
 use predator_cga::world::episode::{EvolvedPrey, PreyController, PreyPolicy, Simulation};
 use predator_cga::world::movement::WAIT;
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
+use std::collections::HashSet;
 
 /// Counts over the plain episodes of one evaluation.
 #[derive(Default)]
@@ -31,6 +32,36 @@ struct Counts {
     /// Times a tree was forgotten at its capacity, and the most nodes one held.
     clears: u64,
     most_nodes: usize,
+    /// Distinct snapshots (both poses, step, score, closest distance, bit for bit) over
+    /// the plain episodes of each start: what a tree that shared every transposition
+    /// (two paths to the same snapshot) would simulate at best.
+    distinct: u64,
+    /// Plain episodes whose pose pair repeats one of its earlier ones two or more steps
+    /// back (a cycle of period 2 or more; period 1 is a frozen episode), and the steps
+    /// they run after the first repeat.
+    cycles: u64,
+    after_cycle: u64,
+    /// Plain steps after the episode is settled (`Simulation::settled`: too far apart to
+    /// come nearer than the closest so far in the steps left).
+    after_settled: u64,
+}
+
+/// A snapshot's bits.
+type Key = ([u64; 8], u32, u64, u64);
+
+fn poses<P: PreyPolicy>(sim: &Simulation<P>) -> [u64; 8] {
+    let (a, b) = (sim.predator, sim.prey);
+    [
+        a.position.x,
+        a.position.y,
+        a.heading.x,
+        a.heading.y,
+        b.position.x,
+        b.position.y,
+        b.heading.x,
+        b.heading.y,
+    ]
+    .map(f64::to_bits)
 }
 
 fn plain<P: PreyPolicy>(
@@ -40,10 +71,15 @@ fn plain<P: PreyPolicy>(
     start: &Start,
     evolved: bool,
     c: &mut Counts,
+    seen: &mut HashSet<Key>,
 ) {
     let mut sim = Simulation::against(model, start, prey);
     let mut last = None;
+    let mut history = vec![poses(&sim)];
+    let (mut cycled, mut settled) = (false, false);
     while !sim.finished(model) {
+        c.after_cycle += u64::from(cycled);
+        c.after_settled += u64::from(settled);
         let before = (sim.predator, sim.prey);
         if evolved {
             c.prey_still += u64::from(last == Some(sim.prey));
@@ -58,6 +94,20 @@ fn plain<P: PreyPolicy>(
         if sim.froze(before) {
             break;
         }
+        let now = poses(&sim);
+        if !cycled && history[..history.len() - 1].contains(&now) {
+            cycled = true;
+            c.cycles += 1;
+        }
+        history.push(now);
+        settled |= sim.settled(model);
+        let key = (
+            now,
+            sim.t,
+            sim.score.value().to_bits(),
+            sim.closest.to_bits(),
+        );
+        c.distinct += u64::from(seen.insert(key));
     }
 }
 
@@ -65,6 +115,7 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
     let mut c = Counts::default();
     for start in starts {
         let mut memo = EpisodeMemo::default();
+        let mut seen = HashSet::new();
         for individual in population {
             let before = memo.nodes();
             memo.run_as(model, side, individual, start);
@@ -80,10 +131,19 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
                     start,
                     false,
                     &mut c,
+                    &mut seen,
                 ),
                 Side::Predator {
                     against: PreyController::Evolved(prey),
-                } => plain(model, individual, EvolvedPrey(*prey), start, true, &mut c),
+                } => plain(
+                    model,
+                    individual,
+                    EvolvedPrey(*prey),
+                    start,
+                    true,
+                    &mut c,
+                    &mut seen,
+                ),
                 Side::Prey { against } => plain(
                     model,
                     against,
@@ -91,6 +151,7 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
                     start,
                     true,
                     &mut c,
+                    &mut seen,
                 ),
             }
         }
@@ -108,6 +169,16 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
         c.most_nodes,
         pc(c.prey_blocked, c.plain),
         pc(c.predator_blocked, c.plain),
+    );
+    println!(
+        "  distinct snapshots {} ({:.1}% of the tree's steps); cycles of period 2+ in {} episodes, {} ({:.1}%) plain steps after them; {} ({:.1}%) plain steps after settling",
+        c.distinct,
+        pc(c.distinct, c.tree),
+        c.cycles,
+        c.after_cycle,
+        pc(c.after_cycle, c.plain),
+        c.after_settled,
+        pc(c.after_settled, c.plain),
     );
 }
 

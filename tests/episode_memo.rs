@@ -12,7 +12,10 @@ use predator_cga::cga::memo::EpisodeMemo;
 use predator_cga::cga::operators::{mutate, random_chromosome};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::cga::side::Side;
-use predator_cga::world::episode::{run_episode, trace_episode, PreyController};
+use predator_cga::config::FitnessVariant;
+use predator_cga::world::episode::{
+    run_episode, run_match, trace_episode, EvolvedPrey, PreyController, Simulation,
+};
 use predator_cga::{Chromosome, Config, Model, Start};
 use rand::RngCore;
 
@@ -199,4 +202,122 @@ fn remembered_outcomes_are_exact_on_either_side() {
         }
         assert!(ev.memo_hits() > 0);
     }
+}
+
+/// A predator that always backs away from a prey that turns on the spot: the predator
+/// reaches the wall and stays there, the prey never keeps its pose (so the episode never
+/// freezes), and from some step on the two are too far apart to come nearer than their
+/// closest in the steps left (`Simulation::settled`). The tree stops there, on either
+/// side, with the outcome the whole episode reaches, bit for bit.
+#[test]
+fn a_settled_episode_stops_early_with_the_whole_episodes_outcome() {
+    let model = Model::new(&Config::default());
+    let backs = Chromosome::uniform(1); // Backwards, in every state
+    let turns = Chromosome::uniform(5); // Rotate-Left
+    let start = Start::from_degrees([110.0, 150.0, 0.0, 215.0, 150.0, 90.0]);
+    let (whole, _) = run_match(&model, &backs, EvolvedPrey(turns), &start);
+    assert_eq!(whole.captured_at, None);
+    // Plain, it runs every step.
+    let mut sim = Simulation::against(&model, &start, EvolvedPrey(turns));
+    let mut settled_at = None;
+    while !sim.finished(&model) {
+        let before = (sim.predator, sim.prey);
+        sim.advance(&model, &backs);
+        assert!(!sim.froze(before));
+        if settled_at.is_none() && sim.settled(&model) {
+            settled_at = Some(sim.t);
+        }
+    }
+    assert_eq!(sim.t, model.steps);
+    let settled_at = settled_at.expect("the episode settles before its last step");
+    assert!(settled_at < model.steps);
+    for (side, individual) in [
+        (
+            Side::Predator {
+                against: PreyController::Evolved(turns),
+            },
+            backs,
+        ),
+        (Side::Prey { against: backs }, turns),
+    ] {
+        let mut memo = EpisodeMemo::default();
+        let o = memo.run_as(&model, &side, &individual, &start);
+        let (plain, _) = side.run(&model, &individual, &start);
+        assert_eq!(o, plain, "{side:?}");
+        assert_eq!(o.score.to_bits(), plain.score.to_bits(), "{side:?}");
+        assert_eq!(o.closest.to_bits(), whole.closest.to_bits(), "{side:?}");
+        assert_eq!(memo.steps(), u64::from(settled_at), "{side:?}");
+    }
+}
+
+/// Once an episode is settled, nothing after it changes its outcome: on random
+/// predators and prey from random starts, run on to the last step, the closest
+/// distance and the score keep their bits and no capture comes. Also with moves four
+/// times as long (fewer steps left are needed to settle) and with the literal fitness.
+#[test]
+fn nothing_changes_after_an_episode_settles() {
+    let mut settled = 0;
+    for (scale, fitness) in [
+        (1.0, FitnessVariant::Paper),
+        (4.0, FitnessVariant::Paper),
+        (1.0, FitnessVariant::Literal),
+    ] {
+        let mut config = Config::default();
+        for m in config
+            .predator_moves
+            .iter_mut()
+            .chain(config.prey_moves.iter_mut())
+        {
+            m.forward *= scale;
+            m.left *= scale;
+        }
+        config.fitness = fitness;
+        let model = Model::new(&config);
+        let mut rng = trial_rng(77);
+        for _ in 0..400 {
+            let predator = random_chromosome(&mut rng);
+            let prey = random_chromosome(&mut rng);
+            let start = model.draw_start(&mut rng);
+            let mut sim = Simulation::against(&model, &start, EvolvedPrey(prey));
+            let mut at = None;
+            while !sim.finished(&model) {
+                sim.advance(&model, &predator);
+                match at {
+                    None if sim.settled(&model) => {
+                        at = Some((sim.score.value().to_bits(), sim.closest.to_bits()));
+                        settled += 1;
+                    }
+                    Some(o) => {
+                        assert!(!sim.captured);
+                        assert_eq!((sim.score.value().to_bits(), sim.closest.to_bits()), o);
+                    }
+                    None => {}
+                }
+            }
+        }
+    }
+    assert!(settled > 100, "only {settled} episodes settled");
+}
+
+/// Two robots driving straight at each other are not settled while they could still
+/// come nearer than their closest in the steps left, however little.
+#[test]
+fn robots_that_can_still_close_in_are_not_settled() {
+    let model = Model::new(&Config::default());
+    let start = Start::from_degrees([40.0, 150.0, 0.0, 260.0, 150.0, 180.0]);
+    let mut sim = Simulation::against(&model, &start, EvolvedPrey(Chromosome::uniform(0)));
+    // Both drive Forwards from 220 apart; the closest so far is the distance now.
+    sim.t = model.steps - 20;
+    sim.closest = sim.distance;
+    assert!(!sim.settled(&model));
+    // Farther than the closest by just under the most 20 steps can close: not settled.
+    let most = 20.0 * (6.0f64.hypot(0.1) + 5.0f64.hypot(0.05));
+    sim.closest = sim.distance - most + 1e-3;
+    assert!(!sim.settled(&model));
+    // By a little more than that (the margin is far below 1e-3): settled.
+    sim.closest = sim.distance - most - 1e-3;
+    assert!(sim.settled(&model));
+    // With one step more left, not.
+    sim.t -= 1;
+    assert!(!sim.settled(&model));
 }

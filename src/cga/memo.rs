@@ -191,7 +191,7 @@ impl EpisodeMemo {
             }
             let before = (sim.predator, sim.prey);
             player.step(model, &mut sim, individual, state, sensed);
-            if sim.finished(model) || sim.froze(before) {
+            if sim.finished(model) || sim.froze(before) || sim.settled(model) {
                 break;
             }
         }

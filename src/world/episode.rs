@@ -38,6 +38,18 @@ pub struct Model {
     pub fitness: FitnessVariant,
     pub capture_score: f64,
     pub capture_multiplier: f64,
+    /// At least the most the centre distance can shrink in one step: the longest of the
+    /// predator's moves plus the longest of the prey's, widened by a margin far above
+    /// the rounding of a step ([`Simulation::settled`]).
+    pub closing_reach: f64,
+}
+
+/// The longest displacement of any of `moves`.
+fn longest(moves: &[crate::config::Movement; 8]) -> f64 {
+    moves
+        .iter()
+        .map(|m| m.forward.hypot(m.left))
+        .fold(0.0, f64::max)
 }
 
 impl Model {
@@ -60,6 +72,8 @@ impl Model {
             fitness: c.fitness,
             capture_score: c.capture_score,
             capture_multiplier: c.capture_multiplier,
+            closing_reach: (longest(&c.predator_moves) + longest(&c.prey_moves)) * (1.0 + 1e-9)
+                + 1e-9,
         }
     }
 
@@ -557,6 +571,16 @@ impl<P: PreyPolicy> Simulation<P> {
     #[inline(always)]
     pub fn froze(&self, before: (Pose, Pose)) -> bool {
         self.predator == before.0 && self.prey == before.1
+    }
+
+    /// Whether the robots are too far apart to come any nearer than the closest they
+    /// have been, however they move in the steps left: then no capture can come, and
+    /// neither fitness variant's maximum nor the closest distance can change, so the
+    /// episode's outcome is already final (see [`Model::closing_reach`]).
+    #[inline(always)]
+    pub fn settled(&self, model: &Model) -> bool {
+        let left = f64::from(model.steps.saturating_sub(self.t));
+        self.distance - model.closing_reach * left > self.closest + 1e-9
     }
 }
 
