@@ -10,7 +10,7 @@
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::random::uniform;
-use crate::config::{Config, FitnessVariant, ARENA_SIZE};
+use crate::config::{Config, FitnessVariant, ARENA_SIZE, D_MAX};
 use crate::world::arena::Arena;
 use crate::world::fitness::EpisodeScore;
 use crate::world::geometry::{min, Pose, Vec2};
@@ -42,6 +42,10 @@ pub struct Model {
     /// predator's moves plus the longest of the prey's, widened by a margin far above
     /// the rounding of a step ([`Simulation::settled`]).
     pub closing_reach: f64,
+    /// An episode can settle only from this step on: the centres are never `D_MAX`
+    /// apart, so the distance can exceed the closest by the most the steps left can
+    /// close only when fewer than `D_MAX / closing_reach` steps are left.
+    pub settle_from: u32,
 }
 
 /// The longest displacement of any of `moves`.
@@ -54,6 +58,8 @@ fn longest(moves: &[crate::config::Movement; 8]) -> f64 {
 
 impl Model {
     pub fn new(c: &Config) -> Self {
+        let closing_reach =
+            (longest(&c.predator_moves) + longest(&c.prey_moves)) * (1.0 + 1e-9) + 1e-9;
         Model {
             arena: Arena::new(ARENA_SIZE),
             radius: c.robot_radius,
@@ -72,8 +78,9 @@ impl Model {
             fitness: c.fitness,
             capture_score: c.capture_score,
             capture_multiplier: c.capture_multiplier,
-            closing_reach: (longest(&c.predator_moves) + longest(&c.prey_moves)) * (1.0 + 1e-9)
-                + 1e-9,
+            closing_reach,
+            settle_from: (c.steps + 1)
+                .saturating_sub((D_MAX / closing_reach).ceil().min(f64::from(u32::MAX)) as u32),
         }
     }
 
@@ -579,8 +586,9 @@ impl<P: PreyPolicy> Simulation<P> {
     /// episode's outcome is already final (see [`Model::closing_reach`]).
     #[inline(always)]
     pub fn settled(&self, model: &Model) -> bool {
-        let left = f64::from(model.steps.saturating_sub(self.t));
-        self.distance - model.closing_reach * left > self.closest + 1e-9
+        self.t >= model.settle_from
+            && self.distance - model.closing_reach * f64::from(model.steps.saturating_sub(self.t))
+                > self.closest + 1e-9
     }
 }
 
