@@ -50,18 +50,12 @@ struct Counts {
 type Key = ([u64; 8], u32, u64, u64);
 
 fn poses<P: PreyPolicy>(sim: &Simulation<P>) -> [u64; 8] {
-    let (a, b) = (sim.predator, sim.prey);
-    [
-        a.position.x,
-        a.position.y,
-        a.heading.x,
-        a.heading.y,
-        b.position.x,
-        b.position.y,
-        b.heading.x,
-        b.heading.y,
-    ]
-    .map(f64::to_bits)
+    let mut key = [0; 8];
+    for (k, pose) in key.chunks_mut(4).zip([sim.predator, sim.prey]) {
+        let (p, h) = (pose.position, pose.heading);
+        k.copy_from_slice(&[p.x, p.y, h.x, h.y].map(f64::to_bits));
+    }
+    key
 }
 
 fn plain<P: PreyPolicy>(
