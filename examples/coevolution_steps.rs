@@ -5,8 +5,10 @@
 //! paper's predators against the rule prey and for both populations of a co-evolution;
 //! and, over the plain episodes with an evolved prey, how often the prey's state is
 //! read at a pose it already had in the step before (it waited, or pushed into a wall),
-//! and how often the predator is within a SONAR's range. `cargo run --release --example
-//! coevolution_steps`.
+//! and how often the predator is within a SONAR's range; and, over the plain episodes of
+//! each start, the distinct snapshots (what sharing every transposition would leave),
+//! the episodes that enter a cycle of period 2 or more, and the steps after an episode
+//! settles. `cargo run --release --example coevolution_steps`.
 
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::memo::EpisodeMemo;
