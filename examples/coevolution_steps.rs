@@ -5,8 +5,10 @@
 //! paper's predators against the rule prey and for both populations of a co-evolution;
 //! and, over the plain episodes with an evolved prey, how often the prey's state is
 //! read at a pose it already had in the step before (it waited, or pushed into a wall),
-//! and how often the predator is within a SONAR's range. `cargo run --release --example
-//! coevolution_steps`.
+//! and how often the predator is within a SONAR's range; and, over the plain episodes of
+//! each start, the distinct snapshots (what sharing every transposition would leave),
+//! the episodes that enter a cycle of period 2 or more, and the steps after an episode
+//! settles. `cargo run --release --example coevolution_steps`.
 
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::memo::EpisodeMemo;
@@ -14,6 +16,7 @@ use predator_cga::cga::side::{Role, Side};
 use predator_cga::world::episode::{EvolvedPrey, PreyController, PreyPolicy, Simulation};
 use predator_cga::world::movement::WAIT;
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
+use std::collections::HashSet;
 
 /// Counts over the plain episodes of one evaluation.
 #[derive(Default)]
@@ -31,6 +34,30 @@ struct Counts {
     /// Times a tree was forgotten at its capacity, and the most nodes one held.
     clears: u64,
     most_nodes: usize,
+    /// Distinct snapshots (both poses, step, score, closest distance, bit for bit) over
+    /// the plain episodes of each start: what a tree that shared every transposition
+    /// (two paths to the same snapshot) would simulate at best.
+    distinct: u64,
+    /// Plain episodes whose pose pair repeats one of its earlier ones two or more steps
+    /// back (a cycle of period 2 or more; period 1 is a frozen episode), and the steps
+    /// they run after the first repeat.
+    cycles: u64,
+    after_cycle: u64,
+    /// Plain steps after the episode is settled (`Simulation::settled`: too far apart to
+    /// come nearer than the closest so far in the steps left).
+    after_settled: u64,
+}
+
+/// A snapshot's bits.
+type Key = ([u64; 8], u32, u64, u64);
+
+fn poses<P: PreyPolicy>(sim: &Simulation<P>) -> [u64; 8] {
+    let mut key = [0; 8];
+    for (k, pose) in key.chunks_mut(4).zip([sim.predator, sim.prey]) {
+        let (p, h) = (pose.position, pose.heading);
+        k.copy_from_slice(&[p.x, p.y, h.x, h.y].map(f64::to_bits));
+    }
+    key
 }
 
 fn plain<P: PreyPolicy>(
@@ -40,10 +67,15 @@ fn plain<P: PreyPolicy>(
     start: &Start,
     evolved: bool,
     c: &mut Counts,
+    seen: &mut HashSet<Key>,
 ) {
     let mut sim = Simulation::against(model, start, prey);
     let mut last = None;
+    let mut history = vec![poses(&sim)];
+    let (mut cycled, mut settled) = (false, false);
     while !sim.finished(model) {
+        c.after_cycle += u64::from(cycled);
+        c.after_settled += u64::from(settled);
         let before = (sim.predator, sim.prey);
         if evolved {
             c.prey_still += u64::from(last == Some(sim.prey));
@@ -58,6 +90,20 @@ fn plain<P: PreyPolicy>(
         if sim.froze(before) {
             break;
         }
+        let now = poses(&sim);
+        if !cycled && history[..history.len() - 1].contains(&now) {
+            cycled = true;
+            c.cycles += 1;
+        }
+        history.push(now);
+        settled |= sim.settled(model);
+        let key = (
+            now,
+            sim.t,
+            sim.score.value().to_bits(),
+            sim.closest.to_bits(),
+        );
+        c.distinct += u64::from(seen.insert(key));
     }
 }
 
@@ -65,6 +111,7 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
     let mut c = Counts::default();
     for start in starts {
         let mut memo = EpisodeMemo::default();
+        let mut seen = HashSet::new();
         for individual in population {
             let before = memo.nodes();
             memo.run_as(model, side, individual, start);
@@ -80,10 +127,19 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
                     start,
                     false,
                     &mut c,
+                    &mut seen,
                 ),
                 Side::Predator {
                     against: PreyController::Evolved(prey),
-                } => plain(model, individual, EvolvedPrey(*prey), start, true, &mut c),
+                } => plain(
+                    model,
+                    individual,
+                    EvolvedPrey(*prey),
+                    start,
+                    true,
+                    &mut c,
+                    &mut seen,
+                ),
                 Side::Prey { against } => plain(
                     model,
                     against,
@@ -91,6 +147,7 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
                     start,
                     true,
                     &mut c,
+                    &mut seen,
                 ),
             }
         }
@@ -108,6 +165,16 @@ fn count(name: &str, model: &Model, side: &Side, population: &[Chromosome], star
         c.most_nodes,
         pc(c.prey_blocked, c.plain),
         pc(c.predator_blocked, c.plain),
+    );
+    println!(
+        "  distinct snapshots {} ({:.1}% of the tree's steps); cycles of period 2+ in {} episodes, {} ({:.1}%) plain steps after them; {} ({:.1}%) plain steps after settling",
+        c.distinct,
+        pc(c.distinct, c.tree),
+        c.cycles,
+        c.after_cycle,
+        pc(c.after_cycle, c.plain),
+        c.after_settled,
+        pc(c.after_settled, c.plain),
     );
 }
 

@@ -10,7 +10,7 @@
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::random::uniform;
-use crate::config::{Config, FitnessVariant, ARENA_SIZE};
+use crate::config::{Config, FitnessVariant, ARENA_SIZE, D_MAX};
 use crate::world::arena::Arena;
 use crate::world::fitness::EpisodeScore;
 use crate::world::geometry::{min, Pose, Vec2};
@@ -38,10 +38,28 @@ pub struct Model {
     pub fitness: FitnessVariant,
     pub capture_score: f64,
     pub capture_multiplier: f64,
+    /// At least the most the centre distance can shrink in one step: the longest of the
+    /// predator's moves plus the longest of the prey's, widened by a margin far above
+    /// the rounding of a step ([`Simulation::settled`]).
+    pub closing_reach: f64,
+    /// An episode can settle only from this step on: the centres are never `D_MAX`
+    /// apart, so the distance can exceed the closest by the most the steps left can
+    /// close only when fewer than `D_MAX / closing_reach` steps are left.
+    pub settle_from: u32,
+}
+
+/// The longest displacement of any of `moves`.
+fn longest(moves: &[crate::config::Movement; 8]) -> f64 {
+    moves
+        .iter()
+        .map(|m| m.forward.hypot(m.left))
+        .fold(0.0, f64::max)
 }
 
 impl Model {
     pub fn new(c: &Config) -> Self {
+        let closing_reach =
+            (longest(&c.predator_moves) + longest(&c.prey_moves)) * (1.0 + 1e-9) + 1e-9;
         Model {
             arena: Arena::new(ARENA_SIZE),
             radius: c.robot_radius,
@@ -60,6 +78,9 @@ impl Model {
             fitness: c.fitness,
             capture_score: c.capture_score,
             capture_multiplier: c.capture_multiplier,
+            closing_reach,
+            settle_from: (c.steps + 1)
+                .saturating_sub((D_MAX / closing_reach).ceil().min(f64::from(u32::MAX)) as u32),
         }
     }
 
@@ -557,6 +578,17 @@ impl<P: PreyPolicy> Simulation<P> {
     #[inline(always)]
     pub fn froze(&self, before: (Pose, Pose)) -> bool {
         self.predator == before.0 && self.prey == before.1
+    }
+
+    /// Whether the robots are too far apart to come any nearer than the closest they
+    /// have been, however they move in the steps left: then no capture can come, and
+    /// neither fitness variant's maximum nor the closest distance can change, so the
+    /// episode's outcome is already final (see [`Model::closing_reach`]).
+    #[inline(always)]
+    pub fn settled(&self, model: &Model) -> bool {
+        self.t >= model.settle_from
+            && self.distance - model.closing_reach * f64::from(model.steps.saturating_sub(self.t))
+                > self.closest + 1e-9
     }
 }
 
