@@ -7,7 +7,7 @@
 mod common;
 
 use predator_cga::world::perception::{perceive, Percept, Situation, Thresholds, SITUATION_NAMES};
-use predator_cga::world::sensors::{predator as p, Reading};
+use predator_cga::world::sensors::{predator as p, Reading, PREDATOR_SENSORS};
 use predator_cga::{Config, Model};
 
 const INF: f64 = f64::INFINITY;
@@ -296,6 +296,9 @@ fn the_state_read_alone_is_the_state_of_the_full_readings() {
         (k >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut states = std::collections::HashSet::new();
+    // Poses where the SONAR alone can read a wall (its reading decides the obstacle)
+    // and poses where the others can too: both ways of reading are compared.
+    let mut sonar_alone = [0u32; 2];
     for i in 0..200_000 {
         let (lo, hi) = (6.0, 294.0);
         // Half of the predators hug a wall, so that every short sensor reads one.
@@ -323,6 +326,12 @@ fn the_state_read_alone_is_the_state_of_the_full_readings() {
             ),
             _ => Pose::from_degrees(lo + (hi - lo) * next(), lo + (hi - lo) * next(), 0.0),
         };
+        let side_reach = PREDATOR_SENSORS[1..]
+            .iter()
+            .filter(|s| s.walls)
+            .map(|s| s.range)
+            .fold(0.0, f64::max);
+        sonar_alone[usize::from(m.arena.clearance(predator.position) > side_reach)] += 1;
         let full = m.sense_predator(&predator, &prey).1.state();
         assert_eq!(
             m.predator_state(&predator, &prey),
@@ -332,4 +341,5 @@ fn the_state_read_alone_is_the_state_of_the_full_readings() {
         states.insert(full);
     }
     assert!(states.len() >= 40, "only {} states met", states.len());
+    assert!(sonar_alone.iter().all(|&n| n > 20_000), "{sonar_alone:?}");
 }

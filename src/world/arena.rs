@@ -41,32 +41,26 @@ impl Arena {
     /// [`Arena::ray_to_wall`] when that distance is at most `range`, else infinity.
     /// Each wall is first tested with a multiplication, so a short sensor far from
     /// every wall costs no division; the slack keeps the result identical to dividing.
+    /// The wall each axis heads for, and the ray's speed towards it, are chosen by
+    /// selects rather than branches: the signs of a sensor's axis change from step to
+    /// step, and branching on them mispredicted about 80,000 times a generation
+    /// (docs/model.md section 6). |d| is -d, bit for bit, for a negative d.
     #[inline]
     pub fn ray_to_wall_within(&self, origin: Vec2, dir: Vec2, range: f64) -> f64 {
         const SLACK: f64 = 1.0 + 1e-12;
         let reach = range * SLACK;
-        let along = |gap: f64, d: f64| {
-            if gap <= reach * d {
-                gap / d
+        // `o` the origin's coordinate, `d` the direction's. A zero or NaN `d` reaches
+        // no wall along that axis, as in `ray_to_wall`.
+        let along = |o: f64, d: f64| {
+            let gap = if d > 0.0 { self.size - o } else { o };
+            let speed = d.abs();
+            if speed > 0.0 && gap <= reach * speed {
+                gap / speed
             } else {
                 f64::INFINITY
             }
         };
-        let tx = if dir.x > 0.0 {
-            along(self.size - origin.x, dir.x)
-        } else if dir.x < 0.0 {
-            along(origin.x, -dir.x)
-        } else {
-            f64::INFINITY
-        };
-        let ty = if dir.y > 0.0 {
-            along(self.size - origin.y, dir.y)
-        } else if dir.y < 0.0 {
-            along(origin.y, -dir.y)
-        } else {
-            f64::INFINITY
-        };
-        let t = min_positive(tx, ty);
+        let t = min_positive(along(origin.x, dir.x), along(origin.y, dir.y));
         if t <= range {
             t
         } else {
@@ -127,6 +121,46 @@ mod tests {
             assert_eq!(a.ray_to_wall_within(p, d, w), w);
         }
         assert_eq!(a.clearance(Vec2::new(20.0, 290.0)), 10.0);
+    }
+
+    /// A ray along an axis (a zero component, of either sign) meets only the wall it
+    /// heads for, as the plain ray does; so do rays whose signs change at every call.
+    #[test]
+    fn axis_parallel_and_sign_changing_rays_agree_with_plain_rays() {
+        let a = Arena::new(300.0);
+        let p = Vec2::new(40.0, 120.0);
+        for (dir, wall) in [
+            (Vec2::new(1.0, 0.0), 260.0),
+            (Vec2::new(-1.0, 0.0), 40.0),
+            (Vec2::new(1.0, -0.0), 260.0),
+            (Vec2::new(-1.0, -0.0), 40.0),
+            (Vec2::new(0.0, 1.0), 180.0),
+            (Vec2::new(-0.0, 1.0), 180.0),
+            (Vec2::new(0.0, -1.0), 120.0),
+            (Vec2::new(-0.0, -1.0), 120.0),
+        ] {
+            assert_eq!(a.ray_to_wall(p, dir), wall, "{dir:?}");
+            for range in [39.0, 40.0, 120.0, 150.0, 260.0, 300.0] {
+                let expect = if wall <= range { wall } else { f64::INFINITY };
+                assert_eq!(
+                    a.ray_to_wall_within(p, dir, range),
+                    expect,
+                    "{dir:?} {range}"
+                );
+            }
+        }
+        for i in 0..720 {
+            let d = Vec2::from_degrees(f64::from(i) * 0.5 + 0.25);
+            let q = Vec2::new(6.0 + f64::from(i % 289), 294.0 - f64::from((i * 7) % 289));
+            let w = a.ray_to_wall(q, d);
+            for range in [9.5, 50.0, 150.0] {
+                let expect = if w <= range { w } else { f64::INFINITY };
+                assert_eq!(
+                    a.ray_to_wall_within(q, d, range).to_bits(),
+                    expect.to_bits()
+                );
+            }
+        }
     }
 
     #[test]

@@ -109,11 +109,43 @@ pub fn state_at(
     dist: f64,
 ) -> usize {
     let clearance = arena.clearance(pose.position);
+    let wall = |i| sensors.wall(i, arena, pose, clearance);
+    // More than 50 from every wall (most steps) only the SONAR can read one, and the
+    // others' infinite readings would offer nothing: its own reading decides, without
+    // the comparisons that would lengthen the step's chain of dependent operations.
+    let obstacle = if sensors.only_wall_reader(p::SONAR, clearance) {
+        sonar_obstacle(t, wall(p::SONAR))
+    } else {
+        nearest_obstacle(t, wall)
+    };
     Percept {
-        obstacle: nearest_obstacle(t, |i| sensors.wall(i, arena, pose, clearance)),
+        obstacle,
         target: target(t, |i| sensors.robot(i, pose, rel, dist)),
     }
     .state()
+}
+
+/// What the SONAR's wall reading `sonar` offers: none, far ahead, medium or near front.
+#[inline(always)]
+fn sonar_situation(t: &Thresholds, sonar: f64) -> Situation {
+    if sonar < t.obstacle_near {
+        Situation::NearFront
+    } else if sonar < t.obstacle_medium {
+        Situation::MediumFront
+    } else {
+        Situation::FarAhead
+    }
+}
+
+/// The nearest obstacle when the SONAR alone reads walls ([`nearest_obstacle`] with
+/// every other reading infinite).
+#[inline(always)]
+fn sonar_obstacle(t: &Thresholds, sonar: f64) -> Situation {
+    if sonar < f64::INFINITY {
+        sonar_situation(t, sonar)
+    } else {
+        Situation::None
+    }
 }
 
 /// The nearest obstacle, from each sensor's wall reading (`wall(i)` for sensor i).
@@ -128,16 +160,7 @@ fn nearest_obstacle(t: &Thresholds, wall: impl Fn(usize) -> f64) -> Situation {
         }
     };
     let sonar = wall(p::SONAR);
-    offer(
-        sonar,
-        if sonar < t.obstacle_near {
-            Situation::NearFront
-        } else if sonar < t.obstacle_medium {
-            Situation::MediumFront
-        } else {
-            Situation::FarAhead
-        },
-    );
+    offer(sonar, sonar_situation(t, sonar));
     for (antenna, ir, near, far) in [
         (
             p::ANTENNA_LEFT,

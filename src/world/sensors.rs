@@ -251,21 +251,24 @@ pub struct SensorArray<const N: usize> {
     wall_range: [f64; N],
     /// The range for the other robot, or -∞ for a sensor that sees none.
     robot_range: [f64; N],
+    /// For each sensor, the largest wall range of the others (-∞ for none).
+    others_wall_range: [f64; N],
 }
 
 impl<const N: usize> SensorArray<N> {
     pub fn new(specs: [Sensor; N]) -> Self {
+        let wall_range: [f64; N] = std::array::from_fn(|i| {
+            if specs[i].walls {
+                specs[i].range
+            } else {
+                f64::NEG_INFINITY
+            }
+        });
         SensorArray {
             specs,
             axis: std::array::from_fn(|i| Vec2::from_degrees(specs[i].bearing)),
             cos_half: std::array::from_fn(|i| libm::cos(specs[i].half_fov.to_radians())),
-            wall_range: std::array::from_fn(|i| {
-                if specs[i].walls {
-                    specs[i].range
-                } else {
-                    f64::NEG_INFINITY
-                }
-            }),
+            wall_range,
             robot_range: std::array::from_fn(|i| {
                 if specs[i].robot {
                     specs[i].range
@@ -273,7 +276,21 @@ impl<const N: usize> SensorArray<N> {
                     f64::NEG_INFINITY
                 }
             }),
+            others_wall_range: std::array::from_fn(|i| {
+                (0..N)
+                    .filter(|&j| j != i)
+                    .map(|j| wall_range[j])
+                    .fold(f64::NEG_INFINITY, f64::max)
+            }),
         }
+    }
+
+    /// Whether sensor `i` is the only one that can read a wall for a robot whose
+    /// nearest wall is `clearance` away: every other sensor's wall range falls short of
+    /// it, so [`SensorArray::wall`] is infinite for all of them, whatever the axes.
+    #[inline(always)]
+    pub fn only_wall_reader(&self, i: usize, clearance: f64) -> bool {
+        self.others_wall_range[i] < clearance
     }
 
     /// Sensor `i`'s wall reading as [`SensorArray::read`] gives it, for a robot at
