@@ -19,6 +19,14 @@
 // worker can start, it evaluates here instead, within a time budget per animation frame.
 import { createTrialPool } from './trial-pool.js';
 
+/**
+ * At a set speed, the generations not yet started may bank up to this many frames' worth (at least one generation):
+ * every fixed_interval-th generation also runs the fixed start positions (at the paper's settings 100 starts against
+ * a generation's 10, about five frames of work), and the generations owed for those frames are made up after it, one
+ * after another, so that "60 generations a second" is 60 a second over the run, not one a frame between fixed
+ * evaluations (which was 38 a second). Half a second: a slower speed chosen later clamps it at once (see `frame`).
+ */
+export const CATCH_UP_FRAMES = 30;
 /** Milliseconds of evaluation per frame at up to one generation per frame, without a worker (a frame is ~16.7 ms). */
 export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds without a worker (with the drawing it stays under 50 ms). */
@@ -53,7 +61,7 @@ export function defaultWorkers() {
  * completed on the page's thread (the workers' come through `app.onGenerations` as they arrive).
  */
 export function createEvolver(app) {
-  /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed). */
+  /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed × CATCH_UP_FRAMES). */
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
   let completedSinceFrame = 0;
@@ -402,7 +410,7 @@ export function createEvolver(app) {
     frame(now) {
       if (pool === null) startPool();
       completedSinceFrame = 0;
-      if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed));
+      if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed * CATCH_UP_FRAMES));
       const fullSpeed = wanted() && app.running && app.speed === Infinity && pool.length > 0;
       if (fullSpeed) {
         if (job) cancelPhase(); // the phase under way is evolved further by a whole trial instead

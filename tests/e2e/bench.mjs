@@ -126,10 +126,15 @@ async function pageRun(env, speed, seconds) {
         new PerformanceObserver((list) => {
           for (const e of list.getEntries()) {
             if (e.duration <= 50) continue;
+            // Each script: what invoked it, its function and file (sourceURL's last part), its time and the style and
+            // layout it forced; and the frame's rendering (style, layout, paint) after the scripts and rAF callbacks.
+            const where = (x) => [x.sourceFunctionName, (x.sourceURL || '').split('/').at(-1)].filter(Boolean).join('@');
             window.__loaf.push({
               start: e.startTime,
               duration: e.duration,
-              scripts: (e.scripts ?? []).map((x) => `${x.invoker || x.sourceFunctionName || '?'} ${Math.round(x.duration)} ms`),
+              scripts: (e.scripts ?? []).map((x) => `${x.invoker || '?'}${where(x) ? ` (${where(x)})` : ''} ${Math.round(x.duration)} ms`
+                + (x.forcedStyleAndLayoutDuration >= 1 ? ` (forced layout ${Math.round(x.forcedStyleAndLayoutDuration)} ms)` : '')),
+              render: e.styleAndLayoutStart > 0 ? Math.round(e.startTime + e.duration - e.styleAndLayoutStart) : 0,
             });
           }
         }).observe({ type: 'long-animation-frame', buffered: true });
@@ -143,6 +148,31 @@ async function pageRun(env, speed, seconds) {
     const s0 = await readStatus(page);
     if (s0.generations !== 300) console.error(`bench: warning: the page opened with ${s0.generations} generations, not the paper's 300`);
     await page.selectOption('#speed', speed);
+    // The page's own parts, timed: each call over 3 ms of the panels' ticks, the evolver's frame, the run's wasm
+    // methods and localStorage writes is kept with its start, so a long frame can say which of them it ran.
+    await page.evaluate(() => {
+      window.__calls = [];
+      const wrap = (obj, name, label) => {
+        const f = obj[name];
+        if (typeof f !== 'function') return;
+        obj[name] = function wrapped(...args) {
+          const a = performance.now();
+          try { return f.apply(this, args); } finally {
+            const d = performance.now() - a;
+            if (d > 3) window.__calls.push({ name: label, start: a, duration: d });
+          }
+        };
+      };
+      const app = window.predatorApp;
+      for (const [obj, label] of [[app.evolver, 'evolver'], [app.replay, 'replay'], [app.status, 'status'], [app.plot, 'plot'], [app.ciao, 'ciao']]) {
+        for (const name of Object.keys(obj)) wrap(obj, name, `${label}.${name}`);
+      }
+      const proto = Object.getPrototypeOf(app.run);
+      for (const name of Object.getOwnPropertyNames(proto)) {
+        if (name !== 'constructor' && typeof Object.getOwnPropertyDescriptor(proto, name).value === 'function') wrap(proto, name, `Run.${name}`);
+      }
+      wrap(Storage.prototype, 'setItem', 'localStorage.setItem');
+    });
     const G = s0.generations + 1; // generations 0..G-1 per trial
     const total = (s) => (s.trial - 1) * G + Math.max(s.generation, -1);
     const runStart = await page.evaluate(() => { window.__frames.length = 0; return performance.now(); });
@@ -164,11 +194,23 @@ async function pageRun(env, speed, seconds) {
       window.predatorApp.evolver.stats().trials]);
     const tasks = await page.evaluate(([a, b]) => (window.__longtasks === null ? null
       : window.__longtasks.filter((t) => t.start >= a && t.start <= b)), [runStart, runEnd]);
+    const callsIn = await page.evaluate(() => window.__calls);
     const gens = total(last) - total(first);
     const durations = (tasks ?? []).map((t) => t.duration);
     const frameBlame = await page.evaluate(([a, b]) => window.__loaf
       .filter((f) => f.start >= a && f.start <= b)
-      .map((f) => `${Math.round(f.duration)} ms frame: ${f.scripts.join(', ') || 'no script (style, layout, paint or the machine)'}`), [runStart, runEnd]);
+      .map((f) => {
+        // The page's timed parts that ran in this frame, longest first (nested ones are listed too).
+        const calls = window.__calls.filter((c) => c.start >= f.start && c.start < f.start + f.duration)
+          .sort((x, y) => y.duration - x.duration).slice(0, 6).map((c) => `${c.name} ${Math.round(c.duration)}`);
+        return `${Math.round(f.duration)} ms frame at ${(f.start / 1000).toFixed(1)} s: ${f.scripts.join(', ') || 'no script (style, layout, paint or the machine)'}`
+          + `${f.render ? `; rendering ${f.render} ms` : ''}${calls.length ? `; in it: ${calls.join(', ')} ms` : ''}`;
+      }), [runStart, runEnd]);
+    const taskBlame = (tasks ?? []).filter((t) => t.duration > 50).map((t) => {
+      const calls = (callsIn ?? []).filter((c) => c.start >= t.start && c.start < t.start + t.duration)
+        .sort((x, y) => y.duration - x.duration).slice(0, 6).map((c) => `${c.name} ${Math.round(c.duration)}`);
+      return `${Math.round(t.duration)} ms task at ${(t.start / 1000).toFixed(1)} s${calls.length ? `: ${calls.join(', ')} ms` : ''}`;
+    });
     return {
       speed,
       generations: gens,
@@ -183,6 +225,7 @@ async function pageRun(env, speed, seconds) {
       longTaskMedian: median(durations),
       tasksOver50: durations.filter((d) => d > 50).length,
       longFrames: frameBlame,
+      longTaskBlame: taskBlame,
       inWorker,
       workers,
       workerGenerationMs: median(workerMs),
@@ -507,6 +550,7 @@ async function print(report) {
   const pageLines = (r, label, target) => (r === null ? [`  ${label}: skipped (length 0)`] : [
     `  ${label}: ${fmt(r.gps, 1)} generations/s (${r.generations} in ${fmt(r.seconds, 1)} s; the page showed a median ${fmt(r.shownSpeedMedian, 1)})${target ? `   ${ok(r.gps >= 30)} target ≥ 30` : ''}`,
     `      frames: median ${fmt(r.frameMedianMs, 1)} ms, 95th percentile ${fmt(r.frameP95Ms, 1)} ms; ${tasks(r)}   ${ok(r.tasksOver50 === 0)} target no task > 50 ms`,
+    ...(r.longTaskBlame ?? []).slice(0, 5).map((t) => `      long task: ${t}`),
     ...r.longFrames.slice(0, 5).map((f) => `      long animation frame: ${f}`),
     r.trials?.handedOut > 0
       ? `      evaluation in ${r.workers} Web Worker${r.workers === 1 ? '' : 's'}, each evolving whole trials: ${r.trials.handedOut} handed out, ${r.trials.adopted} states taken in (${fmt(r.trials.adoptMs / Math.max(1, r.trials.adopted))} ms each on the page's thread, at most ${fmt(r.trials.adoptMaxMs)} ms)`
