@@ -6,6 +6,7 @@ import { createCompare } from './compare.js';
 import { createControls } from './controls.js';
 import { createEvolver } from './evolver.js';
 import { createExplain } from './explain.js';
+import { createFrameBudget } from './frame-budget.js';
 import { createGallery } from './gallery.js';
 import { startLoop } from './loop.js';
 import { createMode } from './mode.js';
@@ -51,7 +52,9 @@ function announce(text) {
   els.announcer.textContent = text;
 }
 
-const ui = { notify, announce, names };
+/** What each frame has spent: Figure 5, the next followed episode and the lists wait for a frame with room. */
+const budget = createFrameBudget();
+const ui = { notify, announce, names, budget };
 const plot = createPlot(wasm, store, ui);
 const status = createStatus(store, ui);
 ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.predatorActions, (state, step, code) => {
@@ -136,6 +139,7 @@ let lastLists = 0;
 /** Called every frame: the evolver paces the run, the arena plays, then the status, plot and lists refresh. */
 const app = {
   frame(now, dt) {
+    budget.begin();
     frameMs = Math.max(1, Math.min(dt, 100));
     actions.checkFinished();
     evolver.frame(now);
@@ -147,7 +151,7 @@ const app = {
     status.tick(now);
     plot.tick(now);
     ciao.tick(now);
-    if (now - lastLists >= LISTS_MS) { lastLists = now; replay.refreshLists(); }
+    if (now - lastLists >= LISTS_MS && budget.mayRun('lists')) { lastLists = now; replay.refreshLists(); }
     if (store.state.running && now - lastAnnounce >= ANNOUNCE_MS) { lastAnnounce = now; announce(status.summary()); }
   },
   fail(e) {

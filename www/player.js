@@ -1,6 +1,7 @@
 // player.js: plays one recorded episode in the arena: the canvas, the transport (play, previous/next step, the step
 // slider, replay speed) and the read-out of what the predator senses and does at the step shown.
 import { GLYPHS } from './policy.js';
+import { setText } from './status.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -50,32 +51,32 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   function showSituation() {
     const r = p.replay;
     const f = p.frame;
-    els.scrub.max = String(r.frames() - 1);
+    if (els.scrub.max !== String(r.frames() - 1)) els.scrub.max = String(r.frames() - 1);
     els.scrub.value = String(f);
     els.scrub.setAttribute('aria-valuetext', `step ${f} of ${r.frames() - 1}`);
-    els.scrubValue.textContent = `${f} / ${r.frames() - 1}`;
+    setText(els.scrubValue, `${f} / ${r.frames() - 1}`);
     if (p.still) {
-      for (const el of [els.stepText, els.obstacle, els.target, els.state, els.action, els.preyAction, els.score]) el.textContent = '–';
-      els.distance.textContent = r.distance_at(0).toFixed(1);
+      for (const el of [els.stepText, els.obstacle, els.target, els.state, els.action, els.preyAction, els.score]) setText(el, '–');
+      setText(els.distance, r.distance_at(0).toFixed(1));
       onState(-1);
       return;
     }
     const state = r.state_at(f);
     const captured = r.captured_at();
-    els.stepText.textContent = `${f} of ${r.frames() - 1}${captured !== undefined ? ` (captured at step ${captured})` : ''}`;
-    els.obstacle.textContent = names.situations[state >> 3];
-    els.target.textContent = names.situations[state & 7];
-    els.state.textContent = `${state} (= 8 × ${state >> 3} + ${state & 7})`;
+    setText(els.stepText, `${f} of ${r.frames() - 1}${captured !== undefined ? ` (captured at step ${captured})` : ''}`);
+    setText(els.obstacle, names.situations[state >> 3]);
+    setText(els.target, names.situations[state & 7]);
+    setText(els.state, `${state} (= 8 × ${state >> 3} + ${state & 7})`);
     if (r.is_last(f)) {
-      els.action.textContent = captured !== undefined ? 'nothing: it caught the prey' : 'nothing: the episode is over';
-      els.preyAction.textContent = captured !== undefined ? 'nothing: it was caught' : 'nothing: the episode is over';
+      setText(els.action, captured !== undefined ? 'nothing: it caught the prey' : 'nothing: the episode is over');
+      setText(els.preyAction, captured !== undefined ? 'nothing: it was caught' : 'nothing: the episode is over');
     } else {
       const a = r.action_at(f);
-      els.action.textContent = `${GLYPHS[a]} ${names.predatorActions[a]} (${a.toString(2).padStart(3, '0')})`;
-      els.preyAction.textContent = names.preyActions[r.prey_action_at(f)];
+      setText(els.action, `${GLYPHS[a]} ${names.predatorActions[a]} (${a.toString(2).padStart(3, '0')})`);
+      setText(els.preyAction, names.preyActions[r.prey_action_at(f)]);
     }
-    els.distance.textContent = r.distance_at(f).toFixed(1);
-    els.score.textContent = r.score_at(f).toFixed(1);
+    setText(els.distance, r.distance_at(f).toFixed(1));
+    setText(els.score, r.score_at(f).toFixed(1));
     onState(state);
   }
 

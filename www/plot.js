@@ -34,7 +34,7 @@ const MODE_NOTES = {
 };
 
 /** Wires the plot canvas to `store`; returns `{ draw(), due(now), costMs(), tick(now) }`. */
-export function createPlot(wasm, store, { notify }) {
+export function createPlot(wasm, store, { notify, budget }) {
   const canvas = document.getElementById('plot');
   const text = document.getElementById('plot-text');
   const table = document.getElementById('plot-table');
@@ -154,7 +154,7 @@ export function createPlot(wasm, store, { notify }) {
     costMs: () => cost,
     /** The numbers Figure 5 draws (`figure5_numbers`: a panel per population), for its text and for tests. */
     numbers: () => wasm.figure5_numbers(store.state.run),
-    /** Redraws when the plot changed and is due. */
-    tick(now) { if (dirty && now - last >= PLOT_MS) draw(); },
+    /** Redraws when the plot changed and is due, in a frame with room for it (www/frame-budget.js). */
+    tick(now) { if (dirty && now - last >= PLOT_MS && (budget?.mayRun('plot') ?? true)) draw(); },
   };
 }

@@ -227,14 +227,19 @@ export function createReplay(wasm, store, ui) {
     /** One animation frame: play the episode, move on in follow mode (or loop), draw when needed. */
     tick(dt, now) {
       const { shown, following, run } = store.state;
+      // Moving on to the next episode (a new predator: its replay, the policy table, the lists) waits for a frame
+      // with room (www/frame-budget.js), as the first one does (it also compiles what it runs).
+      const mayFollow = () => ui.budget?.mayRun('follow') ?? true;
       if (shown.kind === 'none' && run.latest_generation() !== undefined) {
         // Something to show at last: follow it (there was nothing else to show).
-        actions.setFollowing(true);
-        followNext();
+        if (mayFollow()) {
+          actions.setFollowing(true);
+          followNext();
+        }
       } else if (following) {
         if (shown.kind !== 'none' && player.atEnd() && player.playing()) {
           if (!holdUntil) holdUntil = now + HOLD_MS;
-          else if (now >= holdUntil) followNext();
+          else if (now >= holdUntil && mayFollow()) followNext();
         }
         if (shown.kind === 'follow') {
           const label = followLabel(shown);

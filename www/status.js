@@ -27,6 +27,14 @@ export function duration(ms) {
 /** The status refreshes at most this often (ms). */
 const STATUS_MS = 100;
 
+/**
+ * Sets `el`'s text only when it changes: writing the same text still replaces the text node, and the page then lays
+ * out and paints again (the status line refreshes ten times a second, the replay's read-out every step).
+ */
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 /** Number formatting for the status line. */
 export const fmt = (v, digits = 1) => (v === undefined || v === null ? '–' : v.toFixed(digits));
 export const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).toFixed(1)}%`);
@@ -65,14 +73,14 @@ export function createStatus(store, { announce }) {
   /** The whole experiment: how much is done (fixed evaluations included) and how long the rest should take. */
   function showProgress(st) {
     const share = st.work_total > 0 ? st.work_done / st.work_total : 1;
-    els.progress.value = share;
+    if (els.progress.value !== share) els.progress.value = share;
     const pctText = `${Math.floor(100 * share)}% of the experiment`;
     let tail = '';
     if (st.loaded) tail = ' (opened from a file)';
     else if (st.done) tail = elapsed > 0 ? ` · finished after ${duration(elapsedNow())} of running` : ' · finished';
     else tail = `${timeLeft(st)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
     // The time left first: on a phone the end of the line is cut.
-    els.progressText.textContent = `${pctText}${tail} · ${st.trials} × ${st.generations + 1} generations`;
+    setText(els.progressText, `${pctText}${tail} · ${st.trials} × ${st.generations + 1} generations`);
     els.progress.setAttribute('aria-valuetext', `${pctText}${tail}`);
   }
 
@@ -120,28 +128,28 @@ export function createStatus(store, { announce }) {
     let state = running ? 'Running' : stepsPending > 0 ? `Stepping${queued}` : 'Paused';
     if (st.loaded) state = 'Opened from a file';
     else if (st.done) state = 'Finished';
-    els.state.textContent = state;
+    setText(els.state, state);
     const g = st.latest_generation;
-    els.trial.textContent = `Trial ${g === undefined ? st.trial_number : st.latest_trial + 1} of ${st.trials}`;
-    els.generation.textContent = g === undefined ? `Generation 0 of ${st.generations} not yet evaluated` : `Generation ${g} of ${st.generations}`;
-    els.work.textContent = working(st);
-    els.best.textContent = fmt(st.best);
-    els.mean.textContent = fmt(st.mean);
+    setText(els.trial, `Trial ${g === undefined ? st.trial_number : st.latest_trial + 1} of ${st.trials}`);
+    setText(els.generation, g === undefined ? `Generation 0 of ${st.generations} not yet evaluated` : `Generation ${g} of ${st.generations}`);
+    setText(els.work, working(st));
+    setText(els.best, fmt(st.best));
+    setText(els.mean, fmt(st.mean));
     // A prey population's rate is its escape rate; a co-evolution shows the prey's beside the predators'.
     const prey = st.mode === 'prey';
     const co = st.mode === 'coevolve';
-    els.rateName.textContent = prey ? 'escape rate' : 'capture rate';
-    els.capture.textContent = prey ? rates(escape(st.capture_rate), escape(st.best_capture_rate)) : rates(st.capture_rate, st.best_capture_rate);
+    setText(els.rateName, prey ? 'escape rate' : 'capture rate');
+    setText(els.capture, prey ? rates(escape(st.capture_rate), escape(st.best_capture_rate)) : rates(st.capture_rate, st.best_capture_rate));
     els.side.hidden = !(prey || co);
-    els.side.textContent = prey ? 'prey:' : 'predators:';
+    setText(els.side, prey ? 'prey:' : 'predators:');
     els.prey.hidden = !co;
     if (co) {
-      els.preyBest.textContent = fmt(st.prey_best);
-      els.preyMean.textContent = fmt(st.prey_mean);
-      els.preyEscape.textContent = rates(escape(st.prey_capture_rate), escape(st.prey_best_capture_rate));
+      setText(els.preyBest, fmt(st.prey_best));
+      setText(els.preyMean, fmt(st.prey_mean));
+      setText(els.preyEscape, rates(escape(st.prey_capture_rate), escape(st.prey_best_capture_rate)));
     }
-    els.speed.textContent = !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1);
-    els.fingerprint.textContent = st.fingerprint;
+    setText(els.speed, !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1));
+    setText(els.fingerprint, st.fingerprint);
     showProgress(st);
   }
 
