@@ -79,7 +79,7 @@ const sharing = createSharing(wasm, store, {
 });
 const saved = createSavedRun(wasm, store, { ...ui, say: sharing.say, mayDiscard });
 const controls = createControls(wasm, store, { ...ui, sharing, saved });
-createSummary(store, { ...ui, status, sharing, replay });
+createSummary(store, { ...ui, status, sharing, replay, plot });
 const gallery = createGallery(wasm, store, { ...ui, replay });
 const compare = createCompare(wasm, store, { ...ui, replay, sharing, gallery });
 createUndo(store, ui);

@@ -207,6 +207,28 @@ export function createReplay(wasm, store, ui) {
     return replay.visits();
   }
 
+  /**
+   * Runs once, at load, what following the first predator runs (its episode from a fixed start, its visits over the
+   * fixed starts, drawing it), on a throwaway predator, so that the WebAssembly and JS it needs are compiled before
+   * the run starts, not in the frame that first shows a predator (that frame took 50–230 ms, 40–70% of it compiling
+   * and the layout it forced).
+   */
+  function warmUp() {
+    const w = worldFor(0);
+    if (w.fixed_count() === 0) return;
+    const policy = wasm.Policy.parse('0123456701234567012345670123456701234567012345670123456701234567');
+    try {
+      const replay = w.replay(policy, 1);
+      replay.visits();
+      w.fixed_visits(policy);
+      player.warmUp(replay);
+      replay.free();
+    } finally {
+      policy.free();
+    }
+  }
+  try { warmUp(); } catch { /* only a warm-up: the same calls run again, and report, when a predator is shown */ }
+
   store.on('shown', showShown);
   // In presentation mode a chosen predator's replay starts again whenever it ends, for a class to watch.
   store.on('present', () => { loop = store.state.present; holdUntil = 0; });

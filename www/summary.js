@@ -1,6 +1,9 @@
 // summary.js: the card shown at the end of each trial and of the run: the fixed-position mean at generations 0 and
 // 50, its change from 170 to the last generation, the best capture rate, the running time and the best predator,
-// with one click to replay it and one to share it (the numbers come from `Run.summary`, see src/summary.rs).
+// with one click to replay it and one to share it (the numbers come from `Run.summary`, see src/summary.rs). The best
+// predator is the fittest, on its trial's fixed starts, of the bests of the generations with a fixed evaluation, as
+// `Run.summary(…, true)` finds it, but evaluated a few at a time in tasks of at most SLICE_MS (at the paper's settings
+// 31 predators × 100 episodes, 40–100 ms in one piece at a trial's end): the card shows when it is found.
 import { duration, pct } from './status.js';
 
 const $ = (id) => document.getElementById(id);
@@ -9,7 +12,13 @@ const els = {
   replay: $('summary-replay'), share: $('summary-share'), close: $('summary-close'), arena: $('arena-panel'),
 };
 
-/** Wires the card to `store`; `ui` holds announce, notify, the status (for the running time) and the sharing helpers. */
+/** The best predator's search runs in tasks of at most this many milliseconds (one predator's 100 episodes each, at least). */
+export const SLICE_MS = 4;
+
+/**
+ * Wires the card to `store`; `ui` holds announce, notify, the status (for the running time), the sharing helpers and
+ * the plot (`numbers()`: which generations had a fixed evaluation).
+ */
 export function createSummary(store, ui) {
   const { actions } = store;
   /** Each finished trial's summary (with its best predator), by trial; cleared for a new run. */
@@ -20,11 +29,86 @@ export function createSummary(store, ui) {
   /** The best predator the card offers: { trial, generation, chromosome }. */
   let best = null;
 
-  /** The summary of trial `k`, computed once. */
+  /** The searches for trials' best predators not yet done, in trial order: { k, generations, i, best, world }. */
+  let searches = [];
+  /** The card waiting for them: { title, k (undefined: the run's), elapsedMs }, or null. */
+  let waiting = null;
+  /** Counts the runs: a slice scheduled for a run since replaced does nothing. */
+  let epoch = 0;
+  /** Whether a slice is scheduled (one chain of slices at a time). */
+  let scheduled = false;
+
+  /** The summary of trial `k`, computed once; its best predator is looked for apart (`search`), in the paper's run. */
   function trialSummary(k) {
-    // The best predator is looked for in the paper's experiment only (it is scored against the rule prey).
-    if (!trials.has(k)) trials.set(k, { ...store.state.run.summary(Uint32Array.of(k), paperRun()), elapsedMs: undefined });
+    if (!trials.has(k)) {
+      trials.set(k, { ...store.state.run.summary(Uint32Array.of(k), false), elapsedMs: undefined, best: undefined });
+      // The best predator is looked for in the paper's experiment only (it is scored against the rule prey).
+      if (paperRun()) {
+        const panel = ui.plot.numbers().panels[0];
+        const generations = (panel?.trials[k] ?? []).map((p) => p.generation);
+        searches.push({ k, generations, i: 0, best: null, world: null });
+      }
+    }
     return trials.get(k);
+  }
+
+  /**
+   * One slice of the searches: evaluates bests of generations with a fixed evaluation on their trial's fixed starts
+   * for up to SLICE_MS, keeping the first of the fittest (as src/summary.rs does); when all are done, shows the card
+   * that waits for them, else schedules the next slice.
+   */
+  function searchSlice(at) {
+    if (at !== epoch) return;
+    scheduled = false;
+    const { run } = store.state;
+    const until = performance.now() + SLICE_MS;
+    while (searches.length > 0 && performance.now() < until) {
+      const s = searches[0];
+      if (s.i < s.generations.length) {
+        s.world ??= run.world(s.k);
+        const generation = s.generations[s.i++];
+        const policy = run.predator_of(s.k, generation);
+        const score = s.world.evaluate(policy);
+        const fitness = score.fitness();
+        if (!s.best || fitness > s.best.fitness) {
+          s.best = { trial: s.k, generation, chromosome: policy.text(), fitness, capture_rate: score.capture_rate() };
+        }
+        score.free();
+        policy.free();
+      } else {
+        s.world?.free();
+        trials.get(s.k).best = s.best ?? undefined;
+        searches.shift();
+      }
+    }
+    if (searches.length > 0) { schedule(); return; }
+    if (waiting) { const w = waiting; waiting = null; showCard(w); }
+  }
+
+  /** Shows `card` ({ title, k, elapsedMs }) now if no search is left, else once they are done. */
+  function whenFound(card) {
+    waiting = card;
+    if (searches.length === 0) { waiting = null; showCard(card); return; }
+    schedule();
+  }
+
+  /** Schedules the next slice of the searches, unless one is. */
+  function schedule() {
+    if (scheduled) return;
+    scheduled = true;
+    const at = epoch;
+    setTimeout(() => searchSlice(at), 0);
+  }
+
+  /** Shows a trial's card (`k`) or the run's. */
+  function showCard({ title, k, elapsedMs }) {
+    if (k !== undefined) { show(title, trialSummary(k), elapsedMs); return; }
+    const st = store.state.run.status();
+    const run = { ...store.state.run.summary(new Uint32Array(0), false) };
+    // The run's best is the best of its trials' bests (each was evaluated when its trial ended).
+    const bests = [...Array(st.trials).keys()].map((j) => trials.get(j)?.best).filter(Boolean);
+    run.best = bests.reduce((a, b) => (!a || b.fitness > a.fitness ? b : a), null) ?? undefined;
+    show(title, run, elapsedMs);
   }
 
   /** Whether the run is the paper's experiment (beyond it, docs/model.md section 11, the paper's figures do not apply). */
@@ -89,20 +173,22 @@ export function createSummary(store, ui) {
     seenFinished = st.trials_finished;
     elapsedAtLast = elapsed;
     if (st.done) {
-      const run = { ...store.state.run.summary(new Uint32Array(0), false) };
-      // The run's best is the best of its trials' bests (each was evaluated when its trial ended).
-      const bests = [...Array(st.trials).keys()].map((k) => trialSummary(k).best).filter(Boolean);
-      run.best = bests.reduce((a, b) => (!a || b.fitness > a.fitness ? b : a), null) ?? undefined;
-      show(`The run is finished: ${st.trials} trial${st.trials > 1 ? 's' : ''} of ${st.generations} generations`, run, elapsed);
+      for (let k = 0; k < st.trials; k++) trialSummary(k); // a resumed run's earlier trials too
+      whenFound({ title: `The run is finished: ${st.trials} trial${st.trials > 1 ? 's' : ''} of ${st.generations} generations`, k: undefined, elapsedMs: elapsed });
     } else {
       const k = st.trials_finished - 1;
-      show(`Trial ${k + 1} of ${st.trials} is finished`, trialSummary(k), trialSummary(k).elapsedMs);
+      whenFound({ title: `Trial ${k + 1} of ${st.trials} is finished`, k, elapsedMs: trialSummary(k).elapsedMs });
     }
   }
 
   store.on('generations', () => setTimeout(check, 0));
   store.on('run', () => {
     trials = new Map();
+    for (const s of searches) s.world?.free();
+    searches = [];
+    waiting = null;
+    epoch += 1;
+    scheduled = false;
     els.card.hidden = true;
     best = null;
     // A resumed run's finished trials are not announced again.

@@ -68,6 +68,17 @@ test('a card sums up each trial and the run, and replays or shares the best pred
   try {
     const card = page.locator('#summary');
     assert.equal(await card.isVisible(), false, 'no card before a trial ends');
+    // The page looks for a trial's best predator a few predators a task (www/summary.js), not in one call of
+    // Run.summary(…, true), which at the paper's settings took 40–100 ms at a trial's end.
+    await page.evaluate(() => {
+      const proto = Object.getPrototypeOf(window.predatorApp.run);
+      const summary = proto.summary;
+      window.__bestInOneCall = 0;
+      proto.summary = function counted(trials, findBest) {
+        if (findBest) window.__bestInOneCall += 1;
+        return summary.call(this, trials, findBest);
+      };
+    });
     await page.selectOption('#speed', '30');
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await card.waitFor({ state: 'visible', timeout: 20_000 });
@@ -81,6 +92,10 @@ test('a card sums up each trial and the run, and replays or shares the best pred
     assert.match(rows['Best capture rate'], /%/);
     assert.match(rows['Running time'], /\d+ s/);
     assert.match(rows['Best predator'], /^trial 1, generation \d+: captures in/);
+    assert.equal(await page.evaluate(() => window.__bestInOneCall), 0, 'the best predator was looked for in slices');
+    // The same predator as Run.summary finds in one call (src/summary.rs): the first of the fittest.
+    const one = await page.evaluate(() => window.predatorApp.run.summary(Uint32Array.of(0), true).best);
+    assert.match(rows['Best predator'], new RegExp(`^trial 1, generation ${one.generation}: .*\\(fitness ${one.fitness.toFixed(1)}\\)$`));
     await screenshot(page, 'summary-trial');
 
     await page.waitForFunction(() => /The run is finished/.test(document.getElementById('summary-title').textContent), null, { timeout: 30_000 });
