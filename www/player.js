@@ -142,15 +142,6 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
       }
       return ended;
     },
-    /**
-     * Draws `replay` (borrowed) once, sensors and all, and reads out a step of it, without showing it: the warm-up at
-     * load (see replay.js), after which whatever is loaded is drawn again on the next frame.
-     */
-    warmUp(replay) {
-      view.draw(replay, Math.floor(replay.frames() / 2), 0, true, true);
-      replay.state_at(0); replay.action_at(0); replay.prey_action_at(0); replay.distance_at(0); replay.score_at(0);
-      p.needsDraw = true;
-    },
     /** Stops at the end (a chosen predator's replay stays on its last step). */
     pause() { p.playing = false; updateButtons(); },
   };

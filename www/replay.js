@@ -23,6 +23,8 @@ export function createReplay(wasm, store, ui) {
   let holdUntil = 0;
   /** Whether a chosen predator's replay starts again when it ends (presentation mode). */
   let loop = false;
+  /** Whether the shown predator's table and lists are still to be brought up to date (see showShown). */
+  let tablePending = false;
 
   const player = createPlayer(wasm, names, {
     onState: (state) => { policyTable.light(state); ui.preyTable?.light(player.preyState()); },
@@ -181,6 +183,16 @@ export function createReplay(wasm, store, ui) {
     player.load(replay, { still: shown.kind === 'none', playing: shown.kind === 'edited' ? player.playing() : true, keepFrame: Boolean(detail.keepFrame) });
     els.caption.textContent = caption(shown);
     els.origin.textContent = origin(shown);
+    // Following the evolution, the new predator's table and lists come a frame or so after its episode starts
+    // (tick, www/frame-budget.js): filling the 64 cells is the costliest layout of the page (tens of ms under load),
+    // and in the same frame as the arena's first draw it made one long frame. A predator a person chose shows at once.
+    tablePending = true;
+    if (shown.kind !== 'follow') showTable();
+  }
+
+  /** Brings the policy table and the lists up to date with the shown predator. */
+  function showTable() {
+    tablePending = false;
     lists.refresh();
     lists.sync();
     showPolicy();
@@ -206,28 +218,6 @@ export function createReplay(wasm, store, ui) {
     }
     return replay.visits();
   }
-
-  /**
-   * Runs once, at load, what following the first predator runs (its episode from a fixed start, its visits over the
-   * fixed starts, drawing it), on a throwaway predator, so that the WebAssembly and JS it needs are compiled before
-   * the run starts, not in the frame that first shows a predator (that frame took 50–230 ms, 40–70% of it compiling
-   * and the layout it forced).
-   */
-  function warmUp() {
-    const w = worldFor(0);
-    if (w.fixed_count() === 0) return;
-    const policy = wasm.Policy.parse('0123456701234567012345670123456701234567012345670123456701234567');
-    try {
-      const replay = w.replay(policy, 1);
-      replay.visits();
-      w.fixed_visits(policy);
-      player.warmUp(replay);
-      replay.free();
-    } finally {
-      policy.free();
-    }
-  }
-  try { warmUp(); } catch { /* only a warm-up: the same calls run again, and report, when a predator is shown */ }
 
   store.on('shown', showShown);
   // In presentation mode a chosen predator's replay starts again whenever it ends, for a class to watch.
@@ -272,6 +262,7 @@ export function createReplay(wasm, store, ui) {
         else if (now >= holdUntil) { holdUntil = 0; player.restart(); }
       }
       if (player.tick(dt, now) && !following && !loop) player.pause();
+      if (tablePending && (ui.budget?.mayRun('table') ?? true)) showTable();
     },
     refreshLists: (force) => lists.refresh(force),
     /** The pair of `generation` in `trial` (see pairOf; owned policies), and shows one (the CIAO matrix's cells). */
