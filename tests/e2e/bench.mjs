@@ -8,7 +8,10 @@
 //    `generation/random_memo` case, one thread), and the ratio wasm / native. This VM's speed
 //    drifts by up to 1.5× within minutes, so native and wasm are timed in alternating blocks, and
 //    the ratio is the median over the blocks of each wasm block's median over the native one's;
-//  - the longest main-thread task during a run, and how many took over 50 ms;
+//  - the longest main-thread task during a run, and how many took over 50 ms; for each task and each long animation
+//    frame over 50 ms (the Long Animation Frame API), the scripts that ran in it (invoker, function@file, the style and
+//    layout they forced, the frame's own rendering after them) and the page's parts timed in it: every call over 3 ms
+//    of the panels' ticks, the evolver, the run's wasm methods (Run.*) and localStorage writes;
 //  - last, the whole paper experiment (5 trials × 300 generations, fixed evaluations included) in
 //    the page at "As fast as possible", rendering on, from pressing Start to the last generation,
 //    and `cga experiment --trials 5 --generations 300` (target/release/cga, or CGA_BIN) on the same
