@@ -65,16 +65,25 @@ export function createSummary(store, ui) {
     while (searches.length > 0 && performance.now() < until) {
       const s = searches[0];
       if (s.i < s.generations.length) {
-        s.world ??= run.world(s.k);
         const generation = s.generations[s.i++];
-        const policy = run.predator_of(s.k, generation);
-        const score = s.world.evaluate(policy);
-        const fitness = score.fitness();
-        if (!s.best || fitness > s.best.fitness) {
-          s.best = { trial: s.k, generation, chromosome: policy.text(), fitness, capture_rate: score.capture_rate() };
+        let policy = null;
+        try {
+          s.world ??= run.world(s.k);
+          policy = run.predator_of(s.k, generation);
+          const score = s.world.evaluate(policy);
+          const fitness = score.fitness();
+          if (!s.best || fitness > s.best.fitness) {
+            s.best = { trial: s.k, generation, chromosome: policy.text(), fitness, capture_rate: score.capture_rate() };
+          }
+          score.free();
+        } catch (e) {
+          // The card still shows, without a best predator for this trial.
+          ui.notify(`The best predator of trial ${s.k + 1} could not be found: ${e.message ?? e}`);
+          s.i = s.generations.length;
+          s.best = null;
+        } finally {
+          policy?.free();
         }
-        score.free();
-        policy.free();
       } else {
         s.world?.free();
         trials.get(s.k).best = s.best ?? undefined;
