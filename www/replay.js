@@ -23,6 +23,8 @@ export function createReplay(wasm, store, ui) {
   let holdUntil = 0;
   /** Whether a chosen predator's replay starts again when it ends (presentation mode). */
   let loop = false;
+  /** Whether the shown predator's table and lists are still to be brought up to date (see showShown). */
+  let tablePending = false;
 
   const player = createPlayer(wasm, names, {
     onState: (state) => { policyTable.light(state); ui.preyTable?.light(player.preyState()); },
@@ -181,6 +183,16 @@ export function createReplay(wasm, store, ui) {
     player.load(replay, { still: shown.kind === 'none', playing: shown.kind === 'edited' ? player.playing() : true, keepFrame: Boolean(detail.keepFrame) });
     els.caption.textContent = caption(shown);
     els.origin.textContent = origin(shown);
+    // Following the evolution, the new predator's table and lists come a frame or so after its episode starts
+    // (tick, www/frame-budget.js): filling the 64 cells is the costliest layout of the page (tens of ms under load),
+    // and in the same frame as the arena's first draw it made one long frame. A predator a person chose shows at once.
+    tablePending = true;
+    if (shown.kind !== 'follow') showTable();
+  }
+
+  /** Brings the policy table and the lists up to date with the shown predator. */
+  function showTable() {
+    tablePending = false;
     lists.refresh();
     lists.sync();
     showPolicy();
@@ -227,14 +239,19 @@ export function createReplay(wasm, store, ui) {
     /** One animation frame: play the episode, move on in follow mode (or loop), draw when needed. */
     tick(dt, now) {
       const { shown, following, run } = store.state;
+      // Moving on to the next episode (a new predator: its replay, the policy table, the lists) waits for a frame
+      // with room (www/frame-budget.js), as the first one does (it also compiles what it runs).
+      const mayFollow = () => ui.budget?.mayRun('follow') ?? true;
       if (shown.kind === 'none' && run.latest_generation() !== undefined) {
         // Something to show at last: follow it (there was nothing else to show).
-        actions.setFollowing(true);
-        followNext();
+        if (mayFollow()) {
+          actions.setFollowing(true);
+          followNext();
+        }
       } else if (following) {
         if (shown.kind !== 'none' && player.atEnd() && player.playing()) {
           if (!holdUntil) holdUntil = now + HOLD_MS;
-          else if (now >= holdUntil) followNext();
+          else if (now >= holdUntil && mayFollow()) followNext();
         }
         if (shown.kind === 'follow') {
           const label = followLabel(shown);
@@ -245,6 +262,7 @@ export function createReplay(wasm, store, ui) {
         else if (now >= holdUntil) { holdUntil = 0; player.restart(); }
       }
       if (player.tick(dt, now) && !following && !loop) player.pause();
+      if (tablePending && (ui.budget?.mayRun('table') ?? true)) showTable();
     },
     refreshLists: (force) => lists.refresh(force),
     /** The pair of `generation` in `trial` (see pairOf; owned policies), and shows one (the CIAO matrix's cells). */
