@@ -5,8 +5,9 @@ cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 target_dir=${CARGO_TARGET_DIR:-target}
 
-cargo build --release --lib --target wasm32-unknown-unknown
-wasm-bindgen --target web --out-dir pkg "$target_dir/wasm32-unknown-unknown/release/predator_cga.wasm"
+# The wasm-release profile (Cargo.toml): release, optimised for size, which V8 runs faster.
+cargo build --profile wasm-release --lib --target wasm32-unknown-unknown
+wasm-bindgen --target web --out-dir pkg "$target_dir/wasm32-unknown-unknown/wasm-release/predator_cga.wasm"
 
 # Only npm's binaryen: Debian's wasm-opt (108) produces a wasm that crashes at page load.
 opt=node_modules/.bin/wasm-opt
