@@ -41,21 +41,43 @@ impl Arena {
     /// [`Arena::ray_to_wall`] when that distance is at most `range`, else infinity.
     /// Each wall is first tested with a multiplication, so a short sensor far from
     /// every wall costs no division; the slack keeps the result identical to dividing.
-    /// The wall each axis heads for, and the ray's speed towards it, are chosen by
-    /// selects rather than branches: the signs of a sensor's axis change from step to
-    /// step, and branching on them mispredicted about 80,000 times a generation
-    /// (docs/model.md section 6). |d| is -d, bit for bit, for a negative d.
+    /// Natively, the wall each axis heads for, and the ray's speed towards it, are
+    /// chosen by selects rather than branches: the signs of a sensor's axis change from
+    /// step to step, and branching on them mispredicted about 80,000 times a generation
+    /// (docs/model.md section 6). |d| is -d, bit for bit, for a negative d. In
+    /// WebAssembly the branches stay: V8 compiles a select on a float comparison into a
+    /// compare and a branch anyway, so the selects only add instructions there (one
+    /// generation 67.0 M → 77.8 M in V8, `scripts/wasm-instructions.sh`). Both forms
+    /// give the same bits.
     #[inline]
     pub fn ray_to_wall_within(&self, origin: Vec2, dir: Vec2, range: f64) -> f64 {
         const SLACK: f64 = 1.0 + 1e-12;
         let reach = range * SLACK;
         // `o` the origin's coordinate, `d` the direction's. A zero or NaN `d` reaches
         // no wall along that axis, as in `ray_to_wall`.
+        #[cfg(not(target_arch = "wasm32"))]
         let along = |o: f64, d: f64| {
             let gap = if d > 0.0 { self.size - o } else { o };
             let speed = d.abs();
             if speed > 0.0 && gap <= reach * speed {
                 gap / speed
+            } else {
+                f64::INFINITY
+            }
+        };
+        #[cfg(target_arch = "wasm32")]
+        let along = |o: f64, d: f64| {
+            let within = |gap: f64, d: f64| {
+                if gap <= reach * d {
+                    gap / d
+                } else {
+                    f64::INFINITY
+                }
+            };
+            if d > 0.0 {
+                within(self.size - o, d)
+            } else if d < 0.0 {
+                within(o, -d)
             } else {
                 f64::INFINITY
             }
