@@ -42,6 +42,7 @@ import { writeFile, mkdir } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 import { setup, readStatus, cliExperiment, ROOT, ARTIFACTS } from './helpers.mjs';
+import { chromiumThreads, chromiumCpuBetween, childrenCpuSeconds } from './cpu-time.mjs';
 
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 25);
 const DEFAULT_SECONDS = Number(process.env.BENCH_DEFAULT_SECONDS ?? 10);
@@ -256,6 +257,7 @@ async function pageExperiment(env) {
     const s0 = await readStatus(page);
     if (s0.generations !== 300 || s0.trials !== 5) throw new Error(`the page opened with ${s0.trials} trials of ${s0.generations} generations, not the paper's 5 of 300`);
     await page.selectOption('#speed', 'max');
+    const cpuBefore = chromiumThreads();
     const r = await page.evaluate(() => new Promise((resolve) => {
       const app = window.predatorApp;
       const main = { replayMs: 0, uiMs: 0, plotMs: 0, frames: 0 };
@@ -282,6 +284,7 @@ async function pageExperiment(env) {
       t0 = performance.now();
       document.getElementById('start').click();
     }));
+    const cpu = chromiumCpuBetween(cpuBefore, chromiumThreads());
     const { before, after } = r;
     const trials = Object.fromEntries(Object.keys(after.trials).map((k) => [k, after.trials[k] - before.trials[k]]));
     const stats = {
@@ -296,7 +299,7 @@ async function pageExperiment(env) {
       waitedBetweenMs: after.waitedBetweenMs - before.waitedBetweenMs,
       waitedWithinMs: after.waitedWithinMs - before.waitedWithinMs,
     };
-    return { seconds: r.ms / 1000, fingerprint: r.fingerprint, stats, main: r.main, errors };
+    return { seconds: r.ms / 1000, fingerprint: r.fingerprint, stats, main: r.main, cpu, errors };
   } finally {
     await context.close();
   }
@@ -366,9 +369,11 @@ async function main() {
       console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the page …`);
       const page = await pageExperiment(env);
       console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the page took ${fmt(page.seconds, 1)} s; the CLI …`);
+      const cpu0 = childrenCpuSeconds();
       const cli = await cliExperiment({ trials: 5, generations: 300 });
+      cli.cpuSeconds = childrenCpuSeconds() - cpu0;
       console.error(`bench: experiment ${k + 1} of ${EXPERIMENT_RUNS}: the CLI took ${fmt(cli.seconds, 1)} s`);
-      report.experiment.push({ page, cli: { seconds: cli.seconds, fingerprint: cli.fingerprint } });
+      report.experiment.push({ page, cli: { seconds: cli.seconds, cpuSeconds: cli.cpuSeconds, fingerprint: cli.fingerprint } });
     }
   } finally {
     await env.close();
@@ -533,6 +538,22 @@ async function coevolutionTiming(env) {
   return result;
 }
 
+/**
+ * Where the page's experiment time goes, in CPU seconds (tests/e2e/cpu-time.mjs): the workers against the CLI's
+ * threads, and what the page's thread and the rest of Chromium took from the same cores. The floor is the page's time
+ * had its workers had every core to themselves: their CPU over the cores they could use.
+ */
+function cpuLines(p, c) {
+  const u = p.cpu;
+  if (!u || !(u.workers > 0)) return [];
+  const cores = Math.min(os.cpus().length, Math.max(1, p.stats.workers));
+  const floor = u.workers / cores;
+  return [
+    `       CPU: the workers ${fmt(u.workers, 1)} s${Number.isFinite(c.cpuSeconds) && c.cpuSeconds > 0 ? ` (${fmt(u.workers / c.cpuSeconds)}× the CLI's ${fmt(c.cpuSeconds, 1)} s)` : ''}, the page's thread ${fmt(u.page, 1)} s, the rest of Chromium ${fmt(u.rest, 1)} s (the largest threads: ${u.threads.map((t) => `${t.name} ${fmt(t.seconds, 2)} s`).join(', ')})`,
+    `       with the page's thread and the rest idle, the workers alone on ${cores} core${cores === 1 ? '' : 's'}: ${fmt(floor, 1)} s, ratio ${fmt(floor / c.seconds)} (the floor this machine allows the page)`,
+  ];
+}
+
 /** Prints the report (the experiment line last) and writes test-artifacts/bench.json. */
 async function print(report) {
   report.ratio = report.roundRatios?.length ? median(report.roundRatios) : report.wasmMs / report.nativeMs;
@@ -586,6 +607,7 @@ async function print(report) {
           ? [`       ${workers} worker${workers === 1 ? '' : 's'} busy ${(100 * busy / (workers * wall)).toFixed(0)}% of the time (each ${p.stats.busyMs.map((x) => `${fmt(x / 1000, 1)} s`).join(', ')}; ${p.stats.phases} phases in ${p.stats.chunks} chunks, ${p.stats.takenOver} taken over from another worker); idle, summed over the workers: ${fmt(p.stats.waitedBetweenMs / 1000, 2)} s waiting for a phase to start, ${fmt(p.stats.waitedWithinMs / 1000, 2)} s for their next chunk within one`,
             `       the page's thread: results to the run and breeding ${fmt(p.stats.completeMs / 1000, 2)} s, handing out ${fmt(p.stats.sendMs / 1000, 2)} s, arena replay ${fmt(p.main.replayMs / 1000, 2)} s, status line ${fmt(p.main.uiMs / 1000, 2)} s, Figure 5 ${fmt(p.main.plotMs / 1000, 2)} s, over ${p.main.frames} frames`].join('\n')
           : '       evaluated on the page\'s thread (no worker started)',
+        ...cpuLines(p, c),
       ];
     }),
   ];
