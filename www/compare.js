@@ -2,6 +2,7 @@
 // policy table against the one the store compares it with (another generation, one of the paper's, or an
 // unedited copy of itself). The core records both episodes (World.replay) and draws them (ArenaView); this
 // module only steps one shared frame counter and writes the captions.
+import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
@@ -29,7 +30,7 @@ export function createCompare(wasm, store, ui) {
   const { names, notify, announce, replay, sharing } = ui;
   const { actions } = store;
   const views = els.canvases.map((canvas) => new wasm.ArenaView(canvas));
-  const c = { replays: [null, null], frame: 0, clock: 0, playing: true, needsDraw: true, holdUntil: 0 };
+  const c = { replays: [null, null], frame: 0, clock: 0, playing: true, needsDraw: true, holdUntil: 0, flashAt: -1 };
   let gallery = null;
   ui.gallery.then((data) => { gallery = data; fillGallery(); relabel(); });
 
@@ -258,10 +259,13 @@ export function createCompare(wasm, store, ui) {
         if (!c.holdUntil) c.holdUntil = now + HOLD_MS;
         else if (now >= c.holdUntil) { c.holdUntil = 0; c.frame = 0; c.clock = 0; c.needsDraw = true; update(); }
       }
+      // After a capture the flash animates, a step at a time (www/motion.js).
       const flashing = c.replays.some((r) => r.captured_at() !== undefined && r.is_last(c.frame));
-      if (!c.needsDraw && !flashing) return;
+      const flashAt = flashing ? flashClock(now) : -1;
+      if (!c.needsDraw && flashAt === c.flashAt) return;
+      c.flashAt = flashAt;
       try {
-        c.replays.forEach((r, i) => views[i].draw(r, c.frame, now, els.predatorSensors.checked, els.preySensors.checked));
+        c.replays.forEach((r, i) => views[i].draw(r, c.frame, flashAt, els.predatorSensors.checked, els.preySensors.checked));
       } catch (e) {
         notify(e.message ?? String(e));
       }

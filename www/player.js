@@ -1,5 +1,6 @@
 // player.js: plays one recorded episode in the arena: the canvas, the transport (play, previous/next step, the step
 // slider, replay speed) and the read-out of what the predator senses and does at the step shown.
+import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
 import { setText } from './status.js';
 
@@ -20,7 +21,7 @@ const els = {
 export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   const view = new wasm.ArenaView(els.canvas);
   const p = {
-    replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1,
+    replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1, flashAt: -1,
   };
 
   /** Sizes the canvas to its CSS box. */
@@ -130,10 +131,12 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
         while (p.clock >= 1 && !atEnd()) { p.frame += 1; p.clock -= 1; p.needsDraw = true; }
         if (atEnd()) { ended = true; updateButtons(); }
       }
-      const flashing = p.replay && atEnd() && p.replay.captured_at() !== undefined;
-      if (p.replay && (p.needsDraw || flashing)) {
+      // After a capture the flash animates, a step at a time (www/motion.js).
+      const flashAt = p.replay && atEnd() && p.replay.captured_at() !== undefined ? flashClock(now) : -1;
+      if (p.replay && (p.needsDraw || flashAt !== p.flashAt)) {
+        p.flashAt = flashAt;
         try {
-          view.draw(p.replay, p.frame, now, els.predatorSensors.checked, els.preySensors.checked);
+          view.draw(p.replay, p.frame, flashAt, els.predatorSensors.checked, els.preySensors.checked);
         } catch (e) {
           notify(e.message ?? String(e));
         }

@@ -5,6 +5,7 @@
 // `Run.summary(…, true)` finds it, but evaluated a few at a time in tasks of at most SLICE_MS (at the paper's settings
 // 31 predators × 100 episodes, 40–100 ms in one piece at a trial's end): the card shows when it is found.
 import { duration, pct } from './status.js';
+import { scrollBehavior } from './motion.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -216,7 +217,7 @@ export function createSummary(store, ui) {
       return;
     }
     actions.showBest({ trial: best.trial, generation: best.generation, start: { fixed: 1 }, ...pair });
-    els.arena.scrollIntoView({ block: 'start', behavior: 'smooth' });
+    els.arena.scrollIntoView({ block: 'start', behavior: scrollBehavior() });
   });
   els.share.addEventListener('click', () => {
     if (best) ui.sharing.copyPredator(best.chromosome, best.trial, { fixed: 1 });
