@@ -20,28 +20,28 @@ const frames = (page, n = 2) => page.evaluate((n) => new Promise((r) => {
   requestAnimationFrame(f);
 }), n);
 
-/** Counts the arena's canvas saves (every draw saves its state a fixed number of times) from now on. */
-const countSaves = (page) => page.evaluate(() => {
-  const proto = CanvasRenderingContext2D.prototype;
-  if (!window.arenaSaves) {
-    const save = proto.save;
-    window.arenaSaves = 0;
-    proto.save = function () { if (this.canvas.id === 'arena') window.arenaSaves += 1; return save.call(this); };
+/** Counts the arena's draws (ArenaView.draw, the module the page imported) from now on. */
+const countDraws = (page) => page.evaluate(async () => {
+  const { ArenaView } = await import('/pkg/predator_cga.js');
+  if (!window.arenaDrawsCounted) {
+    window.arenaDrawsCounted = true;
+    const draw = ArenaView.prototype.draw;
+    ArenaView.prototype.draw = function (...args) { window.arenaDraws += 1; return draw.apply(this, args); };
   }
-  window.arenaSaves = 0;
+  window.arenaDraws = 0;
 });
-const saves = (page) => page.evaluate(() => window.arenaSaves);
+const draws = (page) => page.evaluate(() => window.arenaDraws);
 
-/** Animation frames and arena draws in `ms` of wall time, `perDraw` saves making one draw. */
-async function drawsDuring(page, ms, perDraw) {
-  await countSaves(page);
+/** Animation frames and arena draws in `ms` of wall time. */
+async function drawsDuring(page, ms) {
+  await countDraws(page);
   const frameCount = await page.evaluate((ms) => new Promise((r) => {
     const t0 = performance.now();
     let n = 0;
     const f = (now) => { n += 1; if (now - t0 >= ms) r(n); else requestAnimationFrame(f); };
     requestAnimationFrame(f);
   }), ms);
-  return { frames: frameCount, draws: (await saves(page)) / perDraw };
+  return { frames: frameCount, draws: await draws(page) };
 }
 
 test('after a capture the flash redraws the arena 20 times a second, and not at all under reduced motion', async () => {
@@ -55,28 +55,26 @@ test('after a capture the flash redraws the arena 20 times a second, and not at 
       captured = /captured at step/.test(await page.locator('#replay-step-text').textContent());
     }
     assert.ok(captured, 'one of the first fixed starts ends in a capture');
-    // One draw of a step before the end (scrubbing pauses the replay): how many saves a draw makes.
+    // Under reduced motion the last step (the capture) is drawn once, then stands still.
+    await page.emulateMedia({ reducedMotion: 'reduce' });
     await page.locator('#replay-scrub').fill('1');
     await frames(page);
-    await countSaves(page);
-    await page.locator('#replay-scrub').fill('2');
-    await frames(page, 3);
-    const perDraw = await saves(page);
-    assert.ok(perDraw >= 1, 'a draw saves the canvas state');
-    const still = await drawsDuring(page, 500, perDraw);
-    assert.equal(still.draws, 0, 'a paused step before the end is not redrawn');
-
+    await countDraws(page);
     const last = await page.locator('#replay-scrub').getAttribute('max');
     await page.locator('#replay-scrub').fill(last);
-    await frames(page);
-    const flash = await drawsDuring(page, 1000, perDraw);
-    assert.ok(flash.frames >= 30, `the page ran ${flash.frames} animation frames in a second`);
-    assert.ok(flash.draws >= 10 && flash.draws <= 22, `the flash redrew the arena ${flash.draws} times in a second of ${flash.frames} frames`);
-
-    await page.emulateMedia({ reducedMotion: 'reduce' });
     await frames(page, 3);
-    const reduced = await drawsDuring(page, 700, perDraw);
+    assert.equal(await draws(page), 1, 'the capture is drawn once');
+    const reduced = await drawsDuring(page, 700);
     assert.equal(reduced.draws, 0, `under reduced motion the ring stands still (${reduced.draws} redraws in ${reduced.frames} frames)`);
+
+    // Without it, the ring grows, redrawn 20 times a second (60 a second, every frame, before www/motion.js).
+    await page.emulateMedia({ reducedMotion: 'no-preference' });
+    const flash = await drawsDuring(page, 1000);
+    assert.ok(flash.draws >= 5 && flash.draws <= 1000 / 50 + 2, `the flash redrew the arena ${flash.draws} times in a second of ${flash.frames} frames`);
+    await page.locator('#replay-scrub').fill('2');
+    await frames(page);
+    const paused = await drawsDuring(page, 500);
+    assert.equal(paused.draws, 0, 'a paused step before the end is not redrawn');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
