@@ -260,8 +260,7 @@ export function createCompare(wasm, store, ui) {
         else if (now >= c.holdUntil) { c.holdUntil = 0; c.frame = 0; c.clock = 0; c.needsDraw = true; update(); }
       }
       // After a capture the flash animates, a step at a time (www/motion.js).
-      const flashing = c.replays.some((r) => r.captured_at() !== undefined && r.is_last(c.frame));
-      const flashAt = flashing ? flashClock(now) : -1;
+      const flashAt = flashClock(c.replays.some((r) => r.captured_at() !== undefined && r.is_last(c.frame)), now);
       if (!c.needsDraw && flashAt === c.flashAt) return;
       c.flashAt = flashAt;
       try {

@@ -11,8 +11,12 @@ const reducedMotion = typeof matchMedia === 'function' ? matchMedia('(prefers-re
 /** Whether the person's system asks for reduced motion (read each time: it can change while the page is open). */
 export const prefersReducedMotion = () => reducedMotion?.matches ?? false;
 
-/** The flash's time at `now` (ms), in whole steps; 0 (a still ring) under reduced motion. */
-export function flashClock(now) {
+/**
+ * The time (ms) to draw the flash at, for a view that shows a capture (`flashing`) at `now`: `now` in whole steps, 0
+ * (a still ring) under reduced motion, -1 while there is no flash. A view redraws when it changes.
+ */
+export function flashClock(flashing, now) {
+  if (!flashing) return -1;
   return prefersReducedMotion() ? 0 : Math.floor(now / FLASH_STEP_MS) * FLASH_STEP_MS;
 }
 

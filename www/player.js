@@ -132,7 +132,7 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
         if (atEnd()) { ended = true; updateButtons(); }
       }
       // After a capture the flash animates, a step at a time (www/motion.js).
-      const flashAt = p.replay && atEnd() && p.replay.captured_at() !== undefined ? flashClock(now) : -1;
+      const flashAt = flashClock(Boolean(p.replay) && atEnd() && p.replay.captured_at() !== undefined, now);
       if (p.replay && (p.needsDraw || flashAt !== p.flashAt)) {
         p.flashAt = flashAt;
         try {

@@ -28,14 +28,14 @@ export function chromiumThreads() {
     let cmd;
     try { cmd = readFileSync(`/proc/${pid}/cmdline`, 'utf8'); } catch { continue; }
     if (!/chrom/.test(cmd.split('\0')[0])) continue;
-    const process = /--type=([a-z-]+)/.exec(cmd)?.[1] ?? 'browser';
+    const type = /--type=([a-z-]+)/.exec(cmd)?.[1] ?? 'browser';
     let tids = [];
     try { tids = readdirSync(`/proc/${pid}/task`); } catch { continue; }
     for (const tid of tids) {
       try {
         const text = readFileSync(`/proc/${pid}/task/${tid}/stat`, 'utf8');
         const f = statFields(text);
-        out.set(`${pid}:${tid}`, { process, thread: threadName(text), ticks: Number(f[11]) + Number(f[12]) });
+        out.set(`${pid}:${tid}`, { process: type, thread: threadName(text), ticks: Number(f[11]) + Number(f[12]) });
       } catch { /* the thread ended */ }
     }
   }
