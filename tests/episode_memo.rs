@@ -11,11 +11,13 @@ use predator_cga::cga::evaluation::{evaluate, evaluate_as, Evaluation, Evaluator
 use predator_cga::cga::memo::EpisodeMemo;
 use predator_cga::cga::operators::{mutate, random_chromosome};
 use predator_cga::cga::random::trial_rng;
-use predator_cga::cga::side::Side;
+use predator_cga::cga::side::{for_prey, Side};
 use predator_cga::config::FitnessVariant;
 use predator_cga::world::episode::{
-    run_episode, run_match, trace_episode, EvolvedPrey, PreyController, Simulation,
+    run_episode, run_match, trace_episode, EpisodeOutcome, EvolvedPrey, PreyController, PreyPolicy,
+    RulePrey, Simulation,
 };
+use predator_cga::world::geometry::Pose;
 use predator_cga::{Chromosome, Config, Model, Start};
 use rand::RngCore;
 
@@ -320,4 +322,95 @@ fn robots_that_can_still_close_in_are_not_settled() {
     // With one step more left, not.
     sim.t -= 1;
     assert!(!sim.settled(&model));
+}
+
+/// Runs the episode of `predator` against `prey` from `start` to its last step, with
+/// no shortcut, and returns the step after which it first led back to the pose pair of
+/// two steps before, bit for bit (the cycle of `Simulation::returned_to`), if that came
+/// before the episode froze or settled, and the whole episode's outcome. Nothing
+/// changes after that step: no capture comes, and the score and the closest distance
+/// keep their bits.
+fn two_step_cycle<P: PreyPolicy>(
+    model: &Model,
+    predator: &Chromosome,
+    prey: P,
+    start: &Start,
+) -> (Option<u32>, EpisodeOutcome) {
+    let same = |a: &(Pose, Pose), b: &(Pose, Pose)| a.0.same_bits(&b.0) && a.1.same_bits(&b.1);
+    let mut sim = Simulation::against(model, start, prey);
+    let mut poses = vec![(sim.predator, sim.prey)];
+    let mut cycle: Option<(u32, (u64, u64))> = None;
+    let mut ended_before = false;
+    while !sim.finished(model) {
+        sim.advance(model, predator);
+        poses.push((sim.predator, sim.prey));
+        let n = poses.len();
+        let now = (sim.score.value().to_bits(), sim.closest.to_bits());
+        match cycle {
+            Some((_, then)) => {
+                assert!(!sim.captured);
+                assert_eq!(now, then);
+            }
+            None if ended_before => {}
+            None if sim.froze(poses[n - 2]) || sim.settled(model) => ended_before = true,
+            None if n >= 3 && same(&poses[n - 1], &poses[n - 3]) => cycle = Some((sim.t, now)),
+            None => {}
+        }
+    }
+    (cycle.map(|c| c.0), sim.outcome())
+}
+
+/// An episode that leads back to the poses of two steps before (a predator turning
+/// left, then right by as much, back to its heading's very bits, while the prey rests:
+/// one random episode in seven) repeats those two steps to its end. The tree stops at
+/// that step, on either side and against either prey, with the outcome the whole
+/// episode reaches, bit for bit.
+#[test]
+fn a_two_step_cycle_stops_the_tree_with_the_whole_episodes_outcome() {
+    let model = Model::new(&Config::default());
+    let mut rng = trial_rng(3);
+    let mut cycles = [0; 2];
+    for _ in 0..300 {
+        let predator = random_chromosome(&mut rng);
+        let prey = random_chromosome(&mut rng);
+        let start = model.draw_start(&mut rng);
+        let rule = two_step_cycle(&model, &predator, RulePrey, &start);
+        let evolved = two_step_cycle(&model, &predator, EvolvedPrey(prey), &start);
+        for (k, (side, individual, (at, whole))) in [
+            (
+                Side::Predator {
+                    against: PreyController::Rule,
+                },
+                predator,
+                rule,
+            ),
+            (
+                Side::Predator {
+                    against: PreyController::Evolved(prey),
+                },
+                predator,
+                evolved,
+            ),
+            (
+                Side::Prey { against: predator },
+                prey,
+                (evolved.0, for_prey(&model, evolved.1)),
+            ),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let Some(at) = at else { continue };
+            cycles[k.min(1)] += 1;
+            let mut memo = EpisodeMemo::default();
+            let o = memo.run_as(&model, &side, &individual, &start);
+            assert_eq!(o, whole, "{side:?}");
+            assert_eq!(o.score.to_bits(), whole.score.to_bits(), "{side:?}");
+            assert_eq!(o.closest.to_bits(), whole.closest.to_bits(), "{side:?}");
+            assert_eq!(memo.steps(), u64::from(at), "{side:?}");
+            assert_eq!(side.run(&model, &individual, &start).0, whole, "{side:?}");
+        }
+    }
+    // Against the rule prey, and both ways against an evolved prey.
+    assert!(cycles[0] > 20 && cycles[1] > 10, "{cycles:?}");
 }

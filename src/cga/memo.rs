@@ -174,6 +174,9 @@ impl EpisodeMemo {
         // The branch the next node or the outcome hangs from.
         let mut link = (n, action);
         let t0 = sim.t;
+        // The poses the step before the last started from (none before the second step):
+        // back at them, the episode repeats its last two steps forever.
+        let mut earlier = None;
         loop {
             // The node's own state is known, so the first step adds no node.
             let (state, sensed) = player.sense(model, &mut sim);
@@ -191,9 +194,14 @@ impl EpisodeMemo {
             }
             let before = (sim.predator, sim.prey);
             player.step(model, &mut sim, individual, state, sensed);
-            if sim.finished(model) || sim.froze(before) || sim.settled(model) {
+            if sim.finished(model)
+                || sim.froze(before)
+                || earlier.is_some_and(|e| sim.returned_to(&e))
+                || sim.settled(model)
+            {
                 break;
             }
+            earlier = Some(before);
         }
         self.steps += u64::from(sim.t - t0);
         let outcome = sim.outcome();

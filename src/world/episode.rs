@@ -580,6 +580,19 @@ impl<P: PreyPolicy> Simulation<P> {
         self.predator == before.0 && self.prey == before.1
     }
 
+    /// Whether the last two steps led back to `earlier`, the pose pair (every bit of both
+    /// poses) the step before the last started from: a step is a function of the two
+    /// poses alone, so the episode would repeat those two steps forever. Their distances
+    /// would come again in the same order, so no capture can come (none came the first
+    /// time), the closest distance stays, and neither fitness variant's maximum can grow
+    /// (the same step scores at later steps, or smaller time bonuses): the outcome is
+    /// already final. A frozen episode is the cycle of one step ([`Simulation::froze`]);
+    /// longer cycles are rarer still (docs/model.md section 6, "A two-step cycle").
+    #[inline(always)]
+    pub fn returned_to(&self, earlier: &(Pose, Pose)) -> bool {
+        self.predator.same_bits(&earlier.0) && self.prey.same_bits(&earlier.1)
+    }
+
     /// Whether the robots are too far apart to come any nearer than the closest they
     /// have been, however they move in the steps left: then no capture can come, and
     /// neither fitness variant's maximum nor the closest distance can change, so the
@@ -759,6 +772,7 @@ pub fn run_match<P: PreyPolicy>(
 ) -> (EpisodeOutcome, Visits) {
     let mut sim = Simulation::against(model, start, prey);
     let mut visits = Visits::default();
+    let mut earlier = None;
     while !sim.finished(model) {
         let (predator_pose, prey_pose) = (sim.predator, sim.prey);
         let (state, _, _, prey_visit) = sim.advance_state(model, predator);
@@ -767,10 +781,12 @@ pub fn run_match<P: PreyPolicy>(
         // A step is a function of the two poses alone. When neither robot could move
         // (a predator pushing into a wall, a prey at rest), every later step repeats
         // this one: the distance stays, so neither variant's maximum can change and no
-        // capture can come. The rest of the episode is known without running it.
-        if sim.froze((predator_pose, prey_pose)) {
+        // capture can come. The rest of the episode is known without running it, and so
+        // it is when the last two steps led back to where the one before started.
+        if sim.froze((predator_pose, prey_pose)) || earlier.is_some_and(|e| sim.returned_to(&e)) {
             break;
         }
+        earlier = Some((predator_pose, prey_pose));
     }
     (sim.outcome(), visits)
 }

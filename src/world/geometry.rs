@@ -164,6 +164,15 @@ impl Pose {
         }
     }
 
+    /// Whether the two poses are the same in every bit (`==` also takes +0 for −0).
+    #[inline(always)]
+    pub fn same_bits(&self, o: &Pose) -> bool {
+        self.position.x.to_bits() == o.position.x.to_bits()
+            && self.position.y.to_bits() == o.position.y.to_bits()
+            && self.heading.x.to_bits() == o.heading.x.to_bits()
+            && self.heading.y.to_bits() == o.heading.y.to_bits()
+    }
+
     /// The heading in degrees, in [0, 360).
     pub fn heading_degrees(&self) -> f64 {
         self.heading.degrees()
