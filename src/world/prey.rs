@@ -9,7 +9,7 @@
 //! so a cornered prey turns away.
 
 use crate::world::arena::Arena;
-use crate::world::geometry::Pose;
+use crate::world::geometry::{max, Pose};
 use crate::world::movement::{Move, WAIT};
 use crate::world::sensors::{Reading, SensorArray};
 
@@ -40,7 +40,7 @@ pub struct Flight {
 pub fn flee_choice(flights: &[Flight]) -> Option<u8> {
     let farthest = flights
         .iter()
-        .fold(f64::NEG_INFINITY, |m, f| m.max(f.distance));
+        .fold(f64::NEG_INFINITY, |m, f| max(m, f.distance));
     let mut best: Option<&Flight> = None;
     for f in flights.iter().filter(|f| f.distance >= farthest - FLEE_TIE) {
         if best.is_none_or(|b| f.away > b.away) {
