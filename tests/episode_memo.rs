@@ -364,7 +364,8 @@ fn two_step_cycle<P: PreyPolicy>(
 /// left, then right by as much, back to its heading's very bits, while the prey rests:
 /// one random episode in seven) repeats those two steps to its end. The tree stops at
 /// that step, on either side and against either prey, with the outcome the whole
-/// episode reaches, bit for bit.
+/// episode reaches, bit for bit. The tree of an evolving prey does not look for these
+/// cycles (`Player::CYCLES`: they are rare in its episodes) but gets the same outcome.
 #[test]
 fn a_two_step_cycle_stops_the_tree_with_the_whole_episodes_outcome() {
     let model = Model::new(&Config::default());
@@ -407,7 +408,8 @@ fn a_two_step_cycle_stops_the_tree_with_the_whole_episodes_outcome() {
             assert_eq!(o, whole, "{side:?}");
             assert_eq!(o.score.to_bits(), whole.score.to_bits(), "{side:?}");
             assert_eq!(o.closest.to_bits(), whole.closest.to_bits(), "{side:?}");
-            assert_eq!(memo.steps(), u64::from(at), "{side:?}");
+            let stops = !matches!(side, Side::Prey { .. });
+            assert_eq!(memo.steps() == u64::from(at), stops, "{side:?}");
             assert_eq!(side.run(&model, &individual, &start).0, whole, "{side:?}");
         }
     }

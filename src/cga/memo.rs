@@ -196,12 +196,14 @@ impl EpisodeMemo {
             player.step(model, &mut sim, individual, state, sensed);
             if sim.finished(model)
                 || sim.froze(before)
-                || earlier.is_some_and(|e| sim.returned_to(&e))
+                || (L::CYCLES && earlier.is_some_and(|e| sim.returned_to(&e)))
                 || sim.settled(model)
             {
                 break;
             }
-            earlier = Some(before);
+            if L::CYCLES {
+                earlier = Some(before);
+            }
         }
         self.steps += u64::from(sim.t - t0);
         let outcome = sim.outcome();

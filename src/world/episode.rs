@@ -615,6 +615,12 @@ pub trait Player: Copy {
     type Prey: PreyPolicy;
     /// What reading the state computed that the step reuses.
     type Sensed: Copy;
+    /// Whether a tree of episodes looks for two-step cycles in this player's episodes
+    /// ([`Simulation::returned_to`]). A predator's do (it turns one way, then back,
+    /// while the prey rests); an evolving prey's seldom do (0.7% of the plain steps of
+    /// the co-evolution benchmark's generation 51), and there the check costs more than
+    /// it saves (docs/model.md section 6, "A two-step cycle").
+    const CYCLES: bool;
     /// The prey's policy for a simulation of this player.
     fn prey_policy(&self) -> Self::Prey;
     /// The player's state at the simulation's poses (the simulation's prey memory may
@@ -637,6 +643,7 @@ pub trait Player: Copy {
 pub struct PredatorPlayer<P: PreyPolicy>(pub P);
 
 impl<P: PreyPolicy> Player for PredatorPlayer<P> {
+    const CYCLES: bool = true;
     type Prey = P;
     type Sensed = Vec2;
 
@@ -687,6 +694,7 @@ impl PreyPolicy for ChosenPrey {
 }
 
 impl Player for PreyPlayer {
+    const CYCLES: bool = false;
     type Prey = ChosenPrey;
     type Sensed = Vec2;
 
