@@ -362,10 +362,11 @@ fn two_step_cycle<P: PreyPolicy>(
 
 /// An episode that leads back to the poses of two steps before (a predator turning
 /// left, then right by as much, back to its heading's very bits, while the prey rests:
-/// one random episode in seven) repeats those two steps to its end. The tree stops at
-/// that step, on either side and against either prey, with the outcome the whole
-/// episode reaches, bit for bit. The tree of an evolving prey does not look for these
-/// cycles (`Player::CYCLES`: they are rare in its episodes) but gets the same outcome.
+/// one random episode in seven) repeats those two steps to its end. A predator's tree
+/// stops at that step, against the rule prey and an evolved one, with the outcome the
+/// whole episode reaches, bit for bit. The tree of an evolving prey does not look for
+/// these cycles (`Player::CYCLES`: they are rare in its episodes) and runs on to the
+/// same outcome.
 #[test]
 fn a_two_step_cycle_stops_the_tree_with_the_whole_episodes_outcome() {
     let model = Model::new(&Config::default());
