@@ -8,6 +8,7 @@
 //! The trial of seed 1 (`predator`: the paper's; `coevolution`: both populations) is
 //! stepped to the start of the generation given, on one core, then one generation is
 //! run in `one_generation`, the only function the count above collects.
+//! `CGA_CPU=baseline` keeps the loop to its baseline x86-64 version (`cga::cpu`).
 
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::{Config, Trial};
@@ -37,6 +38,9 @@ fn main() {
         .num_threads(1)
         .build_global()
         .expect("the global pool is built once, before any evaluation");
+    if let Ok(value) = std::env::var("CGA_CPU") {
+        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
+    }
     let mut trial = Trial::with_setup(Config::default(), 1, setup).expect("valid");
     while trial.generation() < generation {
         trial.step_generation();

@@ -1,6 +1,7 @@
 //! Times one generation's evaluation as a trial runs it (one core, tree of episodes),
 //! for paired comparisons of two builds: `generation_time random|evolved N` prints the
-//! median and the range of N generations in milliseconds.
+//! median and the range of N generations in milliseconds. `CGA_CPU=baseline` keeps the
+//! loop to the baseline x86-64 version, as for `cga` (`predator_cga::cga::cpu`).
 use predator_cga::cga::evaluation::{Evaluation, Evaluator};
 use predator_cga::{Config, Trial};
 use std::hint::black_box;
@@ -10,6 +11,9 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let which = args.get(1).map(String::as_str).unwrap_or("random");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(50);
+    if let Ok(value) = std::env::var("CGA_CPU") {
+        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
+    }
     let config = Config::default();
     let first = Trial::new(
         Config {

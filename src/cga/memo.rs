@@ -128,9 +128,54 @@ impl EpisodeMemo {
         }
     }
 
-    /// The episode of `individual` as `player` from `start` (unscored for the prey).
-    #[inline(never)]
+    /// The episode of `individual` as `player` from `start` (unscored for the prey), by
+    /// the version of the loop that suits the processor ([`crate::cga::cpu`]).
+    #[inline]
     fn run_player<L: Player>(
+        &mut self,
+        model: &Model,
+        player: L,
+        individual: &Chromosome,
+        start: &Start,
+    ) -> EpisodeOutcome {
+        #[cfg(target_arch = "x86_64")]
+        if crate::cga::cpu::x86_64_v3() {
+            // SAFETY: the processor has every feature the function is compiled for.
+            return unsafe { self.run_player_x86_64_v3(model, player, individual, start) };
+        }
+        self.run_player_baseline(model, player, individual, start)
+    }
+
+    /// [`EpisodeMemo::grow`] for any processor.
+    #[inline(never)]
+    fn run_player_baseline<L: Player>(
+        &mut self,
+        model: &Model,
+        player: L,
+        individual: &Chromosome,
+        start: &Start,
+    ) -> EpisodeOutcome {
+        self.grow(model, player, individual, start)
+    }
+
+    /// [`EpisodeMemo::grow`] compiled for x86-64-v3 (the features `cpu::x86_64_v3` checks).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,avx2,bmi1,bmi2,f16c,fma,lzcnt,movbe")]
+    #[inline(never)]
+    unsafe fn run_player_x86_64_v3<L: Player>(
+        &mut self,
+        model: &Model,
+        player: L,
+        individual: &Chromosome,
+        start: &Start,
+    ) -> EpisodeOutcome {
+        self.grow(model, player, individual, start)
+    }
+
+    /// The walk down the tree and the episode's rest where it parts from it: the body of
+    /// [`EpisodeMemo::run_player`], inlined into each version of it with every step.
+    #[inline(always)]
+    fn grow<L: Player>(
         &mut self,
         model: &Model,
         player: L,

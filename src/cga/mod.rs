@@ -2,7 +2,8 @@
 //! section 8), one concept per module:
 //! - [`chromosome`], its [`operators`] and the trial's one generator ([`random`]);
 //! - [`evaluation`] of a population over a set of starts, with remembered episodes
-//!   ([`memo`]), and what a generation leaves behind ([`record`]);
+//!   ([`memo`], whose loop is compiled for the processor's instructions: [`cpu`]),
+//!   and what a generation leaves behind ([`record`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
 //! - the [`fingerprint`] that proves a run reproduces, and the [`bounds`] every
@@ -16,6 +17,7 @@ pub mod bounds;
 pub mod chromosome;
 pub mod ciao;
 pub mod coevolution;
+pub mod cpu;
 pub mod evaluation;
 pub mod experiment;
 pub mod fingerprint;
