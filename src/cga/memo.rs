@@ -129,8 +129,9 @@ impl EpisodeMemo {
     }
 
     /// The episode of `individual` as `player` from `start` (unscored for the prey), by
-    /// the version of the loop that suits the processor ([`crate::cga::cpu`]).
-    #[inline]
+    /// the copy of the loop that suits the processor ([`crate::cga::cpu`]): the one for
+    /// x86-64-v3, or the one inlined here, for any processor.
+    #[inline(never)]
     fn run_player<L: Player>(
         &mut self,
         model: &Model,
@@ -143,18 +144,6 @@ impl EpisodeMemo {
             // SAFETY: the processor has every feature the function is compiled for.
             return unsafe { self.run_player_x86_64_v3(model, player, individual, start) };
         }
-        self.run_player_baseline(model, player, individual, start)
-    }
-
-    /// [`EpisodeMemo::grow`] for any processor.
-    #[inline(never)]
-    fn run_player_baseline<L: Player>(
-        &mut self,
-        model: &Model,
-        player: L,
-        individual: &Chromosome,
-        start: &Start,
-    ) -> EpisodeOutcome {
         self.grow(model, player, individual, start)
     }
 
@@ -173,7 +162,7 @@ impl EpisodeMemo {
     }
 
     /// The walk down the tree and the episode's rest where it parts from it: the body of
-    /// [`EpisodeMemo::run_player`], inlined into each version of it with every step.
+    /// [`EpisodeMemo::run_player`], inlined into each copy of it with every step.
     #[inline(always)]
     fn grow<L: Player>(
         &mut self,
