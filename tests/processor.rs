@@ -1,13 +1,13 @@
-//! The native evaluation's two versions of its loop (`cga::cpu`: the baseline x86-64
-//! one and the one compiled for x86-64-v3) give the same bits: every outcome of a
+//! The native evaluation's copies of its loop (`cga::cpu`: the baseline x86-64 one and
+//! those compiled for x86-64-v3 and x86-64-v4) give the same bits: every outcome of a
 //! generation on each side, and whole trials of the paper's experiment and of a
-//! co-evolution, fingerprint for fingerprint. On a processor without x86-64-v3 both
-//! runs take the baseline version (the test says which ran); this machine and CI's have it.
-// The subject is the native build; WebAssembly has one version of the loop.
+//! co-evolution, fingerprint for fingerprint. Each copy the processor can run is checked
+//! against the baseline one (the test says which ran); this machine and CI's run all three.
+// The subject is the native build; WebAssembly has one copy of the loop.
 #![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::cga::coevolution::Setup;
-use predator_cga::cga::cpu;
+use predator_cga::cga::cpu::{self, Level};
 use predator_cga::cga::evaluation::{Evaluation, Evaluator};
 use predator_cga::cga::operators::{mutate, random_chromosome};
 use predator_cga::cga::random::trial_rng;
@@ -18,19 +18,33 @@ use std::sync::Mutex;
 
 mod common;
 
-/// The switch is the process's: the tests that flip it take turns.
-static SWITCH: Mutex<()> = Mutex::new(());
+/// The limit is the process's: the tests that set it take turns.
+static LIMIT: Mutex<()> = Mutex::new(());
 
-/// `f` with the x86-64-v3 version allowed, then with the baseline version only; the
-/// version each ran, and what each returned.
-fn both_ways<T>(mut f: impl FnMut() -> T) -> ((&'static str, T), (&'static str, T)) {
-    let _turn = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
-    cpu::use_extensions(true);
-    let fast = (cpu::version(), f());
-    cpu::use_extensions(false);
-    let baseline = (cpu::version(), f());
-    cpu::use_extensions(true);
-    (fast, baseline)
+/// What `f` returns with each copy the processor runs, the baseline first, each with
+/// the copy that ran.
+fn every_copy<T>(mut f: impl FnMut() -> T) -> Vec<(Level, T)> {
+    let _turn = LIMIT.lock().unwrap_or_else(|e| e.into_inner());
+    let out = Level::ALL
+        .into_iter()
+        .filter(|&l| l <= cpu::supported())
+        .map(|l| {
+            cpu::limit(l);
+            assert_eq!(cpu::level(), l);
+            (l, f())
+        })
+        .collect();
+    cpu::limit(Level::X86_64V4);
+    out
+}
+
+/// Every copy's result equals the baseline copy's.
+fn all_equal<T: PartialEq + std::fmt::Debug>(what: &str, results: &[(Level, T)]) {
+    let (_, baseline) = &results[0];
+    for (level, r) in results {
+        eprintln!("{what}: {} checked", level.name());
+        assert_eq!(r, baseline, "{what}: {} against baseline", level.name());
+    }
 }
 
 /// Random chromosomes and near-copies of a few (as selection makes them: long shared
@@ -52,7 +66,7 @@ fn bits(e: &[Evaluation]) -> Vec<(u64, Evaluation)> {
 }
 
 #[test]
-fn both_versions_give_every_outcome_bit_for_bit_on_either_side() {
+fn every_copy_gives_every_outcome_bit_for_bit_on_either_side() {
     let model = Model::new(&Config::default());
     let mut rng = trial_rng(11);
     let starts: Vec<Start> = (0..10).map(|_| model.draw_start(&mut rng)).collect();
@@ -66,42 +80,36 @@ fn both_versions_give_every_outcome_bit_for_bit_on_either_side() {
         Side::Prey { against: opponent },
     ];
     for side in sides {
-        let (fast, baseline) = both_ways(|| {
+        let results = every_copy(|| {
             let mut out = vec![Evaluation::default(); individuals.len()];
             let mut evaluator = Evaluator::single_threaded();
             evaluator.evaluate_as(&model, &side, &individuals, &starts, &mut out);
             bits(&out)
         });
-        assert_eq!(baseline.0, "baseline");
-        eprintln!("{side:?}: {} against {}", fast.0, baseline.0);
-        assert_eq!(fast.1, baseline.1, "{side:?}");
+        all_equal(&format!("{side:?}"), &results);
     }
 }
 
 #[test]
-fn both_versions_give_the_same_trials() {
+fn every_copy_gives_the_same_trials() {
     let config = Config {
         population: 64,
         generations: 30,
         ..Config::default()
     };
     for setup in [Setup::default(), Setup::Coevolution] {
-        let (fast, baseline) = both_ways(|| {
+        let results = every_copy(|| {
             let mut trial = Trial::with_setup(config.clone(), 7, setup).expect("valid");
             trial.run(|_| {});
             trial.fingerprint()
         });
-        assert_eq!(
-            fast.1, baseline.1,
-            "{setup:?}: {} against {}",
-            fast.0, baseline.0
-        );
+        all_equal(&format!("{setup:?}"), &results);
     }
 }
 
-/// `cga` takes the setting from `CGA_CPU`: `baseline` prints what `auto` (and no
-/// setting) prints, fingerprint included, but the time taken; anything else is refused
-/// in one line naming the variable, before any work.
+/// `cga` takes the setting from `CGA_CPU`: each level prints what `auto` (and no setting)
+/// prints, fingerprint included, but the time taken; anything else is refused in one
+/// line naming the variable, before any work.
 #[test]
 fn the_command_line_takes_the_setting_from_cga_cpu() {
     let dir = std::env::temp_dir().join(format!("cga-cpu-{}", std::process::id()));
@@ -127,8 +135,9 @@ fn the_command_line_takes_the_setting_from_cga_cpu() {
     };
     let default = printed(None);
     assert!(default.contains("fingerprint"), "{default}");
-    assert_eq!(printed(Some("auto")), default);
-    assert_eq!(printed(Some("baseline")), default);
+    for setting in ["auto", "baseline", "x86-64-v3", "x86-64-v4"] {
+        assert_eq!(printed(Some(setting)), default, "CGA_CPU={setting}");
+    }
     let out = common::cli::cga()
         .env("CGA_CPU", "sse9")
         .args(["experiment", "--trials", "1", "--generations", "1", "--out"])
@@ -142,7 +151,7 @@ fn the_command_line_takes_the_setting_from_cga_cpu() {
     let stderr = String::from_utf8_lossy(&out);
     assert_eq!(
         stderr.trim_end(),
-        "error: CGA_CPU must be auto or baseline, not 'sse9'"
+        "error: CGA_CPU must be auto, baseline, x86-64-v3 or x86-64-v4, not 'sse9'"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

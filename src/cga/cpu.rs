@@ -3,74 +3,121 @@
 //!
 //! A native build targets the baseline x86-64 of 2003 (SSE2), which every x86-64
 //! processor runs. Most processors since 2013 have the level its software calls
-//! x86-64-v3 (AVX2, BMI1/2, FMA, …): with it, the tree of episodes' loop
-//! ([`crate::cga::memo::EpisodeMemo`]) compiles to about a fifth fewer instructions
-//! (three-operand arithmetic, no register copies). So the loop is compiled twice, and
-//! the processor's own features, read once, choose which one runs.
+//! x86-64-v3 (AVX2, BMI1/2, FMA, …), and many servers and some laptops since 2017 the
+//! level x86-64-v4 (AVX-512, with twice the vector registers). With them, the tree of
+//! episodes' loop ([`crate::cga::memo::EpisodeMemo`]) compiles to fewer instructions
+//! (three-operand arithmetic, fewer register copies and spills). So the loop is
+//! compiled once for each [`Level`], and the processor's own features, read once,
+//! choose which copy runs.
 //!
-//! The results are the same bits either way: Rust never fuses a multiplication and an
-//! addition unless told to (`mul_add`, which the model does not use), and the
-//! arithmetic both versions use (+, −, ×, ÷, √, comparisons) is IEEE 754's, exactly
-//! rounded on every processor. `tests/processor.rs` checks the two versions against
-//! each other; WebAssembly has one version (V8 picks its own instructions).
+//! The results are the same bits whichever copy runs: Rust never fuses a multiplication
+//! and an addition unless told to (`mul_add`, which the model does not use), and the
+//! arithmetic every copy uses (+, −, ×, ÷, √, comparisons) is IEEE 754's, exactly
+//! rounded on every processor. `tests/processor.rs` checks each copy the processor can
+//! run against the baseline one; WebAssembly has one copy (V8 picks its own
+//! instructions).
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicU8, Ordering};
+use std::sync::OnceLock;
 
-/// Whether the x86-64-v3 version may run where the processor has it (the default).
-static EXTENSIONS: AtomicBool = AtomicBool::new(true);
-
-/// Lets the native evaluation use the processor's extensions (`true`, the default) or
-/// keeps it to the baseline version (`false`: for comparing the two, as `CGA_CPU=baseline`
-/// does for the `cga` command). Never changes a result.
-pub fn use_extensions(allowed: bool) {
-    EXTENSIONS.store(allowed, Ordering::Relaxed);
+/// A copy of the evaluation's loop, by the instructions it is compiled for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(u8)]
+pub enum Level {
+    /// Any x86-64 processor (SSE2), and every other processor.
+    Baseline = 0,
+    /// AVX, AVX2, BMI1, BMI2, F16C, FMA, LZCNT, MOVBE.
+    X86_64V3 = 1,
+    /// x86-64-v3 and AVX-512 F, BW, CD, DQ, VL.
+    X86_64V4 = 2,
 }
 
-/// Applies a setting of the versions: `auto` (the default: the processor's
-/// extensions where it has them) or `baseline` ([`use_extensions`]). The `cga` command
-/// and the examples take it from the environment variable `CGA_CPU`; an error names the
-/// value refused.
-pub fn apply_setting(value: &str) -> Result<(), String> {
-    match value {
-        "auto" => use_extensions(true),
-        "baseline" => use_extensions(false),
-        other => {
-            return Err(format!(
-                "CGA_CPU must be auto or baseline, not {}",
-                crate::quote::quoted(other)
-            ))
+impl Level {
+    /// Every level, lowest first.
+    pub const ALL: [Level; 3] = [Level::Baseline, Level::X86_64V3, Level::X86_64V4];
+
+    /// The name `CGA_CPU` takes: `baseline`, `x86-64-v3`, `x86-64-v4`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Level::Baseline => "baseline",
+            Level::X86_64V3 => "x86-64-v3",
+            Level::X86_64V4 => "x86-64-v4",
         }
     }
+}
+
+/// The highest copy allowed to run ([`limit`]); by default every one.
+static LIMIT: AtomicU8 = AtomicU8::new(Level::X86_64V4 as u8);
+
+/// Allows the native evaluation copies up to `level` (the default is every one): for
+/// comparing them, as `CGA_CPU` does for the `cga` command. Never changes a result.
+pub fn limit(level: Level) {
+    LIMIT.store(level as u8, Ordering::Relaxed);
+}
+
+/// Applies a setting of `CGA_CPU`, which the `cga` command and the examples read: `auto`
+/// (the default: the highest copy the processor runs) or a level's name, the highest
+/// copy allowed ([`limit`]). An error names the value refused.
+pub fn apply_setting(value: &str) -> Result<(), String> {
+    let level = match value {
+        "auto" => Level::X86_64V4,
+        _ => *Level::ALL
+            .iter()
+            .find(|l| l.name() == value)
+            .ok_or_else(|| {
+                format!(
+                    "CGA_CPU must be auto, baseline, x86-64-v3 or x86-64-v4, not {}",
+                    crate::quote::quoted(value)
+                )
+            })?,
+    };
+    limit(level);
     Ok(())
 }
 
-/// The version of the evaluation's loop that runs here: `"x86-64-v3"` or `"baseline"`.
-pub fn version() -> &'static str {
-    if x86_64_v3() {
-        "x86-64-v3"
+/// The highest level this processor has (read once).
+pub fn supported() -> Level {
+    static SUPPORTED: OnceLock<Level> = OnceLock::new();
+    *SUPPORTED.get_or_init(detect)
+}
+
+/// The copy that runs: the processor's highest level, at most the [`limit`].
+#[inline]
+pub fn level() -> Level {
+    let limit = LIMIT.load(Ordering::Relaxed);
+    let supported = supported();
+    if (supported as u8) <= limit {
+        supported
     } else {
-        "baseline"
+        Level::ALL[usize::from(limit)]
     }
 }
 
-/// Whether the x86-64-v3 version runs: it is allowed ([`use_extensions`]) and the
-/// processor has every feature it is compiled for ([`X86_64_V3`]).
-#[inline]
-pub(crate) fn x86_64_v3() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        EXTENSIONS.load(Ordering::Relaxed)
-            && std::arch::is_x86_feature_detected!("avx")
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("bmi1")
-            && std::arch::is_x86_feature_detected!("bmi2")
-            && std::arch::is_x86_feature_detected!("f16c")
-            && std::arch::is_x86_feature_detected!("fma")
-            && std::arch::is_x86_feature_detected!("lzcnt")
-            && std::arch::is_x86_feature_detected!("movbe")
+#[cfg(target_arch = "x86_64")]
+fn detect() -> Level {
+    use std::arch::is_x86_feature_detected as has;
+    let v3 = has!("avx")
+        && has!("avx2")
+        && has!("bmi1")
+        && has!("bmi2")
+        && has!("f16c")
+        && has!("fma")
+        && has!("lzcnt")
+        && has!("movbe");
+    let v4 = v3
+        && has!("avx512f")
+        && has!("avx512bw")
+        && has!("avx512cd")
+        && has!("avx512dq")
+        && has!("avx512vl");
+    match (v3, v4) {
+        (_, true) => Level::X86_64V4,
+        (true, false) => Level::X86_64V3,
+        _ => Level::Baseline,
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn detect() -> Level {
+    Level::Baseline
 }
