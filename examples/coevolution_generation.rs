@@ -8,7 +8,8 @@
 //! The trial of seed 1 (`predator`: the paper's; `coevolution`: both populations) is
 //! stepped to the start of the generation given, on one core, then one generation is
 //! run in `one_generation`, the only function the count above collects.
-//! `CGA_CPU=baseline` keeps the loop to its baseline x86-64 version (`cga::cpu`).
+//! `CGA_CPU=baseline` (or `x86-64-v3`) sets the highest copy of the loop allowed
+//! (`cga::cpu`).
 
 use predator_cga::cga::coevolution::Setup;
 use predator_cga::{Config, Trial};

@@ -1,7 +1,7 @@
 //! Times one generation's evaluation as a trial runs it (one core, tree of episodes),
 //! for paired comparisons of two builds: `generation_time random|evolved N` prints the
-//! median and the range of N generations in milliseconds. `CGA_CPU=baseline` keeps the
-//! loop to the baseline x86-64 version, as for `cga` (`predator_cga::cga::cpu`).
+//! median and the range of N generations in milliseconds. `CGA_CPU=baseline` (or
+//! `x86-64-v3`) sets the highest copy of the loop allowed, as for `cga` (`cga::cpu`).
 use predator_cga::cga::evaluation::{Evaluation, Evaluator};
 use predator_cga::{Config, Trial};
 use std::hint::black_box;

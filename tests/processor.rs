@@ -2,7 +2,7 @@
 //! those compiled for x86-64-v3 and x86-64-v4) give the same bits: every outcome of a
 //! generation on each side, and whole trials of the paper's experiment and of a
 //! co-evolution, fingerprint for fingerprint. Each copy the processor can run is checked
-//! against the baseline one (the test says which ran); this machine and CI's run all three.
+//! against the baseline one (the test says which ran); this 2026 AMD EPYC runs all three.
 // The subject is the native build; WebAssembly has one copy of the loop.
 #![cfg(not(target_arch = "wasm32"))]
 

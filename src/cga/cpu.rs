@@ -6,9 +6,9 @@
 //! x86-64-v3 (AVX2, BMI1/2, FMA, …), and many servers and some laptops since 2017 the
 //! level x86-64-v4 (AVX-512, with twice the vector registers). With them, the tree of
 //! episodes' loop ([`crate::cga::memo::EpisodeMemo`]) compiles to fewer instructions
-//! (three-operand arithmetic, fewer register copies and spills). So the loop is
-//! compiled once for each [`Level`], and the processor's own features, read once,
-//! choose which copy runs.
+//! (three-operand arithmetic, fewer register copies, comparisons into mask registers).
+//! So the loop is compiled once for each [`Level`], and the processor's own features,
+//! read once, choose which copy runs.
 //!
 //! The results are the same bits whichever copy runs: Rust never fuses a multiplication
 //! and an addition unless told to (`mul_add`, which the model does not use), and the
