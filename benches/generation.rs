@@ -104,15 +104,22 @@ fn generation(c: &mut Criterion) {
 /// benchmark (`npm run bench:browser`): for each number n read from standard input it
 /// runs n generations and prints their times in milliseconds on one line. The browser
 /// benchmark alternates blocks of these with blocks of wasm timings, so that both see
-/// the same machine: this VM's speed drifts by up to 1.5× within minutes.
+/// the same machine: this VM's speed drifts by up to 1.5× within minutes. It takes
+/// `CGA_CPU` as `cga` does, and its first line names the copy of the loop that runs
+/// (`copy x86-64-v4`; `predator_cga::cga::cpu`), so that the ratio says what it is against.
 fn raw_timings() {
     use std::io::{BufRead, Write};
     use std::time::Instant;
+    if let Ok(value) = std::env::var("CGA_CPU") {
+        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
+    }
     let config = Config::default();
     let (model, population, starts) = random_generation(&config);
     let mut out = vec![Evaluation::default(); config.population];
     let mut evaluator = Evaluator::single_threaded();
     let mut stdout = std::io::stdout().lock();
+    writeln!(stdout, "copy {}", predator_cga::cga::cpu::level().name()).expect("stdout");
+    stdout.flush().expect("stdout");
     for line in std::io::stdin().lock().lines() {
         let Ok(n) = line.unwrap_or_default().trim().parse::<usize>() else {
             break;

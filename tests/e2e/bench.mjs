@@ -5,7 +5,8 @@
 //    page's Web Worker runs (BatchEvaluator.evaluate), timed with performance.now(), and beside it
 //    Run.step_generation() (evaluation and breeding on the page's thread);
 //  - the native time of the same work (benches/generation.rs run with GENERATION_RAW=1: the
-//    `generation/random_memo` case, one thread), and the ratio wasm / native. This VM's speed
+//    `generation/random_memo` case, one thread, in the copy of its loop the processor runs, at most the one
+//    CGA_CPU allows: src/cga/cpu.rs), and the ratio wasm / native. This VM's speed
 //    drifts by up to 1.5× within minutes, so native and wasm are timed in alternating blocks, and
 //    the ratio is the median over the blocks of each wasm block's median over the native one's;
 //  - the longest main-thread task during a run, and how many took over 50 ms; for each task and each long animation
@@ -85,9 +86,12 @@ function nativeTimer() {
   if (build.status !== 0 || !exe) return { error: `cargo bench --no-run failed (status ${build.status}): ${build.stderr.slice(-400)}` };
   const child = spawn(exe, [], { cwd: ROOT, env: { ...env, GENERATION_RAW: '1' }, stdio: ['pipe', 'pipe', 'inherit'] });
   const lines = readline.createInterface({ input: child.stdout });
+  // Its first line names the copy of the loop that runs (src/cga/cpu.rs; CGA_CPU sets the highest allowed).
   const waiting = [];
+  const copy = new Promise((resolve) => waiting.push((line) => resolve(line.replace(/^copy /, '').trim())));
   lines.on('line', (line) => waiting.shift()?.(line));
   return {
+    copy,
     block: (n) => new Promise((resolve) => {
       waiting.push((line) => {
         const [captures, ...times] = line.trim().split(/\s+/).map(Number);
@@ -464,7 +468,7 @@ async function timing(env, report) {
     report.roundRatios = roundRatios;
     report.nativeMin = nativeTimes.length ? Math.min(...nativeTimes) : NaN;
     report.nativeSource = native.given !== undefined ? 'given'
-      : native.error ?? `benches/generation.rs (GENERATION_RAW), ${nativeTimes.length} generations in ${ROUNDS} blocks alternating with the wasm ones`;
+      : native.error ?? `benches/generation.rs (GENERATION_RAW; the ${await native.copy} copy of the loop, CGA_CPU sets the highest allowed), ${nativeTimes.length} generations in ${ROUNDS} blocks alternating with the wasm ones`;
     await ctx2.close();
   }
 }
