@@ -110,9 +110,7 @@ fn generation(c: &mut Criterion) {
 fn raw_timings() {
     use std::io::{BufRead, Write};
     use std::time::Instant;
-    if let Ok(value) = std::env::var("CGA_CPU") {
-        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
-    }
+    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
     let config = Config::default();
     let (model, population, starts) = random_generation(&config);
     let mut out = vec![Evaluation::default(); config.population];

@@ -39,9 +39,7 @@ fn main() {
         .num_threads(1)
         .build_global()
         .expect("the global pool is built once, before any evaluation");
-    if let Ok(value) = std::env::var("CGA_CPU") {
-        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
-    }
+    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
     let mut trial = Trial::with_setup(Config::default(), 1, setup).expect("valid");
     while trial.generation() < generation {
         trial.step_generation();

@@ -11,9 +11,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let which = args.get(1).map(String::as_str).unwrap_or("random");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(50);
-    if let Ok(value) = std::env::var("CGA_CPU") {
-        predator_cga::cga::cpu::apply_setting(&value).expect("CGA_CPU");
-    }
+    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
     let config = Config::default();
     let first = Trial::new(
         Config {

@@ -55,9 +55,21 @@ pub fn limit(level: Level) {
     LIMIT.store(level as u8, Ordering::Relaxed);
 }
 
-/// Applies a setting of `CGA_CPU`, which the `cga` command and the examples read: `auto`
-/// (the default: the highest copy the processor runs) or a level's name, the highest
-/// copy allowed ([`limit`]). An error names the value refused.
+/// The environment variable that sets the highest copy allowed ([`apply_environment`]).
+pub const VARIABLE: &str = "CGA_CPU";
+
+/// Applies [`VARIABLE`] if it is set, as the `cga` command, the examples and the
+/// benchmarks do at start-up ([`apply_setting`]). Unset, every copy is allowed.
+pub fn apply_environment() -> Result<(), String> {
+    match std::env::var(VARIABLE) {
+        Ok(value) => apply_setting(&value),
+        Err(_) => Ok(()),
+    }
+}
+
+/// Applies a setting of [`VARIABLE`]: `auto` (the default: the highest copy the
+/// processor runs) or a level's name, the highest copy allowed ([`limit`]). An error
+/// names the value refused.
 pub fn apply_setting(value: &str) -> Result<(), String> {
     let level = match value {
         "auto" => Level::X86_64V4,
@@ -66,7 +78,7 @@ pub fn apply_setting(value: &str) -> Result<(), String> {
             .find(|l| l.name() == value)
             .ok_or_else(|| {
                 format!(
-                    "CGA_CPU must be auto, baseline, x86-64-v3 or x86-64-v4, not {}",
+                    "{VARIABLE} must be auto, baseline, x86-64-v3 or x86-64-v4, not {}",
                     crate::quote::quoted(value)
                 )
             })?,
@@ -84,13 +96,7 @@ pub fn supported() -> Level {
 /// The copy that runs: the processor's highest level, at most the [`limit`].
 #[inline]
 pub fn level() -> Level {
-    let limit = LIMIT.load(Ordering::Relaxed);
-    let supported = supported();
-    if (supported as u8) <= limit {
-        supported
-    } else {
-        Level::ALL[usize::from(limit)]
-    }
+    supported().min(Level::ALL[usize::from(LIMIT.load(Ordering::Relaxed))])
 }
 
 #[cfg(target_arch = "x86_64")]

@@ -453,10 +453,8 @@ pub fn main() {
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version, on stdout
         Err(e) => fail(&usage_line(&e), 2),
     };
-    if let Ok(value) = std::env::var("CGA_CPU") {
-        if let Err(message) = predator_cga::cga::cpu::apply_setting(&value) {
-            fail(&message, 2);
-        }
+    if let Err(message) = predator_cga::cga::cpu::apply_environment() {
+        fail(&message, 2);
     }
     if let Err(e) = run(cli) {
         fail(&e.message, e.code);
