@@ -19,7 +19,9 @@ export const CSP = [
   "object-src 'none'",
   "base-uri 'none'",
   "form-action 'none'",
-  "frame-ancestors 'none'",
+  // Any page may frame this one (the `&embed` view, docs/hosting.md): it reads nothing from its parent and holds
+  // nothing a click-jacker could use (no account, no server-side state).
+  "frame-ancestors *",
 ].join('; ');
 
 /** Whether a request path is one of the page's own files: `/`, `/index.html`, or under `/www/` or `/pkg/`. */

@@ -31,6 +31,13 @@ if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver
 fi
 
+# poppler-utils (pdfinfo, pdftotext, pdftoppm) for the print test, which reads the page's PDF.
+if ! command -v pdftoppm >/dev/null || ! command -v pdfinfo >/dev/null; then
+  say "installing poppler-utils (apt)"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q poppler-utils
+fi
+
 # npm dev dependencies (playwright-core, sirv, binaryen), when node_modules is missing or stale.
 if [ ! -d node_modules ] || { [ -f package-lock.json ] && [ package-lock.json -nt node_modules ]; }; then
   if [ -f package-lock.json ]; then say "npm ci"; npm ci --no-audit --no-fund; else say "npm install"; npm install --no-audit --no-fund; fi

@@ -238,3 +238,19 @@ fn problems_are_capped() {
     assert_eq!(e.problems()[10], LinkProblem::More { count: 3_989 }, "{e}");
     assert!(e.to_string().len() < 1_000, "{e}");
 }
+
+#[test]
+fn embed_asks_for_the_frame_view_and_names_nothing_else() {
+    let link = Link::parse(
+        "#c=0000000000000000000000000000000000000000000000000000000000000000&embed&start=2",
+    )
+    .expect("parses");
+    assert!(link.embed() && !link.present());
+    assert_eq!(link.start(), Some(StartChoice::Fixed(2)));
+    let only = Link::parse("#embed").expect("parses");
+    assert!(only.embed() && !only.names_run());
+    let run = Link::parse("#seed=3&embed").expect("parses");
+    assert!(run.embed() && run.names_run());
+    assert!(!Link::parse("#seed=3").expect("parses").embed());
+    assert!(Link::parse("#seed=3&embed=1").is_err(), "embed takes no value");
+}

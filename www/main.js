@@ -4,6 +4,7 @@ import init, * as wasm from '../pkg/predator_cga.js';
 import { createCiao } from './ciao.js';
 import { createCompare } from './compare.js';
 import { createControls } from './controls.js';
+import { createEmbed, wantsEmbed } from './embed.js';
 import { createEvolver } from './evolver.js';
 import { createExplain } from './explain.js';
 import { createFrameBudget } from './frame-budget.js';
@@ -12,6 +13,7 @@ import { startLoop } from './loop.js';
 import { createMode } from './mode.js';
 import { createPlot } from './plot.js';
 import { createPolicyTable } from './policy.js';
+import { createPrintCaption } from './print.js';
 import { createReplay } from './replay.js';
 import { createSavedRun } from './saved-run.js';
 import { createSharing } from './share.js';
@@ -74,8 +76,10 @@ ui.preyTable = createMode(wasm, store, {
 const replay = createReplay(wasm, store, ui);
 // `setWorkers`, `forgetSaved` and `mayDiscard` are called only once the page runs, after the modules below exist.
 const mayDiscard = (why) => controls.mayDiscard(why);
+// `&embed`: the view for a frame (www/embed.js); the page's links then keep it.
+const embedded = wantsEmbed(location.hash);
 const sharing = createSharing(wasm, store, {
-  ...ui, replay, plot, mayDiscard, forgetSaved: () => saved.clear(), setWorkers: (n) => evolver.setWorkers(n),
+  ...ui, embedded, replay, plot, mayDiscard, forgetSaved: () => saved.clear(), setWorkers: (n) => evolver.setWorkers(n),
 });
 const saved = createSavedRun(wasm, store, { ...ui, say: sharing.say, mayDiscard });
 const controls = createControls(wasm, store, { ...ui, sharing, saved });
@@ -168,6 +172,8 @@ document.addEventListener('visibilitychange', () => { if (document.hidden) saved
 
 sharing.openLink(location.hash);
 saved.offerResume();
+createPrintCaption(() => sharing.predatorUrl());
+createEmbed(store, sharing, embedded);
 els.loading.hidden = true;
 controls.ready();
 startLoop(app);

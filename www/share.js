@@ -271,9 +271,9 @@ export function createSharing(wasm, store, ui) {
   /**
    * The link that says what the page shows now: the chosen predator (`#c=…&start=…` in its trial's world), or the
    * run (`#seed=…`, unless it is the paper's settings with the default seed, which need none); `&present` in
-   * presentation mode.
+   * presentation mode; `&embed` in the view for a frame (www/embed.js), or when `embed` says so.
    */
-  function currentLink() {
+  function currentLink(embed = ui.embedded) {
     const { following, shown, run, present, compare } = store.state;
     let hash = '';
     if (!following && shown.policy && compare) {
@@ -288,6 +288,7 @@ export function createSharing(wasm, store, ui) {
       plain.free();
     }
     if (present) hash = hash ? `${hash}&present` : '#present';
+    if (embed) hash = hash ? `${hash}&embed` : '#embed';
     return hash;
   }
 
@@ -305,5 +306,11 @@ export function createSharing(wasm, store, ui) {
     openLink, say, copyPredator,
     /** Copies the link to what the page shows now (`what` names it in the message). */
     copyCurrent: (what) => copy(base() + currentLink(), what),
+    /** Copies `text` (`what` names it in the message). */
+    copyText: copy,
+    /** The address of what the page shows now: in the full page, or (`embed`) in the view for a frame. */
+    pageLink: (embed = false) => base() + currentLink(embed),
+    /** The address of the shown predator (from its start, in its trial's world), or null when there is none. */
+    predatorUrl: () => { const link = predatorLink(); return link ? base() + link : null; },
   };
 }

@@ -65,6 +65,8 @@ pub struct Link {
     workers: Option<u32>,
     /// `present`: open the page in presentation mode.
     present: bool,
+    /// `embed`: open the page's view for a frame (www/embed.js).
+    embed: bool,
     /// `mode`: what the run evolves, if the link says (`against` is read into it).
     mode: Option<Mode>,
     /// `against`: the fixed predator of a prey run.
@@ -188,7 +190,7 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, prey, mode, against, and the parameter names such as population)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, and parameters such as population)",
                 quoted(name)
             ),
             // Its values are quoted already; the bound is for the message as a whole.
@@ -197,7 +199,7 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, prey, mode, against, and the parameter names such as population)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, and parameters such as population)",
                 quoted(key)
             ),
             LinkProblem::Mode { value } => write!(
@@ -304,7 +306,7 @@ impl Link {
         if !text.contains(['=', '&']) {
             let key = decode(text).unwrap_or_default();
             let known = [
-                "c", "start", "vs", "v", "workers", "present", "mode", "against", "prey",
+                "c", "start", "vs", "v", "workers", "present", "embed", "mode", "against", "prey",
             ]
             .contains(&key.as_str())
                 || names.contains(&key);
@@ -318,6 +320,10 @@ impl Link {
         for piece in text.split('&').filter(|p| !p.is_empty()) {
             if piece == "present" {
                 link.present = true;
+                continue;
+            }
+            if piece == "embed" {
+                link.embed = true;
                 continue;
             }
             let Some((key, value)) = piece.split_once('=') else {
@@ -470,6 +476,12 @@ impl Link {
     /// like `workers`.
     pub fn present(&self) -> bool {
         self.present
+    }
+
+    /// Whether the link asks for the view that fits a frame (`&embed`): a setting of the
+    /// page, like `present`.
+    pub fn embed(&self) -> bool {
+        self.embed
     }
 
     /// Whether it names a seed, any parameter or what the run evolves.
