@@ -9,6 +9,12 @@ export function wantsEmbed(hash) {
   return (hash ?? '').replace(/^#/, '').split('&').includes('embed');
 }
 
+// The frame shows its view from the first paint after the modules load, not only once the wasm is ready.
+if (wantsEmbed(location.hash)) {
+  document.documentElement.classList.add('embedded');
+  document.body.classList.add('embedded');
+}
+
 /** Figure 5 is shown beside the arena when at least this much width (CSS px) is left beside the square arena. */
 const FIGURE_MIN = 280;
 
@@ -25,8 +31,6 @@ export function createEmbed(store, sharing, embedded) {
 /** Turns the page into the frame view; `pageLink()` gives the full page's address for what is shown now. */
 function frameView(store, pageLink) {
   const $ = (id) => document.getElementById(id);
-  document.documentElement.classList.add('embedded');
-  document.body.classList.add('embedded');
 
   const bar = document.createElement('div');
   bar.className = 'embed-bar';

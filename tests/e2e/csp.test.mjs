@@ -31,7 +31,7 @@ test('the server sends the policy on every response, the worker script included'
     const res = await fetch(env.base + path);
     const csp = res.headers.get('content-security-policy') ?? '';
     assert.ok(csp.startsWith(POLICY), `${path || '/'}: ${csp}`);
-    assert.match(csp, /frame-ancestors 'none'/, `${path || '/'}: frame-ancestors`);
+    assert.match(csp, /frame-ancestors \*/, `${path || '/'}: frame-ancestors * (any page may embed it: docs/hosting.md)`);
   }
   const html = await (await fetch(env.base)).text();
   assert.ok(html.includes(`<meta http-equiv="Content-Security-Policy" content="${POLICY}">`), 'index.html sets the same policy');
