@@ -81,13 +81,18 @@ function frameView(store, pageLink) {
   for (const el of watched) observer.observe(el, { childList: true, characterData: true, subtree: true, attributes: true, attributeFilter: ['disabled'] });
   for (const topic of ['shown', 'run', 'compare', 'running', 'present']) store.on(topic, refresh);
 
-  /** Figure 5 only where it has room beside the square arena (never beside a comparison's two arenas). */
+  /**
+   * Figure 5 beside the square arena where it has room, while the run is followed (a predator's or a comparison's
+   * link plays an episode, and its Figure 5 would stay empty).
+   */
   function layout() {
     const side = Math.min(window.innerWidth, window.innerHeight - bar.offsetHeight);
-    document.body.classList.toggle('embed-wide', window.innerWidth - side >= FIGURE_MIN);
+    const room = window.innerWidth - side >= FIGURE_MIN;
+    document.body.classList.toggle('embed-wide', room && store.state.following && !comparing());
   }
   window.addEventListener('resize', layout);
   new ResizeObserver(layout).observe(bar);
+  for (const topic of ['shown', 'compare']) store.on(topic, layout);
   layout();
   refresh();
 }

@@ -27,14 +27,21 @@ after(async () => { await course?.close(); await env?.close(); });
 /** A course page framing `src` at width × height; resolves to {context, page, frame, errors}. */
 async function framed(src, width, height) {
   const name = `/course-${width}x${height}.html`;
-  course.html(name, `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A course page</title></head>
+  course.html(name, `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A course page</title>
+    <link rel="icon" href="data:,"></head>
     <body><h1>Week 3: evolving a controller</h1>
     <iframe src="${src.replace(/&/g, '&amp;')}" width="${width}" height="${height}" title="The predator robot" style="border:1px solid #888"></iframe>
     </body></html>`);
   const context = await env.browser.newContext({ viewport: { width: 1000, height: 700 } });
   const page = await context.newPage();
   const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('console', (m) => {
+    // Chromium says it ignores the reset question's `autofocus` in a cross-origin frame: that question never comes
+    // in the frame view (it has no Reset), and it is the browser's note, not the page's error.
+    if (m.type() === 'error' && !/^Blocked autofocusing on a <button> element in a cross-origin subframe/.test(m.text())) {
+      errors.push(`console: ${m.text()}`);
+    }
+  });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   await page.goto(course.url + name);
   const frame = await (await page.locator('iframe').elementHandle()).contentFrame();
@@ -80,11 +87,9 @@ for (const [width, height] of [[320, 240], [800, 450]]) {
       assert.ok(l.arena.width >= Math.min(width, height - 40) - 20, `the arena fills the frame (${l.arena.width} px)`);
       assert.equal(l.policy, null, 'no policy table');
       assert.equal(l.start, null, 'no evolution controls');
-      if (width >= 800) {
-        assert.ok(l.plot && l.plot.left >= l.arena.right && l.plot.right <= width + 0.5, `Figure 5 beside the arena: ${JSON.stringify(l.plot)}`);
-      } else {
-        assert.equal(l.plot, null, 'no Figure 5 where it has no room');
-      }
+      // A predator's link plays one episode: its Figure 5 would stay empty, so the arena stands alone, centred.
+      assert.equal(l.plot, null, 'no Figure 5 beside a predator\'s episode');
+      assert.ok(Math.abs(l.arena.left + l.arena.right - width) < 4, `the arena is centred (${l.arena.left}–${l.arena.right})`);
 
       // The replay plays, pauses and plays again from the frame's one button.
       const play = frame.locator('#embed-play');
@@ -148,10 +153,11 @@ test('the view fills a full screen too, a run link plays its evolution with Figu
     assert.match(page.url(), /&embed$/, 'the address keeps &embed');
 
     // In the full page, the Share menu's Embed copies the <iframe> for the predator shown.
-    await page.goto(`${env.base}#c=${CHROMOSOME}&start=3`);
-    await waitReady(page);
-    await page.getByRole('button', { name: 'Embed', exact: true }).click();
-    const snippet = await page.evaluate(() => navigator.clipboard.readText());
+    const full = await context.newPage();
+    await full.goto(`${env.base}#c=${CHROMOSOME}&start=3`);
+    await waitReady(full);
+    await full.getByRole('button', { name: 'Embed', exact: true }).click();
+    const snippet = await full.evaluate(() => navigator.clipboard.readText());
     assert.match(snippet, /^<iframe src="[^"]+" width="\d+" height="\d+" title="[^"]+"/, snippet);
     const src = /src="([^"]+)"/.exec(snippet)[1].replace(/&amp;/g, '&');
     assert.ok(src.includes(`c=${CHROMOSOME}`) && src.endsWith('&embed'), src);
