@@ -24,8 +24,9 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
     replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1, flashAt: -1,
   };
 
-  /** Sizes the canvas to its CSS box. */
+  /** Sizes the canvas to its CSS box (not for a printout: resized, it would print blank, before its next frame). */
   function resize() {
+    if (window.matchMedia('print').matches) return;
     view.resize(els.canvas.clientWidth || 420, window.devicePixelRatio || 1);
     p.needsDraw = true;
   }

@@ -56,12 +56,8 @@ async function runToEnd(page) {
 
 /** Waits until the service worker controls `page` and has cached the build. */
 async function offlineReady(page) {
-  await page.evaluate(async () => {
-    await navigator.serviceWorker.ready;
-    if (!navigator.serviceWorker.controller) {
-      await new Promise((r) => { navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }); });
-    }
-  });
+  await page.waitForFunction(async () => Boolean(navigator.serviceWorker?.controller
+    && (await navigator.serviceWorker.getRegistration())?.active?.state === 'activated'), null, { timeout: 30_000 });
 }
 
 test('dist/ has relative URLs only, a manifest with an icon and a versioned service worker', async () => {

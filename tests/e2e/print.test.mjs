@@ -45,7 +45,7 @@ test('the printed page is one A4 or Letter page: caption, arena with its trail, 
         origin: document.getElementById('policy-origin').textContent.trim(),
       };
     });
-    await page.emulateMedia({ media: 'screen' });
+    await page.emulateMedia({ media: null }); // page.pdf() prints with the print media unless told otherwise
     assert.deepEqual(shown.buttons, [], 'no control is printed');
     assert.ok(shown.arena && shown.plot && shown.table, `arena, Figure 5 and the policy table are printed: ${JSON.stringify(shown)}`);
     assert.ok(shown.caption?.includes(shown.origin), `the caption names the predator: ${shown.caption}`);
@@ -58,9 +58,11 @@ test('the printed page is one A4 or Letter page: caption, arena with its trail, 
       const info = (await run('pdfinfo', [file])).stdout;
       assert.match(info, /^Pages:\s+1$/m, `${format}: one page (${/Pages:.*/.exec(info)?.[0]})`);
       const text = (await run('pdftotext', ['-layout', file, '-'])).stdout;
+      const flat = text.replace(/\s+/g, '');
       for (const words of ['The arena', 'Figure 5', 'The policy table', shown.origin.replace(/\.$/, ''), 'Link: http']) {
-        assert.ok(text.includes(words), `${format}: the page says "${words}"`);
+        assert.ok(flat.includes(words.replace(/\s+/g, '')), `${format}: the page says "${words}"`);
       }
+      assert.ok(flat.includes(/#c=[0-7]{64}/.exec(shown.caption)[0]), `${format}: the link names the predator's chromosome`);
       for (const control of ['Start', 'Reset', 'Share', 'Export', 'Present', 'Download', 'Evaluate on the fixed starts', 'Load chromosome']) {
         assert.ok(!new RegExp(`\\b${control}\\b`).test(text), `${format}: no "${control}" button`);
       }
