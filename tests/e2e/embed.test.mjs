@@ -166,3 +166,26 @@ test('the view fills a full screen too, a run link plays its evolution with Figu
     await context.close();
   }
 });
+
+test('a comparison fills the frame with its two arenas side by side, at 320×240 and 800×450', { timeout: 60_000 }, async () => {
+  const other = '0000000000000000000000000000000000000000000000000000000000000000';
+  for (const [width, height] of [[320, 240], [800, 450]]) {
+    const context = await env.browser.newContext({ viewport: { width, height } });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${env.base}#c=${CHROMOSOME}&vs=${other}&start=3&embed`);
+      await waitReady(page);
+      const boxes = await page.evaluate(() => ['compare-arena-0', 'compare-arena-1', 'embed-play'].map((id) => {
+        const r = document.getElementById(id).getBoundingClientRect();
+        return { left: r.left, top: r.top, right: r.right, bottom: r.bottom, width: r.width };
+      }));
+      const s = await page.evaluate(() => [document.scrollingElement.scrollWidth, document.scrollingElement.scrollHeight]);
+      assert.ok(s[0] <= width && s[1] <= height, `nothing scrolls (${s})`);
+      for (const b of boxes) assert.ok(b.width > 0 && b.left >= 0 && b.top >= 0 && b.right <= width + 0.5 && b.bottom <= height + 0.5, `inside the frame: ${JSON.stringify(b)}`);
+      assert.ok(boxes[1].left >= boxes[0].right, 'side by side');
+      if (width === 320) await screenshot(page, 'embed-compare-320x240');
+    } finally {
+      await context.close();
+    }
+  }
+});
