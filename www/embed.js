@@ -19,7 +19,7 @@ if (wantsEmbed(location.hash)) {
 const FIGURE_MIN = 280;
 
 /**
- * Wires the Embed button (it copies the `<iframe>` for what is shown now) and, when `embedded`, turns the page into
+ * Wires "Copy embed code" (it copies the `<iframe>` for what is shown now) and, when `embedded`, turns the page into
  * the frame view for the rest of its life. `sharing` is www/share.js's: its page links and its copying.
  */
 export function createEmbed(store, sharing, embedded) {

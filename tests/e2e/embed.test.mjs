@@ -1,8 +1,8 @@
 // embed.test.mjs: `&embed` (www/embed.js, embed.css): a course page on another origin frames a predator link with
 // `&embed` at 320×240 and 800×450. Framing is allowed (scripts/serve.mjs sends `frame-ancestors *`); in the frame
 // the arena plays and pauses, nothing scrolls and nothing is cut off, Figure 5 is beside the arena only where it fits,
-// axe finds no violation, and "Open in full page" opens the same predator without `&embed`. The Share menu's Embed
-// copies an <iframe> for what is shown. Screenshots of the view at 320×240, 800×450 and 1280×720.
+// axe finds no violation, and "Open in full page" opens the same predator without `&embed`. "Copy embed code" (under
+// "Save, open and share") copies an <iframe> for what is shown. Screenshots of the view at 320×240, 800×450 and 1280×720.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
@@ -131,7 +131,7 @@ for (const [width, height] of [[320, 240], [800, 450]]) {
   });
 }
 
-test('the view fills a full screen too, a run link plays its evolution with Figure 5, and Embed copies an <iframe>', { timeout: 120_000 }, async () => {
+test('the view fills a full screen too, a run link plays its evolution with Figure 5, and "Copy embed code" copies an <iframe>', { timeout: 120_000 }, async () => {
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 }, permissions: ['clipboard-read', 'clipboard-write'] });
   try {
     const page = await context.newPage();
@@ -152,11 +152,12 @@ test('the view fills a full screen too, a run link plays its evolution with Figu
     await screenshot(page, 'embed-1280x720');
     assert.match(page.url(), /&embed$/, 'the address keeps &embed');
 
-    // In the full page, the Share menu's Embed copies the <iframe> for the predator shown.
+    // In the full page, "Copy embed code" under "Save, open and share" copies the <iframe> for the predator shown.
     const full = await context.newPage();
     await full.goto(`${env.base}#c=${CHROMOSOME}&start=3`);
     await waitReady(full);
-    await full.getByRole('button', { name: 'Embed', exact: true }).click();
+    await full.locator('#files-panel > summary').click();
+    await full.getByRole('button', { name: 'Copy embed code', exact: true }).click();
     const snippet = await full.evaluate(() => navigator.clipboard.readText());
     assert.match(snippet, /^<iframe src="[^"]+" width="\d+" height="\d+" title="[^"]+"/, snippet);
     const src = /src="([^"]+)"/.exec(snippet)[1].replace(/&amp;/g, '&');
