@@ -252,5 +252,8 @@ fn embed_asks_for_the_frame_view_and_names_nothing_else() {
     let run = Link::parse("#seed=3&embed").expect("parses");
     assert!(run.embed() && run.names_run());
     assert!(!Link::parse("#seed=3").expect("parses").embed());
-    assert!(Link::parse("#seed=3&embed=1").is_err(), "embed takes no value");
+    assert!(
+        Link::parse("#seed=3&embed=1").is_err(),
+        "embed takes no value"
+    );
 }
