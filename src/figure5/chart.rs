@@ -76,6 +76,8 @@ fn fitness_range(data: &Figure5Data) -> (f64, f64) {
         .flatten()
         .chain(&data.generation_best)
         .chain(&data.generation_mean)
+        .copied()
+        .chain(super::bands::values(data))
         .map(|p| p.1)
         .filter(|v| v.is_finite())
         .map(on_axis);
@@ -216,6 +218,7 @@ fn draw_panel<DB: DrawingBackend>(
             .map_err(to_text)?;
     }
 
+    super::bands::draw(&mut chart, data)?;
     let several = data.trials.len() > 1;
     for rates in &data.capture_rate {
         chart
@@ -290,6 +293,7 @@ mod tests {
             generation_best: (0..=300).map(|g| (g, 400.0 + f64::from(g))).collect(),
             generation_mean: Vec::new(),
             role: Role::Predator,
+            bands: Vec::new(),
         }
     }
 
@@ -579,6 +583,7 @@ mod tests {
                     generation_best: vec![(0, v), (5, w)],
                     generation_mean: vec![(0, w), (5, v)],
                     role: if v > 0.0 { Role::Prey } else { Role::Predator },
+                    bands: Vec::new(),
                 };
                 let out = draws_within(data, std::time::Duration::from_secs(5))
                     .unwrap_or_else(|e| panic!("{v}, {w}: {e}"));

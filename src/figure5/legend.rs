@@ -61,6 +61,12 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
             label,
         });
     }
+    for (k, band) in data.bands.iter().enumerate() {
+        out.push(Entry {
+            mark: Mark::Solid(super::bands::colour(k), 3),
+            label: band.label.clone(),
+        });
+    }
     // A predator's rate is its capture rate, a prey's its escape rate.
     let (rate, short) = match data.role {
         Role::Predator => ("capture rate", "capture"),

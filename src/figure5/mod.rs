@@ -23,9 +23,11 @@
 //! This module holds what the figure shows ([`Figure5Data`]); `chart` draws it and
 //! `legend` lays out and draws its legend.
 
+mod bands;
 mod chart;
 mod legend;
 
+pub use bands::Band;
 pub use chart::{draw, draw_panels};
 
 use crate::cga::coevolution::Setup;
@@ -50,6 +52,8 @@ pub struct Figure5Data {
     /// Whose population it is: a predator's rate is its capture rate, a prey's the
     /// rate at which it escapes (`1 − capture_rate`); the prey's fitness axis starts at 0.
     pub role: Role,
+    /// A sweep's bands, one per setting (`cga sweep report`'s bands.svg); may be empty.
+    pub bands: Vec<Band>,
 }
 
 impl Figure5Data {
@@ -71,6 +75,7 @@ impl Figure5Data {
             generation_best: Vec::new(),
             generation_mean: Vec::new(),
             role: Role::Predator,
+            bands: Vec::new(),
         }
     }
 

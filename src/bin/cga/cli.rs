@@ -78,6 +78,10 @@ enum Command {
     /// Each with its fitness, capture rate and mean steps to capture on the trial's
     /// fixed start positions. `cga gallery > www/gallery.json` makes the page's gallery.
     Gallery(GalleryArgs),
+    /// Run many settings × seeds of one command from a TOML plan, here or on a
+    /// scheduler, and report medians with bands and tests between settings
+    /// (docs/sweeps.md).
+    Sweep(crate::sweep::SweepArgs),
 }
 
 /// Configuration options shared by every command.
@@ -271,8 +275,28 @@ fn print(report: &str) -> Result<(), CliError> {
         .map_err(CliError::stdout)
 }
 
+/// Runs one `cga experiment|evolve-prey|coevolve …` command line (`args` after `cga`)
+/// and returns what it prints: a sweep's run is exactly that command.
+pub(crate) fn run_line(args: &[String]) -> Result<String, CliError> {
+    let cli = Cli::try_parse_from(std::iter::once("cga").chain(args.iter().map(String::as_str)))
+        .map_err(|e| CliError::usage(usage_line(&e)))?;
+    match cli.command {
+        Command::Experiment(a) => {
+            let setup = Setup::new(&a.flags())?;
+            let p = setup.params;
+            run::experiment(p.config, p.seed, &a.out, a.threads())
+        }
+        Command::EvolvePrey(a) => evolve_prey::run(&a),
+        Command::Coevolve(a) => coevolve::run(&a),
+        _ => Err(CliError::usage(
+            "a sweep runs experiment, evolve-prey or coevolve",
+        )),
+    }
+}
+
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
+        Command::Sweep(a) => crate::sweep::run(&a),
         Command::Experiment(a) => {
             let setup = Setup::new(&a.flags())?;
             setup.check_mode("cga experiment", Some(Evolves::default()))?;

@@ -1,5 +1,5 @@
 //! `cga`: the native command line (experiment, evaluate, replay, link, gallery,
-//! evolve-prey, coevolve); see `cli.rs`.
+//! evolve-prey, coevolve, sweep); see `cli.rs`.
 //!
 //! It is native only (clap, indicatif, files, threads). On wasm32 this binary is an
 //! empty stub, so that `cargo test --target wasm32-unknown-unknown` can build every
@@ -27,6 +27,8 @@ mod opponent;
 mod run;
 #[cfg(not(target_arch = "wasm32"))]
 mod setup;
+#[cfg(not(target_arch = "wasm32"))]
+mod sweep;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
