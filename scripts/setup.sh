@@ -31,6 +31,13 @@ if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver
 fi
 
+# GNU parallel, for the sweep's test through it (tests/sweep.rs, docs/sweeps.md).
+if ! command -v parallel >/dev/null 2>&1; then
+  say "installing parallel (apt)"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q parallel
+fi
+
 # npm dev dependencies (playwright-core, sirv, binaryen), when node_modules is missing or stale.
 if [ ! -d node_modules ] || { [ -f package-lock.json ] && [ package-lock.json -nt node_modules ]; }; then
   if [ -f package-lock.json ]; then say "npm ci"; npm ci --no-audit --no-fund; else say "npm install"; npm install --no-audit --no-fund; fi

@@ -1,5 +1,6 @@
 //! A sweep's plan (src/sweep/plan.rs): the plan as written, the movement scale,
 //! and bad plans refused in one line naming the field.
+#![cfg(not(target_arch = "wasm32"))]
 
 use predator_cga::sweep::plan::Plan;
 use predator_cga::Config;
