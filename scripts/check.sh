@@ -11,6 +11,11 @@ step "clippy (native)";     cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32 lib)"; cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 step "cargo test (native)"; cargo test --all-targets; cargo test --doc
 
+# A sweep as a Slurm job array on a one-node Slurm (tests/sweep_slurm.rs), where this runs as root.
+if [ "$(id -u)" = 0 ]; then
+  step "slurm (one node)";  bash scripts/slurm-one-node.sh && CGA_SLURM=1 cargo test --test sweep_slurm
+fi
+
 # Every test target, built for wasm32 as `wasm-pack test` builds them (native-only files are gated off);
 # the #[wasm_bindgen_test]s (tests/web.rs) run in headless Chromium.
 step "browser tests (wasm32, headless chromium)"
