@@ -58,6 +58,9 @@ impl SettingData {
     }
 }
 
+/// The runs not finished: `(index, why)`.
+pub type Missing = Vec<(u64, String)>;
+
 /// The report: the runs found and missing, and the files' bytes by name.
 pub struct Report {
     pub found: u64,
@@ -123,10 +126,7 @@ pub fn read_fixed(text: &str, rate: &str, seed: u64) -> Result<RunData, String> 
 }
 
 /// Every setting of `plan` with its runs finished in `out/runs/`, and the runs missing.
-pub fn read_runs(
-    plan: &Plan,
-    out: &Path,
-) -> Result<(Vec<SettingData>, Vec<(u64, String)>), String> {
+pub fn read_runs(plan: &Plan, out: &Path) -> Result<(Vec<SettingData>, Missing), String> {
     let mut settings: Vec<SettingData> = Vec::new();
     let mut missing = Vec::new();
     for index in 0..plan.run_count() {
@@ -261,24 +261,28 @@ pub struct Test {
 /// tests.csv, and its tests for the summary.
 fn tests_csv(plan: &Plan, settings: &[SettingData]) -> (String, Vec<Test>) {
     let rate = format!("final_best_{}", plan.command.rate());
-    let measures: [(&str, fn(&RunData) -> f64); 2] = [
-        ("final_fitness", RunData::final_fitness),
-        ("", |r| r.final_best_rate),
+    let of = |f: fn(&RunData) -> f64| -> Vec<Vec<f64>> {
+        settings
+            .iter()
+            .map(|s| s.runs.iter().map(f).collect())
+            .collect()
+    };
+    let measures = [
+        ("final_fitness".to_string(), of(RunData::final_fitness)),
+        (rate, of(|r| r.final_best_rate)),
     ];
     let mut tests = Vec::new();
-    for (name, f) in measures {
-        let name = if name.is_empty() { rate.as_str() } else { name };
+    for (name, values) in &measures {
         for a in 0..settings.len() {
             for b in a + 1..settings.len() {
-                let x: Vec<f64> = settings[a].runs.iter().map(f).collect();
-                let y: Vec<f64> = settings[b].runs.iter().map(f).collect();
-                if let Some(test) = stats::mann_whitney(&x, &y) {
+                let (x, y) = (&values[a], &values[b]);
+                if let Some(test) = stats::mann_whitney(x, y) {
                     tests.push(Test {
-                        measure: name.to_string(),
+                        measure: name.clone(),
                         a,
                         b,
-                        median_a: stats::median(&x),
-                        median_b: stats::median(&y),
+                        median_a: stats::median(x),
+                        median_b: stats::median(y),
                         test,
                         p_holm: 1.0,
                     });

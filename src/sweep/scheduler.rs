@@ -68,7 +68,7 @@ exec {cga} sweep run {plan_q} --out {out_q}
 
 /// A Kubernetes Indexed Job (`completionMode: Indexed`, `completions` = `runs`) whose
 /// pods run `cga sweep run PLAN --out OUT` from `image`, with the sweep's directory on
-/// the volume claim `claim` mounted at `mount`, and the plan's text in a ConfigMap.
+/// the volume claim `claim` mounted at `out`, and the plan's text in a ConfigMap.
 /// JSON, which `kubectl apply -f` takes as it takes YAML.
 pub fn kubernetes(
     name: &str,
@@ -77,7 +77,6 @@ pub fn kubernetes(
     runs: u64,
     image: &str,
     claim: &str,
-    mount: &str,
     parallelism: u64,
 ) -> String {
     let manifest = json!({
@@ -109,7 +108,7 @@ pub fn kubernetes(
                                 "resources": {"requests": {"cpu": "1"}},
                                 "volumeMounts": [
                                     {"name": "plan", "mountPath": "/plan", "readOnly": true},
-                                    {"name": "sweep", "mountPath": mount},
+                                    {"name": "sweep", "mountPath": out},
                                 ],
                             }],
                             "volumes": [

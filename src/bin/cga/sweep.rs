@@ -205,7 +205,6 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
                 plan.run_count(),
                 &k.image,
                 &k.claim,
-                &dir,
                 k.parallelism,
             ))
         }
