@@ -45,6 +45,8 @@ export function createPlot(wasm, store, { notify, budget }) {
   let last = 0;
   /** What drawing the plot costs (ms, a running average), so the evolver can leave room for it in a frame. */
   let cost = 8;
+  /** A sweep's bands shown instead of the run's Figure 5 (www/sweep-bands.js), until the run changes. */
+  let bands = null;
 
   /** Draws Figure 5 now. */
   function draw() {
@@ -52,7 +54,8 @@ export function createPlot(wasm, store, { notify, budget }) {
     const height = canvas.clientHeight || 360;
     const t0 = performance.now();
     try {
-      wasm.draw_figure5(canvas, store.state.run, width, height, window.devicePixelRatio || 1);
+      if (bands) bands.draw(canvas, width, height, window.devicePixelRatio || 1);
+      else wasm.draw_figure5(canvas, store.state.run, width, height, window.devicePixelRatio || 1);
     } catch (e) {
       notify(e.message ?? String(e));
     }
@@ -64,6 +67,12 @@ export function createPlot(wasm, store, { notify, budget }) {
 
   /** Brings the sentence and the table up to date with the run's fixed evaluations. */
   function describe() {
+    if (bands) {
+      text.textContent = bands.summary();
+      canvas.setAttribute('aria-label', 'Plot of a sweep\'s bands: for each setting, the median over seeds of the population mean fitness on the fixed start positions against generation, inside its 95% band.');
+      described = '';
+      return;
+    }
     const { run, runId } = store.state;
     const st = run.status();
     const key = `${runId}/${st.trials_started}/${run.history_len(Math.max(0, st.trials_started - 1))}/${st.done}`;
@@ -146,12 +155,15 @@ export function createPlot(wasm, store, { notify, budget }) {
 
   new ResizeObserver(() => { dirty = true; }).observe(canvas);
   for (const topic of ['run', 'generations']) store.on(topic, () => { dirty = true; });
+  store.on('run', () => { bands?.free(); bands = null; });
 
   return {
     draw,
     /** Whether this frame (at `now`) will probably redraw the plot: it is due and the run is moving or it changed. */
     due: (now) => (dirty || store.state.running || store.state.stepsPending > 0) && now - last >= PLOT_MS,
     costMs: () => cost,
+    /** Shows a sweep's bands (a `SweepBands`, owned) on the plot until the run changes. */
+    showBands(b) { bands?.free(); bands = b; draw(); },
     /** The numbers Figure 5 draws (`figure5_numbers`: a panel per population), for its text and for tests. */
     numbers: () => wasm.figure5_numbers(store.state.run),
     /** Redraws when the plot changed and is due, in a frame with room for it (www/frame-budget.js). */

@@ -1,5 +1,6 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
+import { openBands } from './sweep-bands.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -179,7 +180,9 @@ export function createSharing(wasm, store, ui) {
     let run;
     try {
       if (file.size > 50 * 1024 * 1024) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
-      run = wasm.Run.open(await file.text());
+      const text = await file.text();
+      if (openBands(wasm, ui.plot, text, file.name, say, els.importError)) return;
+      run = wasm.Run.open(text);
     } catch (e) {
       els.importError.textContent = e.message ?? String(e);
       return;

@@ -92,7 +92,7 @@ pub fn section(plan: &Plan, settings: &[SettingData]) -> String {
     }
     let _ = writeln!(
         s,
-        "{:>4}  {:<44} {:>9} {:>9} {:>9} {:>9} {:>11}  met  distance",
+        "{:>4}  {:<58} {:>9} {:>9} {:>9} {:>9} {:>11}  met  distance",
         "#", "setting", "1 gen 0", "2 by 50", "3 170→300", "4 final", "5 range"
     );
     let mut best: Option<(usize, usize, f64)> = None;
@@ -103,7 +103,7 @@ pub fn section(plan: &Plan, settings: &[SettingData]) -> String {
         let mark = |c: &Criterion| format!("{}{}", c.value, if c.met { "✓" } else { "✗" });
         let _ = writeln!(
             s,
-            "{k:>4}  {:<44} {:>9} {:>9} {:>9} {:>9} {:>11}  {met}/5  {distance:.3}",
+            "{k:>4}  {:<58} {:>9} {:>9} {:>9} {:>9} {:>11}  {met}/5  {distance:.3}",
             set.label(),
             mark(&c[0]),
             mark(&c[1]),

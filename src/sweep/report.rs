@@ -354,12 +354,12 @@ fn summary(
     );
     let _ = writeln!(
         s,
-        "{:>4}  {:<44} {:>5}  {:>8}  {:>26}  {:>9}",
+        "{:>4}  {:<58} {:>5}  {:>8}  {:>26}  {:>9}",
         "#", "setting", "seeds", "gen 0", "final [95% band]", "best rate"
     );
     for (k, set) in settings.iter().enumerate() {
         if set.runs.is_empty() {
-            let _ = writeln!(s, "{k:>4}  {:<44} {:>5}", set.label(), 0);
+            let _ = writeln!(s, "{k:>4}  {:<58} {:>5}", set.label(), 0);
             continue;
         }
         let rows: Vec<Vec<f64>> = set.runs.iter().map(|r| r.mean.clone()).collect();
@@ -374,7 +374,7 @@ fn summary(
         let band = format!("{:.1} [{:.1}, {:.1}]", last.0, last.1, last.2);
         let _ = writeln!(
             s,
-            "{k:>4}  {:<44} {:>5}  {:>8.1}  {band:>26}  {:>8.1}%",
+            "{k:>4}  {:<58} {:>5}  {:>8.1}  {band:>26}  {:>8.1}%",
             set.label(),
             set.runs.len(),
             first.0,

@@ -17,11 +17,13 @@
 //!   (see `docs/url-format.md`).
 //!
 //! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with
-//! `CanvasRenderingContext2d`, [`draw_figure5`] draws [`crate::figure5`] on a canvas.
+//! `CanvasRenderingContext2d`, [`draw_figure5`] draws [`crate::figure5`] on a canvas,
+//! and [`SweepBands`] a sweep's bands file on the same canvas.
 //! Bulk data crosses to JavaScript as typed arrays (`Vec<u8>`/`Vec<u32>` become
 //! `Uint8Array`/`Uint32Array`) or plain numbers, never as JSON per frame.
 
 mod arena_view;
+mod bands;
 mod batch;
 mod ciao;
 mod link;
@@ -33,6 +35,7 @@ mod trial;
 mod world;
 
 pub use arena_view::ArenaView;
+pub use bands::SweepBands;
 pub use batch::{Batch, BatchEvaluator};
 pub use ciao::CiaoGrid;
 pub use link::{comparison_link, predator_link, run_link, Link};
