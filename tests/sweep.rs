@@ -132,6 +132,16 @@ fn every_way_of_running_gives_the_same_report() {
         reference,
         "the report depends on the runs' order"
     );
+    // A finished run is not run again.
+    let again = cga_with_out(&plan, &one)
+        .args(["--index", "3"])
+        .assert()
+        .success();
+    let again = String::from_utf8(again.get_output().stdout.clone()).unwrap();
+    assert!(
+        again.starts_with("run 3: finished already (prey_hazard=40 seed=1), fingerprint "),
+        "{again}"
+    );
 
     // Run 3 is the command line its record gives.
     let record: serde_json::Value =

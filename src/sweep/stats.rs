@@ -259,5 +259,20 @@ mod tests {
         }
         assert_eq!(a[0].0, 4.5);
         assert_eq!(median_bands(&[vec![7.0]]), vec![(7.0, 7.0, 7.0)]);
+        // The bands of 10 runs × 40 generations of scattered values are pinned by their
+        // digest: another generator seed (or order of draws) gives other bands.
+        let mut x: u64 = 12_345;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 500.0
+        };
+        let rows: Vec<Vec<f64>> = (0..10).map(|_| (0..40).map(|_| next()).collect()).collect();
+        let mut digest = crate::cga::fingerprint::Fingerprint::default();
+        for (m, lo, hi) in median_bands(&rows) {
+            digest.f64(m).f64(lo).f64(hi);
+        }
+        assert_eq!(format!("{:016x}", digest.finish()), "6bde6b466656e20c");
     }
 }
