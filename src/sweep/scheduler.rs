@@ -35,7 +35,7 @@ pub fn shell_quote(text: &str) -> String {
 /// (absolute paths, as the nodes see them). Run it with `bash`: it submits itself as the
 /// array (`#SBATCH --array=0-(runs-1)`), then the report as a job that starts when every
 /// task has ended well (`--dependency=afterok`); each task runs its run. The paths
-/// must hold no white space, quote, `$`, `` ` `` or `\\` ([`slurm_path`]).
+/// must hold no white space, quote, dollar, backquote or backslash ([`slurm_path`]).
 pub fn slurm(cga: &str, plan: &str, out: &str, runs: u64, job: &str) -> String {
     let (cga, plan_q, out_q) = (shell_quote(cga), shell_quote(plan), shell_quote(out));
     let last = runs.saturating_sub(1);
@@ -125,7 +125,7 @@ pub fn kubernetes(
 }
 
 /// Checks that a path can stand in a Slurm script unquoted (`#SBATCH --output=` takes
-/// no quotes): no white space, quotes, `$`, `` ` `` or `\\`.
+/// no quotes): no white space, quote, dollar, backquote or backslash.
 pub fn slurm_path(path: &str) -> Result<(), String> {
     match path
         .chars()
