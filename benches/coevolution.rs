@@ -86,7 +86,7 @@ fn ratios() {
 criterion_group!(benches, generation);
 
 fn main() {
-    #[cfg(feature = "parallel")]
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
     rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build_global()

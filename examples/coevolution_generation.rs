@@ -34,7 +34,7 @@ fn main() {
         eprintln!("coevolution_generation: '{generation}' is not a generation");
         std::process::exit(2);
     };
-    #[cfg(feature = "parallel")]
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
     rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build_global()
