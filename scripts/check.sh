@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# check.sh: the one check: setup, fmt, clippy (native + wasm), native tests, browser tests, wasm build, e2e tests.
+# check.sh: the one check: setup, fmt, clippy (native + wasm), native tests, wasm32 build of every target,
+# wasm-pack test (browser tests), wasm build, e2e tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -11,10 +12,13 @@ step "clippy (native)";     cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32 lib)"; cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 step "cargo test (native)"; cargo test --all-targets; cargo test --doc
 
-# Every test target, built for wasm32 as `wasm-pack test` builds them (native-only files are gated off);
-# the #[wasm_bindgen_test]s (tests/web.rs) run in headless Chromium.
-step "browser tests (wasm32, headless chromium)"
-CHROMEDRIVER=/usr/bin/chromedriver cargo test --target wasm32-unknown-unknown --tests
+# What `wasm-pack test` builds, built for wasm32: the library, the binary, the examples and every test
+# target (native-only ones are gated off), so a target that stops compiling for wasm32 fails here, by name.
+# The benchmarks are native only (criterion), and wasm-pack test does not build them.
+step "build for wasm32 (lib, bin, examples, tests)"; cargo test --target wasm32-unknown-unknown --no-run
+# The rustwasm convention: the #[wasm_bindgen_test]s (tests/web*.rs) in headless Chromium.
+step "wasm-pack test (headless chromium)"
+wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)"
 
 step "build wasm";          bash scripts/build-wasm.sh
 

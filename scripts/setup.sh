@@ -24,6 +24,14 @@ if [ "$have" != "$want" ]; then
   cargo install wasm-bindgen-cli --version "$want"
 fi
 
+# wasm-pack, for `wasm-pack test` (scripts/check.sh); it uses the wasm-bindgen above, whose version matches.
+wasm_pack=0.15.1
+have_pack=$(wasm-pack --version 2>/dev/null | awk '{print $2}' || true)
+if [ "$have_pack" != "$wasm_pack" ]; then
+  say "installing wasm-pack $wasm_pack (have: ${have_pack:-none}; takes ~5 min)"
+  cargo install wasm-pack --version "$wasm_pack"
+fi
+
 # Debian Chromium + ChromeDriver for the browser and end-to-end tests.
 if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
   say "installing chromium chromium-driver (apt)"
@@ -37,4 +45,4 @@ if [ ! -d node_modules ] || { [ -f package-lock.json ] && [ package-lock.json -n
   touch node_modules
 fi
 
-say "ok: wasm-bindgen $want, $(/usr/bin/chromium --version 2>/dev/null | head -1), node $(node --version) (${SECONDS}s)"
+say "ok: wasm-bindgen $want, wasm-pack $wasm_pack, $(/usr/bin/chromium --version 2>/dev/null | head -1), node $(node --version) (${SECONDS}s)"

@@ -12,9 +12,11 @@
 //!   predator of the trials summarised: the generation best that does best on its
 //!   trial's fixed positions.
 
+use crate::cga::bounds::fixed_due;
 use crate::cga::evaluation::{evaluate, Evaluation};
 use crate::cga::experiment::Experiment;
-use crate::cga::record::GenerationRecord;
+use crate::cga::over_trials::fixed_mean;
+use crate::cga::record::{GenerationRecord, PopulationStats};
 use crate::cga::trial::Trial;
 use crate::config::Config;
 use crate::world::episode::Model;
@@ -24,14 +26,6 @@ use serde::Serialize;
 /// and the start of its plateau (which runs to the last generation).
 pub const RISE_GENERATION: u32 = 50;
 pub const PLATEAU_GENERATION: u32 = 170;
-
-/// Whether generation `g` of a trial also runs the fixed-position evaluation: every
-/// `fixed_interval`th generation and the last one. This restates the rule of
-/// [`Trial`]'s evaluation; `tests/run_summary.rs` checks that the two agree on every
-/// generation of a run.
-pub fn fixed_due(config: &Config, g: u32) -> bool {
-    config.fixed_positions > 0 && (g % config.fixed_interval.max(1) == 0 || g == config.generations)
-}
 
 /// Episodes that generation `g` of a trial runs, its fixed evaluation included.
 pub fn generation_episodes(config: &Config, g: u32) -> u64 {
@@ -140,18 +134,14 @@ pub struct Summary {
 /// The fixed-position milestone at `g`, averaged over `histories` (None unless every
 /// one has a fixed evaluation there).
 fn milestone(histories: &[&[GenerationRecord]], g: u32) -> Option<Milestone> {
-    let mut mean = 0.0;
-    let mut capture = 0.0;
-    for h in histories {
-        let f = h.get(g as usize).filter(|r| r.generation == g)?.fixed?;
-        mean += f.mean;
-        capture += f.capture_rate;
-    }
-    let n = histories.len() as f64;
-    (n > 0.0).then(|| Milestone {
+    let at = |value: fn(&PopulationStats) -> f64| {
+        let mean = fixed_mean(histories, value);
+        mean.into_iter().find(|p| p.0 == g).map(|p| p.1)
+    };
+    Some(Milestone {
         generation: g,
-        mean: mean / n,
-        capture_rate: capture / n,
+        mean: at(|s| s.mean)?,
+        capture_rate: at(|s| s.capture_rate)?,
     })
 }
 

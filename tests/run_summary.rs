@@ -1,17 +1,18 @@
 //! The run as a whole (`predator_cga::summary`): the whole-experiment work count agrees
-//! with the evaluation the trials really run (which generations have a fixed evaluation,
-//! how many episodes each takes), and a finished run's summary quotes its own records.
+//! with the evaluation the trials really run (the generations with a fixed evaluation,
+//! every `fixed_interval`th and the last, and how many episodes each takes), and a
+//! finished run's summary quotes its own records.
 
 use predator_cga::cga::trial::Progress;
-use predator_cga::summary::{fixed_due, generation_episodes, summarize, Work};
+use predator_cga::summary::{generation_episodes, summarize, Work};
 use predator_cga::Experiment;
 
 mod common;
-use common::small;
+use common::{small, small_every_2};
 
 #[test]
 fn the_work_count_follows_the_episodes_the_run_evaluates() {
-    let config = small();
+    let config = small_every_2();
     let mut exp = Experiment::new(config.clone(), 9).unwrap();
     let mut episodes = 0u64;
     while !exp.is_done() {
@@ -25,16 +26,23 @@ fn the_work_count_follows_the_episodes_the_run_evaluates() {
     }
     let w = Work::of(&exp);
     assert_eq!(w.done, w.total);
+    // Every 2nd generation and the last: the trials evaluated on the fixed positions at
+    // generations 0, 2, 4 and 5, and the work count counted exactly those.
     for t in exp.finished() {
-        for r in &t.history {
-            assert_eq!(
-                r.fixed.is_some(),
-                fixed_due(&config, r.generation),
-                "generation {} has a fixed evaluation exactly when fixed_due says so",
-                r.generation
-            );
-        }
+        let fixed: Vec<u32> = t
+            .history
+            .iter()
+            .filter(|r| r.fixed.is_some())
+            .map(|r| r.generation)
+            .collect();
+        assert_eq!(fixed, [0, 2, 4, 5], "trial {}", t.trial);
     }
+    let fixed_episodes = generation_episodes(&config, 2) - generation_episodes(&config, 1);
+    assert_eq!(
+        fixed_episodes,
+        16 * 5,
+        "a fixed evaluation adds 16 × 5 episodes"
+    );
     let per_trial: u64 = (0..=config.generations)
         .map(|g| generation_episodes(&config, g))
         .sum();

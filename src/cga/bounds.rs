@@ -26,10 +26,12 @@ pub fn max_fitness(config: &Config) -> f64 {
 }
 
 /// Whether generation `generation` of a trial of `config` is evaluated on the fixed
-/// positions: every `fixed_interval`th and the last (docs/model.md section 8).
+/// positions: every `fixed_interval`th and the last (docs/model.md section 8). The one
+/// rule the trial follows and the whole run's work count ([`crate::summary`]) counts
+/// by; an interval of 0, which no checked configuration has, counts as 1.
 pub fn fixed_due(config: &Config, generation: u32) -> bool {
     config.fixed_positions > 0
-        && (generation % config.fixed_interval == 0 || generation == config.generations)
+        && (generation % config.fixed_interval.max(1) == 0 || generation == config.generations)
 }
 
 fn in_range(what: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
@@ -154,6 +156,25 @@ pub fn check_history(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fixed_evaluations_fall_every_interval_and_on_the_last_generation() {
+        let due = |interval: u32, positions: usize| -> Vec<u32> {
+            let c = Config {
+                generations: 7,
+                fixed_interval: interval,
+                fixed_positions: positions,
+                ..Config::default()
+            };
+            (0..=9).filter(|&g| fixed_due(&c, g)).collect()
+        };
+        assert_eq!(due(3, 5), [0, 3, 6, 7, 9]);
+        assert_eq!(due(10, 5), [0, 7]);
+        assert_eq!(due(1, 5), [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]);
+        // No fixed positions, no fixed evaluation; an unchecked interval of 0 counts as 1.
+        assert!(due(3, 0).is_empty());
+        assert_eq!(due(0, 5), due(1, 5));
+    }
 
     #[test]
     fn evaluations_outside_their_ranges_are_refused() {

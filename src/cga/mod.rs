@@ -3,7 +3,8 @@
 //! - [`chromosome`], its [`operators`] and the trial's one generator ([`random`]);
 //! - [`evaluation`] of a population over a set of starts, with remembered episodes
 //!   ([`memo`], whose loop is compiled for the processor's instructions: [`cpu`]),
-//!   and what a generation leaves behind ([`record`]);
+//!   and what a generation leaves behind ([`record`]), averaged over trials
+//!   ([`over_trials`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
 //! - the [`fingerprint`] that proves a run reproduces, and the [`bounds`] every
@@ -23,6 +24,7 @@ pub mod experiment;
 pub mod fingerprint;
 pub mod memo;
 pub mod operators;
+pub mod over_trials;
 pub mod random;
 pub mod record;
 pub mod side;

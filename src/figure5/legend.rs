@@ -3,9 +3,8 @@
 //! per-generation series or not); their widths come from the backend's text estimate
 //! with a margin, and they are set in as many columns as fit.
 
-use super::chart::{rate_colour, to_text, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
+use super::style::{rate_colour, rate_name, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
 use super::Figure5Data;
-use crate::cga::side::Role;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -62,10 +61,7 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
         });
     }
     // A predator's rate is its capture rate, a prey's its escape rate.
-    let (rate, short) = match data.role {
-        Role::Predator => ("capture rate", "capture"),
-        Role::Prey => ("escape rate", "escape"),
-    };
+    let (rate, short) = rate_name(data.role);
     let colour = rate_colour(data.role);
     if several {
         out.push(Entry {
@@ -146,13 +142,16 @@ impl Legend {
         data: &Figure5Data,
         narrow: bool,
         avail: i32,
-    ) -> Result<Legend, String> {
+    ) -> Drawn<Legend>
+    where
+        DB::ErrorType: 'static,
+    {
         let size: u32 = if narrow { 11 } else { 12 };
         let font = TextStyle::from(("sans-serif", size).into_font());
         let entries = legend_entries(data, narrow);
         let mut item = 0;
         for e in &entries {
-            let (w, _) = root.estimate_text_size(&e.label, &font).map_err(to_text)?;
+            let (w, _) = root.estimate_text_size(&e.label, &font)?;
             item = item.max(SAMPLE + SAMPLE_GAP + text_width(w, size, &e.label));
         }
         let (cols, rows, inner) = legend_grid(entries.len(), item, avail - 2 * LEGEND_PAD);
@@ -181,7 +180,10 @@ impl Legend {
         &self,
         area: &DrawingArea<DB, Shift>,
         width: u32,
-    ) -> Result<(), String> {
+    ) -> Drawn
+    where
+        DB::ErrorType: 'static,
+    {
         let (cols, rows, item, line) = (self.cols, self.rows, self.item, self.line);
         if rows == 0 {
             return Ok(());
@@ -195,8 +197,7 @@ impl Legend {
                 (x0 + box_w, y0 + rows as i32 * line + 2 * LEGEND_PAD),
             ],
             BLACK.mix(0.3),
-        ))
-        .map_err(to_text)?;
+        ))?;
         let text_style = self
             .font
             .color(&BLACK)
@@ -214,10 +215,8 @@ impl Legend {
                     gap,
                     c.stroke_width(w),
                 )),
-            }
-            .map_err(to_text)?;
-            area.draw_text(&e.label, &text_style, (x + SAMPLE + SAMPLE_GAP, y))
-                .map_err(to_text)?;
+            }?;
+            area.draw_text(&e.label, &text_style, (x + SAMPLE + SAMPLE_GAP, y))?;
         }
         Ok(())
     }

@@ -20,16 +20,22 @@
 //! The legend is a strip of its own below the chart, sized from those estimates with a
 //! margin, so it covers no line at any width.
 //!
-//! This module holds what the figure shows ([`Figure5Data`]); `chart` draws it and
-//! `legend` lays out and draws its legend.
+//! This module holds what the figure shows ([`Figure5Data`]); `chart` draws it, `axes`
+//! sets its ranges, `legend` lays out and draws its legend, [`style`] holds its colours
+//! and words, and [`numbers`] gives the numbers it draws, for the page's table.
 
+mod axes;
 mod chart;
 mod legend;
+pub mod measured;
+pub mod numbers;
+pub mod style;
 
 pub use chart::{draw, draw_panels};
 
 use crate::cga::coevolution::Setup;
-use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::cga::over_trials::fixed_series;
+use crate::cga::record::GenerationRecord;
 use crate::cga::side::Role;
 
 /// What Figure 5 shows. Each series is `(generation, value)` in generation order.
@@ -56,17 +62,15 @@ impl Figure5Data {
     /// The fixed-evaluation series of each trial's history (the records whose `fixed`
     /// is set); the per-generation series are left empty.
     pub fn from_records(generations: u32, histories: &[&[GenerationRecord]]) -> Self {
-        let fixed = |h: &[GenerationRecord], f: fn(&PopulationStats) -> f64| {
-            h.iter()
-                .filter_map(|r| r.fixed.as_ref().map(|s| (r.generation, f(s))))
-                .collect::<Vec<_>>()
-        };
         Figure5Data {
             generations,
-            trials: histories.iter().map(|h| fixed(h, |s| s.mean)).collect(),
+            trials: histories
+                .iter()
+                .map(|h| fixed_series(h, |s| s.mean))
+                .collect(),
             capture_rate: histories
                 .iter()
-                .map(|h| fixed(h, |s| s.capture_rate))
+                .map(|h| fixed_series(h, |s| s.capture_rate))
                 .collect(),
             generation_best: Vec::new(),
             generation_mean: Vec::new(),
@@ -124,80 +128,5 @@ impl Figure5Data {
             .map(|r| (r.generation, r.stats.mean))
             .collect();
         self
-    }
-
-    /// The mean over trials at each generation that every trial has reached, so a
-    /// trial still in progress shortens the mean instead of making it jump.
-    ///
-    /// Series are in generation order, so one pass with a cursor per series finds
-    /// each generation's points: linear in the points, where a search per point was
-    /// quadratic (2 trials of 30,001 points took 0.6 s a draw). A series out of order
-    /// gives a shorter mean, never a slow one.
-    pub fn mean_over_trials(series: &[Vec<(u32, f64)>]) -> Vec<(u32, f64)> {
-        mean_over_trials_reading(series, &mut 0)
-    }
-}
-
-/// [`Figure5Data::mean_over_trials`], counting in `reads` the points it looks at: one
-/// pass with a cursor per series, so at most two reads a point (where a search per
-/// generation read a number quadratic in the points).
-fn mean_over_trials_reading(series: &[Vec<(u32, f64)>], reads: &mut usize) -> Vec<(u32, f64)> {
-    let Some(first) = series.first() else {
-        return Vec::new();
-    };
-    let mut cursors = vec![0usize; series.len()];
-    let mut out = Vec::with_capacity(first.len());
-    let mut read = |s: &[(u32, f64)], c: usize| {
-        *reads += 1;
-        s.get(c).copied()
-    };
-    for &(g, _) in first {
-        let mut sum = 0.0;
-        let mut everywhere = true;
-        for (s, c) in series.iter().zip(cursors.iter_mut()) {
-            while read(s, *c).is_some_and(|p| p.0 < g) {
-                *c += 1;
-            }
-            match read(s, *c) {
-                Some(p) if p.0 == g => sum += p.1,
-                _ => everywhere = false,
-            }
-        }
-        if everywhere {
-            out.push((g, sum / series.len() as f64));
-        }
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mean_over_trials_stops_where_a_trial_stops() {
-        let s = vec![vec![(0, 1.0), (10, 3.0)], vec![(0, 3.0)]];
-        assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0)]);
-        assert!(Figure5Data::mean_over_trials(&[]).is_empty());
-        // A generation one trial skipped is left out; the others still count.
-        let s = vec![
-            vec![(0, 1.0), (10, 3.0), (20, 5.0)],
-            vec![(0, 3.0), (20, 7.0)],
-        ];
-        assert_eq!(Figure5Data::mean_over_trials(&s), vec![(0, 2.0), (20, 6.0)]);
-    }
-
-    /// Two trials of 30,001 points each: the points read grow linearly with the points
-    /// (the quadratic search read about 450 million here, 0.6 s a draw in release).
-    #[test]
-    fn mean_over_trials_is_linear_in_the_points() {
-        let trial = |k: f64| (0..=30_000u32).map(|g| (g, k + f64::from(g))).collect();
-        let s: Vec<Vec<(u32, f64)>> = vec![trial(0.0), trial(2.0)];
-        let mut reads = 0;
-        let mean = mean_over_trials_reading(&s, &mut reads);
-        assert!(reads <= 3 * 2 * 30_001, "{reads} reads");
-        assert_eq!(mean, Figure5Data::mean_over_trials(&s));
-        assert_eq!(mean.len(), 30_001);
-        assert_eq!(mean[30_000], (30_000, 30_001.0));
     }
 }

@@ -14,7 +14,8 @@ use crate::error::CliError;
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 use predator_cga::cga::experiment::{trial_seed, TrialRecord};
 use predator_cga::cga::fingerprint::hex;
-use predator_cga::cga::record::{GenerationRecord, PopulationStats};
+use predator_cga::cga::over_trials::fixed_mean;
+use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
 use predator_cga::figure5::{self, Figure5Data};
 use predator_cga::formats::RunFile;
@@ -36,33 +37,23 @@ pub struct FixedSummary {
 }
 
 /// The fixed evaluations of one population per trial (`histories`), averaged over
-/// trials, at every generation all trials have.
+/// trials ([`fixed_mean`]), at every generation all trials have.
 pub fn fixed_summary(histories: &[&[GenerationRecord]]) -> Vec<FixedSummary> {
-    let fixed = |t: &&[GenerationRecord]| -> Vec<(u32, PopulationStats)> {
-        t.iter()
-            .filter_map(|r| r.fixed.map(|f| (r.generation, f)))
-            .collect()
-    };
-    let per_trial: Vec<_> = histories.iter().map(fixed).collect();
-    let Some(first) = per_trial.first() else {
-        return Vec::new();
-    };
-    first
-        .iter()
-        .filter_map(|&(g, _)| {
-            let at: Vec<&PopulationStats> = per_trial
-                .iter()
-                .map(|t| t.iter().find(|p| p.0 == g).map(|p| &p.1))
-                .collect::<Option<_>>()?;
-            let n = at.len() as f64;
-            Some(FixedSummary {
-                generation: g,
-                mean: at.iter().map(|s| s.mean).sum::<f64>() / n,
-                capture_rate: at.iter().map(|s| s.capture_rate).sum::<f64>() / n,
-                best_capture_rate: at.iter().map(|s| s.best_capture_rate).sum::<f64>() / n,
-                trials: at.len(),
-            })
-        })
+    let mean = fixed_mean(histories, |s| s.mean);
+    let capture_rate = fixed_mean(histories, |s| s.capture_rate);
+    let best_capture_rate = fixed_mean(histories, |s| s.best_capture_rate);
+    mean.iter()
+        .zip(&capture_rate)
+        .zip(&best_capture_rate)
+        .map(
+            |((&(generation, mean), &(_, capture_rate)), &(_, best_capture_rate))| FixedSummary {
+                generation,
+                mean,
+                capture_rate,
+                best_capture_rate,
+                trials: histories.len(),
+            },
+        )
         .collect()
 }
 
