@@ -14,7 +14,7 @@
 //! `summary.json` holds the configuration, seeds, fingerprint, final champions and the
 //! matrices' summaries.
 
-use crate::cli::ExperimentArgs;
+use crate::args::ExperimentArgs;
 use crate::csv::{Csv, PopulationCsv};
 use crate::driver::run_to_end;
 use crate::error::CliError;

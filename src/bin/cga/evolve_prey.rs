@@ -9,7 +9,7 @@
 //! replays its prey against it) and `summary.json` (configuration, predator, seeds,
 //! fingerprint, final champions, the fixed evaluations' means).
 
-use crate::cli::ExperimentArgs;
+use crate::args::ExperimentArgs;
 use crate::error::CliError;
 use crate::run::{run_json, run_one_population, trial_json, write_json, Finished};
 use crate::setup::Setup as Flagged;
