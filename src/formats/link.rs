@@ -17,30 +17,27 @@
 //! against the known names and every value parsed by [`Params::assign`]. All values are
 //! assigned before the configuration is validated once, so related parameters may come
 //! in any order (a link names them alphabetically: `obstacle_medium` before
-//! `obstacle_near`). Every problem is reported, and a link with any is not used at all.
+//! `obstacle_near`). Every problem is reported ([`LinkProblem`], `link/problem.rs`), and
+//! a link with any is not used at all. Links are written by [`run_link`],
+//! [`predator_link`] and their kin (`link/write.rs`), and read back the same.
 
-use super::params::{Params, ParamsError, DEFAULT_SEED};
-use crate::cga::chromosome::{Chromosome, ChromosomeError};
+mod problem;
+mod write;
+
+pub use problem::{LinkError, LinkProblem, MAX_LISTED};
+pub use write::{comparison_link, pair_link, predator_link, run_link, run_link_of};
+
+use super::params::Params;
+use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
-use crate::cga::side::Side;
 use crate::config::Config;
-use crate::quote::{quoted, shown_within};
-use percent_encoding::{percent_decode_str, utf8_percent_encode, AsciiSet, NON_ALPHANUMERIC};
-use std::fmt;
+use percent_encoding::percent_decode_str;
 
 /// Longer fragments are refused outright.
 pub const MAX_LINK: usize = 8_000;
 
 /// The link format's version (`v=1`).
 pub const VERSION: &str = "1";
-
-/// Everything but RFC 3986's unreserved characters is escaped, so a value never ends a
-/// pair (`&`, `=`) or the fragment, and reads back unchanged.
-const ESCAPED: &AsciiSet = &NON_ALPHANUMERIC
-    .remove(b'-')
-    .remove(b'.')
-    .remove(b'_')
-    .remove(b'~');
 
 /// Where a shared predator is replayed from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -84,184 +81,6 @@ enum Mode {
 /// The most Web Workers a link may ask for.
 pub const MAX_WORKERS: u32 = 64;
 
-/// One thing wrong with a link.
-#[derive(Clone, Debug, PartialEq)]
-pub enum LinkProblem {
-    /// The fragment is longer than [`MAX_LINK`].
-    TooLong { len: usize },
-    /// A piece without `=`.
-    NoValue { piece: String },
-    /// A key or value that is not UTF-8 once percent-decoded.
-    NotText { text: String },
-    /// A key given more than once.
-    Twice { key: String },
-    /// A `v` other than [`VERSION`].
-    Version { value: String },
-    /// The `c` value is not a chromosome.
-    Chromosome(ChromosomeError),
-    /// The `vs` value is not a chromosome.
-    Versus(ChromosomeError),
-    /// A `vs` without a `c` to compare it with.
-    VersusWithoutChromosome,
-    /// A `vs` beside a `prey`: two predators are compared against the rule prey.
-    VersusWithPrey,
-    /// The `start` value is neither a positive number nor `random`.
-    Start { value: String },
-    /// A fixed start past the last fixed start position of the link's configuration.
-    StartPastEnd { start: u32, fixed: usize },
-    /// A `start` without a `c` to replay.
-    StartWithoutChromosome,
-    /// A `workers` value that is not 1 to [`MAX_WORKERS`].
-    Workers { value: String },
-    /// A seed or parameter value refused, or the configuration out of range as a whole.
-    Parameter(ParamsError),
-    /// A `mode` other than predator, prey or coevolve.
-    Mode { value: String },
-    /// The `against` or `prey` value is not a chromosome.
-    Opponent {
-        key: &'static str,
-        error: ChromosomeError,
-    },
-    /// `mode=prey` without the predator to evolve against.
-    AgainstMissing,
-    /// `against` without `mode=prey`.
-    AgainstWithoutPrey,
-    /// `prey` without a predator (`c`) to replay against it.
-    PreyWithoutChromosome,
-    /// A key that is none of the above.
-    Unknown { key: String },
-    /// How many more problems there were past the [`MAX_LISTED`] listed.
-    More { count: usize },
-}
-
-/// At most this many problems are listed; the rest are counted
-/// ([`LinkProblem::More`]), so a link of 4,000 bad pieces gives a short message.
-pub const MAX_LISTED: usize = 10;
-
-impl fmt::Display for LinkProblem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LinkProblem::TooLong { len } => write!(
-                f,
-                "the link is {len} characters long, more than the {MAX_LINK} a link of this page can be"
-            ),
-            LinkProblem::NoValue { piece } => {
-                write!(f, "{} has no value (expected name=value)", quoted(piece))
-            }
-            LinkProblem::NotText { text } => {
-                write!(f, "{} is not valid text once decoded", quoted(text))
-            }
-            LinkProblem::Twice { key } => write!(f, "parameter {} appears twice", quoted(key)),
-            LinkProblem::Version { value } => write!(
-                f,
-                "link version {} is not known (this page reads version {VERSION})",
-                quoted(value)
-            ),
-            LinkProblem::Chromosome(e) => write!(f, "parameter 'c' (the chromosome): {e}"),
-            LinkProblem::Versus(e) => {
-                write!(f, "parameter 'vs' (the predator compared with): {e}")
-            }
-            LinkProblem::VersusWithoutChromosome => {
-                write!(f, "parameter 'vs' needs a chromosome ('c') to compare it with")
-            }
-            LinkProblem::VersusWithPrey => write!(
-                f,
-                "parameters 'vs' and 'prey': two predators are compared against the rule prey, \
-                 so a comparison link cannot name a prey"
-            ),
-            LinkProblem::Start { value } => write!(
-                f,
-                "parameter 'start': {} is not a start position (1, 2, … or random)",
-                quoted(value)
-            ),
-            LinkProblem::StartPastEnd { start, fixed } => write!(
-                f,
-                "parameter 'start': {start} is past the last of the {fixed} fixed start positions"
-            ),
-            LinkProblem::StartWithoutChromosome => {
-                write!(f, "parameter 'start' needs a chromosome ('c') to replay")
-            }
-            LinkProblem::Workers { value } => write!(
-                f,
-                "parameter 'workers': {} is not a number of workers (1 to {MAX_WORKERS})",
-                quoted(value)
-            ),
-            LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
-                f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, prey, mode, against, and the parameter names such as population)",
-                quoted(name)
-            ),
-            // Its values are quoted already; the bound is for the message as a whole.
-            LinkProblem::Parameter(e) => {
-                write!(f, "parameter {}", shown_within(&e.to_string(), 300))
-            }
-            LinkProblem::Unknown { key } => write!(
-                f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, prey, mode, against, and the parameter names such as population)",
-                quoted(key)
-            ),
-            LinkProblem::Mode { value } => write!(
-                f,
-                "parameter 'mode': {} is not a mode (predator, prey or coevolve)",
-                quoted(value)
-            ),
-            LinkProblem::Opponent { key, error } => write!(f, "parameter '{key}': {error}"),
-            LinkProblem::AgainstMissing => write!(
-                f,
-                "parameter 'mode': prey evolve against a fixed predator, which the link must give (against=64 digits)"
-            ),
-            LinkProblem::AgainstWithoutPrey => write!(
-                f,
-                "parameter 'against' is the predator a prey run evolves against: it needs mode=prey"
-            ),
-            LinkProblem::PreyWithoutChromosome => write!(
-                f,
-                "parameter 'prey' needs a predator ('c') to replay against it"
-            ),
-            LinkProblem::More { count } => {
-                let s = if *count == 1 { "" } else { "s" };
-                write!(f, "and {count} more problem{s}")
-            }
-        }
-    }
-}
-
-/// Every problem of a refused link, in the order they were found.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LinkError(pub Vec<LinkProblem>);
-
-impl LinkError {
-    /// The problems listed: at most [`MAX_LISTED`], then [`LinkProblem::More`].
-    pub fn problems(&self) -> &[LinkProblem] {
-        &self.0
-    }
-
-    /// How many problems the link has, listed or not.
-    pub fn count(&self) -> usize {
-        self.0
-            .iter()
-            .map(|p| match p {
-                LinkProblem::More { count } => *count,
-                _ => 1,
-            })
-            .sum()
-    }
-}
-
-impl fmt::Display for LinkError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, p) in self.0.iter().enumerate() {
-            if i > 0 {
-                f.write_str("; ")?;
-            }
-            write!(f, "{p}")?;
-        }
-        Ok(())
-    }
-}
-
-impl std::error::Error for LinkError {}
-
 /// A key or value as a query string spells it: `+` is a space, `%XX` a byte.
 fn decode(s: &str) -> Result<String, LinkProblem> {
     let spaced = s.replace('+', " ");
@@ -271,10 +90,6 @@ fn decode(s: &str) -> Result<String, LinkProblem> {
         .map_err(|_| LinkProblem::NotText {
             text: s.to_string(),
         })
-}
-
-fn encode(s: &str) -> String {
-    utf8_percent_encode(s, ESCAPED).to_string()
 }
 
 /// Checks that a start exists in a configuration's world.
@@ -522,84 +337,4 @@ impl Link {
     pub fn start(&self) -> Option<StartChoice> {
         self.start
     }
-}
-
-/// `seed=…` (when asked, or when anything differs from the page's opening run) and the
-/// changed parameters.
-fn run_part(params: &Params, always_seed: bool) -> Vec<String> {
-    let changed = params.changed_fields();
-    let mut parts = Vec::new();
-    if always_seed || params.seed != DEFAULT_SEED || !changed.is_empty() {
-        parts.push(format!("seed={}", params.seed));
-    }
-    for (k, v) in changed {
-        parts.push(format!("{}={}", encode(&k), encode(&v)));
-    }
-    parts
-}
-
-/// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters.
-pub fn run_link(params: &Params) -> String {
-    run_link_of(params, &Setup::default())
-}
-
-/// The link that reproduces a run of `params` evolving `setup`: `#seed=…`, then
-/// `mode=prey&against=<64 digits>` or `mode=coevolve` (nothing for the paper's
-/// experiment), then the changed parameters.
-pub fn run_link_of(params: &Params, setup: &Setup) -> String {
-    let mut parts = run_part(params, true);
-    let mode = match setup {
-        Setup::One(Side::Predator { .. }) => None,
-        Setup::One(Side::Prey { against }) => Some(format!("mode=prey&against={against}")),
-        Setup::Coevolution => Some("mode=coevolve".to_string()),
-    };
-    if let Some(m) = mode {
-        parts.insert(1, m);
-    }
-    format!("#{}", parts.join("&"))
-}
-
-/// The link that opens `chromosome` in the replay from `start`, in the world of `params`.
-pub fn predator_link(chromosome: &Chromosome, start: StartChoice, params: &Params) -> String {
-    pair_link(chromosome, None, start, params)
-}
-
-/// The link that opens `chromosome` and `versus` side by side, both replayed from
-/// `start` against the rule prey, in the world of `params`.
-pub fn comparison_link(
-    chromosome: &Chromosome,
-    versus: &Chromosome,
-    start: StartChoice,
-    params: &Params,
-) -> String {
-    predator_parts(
-        vec![format!("c={chromosome}"), format!("vs={versus}")],
-        start,
-        params,
-    )
-}
-
-/// The link that opens `chromosome` in the replay against the evolved prey `prey`
-/// (the rule prey when None) from `start`, in the world of `params`.
-pub fn pair_link(
-    chromosome: &Chromosome,
-    prey: Option<&Chromosome>,
-    start: StartChoice,
-    params: &Params,
-) -> String {
-    let mut parts = vec![format!("c={chromosome}")];
-    if let Some(p) = prey {
-        parts.push(format!("prey={p}"));
-    }
-    predator_parts(parts, start, params)
-}
-
-/// `parts`, then the start and the world's seed and changed parameters.
-fn predator_parts(mut parts: Vec<String>, start: StartChoice, params: &Params) -> String {
-    parts.push(match start {
-        StartChoice::Fixed(k) => format!("start={k}"),
-        StartChoice::Random => "start=random".to_string(),
-    });
-    parts.extend(run_part(params, false));
-    format!("#{}", parts.join("&"))
 }
