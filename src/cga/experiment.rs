@@ -6,13 +6,17 @@
 //! ([`Experiment::advance`], [`Experiment::step_generation`]) or handing its evaluation
 //! out in batches ([`Experiment::next_batch`], [`Experiment::complete_batch`], see
 //! [`crate::cga::batch`]); either way gives the same bits. Its state, the finished
-//! trials' records and the trial in progress, can be saved and resumed anywhere.
+//! trials' records and the trial in progress, can be saved and resumed anywhere
+//! ([`ExperimentState`], checked as it reads back: `experiment/saved.rs`).
 //!
 //! The same experiment runs trials of any [`Setup`] (docs/model.md section 11): prey
 //! evolving against a fixed predator, or predators and prey co-evolving.
 
+mod saved;
+
+pub use saved::ExperimentState;
+
 use crate::cga::batch::{Batch, BatchError, BatchKey};
-use crate::cga::bounds;
 use crate::cga::coevolution::Setup;
 use crate::cga::evaluation::Evaluation;
 use crate::cga::fingerprint::{hex, Fingerprint};
@@ -82,18 +86,6 @@ pub fn run_fingerprint<'a>(
         h.str(t);
     }
     h.finish()
-}
-
-/// The saveable state of an [`Experiment`].
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct ExperimentState {
-    pub config: Config,
-    pub seed: u64,
-    /// What every trial evolves; left out where it is the paper's experiment.
-    #[serde(default, skip_serializing_if = "Setup::is_paper")]
-    pub setup: Setup,
-    pub finished: Vec<TrialRecord>,
-    pub current: Option<TrialState>,
 }
 
 /// What fixes every trial of an experiment: its configuration, base seed and setup.
@@ -429,86 +421,6 @@ impl Experiment {
                 .map(|t| t.fingerprint.as_str())
                 .chain(current.as_deref()),
         )
-    }
-
-    pub fn state(&self) -> ExperimentState {
-        ExperimentState {
-            config: self.config.clone(),
-            seed: self.seed,
-            setup: self.setup,
-            finished: self.finished.clone(),
-            current: self.current.as_ref().map(|t| t.state().clone()),
-        }
-    }
-
-    pub fn from_state(s: ExperimentState) -> Result<Self, ConfigError> {
-        s.config.validate()?;
-        let current = s.current.map(Trial::from_state).transpose()?;
-        let bad = |what: &str| Err(ConfigError::new("saved run", what.to_string()));
-        if let Some(t) = &current {
-            if t.config() != &s.config {
-                return bad("the trial's configuration differs from the run's");
-            }
-            // A finished trial is moved to `finished` at once, so one in progress that
-            // says it is done would never move again.
-            if t.is_done() {
-                return bad("its trial in progress says it is done, but a finished trial is never left in progress");
-            }
-            if t.setup() != &s.setup {
-                return Err(ConfigError::new(
-                    "saved run",
-                    "the trial evolves something other than the run does",
-                ));
-            }
-        }
-        let done = s.finished.len() as u64;
-        match &current {
-            Some(_) if done >= u64::from(s.config.trials) => {
-                return bad("it has a trial in progress after all its trials finished")
-            }
-            None if done != u64::from(s.config.trials) => {
-                return bad("it has no trial in progress, but not all its trials finished")
-            }
-            Some(t) if t.seed() != trial_seed(s.seed, done as u32) => {
-                return bad("the trial in progress does not have the seed its position gives")
-            }
-            _ => {}
-        }
-        for (k, t) in s.finished.iter().enumerate() {
-            if u64::from(t.trial) != k as u64 || t.seed != trial_seed(s.seed, k as u32) {
-                return bad("a finished trial's number or seed does not match its position");
-            }
-            let message = |what: String| {
-                ConfigError::new("saved run", format!("finished trial {}: {what}", k + 1))
-            };
-            if t.history.len() != s.config.generations as usize + 1 {
-                return Err(message(format!(
-                    "it has {} generation records, not the {} of a finished trial",
-                    t.history.len(),
-                    u64::from(s.config.generations) + 1
-                )));
-            }
-            bounds::check_history(&t.history, &s.config, false).map_err(message)?;
-            let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
-            if t.fingerprint.len() != 16 || !t.fingerprint.bytes().all(hex) {
-                return Err(message("its fingerprint is not 16 hex digits".into()));
-            }
-        }
-        let coevolving = s.setup == Setup::Coevolution;
-        if s.finished
-            .iter()
-            .any(|t| t.prey_history.is_empty() == coevolving)
-        {
-            return bad("a finished trial's records do not match what the run evolves");
-        }
-        Ok(Experiment {
-            config: s.config,
-            seed: s.seed,
-            setup: s.setup,
-            finished: s.finished,
-            current,
-            issued: None,
-        })
     }
 }
 
