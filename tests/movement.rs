@@ -92,6 +92,20 @@ fn the_default_tables_are_the_specs() {
     }
     assert_eq!(PREY_ACTIONS[WAIT as usize], "Wait");
     assert_eq!(PREDATOR_ACTIONS[1], "Backwards");
+    // Table 1: the two columns differ only in code 001.
+    assert_eq!(
+        PREY_ACTIONS,
+        [
+            "Forwards",
+            "Wait",
+            "Right-Forward",
+            "Left-Forward",
+            "Rotate-Right",
+            "Rotate-Left",
+            "Backup-Right",
+            "Backup-Left"
+        ]
+    );
 }
 
 #[test]

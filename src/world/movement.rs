@@ -20,20 +20,16 @@ pub const PREDATOR_ACTIONS: [&str; 8] = [
     "Backup-Left",
 ];
 
-/// The prey's movement names by 3-bit code (Table 1, left column).
-pub const PREY_ACTIONS: [&str; 8] = [
-    "Forwards",
-    "Wait",
-    "Right-Forward",
-    "Left-Forward",
-    "Rotate-Right",
-    "Rotate-Left",
-    "Backup-Right",
-    "Backup-Left",
-];
-
 /// The prey's code for Wait.
 pub const WAIT: u8 = 1;
+
+/// The prey's movement names by 3-bit code (Table 1, left column): the predator's,
+/// but Wait where the predator has Backwards.
+pub const PREY_ACTIONS: [&str; 8] = {
+    let mut names = PREDATOR_ACTIONS;
+    names[WAIT as usize] = "Wait";
+    names
+};
 
 /// A [`Movement`] prepared for stepping.
 #[derive(Clone, Copy, Debug, PartialEq)]
