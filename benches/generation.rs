@@ -13,6 +13,7 @@
 //! visited states, kept on one thread (`Evaluator::single_threaded`).
 
 use criterion::{criterion_group, Criterion, Throughput};
+use predator_cga::cga::cpu::{self, Choice};
 use predator_cga::cga::evaluation::{evaluate, Evaluation, Evaluator};
 use predator_cga::{Chromosome, Config, Model, Start, Trial};
 use std::hint::black_box;
@@ -106,17 +107,18 @@ fn generation(c: &mut Criterion) {
 /// benchmark alternates blocks of these with blocks of wasm timings, so that both see
 /// the same machine: this VM's speed drifts by up to 1.5× within minutes. It takes
 /// `CGA_CPU` as `cga` does, and its first line names the copy of the loop that runs
-/// (`copy x86-64-v4`; `predator_cga::cga::cpu`), so that the ratio says what it is against.
+/// (`copy x86-64-v3`; `predator_cga::cga::cpu`), so that the ratio says what it is against.
 fn raw_timings() {
     use std::io::{BufRead, Write};
     use std::time::Instant;
-    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
+    let choice = std::env::var("CGA_CPU").map_or(Ok(Choice::Auto), |v| v.parse());
+    cpu::choose(choice.unwrap_or_else(|e| panic!("CGA_CPU {e}")));
     let config = Config::default();
     let (model, population, starts) = random_generation(&config);
     let mut out = vec![Evaluation::default(); config.population];
     let mut evaluator = Evaluator::single_threaded();
     let mut stdout = std::io::stdout().lock();
-    writeln!(stdout, "copy {}", predator_cga::cga::cpu::level().name()).expect("stdout");
+    writeln!(stdout, "copy {}", cpu::level().name()).expect("stdout");
     stdout.flush().expect("stdout");
     for line in std::io::stdin().lock().lines() {
         let Ok(n) = line.unwrap_or_default().trim().parse::<usize>() else {

@@ -12,6 +12,7 @@
 //! (`cga::cpu`).
 
 use predator_cga::cga::coevolution::Setup;
+use predator_cga::cga::cpu::{self, Choice};
 use predator_cga::{Config, Trial};
 use std::hint::black_box;
 
@@ -39,7 +40,8 @@ fn main() {
         .num_threads(1)
         .build_global()
         .expect("the global pool is built once, before any evaluation");
-    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
+    let choice = std::env::var("CGA_CPU").map_or(Ok(Choice::Auto), |v| v.parse());
+    cpu::choose(choice.unwrap_or_else(|e| panic!("CGA_CPU {e}")));
     let mut trial = Trial::with_setup(Config::default(), 1, setup).expect("valid");
     while trial.generation() < generation {
         trial.step_generation();

@@ -2,6 +2,7 @@
 //! for paired comparisons of two builds: `generation_time random|evolved N` prints the
 //! median and the range of N generations in milliseconds. `CGA_CPU=baseline` (or
 //! `x86-64-v3`) sets the highest copy of the loop allowed, as for `cga` (`cga::cpu`).
+use predator_cga::cga::cpu::{self, Choice};
 use predator_cga::cga::evaluation::{Evaluation, Evaluator};
 use predator_cga::{Config, Trial};
 use std::hint::black_box;
@@ -11,7 +12,8 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let which = args.get(1).map(String::as_str).unwrap_or("random");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(50);
-    predator_cga::cga::cpu::apply_environment().expect("a valid CGA_CPU");
+    let choice = std::env::var("CGA_CPU").map_or(Ok(Choice::Auto), |v| v.parse());
+    cpu::choose(choice.unwrap_or_else(|e| panic!("CGA_CPU {e}")));
     let config = Config::default();
     let first = Trial::new(
         Config {

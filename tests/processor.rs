@@ -1,8 +1,9 @@
 //! The native evaluation's copies of its loop (`cga::cpu`: the baseline x86-64 one and
-//! those compiled for x86-64-v3 and x86-64-v4) give the same bits: every outcome of a
-//! generation on each side, and whole trials of the paper's experiment and of a
-//! co-evolution, fingerprint for fingerprint. Each copy the processor can run is checked
-//! against the baseline one (the test says which ran); this 2026 AMD EPYC runs all three.
+//! the one compiled for x86-64-v3) give the same bits: every outcome of a generation on
+//! each side, and whole trials of the paper's experiment and of a co-evolution,
+//! fingerprint for fingerprint. Each copy the processor can run is checked against the
+//! baseline one (the test says which ran); this 2026 AMD EPYC runs both. The `cga`
+//! command takes the copy allowed from `CGA_CPU`.
 // The subject is the native build; WebAssembly has one copy of the loop.
 #![cfg(not(target_arch = "wasm32"))]
 
@@ -34,7 +35,7 @@ fn every_copy<T>(mut f: impl FnMut() -> T) -> Vec<(Level, T)> {
             (l, f())
         })
         .collect();
-    cpu::limit(Level::X86_64V4);
+    cpu::limit(Level::HIGHEST);
     out
 }
 
@@ -135,23 +136,26 @@ fn the_command_line_takes_the_setting_from_cga_cpu() {
     };
     let default = printed(None);
     assert!(default.contains("fingerprint"), "{default}");
-    for setting in ["auto", "baseline", "x86-64-v3", "x86-64-v4"] {
+    for setting in ["auto", "baseline", "x86-64-v3"] {
         assert_eq!(printed(Some(setting)), default, "CGA_CPU={setting}");
     }
-    let out = common::cli::cga()
-        .env("CGA_CPU", "sse9")
-        .args(["experiment", "--trials", "1", "--generations", "1", "--out"])
-        .arg(&dir)
-        .assert()
-        .failure()
-        .code(2)
-        .get_output()
-        .stderr
-        .clone();
-    let stderr = String::from_utf8_lossy(&out);
-    assert_eq!(
-        stderr.trim_end(),
-        "error: CGA_CPU must be auto, baseline, x86-64-v3 or x86-64-v4, not 'sse9'"
-    );
+    // x86-64-v4 (AVX-512) has no copy of its own any more, so it is refused too.
+    for refused in ["sse9", "x86-64-v4"] {
+        let out = common::cli::cga()
+            .env("CGA_CPU", refused)
+            .args(["experiment", "--trials", "1", "--generations", "1", "--out"])
+            .arg(&dir)
+            .assert()
+            .failure()
+            .code(2)
+            .get_output()
+            .stderr
+            .clone();
+        let stderr = String::from_utf8_lossy(&out);
+        assert_eq!(
+            stderr.trim_end(),
+            format!("error: CGA_CPU must be auto, baseline or x86-64-v3, not '{refused}'")
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

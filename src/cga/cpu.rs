@@ -3,12 +3,13 @@
 //!
 //! A native build targets the baseline x86-64 of 2003 (SSE2), which every x86-64
 //! processor runs. Most processors since 2013 have the level its software calls
-//! x86-64-v3 (AVX2, BMI1/2, FMA, …), and many servers and some laptops since 2017 the
-//! level x86-64-v4 (AVX-512, with twice the vector registers). With them, the tree of
-//! episodes' loop ([`crate::cga::memo::EpisodeMemo`]) compiles to fewer instructions
-//! (three-operand arithmetic, fewer register copies, comparisons into mask registers).
-//! So the loop is compiled once for each [`Level`], and the processor's own features,
-//! read once, choose which copy runs.
+//! x86-64-v3 (AVX2, BMI1/2, FMA, …), with which the tree of episodes' loop
+//! ([`crate::cga::memo::EpisodeMemo`]) compiles to fewer instructions (three-operand
+//! arithmetic, fewer register copies). So the loop is compiled once for each [`Level`],
+//! and the processor's own features, read once, choose which copy runs; a program may
+//! allow fewer ([`choose`]). The library reads no environment: the `cga` command, the
+//! examples and the benchmarks take the choice from `CGA_CPU` and parse it as a
+//! [`Choice`].
 //!
 //! The results are the same bits whichever copy runs: Rust never fuses a multiplication
 //! and an addition unless told to (`mul_add`, which the model does not use), and the
@@ -28,63 +29,84 @@ pub enum Level {
     Baseline = 0,
     /// AVX, AVX2, BMI1, BMI2, F16C, FMA, LZCNT, MOVBE.
     X86_64V3 = 1,
-    /// x86-64-v3 and AVX-512 F, BW, CD, DQ, VL.
-    X86_64V4 = 2,
 }
 
 impl Level {
     /// Every level, lowest first.
-    pub const ALL: [Level; 3] = [Level::Baseline, Level::X86_64V3, Level::X86_64V4];
+    pub const ALL: [Level; 2] = [Level::Baseline, Level::X86_64V3];
 
-    /// The name `CGA_CPU` takes: `baseline`, `x86-64-v3`, `x86-64-v4`.
+    /// The highest level.
+    pub const HIGHEST: Level = Level::X86_64V3;
+
+    /// Its name: `baseline`, `x86-64-v3`.
     pub fn name(self) -> &'static str {
         match self {
             Level::Baseline => "baseline",
             Level::X86_64V3 => "x86-64-v3",
-            Level::X86_64V4 => "x86-64-v4",
+        }
+    }
+}
+
+/// Which copies a program allows: every one the processor runs, or those up to a level.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Choice {
+    /// The highest copy the processor runs (the default).
+    #[default]
+    Auto,
+    /// At most this copy.
+    AtMost(Level),
+}
+
+/// A [`Choice`]'s text that is none: its message reads after the setting's name
+/// ("CGA_CPU must be …").
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ChoiceError(String);
+
+impl std::fmt::Display for ChoiceError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = Level::ALL.iter().map(|l| l.name()).collect();
+        write!(
+            f,
+            "must be auto, {}, not {}",
+            names.join(" or "),
+            crate::quote::quoted(&self.0)
+        )
+    }
+}
+
+impl std::error::Error for ChoiceError {}
+
+impl std::str::FromStr for Choice {
+    type Err = ChoiceError;
+
+    /// `auto`, or a level's [`name`](Level::name).
+    fn from_str(text: &str) -> Result<Choice, ChoiceError> {
+        match text {
+            "auto" => Ok(Choice::Auto),
+            _ => Level::ALL
+                .into_iter()
+                .find(|l| l.name() == text)
+                .map(Choice::AtMost)
+                .ok_or_else(|| ChoiceError(text.to_string())),
         }
     }
 }
 
 /// The highest copy allowed to run ([`limit`]); by default every one.
-static LIMIT: AtomicU8 = AtomicU8::new(Level::X86_64V4 as u8);
+static LIMIT: AtomicU8 = AtomicU8::new(Level::HIGHEST as u8);
 
 /// Allows the native evaluation copies up to `level` (the default is every one): for
-/// comparing them, as `CGA_CPU` does for the `cga` command. Never changes a result.
+/// comparing them. Never changes a result.
 pub fn limit(level: Level) {
     LIMIT.store(level as u8, Ordering::Relaxed);
 }
 
-/// The environment variable that sets the highest copy allowed ([`apply_environment`]).
-pub const VARIABLE: &str = "CGA_CPU";
-
-/// Applies [`VARIABLE`] if it is set, as the `cga` command, the examples and the
-/// benchmarks do at start-up ([`apply_setting`]). Unset, every copy is allowed.
-pub fn apply_environment() -> Result<(), String> {
-    match std::env::var(VARIABLE) {
-        Ok(value) => apply_setting(&value),
-        Err(_) => Ok(()),
-    }
-}
-
-/// Applies a setting of [`VARIABLE`]: `auto` (the default: the highest copy the
-/// processor runs) or a level's name, the highest copy allowed ([`limit`]). An error
-/// names the value refused.
-pub fn apply_setting(value: &str) -> Result<(), String> {
-    let level = match value {
-        "auto" => Level::X86_64V4,
-        _ => *Level::ALL
-            .iter()
-            .find(|l| l.name() == value)
-            .ok_or_else(|| {
-                format!(
-                    "{VARIABLE} must be auto, baseline, x86-64-v3 or x86-64-v4, not {}",
-                    crate::quote::quoted(value)
-                )
-            })?,
-    };
-    limit(level);
-    Ok(())
+/// Applies a program's [`Choice`]: [`limit`] to its level, or to none but the processor's.
+pub fn choose(choice: Choice) {
+    limit(match choice {
+        Choice::Auto => Level::HIGHEST,
+        Choice::AtMost(level) => level,
+    });
 }
 
 /// The highest level this processor has (read once).
@@ -110,20 +132,34 @@ fn detect() -> Level {
         && has!("fma")
         && has!("lzcnt")
         && has!("movbe");
-    let v4 = v3
-        && has!("avx512f")
-        && has!("avx512bw")
-        && has!("avx512cd")
-        && has!("avx512dq")
-        && has!("avx512vl");
-    match (v3, v4) {
-        (_, true) => Level::X86_64V4,
-        (true, false) => Level::X86_64V3,
-        _ => Level::Baseline,
+    if v3 {
+        Level::X86_64V3
+    } else {
+        Level::Baseline
     }
 }
 
 #[cfg(not(target_arch = "x86_64"))]
 fn detect() -> Level {
     Level::Baseline
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_choice_is_auto_or_a_level_by_name() {
+        assert_eq!("auto".parse(), Ok(Choice::Auto));
+        assert_eq!("baseline".parse(), Ok(Choice::AtMost(Level::Baseline)));
+        assert_eq!("x86-64-v3".parse(), Ok(Choice::AtMost(Level::X86_64V3)));
+        for refused in ["x86-64-v4", "", "Auto", "sse9"] {
+            assert!(refused.parse::<Choice>().is_err(), "{refused:?}");
+        }
+        let e = "sse9".parse::<Choice>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "must be auto, baseline or x86-64-v3, not 'sse9'"
+        );
+    }
 }

@@ -132,7 +132,7 @@ impl EpisodeMemo {
 
     /// The episode of `individual` as `player` from `start` (unscored for the prey), by
     /// the copy of the loop that suits the processor ([`crate::cga::cpu`]): the one for
-    /// x86-64-v4 or x86-64-v3, or the one inlined here, for any processor.
+    /// x86-64-v3, or the one inlined here, for any processor.
     #[inline(never)]
     fn run_player<L: Player>(
         &mut self,
@@ -142,32 +142,11 @@ impl EpisodeMemo {
         start: &Start,
     ) -> EpisodeOutcome {
         #[cfg(target_arch = "x86_64")]
-        match crate::cga::cpu::level() {
-            // SAFETY (both): `level` is at most what the processor has, so it has every
-            // feature the copy is compiled for.
-            Level::X86_64V4 => {
-                return unsafe { self.run_player_x86_64_v4(model, player, individual, start) }
-            }
-            Level::X86_64V3 => {
-                return unsafe { self.run_player_x86_64_v3(model, player, individual, start) }
-            }
-            Level::Baseline => {}
+        if crate::cga::cpu::level() == Level::X86_64V3 {
+            // SAFETY: `level` is at most what the processor has, so it has every feature
+            // the copy is compiled for.
+            return unsafe { self.run_player_x86_64_v3(model, player, individual, start) };
         }
-        self.grow(model, player, individual, start)
-    }
-
-    /// [`EpisodeMemo::grow`] compiled for x86-64-v4 (`cpu::Level::X86_64V4`).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx,avx2,bmi1,bmi2,f16c,fma,lzcnt,movbe")]
-    #[target_feature(enable = "avx512f,avx512bw,avx512cd,avx512dq,avx512vl")]
-    #[inline(never)]
-    unsafe fn run_player_x86_64_v4<L: Player>(
-        &mut self,
-        model: &Model,
-        player: L,
-        individual: &Chromosome,
-        start: &Start,
-    ) -> EpisodeOutcome {
         self.grow(model, player, individual, start)
     }
 

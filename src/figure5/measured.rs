@@ -155,7 +155,7 @@ mod tests {
     impl MeasureText for Fixed {
         fn measure(&self, text: &str, font: &str) -> Option<(f64, f64)> {
             self.fonts.borrow_mut().push(font.to_string());
-            (self.width >= 0.0).then(|| (self.width * text.len() as f64, self.height))
+            (self.width >= 0.0).then_some((self.width * text.len() as f64, self.height))
         }
     }
 

@@ -25,6 +25,7 @@ use crate::setup::{Flags, Pick, Setup};
 use crate::{coevolve, evolve_prey, input, inspect, run};
 use clap::{Args, Parser, Subcommand};
 use predator_cga::cga::coevolution::Setup as Evolves;
+use predator_cga::cga::cpu::{self, Choice};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
 use predator_cga::formats::{pair_link, run_link_of, StartChoice};
@@ -385,8 +386,10 @@ pub fn main() {
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version, on stdout
         Err(e) => fail(&usage_line(&e), 2),
     };
-    if let Err(message) = predator_cga::cga::cpu::apply_environment() {
-        fail(&message, 2);
+    // The highest copy of the evaluation's loop allowed (docs/model.md section 6).
+    match std::env::var("CGA_CPU").map_or(Ok(Choice::Auto), |v| v.parse()) {
+        Ok(choice) => cpu::choose(choice),
+        Err(e) => fail(&format!("CGA_CPU {e}"), 2),
     }
     if let Err(e) = run(cli) {
         fail(&e.message, e.code);
