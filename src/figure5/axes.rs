@@ -2,7 +2,7 @@
 //! up past the data, and the values as drawn on either axis, finite whatever a damaged
 //! or forged run holds.
 
-use super::Figure5Data;
+use super::data::Figure5Data;
 use crate::cga::side::Role;
 
 /// The paper's fitness axis starts here; the chart goes lower only if the data does.

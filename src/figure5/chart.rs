@@ -4,11 +4,11 @@
 //! strip below. [`draw_panels`] stacks several such panels, one per population.
 
 use super::axes::{fitness_range, on_axis, percent};
+use super::data::Figure5Data;
 use super::legend::Legend;
 use super::style::{
     caption, failure, rate_axis, rate_colour, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS,
 };
-use super::Figure5Data;
 use crate::cga::over_trials::mean_over_trials;
 use plotters::coord::Shift;
 use plotters::prelude::*;

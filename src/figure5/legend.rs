@@ -3,8 +3,8 @@
 //! per-generation series or not); their widths come from the backend's text estimate
 //! with a margin, and they are set in as many columns as fit.
 
+use super::data::Figure5Data;
 use super::style::{rate_colour, rate_name, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
-use super::Figure5Data;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;

@@ -3,8 +3,8 @@
 //! trials, each with the rate the panel draws (a predator's capture rate, a prey's
 //! escape rate). The same series the chart draws, so the table and the lines agree.
 
+use super::data::Figure5Data;
 use super::style::rate_name;
-use super::Figure5Data;
 use crate::cga::over_trials::mean_over_trials;
 use serde::Serialize;
 
