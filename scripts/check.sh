@@ -12,6 +12,11 @@ step "clippy (native)";     cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32 lib)"; cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 step "cargo test (native)"; cargo test --all-targets; cargo test --doc
 
+# A sweep as a Slurm job array on a one-node Slurm (tests/sweep_slurm.rs), where this runs as root.
+if [ "$(id -u)" = 0 ]; then
+  step "slurm (one node)";  bash scripts/slurm-one-node.sh && CGA_SLURM=1 cargo test --test sweep_slurm
+fi
+
 # What `wasm-pack test` builds, built for wasm32: the library, the binary, the examples and every test
 # target (native-only ones are gated off), so a target that stops compiling for wasm32 fails here, by name.
 # The benchmarks are native only (criterion), and wasm-pack test does not build them.

@@ -32,6 +32,7 @@ fn sample() -> Figure5Data {
         generation_best: (0..=300).map(|g| (g, 400.0 + f64::from(g))).collect(),
         generation_mean: Vec::new(),
         role: Role::Predator,
+        bands: Vec::new(),
     }
 }
 
@@ -304,6 +305,7 @@ fn extreme_values_draw_promptly() {
                 generation_best: vec![(0, v), (5, w)],
                 generation_mean: vec![(0, w), (5, v)],
                 role: if v > 0.0 { Role::Prey } else { Role::Predator },
+                bands: Vec::new(),
             };
             let out = draws_within(data, std::time::Duration::from_secs(5))
                 .unwrap_or_else(|e| panic!("{v}, {w}: {e}"));

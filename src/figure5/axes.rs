@@ -50,6 +50,8 @@ pub(super) fn fitness_range(data: &Figure5Data) -> (f64, f64) {
         .flatten()
         .chain(&data.generation_best)
         .chain(&data.generation_mean)
+        .copied()
+        .chain(super::bands::values(data))
         .map(|p| p.1)
         .filter(|v| v.is_finite())
         .map(on_axis);

@@ -123,6 +123,7 @@ where
         ))?;
     }
 
+    super::bands::draw(&mut chart, data)?;
     let several = data.trials.len() > 1;
     for rates in &data.capture_rate {
         chart.draw_secondary_series(DashedLineSeries::new(

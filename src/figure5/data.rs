@@ -2,6 +2,7 @@
 //! capture rate on the fixed positions; the per-generation series of the trial in
 //! progress; whose population it is. Built from a run's records, a panel per population.
 
+use super::bands::Band;
 use crate::cga::coevolution::Setup;
 use crate::cga::over_trials::fixed_series;
 use crate::cga::record::GenerationRecord;
@@ -25,6 +26,8 @@ pub struct Figure5Data {
     /// Whose population it is: a predator's rate is its capture rate, a prey's the
     /// rate at which it escapes (`1 − capture_rate`); the prey's fitness axis starts at 0.
     pub role: Role,
+    /// A sweep's bands, one per setting (`cga sweep report`'s bands.svg); may be empty.
+    pub bands: Vec<Band>,
 }
 
 impl Figure5Data {
@@ -44,6 +47,7 @@ impl Figure5Data {
             generation_best: Vec::new(),
             generation_mean: Vec::new(),
             role: Role::Predator,
+            bands: Vec::new(),
         }
     }
 

@@ -4,7 +4,9 @@
 //! with a margin, and they are set in as many columns as fit.
 
 use super::data::Figure5Data;
-use super::style::{rate_colour, rate_name, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS};
+use super::style::{
+    band_colour, rate_colour, rate_name, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS,
+};
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -58,6 +60,12 @@ fn legend_entries(data: &Figure5Data, narrow: bool) -> Vec<Entry> {
         out.push(Entry {
             mark: Mark::Solid(*colour, 2),
             label,
+        });
+    }
+    for (k, band) in data.bands.iter().enumerate() {
+        out.push(Entry {
+            mark: Mark::Solid(band_colour(k), 3),
+            label: band.label.clone(),
         });
     }
     // A predator's rate is its capture rate, a prey's its escape rate.

@@ -21,10 +21,11 @@
 //! margin, so it covers no line at any width.
 //!
 //! `data` holds what the figure shows ([`Figure5Data`]); `chart` draws it, `axes`
-//! sets its ranges, `legend` lays out and draws its legend, [`style`] holds its colours
+//! sets its ranges, `bands` draws a sweep's bands ([`Band`]), `legend` lays out and draws its legend, [`style`] holds its colours
 //! and words, and [`numbers`] gives the numbers it draws, for the page's table.
 
 mod axes;
+mod bands;
 mod chart;
 mod data;
 mod legend;
@@ -32,5 +33,6 @@ pub mod measured;
 pub mod numbers;
 pub mod style;
 
+pub use bands::Band;
 pub use chart::{draw, draw_panels};
 pub use data::Figure5Data;

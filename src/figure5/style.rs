@@ -1,4 +1,4 @@
-//! Figure 5's style: the colours of its lines, the words of its titles and legend for
+//! Figure 5's style: the colours of its lines (and of a sweep's bands), the words of its titles and legend for
 //! a predator's panel or a prey's, and the error type every drawing step returns. The
 //! chart ([`super::chart`]), its legend ([`super::legend`]), the page's table of the
 //! numbers ([`super::numbers`]) and the tests read them here, so a colour or a word is
@@ -70,4 +70,24 @@ pub fn caption(role: Role, several: bool, narrow: bool) -> &'static str {
         (Role::Prey, _, false) => "Prey: population mean fitness on the fixed positions",
         (Role::Prey, _, true) => "Prey: mean fitness, fixed positions",
     }
+}
+
+/// The settings' colours, cycled (Tableau 10: told apart on white, and from the
+/// figure's black mean and red capture rate by their place in the legend).
+pub const BAND_COLOURS: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// The colour of a sweep's band `k`.
+pub fn band_colour(k: usize) -> RGBColor {
+    BAND_COLOURS[k % BAND_COLOURS.len()]
 }

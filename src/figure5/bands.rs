@@ -1,0 +1,57 @@
+//! A sweep's bands on Figure 5 (docs/sweeps.md): per setting, the median over seeds of
+//! the population mean on the fixed positions, thick, inside its bootstrap 95 % band,
+//! one colour a setting, each named in the legend by its parameters.
+
+use super::axes::on_axis;
+use super::data::Figure5Data;
+use super::style::{band_colour, Drawn};
+use plotters::coord::types::{RangedCoordf64, RangedCoordu32};
+use plotters::prelude::*;
+
+/// One setting's band: `(generation, median, low, high)` in generation order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Band {
+    /// The setting's parameters, e.g. "prey_hazard=30 start_min_sep=100".
+    pub label: String,
+    pub points: Vec<(u32, f64, f64, f64)>,
+}
+
+/// Every value the bands draw, for the fitness axis's range.
+pub(super) fn values(data: &Figure5Data) -> impl Iterator<Item = (u32, f64)> + '_ {
+    data.bands
+        .iter()
+        .flat_map(|b| &b.points)
+        .flat_map(|&(g, m, lo, hi)| [(g, m), (g, lo), (g, hi)])
+}
+
+/// Draws each band (filled, faint) and its median (thick) onto `chart`.
+pub(super) fn draw<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordu32, RangedCoordf64>>,
+    data: &Figure5Data,
+) -> Drawn
+where
+    DB::ErrorType: 'static,
+{
+    for (k, band) in data.bands.iter().enumerate() {
+        let c = band_colour(k);
+        let outline: Vec<(u32, f64)> = band
+            .points
+            .iter()
+            .map(|&(g, _, _, hi)| (g, on_axis(hi)))
+            .chain(
+                band.points
+                    .iter()
+                    .rev()
+                    .map(|&(g, _, lo, _)| (g, on_axis(lo))),
+            )
+            .collect();
+        chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.18).filled())))?;
+    }
+    for (k, band) in data.bands.iter().enumerate() {
+        chart.draw_series(LineSeries::new(
+            band.points.iter().map(|&(g, m, _, _)| (g, on_axis(m))),
+            band_colour(k).stroke_width(2),
+        ))?;
+    }
+    Ok(())
+}
