@@ -24,6 +24,7 @@
 pub mod cga;
 pub mod ciao_chart;
 pub mod config;
+pub mod draw;
 pub mod figure5;
 pub mod formats;
 pub mod gallery;

@@ -24,10 +24,10 @@
 use crate::cga::chromosome::Chromosome;
 #[cfg(target_arch = "x86_64")]
 use crate::cga::cpu::Level;
+use crate::cga::player::{Player, PredatorPlayer, PreyPlayer};
 use crate::cga::side::{for_prey, Side};
 use crate::world::episode::{
-    EpisodeOutcome, EvolvedPrey, Model, Player, PredatorPlayer, PreyController, PreyPlayer,
-    RulePrey, Simulation, Snapshot, Start,
+    EpisodeOutcome, EvolvedPrey, Model, PreyController, RulePrey, Simulation, Snapshot, Start,
 };
 
 /// A branch that leads nowhere yet. The root is never a branch's target, so index 0

@@ -2,7 +2,7 @@
 //! section 8), one concept per module:
 //! - [`chromosome`], its [`operators`] and the trial's one generator ([`random`]);
 //! - [`evaluation`] of a population over a set of starts, with remembered episodes
-//!   ([`memo`], whose loop is compiled for the processor's instructions: [`cpu`]),
+//!   ([`memo`], stepping its [`player`]s, whose loop is compiled for the processor's instructions: [`cpu`]),
 //!   and what a generation leaves behind ([`record`]);
 //! - a [`trial`] of the CGA from one seed, [`batch`]es of its evaluation handed out to
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
@@ -23,6 +23,7 @@ pub mod experiment;
 pub mod fingerprint;
 pub mod memo;
 pub mod operators;
+pub mod player;
 pub mod random;
 pub mod record;
 pub mod side;

@@ -32,17 +32,8 @@ pub fn trial_rng(seed: u64) -> TrialRng {
     Pcg64Mcg::new((u128::from(hi) << 64) | u128::from(lo))
 }
 
-/// A uniform draw in [0, 1) with 53 random bits.
-#[inline]
-pub fn unit(rng: &mut impl RngCore) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-}
-
-/// A uniform draw in [lo, hi).
-#[inline]
-pub fn uniform(rng: &mut impl RngCore, lo: f64, hi: f64) -> f64 {
-    lo + (hi - lo) * unit(rng)
-}
+/// The two uniform draws, shared with the world's start positions.
+pub use crate::draw::{uniform, unit};
 
 /// At most this many of [`below`]'s draws are rejected before it takes the last one
 /// as it is. A draw is rejected with probability (2^64 mod n) / 2^64 < n / 2^64, so
