@@ -9,7 +9,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
-    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_link, ArenaView,
+    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_link,
     BatchEvaluator, Link, Params, Policy, Run, World,
 };
 use wasm_bindgen::{JsCast, JsValue};
@@ -380,23 +380,14 @@ fn canvas() -> web_sys::HtmlCanvasElement {
     c.dyn_into().expect("a canvas element")
 }
 
+// What the arena draws is checked natively, shape by shape (tests/arena_scene.rs).
 #[wasm_bindgen_test]
-fn the_arena_and_the_plot_draw() {
+fn the_plot_draws() {
     let p = small_params();
     let mut run = Run::new(&p).expect("a run");
     for _ in 0..4 {
         run.step_generation();
     }
-    let world = run.world(0).expect("trial 1");
-    let policy = run.latest_policy().expect("a best");
-    let replay = world.replay(&policy, 2).expect("start 2");
-    let mut view = ArenaView::new(canvas()).expect("a view");
-    view.resize(320.0, 2.0);
-    for frame in [0, 1, replay.frames() - 1, 10_000] {
-        view.draw(&replay, frame, 0.0, true, true).expect("draws");
-    }
-    view.draw(&world.still(1).expect("still"), 0, 0.0, true, true)
-        .expect("draws the start");
     draw_figure5(canvas(), &run, 600, 360, 2.0).expect("plots");
 }
 

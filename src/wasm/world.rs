@@ -1,22 +1,21 @@
 //! One trial's world for watching a predator: its fixed start positions, recorded
-//! episodes ([`Replay`]) and evaluations ([`Score`]) of any chromosome, evolved or
-//! edited by hand.
+//! episodes ([`Replay`], over the core's [`Recording`]) and evaluations ([`Score`]) of
+//! any chromosome, evolved or edited by hand.
 //!
 //! A trial's fixed positions are the first draws of its seed's generator (see
 //! [`crate::cga::trial`]), so a world can be rebuilt from a configuration and a seed
 //! alone: an exported run file or a shared link finds the same 100 starts again.
 
 use super::{js_error, Params, Policy};
-use crate::cga::chromosome::{Chromosome, BLOCKS};
-use crate::cga::evaluation::{evaluate, Evaluation};
+use crate::cga::evaluation::{evaluate_as, Evaluation};
 use crate::cga::random::trial_rng;
 use crate::cga::side::Side;
 use crate::cga::trial::Trial;
 use crate::config::{Config, ConfigError};
-use crate::world::episode::{Model, PreyController, Simulation, Start, StepRecord};
-use crate::world::geometry::Pose;
-use crate::world::prey_perception::prey_state;
-use crate::world::sensors::Reading;
+use crate::scene::arena::{scene, Options};
+use crate::scene::svg::to_svg;
+use crate::world::episode::replay::{state_visits, Recording};
+use crate::world::episode::{fixed_start, fixed_to_evaluate, Model, PreyController, Start};
 use wasm_bindgen::prelude::*;
 
 /// A trial's model and fixed start positions.
@@ -52,21 +51,23 @@ impl World {
         &self.fixed
     }
 
+    fn record(&self, policy: &Policy, prey: PreyController, start: &Start) -> Replay {
+        let recording = Recording::new(&self.model, &policy.chromosome, prey, start);
+        Replay::of(&self.model, recording)
+    }
+
     fn start(&self, start: usize) -> Result<&Start, JsError> {
-        if self.fixed.is_empty() {
-            return Err(js_error(
-                "This run has no fixed start positions (fixed_positions is 0); choose a random start.",
-            ));
-        }
-        start
-            .checked_sub(1)
-            .and_then(|i| self.fixed.get(i))
-            .ok_or_else(|| {
-                js_error(format!(
-                    "Start position {start} does not exist: choose 1 to {}.",
-                    self.fixed.len()
-                ))
-            })
+        fixed_start(&self.fixed, start).map_err(js_error)
+    }
+
+    fn random_start(&self, draw: u32) -> Start {
+        self.model.draw_start(&mut trial_rng(u64::from(draw)))
+    }
+
+    fn score(&self, side: Side, policy: &Policy) -> Result<Score, JsError> {
+        let fixed = fixed_to_evaluate(&self.fixed).map_err(js_error)?;
+        let e = evaluate_as(&self.model, &side, &policy.chromosome, fixed);
+        Ok(Score(e))
     }
 }
 
@@ -100,14 +101,7 @@ impl World {
 
     /// Records `policy`'s episode from fixed start `start` (1-based).
     pub fn replay(&self, policy: &Policy, start: usize) -> Result<Replay, JsError> {
-        let s = *self.start(start)?;
-        Ok(Replay::record(
-            &self.model,
-            policy.chromosome,
-            PreyController::Rule,
-            s,
-            StartKind::Fixed(start as u32),
-        ))
+        Ok(self.record(policy, PreyController::Rule, self.start(start)?))
     }
 
     /// Records `policy`'s episode against the evolved prey `prey` from fixed start
@@ -119,151 +113,59 @@ impl World {
         prey: &Policy,
         start: usize,
     ) -> Result<Replay, JsError> {
-        let s = *self.start(start)?;
-        Ok(Replay::record(
-            &self.model,
-            policy.chromosome,
-            PreyController::Evolved(prey.chromosome),
-            s,
-            StartKind::Fixed(start as u32),
-        ))
-    }
-
-    /// [`World::replay_against`] from a random start (as [`World::replay_random`]).
-    pub fn replay_random_against(&self, policy: &Policy, prey: &Policy, draw: u32) -> Replay {
-        let mut rng = trial_rng(u64::from(draw));
-        let s = self.model.draw_start(&mut rng);
-        Replay::record(
-            &self.model,
-            policy.chromosome,
-            PreyController::Evolved(prey.chromosome),
-            s,
-            StartKind::Random(draw),
-        )
-    }
-
-    /// `policy` against the evolved prey `prey` over the fixed start positions,
-    /// scored for the predator (its capture rate is the pair's).
-    pub fn evaluate_against(&self, policy: &Policy, prey: &Policy) -> Result<Score, JsError> {
-        if self.fixed.is_empty() {
-            return Err(js_error(
-                "This run has no fixed start positions (fixed_positions is 0) to evaluate on.",
-            ));
-        }
-        let side = Side::Predator {
-            against: PreyController::Evolved(prey.chromosome),
-        };
-        Ok(Score(crate::cga::evaluation::evaluate_as(
-            &self.model,
-            &side,
-            &policy.chromosome,
-            &self.fixed,
-        )))
-    }
-
-    /// The prey `prey` against the predator `predator` over the fixed start
-    /// positions, scored for the prey (docs/model.md section 11: its fitness is the
-    /// closest approach, or less when caught; one minus its capture rate is its
-    /// escape rate).
-    pub fn evaluate_prey(&self, prey: &Policy, predator: &Policy) -> Result<Score, JsError> {
-        if self.fixed.is_empty() {
-            return Err(js_error(
-                "This run has no fixed start positions (fixed_positions is 0) to evaluate on.",
-            ));
-        }
-        let side = Side::Prey {
-            against: predator.chromosome,
-        };
-        Ok(Score(crate::cga::evaluation::evaluate_as(
-            &self.model,
-            &side,
-            &prey.chromosome,
-            &self.fixed,
-        )))
+        let against = PreyController::Evolved(prey.chromosome);
+        Ok(self.record(policy, against, self.start(start)?))
     }
 
     /// Records `policy`'s episode from a random start, drawn from its own generator
     /// seeded with `draw` (so the same number gives the same start again).
     pub fn replay_random(&self, policy: &Policy, draw: u32) -> Replay {
-        let mut rng = trial_rng(u64::from(draw));
-        let s = self.model.draw_start(&mut rng);
-        Replay::record(
-            &self.model,
-            policy.chromosome,
-            PreyController::Rule,
-            s,
-            StartKind::Random(draw),
-        )
+        self.record(policy, PreyController::Rule, &self.random_start(draw))
+    }
+
+    /// [`World::replay_against`] from a random start (as [`World::replay_random`]).
+    pub fn replay_random_against(&self, policy: &Policy, prey: &Policy, draw: u32) -> Replay {
+        let against = PreyController::Evolved(prey.chromosome);
+        self.record(policy, against, &self.random_start(draw))
     }
 
     /// The robots standing at fixed start `start` (1-based), before anything moves.
     pub fn still(&self, start: usize) -> Result<Replay, JsError> {
-        let s = *self.start(start)?;
-        let mut model = self.model.clone();
-        model.steps = 0;
-        let mut r = Replay::record(
-            &model,
-            Chromosome::uniform(0),
-            PreyController::Rule,
-            s,
-            StartKind::Fixed(start as u32),
-        );
-        r.model.steps = self.model.steps;
-        Ok(r)
+        let recording = Recording::still(&self.model, self.start(start)?);
+        Ok(Replay::of(&self.model, recording))
     }
 
     /// `policy`'s fitness and captures over the fixed start positions.
     pub fn evaluate(&self, policy: &Policy) -> Result<Score, JsError> {
-        if self.fixed.is_empty() {
-            return Err(js_error(
-                "This run has no fixed start positions (fixed_positions is 0) to evaluate on.",
-            ));
-        }
-        Ok(Score(evaluate(
-            &self.model,
-            &policy.chromosome,
-            &self.fixed,
-        )))
+        self.score(Side::default(), policy)
+    }
+
+    /// `policy` against the evolved prey `prey` over the fixed start positions,
+    /// scored for the predator (its capture rate is the pair's).
+    pub fn evaluate_against(&self, policy: &Policy, prey: &Policy) -> Result<Score, JsError> {
+        let against = PreyController::Evolved(prey.chromosome);
+        self.score(Side::Predator { against }, policy)
     }
 
     /// How often `policy` is in each of the 64 states over all fixed starts (a
     /// `Uint32Array`, counting the states it acted in).
     pub fn fixed_visits(&self, policy: &Policy) -> Vec<u32> {
-        self.fixed_visits_of(policy.chromosome, PreyController::Rule, false)
+        let prey = PreyController::Rule;
+        state_visits(&self.model, &policy.chromosome, prey, &self.fixed, false).to_vec()
     }
 
     /// How often the pair `policy` (predator) and `prey` is in each of the 64 states
     /// of the predator (`of_prey` false) or of the prey (true) over all fixed starts.
     pub fn fixed_visits_against(&self, policy: &Policy, prey: &Policy, of_prey: bool) -> Vec<u32> {
-        self.fixed_visits_of(
-            policy.chromosome,
-            PreyController::Evolved(prey.chromosome),
+        let against = PreyController::Evolved(prey.chromosome);
+        state_visits(
+            &self.model,
+            &policy.chromosome,
+            against,
+            &self.fixed,
             of_prey,
         )
-    }
-}
-
-impl World {
-    fn fixed_visits_of(
-        &self,
-        predator: Chromosome,
-        prey: PreyController,
-        of_prey: bool,
-    ) -> Vec<u32> {
-        let mut visits = vec![0u32; BLOCKS];
-        for s in &self.fixed {
-            let mut sim = Simulation::against(&self.model, s, prey);
-            while !sim.finished(&self.model) {
-                let r = sim.step(&self.model, &predator);
-                let state = if of_prey {
-                    r.prey_state
-                } else {
-                    r.percept.state()
-                };
-                visits[state] += 1;
-            }
-        }
-        visits
+        .to_vec()
     }
 }
 
@@ -294,131 +196,20 @@ impl Score {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum StartKind {
-    Fixed(u32),
-    Random(u32),
-}
-
-/// One recorded episode. Frame 0 is the start; frame t shows the poses after step t.
-/// At each frame the predator's situation is what it senses at those poses, and its
-/// action is the movement it makes next.
+/// One recorded episode and the model it ran in. Frame 0 is the start; frame t shows
+/// the poses after step t. At each frame the predator's situation is what it senses at
+/// those poses, and its action is the movement it makes next.
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct Replay {
     pub(crate) model: Model,
-    chromosome: Chromosome,
-    prey: PreyController,
-    start: Start,
-    kind: StartKind,
-    trace: Vec<StepRecord>,
-    /// Per frame: state, predator action, prey action.
-    states: Vec<u8>,
-    actions: Vec<u8>,
-    prey_actions: Vec<u8>,
-    /// Per frame: the prey's state (docs/model.md section 11).
-    prey_states: Vec<u8>,
-    visits: [u32; BLOCKS],
-    prey_visits: [u32; BLOCKS],
-}
-
-/// What the arena shows at one frame.
-pub(crate) struct FrameView {
-    pub predator: Pose,
-    pub prey: Pose,
-    pub predator_readings: [Reading; 7],
-    pub prey_readings: [Reading; 8],
+    pub(crate) recording: Recording,
 }
 
 impl Replay {
-    fn record(
-        model: &Model,
-        chromosome: Chromosome,
-        prey: PreyController,
-        start: Start,
-        kind: StartKind,
-    ) -> Replay {
-        let mut sim = Simulation::against(model, &start, prey);
-        let steps = model.steps as usize;
-        let mut trace = Vec::with_capacity(steps);
-        let (mut states, mut actions, mut prey_actions) = (
-            Vec::with_capacity(steps + 1),
-            Vec::with_capacity(steps + 1),
-            Vec::with_capacity(steps + 1),
-        );
-        let mut prey_states = Vec::with_capacity(steps + 1);
-        let mut visits = [0u32; BLOCKS];
-        let mut prey_visits = [0u32; BLOCKS];
-        while !sim.finished(model) {
-            let r = sim.step(model, &chromosome);
-            let state = r.percept.state();
-            visits[state] += 1;
-            prey_visits[r.prey_state] += 1;
-            states.push(state as u8);
-            actions.push(r.predator_action);
-            prey_actions.push(r.prey_action);
-            prey_states.push(r.prey_state as u8);
-            trace.push(r);
-        }
-        // The last frame: what each robot would sense and do next.
-        let (_, percept) = model.sense_predator(&sim.predator, &sim.prey);
-        let (prey_readings, rule_action) = model.sense_prey(&sim.prey, &sim.predator);
-        let last_prey_state = prey_state(&prey_readings);
-        states.push(percept.state() as u8);
-        actions.push(chromosome.action(percept.state()));
-        prey_actions.push(match prey {
-            PreyController::Rule => rule_action,
-            PreyController::Evolved(program) => program.action(last_prey_state),
-        });
-        prey_states.push(last_prey_state as u8);
-        Replay {
-            model: model.clone(),
-            chromosome,
-            prey,
-            start,
-            kind,
-            trace,
-            states,
-            actions,
-            prey_actions,
-            prey_states,
-            visits,
-            prey_visits,
-        }
-    }
-
-    fn clamp(&self, frame: u32) -> usize {
-        (frame as usize).min(self.trace.len())
-    }
-
-    pub(crate) fn poses(&self, frame: u32) -> (Pose, Pose) {
-        match self.clamp(frame) {
-            0 => (self.start.predator, self.start.prey),
-            f => (self.trace[f - 1].predator, self.trace[f - 1].prey),
-        }
-    }
-
-    /// The predator's centre at each step up to `frame`, for its trail.
-    pub(crate) fn trail(&self, frame: u32) -> impl Iterator<Item = (Pose, Pose)> + '_ {
-        let end = self.clamp(frame);
-        std::iter::once((self.start.predator, self.start.prey))
-            .chain(self.trace[..end].iter().map(|r| (r.predator, r.prey)))
-    }
-
-    pub(crate) fn view(&self, frame: u32) -> FrameView {
-        let (predator, prey) = self.poses(frame);
-        let (predator_readings, _) = self.model.sense_predator(&predator, &prey);
-        let (prey_readings, _) = self.model.sense_prey(&prey, &predator);
-        FrameView {
-            predator,
-            prey,
-            predator_readings,
-            prey_readings,
-        }
-    }
-
-    pub(crate) fn capture_step(&self) -> Option<u32> {
-        self.trace.last().filter(|r| r.captured).map(|r| r.t)
+    fn of(model: &Model, recording: Recording) -> Replay {
+        let model = model.clone();
+        Replay { model, recording }
     }
 }
 
@@ -426,84 +217,84 @@ impl Replay {
 impl Replay {
     /// Frames to show: the start plus one per step taken.
     pub fn frames(&self) -> u32 {
-        self.trace.len() as u32 + 1
+        self.recording.frames()
     }
 
     /// Steps taken (fewer than the episode length when the prey was caught).
     pub fn steps(&self) -> u32 {
-        self.trace.len() as u32
+        self.recording.steps.len() as u32
     }
 
     /// The step of the capture, if the predator caught the prey.
     pub fn captured_at(&self) -> Option<u32> {
-        self.capture_step()
-    }
-
-    /// The episode's score (its fitness contribution).
-    pub fn score(&self) -> f64 {
-        self.trace.last().map_or(0.0, |r| r.score)
+        self.recording.captured_at()
     }
 
     /// The score so far at `frame` (0 at the start).
     pub fn score_at(&self, frame: u32) -> f64 {
-        match self.clamp(frame) {
-            0 => 0.0,
-            f => self.trace[f - 1].score,
-        }
+        self.recording.score_at(frame)
     }
 
     /// The centre distance at `frame`.
     pub fn distance_at(&self, frame: u32) -> f64 {
-        let (a, b) = self.poses(frame);
+        let (a, b) = self.recording.poses(frame);
         a.position.distance(b.position)
     }
 
     /// The predator's state (8·obstacle + target) at `frame`.
     pub fn state_at(&self, frame: u32) -> u8 {
-        self.states[self.clamp(frame)]
+        self.recording.frame(frame).state
     }
 
     /// The predator's next movement code at `frame`.
     pub fn action_at(&self, frame: u32) -> u8 {
-        self.actions[self.clamp(frame)]
+        self.recording.frame(frame).action
     }
 
     /// The prey's next movement code at `frame`.
     pub fn prey_action_at(&self, frame: u32) -> u8 {
-        self.prey_actions[self.clamp(frame)]
-    }
-
-    /// Whether `frame` is the last one (the episode is over there).
-    pub fn is_last(&self, frame: u32) -> bool {
-        self.clamp(frame) == self.trace.len()
-    }
-
-    /// `[predator x, y, heading, prey x, y, heading]` at `frame`.
-    pub fn poses_at(&self, frame: u32) -> Vec<f64> {
-        let (a, b) = self.poses(frame);
-        vec![
-            a.position.x,
-            a.position.y,
-            a.heading_degrees(),
-            b.position.x,
-            b.position.y,
-            b.heading_degrees(),
-        ]
+        self.recording.frame(frame).prey_action
     }
 
     /// The prey's state (8·sector + band, docs/model.md section 11) at `frame`.
     pub fn prey_state_at(&self, frame: u32) -> u8 {
-        self.prey_states[self.clamp(frame)]
+        self.recording.frame(frame).prey_state
+    }
+
+    /// Whether `frame` is the last one (the episode is over there).
+    pub fn is_last(&self, frame: u32) -> bool {
+        self.recording.is_last(frame)
+    }
+
+    /// `[predator x, y, heading, prey x, y, heading]` at `frame`.
+    pub fn poses_at(&self, frame: u32) -> Vec<f64> {
+        let (a, b) = self.recording.poses(frame);
+        Start {
+            predator: a,
+            prey: b,
+        }
+        .to_degrees()
+        .to_vec()
+    }
+
+    /// How often each of the 64 states was acted in during this episode (`Uint32Array`).
+    pub fn visits(&self) -> Vec<u32> {
+        self.recording.visits().to_vec()
     }
 
     /// How often each of the prey's 64 states was acted in during this episode.
     pub fn prey_visits(&self) -> Vec<u32> {
-        self.prey_visits.to_vec()
+        self.recording.prey_visits().to_vec()
+    }
+
+    /// The predator being replayed.
+    pub fn policy(&self) -> Policy {
+        Policy::of(self.recording.predator)
     }
 
     /// The evolved prey being replayed (undefined for the rule prey).
     pub fn prey_policy(&self) -> Option<Policy> {
-        match self.prey {
+        match self.recording.prey {
             PreyController::Rule => None,
             PreyController::Evolved(c) => Some(Policy::of(c)),
         }
@@ -513,32 +304,26 @@ impl Replay {
     /// evolved prey): the same columns, so a page's episode can be compared with the
     /// command line's step for step.
     pub fn trace_csv(&self) -> String {
-        crate::formats::trace::trace_csv(&self.trace, self.prey)
+        crate::formats::trace::trace_csv(&self.recording.steps, self.recording.prey)
     }
 
-    /// How often each of the 64 states was acted in during this episode (`Uint32Array`).
-    pub fn visits(&self) -> Vec<u32> {
-        self.visits.to_vec()
-    }
-
-    /// The fixed start position (1-based), if it was one.
-    pub fn start_index(&self) -> Option<u32> {
-        match self.kind {
-            StartKind::Fixed(i) => Some(i),
-            StartKind::Random(_) => None,
-        }
-    }
-
-    /// The random start's draw number, if it was one.
-    pub fn random_draw(&self) -> Option<u32> {
-        match self.kind {
-            StartKind::Random(d) => Some(d),
-            StartKind::Fixed(_) => None,
-        }
-    }
-
-    /// The predator being replayed.
-    pub fn policy(&self) -> Policy {
-        Policy::of(self.chromosome)
+    /// The arena at `frame` as an SVG document `side` pixels square, as the canvas
+    /// draws it with these options (`cga replay --svg` writes the last frame).
+    pub fn arena_svg(
+        &self,
+        frame: u32,
+        side: f64,
+        zones: bool,
+        predator: bool,
+        prey: bool,
+    ) -> String {
+        let options = Options {
+            side,
+            zones,
+            predator_sensors: predator,
+            prey_sensors: prey,
+            now_ms: 0.0,
+        };
+        to_svg(&scene(&self.model, &self.recording, frame, &options))
     }
 }

@@ -9,7 +9,7 @@
 //! so a cornered prey turns away.
 
 use crate::world::arena::Arena;
-use crate::world::geometry::{max, Pose};
+use crate::world::geometry::{max, Pose, Vec2};
 use crate::world::movement::{Move, WAIT};
 use crate::world::sensors::{Reading, SensorArray};
 
@@ -50,6 +50,42 @@ pub fn flee_choice(flights: &[Flight]) -> Option<u8> {
     best.map(|f| f.code)
 }
 
+/// Where the prey believes the hazard it flees from is: at the end of its nearest
+/// reading's axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hazard {
+    /// The estimated hazard, in arena coordinates.
+    pub at: Vec2,
+    /// The unit axis of the sensor that reads it, from the prey's centre.
+    pub axis: Vec2,
+}
+
+/// The hazard the prey flees from at `pose` with these `readings`: its nearest reading
+/// (the first of equals) when nearer than the `hazard` distance, else none (it waits).
+#[inline(always)]
+pub fn estimate(
+    sensors: &SensorArray<8>,
+    hazard: f64,
+    pose: &Pose,
+    readings: &[Reading; 8],
+) -> Option<Hazard> {
+    let mut nearest = (f64::INFINITY, 0);
+    for (i, r) in readings.iter().enumerate() {
+        let d = r.nearest();
+        if d < nearest.0 {
+            nearest = (d, i);
+        }
+    }
+    if nearest.0 >= hazard {
+        return None;
+    }
+    let axis = sensors.axis(nearest.1, pose);
+    Some(Hazard {
+        at: pose.position + axis.scale(nearest.0),
+        axis,
+    })
+}
+
 /// Chooses the prey's movement code from its readings this step.
 // Always inlined (see `Model::sense_predator_at`).
 #[inline(always)]
@@ -62,18 +98,9 @@ pub fn decide(
     pose: &Pose,
     readings: &[Reading; 8],
 ) -> u8 {
-    let mut nearest = (f64::INFINITY, 0);
-    for (i, r) in readings.iter().enumerate() {
-        let d = r.nearest();
-        if d < nearest.0 {
-            nearest = (d, i);
-        }
-    }
-    if nearest.0 >= hazard {
+    let Some(Hazard { at: h, axis }) = estimate(sensors, hazard, pose, readings) else {
         return WAIT;
-    }
-    let axis = sensors.axis(nearest.1, pose);
-    let h = pose.position + axis.scale(nearest.0);
+    };
     let away_from_hazard = axis.scale(-1.0);
     let mut flights = [Flight {
         code: WAIT,

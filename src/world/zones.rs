@@ -13,8 +13,8 @@
 //!   medium or far (`obstacle_near`, `obstacle_medium`). The nearest wall wins, so a
 //!   band is what that one sensor would report.
 
-use crate::world::perception::{Situation, Thresholds};
-use crate::world::sensors::{predator as p, Sensor, PREDATOR_SENSORS};
+use crate::world::perception::{Percept, Situation, Thresholds};
+use crate::world::sensors::{predator as p, Reading, Sensor, PREDATOR_SENSORS};
 
 /// A wedge of the predator's surroundings where the prey is perceived as `situation`:
 /// bearings `from..to` (degrees, relative to the heading, positive to the left) and
@@ -37,6 +37,22 @@ pub struct ObstacleBand {
     pub sensor: usize,
     pub from: f64,
     pub to: f64,
+}
+
+impl TargetZone {
+    /// Whether the predator perceives the prey in this zone.
+    pub fn holds(&self, percept: &Percept) -> bool {
+        self.situation == percept.target
+    }
+}
+
+impl ObstacleBand {
+    /// Whether this band is the predator's obstacle situation: the situation it
+    /// perceives, with its sensor's wall reading inside the band.
+    pub fn holds(&self, percept: &Percept, readings: &[Reading; 7]) -> bool {
+        let wall = readings[self.sensor].wall;
+        self.situation == percept.obstacle && wall >= self.from && wall <= self.to
+    }
 }
 
 /// The sensor's field as bearings (low, high).

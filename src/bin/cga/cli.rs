@@ -5,7 +5,7 @@
 //!   run file (it opens in the page, and carries the fingerprint that proves a rerun
 //!   reproduces).
 //! - `cga evaluate` scores one chromosome from given or drawn start positions.
-//! - `cga replay` prints one episode step by step.
+//! - `cga replay` prints one episode step by step (`--svg FILE` also draws its arena).
 //! - `cga link` prints the page's link for a run or a predator.
 //!
 //! Each of the first three also takes `--link`, a link of the page, for its seed,
@@ -205,6 +205,10 @@ struct ReplayArgs {
     /// link needs it; another link or --chromosome has one predator and refuses it.
     #[arg(long, value_enum, value_name = "c|vs")]
     pick: Option<Pick>,
+    /// Also write the arena at the episode's end as an SVG picture to FILE: both paths,
+    /// both robots and their sensors, as the page draws it.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<std::path::PathBuf>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -324,6 +328,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let start = setup.replay_start(&model, a.start.as_deref())?;
             let mut out = stdout();
             inspect::replay(&mut out, &model, &controller, prey, &start)?;
+            if let Some(path) = &a.svg {
+                inspect::replay_svg(path, &model, &controller, prey, &start)?;
+            }
             out.flush().map_err(CliError::stdout)
         }
         Command::Link(a) => {

@@ -3,16 +3,21 @@
 //! `evaluate` runs a chromosome from a set of starts and prints one CSV line per
 //! start plus a summary (as `#` comment lines, so the output still loads as CSV);
 //! `replay` prints one episode step by step, in the paper's own vocabulary: the
-//! situation names of Table 2 and the movement names of Table 1. Either faces the rule
-//! prey of section 5 or an evolved one (docs/model.md section 11).
+//! situation names of Table 2 and the movement names of Table 1, and with `--svg` also
+//! draws the arena at its end as the page does. Either faces the rule prey of section
+//! 5 or an evolved one (docs/model.md section 11).
 
 use crate::error::CliError;
 use predator_cga::cga::evaluation::evaluate_as;
 use predator_cga::cga::side::Side;
 use predator_cga::formats::trace::{trace_header, trace_line};
-use predator_cga::world::episode::{run_match, PreyController, Simulation};
+use predator_cga::scene::arena::{scene, Options};
+use predator_cga::scene::svg::to_svg;
+use predator_cga::world::episode::replay::{Recording, Steps};
+use predator_cga::world::episode::{run_match, PreyController};
 use predator_cga::{Chromosome, Model, Start};
 use std::io::Write;
+use std::path::Path;
 
 /// Runs `controller` against `prey` from every start; writes
 /// `start,captured,steps,score` lines and the summary (fitness, capture rate, mean
@@ -79,12 +84,25 @@ pub fn replay(
     start: &Start,
 ) -> Result<(), CliError> {
     writeln!(out, "{}", trace_header(prey)).map_err(CliError::stdout)?;
-    let mut sim = Simulation::against(model, start, prey);
-    while !sim.finished(model) {
-        let r = sim.step(model, controller);
+    for r in Steps::new(model, controller, prey, start) {
         writeln!(out, "{}", trace_line(&r, prey)).map_err(CliError::stdout)?;
     }
     Ok(())
+}
+
+/// Writes the arena at the end of the episode against `prey` from `start` to `path`
+/// as SVG: the page's view of its last frame, with both trails and both robots' sensors.
+pub fn replay_svg(
+    path: &Path,
+    model: &Model,
+    controller: &Chromosome,
+    prey: PreyController,
+    start: &Start,
+) -> Result<(), CliError> {
+    let recording = Recording::new(model, controller, prey, start);
+    let last = recording.frames() - 1;
+    let svg = to_svg(&scene(model, &recording, last, &Options::default()));
+    std::fs::write(path, svg).map_err(|e| CliError::write(path, e))
 }
 
 #[cfg(test)]
