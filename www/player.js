@@ -2,12 +2,13 @@
 // slider, replay speed) and the read-out of what the predator senses and does at the step shown.
 import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
+import { download } from './share.js';
 import { setText } from './status.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
   canvas: $('arena'), predatorSensors: $('show-predator-sensors'), preySensors: $('show-prey-sensors'), zones: $('show-zones'),
-  play: $('replay-play'), back: $('replay-back'), next: $('replay-next'), speed: $('replay-speed'),
+  play: $('replay-play'), back: $('replay-back'), next: $('replay-next'), speed: $('replay-speed'), exportSvg: $('export-arena-svg'),
   scrub: $('replay-scrub'), scrubValue: $('replay-scrub-value'),
   stepText: $('replay-step-text'), obstacle: $('replay-obstacle'), target: $('replay-target'),
   state: $('replay-state'), action: $('replay-action'), preyAction: $('replay-prey-action'),
@@ -38,6 +39,7 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   function updateButtons() {
     els.play.textContent = p.playing && !atEnd() ? 'Pause replay' : 'Play';
     for (const el of [els.play, els.back, els.next, els.scrub]) el.disabled = !p.replay || p.still;
+    els.exportSvg.disabled = !p.replay;
   }
 
   /** Moves to `frame` (clamped) and shows it. */
@@ -93,6 +95,17 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   els.back.addEventListener('click', () => { handled(); p.playing = false; goTo(p.frame - 1); });
   els.scrub.addEventListener('input', () => { handled(); p.playing = false; goTo(Number(els.scrub.value)); });
   for (const el of [els.predatorSensors, els.preySensors]) el.addEventListener('change', () => { p.needsDraw = true; });
+  // The arena as the canvas shows it, as SVG: the same scene of the core, written out (as `cga replay --svg` does).
+  els.exportSvg.addEventListener('click', () => {
+    if (!p.replay) return;
+    try {
+      const svg = p.replay.arena_svg(p.frame, els.canvas.clientWidth || 420, els.zones.checked,
+        els.predatorSensors.checked, els.preySensors.checked);
+      download(`arena-step${p.frame}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+    } catch (e) {
+      notify(e.message ?? String(e));
+    }
+  });
   view.set_zones(els.zones.checked);
   els.zones.addEventListener('change', () => { view.set_zones(els.zones.checked); p.needsDraw = true; });
 

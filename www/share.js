@@ -10,7 +10,7 @@ const els = {
 };
 
 /** Offers a file for download. */
-function download(name, blob) {
+export function download(name, blob) {
   const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;

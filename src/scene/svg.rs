@@ -211,11 +211,10 @@ pub fn to_svg(scene: &Scene) -> String {
     );
     let _ = writeln!(
         out,
-        r#"<g class="arena" transform="matrix({} 0 0 {} {} {})">"#,
-        n(k),
-        n(-k),
-        n(MARGIN * k),
-        n((ARENA_SIZE + MARGIN) * k)
+        r#"<g class="arena" transform="matrix({k:.6} 0 0 {:.6} {:.6} {:.6})">"#,
+        -k,
+        MARGIN * k,
+        (ARENA_SIZE + MARGIN) * k
     );
     scene.floor.iter().for_each(|s| element(&mut out, s));
     out.push_str("<g clip-path=\"url(#walls)\">\n");

@@ -52,7 +52,9 @@ impl ArenaView {
         let ctx = &self.ctx;
         ctx.begin_path();
         match &s.geometry {
-            Geometry::Rect { min, size } => ctx.rect(min.x, min.y, size.x, size.y),
+            // Rectangles are filled and stroked as such (below), not as paths: the canvas
+            // antialiases their edges its own way.
+            Geometry::Rect { .. } => {}
             Geometry::Circle { centre, radius } => {
                 let (x, y) = (centre.x, centre.y);
                 ctx.arc(x, y, *radius, 0.0, std::f64::consts::TAU)
@@ -91,10 +93,17 @@ impl ArenaView {
                 ctx.close_path();
             }
         }
+        let rect = match s.geometry {
+            Geometry::Rect { min, size } => Some((min, size)),
+            _ => None,
+        };
         if let Some(f) = s.fill {
             ctx.set_global_alpha(f.alpha);
             ctx.set_fill_style_str(f.colour);
-            ctx.fill();
+            match rect {
+                Some((p, d)) => ctx.fill_rect(p.x, p.y, d.x, d.y),
+                None => ctx.fill(),
+            }
         }
         if let Some(k) = s.stroke {
             let dash = js_sys::Array::new();
@@ -111,7 +120,10 @@ impl ArenaView {
             } else {
                 "miter"
             });
-            ctx.stroke();
+            match rect {
+                Some((p, d)) => ctx.stroke_rect(p.x, p.y, d.x, d.y),
+                None => ctx.stroke(),
+            }
         }
         ctx.set_global_alpha(1.0);
         Ok(())
