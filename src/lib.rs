@@ -16,7 +16,8 @@
 //!   (links, parameters as text, the run file, start positions), and how their
 //!   errors [`quote`] the untrusted text they repeat;
 //! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`]; the arena at one
-//!   frame of an episode as shapes, for the page's canvas and for SVG: [`scene`].
+//!   frame of an episode as shapes, for the page's canvas and for SVG: [`scene`];
+//! - sweeps of many settings × seeds, their statistics and report: [`sweep`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -32,6 +33,7 @@ pub mod gallery;
 pub mod quote;
 pub mod scene;
 pub mod summary;
+pub mod sweep;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod world;
