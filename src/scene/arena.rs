@@ -4,8 +4,9 @@
 //! sensors; the capture distance; both hexapods; the step and the capture in words.
 //! The robots' parts are in [`super::robots`].
 
+use super::palette::{line, paint, shape, FLOOR, GRID, GRID_5, OUTSIDE, PREDATOR, PREY, WALL};
 use super::robots::{capture, hexapod, perception_zones, prey_hazard, sensors};
-use super::{Align, Baseline, Cap, Fit, Geometry, Join, Label, Paint, Part, Scene, Shape, Stroke};
+use super::{Align, Baseline, Fit, Geometry, Join, Label, Part, Scene, Shape, Stroke};
 use super::{MARGIN, SPAN};
 use crate::config::ARENA_SIZE;
 use crate::world::episode::replay::Recording;
@@ -16,16 +17,6 @@ use crate::world::sensors::{PREDATOR_SENSORS, PREY_SENSORS};
 
 /// One foot of the paper's lab in arena units.
 const FOOT: f64 = 12.0;
-
-pub(super) const FLOOR: &str = "#f6f3ec";
-const OUTSIDE: &str = "#d9d4c7";
-const GRID: &str = "rgba(120, 110, 90, 0.16)";
-const GRID_5: &str = "rgba(120, 110, 90, 0.32)";
-pub(super) const WALL: &str = "#4a4236";
-pub(super) const PREDATOR: &str = "#b3261e";
-pub(super) const PREDATOR_DARK: &str = "#6e1510";
-pub(super) const PREY: &str = "#1f5fa8";
-pub(super) const PREY_DARK: &str = "#123a66";
 
 /// What to show besides the robots, and how large.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,38 +41,6 @@ impl Default for Options {
             prey_sensors: true,
             now_ms: 0.0,
         }
-    }
-}
-
-/// A solid line of `width` arena units.
-pub(super) fn line(colour: &'static str, alpha: f64, width: f64) -> Stroke {
-    Stroke {
-        colour,
-        alpha,
-        width,
-        dash: None,
-        cap: Cap::Butt,
-        join: Join::Miter,
-    }
-}
-
-/// A fill.
-pub(super) fn paint(colour: &'static str, alpha: f64) -> Option<Paint> {
-    Some(Paint { colour, alpha })
-}
-
-/// A shape.
-pub(super) fn shape(
-    part: Part,
-    geometry: Geometry,
-    fill: Option<Paint>,
-    stroke: Option<Stroke>,
-) -> Shape {
-    Shape {
-        part,
-        geometry,
-        fill,
-        stroke,
     }
 }
 

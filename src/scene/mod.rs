@@ -10,6 +10,7 @@
 //! should look the same at any size are given in arena units worth so many pixels.
 
 pub mod arena;
+mod palette;
 mod robots;
 pub mod svg;
 

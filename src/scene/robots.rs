@@ -5,7 +5,7 @@
 //! the predator's perception zones ([`crate::world::zones`]); the capture distance; and
 //! both hexapods with their headings.
 
-use super::arena::{line, paint, shape, PREDATOR, PREDATOR_DARK, PREY, PREY_DARK};
+use super::palette::{line, paint, shape, PREDATOR, PREDATOR_DARK, PREY, PREY_DARK};
 use super::{Align, Baseline, Cap, Fit, Geometry, Join, Label, Part, Shape, Stroke};
 use crate::config::D_MAX;
 use crate::world::episode::replay::Sight;
