@@ -15,7 +15,8 @@
 //! - the text and file formats the page and the command line share: [`formats`]
 //!   (links, parameters as text, the run file, start positions), and how their
 //!   errors [`quote`] the untrusted text they repeat;
-//! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`];
+//! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`]; the arena at one
+//!   frame of an episode as shapes, for the page's canvas and for SVG: [`scene`];
 //! - sweeps of many settings × seeds, their statistics and report: [`sweep`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
@@ -25,10 +26,12 @@
 pub mod cga;
 pub mod ciao_chart;
 pub mod config;
+pub mod draw;
 pub mod figure5;
 pub mod formats;
 pub mod gallery;
 pub mod quote;
+pub mod scene;
 pub mod summary;
 pub mod sweep;
 #[cfg(target_arch = "wasm32")]
