@@ -15,7 +15,8 @@
 //! - the text and file formats the page and the command line share: [`formats`]
 //!   (links, parameters as text, the run file, start positions), and how their
 //!   errors [`quote`] the untrusted text they repeat;
-//! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`].
+//! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`];
+//! - a run as the page shows it, live or opened from its file: [`run_view`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
 //! trigonometry goes through `libm`, the generator is PCG-64 MCG, and no platform
@@ -28,6 +29,7 @@ pub mod figure5;
 pub mod formats;
 pub mod gallery;
 pub mod quote;
+pub mod run_view;
 pub mod summary;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -16,6 +16,12 @@
 //! Computing a matrix draws nothing and changes no run; it evaluates each predator
 //! champion's row as a population of prey champions against it, with the episode memo
 //! (neighbouring champions share most blocks) and, natively, on all cores.
+//!
+//! While a co-evolution runs, [`GrowingCiao`] grows its matrix one cell at a time, as
+//! the page shows it: each time both populations have a new champion with a fixed
+//! evaluation, the matrix gains a row (the new predator champion against every prey
+//! champion so far) and a column (every predator champion so far against the new prey
+//! champion), with the cell values [`Ciao::of_records`] computes.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::evaluation::{Evaluation, Evaluator};
@@ -166,6 +172,175 @@ impl Ciao {
     }
 }
 
+/// One trial's CIAO matrix, grown cell by cell as its co-evolution records champions
+/// ([`GrowingCiao::sync`], then [`GrowingCiao::compute_cell`] until none is left).
+#[derive(Clone, Debug)]
+pub struct GrowingCiao {
+    model: Model,
+    starts: Vec<Start>,
+    generations: Vec<u32>,
+    predators: Vec<Chromosome>,
+    prey: Vec<Chromosome>,
+    /// Row-major over `generations`: None until computed.
+    rates: Vec<Option<f64>>,
+    /// The size of the square of computed cells in the upper left (rows and columns
+    /// 0..done).
+    done: usize,
+    evaluator: Evaluator,
+}
+
+impl GrowingCiao {
+    /// The matrix of a trial whose fixed positions are `starts`, in the world of
+    /// `model`; no champion yet.
+    pub fn new(model: Model, starts: Vec<Start>) -> GrowingCiao {
+        GrowingCiao {
+            model,
+            starts,
+            generations: Vec::new(),
+            predators: Vec::new(),
+            prey: Vec::new(),
+            rates: Vec::new(),
+            done: 0,
+            evaluator: Evaluator::default(),
+        }
+    }
+
+    /// Takes the champions of the trial's records (its predators' and its prey's) not
+    /// taken yet: those of every generation both populations evaluated on the fixed
+    /// positions. Returns how many champions there are now.
+    pub fn sync(&mut self, predators: &[GenerationRecord], prey: &[GenerationRecord]) -> usize {
+        let mut added = Vec::new();
+        for (a, b) in predators.iter().zip(prey) {
+            let fixed = a.fixed.is_some() && b.fixed.is_some() && a.generation == b.generation;
+            if fixed && !self.generations.contains(&a.generation) {
+                added.push((a.generation, a.best_chromosome, b.best_chromosome));
+            }
+        }
+        if !added.is_empty() {
+            self.regrow(self.len() + added.len());
+            for (g, a, b) in added {
+                self.generations.push(g);
+                self.predators.push(a);
+                self.prey.push(b);
+            }
+        }
+        self.len()
+    }
+
+    /// Regrows the row-major matrix to `n` champions, keeping the computed cells.
+    fn regrow(&mut self, n: usize) {
+        let old = self.len();
+        let mut rates = vec![None; n * n];
+        for i in 0..old {
+            for j in 0..old {
+                rates[i * n + j] = self.rates[i * old + j];
+            }
+        }
+        self.rates = rates;
+    }
+
+    /// The next cell to compute: the next champion's row, then its column.
+    fn next_cell(&self) -> Option<(usize, usize)> {
+        let (n, k) = (self.len(), self.done);
+        if k >= n {
+            return None;
+        }
+        (0..=k)
+            .map(|j| (k, j))
+            .chain((0..k).map(|i| (i, k)))
+            .find(|&(i, j)| self.rates[i * n + j].is_none())
+    }
+
+    /// Computes the next cell; false when every cell is computed.
+    pub fn compute_cell(&mut self) -> bool {
+        let Some((i, j)) = self.next_cell() else {
+            return false;
+        };
+        let mut out = [Evaluation::default()];
+        Ciao::row(
+            &self.model,
+            &self.predators[i],
+            &self.prey[j..=j],
+            &self.starts,
+            &mut self.evaluator,
+            &mut out,
+        );
+        let n = self.len();
+        self.rates[i * n + j] = Some(out[0].capture_rate());
+        while self.done_row() {
+            self.done += 1;
+        }
+        true
+    }
+
+    /// Whether the row and column of champion `done` are all computed.
+    fn done_row(&self) -> bool {
+        let (n, k) = (self.len(), self.done);
+        k < n
+            && (0..=k).all(|j| self.rates[k * n + j].is_some())
+            && (0..k).all(|i| self.rates[i * n + k].is_some())
+    }
+
+    /// Champions per side so far.
+    pub fn len(&self) -> usize {
+        self.generations.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.generations.is_empty()
+    }
+
+    /// The size of the square computed so far (the matrix to draw).
+    pub fn computed(&self) -> usize {
+        self.done
+    }
+
+    /// Whether every champion's row and column are computed.
+    pub fn is_complete(&self) -> bool {
+        self.done == self.len()
+    }
+
+    /// The champions' generations, ascending.
+    pub fn generations(&self) -> &[u32] {
+        &self.generations
+    }
+
+    /// The capture rate of predator champion `i` against prey champion `j`, if computed.
+    pub fn capture_rate(&self, i: usize, j: usize) -> Option<f64> {
+        let n = self.len();
+        if i < n && j < n {
+            self.rates[i * n + j]
+        } else {
+            None
+        }
+    }
+
+    /// The predator champion of row `i`.
+    pub fn predator(&self, i: usize) -> Option<Chromosome> {
+        self.predators.get(i).copied()
+    }
+
+    /// The prey champion of column `j`.
+    pub fn prey(&self, j: usize) -> Option<Chromosome> {
+        self.prey.get(j).copied()
+    }
+
+    /// The computed square as a [`Ciao`].
+    pub fn square(&self) -> Ciao {
+        let (n, k) = (self.len(), self.done);
+        let mut capture_rates = Vec::with_capacity(k * k);
+        for i in 0..k {
+            for j in 0..k {
+                capture_rates.push(self.rates[i * n + j].unwrap_or(0.0));
+            }
+        }
+        Ciao {
+            generations: self.generations[..k].to_vec(),
+            capture_rates,
+        }
+    }
+}
+
 /// The CIAO matrix's mean capture rate in its three parts ([`Ciao::triangles`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CiaoSummary {
@@ -195,5 +370,57 @@ mod tests {
         let t = c.triangles();
         assert_eq!((t.later_predators, t.later_prey), (0.9, 0.1));
         assert!((t.diagonal - 0.4).abs() < 1e-12);
+    }
+
+    /// Grown cell by cell while champions come in twos, the matrix is the one computed
+    /// at once from the records; the square computed so far only ever grows.
+    #[test]
+    fn a_matrix_grown_cell_by_cell_is_the_one_computed_at_once() {
+        use crate::cga::coevolution::Setup;
+        use crate::cga::experiment::Experiment;
+        use crate::cga::side::Role;
+        let config = crate::Config {
+            population: 8,
+            generations: 6,
+            starts_per_generation: 2,
+            steps: 30,
+            fixed_positions: 4,
+            fixed_interval: 2,
+            trials: 1,
+            ..crate::Config::default()
+        };
+        let mut exp = Experiment::with_setup(config.clone(), 5, Setup::Coevolution).unwrap();
+        let trial = exp.current().unwrap();
+        let model = Model::new(&config);
+        let mut grid = GrowingCiao::new(model.clone(), trial.fixed_starts().to_vec());
+        assert!(!grid.compute_cell() && grid.is_complete() && grid.is_empty());
+        let mut last_square = 0;
+        while let Some(t) = exp.current() {
+            let (p, q) = (
+                t.history_of(Role::Predator).unwrap(),
+                t.history_of(Role::Prey).unwrap(),
+            );
+            grid.sync(p, q);
+            // One cell per generation, so the matrix is seen half grown.
+            grid.compute_cell();
+            assert!(grid.computed() >= last_square);
+            last_square = grid.computed();
+            exp.step_generation();
+        }
+        let t = &exp.finished()[0];
+        let starts = crate::cga::trial::fixed_starts(&config, exp.seed());
+        assert_eq!(
+            grid.sync(&t.history, &t.prey_history),
+            4,
+            "generations 0, 2, 4, 6"
+        );
+        assert!(!grid.is_complete());
+        while grid.compute_cell() {}
+        let whole = Ciao::of_records(&model, &t.history, &t.prey_history, &starts);
+        assert_eq!(grid.square(), whole);
+        assert_eq!(grid.capture_rate(3, 1), Some(whole.capture_rate(3, 1)));
+        assert_eq!(grid.capture_rate(4, 0), None);
+        assert_eq!(grid.predator(2), Some(t.history[4].best_chromosome));
+        assert_eq!(grid.prey(9), None);
     }
 }

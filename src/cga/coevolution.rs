@@ -37,6 +37,69 @@ impl Default for Setup {
     }
 }
 
+/// What a run evolves, by name: the one spelling of the modes that links (`mode=`), the
+/// command line (`--mode`) and the page share.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// The paper's experiment: predators against the rule prey.
+    Predator,
+    /// Prey against a fixed predator.
+    Prey,
+    /// Predators and prey together.
+    Coevolve,
+}
+
+impl Mode {
+    /// Every mode, in the order the page offers them.
+    pub const ALL: [Mode; 3] = [Mode::Predator, Mode::Prey, Mode::Coevolve];
+
+    /// `predator`, `prey` or `coevolve`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Predator => "predator",
+            Mode::Prey => "prey",
+            Mode::Coevolve => "coevolve",
+        }
+    }
+
+    /// Every mode's name, in [`Mode::ALL`]'s order.
+    pub fn names() -> [&'static str; 3] {
+        Mode::ALL.map(Mode::name)
+    }
+
+    /// The setup of this mode; a prey run needs the predator it evolves against.
+    pub fn setup(self, against: Option<Chromosome>) -> Option<Setup> {
+        match self {
+            Mode::Predator => Some(Setup::default()),
+            Mode::Prey => against.map(Setup::prey_against),
+            Mode::Coevolve => Some(Setup::Coevolution),
+        }
+    }
+}
+
+/// A mode's name that is none of [`Mode::names`], quoted for the message.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModeError(String);
+
+impl std::fmt::Display for ModeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let [a, b, c] = Mode::names();
+        write!(f, "{} is not a mode ({a}, {b} or {c})", self.0)
+    }
+}
+
+impl std::error::Error for ModeError {}
+
+impl std::str::FromStr for Mode {
+    type Err = ModeError;
+    fn from_str(s: &str) -> Result<Mode, ModeError> {
+        Mode::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| ModeError(crate::quote::quoted(s)))
+    }
+}
+
 /// In a co-evolution, the index of the predator population (evaluated and bred first).
 pub const PREDATORS: usize = 0;
 /// In a co-evolution, the index of the prey population.
@@ -46,6 +109,23 @@ impl Setup {
     /// Prey evolving against the fixed predator `predator`.
     pub fn prey_against(predator: Chromosome) -> Self {
         Setup::One(Side::Prey { against: predator })
+    }
+
+    /// What this setup evolves, by name.
+    pub fn mode(&self) -> Mode {
+        match self {
+            Setup::One(side) if side.role() == Role::Predator => Mode::Predator,
+            Setup::One(_) => Mode::Prey,
+            Setup::Coevolution => Mode::Coevolve,
+        }
+    }
+
+    /// The fixed predator a prey run evolves against, if this is one.
+    pub fn against(&self) -> Option<Chromosome> {
+        match self {
+            Setup::One(Side::Prey { against }) => Some(*against),
+            _ => None,
+        }
     }
 
     /// Whether this is the paper's experiment (predators against the rule prey).
@@ -135,5 +215,27 @@ mod tests {
         assert_eq!(prey.roles(), &[Role::Prey]);
         assert_eq!(prey.population_of(Role::Predator), None);
         assert!(Setup::default().is_paper() && !prey.is_paper());
+    }
+
+    #[test]
+    fn modes_read_back_their_names_and_refuse_others() {
+        for m in Mode::ALL {
+            assert_eq!(m.name().parse::<Mode>(), Ok(m));
+        }
+        let prey = Setup::prey_against(Chromosome::uniform(1));
+        assert_eq!(prey.mode(), Mode::Prey);
+        assert_eq!(Setup::default().mode(), Mode::Predator);
+        assert_eq!(Setup::Coevolution.mode(), Mode::Coevolve);
+        assert_eq!(Mode::Prey.setup(prey.against()), Some(prey));
+        assert_eq!(Mode::Prey.setup(None), None);
+        assert_eq!(
+            "coevolution".parse::<Mode>().unwrap_err().to_string(),
+            "'coevolution' is not a mode (predator, prey or coevolve)"
+        );
+        assert_eq!(
+            "wolf".parse::<Role>().unwrap_err().to_string(),
+            "'wolf' is not a side: it is predator or prey"
+        );
+        assert_eq!("prey".parse::<Role>(), Ok(Role::Prey));
     }
 }

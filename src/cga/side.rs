@@ -38,9 +38,35 @@ impl Role {
         }
     }
 
+    /// Both roles, in the order a co-evolution draws, evaluates and breeds them.
+    pub const ALL: [Role; 2] = [Role::Predator, Role::Prey];
+
     /// The index of this role's evaluators and memos: 0 for the predator, 1 for the prey.
     pub(crate) fn index(self) -> usize {
         usize::from(self == Role::Prey)
+    }
+}
+
+/// A role's name that is neither `predator` nor `prey`, quoted for the message.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RoleError(String);
+
+impl std::fmt::Display for RoleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} is not a side: it is predator or prey", self.0)
+    }
+}
+
+impl std::error::Error for RoleError {}
+
+impl std::str::FromStr for Role {
+    type Err = RoleError;
+    /// `predator` or `prey`, the names of [`Role::name`].
+    fn from_str(s: &str) -> Result<Role, RoleError> {
+        Role::ALL
+            .into_iter()
+            .find(|r| r.name() == s)
+            .ok_or_else(|| RoleError(crate::quote::quoted(s)))
     }
 }
 

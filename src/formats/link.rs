@@ -21,7 +21,7 @@
 
 use super::params::{Params, ParamsError, DEFAULT_SEED};
 use crate::cga::chromosome::{Chromosome, ChromosomeError};
-use crate::cga::coevolution::Setup;
+use crate::cga::coevolution::{Mode, ModeError, Setup};
 use crate::cga::side::Side;
 use crate::config::Config;
 use crate::quote::{quoted, shown_within};
@@ -73,14 +73,6 @@ pub struct Link {
     prey: Option<Chromosome>,
 }
 
-/// The `mode` values.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Mode {
-    Predator,
-    Prey,
-    Coevolve,
-}
-
 /// The most Web Workers a link may ask for.
 pub const MAX_WORKERS: u32 = 64;
 
@@ -116,7 +108,7 @@ pub enum LinkProblem {
     /// A seed or parameter value refused, or the configuration out of range as a whole.
     Parameter(ParamsError),
     /// A `mode` other than predator, prey or coevolve.
-    Mode { value: String },
+    Mode(ModeError),
     /// The `against` or `prey` value is not a chromosome.
     Opponent {
         key: &'static str,
@@ -200,11 +192,7 @@ impl fmt::Display for LinkProblem {
                 "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, prey, mode, against, and the parameter names such as population)",
                 quoted(key)
             ),
-            LinkProblem::Mode { value } => write!(
-                f,
-                "parameter 'mode': {} is not a mode (predator, prey or coevolve)",
-                quoted(value)
-            ),
+            LinkProblem::Mode(e) => write!(f, "parameter 'mode': {e}"),
             LinkProblem::Opponent { key, error } => write!(f, "parameter '{key}': {error}"),
             LinkProblem::AgainstMissing => write!(
                 f,
@@ -401,16 +389,7 @@ impl Link {
                 Ok(())
             }
             "mode" => {
-                self.mode = Some(match value {
-                    "predator" => Mode::Predator,
-                    "prey" => Mode::Prey,
-                    "coevolve" => Mode::Coevolve,
-                    _ => {
-                        return Err(LinkProblem::Mode {
-                            value: value.to_string(),
-                        })
-                    }
-                });
+                self.mode = Some(value.parse().map_err(LinkProblem::Mode)?);
                 Ok(())
             }
             "against" | "prey" => {
@@ -480,11 +459,7 @@ impl Link {
     /// What the run evolves, if the link says (`mode=`): the paper's experiment, prey
     /// against the fixed predator `against`, or a co-evolution.
     pub fn setup(&self) -> Option<Setup> {
-        Some(match self.mode? {
-            Mode::Predator => Setup::default(),
-            Mode::Prey => Setup::prey_against(self.against?),
-            Mode::Coevolve => Setup::Coevolution,
-        })
+        self.mode?.setup(self.against)
     }
 
     /// The evolved prey the shared predator is replayed against (`prey=`), if any.
@@ -548,13 +523,13 @@ pub fn run_link(params: &Params) -> String {
 /// experiment), then the changed parameters.
 pub fn run_link_of(params: &Params, setup: &Setup) -> String {
     let mut parts = run_part(params, true);
-    let mode = match setup {
-        Setup::One(Side::Predator { .. }) => None,
-        Setup::One(Side::Prey { against }) => Some(format!("mode=prey&against={against}")),
-        Setup::Coevolution => Some("mode=coevolve".to_string()),
-    };
-    if let Some(m) = mode {
-        parts.insert(1, m);
+    let mode = setup.mode().name();
+    match setup {
+        Setup::One(Side::Predator { .. }) => {}
+        Setup::One(Side::Prey { against }) => {
+            parts.insert(1, format!("mode={mode}&against={against}"))
+        }
+        Setup::Coevolution => parts.insert(1, format!("mode={mode}")),
     }
     format!("#{}", parts.join("&"))
 }

@@ -1,5 +1,5 @@
 //! The text and file formats that cross the boundary of the program: shareable links,
-//! parameters as text, the run file and start positions. They are pure Rust, shared by
+//! parameters as text, the run file, start positions and the worker's arrays. They are pure Rust, shared by
 //! the page's binding (`src/wasm/`, a thin mirror of these types) and the `cga` command
 //! line, so both read the same text the same way and native tests reach every rule.
 //!
@@ -12,8 +12,11 @@
 //!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
 //!   statistics as CSV;
 //! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them;
+//! - [`batch`]: a batch of evaluation and its results as the flat arrays a Web Worker
+//!   is sent and sends back;
 //! - [`trace`]: an episode one step per line, as `cga replay` prints it.
 
+pub mod batch;
 pub mod link;
 pub mod params;
 pub mod records_digest;

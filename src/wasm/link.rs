@@ -4,8 +4,7 @@
 
 use super::{js_error, Params, Policy};
 use crate::cga::chromosome::Chromosome;
-use crate::cga::coevolution::Setup;
-use crate::cga::side::Side;
+use crate::cga::coevolution::Mode;
 use crate::formats::{self, StartChoice};
 use wasm_bindgen::prelude::*;
 
@@ -71,17 +70,12 @@ impl Link {
     /// What the run evolves, if the link says (`mode=`): `predator`, `prey` or
     /// `coevolve`.
     pub fn mode(&self) -> Option<String> {
-        self.0
-            .setup()
-            .map(|s| super::run::mode_name(&s).to_string())
+        self.0.setup().map(|s| s.mode().name().to_string())
     }
 
     /// The fixed predator of a prey run (`against=`, 64 digits), if the link gives one.
     pub fn against(&self) -> Option<String> {
-        match self.0.setup() {
-            Some(Setup::One(Side::Prey { against })) => Some(against.to_string()),
-            _ => None,
-        }
+        self.0.setup()?.against().map(|c| c.to_string())
     }
 
     /// The evolved prey the shared predator is replayed against (`prey=`), if any.
@@ -104,25 +98,15 @@ pub fn run_link(
     mode: Option<String>,
     against: Option<String>,
 ) -> Result<String, JsError> {
-    let setup = match mode.as_deref() {
-        None | Some("predator") => Setup::default(),
-        Some("coevolve") => Setup::Coevolution,
-        Some("prey") => {
-            let against = against.as_deref().unwrap_or_default();
-            let c = Chromosome::parse(against).map_err(|e| {
-                js_error(format!(
-                    "The predator to evolve against is not a chromosome: {e}."
-                ))
-            })?;
-            Setup::prey_against(c)
-        }
-        Some(other) => {
-            return Err(js_error(format!(
-                "{} is not a mode (predator, prey or coevolve).",
-                crate::quote::quoted(other)
-            )))
-        }
+    let mode: Mode = match mode.as_deref() {
+        None => Mode::Predator,
+        Some(name) => name.parse().map_err(|e| js_error(format!("{e}.")))?,
     };
+    let against = match mode {
+        Mode::Prey => Some(super::run::against(against.as_deref().unwrap_or_default())?),
+        _ => None,
+    };
+    let setup = mode.setup(against).unwrap_or_default();
     Ok(formats::run_link_of(&params.0, &setup))
 }
 

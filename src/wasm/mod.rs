@@ -33,7 +33,7 @@ mod trial;
 mod world;
 
 pub use arena_view::ArenaView;
-pub use batch::{Batch, BatchEvaluator};
+pub use batch::{result_fields, start_fields, Batch, BatchEvaluator};
 pub use ciao::CiaoGrid;
 pub use link::{comparison_link, predator_link, run_link, Link};
 pub use params::Params;
@@ -46,12 +46,35 @@ pub use run::{paper_generations, Run};
 pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};
 
+use crate::cga::coevolution::Mode;
+use crate::cga::side::Role;
+use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::JsError;
+
+/// What a run can evolve, by name (`Run.mode()`, a link's `mode=`), in the order the
+/// page offers them: `predator`, `prey`, `coevolve`.
+#[wasm_bindgen]
+pub fn mode_names() -> Vec<String> {
+    Mode::names().map(String::from).to_vec()
+}
+
+/// The most Web Workers the page evaluates with (a link's `workers=` too).
+#[wasm_bindgen]
+pub fn max_workers() -> u32 {
+    crate::formats::link::MAX_WORKERS
+}
+
+/// A population's role as the page names it (`predator` when left out).
+fn role(name: Option<&str>) -> Result<Role, JsError> {
+    name.map_or(Ok(Role::Predator), |n| {
+        n.parse().map_err(|e| js_error(format!("{e}.")))
+    })
+}
 
 /// A fresh seed for a new run, from the browser's secure random numbers (decimal text:
 /// a u64 does not fit a JavaScript number). Only this choice of seed is random; the
 /// run it starts is fixed by it, bit for bit.
-#[wasm_bindgen::prelude::wasm_bindgen]
+#[wasm_bindgen]
 pub fn random_seed() -> Result<String, JsError> {
     let mut bytes = [0u8; 8];
     getrandom::fill(&mut bytes)

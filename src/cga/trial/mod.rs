@@ -20,8 +20,10 @@
 
 mod breed;
 mod saved;
+mod share;
 mod state;
 
+pub use share::{ShareError, SharedTrial};
 pub(crate) use state::Pending;
 pub use state::TrialState;
 
@@ -295,8 +297,6 @@ impl Trial {
     /// from `skip` past the cursor to the phase's end, without taking their results in:
     /// a phase shared with an evaluator elsewhere, which evaluates the first `skip`.
     /// Both are then [`Trial::deliver`]ed in order. None when the trial is done.
-    // Used by the browser binding's `TrialRunner` (a worker helped by another) and the tests.
-    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
     pub(crate) fn evaluate_after(&mut self, skip: usize) -> Option<Vec<Evaluation>> {
         let due = self.state.pending(usize::MAX)?;
         let individuals = due.individuals.get(skip..).unwrap_or_default();

@@ -1,0 +1,517 @@
+//! A run as a person looks at it: the paper's experiment evolving live, or a run
+//! opened from an exported [run file](crate::formats::RunFile) (read-only). The page
+//! shows either the same way, so everything it reads is answered here once for both:
+//! where the run stands ([`RunStatus`]), its records by trial and population, which
+//! generations to offer for replay, and which pair of robots a generation's replay
+//! shows (in a co-evolution, the prey that generation's predators faced).
+
+use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::Setup;
+use crate::cga::experiment::{
+    trial_seed, Experiment, ExperimentSpec, ExperimentState, PAPER_GENERATIONS,
+};
+use crate::cga::fingerprint::hex;
+use crate::cga::record::GenerationRecord;
+use crate::cga::side::Role;
+use crate::cga::trial::TrialState;
+use crate::config::Config;
+use crate::formats::{self, RunFile};
+use crate::quote::shown_within;
+use crate::summary::{self, Summary, Work};
+use crate::world::episode::Start;
+use serde::Serialize;
+use std::fmt;
+
+/// A live or loaded run.
+#[derive(Clone, Debug)]
+pub enum RunView {
+    /// An experiment evolving here.
+    Live(Box<Experiment>),
+    /// A run file, every trial of it finished.
+    Loaded(Box<RunFile>),
+}
+
+/// Where a run stands, read by the page once per refresh: one object instead of a call
+/// per number. Optional fields are absent before anything has been evaluated.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunStatus {
+    pub trials: u32,
+    pub generations: u32,
+    /// The trial in progress, 1-based (the last one when done).
+    pub trial_number: u32,
+    pub trials_started: u32,
+    /// The generation being evaluated in the trial in progress, and how much of it is done (0..1).
+    pub current_generation: u32,
+    pub progress: f64,
+    /// The latest evaluated generation and its trial (0-based), with its statistics on
+    /// its own starts.
+    pub latest_trial: Option<u32>,
+    pub latest_generation: Option<u32>,
+    pub best: Option<f64>,
+    pub mean: Option<f64>,
+    pub capture_rate: Option<f64>,
+    pub best_capture_rate: Option<f64>,
+    pub starts_per_generation: u32,
+    pub fixed_positions: u32,
+    /// Episodes of the whole experiment done and in all (fixed evaluations included).
+    pub work_done: f64,
+    pub work_total: f64,
+    /// Trials finished (all of them for an opened file).
+    pub trials_finished: u32,
+    pub done: bool,
+    pub loaded: bool,
+    pub has_progress: bool,
+    pub fingerprint: String,
+    /// What the run evolves: a [`Mode`](crate::cga::coevolution::Mode)'s name.
+    pub mode: &'static str,
+    /// In a co-evolution, the latest prey record's best and mean fitness and capture
+    /// rate (the predators' are `best`, `mean` and `capture_rate`).
+    pub prey_best: Option<f64>,
+    pub prey_mean: Option<f64>,
+    pub prey_capture_rate: Option<f64>,
+    /// In a co-evolution, the capture rate of the latest prey champion (one minus its
+    /// escape rate).
+    pub prey_best_capture_rate: Option<f64>,
+}
+
+/// Why a run cannot answer, as a sentence.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RunViewError {
+    /// Evaluation was asked of an opened file.
+    NotEvaluated,
+    /// Saving was asked of an opened file.
+    NotSaved,
+    /// A population the run does not have.
+    NoPopulation(Role),
+    /// A trial (0-based) that has not started: `started` have.
+    TrialNotStarted { trial: u32, started: usize },
+    /// A generation not evaluated yet in a trial (0-based).
+    GenerationNotEvaluated { trial: u32, generation: u32 },
+    /// In a co-evolution, a trial (0-based) whose prey have no record yet.
+    PreyNotEvaluated { trial: u32 },
+    /// A trial (0-based) past the run's `trials`.
+    NoTrial { trial: u32, trials: u32 },
+    /// A saved run that does not read as one (the parser's message, cut and escaped).
+    SavedUnreadable(String),
+    /// A saved run that reads but does not hold together.
+    SavedRefused(String),
+}
+
+impl fmt::Display for RunViewError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RunViewError::NotEvaluated => write!(f, "A run opened from a file is not evaluated."),
+            RunViewError::NotSaved => write!(
+                f,
+                "A run opened from a file cannot be continued, so it is not saved."
+            ),
+            RunViewError::NoPopulation(role) => write!(f, "This run evolves no {}.", role.name()),
+            RunViewError::TrialNotStarted { trial, started } => write!(
+                f,
+                "Trial {} has not started yet ({started} so far).",
+                trial + 1
+            ),
+            RunViewError::GenerationNotEvaluated { trial, generation } => write!(
+                f,
+                "Generation {generation} of trial {} has not been evaluated yet.",
+                trial + 1
+            ),
+            RunViewError::PreyNotEvaluated { trial } => write!(
+                f,
+                "The prey of trial {} have not been evaluated yet.",
+                trial + 1
+            ),
+            RunViewError::NoTrial { trial, trials } => write!(
+                f,
+                "Trial {} does not exist: this run has {trials}.",
+                trial + 1
+            ),
+            RunViewError::SavedUnreadable(e) => write!(f, "The saved run cannot be read: {e}"),
+            RunViewError::SavedRefused(e) => write!(f, "The saved run cannot be restored: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RunViewError {}
+
+impl RunView {
+    /// A live experiment.
+    pub fn live(exp: Experiment) -> RunView {
+        RunView::Live(Box::new(exp))
+    }
+
+    /// An opened run file.
+    pub fn loaded(file: RunFile) -> RunView {
+        RunView::Loaded(Box::new(file))
+    }
+
+    /// A live run saved by [`RunView::state_json`], continuing exactly where it stopped.
+    pub fn restore(state_json: &str) -> Result<RunView, RunViewError> {
+        let state: ExperimentState = serde_json::from_str(state_json).map_err(|e| {
+            // The parser's message may quote the saved text (an unknown variant).
+            RunViewError::SavedUnreadable(shown_within(&e.to_string(), 200))
+        })?;
+        Experiment::from_state(state)
+            .map(RunView::live)
+            .map_err(|e| RunViewError::SavedRefused(e.to_string()))
+    }
+
+    /// The experiment, if the run is live.
+    pub fn experiment(&self) -> Option<&Experiment> {
+        match self {
+            RunView::Live(e) => Some(e),
+            RunView::Loaded(_) => None,
+        }
+    }
+
+    /// The experiment to evaluate further; refused for an opened file.
+    pub fn experiment_mut(&mut self) -> Result<&mut Experiment, RunViewError> {
+        match self {
+            RunView::Live(e) => Ok(e),
+            RunView::Loaded(_) => Err(RunViewError::NotEvaluated),
+        }
+    }
+
+    pub fn config(&self) -> &Config {
+        match self {
+            RunView::Live(e) => e.config(),
+            RunView::Loaded(f) => &f.config,
+        }
+    }
+
+    pub fn seed(&self) -> u64 {
+        match self {
+            RunView::Live(e) => e.seed(),
+            RunView::Loaded(f) => f.seed,
+        }
+    }
+
+    /// What the run evolves.
+    pub fn setup(&self) -> Setup {
+        match self {
+            RunView::Live(e) => *e.setup(),
+            RunView::Loaded(f) => f.setup,
+        }
+    }
+
+    /// The run's configuration and seed.
+    pub fn params(&self) -> formats::Params {
+        formats::Params {
+            config: self.config().clone(),
+            seed: self.seed(),
+        }
+    }
+
+    /// Whether this run was opened from a file.
+    pub fn is_loaded(&self) -> bool {
+        matches!(self, RunView::Loaded(_))
+    }
+
+    /// Whether every trial has finished (always true for an opened file).
+    pub fn is_done(&self) -> bool {
+        self.experiment().is_none_or(Experiment::is_done)
+    }
+
+    /// Whether any evaluation has been done here (there is something to lose).
+    pub fn has_progress(&self) -> bool {
+        self.experiment().is_some_and(|e| {
+            self.latest().is_some() || e.current().is_some_and(|t| t.generation_progress() > 0.0)
+        })
+    }
+
+    /// Trials finished (all of an opened file's).
+    pub fn trials_finished(&self) -> u32 {
+        match self {
+            RunView::Live(e) => e.finished().len() as u32,
+            RunView::Loaded(f) => f.trials.len() as u32,
+        }
+    }
+
+    /// Every trial's records so far, in trial order (the trial in progress last,
+    /// possibly empty): of its one population, or of a co-evolution's predators.
+    pub fn histories(&self) -> Vec<&[GenerationRecord]> {
+        self.histories_of(self.setup().roles()[0])
+    }
+
+    /// Like [`RunView::histories`], of the population of `role` (none if the run has none).
+    pub fn histories_of(&self, role: Role) -> Vec<&[GenerationRecord]> {
+        let setup = self.setup();
+        let Some(p) = setup.population_of(role) else {
+            return Vec::new();
+        };
+        match self {
+            RunView::Live(e) => e
+                .finished()
+                .iter()
+                .map(|t| if p == 0 { &t.history } else { &t.prey_history }.as_slice())
+                .chain(e.current().and_then(|t| t.history_of(role)))
+                .collect(),
+            RunView::Loaded(f) => f
+                .trials
+                .iter()
+                .map(|t| if p == 0 { &t.history } else { &t.prey_history }.as_slice())
+                .collect(),
+        }
+    }
+
+    /// The most recent record of the first population and its trial (0-based).
+    pub fn latest(&self) -> Option<(usize, &GenerationRecord)> {
+        latest_of(&self.histories())
+    }
+
+    /// The record of `generation` in `trial` (0-based) of the population of `role`.
+    pub fn record_of(
+        &self,
+        role: Role,
+        trial: u32,
+        generation: u32,
+    ) -> Result<&GenerationRecord, RunViewError> {
+        if self.setup().population_of(role).is_none() {
+            return Err(RunViewError::NoPopulation(role));
+        }
+        let h = self.histories_of(role);
+        let started = h.len();
+        let history = h
+            .get(trial as usize)
+            .copied()
+            .ok_or(RunViewError::TrialNotStarted { trial, started })?;
+        history
+            .get(generation as usize)
+            .ok_or(RunViewError::GenerationNotEvaluated { trial, generation })
+    }
+
+    /// The record of `generation` in `trial` of the run's first population.
+    pub fn record(&self, trial: u32, generation: u32) -> Result<&GenerationRecord, RunViewError> {
+        self.record_of(self.setup().roles()[0], trial, generation)
+    }
+
+    /// Generations recorded in `trial` (0-based) for the population of `role` (0 if
+    /// the run has none).
+    pub fn history_len_of(&self, role: Role, trial: u32) -> u32 {
+        self.histories_of(role)
+            .get(trial as usize)
+            .map_or(0, |h| h.len() as u32)
+    }
+
+    /// Generations recorded in `trial` (0-based) of the first population.
+    pub fn history_len(&self, trial: u32) -> u32 {
+        self.history_len_of(self.setup().roles()[0], trial)
+    }
+
+    /// The trial in progress, 1-based (the last one when done).
+    pub fn trial_number(&self) -> u32 {
+        match self {
+            RunView::Live(e) => (e.trial_index() + 1).min(e.config().trials),
+            RunView::Loaded(f) => f.trials.len() as u32,
+        }
+    }
+
+    /// The generation being evaluated in the trial in progress.
+    pub fn current_generation(&self) -> u32 {
+        match self {
+            RunView::Live(e) => e
+                .current()
+                .map_or(e.config().generations, |t| t.generation()),
+            RunView::Loaded(f) => f
+                .trials
+                .last()
+                .map_or(0, |t| t.history.len().saturating_sub(1) as u32),
+        }
+    }
+
+    /// How much of the current generation's evaluation is done, 0..1.
+    pub fn progress(&self) -> f64 {
+        self.experiment()
+            .and_then(Experiment::current)
+            .map_or(1.0, |t| t.generation_progress())
+    }
+
+    /// The run fingerprint, 16 hex digits: the same as `cga experiment` prints for the
+    /// same seed and settings at the same point.
+    pub fn fingerprint(&self) -> String {
+        match self {
+            RunView::Live(e) => hex(e.fingerprint()),
+            RunView::Loaded(f) => f.fingerprint.clone(),
+        }
+    }
+
+    /// How much of the experiment's evaluation is done, in episodes.
+    pub fn work(&self) -> Work {
+        match self {
+            RunView::Live(e) => Work::of(e),
+            RunView::Loaded(_) => {
+                let c = self.config();
+                let total = summary::trial_episodes(c) as f64 * f64::from(c.trials);
+                Work { done: total, total }
+            }
+        }
+    }
+
+    /// Where the run stands.
+    pub fn status(&self) -> RunStatus {
+        let c = self.config();
+        let latest = self.latest();
+        let prey_histories = match self.setup() {
+            Setup::Coevolution => self.histories_of(Role::Prey),
+            Setup::One(_) => Vec::new(),
+        };
+        let prey = latest_of(&prey_histories).map(|(_, r)| r);
+        let work = self.work();
+        let stat = |f: fn(&GenerationRecord) -> f64| latest.map(|(_, r)| f(r));
+        let prey_stat = |f: fn(&GenerationRecord) -> f64| prey.map(f);
+        RunStatus {
+            trials: c.trials,
+            generations: c.generations,
+            trial_number: self.trial_number(),
+            trials_started: self.histories().len() as u32,
+            current_generation: self.current_generation(),
+            progress: self.progress(),
+            latest_trial: latest.map(|(k, _)| k as u32),
+            latest_generation: latest.map(|(_, r)| r.generation),
+            best: stat(|r| r.stats.best),
+            mean: stat(|r| r.stats.mean),
+            capture_rate: stat(|r| r.stats.capture_rate),
+            best_capture_rate: stat(|r| r.stats.best_capture_rate),
+            starts_per_generation: c.starts_per_generation as u32,
+            fixed_positions: c.fixed_positions as u32,
+            work_done: work.done,
+            work_total: work.total,
+            trials_finished: self.trials_finished(),
+            done: self.is_done(),
+            loaded: self.is_loaded(),
+            has_progress: self.has_progress(),
+            fingerprint: self.fingerprint(),
+            mode: self.setup().mode().name(),
+            prey_best: prey_stat(|r| r.stats.best),
+            prey_mean: prey_stat(|r| r.stats.mean),
+            prey_capture_rate: prey_stat(|r| r.stats.capture_rate),
+            prey_best_capture_rate: prey_stat(|r| r.stats.best_capture_rate),
+        }
+    }
+
+    /// What the finished trials `trials` (0-based; all finished ones when empty) show
+    /// (see [`crate::summary`]); trials not finished are left out.
+    pub fn summary(&self, trials: &[u32], find_best: bool) -> Summary {
+        let finished = self.trials_finished();
+        let trials: Vec<u32> = if trials.is_empty() {
+            (0..finished).collect()
+        } else {
+            trials.iter().copied().filter(|&k| k < finished).collect()
+        };
+        summary::summarize(
+            self.config(),
+            self.seed(),
+            &self.histories(),
+            &trials,
+            find_best,
+        )
+    }
+
+    /// The run file: an opened one as it was, a live run's as `cga experiment` writes it.
+    pub fn export(&self) -> RunFile {
+        match self {
+            RunView::Live(e) => RunFile::of(e),
+            RunView::Loaded(f) => (**f).clone(),
+        }
+    }
+
+    /// The whole state of a live run as JSON (to save and restore).
+    pub fn state_json(&self) -> Result<String, RunViewError> {
+        let e = self.experiment().ok_or(RunViewError::NotSaved)?;
+        Ok(serde_json::to_string(&e.state()).expect("a state always serialises"))
+    }
+
+    /// What fixes any of the run's trials, to run one elsewhere.
+    pub fn trial_spec(&self) -> Result<ExperimentSpec, RunViewError> {
+        self.experiment()
+            .map(Experiment::spec)
+            .ok_or(RunViewError::NotEvaluated)
+    }
+
+    /// The state of the trial in progress (None when every trial has finished, or for
+    /// an opened file).
+    pub fn trial_state(&self) -> Option<&TrialState> {
+        self.experiment()?.current().map(|t| t.state())
+    }
+
+    /// The generations of `trial` to offer for replay: the paper's 1, 50, 130 and 270
+    /// first (those that exist), then every other one in order.
+    pub fn replay_generations(&self, trial: u32) -> Vec<u32> {
+        let n = self.history_len(trial);
+        let mut out: Vec<u32> = PAPER_GENERATIONS
+            .iter()
+            .copied()
+            .filter(|&g| g < n)
+            .collect();
+        out.extend((0..n).filter(|g| !PAPER_GENERATIONS.contains(g)));
+        out
+    }
+
+    /// The seed of `trial` (0-based).
+    pub fn trial_seed(&self, trial: u32) -> u64 {
+        trial_seed(self.seed(), trial)
+    }
+
+    /// `trial` (0-based), if the run has it, with its fixed start positions when they
+    /// are at hand (those of the trial in progress; others are drawn again from the
+    /// trial's seed).
+    pub fn trial_starts(&self, trial: u32) -> Result<Option<&[Start]>, RunViewError> {
+        let trials = self.config().trials;
+        if trial >= trials {
+            return Err(RunViewError::NoTrial { trial, trials });
+        }
+        Ok(self.experiment().and_then(|e| {
+            e.current()
+                .filter(|_| e.trial_index() == trial)
+                .map(|t| t.fixed_starts())
+        }))
+    }
+
+    /// The predator a replay of `generation` of `trial` (0-based) shows: the best of
+    /// that generation in a predator run or a co-evolution (its predator champion),
+    /// the fixed predator in a prey run.
+    pub fn predator_of(&self, trial: u32, generation: u32) -> Result<Chromosome, RunViewError> {
+        let setup = self.setup();
+        match setup.against() {
+            Some(against) => self.record(trial, generation).map(|_| against),
+            None => self
+                .record_of(Role::Predator, trial, generation)
+                .map(|r| r.best_chromosome),
+        }
+    }
+
+    /// The prey a replay of `generation` of `trial` (0-based) shows: none in a
+    /// predator run (the rule prey), the best of that generation in a prey run, and in
+    /// a co-evolution its prey champion (while the prey of the generation in progress
+    /// are not evaluated yet, the previous generation's, which the predators of this
+    /// one face).
+    pub fn prey_of(&self, trial: u32, generation: u32) -> Result<Option<Chromosome>, RunViewError> {
+        match self.setup() {
+            Setup::Coevolution => {
+                let n = self.history_len_of(Role::Prey, trial);
+                if n == 0 {
+                    return Err(RunViewError::PreyNotEvaluated { trial });
+                }
+                let g = generation.min(n - 1);
+                self.record_of(Role::Prey, trial, g)
+                    .map(|r| Some(r.best_chromosome))
+            }
+            setup if setup.population_of(Role::Prey).is_some() => self
+                .record(trial, generation)
+                .map(|r| Some(r.best_chromosome)),
+            _ => Ok(None),
+        }
+    }
+}
+
+/// The latest record of `histories` and its trial (0-based).
+fn latest_of<'a>(histories: &[&'a [GenerationRecord]]) -> Option<(usize, &'a GenerationRecord)> {
+    histories
+        .iter()
+        .enumerate()
+        .rev()
+        .find_map(|(k, h)| h.last().map(|r| (k, r)))
+}
+
+#[cfg(test)]
+mod tests;
