@@ -171,8 +171,14 @@ fn stepping_records_generations_and_their_best() {
     assert_eq!(run.latest_generation(), Some(1));
     assert_eq!(run.history_len(0), 2);
     assert!(run.has_progress());
-    let best = run.latest_best().expect("a best fitness");
-    let mean = run.latest_mean().expect("a mean fitness");
+    let status = run.status().expect("a status");
+    let number = |name: &str| {
+        js_sys::Reflect::get(&status, &name.into())
+            .ok()
+            .and_then(|v| v.as_f64())
+            .expect("a number")
+    };
+    let (best, mean) = (number("best"), number("mean"));
     assert!(best >= mean && mean > 0.0);
     assert_eq!(run.replay_generations(0), vec![1, 0]);
     let policy = run.best_policy(0, 1).expect("generation 1 exists");
@@ -388,7 +394,7 @@ fn the_arena_and_the_plot_draw() {
         run.step_generation();
     }
     let world = run.world(0).expect("trial 1");
-    let policy = run.latest_policy().expect("a best");
+    let policy = run.best_policy(0, 4).expect("a best");
     let replay = world.replay(&policy, 2).expect("start 2");
     let mut view = ArenaView::new(canvas()).expect("a view");
     view.resize(320.0, 2.0);

@@ -6,6 +6,7 @@
 // screen reader's way), replays that predator champion against that prey champion in the arena. The text alternative
 // is a sentence for screen readers and a table of every cell.
 
+import { MODE } from './modes.js';
 import { pct } from './status.js';
 
 /** How often the matrix takes new champions and redraws (ms). */
@@ -28,7 +29,7 @@ export function createCiao(wasm, store, ui) {
   let last = 0;
   let drawn = -1;
 
-  const active = () => store.state.run.mode() === 'coevolve';
+  const active = () => store.state.run.mode() === MODE.coevolve;
 
   /** The trial to show: the chosen one, else the latest with records. */
   function trial() {

@@ -9,32 +9,13 @@ const els = {
   dialog: $('confirm-reset'), discard: $('confirm-discard'), keep: $('confirm-keep'),
 };
 
-/** The parameters form: [name, label, source, hint]; the names are Config's (and `seed`). */
-const FIELDS = [
-  ['population', 'Population', 'paper', 'Individuals per generation.'],
-  ['generations', 'Generations', 'paper', 'Rounds of breeding after the random generation 0.'],
-  ['starts_per_generation', 'Starts per generation', 'paper', 'Random start positions every individual runs from.'],
-  ['steps', 'Steps per episode', 'paper', 'How long each chase lasts.'],
-  ['mutation_rate', 'Mutation rate', 'paper', 'Chance that each bit of a child flips (a fraction like 1/300 is fine).'],
-  ['fixed_positions', 'Fixed start positions', 'paper', 'Drawn once per trial, for the comparable evaluation of Figure 5.'],
-  ['fixed_interval', 'Fixed evaluation every', 'paper', 'Generations between fixed evaluations.'],
-  ['trials', 'Trials', 'paper', 'Independent runs with seeds seed, seed + 1, …'],
-  ['fitness', 'Fitness variant', 'chosen', 'paper: best step score, a capture scores 3s + 3s/t²; literal: Eq. 2 taken literally.'],
-  ['elitism', 'Elitism', 'chosen', 'Fittest individuals copied unchanged into the next generation.'],
-  ['seed', 'Seed', '', 'One seed fixes a whole run, bit for bit.'],
-  ['capture_score', 'Capture score', 'paper', 'A step score above this is a capture (405: closer than 19.26).'],
-  ['capture_multiplier', 'Capture reward (×)', 'paper', 'A capturing score is multiplied by this.'],
-  ['robot_radius', 'Robot radius', 'chosen', 'Each robot is a disc this wide for the wall check.'],
-  ['start_min_sep', 'Start separation', 'chosen', 'Start positions closer than this are drawn again.'],
-  ['obstacle_near', 'Obstacle near below', 'chosen', 'An infra-red or SONAR wall closer than this is near.'],
-  ['obstacle_medium', 'Obstacle medium below', 'chosen', 'A SONAR wall closer than this (not near) is medium_front.'],
-  ['target_near', 'Target near below', 'chosen', 'A prey seen by the light sensors closer than this is near.'],
-  ['prey_hazard', 'Prey hazard distance', 'chosen', 'The prey flees from anything closer than this; otherwise it waits.'],
-];
+/** The parameters form's fields, as the core describes them (`Params.schema()`: name, label, tag, hint, kind, options). */
+let fields = [];
 
-/** Builds the form's fields; `onChange(name, value)` returns an error message or ''. */
-function buildFields(onChange) {
-  for (const [name, text, source, hint] of FIELDS) {
+/** Builds the form's fields from `schema`; `onChange(name, value)` returns an error message or ''. */
+function buildFields(schema, onChange) {
+  fields = schema;
+  for (const { name, label: text, tag: source, hint, kind, options } of schema) {
     const id = `param-${name}`;
     const wrap = document.createElement('div');
     wrap.className = 'field';
@@ -48,13 +29,13 @@ function buildFields(onChange) {
       label.append(tag);
     }
     let input;
-    if (name === 'fitness') {
+    if (kind === 'choice') {
       input = document.createElement('select');
-      input.append(new Option('paper', 'paper'), new Option('literal', 'literal'));
+      input.append(...options.map((word) => new Option(word, word)));
     } else {
       input = document.createElement('input');
       input.type = 'text';
-      input.inputMode = name === 'seed' || !/rate|score|multiplier|radius|sep|near|medium|hazard/.test(name) ? 'numeric' : 'decimal';
+      input.inputMode = kind === 'count' ? 'numeric' : 'decimal';
       input.autocomplete = 'off';
       input.spellcheck = false;
     }
@@ -145,7 +126,7 @@ export function createControls(wasm, store, ui) {
     }
   });
 
-  buildFields((name, value) => {
+  buildFields(store.state.params.schema(), (name, value) => {
     try {
       actions.setParam(name, value);
     } catch (e) {
@@ -300,7 +281,7 @@ export function createControls(wasm, store, ui) {
 
 /** Shows `params` in the form and clears its errors. */
 function fillParams(params) {
-  for (const [name] of FIELDS) {
+  for (const { name } of fields) {
     const input = $(`param-${name}`);
     input.value = params.get(name);
     input.setAttribute('aria-invalid', 'false');

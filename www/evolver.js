@@ -18,6 +18,7 @@
 // A worker that fails or answers what the run refuses is dropped with a notice; the others carry on. Where no
 // worker can start, it evaluates here instead, within a time budget per animation frame.
 import { createTrialPool } from './trial-pool.js';
+import { max_workers, result_fields, start_fields } from '../pkg/predator_cga.js';
 
 /**
  * At a set speed, the generations not yet started may bank up to this many frames' worth (at least one generation):
@@ -31,8 +32,6 @@ export const CATCH_UP_FRAMES = 30;
 export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds without a worker (with the drawing it stays under 50 ms). */
 export const MAX_BUDGET_MS = 26;
-/** The most workers the page starts (the link's `workers=` is checked against the same bound). */
-export const MAX_WORKERS = 64;
 /**
  * A chunk is the rest of the phase shared out over the workers (at the paper's settings with two workers,
  * 128 individuals first, then 64, 32, …), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals
@@ -43,16 +42,13 @@ export const SMALL_CHUNK_EPISODES = 160;
 export const DEPTH = 2;
 /** At most this many workers hold the same chunk at once (the first and the one that takes it over). */
 const COPIES = 2;
-/** Numbers per result (Batch's RESULT_FIELDS) and per start (START_FIELDS). */
-const RESULT_FIELDS = 4;
-const START_FIELDS = 8;
 /** Asks the run for all that is left of the current phase. */
 const WHOLE_PHASE = 0x7fffffff;
 
 /** The worker count the browser suggests: one per core it reports, at least 1. */
 export function defaultWorkers() {
   const n = Math.floor(Number(globalThis.navigator?.hardwareConcurrency));
-  return Number.isFinite(n) && n >= 1 ? Math.min(n, MAX_WORKERS) : 1;
+  return Number.isFinite(n) && n >= 1 ? Math.min(n, max_workers()) : 1;
 }
 
 /**
@@ -61,6 +57,9 @@ export function defaultWorkers() {
  * completed on the page's thread (the workers' come through `app.onGenerations` as they arrive).
  */
 export function createEvolver(app) {
+  /** Numbers per result and per start in the worker's arrays (the core's worker wire format, src/formats/batch.rs). */
+  const RESULT_FIELDS = result_fields();
+  const START_FIELDS = start_fields();
   /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed × CATCH_UP_FRAMES). */
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
@@ -437,7 +436,7 @@ export function createEvolver(app) {
     },
     /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
     setWorkers(n) {
-      workerCount = Math.max(1, Math.min(MAX_WORKERS, Math.floor(n)));
+      workerCount = Math.max(1, Math.min(max_workers(), Math.floor(n)));
       if (pool !== null && pool.length > 0) resize(workerCount);
     },
     /** Whether evaluation runs in Web Workers. */

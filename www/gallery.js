@@ -4,6 +4,8 @@
 // 11) they face the prey the arena shows (the run's prey champion of the shown generation, a link's prey), in that
 // prey's trial, and the caption says which.
 
+import { MODE } from './modes.js';
+
 const $ = (id) => document.getElementById(id);
 
 /**
@@ -13,14 +15,14 @@ const $ = (id) => document.getElementById(id);
  */
 function preyToFace(store, preyFrom) {
   const { run, shown } = store.state;
-  if (run.mode() === 'predator') return { prey: null, trial: 0, words: '' };
+  if (run.mode() === MODE.predator) return { prey: null, trial: 0, words: '' };
   if (shown.prey) return { prey: shown.prey.clone(), trial: shown.trial, words: preyFrom(shown) };
   const trial = run.latest_trial();
   if (trial !== undefined) {
     try {
       const prey = run.prey_of(trial, run.latest_generation());
       if (prey) {
-        const what = run.mode() === 'coevolve' ? 'the prey champion' : 'the best prey';
+        const what = run.mode() === MODE.coevolve ? 'the prey champion' : 'the best prey';
         return { prey, trial, words: `${what} of generation ${run.latest_generation()} (trial ${trial + 1})` };
       }
     } catch {
@@ -70,7 +72,7 @@ export async function createGallery(wasm, store, ui) {
   const title = $('gallery-title');
   const paper = `The paper's predators (seed ${data.seed}, trial ${data.trial})`;
   const retitle = () => {
-    title.textContent = store.state.run.mode() === 'predator' ? `${paper}:` : `${paper}, against the prey shown:`;
+    title.textContent = store.state.run.mode() === MODE.predator ? `${paper}:` : `${paper}, against the prey shown:`;
   };
   store.on('run', retitle);
   retitle();

@@ -3,6 +3,7 @@
 // or the current run's best), or predator and prey together. Changing it starts a new run (asking before one in
 // progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states
 // that never occur greyed and explained, editable like the predator's.
+import { MODE, MODE_NAMES } from './modes.js';
 import { createPolicyTable } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
@@ -21,9 +22,9 @@ function unreachable(state) {
 
 /** What each mode is called, for notes and messages. */
 const MODE_WORDS = {
-  predator: 'the predator evolves against the rule prey (the paper)',
-  prey: 'the prey evolves against a fixed predator',
-  coevolve: 'predator and prey evolve together',
+  [MODE.predator]: 'the predator evolves against the rule prey (the paper)',
+  [MODE.prey]: 'the prey evolves against a fixed predator',
+  [MODE.coevolve]: 'predator and prey evolve together',
 };
 
 /**
@@ -52,7 +53,7 @@ export function createMode(wasm, store, ui) {
   let predatorBest = null;
   function keepPredatorBest() {
     const { run } = store.state;
-    if (run.mode() !== 'predator' || run.latest_trial() === undefined) return;
+    if (run.mode() !== MODE.predator || run.latest_trial() === undefined) return;
     const p = run.predator_of(run.latest_trial(), run.latest_generation());
     predatorBest = p.text();
     p.free();
@@ -96,7 +97,7 @@ export function createMode(wasm, store, ui) {
   async function choose(kind) {
     let against = null;
     let from = '';
-    if (kind === 'prey') {
+    if (kind === MODE.prey) {
       const choice = choices.get(els.against.value);
       against = choice?.digits() ?? null;
       if (!against) {
@@ -120,16 +121,18 @@ export function createMode(wasm, store, ui) {
     ui.say(`A new run is ready: ${MODE_WORDS[kind]}. Press Start.`);
   }
 
+  // The choices are in the core's order of the modes, and take its names.
+  [...els.mode.options].forEach((option, i) => { option.value = MODE_NAMES[i]; });
   els.mode.addEventListener('change', () => choose(els.mode.value));
-  els.against.addEventListener('change', () => { if (els.mode.value === 'prey') choose('prey'); });
+  els.against.addEventListener('change', () => { if (els.mode.value === MODE.prey) choose(MODE.prey); });
 
   /** Shows the store's mode in the controls. */
   function render() {
     const { mode } = store.state;
     els.mode.value = mode.kind;
     // Beyond the paper the line under the toolbar says what runs (the paper's view keeps its layout).
-    els.details.hidden = mode.kind === 'predator';
-    if (mode.kind === 'prey') {
+    els.details.hidden = mode.kind === MODE.predator;
+    if (mode.kind === MODE.prey) {
       // The run's predator may be none of the listed ones (a link's, a resumed run's): it is listed as its own.
       const listed = [...choices.entries()].find(([value, c]) => value !== 'best' && c.digits() === mode.against);
       if (listed) els.against.value = listed[0];
@@ -139,12 +142,12 @@ export function createMode(wasm, store, ui) {
       }
       els.note.textContent = `The prey evolve against ${mode.from || 'this predator'}: ${mode.against}.`;
     } else {
-      els.note.textContent = mode.kind === 'coevolve'
+      els.note.textContent = mode.kind === MODE.coevolve
         ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; Figure 5 shows both populations, and the matrix beside it (under it on a narrow screen) pits every 10th generation\'s champions against each other.'
         : 'The paper\'s experiment: predators evolve against the rule prey.';
     }
     document.body.dataset.mode = mode.kind;
-    els.against.closest('.mode-against').hidden = mode.kind !== 'prey';
+    els.against.closest('.mode-against').hidden = mode.kind !== MODE.prey;
   }
   store.on('mode', render);
   store.on('run', render);
@@ -170,7 +173,7 @@ export function createMode(wasm, store, ui) {
     if (shown.preyNote) return shown.preyNote;
     switch (shown.kind) {
       case 'follow': case 'best':
-        return `${store.state.run.mode() === 'coevolve' ? 'the prey champion' : 'the best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`;
+        return `${store.state.run.mode() === MODE.coevolve ? 'the prey champion' : 'the best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`;
       case 'edited': return 'the prey, edited by hand';
       case 'link': return 'the prey shared by the link';
       default: return 'the prey of the pair chosen';

@@ -3,6 +3,7 @@
 // (docs/model.md section 11) a prey run's Figure 5 is the prey's (its rate the escape rate) and a co-evolution's has
 // a panel per population, the predators' above the prey's: the text, the table and the note under the plot say so.
 
+import { MODE } from './modes.js';
 import { pct } from './status.js';
 
 const PLOT_MS = 300;
@@ -81,7 +82,7 @@ export function createPlot(wasm, store, { notify, budget }) {
     text.textContent = numbers.panels.map((p) => sentence(p, st.fixed_positions, several)).join(' ');
     fillTable(numbers.panels);
     const mode = run.mode();
-    modeNote.hidden = mode === 'predator';
+    modeNote.hidden = mode === MODE.predator;
     modeNote.textContent = MODE_NOTES[mode] ?? '';
     canvas.setAttribute('aria-label', LABELS[mode] ?? LABELS.predator);
   }

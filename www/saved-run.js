@@ -2,6 +2,8 @@
 // when a save fails, so that nothing is lost without a question: a reload says when the save it offers is older
 // than the run was.
 
+import { is_fingerprint, shown_within } from '../pkg/predator_cga.js';
+
 const $ = (id) => document.getElementById(id);
 const els = { resume: $('resume'), resumeText: $('resume-text'), resumeYes: $('resume-yes'), resumeNo: $('resume-no') };
 
@@ -36,15 +38,14 @@ const samePosition = (a, b) => a.trial === b.trial && a.generation === b.generat
 /** A position read back from storage, or null when it is not one (the storage is outside input too). */
 function readPosition(p) {
   const count = (n) => Number.isSafeInteger(n) && n >= 0;
-  return p && count(p.trial) && count(p.generation) && typeof p.fingerprint === 'string' && /^[0-9a-f]{16}$/.test(p.fingerprint)
+  return p && count(p.trial) && count(p.generation) && typeof p.fingerprint === 'string' && is_fingerprint(p.fingerprint)
     ? { trial: p.trial, generation: p.generation, fingerprint: p.fingerprint } : null;
 }
 
 /** Why a save failed, in words. */
 function reasonOf(e) {
   if (e?.name === 'QuotaExceededError') return 'the browser\'s storage for this page is full';
-  const text = String(e?.message ?? e).replace(/[\u0000-\u001f\u007f]/g, ' ');
-  return text.length > REASON_CHARS ? `${text.slice(0, REASON_CHARS)}…` : text;
+  return shown_within(String(e?.message ?? e), REASON_CHARS);
 }
 
 /** The note of a failed save ({ saved: position or null, reached: position, reason }), or null. */

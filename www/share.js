@@ -1,5 +1,6 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
+import { MODE } from './modes.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -209,7 +210,7 @@ export function createSharing(wasm, store, ui) {
     let replaced = false;
     if (link.names_run()) {
       // What the run evolves: the link's `mode` (docs/url-format.md), else the paper's experiment.
-      const mode = link.mode() ?? 'predator';
+      const mode = link.mode() ?? MODE.predator;
       actions.setMode({ kind: mode, against: link.against() ?? null, from: 'the link' });
       actions.useParams(link.params());
       try {
@@ -283,7 +284,7 @@ export function createSharing(wasm, store, ui) {
     } else {
       const params = run.params();
       const plain = new wasm.Params();
-      if (!params.equals(plain) || run.mode() !== 'predator') hash = runLink(run, params);
+      if (!params.equals(plain) || run.mode() !== MODE.predator) hash = runLink(run, params);
       params.free();
       plain.free();
     }

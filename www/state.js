@@ -2,6 +2,8 @@
 // arena shows and the view mode. Only the actions here change them; the panels call the actions and redraw from the
 // state when the store says what changed (STYLE point 14: no module assigns another's fields).
 
+import { MODE } from './modes.js';
+
 /** Presses of Step queue at most this many generations. */
 const MAX_QUEUED_STEPS = 10;
 
@@ -52,7 +54,7 @@ export function createStore(wasm) {
      * What a new run evolves (www/mode.js): { kind: 'predator' (the paper's), 'prey' (against the fixed predator
      * `against`, 64 digits) or 'coevolve', against, from (words for where `against` came from) }.
      */
-    mode: Object.freeze({ kind: 'predator', against: null, from: '' }),
+    mode: Object.freeze({ kind: MODE.predator, against: null, from: '' }),
   };
   /** The latest recorded generation when the Step under way began ("trial/generation"): it ends with a newer one. */
   let stepFrom = '';
@@ -163,13 +165,13 @@ export function createStore(wasm) {
     /** Replaces the run with a new one of the current parameters; returns false (with the reason thrown) if refused. */
     newRun() {
       const { kind, against } = s.mode;
-      actions.setRun(kind === 'prey' ? wasm.Run.prey(s.params, against)
-        : kind === 'coevolve' ? wasm.Run.coevolution(s.params) : new wasm.Run(s.params));
+      actions.setRun(kind === MODE.prey ? wasm.Run.prey(s.params, against)
+        : kind === MODE.coevolve ? wasm.Run.coevolution(s.params) : new wasm.Run(s.params));
     },
 
     /** Sets what a new run evolves (see `mode`); the run in progress keeps its own until `newRun`. */
     setMode({ kind, against = null, from = '' }) {
-      s.mode = Object.freeze({ kind, against: kind === 'prey' ? against : null, from: kind === 'prey' ? from : '' });
+      s.mode = Object.freeze({ kind, against: kind === MODE.prey ? against : null, from: kind === MODE.prey ? from : '' });
       emit('mode', {});
     },
 

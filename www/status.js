@@ -3,6 +3,7 @@
 // time; and the sentences the announcer speaks. Beyond the paper (docs/model.md section 11) a prey run's line gives
 // the prey's escape rate, and a co-evolution's names both populations: the predators' best, mean and capture rate
 // (their champion's in brackets), then the prey's best, mean and escape rate (their champion's in brackets).
+import { MODE } from './modes.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -89,10 +90,10 @@ export function createStatus(store, { announce }) {
     const g = st.latest_generation;
     if (g === undefined) return 'Nothing has been evaluated yet.';
     const where = `Trial ${st.latest_trial + 1} of ${st.trials}, generation ${g} of ${st.generations}`;
-    if (st.mode === 'prey') {
+    if (st.mode === MODE.prey) {
       return `${where}: the prey's best fitness ${fmt(st.best, 0)}, mean ${fmt(st.mean, 0)}, escape rate ${pct(escape(st.capture_rate))}.`;
     }
-    if (st.mode === 'coevolve') {
+    if (st.mode === MODE.coevolve) {
       const prey = st.prey_best === undefined ? 'the prey not yet evaluated'
         : `the prey's best fitness ${fmt(st.prey_best, 0)}, escape rate ${pct(escape(st.prey_capture_rate))} (their champion's ${pct(escape(st.prey_best_capture_rate))})`;
       return `${where}: the predators' best fitness ${fmt(st.best, 0)}, capture rate ${pct(st.capture_rate)} (their champion's ${pct(st.best_capture_rate)}); ${prey}.`;
@@ -136,8 +137,8 @@ export function createStatus(store, { announce }) {
     setText(els.best, fmt(st.best));
     setText(els.mean, fmt(st.mean));
     // A prey population's rate is its escape rate; a co-evolution shows the prey's beside the predators'.
-    const prey = st.mode === 'prey';
-    const co = st.mode === 'coevolve';
+    const prey = st.mode === MODE.prey;
+    const co = st.mode === MODE.coevolve;
     setText(els.rateName, prey ? 'escape rate' : 'capture rate');
     setText(els.capture, prey ? rates(escape(st.capture_rate), escape(st.best_capture_rate)) : rates(st.capture_rate, st.best_capture_rate));
     els.side.hidden = !(prey || co);

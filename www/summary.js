@@ -4,6 +4,7 @@
 // predator is the fittest, on its trial's fixed starts, of the bests of the generations with a fixed evaluation, as
 // `Run.summary(…, true)` finds it, but evaluated a few at a time in tasks of at most SLICE_MS (at the paper's settings
 // 31 predators × 100 episodes, 40–100 ms in one piece at a trial's end): the card shows when it is found.
+import { MODE } from './modes.js';
 import { duration, pct } from './status.js';
 import { scrollBehavior } from './motion.js';
 
@@ -122,7 +123,7 @@ export function createSummary(store, ui) {
   }
 
   /** Whether the run is the paper's experiment (beyond it, docs/model.md section 11, the paper's figures do not apply). */
-  const paperRun = () => store.state.run.mode() === 'predator';
+  const paperRun = () => store.state.run.mode() === MODE.predator;
 
   /** A row of the card. */
   function row(term, value, paperValue) {
@@ -162,7 +163,7 @@ export function createSummary(store, ui) {
         ? `trial ${best.trial + 1}, generation ${best.generation}: captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness ${best.fitness.toFixed(1)})`
         : '–'));
     } else {
-      rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.mode() === 'coevolve' ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
+      rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.mode() === MODE.coevolve ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
     }
     els.title.textContent = title;
     els.list.replaceChildren(...rows.flat());

@@ -489,8 +489,7 @@ impl Experiment {
                 )));
             }
             bounds::check_history(&t.history, &s.config, false).map_err(message)?;
-            let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
-            if t.fingerprint.len() != 16 || !t.fingerprint.bytes().all(hex) {
+            if !crate::cga::fingerprint::is_hex(&t.fingerprint) {
                 return Err(message("its fingerprint is not 16 hex digits".into()));
             }
         }

@@ -47,9 +47,28 @@ pub fn hex(v: u64) -> String {
     format!("{v:016x}")
 }
 
+/// Whether `text` is a fingerprint's text form, as [`hex`] writes it.
+pub fn is_hex(text: &str) -> bool {
+    text.len() == 16 && text.bytes().all(|b| matches!(b, b'0'..=b'9' | b'a'..=b'f'))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_text_form_is_sixteen_lower_case_hex_digits() {
+        assert!(is_hex(&hex(0)) && is_hex(&hex(u64::MAX)) && is_hex("eb2b0abb4499c314"));
+        for bad in [
+            "EB2B0ABB4499C314",
+            "eb2b0abb4499c31",
+            "eb2b0abb4499c3145",
+            "eb2b0abb4499c31g",
+            "",
+        ] {
+            assert!(!is_hex(bad), "{bad}");
+        }
+    }
 
     #[test]
     fn matches_the_published_fnv1a_vectors() {

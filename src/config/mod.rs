@@ -10,6 +10,9 @@
 //! [`Config::validate`] refuses out-of-range values with a sentence naming the field.
 
 mod fields;
+mod schema;
+
+pub use schema::{Field, FieldSchema, Kind, Tag, FIELDS};
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -25,7 +28,7 @@ pub enum FitnessVariant {
 }
 
 impl FitnessVariant {
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             FitnessVariant::Paper => "paper",
             FitnessVariant::Literal => "literal",
@@ -269,31 +272,42 @@ impl Config {
         ]
     }
 
+    /// The single-number fields (not the movement tables) with their values and
+    /// allowed ranges, in the order [`Config::validate`] checks them (some bounds
+    /// follow other fields).
+    pub(crate) fn numbers(&self) -> [(&'static str, f64, f64, f64); 9] {
+        [
+            ("mutation_rate", self.mutation_rate, 0.0, 1.0),
+            ("capture_score", self.capture_score, 0.0, D_MAX),
+            ("capture_multiplier", self.capture_multiplier, 0.0, 1_000.0),
+            ("robot_radius", self.robot_radius, 0.0, 50.0),
+            // Far enough apart is still likely enough that drawing a start ends quickly.
+            (
+                "start_min_sep",
+                self.start_min_sep,
+                0.0,
+                ARENA_SIZE - 2.0 * self.robot_radius,
+            ),
+            ("obstacle_near", self.obstacle_near, 0.0, 150.0),
+            (
+                "obstacle_medium",
+                self.obstacle_medium,
+                self.obstacle_near,
+                150.0,
+            ),
+            ("target_near", self.target_near, 0.0, 60.0),
+            ("prey_hazard", self.prey_hazard, 0.0, 150.0),
+        ]
+    }
+
     /// Checks every field; the first offending one is named in the error.
     pub fn validate(&self) -> Result<(), ConfigError> {
         for (field, v, lo, hi) in self.counts() {
             check_count(field, v, lo, hi)?;
         }
-        check_range("mutation_rate", self.mutation_rate, 0.0, 1.0)?;
-        check_range("capture_score", self.capture_score, 0.0, D_MAX)?;
-        check_range("capture_multiplier", self.capture_multiplier, 0.0, 1_000.0)?;
-        check_range("robot_radius", self.robot_radius, 0.0, 50.0)?;
-        // Far enough apart is still likely enough that drawing a start ends quickly.
-        check_range(
-            "start_min_sep",
-            self.start_min_sep,
-            0.0,
-            ARENA_SIZE - 2.0 * self.robot_radius,
-        )?;
-        check_range("obstacle_near", self.obstacle_near, 0.0, 150.0)?;
-        check_range(
-            "obstacle_medium",
-            self.obstacle_medium,
-            self.obstacle_near,
-            150.0,
-        )?;
-        check_range("target_near", self.target_near, 0.0, 60.0)?;
-        check_range("prey_hazard", self.prey_hazard, 0.0, 150.0)?;
+        for (field, v, lo, hi) in self.numbers() {
+            check_range(field, v, lo, hi)?;
+        }
         for (table, moves) in [
             ("predator_moves", &self.predator_moves),
             ("prey_moves", &self.prey_moves),

@@ -20,7 +20,7 @@ use super::records_digest::records_digest;
 use crate::cga::bounds::check_history;
 use crate::cga::coevolution::Setup;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
-use crate::cga::fingerprint::hex;
+use crate::cga::fingerprint::{hex, is_hex};
 use crate::cga::record::GenerationRecord;
 use crate::cga::side::Role;
 use crate::config::{Config, ConfigError};
@@ -482,8 +482,7 @@ impl RunFile {
 }
 
 fn check_hex(s: &str, trial: Option<usize>) -> Result<(), RunFileError> {
-    let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
-    if s.len() == 16 && s.bytes().all(hex) {
+    if is_hex(s) {
         Ok(())
     } else {
         Err(RunFileError::NotHex {

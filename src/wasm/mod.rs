@@ -64,6 +64,19 @@ pub fn max_workers() -> u32 {
     crate::formats::link::MAX_WORKERS
 }
 
+/// Whether `text` is a run fingerprint's text form (16 lower-case hex digits).
+#[wasm_bindgen]
+pub fn is_fingerprint(text: &str) -> bool {
+    crate::cga::fingerprint::is_hex(text)
+}
+
+/// Untrusted `text` as a message shows it: control characters escaped, and past
+/// `limit` characters cut (see [`crate::quote`]).
+#[wasm_bindgen]
+pub fn shown_within(text: &str, limit: usize) -> String {
+    crate::quote::shown_within(text, limit)
+}
+
 /// A population's role as the page names it (`predator` when left out).
 fn role(name: Option<&str>) -> Result<Role, JsError> {
     name.map_or(Ok(Role::Predator), |n| {

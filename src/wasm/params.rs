@@ -51,6 +51,12 @@ impl Params {
         self.0.seed.to_string()
     }
 
+    /// The parameters form's fields (`name`, `label`, `tag`, `hint`, `kind`, `options`,
+    /// `min`, `max`: [`crate::config::FieldSchema`]), with their ranges in these settings.
+    pub fn schema(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.0.config.schema()).map_err(js_error)
+    }
+
     /// Every settable field's dotted name.
     pub fn names() -> Vec<String> {
         formats::Params::names()

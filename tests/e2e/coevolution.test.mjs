@@ -261,8 +261,8 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
     await page.selectOption('#replay-generation', '5');
     const pair = await page.evaluate(() => {
       const { shown, run } = window.predatorApp.store.state;
-      const p = run.champion('predator', shown.trial, 5);
-      const q = run.champion('prey', shown.trial, 5);
+      const p = run.predator_of(shown.trial, 5);
+      const q = run.prey_of(shown.trial, 5);
       const r = { predator: shown.policy.text(), prey: shown.prey?.text(), p: p.text(), q: q.text() };
       p.free(); q.free();
       return r;

@@ -80,7 +80,7 @@ test('the status line reads one Run.status() object per refresh instead of a cal
     await page.evaluate(() => {
       const proto = Object.getPrototypeOf(window.predatorApp.run);
       window.__calls = {};
-      for (const name of ['status', 'latest_best', 'latest_mean', 'latest_capture_rate', 'latest_best_capture_rate', 'fingerprint']) {
+      for (const name of ['status', 'fingerprint']) {
         const original = proto[name];
         proto[name] = function counted(...args) {
           window.__calls[name] = (window.__calls[name] ?? 0) + 1;
@@ -94,9 +94,10 @@ test('the status line reads one Run.status() object per refresh instead of a cal
     await page.getByRole('button', { name: 'Pause', exact: true }).click();
     const calls = await page.evaluate(() => window.__calls);
     assert.ok((calls.status ?? 0) >= 5, `the status line refreshed from Run.status() (${calls.status ?? 0} calls)`);
-    for (const name of ['latest_best', 'latest_mean', 'latest_capture_rate', 'latest_best_capture_rate', 'fingerprint']) {
-      assert.equal(calls[name] ?? 0, 0, `no separate ${name}() call (got ${calls[name] ?? 0})`);
-    }
+    assert.equal(calls.fingerprint ?? 0, 0, `no separate fingerprint() call (got ${calls.fingerprint ?? 0})`);
+    const gone = await page.evaluate(() => ['latest_best', 'latest_mean', 'latest_capture_rate', 'latest_best_capture_rate']
+      .filter((name) => name in Object.getPrototypeOf(window.predatorApp.run)));
+    assert.deepEqual(gone, [], 'the statistics are read from the status object only: the run has no getter per number');
     const shown = await page.evaluate(() => ({ fp: document.getElementById('fingerprint').textContent, status: window.predatorApp.run.status() }));
     assert.equal(shown.fp, shown.status.fingerprint, 'the fingerprint shown is the status object\'s');
     assert.deepEqual(errors, []);

@@ -18,6 +18,7 @@
 //! | `saved_run` | an `ExperimentState` | restore, plot, resume until one generation completes, one individual a call as the page does, and save again |
 //! | `starts` | a starts file, and one `--start` | evaluate a predator from them |
 //! | `worker_reply` | results for a batch of a small live experiment | applied or refused; refused changes nothing; then plot and the next batch |
+//! | `worker_wire` | a batch's arrays as a Web Worker gets them (role, opponent, chromosomes, starts), and results' numbers as the page gets them back | evaluated: one result per chromosome, whose numbers read back as they were; results read back write the same numbers |
 //!
 //! A case fails on a panic, when parsing takes more than the time limit (100 ms in a
 //! release build), when one call of its next step does, or when the next step finds
@@ -33,10 +34,15 @@
 use plotters::prelude::*;
 use predator_cga::cga::batch::{BatchEvaluator, BatchKey};
 use predator_cga::cga::chromosome::Chromosome;
+use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::evaluation::{evaluate, Evaluation};
 use predator_cga::cga::experiment::{run_fingerprint, ExperimentState};
 use predator_cga::cga::random::trial_rng;
+use predator_cga::cga::side::Role;
 use predator_cga::figure5::{draw, Figure5Data};
+use predator_cga::formats::batch::{
+    decode_results, encode_results, side_of, WireBatch, WorkerEvaluator,
+};
 use predator_cga::formats::records_digest::records_digest;
 use predator_cga::formats::{
     parse_start, parse_starts, predator_link, run_link, Link, Params, RunFile, StartChoice,
@@ -1653,6 +1659,200 @@ impl Target for ReplyTarget {
     }
 }
 
+/// The worker wire format (`src/formats/batch.rs`): honest batches of small live
+/// experiments as arrays, mutated (roles that are no role, opponents and chromosomes of
+/// the wrong length or with codes past 7, starts cut short, non-finite, huge, out of
+/// the arena or with a zero heading), and results' numbers of every kind.
+pub struct WireTarget {
+    bases: Vec<(Config, WireBatch)>,
+}
+
+/// A batch as a worker receives it, and numbers as the page receives back.
+pub struct WireInput {
+    config: Config,
+    role: String,
+    fixed: bool,
+    opponent: Vec<u8>,
+    chromosomes: Vec<u8>,
+    starts: Vec<f64>,
+    results: Vec<f64>,
+}
+
+impl WireTarget {
+    pub fn new() -> Self {
+        let mut bases = Vec::new();
+        for mut e in experiments().into_iter().filter(|e| !e.is_done()) {
+            let config = e.config().clone();
+            if let Some(b) = e.next_batch(1 + bases.len() % 6) {
+                bases.push((config, WireBatch::of(&b)));
+            }
+        }
+        let predator = Chromosome::uniform(3);
+        let mut prey = Experiment::with_setup(small(), 2, Setup::prey_against(predator))
+            .expect("a valid configuration");
+        let b = prey.next_batch(4).expect("a live experiment");
+        bases.push((small(), WireBatch::of(&b)));
+        WireTarget { bases }
+    }
+}
+
+fn wild_number(g: &mut Gen, old: f64) -> f64 {
+    *pick(
+        g,
+        &[
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            1e300,
+            -1e300,
+            -0.0,
+            0.0,
+            5e-324,
+            -7.0,
+            301.0,
+            1e9,
+            old * 2.0,
+            old + 1.0,
+            -old,
+        ],
+    )
+}
+
+impl Target for WireTarget {
+    type Input = WireInput;
+    type Accepted = (Vec<f64>, usize);
+    fn name(&self) -> &'static str {
+        "worker_wire"
+    }
+    fn generate(&self, g: &mut Gen) -> WireInput {
+        let (config, b) = pick(g, &self.bases);
+        let mut w = WireInput {
+            config: config.clone(),
+            role: b.key.role.name().to_string(),
+            fixed: b.key.fixed,
+            opponent: b.opponent.clone(),
+            chromosomes: b.chromosomes.clone(),
+            starts: b.starts.clone(),
+            results: encode_results(&vec![Evaluation::default(); 1 + below(g, 4)]),
+        };
+        if chance(g, 15) {
+            return w;
+        }
+        for _ in 0..1 + below(g, 4) {
+            match below(g, 10) {
+                0 => w.role = pick(g, &["predator", "prey", "Prey", "", "wolf"]).to_string(),
+                1 => w.role = random_text(g).chars().take(40).collect(),
+                2 => {
+                    w.opponent = match below(g, 4) {
+                        0 => Vec::new(),
+                        1 => vec![below(g, 8) as u8; 64],
+                        2 => vec![below(g, 256) as u8; 64],
+                        _ => vec![0; below(g, 130)],
+                    }
+                }
+                3 => {
+                    let keep = below(g, w.chromosomes.len() + 2);
+                    w.chromosomes.truncate(keep);
+                }
+                4 => {
+                    if !w.chromosomes.is_empty() {
+                        let i = below(g, w.chromosomes.len());
+                        w.chromosomes[i] = below(g, 256) as u8;
+                    }
+                    let extra = below(g, 3) * 64;
+                    w.chromosomes.extend((0..extra).map(|_| below(g, 8) as u8));
+                }
+                5 => {
+                    let keep = below(g, w.starts.len() + 2);
+                    w.starts.truncate(keep);
+                }
+                6 | 7 => {
+                    if !w.starts.is_empty() {
+                        let i = below(g, w.starts.len());
+                        w.starts[i] = wild_number(g, w.starts[i]);
+                    }
+                }
+                8 => {
+                    // A heading of zero length, or a start repeated.
+                    if w.starts.len() >= 8 {
+                        let k = 8 * below(g, w.starts.len() / 8);
+                        if chance(g, 50) {
+                            w.starts[k + 2] = 0.0;
+                            w.starts[k + 3] = 0.0;
+                        } else {
+                            let start: Vec<f64> = w.starts[k..k + 8].to_vec();
+                            w.starts.extend(start);
+                        }
+                    }
+                    w.fixed = !w.fixed;
+                }
+                _ => {
+                    let n = below(g, 14);
+                    w.results = (0..n)
+                        .map(|_| {
+                            let base = below(g, 1000) as f64;
+                            if chance(g, 50) {
+                                base
+                            } else {
+                                wild_number(g, base)
+                            }
+                        })
+                        .collect();
+                }
+            }
+        }
+        w
+    }
+    fn show(&self, w: &WireInput) -> String {
+        show_text(&format!(
+            "role {:?}, fixed {}, opponent {:?}, chromosomes {:?}, starts {:?}, results {:?}",
+            w.role, w.fixed, w.opponent, w.chromosomes, w.starts, w.results
+        ))
+    }
+    fn parse(&self, w: &WireInput) -> Option<(Vec<f64>, usize)> {
+        // The reply side: numbers read back as results write the same numbers.
+        if let Ok(results) = decode_results(&w.results) {
+            let again = encode_results(&results);
+            let same = again.len() == w.results.len()
+                && again
+                    .iter()
+                    .zip(&w.results)
+                    .all(|(a, b)| a.to_bits() == b.to_bits() || a == b);
+            assert!(same, "results read back write other numbers");
+        }
+        let role: Role = w.role.parse().ok()?;
+        let side = side_of(role, Some(&w.opponent)).ok()?;
+        let mut worker = WorkerEvaluator::new(&w.config).expect("a valid configuration");
+        let numbers = worker
+            .evaluate(&side, w.fixed, &w.chromosomes, &w.starts)
+            .ok()?;
+        Some((numbers, w.chromosomes.len() / 64))
+    }
+    fn next(
+        &self,
+        (numbers, individuals): (Vec<f64>, usize),
+        clock: &mut Clock,
+    ) -> Result<(), String> {
+        let results = clock
+            .time(|| decode_results(&numbers))
+            .map_err(|e| format!("the worker's own results do not read back: {e}"))?;
+        if results.len() != individuals {
+            return Err(format!(
+                "{} results for {individuals} chromosomes",
+                results.len()
+            ));
+        }
+        if encode_results(&results)
+            .iter()
+            .zip(&numbers)
+            .any(|(a, b)| a.to_bits() != b.to_bits())
+        {
+            return Err("the worker's results read back as other numbers".into());
+        }
+        Ok(())
+    }
+}
+
 /// Every parser's tally, in the order of the table above, run on `threads` threads and
 /// timed as `timing` says.
 pub fn run_all(
@@ -1691,6 +1891,7 @@ pub fn run_all(
         job("saved_run", SavedRunTarget::new, (cases, seed + 4, timing)),
         job("starts", StartsTarget::new, (cases, seed + 5, timing)),
         job("worker_reply", ReplyTarget::new, (cases, seed + 6, timing)),
+        job("worker_wire", WireTarget::new, (cases, seed + 7, timing)),
     ];
     // `FUZZ_ONLY=run_file,link` runs only those.
     let only = std::env::var("FUZZ_ONLY").ok();
@@ -1702,6 +1903,7 @@ pub fn run_all(
         "saved_run",
         "starts",
         "worker_reply",
+        "worker_wire",
     ];
     let jobs: Vec<Job> = jobs
         .into_iter()

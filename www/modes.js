@@ -1,0 +1,11 @@
+// modes.js: what a run can evolve, by the core's names for it (mode_names(): src/cga/coevolution.rs's Mode, the one
+// spelling links' mode= and the CLI's --mode share), in the order the page offers them.
+import init, { mode_names } from '../pkg/predator_cga.js';
+
+await init();
+const [predator, prey, coevolve] = mode_names();
+
+/** The modes: MODE.predator (the paper's experiment), MODE.prey (against a fixed predator), MODE.coevolve. */
+export const MODE = Object.freeze({ predator, prey, coevolve });
+/** Every mode's name, in the order of the page's "What evolves" choice. */
+export const MODE_NAMES = Object.freeze([predator, prey, coevolve]);
