@@ -317,7 +317,7 @@ fn run_files_export_and_open_and_refusals_say_why() {
     for _ in 0..3 {
         run.step_generation();
     }
-    let json = run.export_json().expect("exports");
+    let json = run.export_json();
     let opened = Run::open(&json).expect("opens");
     assert!(opened.is_loaded() && opened.is_done());
     assert_eq!(opened.fingerprint(), run.fingerprint());
@@ -326,7 +326,7 @@ fn run_files_export_and_open_and_refusals_say_why() {
         opened.best_policy(0, 2).expect("exists").text(),
         run.best_policy(0, 2).expect("exists").text()
     );
-    assert_eq!(opened.export_json().expect("exports"), json);
+    assert_eq!(opened.export_json(), json);
     let csv = run.export_csv();
     assert_eq!(csv.lines().count(), 1 + 3);
     assert!(csv.starts_with("trial,seed,generation,best,mean"));
@@ -394,7 +394,7 @@ fn the_arena_and_the_plot_draw() {
         run.step_generation();
     }
     let world = run.world(0).expect("trial 1");
-    let policy = run.best_policy(0, 4).expect("a best");
+    let policy = run.best_policy(0, 3).expect("a best");
     let replay = world.replay(&policy, 2).expect("start 2");
     let mut view = ArenaView::new(canvas()).expect("a view");
     view.resize(320.0, 2.0);

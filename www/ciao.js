@@ -1,7 +1,7 @@
 // ciao.js: a co-evolution's arms race, live (docs/model.md section 11): the CIAO matrix (Cliff & Miller's "current
 // individual vs ancestral opponents") of one trial, drawn beside Figure 5 as it grows. Every time both populations
 // have a champion evaluated on the fixed positions (every 10th generation at the paper's settings), the matrix gains a
-// row and a column; the core computes the new cells a few milliseconds a frame (src/wasm/ciao.rs) and draws them with
+// row and a column; the core computes the new cells a few milliseconds a frame (src/cga/ciao.rs, GrowingCiao) and draws them with
 // the drawing of the command line's ciao.svg. Pressing a cell, or choosing a pair in the list (the keyboard's and
 // screen reader's way), replays that predator champion against that prey champion in the arena. The text alternative
 // is a sentence for screen readers and a table of every cell.

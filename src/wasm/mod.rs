@@ -1,19 +1,21 @@
-//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
-//!
-//! Nothing here models or parses anything; every handle wraps a core type, delegates to
-//! it and turns its errors into sentences a person can read. The formats (links,
-//! parameters as text, the run file) live in [`crate::formats`], shared with the CLI:
-//! - [`Params`]: a [`formats::Params`](crate::formats::Params), a configuration and a
-//!   seed being edited;
-//! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in
-//!   Web Workers ([`Batch`], [`BatchEvaluator`]), a whole trial in each
-//!   ([`TrialRunner`], at full speed), or within a per-frame time budget, or a run
-//!   opened from an exported [run file](crate::formats::RunFile) (read-only);
+//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`,
+//! mirroring its types. Each handle wraps a core type, delegates to it and turns its
+//! errors into sentences a person can read; the rules, formats and checks are the
+//! core's, where native tests, the CLI and `npm run fuzz` reach them. What only the
+//! browser has stays here: its clock (the time budgets of [`Run::advance`] and
+//! [`CiaoGrid::advance`]), its random seed, and its canvas.
+//! - [`Params`]: [`formats::Params`](crate::formats::Params), a configuration and a seed
+//!   being edited, with the form's [schema](crate::config::FIELDS);
+//! - [`Run`]: [`RunView`](crate::run_view::RunView), a live experiment or an opened run
+//!   file; evaluated in Web Workers batch by batch ([`Batch`], [`BatchEvaluator`]: the
+//!   [worker wire format](crate::formats::batch)) or a whole trial in each
+//!   ([`TrialRunner`]: [`SharedTrial`](crate::cga::trial::SharedTrial));
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
-//! - [`CiaoGrid`]: a co-evolution's CIAO matrix, growing as champions come;
-//! - [`Link`]: a [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
+//! - [`CiaoGrid`]: [`GrowingCiao`](crate::cga::ciao::GrowingCiao), a co-evolution's CIAO
+//!   matrix growing cell by cell;
+//! - [`Link`]: [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
 //!   (see `docs/url-format.md`).
 //!
 //! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with

@@ -56,14 +56,12 @@ impl Run {
         start(params, Setup::default())
     }
 
-    /// A new run of prey evolving against the fixed predator `predator` (64 octal
-    /// digits), not yet evaluated (docs/model.md section 11).
+    /// A new run of prey against the fixed predator `predator` (64 octal digits).
     pub fn prey(params: &Params, predator: &str) -> Result<Run, JsError> {
         start(params, Setup::prey_against(against(predator)?))
     }
 
-    /// A new co-evolution of predators and prey, not yet evaluated (docs/model.md
-    /// section 11).
+    /// A new co-evolution of predators and prey (docs/model.md section 11).
     pub fn coevolution(params: &Params) -> Result<Run, JsError> {
         start(params, Setup::Coevolution)
     }
@@ -95,8 +93,7 @@ impl Run {
         self.0.state_json().map_err(js_error)
     }
 
-    /// The run file: configuration, seed, per-generation statistics, best chromosome
-    /// per generation and fingerprints.
+    /// The run file (as `cga experiment --out` writes it).
     pub fn export_json(&self) -> String {
         self.export().to_json()
     }
@@ -125,10 +122,8 @@ impl Run {
         self.0.has_progress()
     }
 
-    /// Evaluates for about `budget_ms` milliseconds, or until `max_generations`
-    /// generations have completed; returns how many completed. Work goes one
-    /// individual at a time (well under a millisecond), with the clock read after
-    /// each, so a frame overruns its budget by at most one individual.
+    /// Evaluates one individual at a time for about `budget_ms` milliseconds, or until
+    /// `max_generations` generations have completed; returns how many completed.
     pub fn advance(&mut self, budget_ms: f64, max_generations: u32) -> u32 {
         let Ok(exp) = self.0.experiment_mut() else {
             return 0;
@@ -151,19 +146,15 @@ impl Run {
             .map_or(0, |e| e.step_generation().generations)
     }
 
-    /// The next share of evaluation for the Web Worker: at most `max_individuals`
-    /// individuals of the current phase (undefined when done, or for an opened file).
+    /// The next share of evaluation for a Web Worker (undefined when done or loaded).
     pub fn next_batch(&mut self, max_individuals: u32) -> Option<Batch> {
         let exp = self.0.experiment_mut().ok()?;
         let batch = exp.next_batch(max_individuals as usize)?;
         Some(Batch(WireBatch::of(&batch)))
     }
 
-    /// Takes back the worker's results for the batch with these key fields (as read
-    /// from the `Batch`; `role` is its population's, `predator` when left out);
-    /// returns the generations completed (0 or 1). Results not of the batch
-    /// `next_batch` last handed out, or that no evaluation could give, are refused
-    /// with the reason, changing nothing.
+    /// Takes back a worker's results for the batch of this key (`role` left out: the
+    /// predators); returns the generations completed. Results not due are refused.
     pub fn complete_batch(
         &mut self,
         trial: u32,
@@ -192,25 +183,21 @@ impl Run {
             .map_err(|e| js_error(format!("The results were not taken: {e}.")))
     }
 
-    /// What a Web Worker needs to run any of this run's trials (`TrialRunner.start`,
-    /// `TrialRunner.resume`): its configuration, seed and setup, as JSON.
+    /// What a Web Worker needs to run any of this run's trials (`TrialRunner.start`), as JSON.
     pub fn trial_spec_json(&self) -> Result<String, JsError> {
         let spec = self.trial_spec().map_err(js_error)?;
         serde_json::to_string(&spec).map_err(js_error)
     }
 
-    /// The state of the trial in progress as JSON, for `TrialRunner.resume` (undefined
-    /// when every trial has finished, or for an opened file).
+    /// The state of the trial in progress as JSON, for `TrialRunner.resume`.
     pub fn trial_state_json(&self) -> Result<Option<String>, JsError> {
         self.trial_state()
             .map(|s| serde_json::to_string(s).map_err(js_error))
             .transpose()
     }
 
-    /// Takes in the trial in progress as a worker ran it further (its
-    /// `TrialRunner.state_json()`), moving on to the next trial when it has finished;
-    /// returns the generations this completed. A state that cannot be read or does
-    /// not continue the trial in progress is refused with the reason, changing nothing.
+    /// Takes in the trial in progress as a worker ran it further; returns the
+    /// generations this completed. A state that does not continue it is refused.
     pub fn adopt_trial_state(&mut self, state_json: &str) -> Result<u32, JsError> {
         let exp = self.0.experiment_mut().map_err(js_error)?;
         let state = trial_state_from_json(state_json)
@@ -224,8 +211,7 @@ impl Run {
         serde_wasm_bindgen::to_value(&self.0.status()).map_err(js_error)
     }
 
-    /// What the finished trials `trials` (0-based; all finished ones when empty) show
-    /// (see [`crate::summary`]); with `find_best`, also the best predator.
+    /// What the finished trials `trials` (all when empty) show ([`crate::summary`]).
     pub fn summary(&self, trials: Vec<u32>, find_best: bool) -> Result<JsValue, JsError> {
         serde_wasm_bindgen::to_value(&self.0.summary(&trials, find_best)).map_err(js_error)
     }
@@ -298,14 +284,13 @@ impl Run {
             .map_err(js_error)
     }
 
-    /// The prey the arena replays for `generation` of `trial` (0-based): undefined for
-    /// the rule prey; in a co-evolution the prey that generation's predators faced.
+    /// The prey the arena replays for `generation` of `trial`: undefined for the rule prey.
     pub fn prey_of(&self, trial: u32, generation: u32) -> Result<Option<Policy>, JsError> {
         let prey = self.0.prey_of(trial, generation).map_err(js_error)?;
         Ok(prey.map(Policy::of))
     }
 
-    /// The generations of `trial` to offer for replay: the paper's first (a `Uint32Array`).
+    /// The generations of `trial` to offer for replay, the paper's first.
     pub fn replay_generations(&self, trial: u32) -> Vec<u32> {
         self.0.replay_generations(trial)
     }
