@@ -6,7 +6,8 @@
 //! [`START_FIELDS`] numbers (positions and heading vectors, no degrees to round), a
 //! result is [`RESULT_FIELDS`] numbers. Either direction is untrusted once it has
 //! crossed a thread: [`WorkerEvaluator::evaluate`] refuses arrays that are not whole
-//! chromosomes, whole finite starts or an opponent the role can face, and
+//! chromosomes, whole starts the arena could give (both robots inside it, headings
+//! of length 1) or an opponent the role can face, and
 //! [`decode_results`] refuses counts that are not whole numbers, each with a sentence;
 //! the run then checks that the results are the ones due
 //! ([`Experiment::complete_batch`](crate::cga::experiment::Experiment::complete_batch)).
@@ -19,7 +20,7 @@ use crate::cga::side::{Role, Side};
 use crate::cga::trial::TrialState;
 use crate::config::{Config, ConfigError};
 use crate::quote::shown_within;
-use crate::world::episode::{PreyController, Start};
+use crate::world::episode::{Model, PreyController, Start};
 use crate::world::geometry::{Pose, Vec2};
 use std::fmt;
 
@@ -191,6 +192,7 @@ pub fn side_of(role: Role, opponent: Option<&[u8]>) -> Result<Side, WireError> {
 /// [`BatchEvaluator`] behind the wire format, its buffers reused from batch to batch.
 #[derive(Clone, Debug)]
 pub struct WorkerEvaluator {
+    model: Model,
     evaluator: BatchEvaluator,
     individuals: Vec<Chromosome>,
     starts: Vec<Start>,
@@ -201,6 +203,7 @@ impl WorkerEvaluator {
     pub fn new(config: &Config) -> Result<WorkerEvaluator, ConfigError> {
         Ok(WorkerEvaluator {
             evaluator: BatchEvaluator::new(config)?,
+            model: Model::new(config),
             individuals: Vec::new(),
             starts: Vec::new(),
         })
@@ -240,6 +243,17 @@ impl WorkerEvaluator {
         self.starts.clear();
         self.starts
             .extend(starts.chunks_exact(START_FIELDS).map(decode_start));
+        // Only a start the arena could give: both robots inside, headings of length 1.
+        let unit = |h: Vec2| (h.x * h.x + h.y * h.y - 1.0).abs() <= 1e-9;
+        let possible = |s: &Start| {
+            self.model.start_is_legal(s) && unit(s.predator.heading) && unit(s.prey.heading)
+        };
+        if let Some(k) = self.starts.iter().position(|s| !possible(s)) {
+            return Err(WireError(format!(
+                "start {} has a robot outside the arena or a heading that is not a unit vector",
+                k + 1
+            )));
+        }
         let results = self
             .evaluator
             .evaluate_as(side, fixed, &self.individuals, &self.starts);
@@ -303,6 +317,16 @@ mod tests {
         nan[3] = f64::NAN;
         assert!(refused(&mut worker, &[0; 64], &nan).contains("not whole starts"));
         assert!(refused(&mut worker, &[9; 64], &starts).contains('9'));
+        let mut outside = starts;
+        outside[4] = 299.0;
+        let mut still = starts;
+        still[2] = 0.0;
+        for s in [outside, still] {
+            assert_eq!(
+                refused(&mut worker, &[0; 64], &[starts, s].concat()),
+                "start 2 has a robot outside the arena or a heading that is not a unit vector"
+            );
+        }
         assert_eq!(
             worker
                 .evaluate(&side, false, &[0; 128], &starts)
