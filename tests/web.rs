@@ -171,8 +171,14 @@ fn stepping_records_generations_and_their_best() {
     assert_eq!(run.latest_generation(), Some(1));
     assert_eq!(run.history_len(0), 2);
     assert!(run.has_progress());
-    let best = run.latest_best().expect("a best fitness");
-    let mean = run.latest_mean().expect("a mean fitness");
+    let status = run.status().expect("a status");
+    let number = |name: &str| {
+        js_sys::Reflect::get(&status, &name.into())
+            .ok()
+            .and_then(|v| v.as_f64())
+            .expect("a number")
+    };
+    let (best, mean) = (number("best"), number("mean"));
     assert!(best >= mean && mean > 0.0);
     assert_eq!(run.replay_generations(0), vec![1, 0]);
     let policy = run.best_policy(0, 1).expect("generation 1 exists");
@@ -311,7 +317,7 @@ fn run_files_export_and_open_and_refusals_say_why() {
     for _ in 0..3 {
         run.step_generation();
     }
-    let json = run.export_json().expect("exports");
+    let json = run.export_json();
     let opened = Run::open(&json).expect("opens");
     assert!(opened.is_loaded() && opened.is_done());
     assert_eq!(opened.fingerprint(), run.fingerprint());
@@ -320,7 +326,7 @@ fn run_files_export_and_open_and_refusals_say_why() {
         opened.best_policy(0, 2).expect("exists").text(),
         run.best_policy(0, 2).expect("exists").text()
     );
-    assert_eq!(opened.export_json().expect("exports"), json);
+    assert_eq!(opened.export_json(), json);
     let csv = run.export_csv();
     assert_eq!(csv.lines().count(), 1 + 3);
     assert!(csv.starts_with("trial,seed,generation,best,mean"));

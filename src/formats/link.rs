@@ -29,7 +29,7 @@ pub use write::{comparison_link, pair_link, predator_link, run_link, run_link_of
 
 use super::params::Params;
 use crate::cga::chromosome::Chromosome;
-use crate::cga::coevolution::Setup;
+use crate::cga::coevolution::{Mode, Setup};
 use crate::config::Config;
 use percent_encoding::percent_decode_str;
 
@@ -70,14 +70,6 @@ pub struct Link {
     against: Option<Chromosome>,
     /// `prey`: the evolved prey the predator `c` is replayed against.
     prey: Option<Chromosome>,
-}
-
-/// The `mode` values.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Mode {
-    Predator,
-    Prey,
-    Coevolve,
 }
 
 /// The most Web Workers a link may ask for.
@@ -222,16 +214,7 @@ impl Link {
                 Ok(())
             }
             "mode" => {
-                self.mode = Some(match value {
-                    "predator" => Mode::Predator,
-                    "prey" => Mode::Prey,
-                    "coevolve" => Mode::Coevolve,
-                    _ => {
-                        return Err(LinkProblem::Mode {
-                            value: value.to_string(),
-                        })
-                    }
-                });
+                self.mode = Some(value.parse().map_err(LinkProblem::Mode)?);
                 Ok(())
             }
             "against" | "prey" => {
@@ -307,11 +290,7 @@ impl Link {
     /// What the run evolves, if the link says (`mode=`): the paper's experiment, prey
     /// against the fixed predator `against`, or a co-evolution.
     pub fn setup(&self) -> Option<Setup> {
-        Some(match self.mode? {
-            Mode::Predator => Setup::default(),
-            Mode::Prey => Setup::prey_against(self.against?),
-            Mode::Coevolve => Setup::Coevolution,
-        })
+        self.mode?.setup(self.against)
     }
 
     /// The evolved prey the shared predator is replayed against (`prey=`), if any.

@@ -1,19 +1,21 @@
-//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
-//!
-//! Nothing here models or parses anything; every handle wraps a core type, delegates to
-//! it and turns its errors into sentences a person can read. The formats (links,
-//! parameters as text, the run file) live in [`crate::formats`], shared with the CLI:
-//! - [`Params`]: a [`formats::Params`](crate::formats::Params), a configuration and a
-//!   seed being edited;
-//! - [`Run`]: a live [`Experiment`](crate::Experiment), evaluated batch by batch in
-//!   Web Workers ([`Batch`], [`BatchEvaluator`]), a whole trial in each
-//!   ([`TrialRunner`], at full speed), or within a per-frame time budget, or a run
-//!   opened from an exported [run file](crate::formats::RunFile) (read-only);
+//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`,
+//! mirroring its types. Each handle wraps a core type, delegates to it and turns its
+//! errors into sentences a person can read; the rules, formats and checks are the
+//! core's, where native tests, the CLI and `npm run fuzz` reach them. What only the
+//! browser has stays here: its clock (the time budgets of [`Run::advance`] and
+//! [`CiaoGrid::advance`]), its random seed, and its canvas.
+//! - [`Params`]: [`formats::Params`](crate::formats::Params), a configuration and a seed
+//!   being edited, with the form's [schema](crate::config::FIELDS);
+//! - [`Run`]: [`RunView`](crate::run_view::RunView), a live experiment or an opened run
+//!   file; evaluated in Web Workers batch by batch ([`Batch`], [`BatchEvaluator`]: the
+//!   [worker wire format](crate::formats::batch)) or a whole trial in each
+//!   ([`TrialRunner`]: [`SharedTrial`](crate::cga::trial::SharedTrial));
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
-//! - [`CiaoGrid`]: a co-evolution's CIAO matrix, growing as champions come;
-//! - [`Link`]: a [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
+//! - [`CiaoGrid`]: [`GrowingCiao`](crate::cga::ciao::GrowingCiao), a co-evolution's CIAO
+//!   matrix growing cell by cell;
+//! - [`Link`]: [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
 //!   (see `docs/url-format.md`).
 //!
 //! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with
@@ -36,7 +38,7 @@ mod world;
 
 pub use arena_view::ArenaView;
 pub use bands::SweepBands;
-pub use batch::{Batch, BatchEvaluator};
+pub use batch::{result_fields, start_fields, Batch, BatchEvaluator};
 pub use ciao::CiaoGrid;
 pub use link::{comparison_link, predator_link, run_link, Link};
 pub use params::Params;
@@ -49,12 +51,48 @@ pub use run::{paper_generations, Run};
 pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};
 
+use crate::cga::coevolution::Mode;
+use crate::cga::side::Role;
+use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::JsError;
+
+/// What a run can evolve, by name (`Run.mode()`, a link's `mode=`), in the order the
+/// page offers them: `predator`, `prey`, `coevolve`.
+#[wasm_bindgen]
+pub fn mode_names() -> Vec<String> {
+    Mode::names().map(String::from).to_vec()
+}
+
+/// The most Web Workers the page evaluates with (a link's `workers=` too).
+#[wasm_bindgen]
+pub fn max_workers() -> u32 {
+    crate::formats::link::MAX_WORKERS
+}
+
+/// Whether `text` is a run fingerprint's text form (16 lower-case hex digits).
+#[wasm_bindgen]
+pub fn is_fingerprint(text: &str) -> bool {
+    crate::cga::fingerprint::is_hex(text)
+}
+
+/// Untrusted `text` as a message shows it: control characters escaped, and past
+/// `limit` characters cut (see [`crate::quote`]).
+#[wasm_bindgen]
+pub fn shown_within(text: &str, limit: usize) -> String {
+    crate::quote::shown_within(text, limit)
+}
+
+/// A population's role as the page names it (`predator` when left out).
+fn role(name: Option<&str>) -> Result<Role, JsError> {
+    name.map_or(Ok(Role::Predator), |n| {
+        n.parse().map_err(|e| js_error(format!("{e}.")))
+    })
+}
 
 /// A fresh seed for a new run, from the browser's secure random numbers (decimal text:
 /// a u64 does not fit a JavaScript number). Only this choice of seed is random; the
 /// run it starts is fixed by it, bit for bit.
-#[wasm_bindgen::prelude::wasm_bindgen]
+#[wasm_bindgen]
 pub fn random_seed() -> Result<String, JsError> {
     let mut bytes = [0u8; 8];
     getrandom::fill(&mut bytes)

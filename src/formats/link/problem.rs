@@ -4,6 +4,7 @@
 
 use super::{MAX_LINK, MAX_WORKERS, VERSION};
 use crate::cga::chromosome::ChromosomeError;
+use crate::cga::coevolution::ModeError;
 use crate::formats::params::ParamsError;
 use crate::quote::{quoted, shown_within};
 use std::fmt;
@@ -40,7 +41,7 @@ pub enum LinkProblem {
     /// A seed or parameter value refused, or the configuration out of range as a whole.
     Parameter(ParamsError),
     /// A `mode` other than predator, prey or coevolve.
-    Mode { value: String },
+    Mode(ModeError),
     /// The `against` or `prey` value is not a chromosome.
     Opponent {
         key: &'static str,
@@ -124,11 +125,7 @@ impl fmt::Display for LinkProblem {
                 "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, and parameters such as population)",
                 quoted(key)
             ),
-            LinkProblem::Mode { value } => write!(
-                f,
-                "parameter 'mode': {} is not a mode (predator, prey or coevolve)",
-                quoted(value)
-            ),
+            LinkProblem::Mode(e) => write!(f, "parameter 'mode': {e}"),
             LinkProblem::Opponent { key, error } => write!(f, "parameter '{key}': {error}"),
             LinkProblem::AgainstMissing => write!(
                 f,

@@ -45,13 +45,13 @@ pub fn run_link(params: &Params) -> String {
 /// experiment), then the changed parameters.
 pub fn run_link_of(params: &Params, setup: &Setup) -> String {
     let mut parts = run_part(params, true);
-    let mode = match setup {
-        Setup::One(Side::Predator { .. }) => None,
-        Setup::One(Side::Prey { against }) => Some(format!("mode=prey&against={against}")),
-        Setup::Coevolution => Some("mode=coevolve".to_string()),
-    };
-    if let Some(m) = mode {
-        parts.insert(1, m);
+    let mode = setup.mode().name();
+    match setup {
+        Setup::One(Side::Predator { .. }) => {}
+        Setup::One(Side::Prey { against }) => {
+            parts.insert(1, format!("mode={mode}&against={against}"))
+        }
+        Setup::Coevolution => parts.insert(1, format!("mode={mode}")),
     }
     format!("#{}", parts.join("&"))
 }
