@@ -46,8 +46,14 @@ pub fn generation_episodes(config: &Config, g: u32) -> u64 {
 
 /// Episodes in one whole trial.
 pub fn trial_episodes(config: &Config) -> u64 {
-    (0..=config.generations)
-        .map(|g| generation_episodes(config, g))
+    episodes_before(config, config.generations + 1)
+}
+
+/// Episodes a trial has run once its generations before `g` are complete (the work
+/// of a trial evolved elsewhere, whose latest state is at generation `g`).
+pub fn episodes_before(config: &Config, g: u32) -> u64 {
+    (0..g.min(config.generations + 1))
+        .map(|h| generation_episodes(config, h))
         .sum()
 }
 
@@ -68,9 +74,7 @@ impl Work {
         let mut done = per_trial * exp.finished().len() as f64;
         if let Some(t) = exp.current() {
             let g = t.generation().min(config.generations);
-            done += (0..g)
-                .map(|h| generation_episodes(config, h) as f64)
-                .sum::<f64>();
+            done += episodes_before(config, g) as f64;
             if !t.is_done() {
                 done += t.generation_progress() * generation_episodes(config, g) as f64;
             }

@@ -4,6 +4,7 @@
 // module only steps one shared frame counter and writes the captions.
 import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
+import { scaled } from './text-scale.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -35,7 +36,7 @@ export function createCompare(wasm, store, ui) {
   ui.gallery.then((data) => { gallery = data; fillGallery(); relabel(); });
 
   for (const [i, canvas] of els.canvases.entries()) {
-    new ResizeObserver(() => { views[i].resize(canvas.clientWidth || 300, window.devicePixelRatio || 1); c.needsDraw = true; })
+    new ResizeObserver(() => { const { css, dpr } = scaled(canvas.clientWidth || 300); views[i].resize(css, dpr); c.needsDraw = true; })
       .observe(canvas);
   }
 
@@ -198,7 +199,9 @@ export function createCompare(wasm, store, ui) {
   function fillGenerations() {
     const { run, shown } = store.state;
     const trial = Math.min(shown.trial, Math.max(run.trials_started() - 1, 0));
-    const gens = [...run.replay_generations(trial)];
+    // Not the predator shown itself: it would be its own opponent.
+    const own = (shown.kind === 'best' || shown.kind === 'follow') && shown.trial === trial ? shown.generation : undefined;
+    const gens = [...run.replay_generations(trial)].filter((g) => g !== own);
     els.generation.replaceChildren(...gens.map((g) => new Option(`${g} (trial ${trial + 1})`, `${trial}/${g}`)));
     if (!gens.length) els.generation.replaceChildren(new Option('none recorded yet', ''));
     els.generation.disabled = els.generationGo.disabled = !gens.length;
@@ -224,6 +227,13 @@ export function createCompare(wasm, store, ui) {
     if (!store.state.shown.policy) { notify('There is no predator to compare yet: press Step to evaluate generation 0, or choose one to replay.'); return; }
     els.dialogShown.textContent = `The predator shown now: ${store.state.compare ? shownLabel() : shownLabelAlone()}. Both replay from its start.`;
     fillGenerations();
+    // The paper's predator shown now is not offered as its own opponent.
+    const text = store.state.shown.policy.text();
+    [...els.galleryButtons.children].forEach((b, i) => {
+      const same = gallery?.predators[i]?.chromosome === text;
+      b.disabled = same;
+      b.title = same ? 'This is the predator shown now' : '';
+    });
     els.dialog.showModal();
   });
   els.generationGo.addEventListener('click', () => {

@@ -460,6 +460,8 @@ export function createEvolver(app) {
      * whole trials); whether a phase is in flight now; the whole trials' totals (trial-pool.js) and whether
      * trials are out; and each worker's wasm memory in bytes, as it last said.
      */
+    /** The work of whole trials the workers have evolved ahead of the run (trial-pool.js), counted as it is done. */
+    workElsewhere: () => trials.workElsewhere(),
     stats: () => ({
       ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
       trials: trials.stats(), trialsActive: trials.active(), workerMemory: (pool ?? []).map((s) => s.memory),

@@ -6,6 +6,19 @@
 
 const $ = (id) => document.getElementById(id);
 
+/** The gallery once loaded (null until then, or without one). */
+let loaded = null;
+
+/**
+ * Words for a predator of the gallery: "The paper's generation 130: the best predator of generation 130 of seed 1,
+ * trial 1", or '' for any other chromosome `text` (or before the gallery has loaded). A link to one of the paper's
+ * predators is captioned so, as the comparison names it.
+ */
+export function paperNote(text) {
+  const p = loaded?.predators.find((q) => q.chromosome === text);
+  return p ? `The paper's generation ${p.generation}: the best predator of generation ${p.generation} of seed ${loaded.seed}, trial ${loaded.trial}` : '';
+}
+
 /**
  * The prey a gallery predator faces now: in the paper's mode none (the rule prey); else the prey the arena shows, or
  * while it shows none the run's latest prey champion, or none yet. Returns `{ prey (owned, or null), trial, words }`,
@@ -60,12 +73,19 @@ export async function createGallery(wasm, store, ui) {
       }
       const { prey, trial, words } = preyToFace(store, ui.preyTable.preyFrom);
       const against = words ? `, against ${words}` : '';
-      const note = `The paper's generation ${p.generation}: the best predator of generation ${p.generation} of seed ${data.seed}, trial ${data.trial}${against}`;
+      const note = `${paperNote(p.chromosome)}${against}`;
       store.actions.showOwn('gallery', policy, ui.replay.validStart({ fixed: 1 }, trial), note, prey, trial, words);
     });
     return b;
   });
   $('gallery-buttons').replaceChildren(...buttons);
+  loaded = data;
+  // A link opened before the gallery had loaded (the page's own, at start-up) gets its name now.
+  const { shown } = store.state;
+  const note = shown.kind === 'link' && !shown.note && shown.policy ? paperNote(shown.policy.text()) : '';
+  if (note) {
+    store.actions.showOwn('link', shown.policy.clone(), shown.start, note, shown.prey?.clone() ?? null, shown.trial, shown.preyNote ?? '');
+  }
   // Beyond the paper the title says whom they face.
   const title = $('gallery-title');
   const paper = `The paper's predators (seed ${data.seed}, trial ${data.trial})`;

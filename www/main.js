@@ -8,9 +8,13 @@ import { createEvolver } from './evolver.js';
 import { createExplain } from './explain.js';
 import { createFrameBudget } from './frame-budget.js';
 import { createGallery } from './gallery.js';
+import { createGlossary } from './glossary.js';
+import { createLesson } from './lesson.js';
+import { splitLessonLink } from './lesson-link.js';
 import { startLoop } from './loop.js';
 import { createMode } from './mode.js';
 import { createPlot } from './plot.js';
+import { createPresentView } from './present-view.js';
 import { createPolicyTable } from './policy.js';
 import { createReplay } from './replay.js';
 import { createSavedRun } from './saved-run.js';
@@ -19,6 +23,7 @@ import { createStatus } from './status.js';
 import { createStore } from './state.js';
 import { createSummary } from './summary.js';
 import { createUndo } from './undo.js';
+import { plainSituations } from './words.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -35,7 +40,7 @@ const wasmExports = await init();
 const store = createStore(wasm);
 const { actions } = store;
 const names = {
-  situations: wasm.situation_names(),
+  situations: plainSituations(wasm.situation_names()),
   predatorActions: wasm.predator_action_names(),
   preyActions: wasm.prey_action_names(),
 };
@@ -56,7 +61,9 @@ function announce(text) {
 const budget = createFrameBudget();
 const ui = { notify, announce, names, budget };
 const plot = createPlot(wasm, store, ui);
-const status = createStatus(store, ui);
+// The progress bar counts the trials the workers evolve ahead of the run too (the evolver exists further down).
+let evolverReady = false;
+const status = createStatus(store, { ...ui, workElsewhere: () => (evolverReady ? evolver.workElsewhere() : 0) });
 ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.predatorActions, (state, step, code) => {
   try {
     actions.edit(state, step, code);
@@ -85,6 +92,9 @@ const compare = createCompare(wasm, store, { ...ui, replay, sharing, gallery });
 createUndo(store, ui);
 createExplain(store, ui);
 const ciao = createCiao(wasm, store, { ...ui, replay });
+createPresentView(store);
+createGlossary();
+const lesson = createLesson(wasm, store, { ...ui, replay, saved, gallery });
 
 /** The length of the current animation frame (ms), which turns the speed into generations per frame. */
 let frameMs = 1000 / 60;
@@ -109,6 +119,7 @@ const evolverHost = {
   notify,
 };
 const evolver = createEvolver(evolverHost);
+evolverReady = true;
 
 // Pausing drops the batch being evaluated (a paused run stays exactly where it was) and saves; a new run drops it too.
 store.on('running', ({ changed }) => {
@@ -166,8 +177,12 @@ actions.newRun();
 window.addEventListener('pagehide', () => saved.save());
 document.addEventListener('visibilitychange', () => { if (document.hidden) saved.save(); });
 
+// The tour's step (`&lesson=N`, www/lesson-link.js) opens once the link's predator or run is set up.
+const lessonLink = splitLessonLink(location.hash);
 sharing.openLink(location.hash);
 saved.offerResume();
+if (lessonLink.error) notify(lessonLink.error);
+if (lessonLink.step) lesson.then((l) => l.open(lessonLink.step));
 els.loading.hidden = true;
 controls.ready();
 startLoop(app);

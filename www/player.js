@@ -3,6 +3,7 @@
 import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
 import { setText } from './status.js';
+import { scaled } from './text-scale.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -20,16 +21,24 @@ const els = {
  */
 export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   const view = new wasm.ArenaView(els.canvas);
+  const banner = document.createElement('p');
+  banner.className = 'capture-banner';
+  banner.setAttribute('aria-hidden', 'true');
+  banner.hidden = true;
+  els.canvas.after(banner);
   const p = {
     replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1, flashAt: -1,
   };
 
   /** Sizes the canvas to its CSS box. */
   function resize() {
-    view.resize(els.canvas.clientWidth || 420, window.devicePixelRatio || 1);
+    // In presentation mode its text grows with the view (www/text-scale.js).
+    const { css, dpr } = scaled(els.canvas.clientWidth || 420);
+    view.resize(css, dpr);
     p.needsDraw = true;
   }
   new ResizeObserver(resize).observe(els.canvas);
+  window.addEventListener('resize', resize);
   resize();
 
   const atEnd = () => !p.replay || p.frame >= p.replay.frames() - 1;
@@ -60,20 +69,24 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
       for (const el of [els.stepText, els.obstacle, els.target, els.state, els.action, els.preyAction, els.score]) setText(el, '–');
       setText(els.distance, r.distance_at(0).toFixed(1));
       onState(-1);
+      banner.hidden = true;
       return;
     }
     const state = r.state_at(f);
     const captured = r.captured_at();
     setText(els.stepText, `${f} of ${r.frames() - 1}${captured !== undefined ? ` (captured at step ${captured})` : ''}`);
+    // At the end of a capture, large on the arena (the read-out says it for screen readers).
+    banner.hidden = !(captured !== undefined && r.is_last(f));
+    if (!banner.hidden) setText(banner, `Captured at step ${captured}`);
     setText(els.obstacle, names.situations[state >> 3]);
     setText(els.target, names.situations[state & 7]);
-    setText(els.state, `${state} (= 8 × ${state >> 3} + ${state & 7})`);
+    setText(els.state, `${state} of 64: the table's row ${(state >> 3) + 1}, column ${(state & 7) + 1}`);
     if (r.is_last(f)) {
       setText(els.action, captured !== undefined ? 'nothing: it caught the prey' : 'nothing: the episode is over');
       setText(els.preyAction, captured !== undefined ? 'nothing: it was caught' : 'nothing: the episode is over');
     } else {
       const a = r.action_at(f);
-      setText(els.action, `${GLYPHS[a]} ${names.predatorActions[a]} (${a.toString(2).padStart(3, '0')})`);
+      setText(els.action, `${GLYPHS[a]} ${names.predatorActions[a]}`);
       setText(els.preyAction, names.preyActions[r.prey_action_at(f)]);
     }
     setText(els.distance, r.distance_at(f).toFixed(1));

@@ -4,6 +4,7 @@
 // a panel per population, the predators' above the prey's: the text, the table and the note under the plot say so.
 
 import { pct } from './status.js';
+import { scaled } from './text-scale.js';
 
 const PLOT_MS = 300;
 
@@ -52,7 +53,9 @@ export function createPlot(wasm, store, { notify, budget }) {
     const height = canvas.clientHeight || 360;
     const t0 = performance.now();
     try {
-      wasm.draw_figure5(canvas, store.state.run, width, height, window.devicePixelRatio || 1);
+      // In presentation mode its text grows with the view (www/text-scale.js).
+      const { dpr, s } = scaled(width);
+      wasm.draw_figure5(canvas, store.state.run, Math.round(width / s), Math.round(height / s), dpr);
     } catch (e) {
       notify(e.message ?? String(e));
     }

@@ -18,7 +18,7 @@ const breakable = (name) => name.replaceAll('_', '_\u200b');
  */
 export function createPolicyTable(table, situations, actions, onEdit, options = {}) {
   const {
-    columns = situations, rowWord = 'obstacle', columnWord = 'target', corner: cornerText = 'obstacle ↓ target →',
+    columns = situations, rowWord = 'obstacle', columnWord = 'target', corner: cornerText = 'obstacle ↓ prey →',
     glyphs = GLYPHS, short = SHORT, kinds = KIND, idPrefix = 'cell-', unreachable = () => '', what = 'predator',
   } = options;
   const head = table.createTHead().insertRow();

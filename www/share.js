@@ -1,5 +1,7 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
+import { paperNote } from './gallery.js';
+import { splitLessonLink, withLesson } from './lesson-link.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -192,6 +194,8 @@ export function createSharing(wasm, store, ui) {
 
   /** Reads a link (`location.hash`); a bad one is explained and gives null. */
   function parseLink(hash) {
+    // The tour's step (`lesson=N`) is the tour's (www/lesson.js), not the core's.
+    hash = splitLessonLink(hash).hash;
     if (!hash || hash === '#') return null;
     try {
       return wasm.Link.parse(hash);
@@ -224,7 +228,8 @@ export function createSharing(wasm, store, ui) {
     if (policy) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
-      actions.showOwn('link', policy, ui.replay.validStart(start), '', link.prey_policy() ?? null);
+      // One of the paper's predators keeps its name (www/gallery.js), as the comparison gives it.
+      actions.showOwn('link', policy, ui.replay.validStart(start), paperNote(policy.text()), link.prey_policy() ?? null);
       // `vs=…`: the predator it is compared with, side by side from the same start.
       const versus = link.versus_policy();
       if (versus) actions.compareWith(versus);
@@ -287,6 +292,7 @@ export function createSharing(wasm, store, ui) {
       params.free();
       plain.free();
     }
+    hash = withLesson(hash, store.state.lesson);
     if (present) hash = hash ? `${hash}&present` : '#present';
     return hash;
   }
@@ -299,7 +305,7 @@ export function createSharing(wasm, store, ui) {
     shownLink = hash;
     history.replaceState(history.state, '', base() + hash);
   }
-  for (const topic of ['shown', 'present', 'run', 'params', 'compare']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
+  for (const topic of ['shown', 'present', 'run', 'params', 'compare', 'lesson']) store.on(topic, () => { if (linkOpened) keepLinkCurrent(); });
 
   return {
     openLink, say, copyPredator,

@@ -22,7 +22,7 @@ export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'pa
 /**
  * Creates the store for the wasm module `wasm`. `state` is read-only for everyone else; `on(topic, fn)`
  * subscribes to a change ('run', 'params', 'running', 'generations', 'shown', 'speed', 'present', 'finished',
- * 'compare', 'mode'),
+ * 'compare', 'mode', 'lesson'),
  * and the actions are the only way to change anything.
  */
 export function createStore(wasm) {
@@ -43,6 +43,8 @@ export function createStore(wasm) {
     following: true,
     /** Presentation mode: the arena large, the rest of the page out of the way. */
     present: false,
+    /** The step of the guided tour shown (www/lesson.js), 1-based; 0 when the tour is closed. */
+    lesson: 0,
     /**
      * The predator the shown one is compared with, side by side from the same start: { policy (owned), label,
      * role } (role 'original': an unedited copy of the shown one, which is then edited), or null.
@@ -306,6 +308,14 @@ export function createStore(wasm) {
       s.compare.policy.free();
       s.compare = null;
       emit('compare', {});
+    },
+
+    /** Opens the guided tour at step `n` (1-based), or closes it (0). */
+    setLesson(n) {
+      const next = Math.max(0, Math.floor(Number(n) || 0));
+      if (next === s.lesson) return;
+      s.lesson = next;
+      emit('lesson', {});
     },
 
     /** Enters or leaves presentation mode. */

@@ -44,7 +44,7 @@ const escape = (capture) => (capture === undefined || capture === null ? capture
 const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (best ${pct(best)})`);
 
 /** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
-export function createStatus(store, { announce }) {
+export function createStatus(store, { announce, workElsewhere = () => 0 }) {
   let last = 0;
   /** The latest `Run.status()`, read once per refresh. */
   let status = store.state.run.status();
@@ -58,27 +58,34 @@ export function createStatus(store, { announce }) {
   const busy = () => store.state.running || store.state.stepsPending > 0;
   const elapsedNow = () => elapsed + (since ? performance.now() - since : 0);
 
+  /**
+   * The work done (episodes): the run's, and that of the trials workers have evolved ahead of it (www/trial-pool.js),
+   * so the bar and the time left move with every worker's work as it is done.
+   */
+  const workDone = (st) => (st.done || st.loaded ? st.work_done : Math.min(st.work_total, st.work_done + workElsewhere()));
+
   /** The time left, in words, from the recent rate of work ('' until there is one). */
-  function timeLeft(st) {
+  function timeLeft(st, done) {
     const now = performance.now();
     if (!busy()) { samples = []; return ''; }
-    samples.push([now, st.work_done]);
+    samples.push([now, done]);
     while (samples.length > 2 && now - samples[1][0] > RATE_WINDOW_MS) samples.shift();
     const [t0, w0] = samples[0];
-    if (now - t0 < 1500 || st.work_done <= w0) return '';
-    const perMs = (st.work_done - w0) / (now - t0);
-    return ` · about ${duration((st.work_total - st.work_done) / perMs)} left`;
+    if (now - t0 < 1500 || done <= w0) return '';
+    const perMs = (done - w0) / (now - t0);
+    return ` · about ${duration((st.work_total - done) / perMs)} left`;
   }
 
   /** The whole experiment: how much is done (fixed evaluations included) and how long the rest should take. */
   function showProgress(st) {
-    const share = st.work_total > 0 ? st.work_done / st.work_total : 1;
+    const done = workDone(st);
+    const share = st.work_total > 0 ? done / st.work_total : 1;
     if (els.progress.value !== share) els.progress.value = share;
     const pctText = `${Math.floor(100 * share)}% of the experiment`;
     let tail = '';
     if (st.loaded) tail = ' (opened from a file)';
     else if (st.done) tail = elapsed > 0 ? ` · finished after ${duration(elapsedNow())} of running` : ' · finished';
-    else tail = `${timeLeft(st)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
+    else tail = `${timeLeft(st, done)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
     // The time left first: on a phone the end of the line is cut.
     setText(els.progressText, `${pctText}${tail} · ${st.trials} × ${st.generations + 1} generations`);
     els.progress.setAttribute('aria-valuetext', `${pctText}${tail}`);

@@ -15,6 +15,8 @@ const els = {
 
 /** The best predator's search runs in tasks of at most this many milliseconds (one predator's 100 episodes each, at least). */
 export const SLICE_MS = 4;
+/** A trial's card stays at least this long (ms) before the next trial's progress takes it away. */
+export const SHOWN_MS = 5000;
 
 /**
  * Wires the card to `store`; `ui` holds announce, notify, the status (for the running time), the sharing helpers and
@@ -29,6 +31,10 @@ export function createSummary(store, ui) {
   let elapsedAtLast = 0;
   /** The best predator the card offers: { trial, generation, chromosome }. */
   let best = null;
+  /** The trial the card shown is of (undefined: the run's, or no card). */
+  let shownTrial;
+  /** When it was shown (performance.now()). */
+  let shownAt = 0;
 
   /** The searches for trials' best predators not yet done, in trial order: { k, generations, i, best, world }. */
   let searches = [];
@@ -112,7 +118,7 @@ export function createSummary(store, ui) {
 
   /** Shows a trial's card (`k`) or the run's. */
   function showCard({ title, k, elapsedMs }) {
-    if (k !== undefined) { show(title, trialSummary(k), elapsedMs); return; }
+    if (k !== undefined) { show(title, trialSummary(k), elapsedMs, k); return; }
     const st = store.state.run.status();
     const run = { ...store.state.run.summary(new Uint32Array(0), false) };
     // The run's best is the best of its trials' bests (each was evaluated when its trial ended).
@@ -141,33 +147,38 @@ export function createSummary(store, ui) {
   }
 
   /** Fills and shows the card for `summary` (of one trial, or of the run). */
-  function show(title, summary, elapsedMs) {
+  function show(title, summary, elapsedMs, k) {
     const g = summary.generations;
     const missing = (at) => `– (this run has ${g} generations, no fixed evaluation at ${at})`;
+    // Milestones past the run's last generation are left out (a short run has no generation 170).
     const rows = [
       row('Generation 0', summary.start ? `${summary.start.mean.toFixed(1)} mean fitness on the fixed starts` : missing(0), 'about 260–290'),
-      row('Generation 50', summary.rise
+      g >= 50 ? row('Generation 50', summary.rise
         ? `${summary.rise.mean.toFixed(1)}${summary.start ? ` (${summary.rise.mean >= summary.start.mean ? '+' : ''}${(summary.rise.mean - summary.start.mean).toFixed(1)})` : ''}`
-        : missing(50), 'about 430'),
-      row(`Generation 170 → ${g}`, summary.plateau
+        : missing(50), 'about 430') : [],
+      g > 170 ? row(`Generation 170 → ${g}`, summary.plateau
         ? `${summary.plateau.change_percent >= 0 ? '+' : ''}${summary.plateau.change_percent.toFixed(1)}%`
-        : missing(170), '"did not improve significantly"'),
-      row({ predator: 'Best capture rate', prey: 'Capture rate of the fittest prey', coevolve: 'Best capture rate of the predators' }[store.state.run.mode()],
-        summary.best_capture_rate === undefined ? '–' : `${pct(summary.best_capture_rate)} (a generation's fittest, on the fixed starts)`),
+        : missing(170), '"did not improve significantly"') : [],
+      row({ predator: 'Highest capture rate', prey: 'Capture rate of the fittest prey', coevolve: 'Highest capture rate of the predators' }[store.state.run.mode()],
+        summary.best_capture_rate === undefined ? '–' : `${pct(summary.best_capture_rate)} (of a generation's fittest predator, on the fixed starts)`),
       row('Running time', elapsedMs === undefined ? '–' : duration(elapsedMs)),
     ];
     best = paperRun() ? summary.best ?? null : null;
     if (paperRun()) {
-      rows.push(row('Best predator', best
-        ? `trial ${best.trial + 1}, generation ${best.generation}: captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness ${best.fitness.toFixed(1)})`
+      // Fitness counts how close a predator gets as well as its captures, so the fittest need not catch the most.
+      rows.push(row('Fittest predator', best
+        ? `trial ${best.trial + 1}, generation ${best.generation}: fitness ${best.fitness.toFixed(1)}, captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness also counts how close it gets, so the fittest need not catch the most)`
         : '–'));
     } else {
       rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.mode() === 'coevolve' ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
     }
     els.title.textContent = title;
     els.list.replaceChildren(...rows.flat());
-    els.replay.disabled = els.share.disabled = !best;
+    // Without a best predator to offer (beyond the paper's experiment) the card has only Close.
+    els.replay.hidden = els.share.hidden = !best;
     els.card.hidden = false;
+    shownTrial = k;
+    shownAt = performance.now();
     ui.announce(`${title}. ${[...els.list.children].map((el) => el.textContent).join(' ')}`.slice(0, 600));
   }
 
@@ -191,7 +202,16 @@ export function createSummary(store, ui) {
     }
   }
 
-  store.on('generations', () => setTimeout(check, 0));
+  /**
+   * A trial's card goes when the next trial starts: at the first generation of a later trial recorded once the card
+   * has been up for SHOWN_MS (at speed the next trial starts in the very next frame, before anyone could read it).
+   */
+  function hideWhenNextTrial() {
+    if (els.card.hidden || shownTrial === undefined || performance.now() - shownAt < SHOWN_MS) return;
+    const latest = store.state.run.latest_trial();
+    if (latest !== undefined && latest > shownTrial) els.card.hidden = true;
+  }
+  store.on('generations', () => { hideWhenNextTrial(); setTimeout(check, 0); });
   store.on('run', () => {
     trials = new Map();
     for (const s of searches) s.world?.free();

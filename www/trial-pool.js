@@ -36,6 +36,8 @@ export function createTrialPool(host) {
   const latest = new Map();
   /** The worker helping each worker's trial in this epoch: owner → helper. */
   const helpers = new Map();
+  /** The generation each trial evolved by a worker has reached, as its latest state says: k → { generation, done }. */
+  const reached = new Map();
   /** The next trial to hand out. */
   let next = 0;
   /** The run's spec for the workers (`Run.trial_spec_json()`), read once per run: [runId, JSON]. */
@@ -168,6 +170,7 @@ export function createTrialPool(host) {
       }
       totals.states += 1;
       latest.set(m.k, { state: m.state, done: m.done === true, slot });
+      if (Number.isFinite(m.generation)) reached.set(m.k, { generation: m.generation, done: m.done === true });
       if (m.done === true) {
         assigned.delete(slot);
         helpers.delete(slot);
@@ -184,7 +187,7 @@ export function createTrialPool(host) {
      * (Pause, a slower speed, Step, a new run): the run stays at the last state it took in.
      */
     stop(keep = false) {
-      if (!keep) latest.clear();
+      if (!keep) { latest.clear(); reached.clear(); }
       if (!active) return;
       active = false;
       epoch += 1;
@@ -198,5 +201,20 @@ export function createTrialPool(host) {
      * generations (for a trial); helpers given to a trial, and the phases they shared.
      */
     stats: () => ({ ...totals }),
+    /**
+     * The work (episodes, as `Run.status().work_done` counts them) of the trials after the run's current one that
+     * workers have evolved and the run has not taken in yet: counted as it is done, so the progress bar moves with
+     * every worker's work, not in jumps as their trials are taken in.
+     */
+    workElsewhere() {
+      const k0 = current();
+      if (k0 === undefined) return 0;
+      let work = 0;
+      for (const [k, r] of reached) {
+        if (k > k0) work += host.app.run.trial_work(r.generation, r.done);
+        else if (k < k0) reached.delete(k);
+      }
+      return work;
+    },
   };
 }

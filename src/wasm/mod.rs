@@ -30,6 +30,7 @@ mod plot;
 mod policy;
 mod run;
 mod trial;
+mod work;
 mod world;
 
 pub use arena_view::ArenaView;

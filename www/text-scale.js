@@ -1,0 +1,16 @@
+// text-scale.js: how much larger the canvases draw their text in presentation mode, so a projector's back row reads
+// it. The drawing (src/wasm/arena_view.rs, src/wasm/plot.rs) sets its fonts in CSS pixels of the size it is given;
+// asking it to draw a canvas `1/s` as large at `s` times the device pixels gives the same sharp picture with text
+// and lines `s` times as large. Outside presentation mode the scale is 1.
+
+/** The scale for the view now: 1, or in presentation mode the window's size over 960×540, from 1 to 2. */
+export function textScale() {
+  if (!document.body.classList.contains('presenting')) return 1;
+  return Math.max(1, Math.min(2, window.innerWidth / 960, window.innerHeight / 540));
+}
+
+/** The size (CSS pixels, as the drawing is asked for it) and device pixels per CSS pixel for a canvas `css` wide. */
+export function scaled(css, dpr = window.devicePixelRatio || 1) {
+  const s = textScale();
+  return { css: css / s, dpr: dpr * s, s };
+}
