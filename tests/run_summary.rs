@@ -3,7 +3,9 @@
 //! how many episodes each takes), and a finished run's summary quotes its own records.
 
 use predator_cga::cga::trial::Progress;
-use predator_cga::summary::{fixed_due, generation_episodes, summarize, Work};
+use predator_cga::summary::{
+    episodes_before, fixed_due, generation_episodes, summarize, trial_episodes, Work,
+};
 use predator_cga::Experiment;
 
 mod common;
@@ -39,6 +41,37 @@ fn the_work_count_follows_the_episodes_the_run_evaluates() {
         .map(|g| generation_episodes(&config, g))
         .sum();
     assert_eq!(w.total, (per_trial * u64::from(config.trials)) as f64);
+}
+
+/// The work of a trial evolved elsewhere (the page's progress bar counts it before the
+/// run takes the trial in) is the episodes a trial has run at that generation, as the
+/// run counts its own trial in progress.
+#[test]
+fn the_work_of_a_trial_elsewhere_is_what_the_run_counts_for_its_own() {
+    let config = small();
+    let mut exp = Experiment::new(config.clone(), 3).unwrap();
+    assert_eq!(episodes_before(&config, 0), 0);
+    assert_eq!(
+        episodes_before(&config, config.generations + 1),
+        trial_episodes(&config)
+    );
+    assert_eq!(
+        episodes_before(&config, config.generations + 9),
+        trial_episodes(&config),
+        "past the last generation it is the whole trial"
+    );
+    // At the start of each generation of the first trial, the run's own count.
+    while exp.finished().is_empty() {
+        let g = exp.current().unwrap().generation();
+        if exp.current().unwrap().generation_progress() == 0.0 {
+            assert_eq!(Work::of(&exp).done, episodes_before(&config, g) as f64);
+        }
+        exp.step_generation();
+    }
+    let sum: u64 = (0..=config.generations)
+        .map(|g| generation_episodes(&config, g))
+        .sum();
+    assert_eq!(trial_episodes(&config), sum);
 }
 
 #[test]

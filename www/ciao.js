@@ -134,7 +134,12 @@ export function createCiao(wasm, store, ui) {
       }
     }
     els.cell.replaceChildren(...options);
+    // The pair replayed stays chosen in the list as the matrix grows.
+    if (chosenCell && options.some((o) => o.value === chosenCell)) els.cell.value = chosenCell;
   }
+
+  /** The list's value of the pair replayed last ("i,j"), or ''. */
+  let chosenCell = '';
 
   /** Replays the pair of cell (i, j) in the arena. */
   function replayCell(i, j) {
@@ -153,6 +158,9 @@ export function createCiao(wasm, store, ui) {
     }
     const note = `The predator champion of generation ${gens[i]} against the prey champion of generation ${gens[j]} (trial ${shown.trial + 1}), caught on ${pct(g.capture_rate(i, j))} of the fixed starts`;
     ui.replay.showPair({ trial: shown.trial, generation: gens[i], start: { fixed: 1 }, policy, prey, note });
+    // A pressed cell is the pair chosen in the list too.
+    chosenCell = `${i},${j}`;
+    els.cell.value = chosenCell;
     ui.announce?.(`${note}: replaying it in the arena.`);
   }
 
@@ -171,6 +179,7 @@ export function createCiao(wasm, store, ui) {
 
   store.on('run', () => {
     chosenTrial = null;
+    chosenCell = '';
     drawn = -1;
     els.panel.hidden = !active();
     document.body.classList.toggle('with-ciao', active());

@@ -3,6 +3,7 @@
 // or the current run's best), or predator and prey together. Changing it starts a new run (asking before one in
 // progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states
 // that never occur greyed and explained, editable like the predator's.
+import { paperNote } from './gallery.js';
 import { createPolicyTable } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
@@ -137,7 +138,9 @@ export function createMode(wasm, store, ui) {
         option('run', `This run's predator (from ${mode.from || 'the run'})`, () => mode.against);
         els.against.value = 'run';
       }
-      els.note.textContent = `The prey evolve against ${mode.from || 'this predator'}: ${mode.against}.`;
+      // Named, not spelled out: its 64 digits are in the predator's table and behind Copy chromosome.
+      const named = paperNote(mode.against);
+      els.note.textContent = `The prey evolve against ${named ? named.replace(/^The/, 'the') : mode.from || 'this predator'}.`;
     } else {
       els.note.textContent = mode.kind === 'coevolve'
         ? 'Two populations of the same size: each generation the predators face the prey\'s last champion and the prey face the predators\' last; Figure 5 shows both populations, and the matrix beside it (under it on a narrow screen) pits every 10th generation\'s champions against each other.'

@@ -40,8 +40,11 @@ export const fmt = (v, digits = 1) => (v === undefined || v === null ? '–' : v
 export const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).toFixed(1)}%`);
 /** An escape rate from a capture rate (undefined stays undefined). */
 const escape = (capture) => (capture === undefined || capture === null ? capture : 1 - capture);
-/** A population's rate and its champion's, as the status line shows them: "40.0% (best 55.0%)". */
-const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (best ${pct(best)})`);
+/**
+ * A population's rate and its fittest one's, as the status line shows them: "40.0% (fittest 55.0%)". The fittest is
+ * the one with the best fitness, on its own starts: its rate can be below the population's.
+ */
+const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (fittest ${pct(best)})`);
 
 /** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
 export function createStatus(store, { announce, workElsewhere = () => 0 }) {

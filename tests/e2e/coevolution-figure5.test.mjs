@@ -112,8 +112,8 @@ test('a co-evolution\'s Figure 5 has the predators\' and the prey\'s panels with
     // The status line: the predators' capture rate and the prey's escape rate (prey_generations.csv's last row).
     const status = await page.evaluate(() => document.getElementById('status').textContent.replace(/\s+/g, ' '));
     const last = preyGenerations[preyGenerations.length - 1];
-    assert.match(status, /predators: best [\d.]+ · mean [\d.]+ · capture rate [\d.]+% \(best [\d.]+%\)/, status);
-    assert.ok(status.includes(`prey: best ${Number(last.best).toFixed(1)} · mean ${Number(last.mean).toFixed(1)} · escape rate ${escape(Number(last.escape_rate))} (best `), status);
+    assert.match(status, /predators: best [\d.]+ · mean [\d.]+ · capture rate [\d.]+% \(fittest [\d.]+%\)/, status);
+    assert.ok(status.includes(`prey: best ${Number(last.best).toFixed(1)} · mean ${Number(last.mean).toFixed(1)} · escape rate ${escape(Number(last.escape_rate))} (fittest `), status);
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
@@ -142,7 +142,7 @@ test('a prey run\'s Figure 5 is the prey\'s fitness and escape rate, as `cga evo
     assert.match(text, /escape rate/);
     assert.doesNotMatch(text, /capture rate/);
     const status = await page.evaluate(() => document.getElementById('status').textContent.replace(/\s+/g, ' '));
-    assert.match(status, /prey: best [\d.]+ · mean [\d.]+ · escape rate [\d.]+% \(best [\d.]+%\)/, status);
+    assert.match(status, /prey: best [\d.]+ · mean [\d.]+ · escape rate [\d.]+% \(fittest [\d.]+%\)/, status);
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
