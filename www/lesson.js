@@ -4,7 +4,6 @@
 // or the arrow keys, Esc leaves; the step is a labelled region that takes the focus, so a screen reader reads it.
 import { paperNote } from './gallery.js';
 import { splitLessonLink } from './lesson-link.js';
-import { scrollBehavior } from './motion.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -144,7 +143,9 @@ export async function createLesson(wasm, store, ui) {
     if (!pointed) return;
     pointed.classList.add('lesson-point');
     // In presentation mode everything is on screen already.
-    if (!store.state.present) pointed.scrollIntoView({ block: 'nearest', behavior: scrollBehavior() });
+    // At once (a smooth scroll would still be moving as the step is read); the margins keep it clear of the sticky
+    // toolbar and, on a narrow screen, of the tour's sheet (style.css).
+    if (!store.state.present) pointed.scrollIntoView({ block: 'nearest' });
   }
 
   /** Shows step `n` (1-based) of the open tour. */

@@ -35,7 +35,9 @@ function tour(page) {
       focusInPanel: panel.contains(document.activeElement),
       focus: document.activeElement?.id ?? '',
       pointed: pointed.map((el) => el.id || el.className),
-      pointedOnScreen: Boolean(r) && r.bottom > 0 && r.top < innerHeight && r.right > 0 && r.left < innerWidth,
+      // On screen, and not under the tour (a sheet at the bottom of a narrow screen).
+      pointedOnScreen: Boolean(r) && r.bottom > 0 && r.top < Math.min(innerHeight, panel.getBoundingClientRect().top || innerHeight) - 20
+        && r.right > 0 && r.left < innerWidth,
       hash: location.hash,
       caption: document.getElementById('arena-caption').textContent,
       comparing: !document.getElementById('compare-panel').hidden,
