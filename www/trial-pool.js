@@ -209,10 +209,13 @@ export function createTrialPool(host) {
     workElsewhere() {
       const k0 = current();
       if (k0 === undefined) return 0;
+      const { run } = host.app;
       let work = 0;
       for (const [k, r] of reached) {
-        if (k > k0) work += host.app.run.trial_work(r.generation, r.done);
+        if (k > k0) work += run.trial_work(r.generation, r.done);
         else if (k < k0) reached.delete(k);
+        // The trial the run has just moved on to: its worker is ahead until its latest state is taken in.
+        else work += Math.max(0, run.trial_work(r.generation, r.done) - run.trial_work(run.current_generation(), false));
       }
       return work;
     },
