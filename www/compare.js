@@ -36,7 +36,7 @@ export function createCompare(wasm, store, ui) {
   ui.gallery.then((data) => { gallery = data; fillGallery(); relabel(); });
 
   for (const [i, canvas] of els.canvases.entries()) {
-    new ResizeObserver(() => { const { css, dpr } = scaled(canvas.clientWidth || 300); views[i].resize(css, dpr); c.needsDraw = true; })
+    new ResizeObserver(() => { const { css, dpr } = scaled(canvas.clientWidth || 300, 1.85); views[i].resize(css, dpr); c.needsDraw = true; })
       .observe(canvas);
   }
 

@@ -33,7 +33,7 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   /** Sizes the canvas to its CSS box. */
   function resize() {
     // In presentation mode its text grows with the view (www/text-scale.js).
-    const { css, dpr } = scaled(els.canvas.clientWidth || 420);
+    const { css, dpr } = scaled(els.canvas.clientWidth || 420, 1.85);
     view.resize(css, dpr);
     p.needsDraw = true;
   }

@@ -54,7 +54,7 @@ export function createPlot(wasm, store, { notify, budget }) {
     const t0 = performance.now();
     try {
       // In presentation mode its text grows with the view (www/text-scale.js).
-      const { dpr, s } = scaled(width);
+      const { dpr, s } = scaled(width, 1.7);
       wasm.draw_figure5(canvas, store.state.run, Math.round(width / s), Math.round(height / s), dpr);
     } catch (e) {
       notify(e.message ?? String(e));

@@ -93,9 +93,16 @@ test('presenting at 1920×1080: no canvas text under 20 px, no page text under 1
     await page.keyboard.press('p');
     await page.keyboard.press('n');
     await page.waitForFunction(() => !/not yet/.test(document.getElementById('status-generation').textContent), null, { timeout: 60_000 });
-    // Play the replay to its end, until it has been drawn there.
-    await page.waitForFunction(() => /captured at step/.test(document.getElementById('replay-step-text').textContent)
-      || /episode is over/.test(document.getElementById('replay-action').textContent), null, { timeout: 30_000 });
+    // Play the replay to its end: the capture is said large on the arena while the end is shown.
+    const banner = await (await page.waitForFunction(() => {
+      const captured = /captured at step (\d+)/.exec(document.getElementById('replay-step-text').textContent)?.[1];
+      if (!captured || !/caught the prey/.test(document.getElementById('replay-action').textContent)) return false;
+      const b = document.querySelector('.capture-banner');
+      return { captured, shown: Boolean(b) && !b.hidden, text: b?.textContent, size: b ? parseFloat(getComputedStyle(b).fontSize) : 0 };
+    }, null, { timeout: 30_000, polling: 'raf' })).jsonValue();
+    assert.ok(banner.shown, 'a capture is said on the arena');
+    assert.equal(banner.text, `Captured at step ${banner.captured}`);
+    assert.ok(banner.size >= 40, `in large type (${banner.size} px)`);
     await page.evaluate(() => { window.canvasTextSizes.arena = []; window.canvasTextSizes.plot = []; });
     await page.evaluate(() => new Promise((r) => setTimeout(r, 800)));
     await page.evaluate(() => window.predatorApp.plot.draw());
@@ -105,16 +112,6 @@ test('presenting at 1920×1080: no canvas text under 20 px, no page text under 1
       assert.ok(list.length > 0, `text is drawn on the ${id}`);
       const smallest = list.reduce((a, b) => (b.size < a.size ? b : a));
       assert.ok(smallest.size >= 20, `the ${id}'s smallest text is at least 20 px on screen (${smallest.size.toFixed(1)} px: "${smallest.text}")`);
-    }
-    const banner = await page.evaluate(() => {
-      const b = document.querySelector('.capture-banner');
-      const captured = /captured at step (\d+)/.exec(document.getElementById('replay-step-text').textContent)?.[1];
-      return { captured, shown: b && !b.hidden, text: b?.textContent, size: b ? parseFloat(getComputedStyle(b).fontSize) : 0 };
-    });
-    if (banner.captured) {
-      assert.ok(banner.shown, 'a capture is said on the arena');
-      assert.equal(banner.text, `Captured at step ${banner.captured}`);
-      assert.ok(banner.size >= 40, `in large type (${banner.size} px)`);
     }
     // Page text: every element with text of its own, on screen.
     const small = await page.evaluate(() => [...document.body.querySelectorAll('*')].filter((el) => {
