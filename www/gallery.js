@@ -8,6 +8,9 @@ const $ = (id) => document.getElementById(id);
 
 /** The gallery once loaded (null until then, or without one). */
 let loaded = null;
+let settle;
+/** Resolves once the gallery has loaded or failed to (for words that name its predators, see paperNote). */
+export const gallerySettled = new Promise((resolve) => { settle = resolve; });
 
 /**
  * Words for a predator of the gallery: "The paper's generation 130: the best predator of generation 130 of seed 1,
@@ -56,6 +59,7 @@ export async function createGallery(wasm, store, ui) {
     if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
     data = await response.json();
   } catch {
+    settle();
     return null; // no gallery: the rest of the page works without it
   }
   const buttons = data.predators.map((p) => {
@@ -80,6 +84,7 @@ export async function createGallery(wasm, store, ui) {
   });
   $('gallery-buttons').replaceChildren(...buttons);
   loaded = data;
+  settle();
   // A link opened before the gallery had loaded (the page's own, at start-up) gets its name now.
   const { shown } = store.state;
   const note = shown.kind === 'link' && !shown.note && shown.policy ? paperNote(shown.policy.text()) : '';

@@ -3,7 +3,7 @@
 // or the current run's best), or predator and prey together. Changing it starts a new run (asking before one in
 // progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states
 // that never occur greyed and explained, editable like the predator's.
-import { paperNote } from './gallery.js';
+import { gallerySettled, paperNote } from './gallery.js';
 import { createPolicyTable } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
@@ -151,6 +151,8 @@ export function createMode(wasm, store, ui) {
   }
   store.on('mode', render);
   store.on('run', render);
+  // The note names the paper's predators once the gallery has loaded.
+  gallerySettled.then(render);
   render();
 
   // The evolved prey's table.
