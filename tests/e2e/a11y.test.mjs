@@ -105,7 +105,8 @@ test('the focus ring has 3:1 against its background and differs from the lit cel
     await stepTo(page, 1);
     // Keyboard focus on a toolbar button, and on the lit cell of the policy table.
     await page.locator('h1').click();
-    await page.keyboard.press('Tab'); // Start, the first control after the heading
+    // Start, the first control after the heading (and the glossary's link in the subtitle).
+    for (let i = 0; i < 3 && await page.evaluate(() => document.activeElement?.id !== 'start'); i++) await page.keyboard.press('Tab');
     const ring = await page.evaluate(() => {
       const el = document.activeElement;
       const cs = getComputedStyle(el);

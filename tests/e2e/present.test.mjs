@@ -1,7 +1,7 @@
 // present.test.mjs: presentation mode, for a class watching one screen. It is entered by the Present button, the
 // key P, or `&present` in a link (so a prepared link opens in it), and left by Esc. The arena is the centrepiece
 // (at 1920×1080 at least 800 px tall), the policy table beside it, Figure 5 smaller, the status in large type
-// (≥ 24 px), every text ≥ 18 px, and the only controls are Start/Pause, Step, Reset and the speed (and the button
+// (≥ 24 px), every text ≥ 18 px, and the only controls are Start/Pause, Step, Reset, the speed, the Lesson (and the button
 // that leaves). `#c=…&present` plays that predator's replay over and over from its start. And the normal view:
 // at 1280×720 the arena and its replay controls fit above the fold; at 1920×1080 the arena is at least 600 px wide.
 import { test, before, after } from 'node:test';
@@ -83,8 +83,8 @@ test('presentation mode at 1920×1080: a large arena, the policy table beside it
     assert.ok(f.plot.w * f.plot.h < 0.6 * f.arena.w * f.arena.h, `Figure 5 is smaller than the arena (${f.plot.w.toFixed(0)}×${f.plot.h.toFixed(0)})`);
     assert.ok(f.statusSize >= 24, `the status is in large type (${f.statusSize}px)`);
     assert.deepEqual(f.small, [], 'every text shown is at least 18 px');
-    assert.deepEqual(f.controls.sort(), ['present', 'reset', 'speed', 'start', 'step'],
-      'the only controls are Start/Pause, Step, Reset, the speed and the button that leaves');
+    assert.deepEqual(f.controls.sort(), ['lesson-open', 'present', 'reset', 'speed', 'start', 'step'],
+      'the only controls are Start/Pause, Step, Reset, the speed, the Lesson (docs/lesson.md) and the button that leaves');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
