@@ -2,6 +2,7 @@
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
 import { paperNote } from './gallery.js';
 import { splitLessonLink, withLesson } from './lesson-link.js';
+import { openBands } from './sweep-bands.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -181,7 +182,9 @@ export function createSharing(wasm, store, ui) {
     let run;
     try {
       if (file.size > 50 * 1024 * 1024) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
-      run = wasm.Run.open(await file.text());
+      const text = await file.text();
+      if (openBands(wasm, ui.plot, text, file.name, say, els.importError)) return;
+      run = wasm.Run.open(text);
     } catch (e) {
       els.importError.textContent = e.message ?? String(e);
       return;
@@ -276,9 +279,9 @@ export function createSharing(wasm, store, ui) {
   /**
    * The link that says what the page shows now: the chosen predator (`#c=…&start=…` in its trial's world), or the
    * run (`#seed=…`, unless it is the paper's settings with the default seed, which need none); `&present` in
-   * presentation mode.
+   * presentation mode; `&embed` in the view for a frame (www/embed.js), or when `embed` says so.
    */
-  function currentLink() {
+  function currentLink(embed = ui.embedded) {
     const { following, shown, run, present, compare } = store.state;
     let hash = '';
     if (!following && shown.policy && compare) {
@@ -294,6 +297,7 @@ export function createSharing(wasm, store, ui) {
     }
     hash = withLesson(hash, store.state.lesson);
     if (present) hash = hash ? `${hash}&present` : '#present';
+    if (embed) hash = hash ? `${hash}&embed` : '#embed';
     return hash;
   }
 
@@ -311,5 +315,11 @@ export function createSharing(wasm, store, ui) {
     openLink, say, copyPredator,
     /** Copies the link to what the page shows now (`what` names it in the message). */
     copyCurrent: (what) => copy(base() + currentLink(), what),
+    /** Copies `text` (`what` names it in the message). */
+    copyText: copy,
+    /** The address of what the page shows now: in the full page, or (`embed`) in the view for a frame. */
+    pageLink: (embed = false) => base() + currentLink(embed),
+    /** The address of the shown predator (from its start, in its trial's world), or null when there is none. */
+    predatorUrl: () => { const link = predatorLink(); return link ? base() + link : null; },
   };
 }
