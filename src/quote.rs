@@ -56,9 +56,35 @@ pub fn quoted(text: &str) -> String {
     format!("'{}'", shown(text))
 }
 
+/// The most characters [`number`] writes a number in plainly; longer ones are written
+/// in exponent form.
+pub const NUMBER_CHARS: usize = 20;
+
+/// A number as a message shows it: as `{}` writes it when that is at most
+/// [`NUMBER_CHARS`] characters, else in exponent form (`1e308`, not 309 digits), so a
+/// number read from outside never makes a message long.
+pub fn number(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() <= NUMBER_CHARS {
+        plain
+    } else {
+        format!("{x:e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(number(2.5), "2.5");
+        assert_eq!(number(-0.0), "-0");
+        assert_eq!(number(1e308), "1e308");
+        assert_eq!(number(-1.7976931348623157e308), "-1.7976931348623157e308");
+        assert_eq!(number(1e-300), "1e-300");
+        assert!(number(f64::MIN_POSITIVE).len() <= 24);
+    }
 
     #[test]
     fn short_text_is_quoted_as_it_is() {

@@ -231,7 +231,7 @@ fn evaluate_from_a_starts_file() {
     let file = dir.path().join("starts.csv");
     std::fs::write(
         &file,
-        "px,py,ph,qx,qy,qh\n50,50,45,60,80,0\n150,150,0,250,250,180\n",
+        "px,py,ph,qx,qy,qh\n50,50,45,160,180,0\n150,150,0,250,250,180\n",
     )
     .unwrap();
     let out = cga()

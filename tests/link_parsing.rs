@@ -110,19 +110,19 @@ fn every_problem_is_named_as_the_document_says() {
         ("#population=%FF", "'%FF' is not valid text once decoded"),
         (
             "#workers=0",
-            "parameter 'workers': '0' is not a number of workers (1 to 64)",
+            "parameter 'workers': '0' is not a number of workers (1 to 16)",
         ),
         (
-            "#workers=65",
-            "parameter 'workers': '65' is not a number of workers (1 to 64)",
+            "#workers=17",
+            "parameter 'workers': '17' is not a number of workers (1 to 16)",
         ),
         (
             "#workers=two",
-            "parameter 'workers': 'two' is not a number of workers (1 to 64)",
+            "parameter 'workers': 'two' is not a number of workers (1 to 16)",
         ),
         (
             "#workers=",
-            "parameter 'workers': '' is not a number of workers (1 to 64)",
+            "parameter 'workers': '' is not a number of workers (1 to 16)",
         ),
     ] {
         assert_eq!(problems(link), [says], "{link}");
@@ -182,7 +182,7 @@ fn the_worker_count_is_a_page_setting_not_a_run_parameter() {
     let link = Link::parse("#seed=42&workers=4").expect("parses");
     assert_eq!(link.workers(), Some(4));
     assert!(!run_link(link.params()).contains("workers"));
-    let only = Link::parse("#workers=64").expect("parses");
+    let only = Link::parse("#workers=16").expect("parses");
     assert!(!only.names_run() && !only.is_empty());
     assert_eq!(only.params(), &Params::default());
     assert_eq!(Link::parse("").expect("empty").workers(), None);

@@ -285,8 +285,8 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     assert!(!run_link(&back.params(), None, None)
         .expect("a link")
         .contains("workers"));
-    let only = Link::parse("#workers=64").expect("parses");
-    assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(64));
+    let only = Link::parse("#workers=16").expect("parses");
+    assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(16));
 
     let e = message(Link::parse("#population=0").err().expect("refused").into());
     assert_eq!(
@@ -433,7 +433,7 @@ fn the_status_summary_and_figure_come_as_plain_objects() {
     let best = field(&s, "best");
     assert_eq!(
         field(&best, "chromosome").as_string().map(|c| c.len()),
-        Some(64)
+        Some(16)
     );
     assert!(field(&field(&s, "start"), "mean").as_f64().is_some());
 

@@ -32,7 +32,7 @@ export const FRAME_BUDGET_MS = 13;
 /** The most a frame may spend evaluating at higher speeds without a worker (with the drawing it stays under 50 ms). */
 export const MAX_BUDGET_MS = 26;
 /** The most workers the page starts (the link's `workers=` is checked against the same bound). */
-export const MAX_WORKERS = 64;
+export const MAX_WORKERS = 16;
 /**
  * A chunk is the rest of the phase shared out over the workers (at the paper's settings with two workers,
  * 128 individuals first, then 64, 32, …), and at least about SMALL_CHUNK_EPISODES episodes (16 individuals

@@ -178,7 +178,7 @@ export function createSharing(wasm, store, ui) {
     els.importError.textContent = '';
     let run;
     try {
-      if (file.size > 50 * 1024 * 1024) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
+      if (file.size > wasm.max_run_file_bytes()) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
       run = wasm.Run.open(await file.text());
     } catch (e) {
       els.importError.textContent = e.message ?? String(e);
@@ -187,7 +187,7 @@ export function createSharing(wasm, store, ui) {
     if (!(await ui.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
     const fingerprint = run.fingerprint();
     actions.setRun(run);
-    say(`Opened ${file.name}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
+    say(`Opened ${wasm.shown_text(file.name)}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
 
   /** Reads a link (`location.hash`); a bad one is explained and gives null. */

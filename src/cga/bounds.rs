@@ -36,7 +36,12 @@ fn in_range(what: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(())
     } else {
-        Err(format!("{what} {v} is outside {lo} to {hi}"))
+        Err(format!(
+            "{what} {} is outside {} to {}",
+            crate::quote::number(v),
+            crate::quote::number(lo),
+            crate::quote::number(hi)
+        ))
     }
 }
 

@@ -32,6 +32,10 @@ impl Config {
                 let text = value.trim();
                 match text.parse::<u64>() {
                     Ok(v) => serde_json::Value::from(v),
+                    // `-0` is 0 here as for every other number (a count keeps no sign).
+                    Err(_) if text.parse::<f64>() == Ok(0.0) && !underflows(text) => {
+                        serde_json::Value::from(0u64)
+                    }
                     Err(_) if text.parse::<f64>().is_ok() => {
                         // A negative or fractional number: refused with the range a value
                         // out of it gets, so -4 and 0 get one message.
@@ -61,6 +65,15 @@ impl Config {
                 let v: f64 = value.trim().parse().map_err(|_| {
                     ConfigError::new(name, format!("{} is not a number", quoted(value)))
                 })?;
+                if underflows(value.trim()) {
+                    return Err(ConfigError::new(
+                        name,
+                        format!(
+                            "{} is too small to tell from 0 (numbers are 64-bit floats); write 0",
+                            quoted(value)
+                        ),
+                    ));
+                }
                 serde_json::Number::from_f64(v)
                     .map(serde_json::Value::Number)
                     .ok_or_else(|| {
@@ -136,6 +149,13 @@ impl Config {
         );
         out
     }
+}
+
+/// Whether a number's text names a value other than zero that a 64-bit float reads as
+/// zero (`1e-400`): some digit of its mantissa is not 0, yet it parses to ±0.
+pub fn underflows(text: &str) -> bool {
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    text.parse::<f64>() == Ok(0.0) && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b))
 }
 
 #[cfg(test)]

@@ -222,7 +222,12 @@ fn check_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError>
     } else {
         Err(ConfigError::new(
             field,
-            format!("{v} is out of range (allowed {lo} to {hi})"),
+            format!(
+                "{} is out of range (allowed {} to {})",
+                crate::quote::number(v),
+                crate::quote::number(lo),
+                crate::quote::number(hi)
+            ),
         ))
     }
 }

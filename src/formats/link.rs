@@ -81,8 +81,9 @@ enum Mode {
     Coevolve,
 }
 
-/// The most Web Workers a link may ask for.
-pub const MAX_WORKERS: u32 = 64;
+/// The most Web Workers a link may ask for: each compiles the wasm and holds its memory,
+/// and 64 of them kept the page's thread busy about 2 s as they started.
+pub const MAX_WORKERS: u32 = 16;
 
 /// One thing wrong with a link.
 #[derive(Clone, Debug, PartialEq)]
@@ -130,6 +131,11 @@ pub enum LinkProblem {
     PreyWithoutChromosome,
     /// A key that is none of the above.
     Unknown { key: String },
+    /// `present=…`: a flag, written without a value.
+    FlagWithValue { key: &'static str },
+    /// Text given as a link that holds no `name=value` pair at all (see
+    /// [`Link::parse_required`]).
+    NotALink { text: String },
     /// How many more problems there were past the [`MAX_LISTED`] listed.
     More { count: usize },
 }
@@ -217,6 +223,16 @@ impl fmt::Display for LinkProblem {
             LinkProblem::PreyWithoutChromosome => write!(
                 f,
                 "parameter 'prey' needs a predator ('c') to replay against it"
+            ),
+            LinkProblem::FlagWithValue { key } => write!(
+                f,
+                "parameter '{key}' takes no value: write &{key} (it opens the page in presentation mode)"
+            ),
+            LinkProblem::NotALink { text } => write!(
+                f,
+                "{} is not a link: a link is the part after '#' of the page's address, name=value \
+                 pairs such as seed=42&population=100 or c=<64 digits>",
+                quoted(text)
             ),
             LinkProblem::More { count } => {
                 let s = if *count == 1 { "" } else { "s" };
@@ -317,6 +333,9 @@ impl Link {
         let mut seen: Vec<String> = Vec::new();
         for piece in text.split('&').filter(|p| !p.is_empty()) {
             if piece == "present" {
+                if link.present {
+                    problems.push(LinkProblem::Twice { key: piece.into() });
+                }
                 link.present = true;
                 continue;
             }
@@ -385,9 +404,25 @@ impl Link {
         }
     }
 
+    /// Parses text given where a link is required (`cga … --link`): as [`Link::parse`],
+    /// but what it reads as no link at all (an empty text, the page's own `#main`,
+    /// `seed42`, `seed:42`) is refused, as is a link that names neither a run nor a
+    /// predator.
+    pub fn parse_required(text: &str) -> Result<Link, LinkError> {
+        let link = Link::parse(text)?;
+        if link.is_empty() {
+            let fragment = text.split_once('#').map_or(text, |(_, after)| after);
+            return Err(LinkError(vec![LinkProblem::NotALink {
+                text: fragment.to_string(),
+            }]));
+        }
+        Ok(link)
+    }
+
     /// Takes one decoded pair.
     fn take(&mut self, key: &str, value: &str, names: &[String]) -> Result<(), LinkProblem> {
         match key {
+            "present" => Err(LinkProblem::FlagWithValue { key: "present" }),
             "v" if value == VERSION => Ok(()),
             "v" => Err(LinkProblem::Version {
                 value: value.to_string(),

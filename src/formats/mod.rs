@@ -10,7 +10,7 @@
 //! - [`link`]: the `#seed=…` and `#c=…` links of `docs/url-format.md`;
 //! - [`run_file`]: an exported run, tamper-evident: each trial's
 //!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
-//!   statistics as CSV;
+//!   statistics as CSV; [`run_size`]: the one bound on a run's size, so every run's file opens;
 //! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them;
 //! - [`trace`]: an episode one step per line, as `cga replay` prints it.
 
@@ -19,6 +19,7 @@ pub mod params;
 pub mod records_digest;
 pub mod run_csv;
 pub mod run_file;
+pub mod run_size;
 pub mod starts;
 pub mod trace;
 

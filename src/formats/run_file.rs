@@ -179,6 +179,11 @@ impl fmt::Display for RunFileError {
                  reads version {VERSION}: run it again from its seed and settings, and \
                  export that"
             ),
+            E::Version { found: Some(v) } if v.starts_with('"') => write!(
+                f,
+                "its version is the text {}, not a number: this page reads version {VERSION}",
+                shown(v)
+            ),
             E::Version { found } => write!(
                 f,
                 "its version is {}, this page reads version {VERSION}",

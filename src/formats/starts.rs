@@ -2,15 +2,27 @@
 //! --start px,py,ph,qx,qy,qh`), or a CSV file of them with that header (`cga evaluate
 //! --starts`). Headings are in degrees, the order [`Start::from_degrees`] takes; both
 //! robots' centres must lie inside the arena by their radius (docs/model.md sections 1
-//! and 6). Messages name the field, the robot and, in a file, the 1-based line.
+//! and 6), and their centres be at least `start_min_sep` apart, as a drawn start is
+//! (no episode starts as a capture). A file holds at most [`MAX_STARTS`] starts (as many
+//! as `fixed_positions` may be) in at most [`MAX_STARTS_BYTES`]. Messages name the
+//! field, the robot and, in a file, the 1-based line.
 
-use crate::quote::{quoted, shown_within};
+use crate::quote::{number, quoted, shown_within};
 use crate::world::episode::{Model, Start};
 use std::fmt;
 
 /// The header a starts file must begin with: predator x, y, heading, prey x, y, heading.
 pub const STARTS_HEADER: &str = "px,py,ph,qx,qy,qh";
 const FIELDS: [&str; 6] = ["px", "py", "ph", "qx", "qy", "qh"];
+
+/// The most starts a starts file may hold: as many as `fixed_positions` (and `cga
+/// evaluate --positions`) may be.
+pub const MAX_STARTS: usize = 10_000;
+
+/// The most bytes a starts file may have: [`MAX_STARTS`] lines of six numbers of up to
+/// 24 characters each, and room to spare. A reader stops there rather than read a
+/// larger file (or `/dev/zero`) into memory.
+pub const MAX_STARTS_BYTES: u64 = 2 * 1024 * 1024;
 
 /// Which robot a start puts outside the arena.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,6 +46,8 @@ pub enum StartError {
         lo: f64,
         hi: f64,
     },
+    /// The two centres closer than `start_min_sep` (`min`).
+    TooClose { distance: f64, min: f64 },
 }
 
 impl fmt::Display for StartError {
@@ -62,9 +76,18 @@ impl fmt::Display for StartError {
                 };
                 write!(
                     f,
-                    "{who} centre ({x}, {y}) is outside the arena (x and y must be within {lo} to {hi})"
+                    "{who} centre ({}, {}) is outside the arena (x and y must be within {lo} to {hi})",
+                    number(*x),
+                    number(*y)
                 )
             }
+            StartError::TooClose { distance, min } => write!(
+                f,
+                "the centres are {} apart, closer than start_min_sep = {} (no episode may \
+                 start as a capture)",
+                number(*distance),
+                number(*min)
+            ),
         }
     }
 }
@@ -87,6 +110,10 @@ pub enum StartsFileProblem {
     Line { line: usize, error: StartError },
     /// Nothing after the header.
     Empty,
+    /// More than [`MAX_STARTS`] starts (the first line past them is named).
+    TooMany { line: usize },
+    /// More than [`MAX_STARTS_BYTES`] bytes.
+    TooBig,
 }
 
 impl fmt::Display for StartsFileError {
@@ -102,6 +129,15 @@ impl fmt::Display for StartsFileError {
             StartsFileProblem::Empty => {
                 write!(f, "{file} holds no start positions after its header")
             }
+            StartsFileProblem::TooMany { line } => write!(
+                f,
+                "{file} line {line}: more than {MAX_STARTS} start positions, the most a starts file may hold"
+            ),
+            StartsFileProblem::TooBig => write!(
+                f,
+                "{file} is larger than {MAX_STARTS_BYTES} bytes, the most a starts file of \
+                 {MAX_STARTS} start positions needs"
+            ),
         }
     }
 }
@@ -130,6 +166,13 @@ pub fn parse_start(model: &Model, text: &str) -> Result<Start, StartError> {
     }
     let start = Start::from_degrees(v);
     if model.start_is_legal(&start) {
+        let distance = start.predator.position.distance(start.prey.position);
+        if distance < model.start_min_sep {
+            return Err(StartError::TooClose {
+                distance,
+                min: model.start_min_sep,
+            });
+        }
         return Ok(start);
     }
     let (lo, hi) = (model.radius, model.arena.size - model.radius);
@@ -154,6 +197,9 @@ pub fn parse_starts(model: &Model, text: &str, file: &str) -> Result<Vec<Start>,
         file: file.to_string(),
         problem,
     };
+    if text.len() as u64 > MAX_STARTS_BYTES {
+        return Err(refuse(StartsFileProblem::TooBig));
+    }
     let mut lines = text.lines().enumerate();
     let header = lines
         .next()
@@ -168,6 +214,9 @@ pub fn parse_starts(model: &Model, text: &str, file: &str) -> Result<Vec<Start>,
     for (i, line) in lines {
         if line.trim().is_empty() {
             continue;
+        }
+        if starts.len() == MAX_STARTS {
+            return Err(refuse(StartsFileProblem::TooMany { line: i + 1 }));
         }
         let start = parse_start(model, line)
             .map_err(|error| refuse(StartsFileProblem::Line { line: i + 1, error }))?;
@@ -214,6 +263,20 @@ mod tests {
         assert!(e.contains("header"), "{e}");
         let e = message("\u{feff}px,py,ph,qx,qy,qh\n10,20,90,200,299,0\n");
         assert!(e.contains("line 2: the prey's centre"), "{e}");
+        let e = message("px,py,ph,qx,qy,qh\n10,20,90,200,200,0\n\n100,100,0,100,100,0\n");
+        assert!(e.contains("f line 4: the centres are 0 apart"), "{e}");
+        let e = message("px,py,ph,qx,qy,qh\n1e308,20,90,200,200,0\n");
+        assert!(e.contains("(1e308, 20)") && e.len() < 150, "{e}");
+        let row = "50,50,0,250,250,0\n";
+        let e = message(&format!(
+            "px,py,ph,qx,qy,qh\n{}",
+            row.repeat(MAX_STARTS + 1)
+        ));
+        assert!(e.contains("f line 10002: more than 10000"), "{e}");
+        let ok = format!("px,py,ph,qx,qy,qh\n{}", row.repeat(MAX_STARTS));
+        assert_eq!(parse_starts(&model(), &ok, "f").unwrap().len(), MAX_STARTS);
+        let e = message(&format!("px,py,ph,qx,qy,qh\n{}", "\n".repeat(3 << 20)));
+        assert!(e.contains("larger than"), "{e}");
     }
 
     #[test]

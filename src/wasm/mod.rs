@@ -59,6 +59,21 @@ pub fn random_seed() -> Result<String, JsError> {
     Ok(u64::from_le_bytes(bytes).to_string())
 }
 
+/// Untrusted text (an opened file's name) as the page shows it: control and invisible
+/// characters (a right-to-left override) written as `\u{..}` and a long text cut, the
+/// way every message of the core quotes ([`crate::quote::shown_within`]).
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn shown_text(text: &str) -> String {
+    crate::quote::shown_within(text, 200)
+}
+
+/// The most bytes a run file may have (50 MiB): the page refuses a larger file before
+/// reading it, and no run may start whose file could be larger.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn max_run_file_bytes() -> f64 {
+    crate::formats::run_size::MAX_RUN_FILE_BYTES as f64
+}
+
 /// A readable JavaScript error from anything that displays.
 fn js_error(message: impl std::fmt::Display) -> JsError {
     JsError::new(&message.to_string())

@@ -121,16 +121,43 @@ pub fn start_argument(model: &Model, text: &str) -> Result<Start, CliError> {
     formats::parse_start(model, text).map_err(|e| CliError::usage(format!("--start: {e}")))
 }
 
-/// Reads a starts file (see [`formats::starts`]); messages name the file and the line.
+/// Reads a starts file (see [`formats::starts`]): at most [`formats::starts::MAX_STARTS_BYTES`]
+/// are read, and its starts × `steps` must lie within [`MAX_STEPS_PER_EVALUATION`], as
+/// for `--positions`; messages name the file and the line.
 pub fn starts_file(model: &Model, path: &Path) -> Result<Vec<Start>, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    use std::io::Read;
+    let name = path.display().to_string();
+    let cannot = |e: std::io::Error| {
         CliError::io(format!(
             "cannot read starts file {}: {e}",
-            shown_within(&path.display().to_string(), 200)
+            shown_within(&name, 200)
+        ))
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| {
+            f.take(formats::starts::MAX_STARTS_BYTES + 1)
+                .read_to_end(&mut bytes)
+        })
+        .map_err(cannot)?;
+    let text = String::from_utf8(bytes).map_err(|_| {
+        cannot(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "it is not UTF-8 text",
         ))
     })?;
-    formats::parse_starts(model, &text, &path.display().to_string())
-        .map_err(|e| CliError::usage(e.to_string()))
+    let starts =
+        formats::parse_starts(model, &text, &name).map_err(|e| CliError::usage(e.to_string()))?;
+    let (n, steps) = (starts.len() as u64, u64::from(model.steps));
+    if n * steps > MAX_STEPS_PER_EVALUATION {
+        return Err(CliError::usage(format!(
+            "--starts {}: {n} starts × {steps} steps = {} steps, more than the limit of \
+             {MAX_STEPS_PER_EVALUATION}",
+            shown_within(&name, 200),
+            n * steps
+        )));
+    }
+    Ok(starts)
 }
 
 #[cfg(test)]

@@ -66,7 +66,9 @@ impl Setup {
     pub fn new(flags: &Flags) -> Result<Setup, CliError> {
         let link = flags
             .link
-            .map(|text| Link::parse(text).map_err(|e| CliError::usage(format!("--link: {e}"))))
+            .map(|text| {
+                Link::parse_required(text).map_err(|e| CliError::usage(format!("--link: {e}")))
+            })
             .transpose()?;
         let mut params = link
             .as_ref()
