@@ -17,6 +17,7 @@ pub mod bounds;
 pub mod chromosome;
 pub mod ciao;
 pub mod coevolution;
+pub mod consistency;
 pub mod cpu;
 pub mod evaluation;
 pub mod experiment;

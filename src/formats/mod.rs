@@ -17,6 +17,7 @@
 pub mod link;
 pub mod params;
 pub mod records_digest;
+mod run_checks;
 pub mod run_csv;
 pub mod run_file;
 pub mod run_size;

@@ -17,8 +17,10 @@
 //!   hold, so it cannot be recomputed; the records digest covers what the file holds.
 
 use super::records_digest::records_digest;
+use super::run_checks::check_hex;
 use crate::cga::bounds::check_history;
 use crate::cga::coevolution::Setup;
+use crate::cga::consistency::check_records;
 use crate::cga::experiment::{run_fingerprint, trial_seed, Experiment};
 use crate::cga::fingerprint::hex;
 use crate::cga::record::GenerationRecord;
@@ -422,6 +424,7 @@ impl RunFile {
             // checked against what a run can give: Figure 5 and the replay list draw
             // from these records.
             check_history(&t.history, c, !t.complete)
+                .and_then(|()| check_records(&t.history, c, self.first_role(), &self.setup))
                 .map_err(|reason| E::ImpossibleRecords { trial, reason })?;
             self.check_prey(trial, t)?;
         }
@@ -443,57 +446,5 @@ impl RunFile {
             });
         }
         Ok(())
-    }
-}
-
-impl RunFile {
-    /// A trial's prey records: in a co-evolution one per predator record, numbered
-    /// alike, with their digest, and possible; in any other run none.
-    fn check_prey(&self, trial: usize, t: &TrialFile) -> Result<(), RunFileError> {
-        use RunFileError as E;
-        let c = &self.config;
-        if self.setup != Setup::Coevolution {
-            return if t.prey_history.is_empty() && t.prey_records_digest.is_none() {
-                Ok(())
-            } else {
-                Err(E::PreyRecords { trial })
-            };
-        }
-        let Some(stored) = &t.prey_records_digest else {
-            return Err(E::PreyRecords { trial });
-        };
-        // The prey are evaluated after the predators: an unfinished trial's last
-        // generation may have the predators' record and not yet the prey's.
-        let (n, m) = (t.history.len(), t.prey_history.len());
-        if !(m == n || (!t.complete && m + 1 == n))
-            || t.prey_history
-                .iter()
-                .zip(&t.history)
-                .any(|(q, p)| q.generation != p.generation)
-        {
-            return Err(E::PreyRecords { trial });
-        }
-        let computed = prey_records_digest(c, t.seed, &t.fingerprint, &t.prey_history);
-        if &computed != stored {
-            return Err(E::RecordsChanged {
-                trial,
-                stored: stored.clone(),
-                computed,
-            });
-        }
-        check_history(&t.prey_history, c, !t.complete)
-            .map_err(|reason| E::ImpossibleRecords { trial, reason })
-    }
-}
-
-fn check_hex(s: &str, trial: Option<usize>) -> Result<(), RunFileError> {
-    let hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
-    if s.len() == 16 && s.bytes().all(hex) {
-        Ok(())
-    } else {
-        Err(RunFileError::NotHex {
-            trial,
-            value: s.chars().take(40).collect(),
-        })
     }
 }
