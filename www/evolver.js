@@ -39,6 +39,16 @@ export const MAX_WORKERS = 16;
  * on a generation's 10 own starts, half a millisecond; 2 on the 100 fixed positions).
  */
 export const SMALL_CHUNK_EPISODES = 160;
+/**
+ * The watchdog: a worker with work out (a chunk, or a whole trial) that has said nothing for SILENT_FACTOR times
+ * what that work should take (its steps at the slowest ms a step seen, at least MS_PER_STEP), and at least
+ * SILENT_MS, is taken for dead (a worker can stop without an error: `self.close()`, a crash of its process): it
+ * is replaced, its work goes to another worker or the page's thread, and a notice says so. The bits are the same.
+ */
+export const SILENT_MS = 10_000;
+export const SILENT_FACTOR = 20;
+/** Milliseconds a step of one episode is assumed to take at the least (about 3× a quiet machine's wasm). */
+export const MS_PER_STEP = 1e-4;
 /** Chunks a worker holds at once: the one it evaluates and the next, so it never waits for the page's thread. */
 export const DEPTH = 2;
 /** At most this many workers hold the same chunk at once (the first and the one that takes it over). */
@@ -84,12 +94,18 @@ export function createEvolver(app) {
   let seq = 0;
   /** The configuration sent with each chunk, read once per run: [runId, JSON]. */
   let config = [-1, ''];
+  /** Workers started since the page opened (each is named by its number). */
+  let created = 0;
+  /** The slowest milliseconds a step has taken in a chunk, for the watchdog. */
+  let msPerStep = MS_PER_STEP;
+  /** The run's steps per episode and per generation, for the watchdog: [runId, { steps, generation }]. */
+  let shape = [-1, null];
   /** Milliseconds each recent generation's own-start phase took, from handing it out to its last result. */
   const generationMs = [];
   /** Totals since the page opened, for the benchmark: see `stats()`. */
   const totals = {
     phases: 0, chunks: 0, takenOver: 0, dropped: 0, workerMs: 0, phaseMs: 0, completeMs: 0, sendMs: 0,
-    waitedBetweenMs: 0, waitedWithinMs: 0,
+    waitedBetweenMs: 0, waitedWithinMs: 0, silent: 0,
   };
 
   /** Whole trials at full speed (trial-pool.js), on the same workers. */
@@ -110,10 +126,11 @@ export function createEvolver(app) {
     while (pool.length > n) drop(pool[pool.length - 1]);
     if (typeof Worker === 'undefined') return;
     while (pool.length < n) {
-      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1, memory: 0 };
+      // heard: when it last said something (or was given work with none out), for the watchdog.
+      const slot = { worker: null, sent: [], busyMs: 0, lastSeq: -1, memory: 0, heard: performance.now() };
       try {
         slot.worker = new Worker(new URL('./evaluation-worker.js', import.meta.url),
-          { type: 'module', name: `evaluation ${pool.length + 1}` });
+          { type: 'module', name: `evaluation ${++created}` });
       } catch {
         return;
       }
@@ -136,6 +153,43 @@ export function createEvolver(app) {
     app.notify(left === 0
       ? `The evaluation worker ${what}; the evolution goes on in the page.`
       : `An evaluation worker ${what}; the evolution goes on in the page with ${left} worker${left === 1 ? '' : 's'}.`);
+  }
+
+  /** The run's steps per episode, and per generation (every population, its share of the fixed evaluation). */
+  function runShape() {
+    if (shape[0] !== app.runId) {
+      const c = JSON.parse(app.run.config_json());
+      const episodes = c.starts_per_generation + c.fixed_positions / Math.max(1, c.fixed_interval);
+      const sides = app.run.mode() === 'coevolve' ? 2 : 1;
+      shape = [app.runId, { steps: c.steps, generation: sides * c.population * episodes * c.steps }];
+    }
+    return shape[1];
+  }
+
+  /** How long `slot` may stay silent with the work it holds (ms), or Infinity when it holds none. */
+  function silenceAllowed(slot) {
+    let steps = 0;
+    for (const s of slot.sent) steps += job && s.seq === job.seq ? job.chunks[s.index].steps : 0;
+    if (trials.holds(slot)) steps += runShape().generation;
+    if (steps === 0 && slot.sent.length === 0) return Infinity;
+    return Math.max(SILENT_MS, SILENT_FACTOR * steps * msPerStep);
+  }
+
+  /** The watchdog (every frame): a worker silent for longer than its work allows is replaced. */
+  function watch(now) {
+    for (const slot of [...(pool ?? [])]) {
+      if (!pool.includes(slot)) continue;
+      const allowed = silenceAllowed(slot);
+      if (now - slot.heard <= allowed) continue;
+      totals.silent += 1;
+      const seconds = Math.round((now - slot.heard) / 1000);
+      // A trial's worker waits for its helper's share: a silent owner may be waiting for a dead helper.
+      const helper = trials.helperOf(slot);
+      drop(slot);
+      if (helper && pool.includes(helper)) drop(helper);
+      resize(workerCount);
+      app.notify(`An evaluation worker stopped answering (nothing for ${seconds} s): it was replaced, and its work went to ${pool.length === 0 ? 'the page' : 'another worker'}; the run is the same, bit for bit.`);
+    }
   }
 
   /** Stops a worker; its unanswered chunks of the phase go to the others, or the page redoes the phase. */
@@ -204,6 +258,7 @@ export function createEvolver(app) {
       order, chromosomes, starts, perChromosome: chromosomes.length / size,
       small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
       next: 0, chunks: [], answered: 0, redo: [], t0,
+      stepsPerIndividual: startCount * runShape().steps,
     };
     batch.free();
     if (config[0] !== app.runId) config = [app.runId, run.config_json()];
@@ -249,7 +304,7 @@ export function createEvolver(app) {
     if (job.next < job.size) {
       const left = job.size - job.next;
       const n = Math.min(left, Math.max(job.small, Math.ceil(left / pool.length)));
-      job.chunks.push({ lo: job.next, hi: job.next + n, results: null, copies: 0 });
+      job.chunks.push({ lo: job.next, hi: job.next + n, results: null, copies: 0, steps: n * job.stepsPerIndividual });
       job.next += n;
       return job.chunks.length - 1;
     }
@@ -277,6 +332,7 @@ export function createEvolver(app) {
     const c = job.chunks[index];
     const chromosomes = job.chromosomes.slice(c.lo * job.perChromosome, c.hi * job.perChromosome);
     c.copies += 1;
+    if (slot.sent.length === 0 && !trials.holds(slot)) slot.heard = performance.now(); // its silence counts from now
     // Whether this is the worker's first chunk of the phase (what it waited for then, it waited for the phase).
     const opens = slot.lastSeq !== job.seq;
     slot.lastSeq = job.seq;
@@ -294,6 +350,7 @@ export function createEvolver(app) {
       : new Float64Array(0));
 
   function received(slot, msg) {
+    slot.heard = performance.now();
     if (Number.isFinite(msg?.memory)) slot.memory = msg.memory;
     if (msg?.trial) {
       trials.received(slot, msg.trial);
@@ -328,6 +385,7 @@ export function createEvolver(app) {
     }
     const c = job.chunks[sent.index];
     c.copies -= 1;
+    if (Number.isFinite(msg.ms) && c.steps > 0) msPerStep = Math.max(msPerStep, msg.ms / c.steps);
     if (msg.skipped) { // another worker took it over
       if (c.results === null && c.copies === 0) job.redo.push(sent.index);
     } else if (c.results === null) { // else a copy answered first
@@ -409,6 +467,7 @@ export function createEvolver(app) {
     /** Called every animation frame: paces the run and, without a worker, evaluates its share. */
     frame(now) {
       if (pool === null) startPool();
+      watch(performance.now());
       completedSinceFrame = 0;
       if (paced()) credit = Math.min(credit + app.speed, Math.max(1, app.speed * CATCH_UP_FRAMES));
       const fullSpeed = wanted() && app.running && app.speed === Infinity && pool.length > 0;

@@ -56,6 +56,7 @@ export function createTrialPool(host) {
       state = run.trial_state_json();
     }
     assigned.set(slot, k);
+    slot.heard = performance.now(); // the evolver's watchdog counts its silence from now
     totals.handedOut += 1;
     slot.worker.postMessage({ trial: { epoch, k, spec: spec[1], state, every: k === current() ? SHOWN_MS : BACKGROUND_MS } });
   }
@@ -141,6 +142,10 @@ export function createTrialPool(host) {
   return {
     /** Whether trials are out (the run at full speed, evolved by the workers). */
     active: () => active,
+    /** Whether `slot` evolves a trial now (for the evolver's watchdog). */
+    holds: (slot) => active && assigned.has(slot),
+    /** The worker helping `slot`'s trial, if any. */
+    helperOf: (slot) => (active ? helpers.get(slot) : undefined),
     /** Called every animation frame at full speed: takes in the latest states and hands the trials out. */
     frame() {
       adopt();
