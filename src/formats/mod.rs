@@ -15,6 +15,7 @@
 //! - [`trace`]: an episode one step per line, as `cga replay` prints it.
 
 pub mod link;
+mod link_required;
 pub mod params;
 pub mod records_digest;
 mod run_checks;
