@@ -181,7 +181,18 @@ mod tests {
         let e = check_run_size(&big, &Setup::default()).unwrap_err();
         assert_eq!(e.field, "trials × generations");
         assert!(e.to_string().contains("limit of 50 MB"), "{e}");
-        let e = Experiment::with_setup(big, 1, Setup::Coevolution).unwrap_err();
+        // Config::validate holds the paper's kind of run to the bound; a co-evolution's two
+        // records a generation are checked when it starts.
+        assert!(big.validate().is_err());
+        let between = (1..=20)
+            .map(|k| Config {
+                trials: 1,
+                generations: k * 5_000,
+                ..Config::default()
+            })
+            .find(|c| c.validate().is_ok() && check_run_size(c, &Setup::Coevolution).is_err())
+            .expect("a run that fits alone but not co-evolving");
+        let e = Experiment::with_setup(between, 1, Setup::Coevolution).unwrap_err();
         assert!(e.to_string().contains("× 2 populations"), "{e}");
     }
 }
