@@ -107,7 +107,7 @@ fn config() -> impl Strategy<Value = Config> {
             .min(MAX_STEPS_PER_EVALUATION / episodes)
             .min(MAX_STEPS_PER_GENERATION / (episodes * population))
             .max(1);
-        Config {
+        let mut c = Config {
             population: population as usize,
             generations: generations as u32,
             starts_per_generation: starts as usize,
@@ -140,7 +140,14 @@ fn config() -> impl Strategy<Value = Config> {
             prey_hazard: w.7,
             predator_moves,
             prey_moves,
+        };
+        // Generations within the run-file bound (src/formats/run_size.rs): halved until it fits.
+        while c.generations > 1
+            && predator_cga::formats::run_size::check_run_size(&c, &Default::default()).is_err()
+        {
+            c.generations /= 2;
         }
+        c
     })
 }
 
