@@ -225,7 +225,12 @@ fn check_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError>
     } else {
         Err(ConfigError::new(
             field,
-            format!("{v} is out of range (allowed {lo} to {hi})"),
+            format!(
+                "{} is out of range (allowed {} to {})",
+                crate::quote::number(v),
+                crate::quote::number(lo),
+                crate::quote::number(hi)
+            ),
         ))
     }
 }
@@ -318,7 +323,10 @@ impl Config {
                 check_range(&format!("{table}.{code}.turn"), m.turn, -180.0, 180.0)?;
             }
         }
-        self.check_work()
+        self.check_work()?;
+        // A run of the paper's kind must make a run file the page opens (a co-evolution,
+        // with two records a generation, is checked when it starts).
+        crate::formats::run_size::check_run_size(self, &crate::cga::coevolution::Setup::default())
     }
 
     /// Checks that neither evaluation of a generation (on its own starts, on the fixed

@@ -72,8 +72,9 @@ pub struct Link {
     prey: Option<Chromosome>,
 }
 
-/// The most Web Workers a link may ask for.
-pub const MAX_WORKERS: u32 = 64;
+/// The most Web Workers a link may ask for: each compiles the wasm and holds its memory,
+/// and 64 of them kept the page's thread busy about 2 s as they started.
+pub const MAX_WORKERS: u32 = 16;
 
 /// A key or value as a query string spells it: `+` is a space, `%XX` a byte.
 fn decode(s: &str) -> Result<String, LinkProblem> {
@@ -126,6 +127,9 @@ impl Link {
         let mut seen: Vec<String> = Vec::new();
         for piece in text.split('&').filter(|p| !p.is_empty()) {
             if piece == "present" {
+                if link.present {
+                    problems.push(LinkProblem::Twice { key: piece.into() });
+                }
                 link.present = true;
                 continue;
             }
@@ -201,6 +205,7 @@ impl Link {
     /// Takes one decoded pair.
     fn take(&mut self, key: &str, value: &str, names: &[String]) -> Result<(), LinkProblem> {
         match key {
+            "present" => Err(LinkProblem::FlagWithValue { key: "present" }),
             "v" if value == VERSION => Ok(()),
             "v" => Err(LinkProblem::Version {
                 value: value.to_string(),

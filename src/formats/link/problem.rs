@@ -55,6 +55,11 @@ pub enum LinkProblem {
     PreyWithoutChromosome,
     /// A key that is none of the above.
     Unknown { key: String },
+    /// `present=…`: a flag, written without a value.
+    FlagWithValue { key: &'static str },
+    /// Text given as a link that holds no `name=value` pair at all (see
+    /// [`Link::parse_required`](super::Link::parse_required)).
+    NotALink { text: String },
     /// How many more problems there were past the [`MAX_LISTED`] listed.
     More { count: usize },
 }
@@ -138,6 +143,16 @@ impl fmt::Display for LinkProblem {
             LinkProblem::PreyWithoutChromosome => write!(
                 f,
                 "parameter 'prey' needs a predator ('c') to replay against it"
+            ),
+            LinkProblem::FlagWithValue { key } => write!(
+                f,
+                "parameter '{key}' takes no value: write &{key} (it opens the page in presentation mode)"
+            ),
+            LinkProblem::NotALink { text } => write!(
+                f,
+                "{} is not a link: a link is the part after '#' of the page's address, name=value \
+                 pairs such as seed=42&population=100 or c=<64 digits>",
+                quoted(text)
             ),
             LinkProblem::More { count } => {
                 let s = if *count == 1 { "" } else { "s" };
