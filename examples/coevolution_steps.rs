@@ -1,4 +1,4 @@
-//! Where a co-evolution generation's time goes (docs/model.md section 11, "What a
+//! Where a co-evolution generation's time goes (docs/model.md section 10, "What a
 //! co-evolution generation costs"): for the benchmark's generations
 //! (`benches/coevolution.rs`: 1 and 51 of seed 1), the steps each evaluation simulates
 //! with the tree of episodes against every step of every episode (plain), for the

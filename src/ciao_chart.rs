@@ -1,4 +1,4 @@
-//! The CIAO matrix of a co-evolution as a heatmap (docs/model.md section 11,
+//! The CIAO matrix of a co-evolution as a heatmap (docs/model.md section 10,
 //! "Measuring an arms race"): predator champions' generations up the side, prey
 //! champions' along the bottom, each cell the predator's capture rate against that
 //! prey on the trial's fixed positions, from white (never caught) to dark blue

@@ -1,4 +1,4 @@
-//! Batches beyond the paper (docs/model.md section 11): a prey experiment and a
+//! Batches beyond the paper (docs/model.md section 10): a prey experiment and a
 //! co-evolution evaluated wholly by a separate `BatchEvaluator`, in batches of any
 //! size and mixed with evaluation in place, end with the same fingerprint and records
 //! as stepped in place. Each batch's key names its population's role and the batch

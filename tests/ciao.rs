@@ -1,4 +1,4 @@
-//! The arms race measured (docs/model.md section 11): the CIAO matrix of a small
+//! The arms race measured (docs/model.md section 10): the CIAO matrix of a small
 //! pinned co-evolution is a golden value; each entry is the capture rate of that
 //! generation's predator champion against that generation's prey champion on the
 //! trial's fixed positions, as plain episodes give it; the master tournament is its

@@ -1,4 +1,4 @@
-//! The command line beyond the paper (docs/model.md section 11), as a user meets it:
+//! The command line beyond the paper (docs/model.md section 10), as a user meets it:
 //! `cga replay --prey` prints the episode `trace_match` runs against that prey, step
 //! by step; `cga evaluate --prey` reports the prey's escape rate as the core counts it;
 //! `cga evolve-prey` and `cga coevolve` write their files (headers, row counts, a
@@ -335,7 +335,7 @@ fn bad_arguments_are_named() {
     );
 }
 
-/// The evolved prey of docs/model.md section 11.
+/// The evolved prey of docs/model.md section 10.
 const EVOLVED: &str = "2360271330706422004022270040003776227500302053673330656737675712";
 
 #[test]

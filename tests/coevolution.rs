@@ -1,4 +1,4 @@
-//! Co-evolution (docs/model.md section 11): two populations from one trial generator,
+//! Co-evolution (docs/model.md section 10): two populations from one trial generator,
 //! drawn in the documented order; each generation the predators face the prey's
 //! champion of the previous generation and the prey the predators' (in generation 0 the
 //! rule prey, and the champion of those predators); one seed fixes the run and its

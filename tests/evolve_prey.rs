@@ -1,4 +1,4 @@
-//! Evolving the prey against a fixed predator (docs/model.md section 11): the same
+//! Evolving the prey against a fixed predator (docs/model.md section 10): the same
 //! CGA as the paper's, its individuals prey scored by `prey_score` against that
 //! predator. One seed fixes the run and its fingerprint, another predator or seed
 //! gives another; every record is what evaluating its champion against the predator

@@ -3,7 +3,7 @@
 //! is `p`, and `parse(predator_link(c, start, p))` is `(c, start, p)`, compared by the
 //! configuration's canonical JSON and the run fingerprint it starts from, so a `-0`
 //! (shared as `-0`) must come back as `-0`, not `0`. Beyond the paper (docs/model.md
-//! section 11) `parse(run_link_of(p, setup))` is `(p, setup)` for a prey run against
+//! section 10) `parse(run_link_of(p, setup))` is `(p, setup)` for a prey run against
 //! any predator and a co-evolution, and `parse(pair_link(c, prey, start, p))` gives the
 //! prey back. Fields that bound each other
 //! (`elitism` < `population`, `obstacle_near` ≤ `obstacle_medium`, `start_min_sep` ≤

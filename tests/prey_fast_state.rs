@@ -1,4 +1,4 @@
-//! The evolved prey's fast state (docs/model.md section 11, "What a co-evolution
+//! The evolved prey's fast state (docs/model.md section 10, "What a co-evolution
 //! generation costs"): what an episode computes through `Model::prey_state` (the walls'
 //! nearest reading kept while the prey keeps its pose, the predator looked for only
 //! where it can be nearest) is `prey_state` of the prey's full readings, over random

@@ -1,4 +1,4 @@
-//! The prey's fitness on crafted episodes (docs/model.md section 11): a prey that
+//! The prey's fitness on crafted episodes (docs/model.md section 10): a prey that
 //! escapes scores the closest the predator came; one that is caught at step t scores
 //! 19.26 · t / 100; an individual's fitness is the mean over its starts, and its
 //! captures give the escape rate. The same episode scored for the predator keeps the

@@ -1,4 +1,4 @@
-//! The prey's 64 states from crafted poses (docs/model.md section 11): the predator
+//! The prey's 64 states from crafted poses (docs/model.md section 10): the predator
 //! on each SONAR's axis at every band's edges, a wall square ahead of each SONAR and of
 //! each antenna, nothing sensed, an antenna past its length, and equal nearest
 //! readings going to the lowest sector, whether the lower one is a wall or the

@@ -176,7 +176,7 @@ fn numbers_no_run_can_give_are_refused_even_with_a_matching_digest() {
     assert!(e.contains("lacks its fixed evaluation"), "{e}");
 }
 
-/// A finished small co-evolution (docs/model.md section 11), exported.
+/// A finished small co-evolution (docs/model.md section 10), exported.
 fn coevolution() -> Value {
     use predator_cga::cga::coevolution::Setup;
     let mut e = Experiment::with_setup(common::small(), 3, Setup::Coevolution).unwrap();

@@ -1,4 +1,4 @@
-//! Beyond the paper in WebAssembly (docs/model.md section 11), in headless Chromium
+//! Beyond the paper in WebAssembly (docs/model.md section 10), in headless Chromium
 //! (`cargo test --target wasm32-unknown-unknown --test web_coevolution`): the pinned
 //! prey experiment and co-evolution of tests/evolve_prey.rs and tests/coevolution.rs,
 //! and the CIAO matrices of tests/ciao.rs, give the same bits as natively. The

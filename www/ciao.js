@@ -1,4 +1,4 @@
-// ciao.js: a co-evolution's arms race, live (docs/model.md section 11): the CIAO matrix (Cliff & Miller's "current
+// ciao.js: a co-evolution's arms race, live (docs/model.md section 10): the CIAO matrix (Cliff & Miller's "current
 // individual vs ancestral opponents") of one trial, drawn beside Figure 5 as it grows. Every time both populations
 // have a champion evaluated on the fixed positions (every 10th generation at the paper's settings), the matrix gains a
 // row and a column; the core computes the new cells a few milliseconds a frame (src/cga/ciao.rs, GrowingCiao) and draws them with

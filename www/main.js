@@ -137,7 +137,7 @@ els.evaluate.addEventListener('click', () => {
   const { shown } = store.state;
   if (!shown.policy) { notify('There is no predator to evaluate yet.'); return; }
   try {
-    // Against the evolved prey shown beside it, if any (docs/model.md section 11), else the rule prey.
+    // Against the evolved prey shown beside it, if any (docs/model.md section 10), else the rule prey.
     const s = shown.prey ? replay.world().evaluate_against(shown.policy, shown.prey) : replay.world().evaluate(shown.policy);
     const steps = s.mean_steps_to_capture();
     els.score.textContent = `On the ${s.episodes()} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness().toFixed(1)}, `

@@ -1,4 +1,4 @@
-// mode.js: beyond the paper (docs/model.md section 11): what a run evolves, chosen in the page: the predator (the
+// mode.js: beyond the paper (docs/model.md section 10): what a run evolves, chosen in the page: the predator (the
 // paper's experiment, the default), the prey against a chosen predator (one of the paper's from the gallery, a link's,
 // or the current run's best), or predator and prey together. Changing it starts a new run (asking before one in
 // progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states

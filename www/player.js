@@ -146,7 +146,7 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
     replay: () => p.replay,
     /** The state the predator is in at the step shown (-1 for none). */
     state: () => (p.replay && !p.still ? p.replay.state_at(p.frame) : -1),
-    /** The state the prey is in at the step shown (-1 for none; docs/model.md section 11). */
+    /** The state the prey is in at the step shown (-1 for none; docs/model.md section 10). */
     preyState: () => (p.replay && !p.still ? p.replay.prey_state_at(p.frame) : -1),
     /** Starts the episode again from its first step. */
     restart() { p.frame = 0; p.clock = 0; p.playing = true; p.needsDraw = true; updateButtons(); },

@@ -1,6 +1,6 @@
 // plot.js: Figure 5, redrawn from the run at most every 300 ms while it changes, and whenever its box is resized; and
 // its text alternative: a sentence with its numbers for screen readers and a table of all of them. Beyond the paper
-// (docs/model.md section 11) a prey run's Figure 5 is the prey's (its rate the escape rate) and a co-evolution's has
+// (docs/model.md section 10) a prey run's Figure 5 is the prey's (its rate the escape rate) and a co-evolution's has
 // a panel per population, the predators' above the prey's: the text, the table and the note under the plot say so.
 
 import { MODE } from './modes.js';
@@ -23,7 +23,7 @@ const LABELS = {
     + 'capture rate and the prey\'s escape rate.',
 };
 
-/** The note under the plot beyond the paper (docs/model.md section 11), by mode. */
+/** The note under the plot beyond the paper (docs/model.md section 10), by mode. */
 const MODE_NOTES = {
   prey: 'This run evolves the prey: the plot is the prey population\'s mean fitness on the fixed start positions, and '
     + 'the dashed orange line is the rate at which it escapes the fixed predator (right axis). A prey\'s fitness is on '

@@ -117,7 +117,7 @@ export function createReplay(wasm, store, ui) {
     const latestTrial = st.latest_trial();
     const latest = st.latest_generation();
     const where = shown.start.fixed ? `fixed start ${shown.start.fixed} of ${worldFor(shown.trial).fixed_count()}` : 'a random start';
-    // What evolves is what the caption names: a prey run's best prey faces its fixed predator (docs/model.md section 11).
+    // What evolves is what the caption names: a prey run's best prey faces its fixed predator (docs/model.md section 10).
     const best = { prey: 'best prey, against the fixed predator', coevolve: 'champions, predator and prey' }[st.mode()] ?? 'best predator';
     const what = `trial ${shown.trial + 1}, generation ${shown.generation}'s ${best}, from ${where}`;
     if (latest === undefined || (latestTrial === shown.trial && latest === shown.generation)) return `Following the evolution: ${what}.`;

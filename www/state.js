@@ -17,7 +17,7 @@ const MAX_QUEUED_STEPS = 10;
  * - `pair`: a predator and a prey of a run chosen together (a cell of the CIAO matrix, www/ciao.js);
  * - `edited`: any of those changed by hand in the policy table (`from` says which).
  * Beside its predator (`policy`) the shown pair has its prey (`prey`): null for the paper's rule prey, or an evolved
- * prey's policy (a prey run's or a co-evolution's champion, a `&prey=` link's; docs/model.md section 11).
+ * prey's policy (a prey run's or a co-evolution's champion, a `&prey=` link's; docs/model.md section 10).
  */
 export const KINDS = ['none', 'follow', 'best', 'link', 'pasted', 'gallery', 'pair', 'edited'];
 

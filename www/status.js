@@ -1,6 +1,6 @@
 // status.js: the status line (state, trial, generation, best, mean, capture rate, rate, fingerprint) and the whole
 // experiment's progress with the time left, drawn from one `Run.status()` object per refresh; the run's running
-// time; and the sentences the announcer speaks. Beyond the paper (docs/model.md section 11) a prey run's line gives
+// time; and the sentences the announcer speaks. Beyond the paper (docs/model.md section 10) a prey run's line gives
 // the prey's escape rate, and a co-evolution's names both populations: the predators' best, mean and capture rate
 // (their champion's in brackets), then the prey's best, mean and escape rate (their champion's in brackets).
 import { MODE } from './modes.js';

@@ -128,7 +128,7 @@ export function createSummary(store, ui) {
     show(title, run, elapsedMs);
   }
 
-  /** Whether the run is the paper's experiment (beyond it, docs/model.md section 11, the paper's figures do not apply). */
+  /** Whether the run is the paper's experiment (beyond it, docs/model.md section 10, the paper's figures do not apply). */
   const paperRun = () => store.state.run.mode() === MODE.predator;
 
   /** A row of the card. */

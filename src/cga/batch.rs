@@ -14,7 +14,7 @@
 //! [`bounds::check_evaluation`](crate::cga::bounds::check_evaluation)) are refused as
 //! a whole and change nothing.
 //!
-//! Beyond the paper (docs/model.md section 11) a batch may be of prey, or of either
+//! Beyond the paper (docs/model.md section 10) a batch may be of prey, or of either
 //! population of a co-evolution: its key names the population's [`Role`], and the
 //! batch carries the [`Side`] (the opponent) its individuals are evaluated on.
 

@@ -1,4 +1,4 @@
-//! Measuring an arms race (docs/model.md section 11): Cliff & Miller's CIAO matrix
+//! Measuring an arms race (docs/model.md section 10): Cliff & Miller's CIAO matrix
 //! ("current individual vs ancestral opponents") and Floreano & Nolfi's master
 //! tournament, over the champions a co-evolution recorded.
 //!

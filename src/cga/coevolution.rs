@@ -1,4 +1,4 @@
-//! What a trial evolves, and who faces whom (docs/model.md section 11): one population
+//! What a trial evolves, and who faces whom (docs/model.md section 10): one population
 //! against a fixed opponent (the paper's predators against the rule prey, or prey
 //! against a fixed predator), or predators and prey together.
 //!

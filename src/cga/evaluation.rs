@@ -8,7 +8,7 @@
 //! A trial and a [`BatchEvaluator`](crate::cga::batch::BatchEvaluator) both evaluate
 //! through `Evaluators`, the one place that says which memo serves which starts.
 //!
-//! Either side can be evaluated ([`Side`], docs/model.md section 11): predators against
+//! Either side can be evaluated ([`Side`], docs/model.md section 10): predators against
 //! a prey, or prey against a predator, each scored for its own side.
 
 use crate::cga::chromosome::Chromosome;

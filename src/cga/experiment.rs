@@ -9,7 +9,7 @@
 //! trials' records and the trial in progress, can be saved and resumed anywhere
 //! ([`ExperimentState`], checked as it reads back: `experiment/saved.rs`).
 //!
-//! The same experiment runs trials of any [`Setup`] (docs/model.md section 11): prey
+//! The same experiment runs trials of any [`Setup`] (docs/model.md section 10): prey
 //! evolving against a fixed predator, or predators and prey co-evolving.
 
 mod saved;

@@ -18,7 +18,7 @@
 //! steps, a random one three quarters), and every outcome is exactly what running the
 //! whole episode gives, bit for bit.
 //!
-//! The same holds for an evolving prey (docs/model.md section 11) through its own
+//! The same holds for an evolving prey (docs/model.md section 10) through its own
 //! states: a memo serves one [`Side`], which says whose states the tree branches on.
 
 use crate::cga::chromosome::Chromosome;

@@ -9,7 +9,7 @@
 //!   be evaluated elsewhere, and the [`experiment`] of several trials;
 //! - the [`fingerprint`] that proves a run reproduces, and the [`bounds`] every
 //!   number read back from outside (a worker's results, a saved run) must lie in;
-//! - beyond the paper (docs/model.md section 11): the [`side`] a population evolves
+//! - beyond the paper (docs/model.md section 10): the [`side`] a population evolves
 //!   on, the [`coevolution`] of predators and prey, and its arms race measured
 //!   ([`ciao`]).
 

@@ -53,7 +53,7 @@ impl PopulationStats {
         }
     }
 
-    /// For a population of prey (docs/model.md section 11): the share of its episodes
+    /// For a population of prey (docs/model.md section 10): the share of its episodes
     /// in which it escaped, `1 − capture_rate`.
     pub fn escape_rate(&self) -> f64 {
         1.0 - self.capture_rate
@@ -85,7 +85,7 @@ pub struct GenerationRecord {
     /// The population on the fixed positions, when this generation had that evaluation.
     pub fixed: Option<PopulationStats>,
     /// The fittest individual on the fixed positions, when this generation had that
-    /// evaluation, in the trials of docs/model.md section 11 (evolving prey,
+    /// evaluation, in the trials of docs/model.md section 10 (evolving prey,
     /// co-evolution), where it is a steadier champion than the best on 10 starts. The
     /// paper's trial leaves it out, so its records and saved runs stay as they were.
     #[serde(default, skip_serializing_if = "Option::is_none")]

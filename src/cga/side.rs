@@ -1,11 +1,11 @@
 //! Which side a population evolves on, and the fixed opponent its individuals face
-//! (docs/model.md section 11: the paper's section 6 names evolving the prey, then
+//! (docs/model.md section 10: the paper's section 6 names evolving the prey, then
 //! predator and prey together, as its next steps).
 //!
 //! The CGA is the same for either side (section 8): a chromosome of 64 blocks, one
 //! movement code per state. Only three things depend on the side, and they are all
 //! here: which robot the chromosome drives (the predator through its 64 states of
-//! section 4, the prey through its own 64 of section 11), what an episode scores for
+//! section 4, the prey through its own 64 of section 10), what an episode scores for
 //! it (the predator's fitness of section 7, the prey's `prey_score`), and which of the
 //! two robots' visited states an episode depends on, which is what the episode memo
 //! keys on (section 6, "Remembered episodes").
@@ -25,7 +25,7 @@ pub enum Role {
     /// The paper's side: the hexapod predator.
     #[default]
     Predator,
-    /// The prey, with the states of docs/model.md section 11.
+    /// The prey, with the states of docs/model.md section 10.
     Prey,
 }
 

@@ -8,7 +8,7 @@ use crate::cga::side::Role;
 /// The paper's fitness axis starts here; the chart goes lower only if the data does.
 const PAPER_Y_MIN: f64 = 250.0;
 /// A prey's fitness axis starts here (its fitness is never negative: docs/model.md
-/// section 11, a capture at step t scores 19.26·t/100).
+/// section 10, a capture at step t scores 19.26·t/100).
 const PREY_Y_MIN: f64 = 0.0;
 
 /// No fitness of any configuration comes near this (the largest possible is

@@ -1,7 +1,7 @@
 //! The paper's Figure 5: the population's mean fitness on the 100 fixed start
 //! positions against the generation, each trial thin and the mean over trials thick.
 //!
-//! Beyond the paper (docs/model.md section 11) a population of prey is drawn the same
+//! Beyond the paper (docs/model.md section 10) a population of prey is drawn the same
 //! way, its dashed line the rate at which it escapes; a co-evolution draws both
 //! populations, each in a panel of its own ([`draw_panels`]), because the prey's
 //! fitness has a scale of its own (at most 424, any escape above any capture) and

@@ -6,7 +6,7 @@
 //!   the paper's settings;
 //! - `#c=<64 octal digits>[&start=<k>|random]` opens a predator in its replay, in the
 //!   world of the seed and parameters the link may also name; with `&prey=<64 digits>`
-//!   it replays that predator against an evolved prey (docs/model.md section 11);
+//!   it replays that predator against an evolved prey (docs/model.md section 10);
 //! - `#c=<64 digits>&vs=<64 digits>[&start=…]` opens two predators side by side, both
 //!   from the same start, to compare them (against the rule prey);
 //! - `mode=prey&against=<64 digits>` or `mode=coevolve` beside a run's keys says what

@@ -48,7 +48,7 @@ pub struct RunFile {
     pub fingerprint: String,
     /// Whether every trial had finished.
     pub complete: bool,
-    /// What the run evolves (docs/model.md section 11); left out for the paper's
+    /// What the run evolves (docs/model.md section 10); left out for the paper's
     /// experiment, so its files read as before.
     #[serde(default, skip_serializing_if = "Setup::is_paper")]
     pub setup: Setup,

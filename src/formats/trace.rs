@@ -3,7 +3,7 @@
 //!
 //! Each line pairs what the predator sensed at the start of the step (its situations,
 //! state and the action they chose) with both poses after the step's move; against an
-//! evolved prey (docs/model.md section 11) it ends with the prey state its action came
+//! evolved prey (docs/model.md section 10) it ends with the prey state its action came
 //! from. Numbers are written as Rust prints an `f64` (the shortest text that reads
 //! back to the same bits).
 

@@ -1,5 +1,5 @@
 //! Each setting of an experiment sweep against the paper's Figure 5, by its text and
-//! its axis (docs/model.md section 12):
+//! its axis (docs/model.md section 11):
 //!
 //! 1. the mean at generation 0 in 250–300;
 //! 2. at least 60 % of the rise from generation 0 to 300 done by generation 50 (the
@@ -83,7 +83,7 @@ pub fn criteria(setting: &SettingData) -> Option<[Criterion; 5]> {
 
 /// The summary's section: a line per setting, then the best (or closest) setting.
 pub fn section(plan: &Plan, settings: &[SettingData]) -> String {
-    let mut s = String::from("\nAgainst the paper's Figure 5 (docs/model.md section 12): 1 gen 0 in 250–300, 2 at least 60% of the\n\
+    let mut s = String::from("\nAgainst the paper's Figure 5 (docs/model.md section 11): 1 gen 0 in 250–300, 2 at least 60% of the\n\
         rise 0→300 by gen 50, 3 under 3% change 170→300, 4 final in 420–490 (1–4 on the median curve), 5 every\n\
         trial's curve inside 250–490.\n");
     if plan.command != Command::Experiment || plan.generations != 300 {

@@ -32,6 +32,6 @@ pub mod stats;
 
 /// The sweep's one parameter of its own [chosen]: the factor on the forward and sideways
 /// components of all eight of the predator's moves (`predator_moves.K.forward` and
-/// `.left`), its turns unchanged (docs/model.md section 12). A plan's runs give the
+/// `.left`), its turns unchanged (docs/model.md section 11). A plan's runs give the
 /// scaled components as `--set`s, so each is a plain `cga experiment` command line.
 pub const MOVE_SCALE: &str = "predator_move_scale";

@@ -1,5 +1,5 @@
 //! [`CiaoGrid`]: a co-evolution's CIAO matrix as it grows in the page, the core's
-//! [`GrowingCiao`] (docs/model.md section 11, "Measuring an arms race") computed a cell
+//! [`GrowingCiao`] (docs/model.md section 10, "Measuring an arms race") computed a cell
 //! at a time within a time budget per frame, and drawn by [`crate::ciao_chart`] (the
 //! drawing of the CLI's `ciao.svg`) on a canvas.
 

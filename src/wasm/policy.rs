@@ -114,7 +114,7 @@ pub fn prey_action_names() -> Vec<String> {
     PREY_ACTIONS.iter().map(|s| s.to_string()).collect()
 }
 
-/// The prey's sector names (the rows of its policy table, docs/model.md section 11).
+/// The prey's sector names (the rows of its policy table, docs/model.md section 10).
 #[wasm_bindgen]
 pub fn prey_sector_names() -> Vec<String> {
     SECTOR_NAMES.iter().map(|s| s.to_string()).collect()

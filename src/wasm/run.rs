@@ -61,7 +61,7 @@ impl Run {
         start(params, Setup::prey_against(against(predator)?))
     }
 
-    /// A new co-evolution of predators and prey (docs/model.md section 11).
+    /// A new co-evolution of predators and prey (docs/model.md section 10).
     pub fn coevolution(params: &Params) -> Result<Run, JsError> {
         start(params, Setup::Coevolution)
     }

@@ -106,7 +106,7 @@ impl World {
 
     /// Records `policy`'s episode against the evolved prey `prey` from fixed start
     /// `start` (1-based): the pair a prey run or a co-evolution replays
-    /// (docs/model.md section 11).
+    /// (docs/model.md section 10).
     pub fn replay_against(
         &self,
         policy: &Policy,
@@ -256,7 +256,7 @@ impl Replay {
         self.recording.frame(frame).prey_action
     }
 
-    /// The prey's state (8·sector + band, docs/model.md section 11) at `frame`.
+    /// The prey's state (8·sector + band, docs/model.md section 10) at `frame`.
     pub fn prey_state_at(&self, frame: u32) -> u8 {
         self.recording.frame(frame).prey_state
     }

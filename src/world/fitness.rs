@@ -78,7 +78,7 @@ impl EpisodeScore {
     }
 }
 
-/// The prey's score for one episode (docs/model.md section 11): if it was never
+/// The prey's score for one episode (docs/model.md section 10): if it was never
 /// captured, the closest the predator came (`closest`, at least `capture_distance`);
 /// if captured at step `t_c` of `steps`, `capture_distance · t_c / steps`. So surviving
 /// longer is better, and any escape beats any capture.

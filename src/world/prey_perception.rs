@@ -1,4 +1,4 @@
-//! The prey's 64 states, for an evolved prey (docs/model.md section 11; the paper's
+//! The prey's 64 states, for an evolved prey (docs/model.md section 10; the paper's
 //! section 6 names evolving the prey as its next step).
 //!
 //! The prey cannot tell the predator from a wall [paper]: over its eight readings (six
@@ -144,7 +144,7 @@ const CLEARANCE_MARGIN: f64 = 1.0 + 1e-6;
 /// The prey's state at `prey`, with `rel` the predator's offset from it and `dist` its
 /// length: [`prey_state`] of the readings `sensors.read_within(arena, prey, rel, dist,
 /// INFINITY, ..)` gives, bit for bit, computing only the readings that can be nearest
-/// (docs/model.md section 11, "What a co-evolution generation costs"). The walls'
+/// (docs/model.md section 10, "What a co-evolution generation costs"). The walls'
 /// nearest reading comes from `walls` while the prey keeps its pose; the predator is
 /// looked for only where it is within reach (a SONAR's field holds it) and no farther
 /// than the nearest wall; and a predator nearer than the clearance wins without any

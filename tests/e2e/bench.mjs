@@ -21,7 +21,7 @@
 //    is exactly `experiment: page S1 s, cli S2 s, ratio R` (medians over the pairs).
 //
 // With BENCH_COEVOLUTION=1, also the wasm time of a co-evolution generation against a predator
-// generation of the paper's experiment (docs/model.md section 11, "What a co-evolution generation
+// generation of the paper's experiment (docs/model.md section 10, "What a co-evolution generation
 // costs"; benches/coevolution.rs is the native one): at generations 1 and 51 of seed 1, each restored from its saved state and
 // stepped once (Run.step_generation: both populations evaluated and bred), in 30 alternating
 // pairs, the ratio being the median of the pairs' ratios. Alone:

@@ -1,4 +1,4 @@
-// coevolution-figure5.test.mjs: Figure 5, the status line and the gallery beyond the paper (docs/model.md section 11).
+// coevolution-figure5.test.mjs: Figure 5, the status line and the gallery beyond the paper (docs/model.md section 10).
 // A co-evolution's Figure 5 has a panel per population, the predators' above the prey's, whose numbers (text, table,
 // the series drawn) are `cga coevolve`'s predator_fixed.csv and prey_fixed.csv; its status line names both
 // populations' measures (the predators' capture rate, the prey's escape rate) as prey_generations.csv has them. A prey

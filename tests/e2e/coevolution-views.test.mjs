@@ -1,4 +1,4 @@
-// coevolution-views.test.mjs: the views beyond the paper (docs/model.md section 11) for a person and for
+// coevolution-views.test.mjs: the views beyond the paper (docs/model.md section 10) for a person and for
 // assistive technology: screenshots of a finished co-evolution (the CIAO matrix beside Figure 5, the pair in the
 // arena, the prey's table) and of a prey run, at 1920×1080, 1280×720 and 390×844, saved to test-artifacts/ for a
 // person to look at, with the layout checks a machine can make (nothing wider than the viewport, the matrix beside

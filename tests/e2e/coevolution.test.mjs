@@ -1,4 +1,4 @@
-// coevolution.test.mjs: beyond the paper in the page (docs/model.md section 11). The mode choice runs a prey
+// coevolution.test.mjs: beyond the paper in the page (docs/model.md section 10). The mode choice runs a prey
 // population against a fixed predator, and a co-evolution, in the page's Web Workers, to the same fingerprint as
 // `cga evolve-prey` and `cga coevolve` print for the same seed and settings (and the golden values of
 // tests/evolve_prey.rs and tests/coevolution.rs); the arena replays the pair of any generation, with the prey's table;

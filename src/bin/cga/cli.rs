@@ -10,7 +10,7 @@
 //!
 //! Each of the first three also takes `--link`, a link of the page, for its seed,
 //! parameters, chromosome and start (see `setup.rs`).
-//! - Beyond the paper (docs/model.md section 11): `cga evolve-prey` evolves the prey
+//! - Beyond the paper (docs/model.md section 10): `cga evolve-prey` evolves the prey
 //!   against a fixed predator, `cga coevolve` evolves both together; `evaluate` and
 //!   `replay` take `--prey` to face an evolved prey instead of the rule prey.
 //! - `cga gallery` prints the best predators of the paper's generations in one trial
@@ -69,11 +69,11 @@ enum Command {
     /// in the page's replay (with --prey, against that evolved prey).
     Link(LinkArgs),
     /// Evolve the prey against a fixed predator and write fixed.csv, generations.csv,
-    /// figure5.svg and run.json into a directory (docs/model.md section 11).
+    /// figure5.svg and run.json into a directory (docs/model.md section 10).
     EvolvePrey(evolve_prey::EvolvePreyArgs),
     /// Evolve predators and prey together and write both populations' generations,
     /// the CIAO matrix (ciao.csv, ciao.svg), the master tournament (master.csv) and
-    /// run.json into a directory (docs/model.md section 11).
+    /// run.json into a directory (docs/model.md section 10).
     Coevolve(ExperimentArgs),
     /// Print the best predators of chosen generations of one trial as JSON.
     ///

@@ -1,4 +1,4 @@
-//! `cga coevolve`: predators and prey evolved together (docs/model.md section 11),
+//! `cga coevolve`: predators and prey evolved together (docs/model.md section 10),
 //! written to a directory, with the arms race measured.
 //!
 //! Each population gets the files `cga experiment` writes for one

@@ -44,7 +44,7 @@ pub fn opt(v: Option<f64>) -> String {
 
 /// The per-generation and fixed-evaluation files of one population of an experiment,
 /// written as its records appear. A predator population's rates are capture rates; a
-/// prey population's are escape rates (docs/model.md section 11), one minus the rate
+/// prey population's are escape rates (docs/model.md section 10), one minus the rate
 /// at which its predator caught it.
 pub struct PopulationCsv {
     role: Role,

@@ -1,4 +1,4 @@
-//! `cga evolve-prey`: the paper's next step (docs/model.md section 11), the prey
+//! `cga evolve-prey`: the paper's next step (docs/model.md section 10), the prey
 //! evolved by the same CGA against a fixed predator, written to a directory.
 //!
 //! The files are those of `cga experiment`, for the prey: `fixed.csv` (the prey's

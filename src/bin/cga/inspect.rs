@@ -5,7 +5,7 @@
 //! `replay` prints one episode step by step, in the paper's own vocabulary: the
 //! situation names of Table 2 and the movement names of Table 1, and with `--svg` also
 //! draws the arena at its end as the page does. Either faces the rule prey of section
-//! 5 or an evolved one (docs/model.md section 11).
+//! 5 or an evolved one (docs/model.md section 10).
 
 use crate::error::CliError;
 use predator_cga::cga::evaluation::evaluate_as;

@@ -1,4 +1,4 @@
-//! The opponents a command is given (docs/model.md section 11): `--against`, the fixed
+//! The opponents a command is given (docs/model.md section 10): `--against`, the fixed
 //! predator a prey population evolves against, and `--prey`, an evolved prey for
 //! `evaluate` and `replay` instead of the rule prey.
 //!

@@ -1,7 +1,7 @@
 //! Breeding a trial's populations (docs/model.md section 8): each population's next
 //! generation from its selection fitness, the elite first if any, then children by
 //! roulette-wheel selection, two-point crossover and mutation, drawn from the trial's
-//! generator in the documented order. A co-evolution (section 11) breeds its
+//! generator in the documented order. A co-evolution (section 10) breeds its
 //! predators, then its prey, with the same scratch.
 
 use super::state::{Lineage, OWN};

@@ -14,7 +14,7 @@
 //! results.
 //!
 //! The same trial evolves prey against a fixed predator, or predators and prey together
-//! (its [`Setup`], docs/model.md section 11): every population is drawn after the
+//! (its [`Setup`], docs/model.md section 10): every population is drawn after the
 //! fixed positions in the setup's order, evaluated in that order in each phase, and
 //! bred in that order before the next generation's starts are drawn.
 

@@ -3,7 +3,7 @@
 //! and the generator as its [`GeneratorState`].
 //!
 //! The paper's trial is saved exactly as before populations other than its own
-//! existed, byte for byte: what a trial of docs/model.md section 11 adds (its setup,
+//! existed, byte for byte: what a trial of docs/model.md section 10 adds (its setup,
 //! the population being evaluated, a co-evolution's prey population) is written only
 //! where it differs from the paper's, so every run saved so far still reads back.
 

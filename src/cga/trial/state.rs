@@ -6,7 +6,7 @@
 //! A generation is evaluated in phases, in order: each population on the generation's
 //! own starts (what selection uses), then, when due, each on the trial's fixed positions
 //! (Figure 5). The paper's trial has one population, a co-evolution two (docs/model.md
-//! section 11). [`TrialState::round`] is the one place that says which evaluation and
+//! section 10). [`TrialState::round`] is the one place that says which evaluation and
 //! which population the current phase runs; the shares of evaluation handed out
 //! ([`TrialState::pending`]) and taken back ([`TrialState::accept`]) follow from it,
 //! whether they are evaluated in place or elsewhere. Its saved form is in `saved`.

@@ -1,6 +1,6 @@
 //! One episode: a predator controlled by a program chases the prey for up to 100
 //! steps from a start position (paper sections 3 and 4; docs/model.md section 6). The
-//! prey follows the rule of section 5 or, to evolve it (section 11), a program of its
+//! prey follows the rule of section 5 or, to evolve it (section 10), a program of its
 //! own read through its 64 states ([`PreyController`]).
 //!
 //! One concept per file: the [`Model`] prepared once from a configuration

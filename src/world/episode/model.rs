@@ -167,7 +167,7 @@ impl Model {
         self.prey_decide(prey, &r)
     }
 
-    /// The prey's state (docs/model.md section 11) at these poses: `prey_state` of
+    /// The prey's state (docs/model.md section 10) at these poses: `prey_state` of
     /// [`Model::sense_prey`]'s readings, computed by the fast path of
     /// [`fast_prey_state`], with `walls` the prey's nearest wall reading kept from
     /// earlier calls (a new `PreyWalls` for none).

@@ -1,6 +1,6 @@
 //! Who moves the prey in an episode, as its inner loop asks: the rule of docs/model.md
 //! section 5 ([`RulePrey`]) or an evolved program read through the prey's 64 states
-//! (section 11, [`EvolvedPrey`]), and [`PreyController`], either one as a value.
+//! (section 10, [`EvolvedPrey`]), and [`PreyController`], either one as a value.
 
 use crate::world::episode::model::Model;
 use crate::world::geometry::{Pose, Vec2};

@@ -98,7 +98,7 @@ pub struct Frame {
     pub state: u8,
     /// The predator's next movement code.
     pub action: u8,
-    /// The prey's state (8·sector + band, docs/model.md section 11).
+    /// The prey's state (8·sector + band, docs/model.md section 10).
     pub prey_state: u8,
     /// The prey's next movement code.
     pub prey_action: u8,

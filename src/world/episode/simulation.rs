@@ -24,7 +24,7 @@ pub struct StepRecord {
     pub percept: Percept,
     pub predator_action: u8,
     pub prey_readings: [Reading; 8],
-    /// The prey's state (docs/model.md section 11), whoever moves it.
+    /// The prey's state (docs/model.md section 10), whoever moves it.
     pub prey_state: usize,
     pub prey_action: u8,
     /// The poses after the move.
