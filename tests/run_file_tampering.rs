@@ -220,5 +220,11 @@ fn a_coevolution_run_file_opens_with_both_populations_and_refuses_changes_to_eit
     // The same records said to be a predator run.
     let mut w = v;
     w.as_object_mut().unwrap().remove("setup");
-    assert!(refused(&w).contains("prey records"), "{}", refused(&w));
+    // Refused by the records' own consistency (a fixed_best only prey runs and
+    // co-evolutions record), before the prey records are looked at.
+    let why = refused(&w);
+    assert!(
+        why.contains("the file says it is the paper's experiment") || why.contains("prey records"),
+        "{why}"
+    );
 }
