@@ -430,7 +430,7 @@ fn the_status_summary_and_figure_come_as_plain_objects() {
     let best = field(&s, "best");
     assert_eq!(
         field(&best, "chromosome").as_string().map(|c| c.len()),
-        Some(16)
+        Some(64)
     );
     assert!(field(&field(&s, "start"), "mean").as_f64().is_some());
 
