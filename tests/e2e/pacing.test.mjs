@@ -5,7 +5,12 @@
 // frames are simulated, and the work is what `advance` is given.
 import test from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { initSync } from '../../pkg/predator_cga.js';
 import { createEvolver, CATCH_UP_FRAMES, FRAME_BUDGET_MS } from '../../www/evolver.js';
+
+// The evolver reads the worker wire format's field counts from the core, so the wasm is loaded first.
+initSync({ module: readFileSync(new URL('../../pkg/predator_cga_bg.wasm', import.meta.url)) });
 
 /** A run whose generation k costs `ms` of work, or `fixedMs` more when k is a multiple of `interval` (k ≥ 1). */
 function fakeRun({ ms = 10, fixedMs = 60, interval = 10, generations = 1e6 } = {}) {

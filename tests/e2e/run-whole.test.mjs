@@ -87,15 +87,16 @@ test('a card sums up each trial and the run, and replays or shares the best pred
       .map((dt) => [dt.textContent, dt.nextElementSibling.textContent])));
     const g0 = await page.evaluate(() => window.predatorApp.run.summary(Uint32Array.of(0), false).start.mean);
     assert.match(rows['Generation 0'], new RegExp(`^${g0.toFixed(1)} mean fitness`), `generation 0's fixed mean (${rows['Generation 0']})`);
-    assert.match(rows['Generation 50'], /this run has 30 generations/, 'a short run has no generation 50, and the card says why');
-    assert.match(rows['Generation 170 → 30'], /^–/);
-    assert.match(rows['Best capture rate'], /%/);
+    // A run of 30 generations has no generation 50 nor 170: the card leaves those rows out.
+    assert.equal(rows['Generation 50'], undefined, 'a short run has no generation 50 row');
+    assert.equal(Object.keys(rows).some((k) => k.startsWith('Generation 170')), false, 'nor a 170 → end row');
+    assert.match(rows['Highest capture rate'], /%/);
     assert.match(rows['Running time'], /\d+ s/);
-    assert.match(rows['Best predator'], /^trial 1, generation \d+: captures in/);
+    assert.match(rows['Fittest predator'], /^trial 1, generation \d+: fitness \d+\.\d, captures in/);
     assert.equal(await page.evaluate(() => window.__bestInOneCall), 0, 'the best predator was looked for in slices');
     // The same predator as Run.summary finds in one call (src/summary.rs): the first of the fittest.
     const one = await page.evaluate(() => window.predatorApp.run.summary(Uint32Array.of(0), true).best);
-    assert.match(rows['Best predator'], new RegExp(`^trial 1, generation ${one.generation}: .*\\(fitness ${one.fitness.toFixed(1)}\\)$`));
+    assert.match(rows['Fittest predator'], new RegExp(`^trial 1, generation ${one.generation}: fitness ${one.fitness.toFixed(1)}, captures in`));
     await screenshot(page, 'summary-trial');
 
     await page.waitForFunction(() => /The run is finished/.test(document.getElementById('summary-title').textContent), null, { timeout: 30_000 });

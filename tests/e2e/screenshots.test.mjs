@@ -136,6 +136,8 @@ for (const vp of VIEWPORTS) {
       await page.locator('#summary').waitFor({ state: 'visible', timeout: 30_000 });
       await page.waitForFunction(() => /The run is finished/.test(document.getElementById('summary-title').textContent), null, { timeout: 30_000 });
       await screenshot(page, `${vp.name}-6-summary`);
+      // The card stands under Figure 5 (it covers nothing), so it is scrolled to.
+      await page.locator('#summary').scrollIntoViewIfNeeded();
       const card = await page.locator('#summary').boundingBox();
       assert.ok(card.x >= 0 && card.x + card.width <= vp.width + 1 && card.y >= 0 && card.y + card.height <= vp.height + 1,
         'the summary card fits the screen');
