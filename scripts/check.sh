@@ -25,7 +25,7 @@ step "build for wasm32 (lib, bin, examples, tests)"; cargo test --target wasm32-
 step "wasm-pack test (headless chromium)"
 wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)"
 
-step "build wasm";          bash scripts/build-wasm.sh
+step "npm run build (the wasm into pkg/, then dist/)"; npm run build
 
 step "e2e tests (node --test tests/e2e/)"
 shopt -s nullglob  # node --test picks *.test.*, *-test.*, *_test.*, test-*.*, test.* files
