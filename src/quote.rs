@@ -72,9 +72,50 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// "; did you mean 'x'?" for the name of `names` closest to a misspelt `name`, or
+/// nothing when the closest is more than a third of the name away (a guess, not a typo fix).
+pub fn did_you_mean<S: AsRef<str>>(name: &str, names: &[S]) -> String {
+    let best = names
+        .iter()
+        .map(|n| (edit_distance(name, n.as_ref()), n.as_ref()))
+        .min_by_key(|(d, _)| *d);
+    match best {
+        Some((d, n)) if d <= (name.len() / 3).max(2) => format!("; did you mean '{n}'?"),
+        _ => String::new(),
+    }
+}
+
+/// Levenshtein distance, for typo hints on a few dozen short names.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let next = (diag + usize::from(ca != cb))
+                .min(row[j] + 1)
+                .min(row[j + 1] + 1);
+            diag = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_typo_is_hinted_and_a_guess_is_not() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(
+            did_you_mean("populaton", &["population", "seed"]),
+            "; did you mean 'population'?"
+        );
+        assert_eq!(did_you_mean("xyz", &["population"]), "");
+    }
 
     #[test]
     fn numbers_are_short() {

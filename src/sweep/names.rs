@@ -2,7 +2,7 @@
 
 use super::MOVE_SCALE;
 use crate::config::Config;
-use crate::quote::quoted;
+use crate::quote::{did_you_mean, quoted};
 
 fn err(field: &str, message: impl std::fmt::Display) -> String {
     format!("{field}: {message}")
@@ -27,29 +27,5 @@ pub(super) fn check_name(field: &str, name: &str) -> Result<(), String> {
 fn suggestion(name: &str) -> String {
     let mut names = Config::parameter_names();
     names.push(MOVE_SCALE.to_string());
-    let best = names
-        .iter()
-        .map(|n| (edit_distance(name, n), n))
-        .min_by_key(|p| p.0);
-    match best {
-        Some((d, n)) if d <= (name.len() / 3).max(2) => format!("; did you mean '{n}'?"),
-        _ => String::new(),
-    }
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diag = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let next = (diag + usize::from(ca != cb))
-                .min(row[j] + 1)
-                .min(row[j + 1] + 1);
-            diag = row[j + 1];
-            row[j + 1] = next;
-        }
-    }
-    row[b.len()]
+    did_you_mean(name, &names)
 }

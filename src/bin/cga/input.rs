@@ -7,7 +7,7 @@
 use crate::error::CliError;
 use predator_cga::config::MAX_STEPS_PER_EVALUATION;
 use predator_cga::formats::{self, Params, ParamsError};
-use predator_cga::quote::{quoted, shown, shown_within};
+use predator_cga::quote::{did_you_mean, quoted, shown, shown_within};
 use predator_cga::{Chromosome, Config, Model, Start};
 use std::path::Path;
 
@@ -38,37 +38,10 @@ pub fn apply_set(params: &mut Params, assignment: &str) -> Result<(), CliError> 
     })
 }
 
-/// " (did you mean 'x'?)" for the closest parameter name, plus where to find the list.
+/// "; did you mean 'x'?" for the closest parameter name, plus where to find the list.
 fn suggestion(name: &str) -> String {
-    let names = Config::parameter_names();
-    let best = names
-        .iter()
-        .map(|n| (edit_distance(name, n), n))
-        .min_by_key(|(d, _)| *d);
-    let hint = match best {
-        // Beyond a third of the name the "closest" name is a guess, not a typo fix.
-        Some((d, n)) if d <= (name.len() / 3).max(2) => format!("; did you mean '{n}'?"),
-        _ => String::new(),
-    };
+    let hint = did_you_mean(name, &Config::parameter_names());
     format!("{hint} (the names are listed by `cga experiment --help`)")
-}
-
-/// Levenshtein distance, for typo hints on a few dozen short names.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diag = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let next = (diag + usize::from(ca != cb))
-                .min(row[j] + 1)
-                .min(row[j + 1] + 1);
-            diag = row[j + 1];
-            row[j + 1] = next;
-        }
-    }
-    row[b.len()]
 }
 
 /// The text for `--set`'s long help: every settable name, movement tables folded.
@@ -188,6 +161,5 @@ mod tests {
         assert_eq!(c.config.mutation_rate, 1.0 / 300.0);
         let e = apply_set(&mut c, "seed=3").unwrap_err();
         assert!(e.message.contains("--seed"), "{}", e.message);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
     }
 }
