@@ -1,22 +1,32 @@
-// lists.js: the replay's three lists (trial, generation, start), kept up with the run and with what the arena shows;
-// choosing from them asks the store to show that predator.
+// lists.js: the replay's choices (trial, generation, start), kept up with the run and with what the arena shows;
+// choosing from them asks the store to show that predator. A trial and a start are lists; a generation is a number,
+// typed or set with a slider (a run may have 100,000 of them: a list of every one was a long task to build and to
+// keep in step), with the paper's generations beside it as quick choices.
 
 const $ = (id) => document.getElementById(id);
-const els = { trial: $('replay-trial'), generation: $('replay-generation'), start: $('replay-start') };
+const els = {
+  trial: $('replay-trial'), generation: $('replay-generation'), slider: $('replay-generation-slider'),
+  range: $('replay-generation-range'), paper: $('replay-generation-paper'), paperGroup: $('replay-generation-paper-group'),
+  start: $('replay-start'),
+};
 
 /**
- * Wires the lists to `store`; `worldFor(trial)` gives a trial's world (for its fixed starts) and `choose(trial,
+ * Wires the choices to `store`; `worldFor(trial)` gives a trial's world (for its fixed starts) and `choose(trial,
  * generation, start)` shows a generation's best. Returns `{ refresh(force), sync(), chosenStart(trial) }`.
  */
 export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
   const paper = [...wasm.paper_generations()];
-  /** What each list was last built from, so it is rebuilt only when that changes. */
+  /** What each choice was last built from, so it is rebuilt only when that changes. */
   const built = { trial: '', paper: '', generation: '', start: '' };
+  /** Generations recorded in the chosen trial: the generation is one of 0 … count - 1. */
+  let count = 0;
+
+  /** Whether a person is choosing a trial or a generation (the choices do not change under them then). */
+  const choosing = () => [els.trial, els.generation, els.slider].includes(document.activeElement);
 
   /**
-   * Brings the lists up to date with the run. Each is rebuilt only when it changed, and the list of every
-   * generation only grows as the run goes on (new generations are appended), so a running evolution costs a few
-   * new options a second, not hundreds. The paper's four generations come first, in a group of their own.
+   * Brings the choices up to date with the run. Each is rebuilt only when it changed; a running evolution only
+   * moves the generation's upper end. The paper's generations the trial has are offered first, as buttons.
    */
   function refresh(force = false) {
     const { run, runId, shown } = store.state;
@@ -25,8 +35,7 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     const n = run.history_len(trial);
     const fixed = worldFor(trial).fixed_count();
     if (force) for (const k of Object.keys(built)) built[k] = '';
-    // Not while a person is choosing from a list: it would change under them.
-    if (!force && (document.activeElement === els.generation || document.activeElement === els.trial)) return;
+    if (!force && choosing()) return;
     const keys = {
       trial: `${runId}/${trials}/${trial}`,
       paper: `${runId}/${trial}/${paper.filter((g) => g < n).length}`,
@@ -36,10 +45,20 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     if (keys.trial !== built.trial) {
       fill(els.trial, Array.from({ length: Math.max(trials, 1) }, (_, k) => [String(k), `${k + 1} (seed ${run.trial_seed(k)})`]), String(trial));
     }
-    if (keys.generation !== built.generation || keys.paper !== built.paper) {
-      const selected = shown.generation >= 0 && shown.trial === trial ? String(shown.generation) : els.generation.value;
-      fillGenerations(n, keys.paper === built.paper && built.generation.startsWith(`${runId}/${trial}/`), selected);
-      els.generation.disabled = n === 0;
+    if (keys.paper !== built.paper) {
+      els.paper.replaceChildren(...paper.filter((g) => g < n).map((g) => {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = String(g);
+        b.dataset.generation = String(g);
+        b.setAttribute('aria-pressed', 'false');
+        return b;
+      }));
+      els.paperGroup.hidden = els.paper.children.length === 0;
+    }
+    if (keys.generation !== built.generation) {
+      const selected = shown.generation >= 0 && shown.trial === trial ? shown.generation : Number(els.generation.value);
+      setCount(n, selected);
     }
     if (keys.start !== built.start) {
       const starts = Array.from({ length: fixed }, (_, i) => [String(i + 1), `fixed ${i + 1}`]);
@@ -49,33 +68,28 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     Object.assign(built, keys);
   }
 
-  /** The generation list: the paper's generations in one group, every generation in order in another. */
-  function fillGenerations(n, grow, selected) {
-    const select = els.generation;
-    if (n === 0) { select.replaceChildren(new Option('none yet', '')); return; }
-    let all = select.querySelector('optgroup[data-group="all"]');
-    if (!grow || !all) {
-      const groups = [];
-      const ours = paper.filter((g) => g < n);
-      if (ours.length) {
-        const group = document.createElement('optgroup');
-        group.label = 'Described in the paper';
-        group.dataset.group = 'paper';
-        group.append(...ours.map((g) => new Option(`${g} (paper)`, String(g))));
-        groups.push(group);
-      }
-      all = document.createElement('optgroup');
-      all.label = 'Every generation';
-      all.dataset.group = 'all';
-      groups.push(all);
-      select.replaceChildren(...groups);
+  /** The generation's range becomes 0 … n - 1, showing `selected` (or the nearest there is). */
+  function setCount(n, selected) {
+    count = n;
+    const last = String(Math.max(n - 1, 0));
+    for (const el of [els.generation, els.slider]) {
+      el.max = last;
+      el.disabled = n === 0;
     }
-    const have = all.children.length;
-    all.append(...Array.from({ length: Math.max(0, n - have) }, (_, i) => new Option(String(have + i), String(have + i))));
-    if ([...select.options].some((o) => o.value === selected) && select.value !== selected) select.value = selected;
+    els.range.textContent = n === 0 ? 'none recorded yet' : `0 to ${n - 1}`;
+    if (n === 0) { els.generation.value = ''; els.slider.value = '0'; return; }
+    show(Number.isFinite(selected) ? selected : 0);
   }
 
-  /** Replaces a select's options, keeping `selected` if present. */
+  /** Shows `generation` (clamped to the trial's) in the number, the slider and the paper's buttons. */
+  function show(generation) {
+    const g = String(Math.min(Math.max(Math.round(generation), 0), Math.max(count - 1, 0)));
+    if (els.generation.value !== g) els.generation.value = g;
+    if (els.slider.value !== g) els.slider.value = g;
+    for (const b of els.paper.children) b.setAttribute('aria-pressed', String(b.dataset.generation === g));
+  }
+
+/** Replaces a select's options, keeping `selected` if present. */
   function fill(select, options, selected) {
     const current = select.value;
     select.replaceChildren(...options.map(([value, text]) => new Option(text, value)));
@@ -83,14 +97,12 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     if (options.some(([value]) => value === want) && select.value !== want) select.value = want;
   }
 
-  /** Keeps the lists showing what the arena shows. */
+  /** Keeps the choices showing what the arena shows. */
   function sync() {
     const { shown } = store.state;
-    if (document.activeElement === els.trial || document.activeElement === els.generation) return;
+    if (choosing()) return;
     if ([...els.trial.options].some((o) => o.value === String(shown.trial))) els.trial.value = String(shown.trial);
-    if (shown.generation >= 0 && [...els.generation.options].some((o) => o.value === String(shown.generation))) {
-      els.generation.value = String(shown.generation);
-    }
+    if (shown.generation >= 0 && shown.generation < count) show(shown.generation);
     if (shown.start.fixed && els.start.options.length > shown.start.fixed) els.start.value = String(shown.start.fixed);
   }
 
@@ -101,12 +113,20 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     return { fixed: Number(value) || 1 };
   }
 
-  /** The generation and trial chosen in the lists (null while there is none). */
+  /** The generation and trial chosen (null while there is none); a number out of range is brought into it. */
   function chosen() {
     const trial = Number(els.trial.value || 0);
-    if (els.generation.value === '') return null;
-    const generation = Number(els.generation.value);
-    return Number.isFinite(generation) ? { trial, generation } : null;
+    const typed = els.generation.value.trim();
+    if (count === 0 || typed === '' || !Number.isFinite(Number(typed))) return null;
+    show(Number(typed));
+    return { trial, generation: Number(els.generation.value) };
+  }
+
+  /** Shows the chosen generation's best. */
+  function chooseGeneration() {
+    const c = chosen();
+    if (c) choose(c.trial, c.generation, chosenStart(c.trial));
+    else if (count > 0) show(Math.max(store.state.shown.generation, 0));
   }
 
   els.trial.addEventListener('change', () => {
@@ -114,15 +134,21 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     const c = chosen();
     if (c) choose(c.trial, c.generation, chosenStart(c.trial));
   });
-  els.generation.addEventListener('change', () => {
-    const c = chosen();
-    if (c) choose(c.trial, c.generation, chosenStart(c.trial));
+  els.generation.addEventListener('change', chooseGeneration);
+  // Dragged, the number follows the slider; the replay changes where it is let go (each key press is one change).
+  els.slider.addEventListener('input', () => { els.generation.value = els.slider.value; });
+  els.slider.addEventListener('change', chooseGeneration);
+  els.paper.addEventListener('click', (e) => {
+    const b = e.target.closest('button[data-generation]');
+    if (!b) return;
+    els.generation.value = b.dataset.generation;
+    chooseGeneration();
   });
   els.start.addEventListener('change', () => {
     const c = chosen();
     chooseStart(c, chosenStart(store.state.shown.trial));
   });
-  for (const el of [els.generation, els.trial]) el.addEventListener('focus', () => refresh());
+  for (const el of [els.generation, els.slider, els.trial]) el.addEventListener('focus', () => refresh());
 
   return { refresh, sync, chosenStart };
 }

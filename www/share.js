@@ -1,9 +1,10 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
-// opening a run file. (The saved run in localStorage is saved-run.js's.)
+// opening a run file (read in a worker: open-file.js). (The saved run in localStorage is saved-run.js's.)
 import { paperNote } from './gallery.js';
 import { splitLessonLink, withLesson } from './lesson-link.js';
 import { openBands } from './sweep-bands.js';
 import { MODE } from './modes.js';
+import { openFile } from './open-file.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -182,10 +183,10 @@ export function createSharing(wasm, store, ui) {
     els.importError.textContent = '';
     let run;
     try {
-      if (file.size > wasm.max_run_file_bytes()) throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
-      const text = await file.text();
-      if (openBands(wasm, ui.plot, text, file.name, say, els.importError)) return;
-      run = wasm.Run.open(text);
+      // Read, parsed and checked in a worker (open-file.js): the page stays free while it is.
+      const opened = await openFile(wasm, file);
+      if (opened.bands !== undefined) { openBands(wasm, ui.plot, opened.bands, file.name, say, els.importError); return; }
+      run = opened.run;
     } catch (e) {
       els.importError.textContent = e.message ?? String(e);
       return;

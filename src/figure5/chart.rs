@@ -6,6 +6,7 @@
 use super::axes::{fitness_range, on_axis, percent};
 use super::data::Figure5Data;
 use super::legend::Legend;
+use super::resolution::{at_resolution, is_dense};
 use super::style::{
     caption, failure, rate_axis, rate_colour, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS,
 };
@@ -107,56 +108,69 @@ where
         .axis_desc_style(font)
         .draw()?;
 
+    // A series of more points than the chart has pixels is drawn at its resolution, and solid: dashes on its
+    // zigzag would be a stroke a pixel, seconds of drawing.
+    let columns = chart.plotting_area().dim_in_pixel().0;
     // Faint context first, so the figure's own lines are drawn on top of it.
     if !data.generation_best.is_empty() {
         chart.draw_series(LineSeries::new(
-            data.generation_best.iter().map(|&(g, v)| (g, on_axis(v))),
+            at_resolution(&data.generation_best, x_max, columns)
+                .iter()
+                .map(|&(g, v)| (g, on_axis(v))),
             GENERATION_COLOUR.mix(0.5),
         ))?;
     }
     if !data.generation_mean.is_empty() {
-        chart.draw_series(DashedLineSeries::new(
-            data.generation_mean.iter().map(|&(g, v)| (g, on_axis(v))),
-            4,
-            3,
-            GENERATION_COLOUR.mix(0.5).into(),
-        ))?;
+        let mean = at_resolution(&data.generation_mean, x_max, columns);
+        let points = mean.iter().map(|&(g, v)| (g, on_axis(v)));
+        let style = GENERATION_COLOUR.mix(0.5);
+        if is_dense(&data.generation_mean, columns) {
+            chart.draw_series(LineSeries::new(points, style))?;
+        } else {
+            chart.draw_series(DashedLineSeries::new(points, 4, 3, style.into()))?;
+        }
     }
 
     super::bands::draw(&mut chart, data)?;
     let several = data.trials.len() > 1;
-    for rates in &data.capture_rate {
-        chart.draw_secondary_series(DashedLineSeries::new(
-            rates.iter().map(|&(g, r)| (g, percent(data.shown_rate(r)))),
+    let mean_rate = several.then(|| mean_over_trials(&data.capture_rate));
+    let rate_lines = data.capture_rate.iter().map(|r| {
+        (
+            r,
             5,
             4,
             rate_colour.mix(if several { 0.35 } else { 0.9 }).into(),
-        ))?;
-    }
-    if several {
-        let mean_rate = mean_over_trials(&data.capture_rate);
-        chart.draw_secondary_series(DashedLineSeries::new(
-            mean_rate
-                .into_iter()
-                .map(|(g, r)| (g, percent(data.shown_rate(r)))),
-            6,
-            4,
-            rate_colour.stroke_width(3),
-        ))?;
+        )
+    });
+    for (rates, size, spacing, style) in rate_lines.chain(
+        mean_rate
+            .as_ref()
+            .map(|r| (r, 6, 4, rate_colour.stroke_width(3))),
+    ) {
+        let dense = is_dense(rates, columns);
+        let rates = at_resolution(rates, x_max, columns);
+        let points = rates.iter().map(|&(g, r)| (g, percent(data.shown_rate(r))));
+        if dense {
+            chart.draw_secondary_series(LineSeries::new(points, style))?;
+        } else {
+            chart.draw_secondary_series(DashedLineSeries::new(points, size, spacing, style))?;
+        }
     }
 
     for (k, trial) in data.trials.iter().enumerate() {
         let colour = TRIAL_COLOURS[k % TRIAL_COLOURS.len()];
         chart.draw_series(LineSeries::new(
-            trial.iter().map(|&(g, v)| (g, on_axis(v))),
+            at_resolution(trial, x_max, columns)
+                .iter()
+                .map(|&(g, v)| (g, on_axis(v))),
             colour.stroke_width(1),
         ))?;
     }
     if several {
         chart.draw_series(LineSeries::new(
-            mean_over_trials(&data.trials)
-                .into_iter()
-                .map(|(g, v)| (g, on_axis(v))),
+            at_resolution(&mean_over_trials(&data.trials), x_max, columns)
+                .iter()
+                .map(|&(g, v)| (g, on_axis(v))),
             MEAN_COLOUR.stroke_width(3),
         ))?;
     }

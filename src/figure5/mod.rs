@@ -22,7 +22,8 @@
 //!
 //! `data` holds what the figure shows ([`Figure5Data`]); `chart` draws it, `axes`
 //! sets its ranges, `bands` draws a sweep's bands ([`Band`]), `legend` lays out and draws its legend, [`style`] holds its colours
-//! and words, and [`numbers`] gives the numbers it draws, for the page's table.
+//! and words, and [`numbers`] gives the numbers it draws, for the page's table; `resolution`
+//! thins a series of more points than the chart has pixels.
 
 mod axes;
 mod bands;
@@ -31,6 +32,7 @@ mod data;
 mod legend;
 pub mod measured;
 pub mod numbers;
+mod resolution;
 pub mod style;
 
 pub use bands::Band;

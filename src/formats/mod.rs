@@ -11,6 +11,8 @@
 //! - [`run_file`]: an exported run, tamper-evident: each trial's
 //!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
 //!   statistics as CSV; [`run_size`]: the one bound on a run's size, so every run's file opens;
+//!   [`run_binary`]: a checked run as compact bytes, which a Web Worker that read the file
+//!   hands the page, taken in a chunk at a time and checked again;
 //! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them;
 //! - [`batch`]: a batch of evaluation and its results as the flat arrays a Web Worker
 //!   is sent and sends back;
@@ -21,6 +23,7 @@ pub mod link;
 mod link_required;
 pub mod params;
 pub mod records_digest;
+pub mod run_binary;
 mod run_checks;
 pub mod run_csv;
 pub mod run_file;

@@ -161,6 +161,10 @@ pub enum RunFileError {
         stored: String,
         computed: String,
     },
+    /// The bytes a reading worker hands over ([`super::run_binary`]) are not a whole run.
+    Binary {
+        reason: String,
+    },
 }
 
 impl fmt::Display for RunFileError {
@@ -246,6 +250,11 @@ impl fmt::Display for RunFileError {
             E::FingerprintChanged { stored, computed } => write!(
                 f,
                 "its fingerprint {stored} does not match its contents (they give {computed}): it was changed after export"
+            ),
+            E::Binary { reason } => write!(
+                f,
+                "the run read from it did not arrive whole ({})",
+                shown_within(reason, 200)
             ),
         }
     }
@@ -356,7 +365,8 @@ impl RunFile {
         Ok(file)
     }
 
-    fn check(&self) -> Result<(), RunFileError> {
+    /// Every check of an opened run, once its text is read into typed values.
+    pub(super) fn check(&self) -> Result<(), RunFileError> {
         use RunFileError as E;
         self.config.validate()?;
         let c = &self.config;

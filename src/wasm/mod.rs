@@ -48,7 +48,7 @@ pub use policy::{
     predator_action_names, prey_action_names, prey_band_names, prey_sector_names,
     prey_state_reachable, situation_names, Policy,
 };
-pub use run::{paper_generations, Run};
+pub use run::{paper_generations, run_file_bytes, Run, RunBuilder};
 pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};
 

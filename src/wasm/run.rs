@@ -10,7 +10,7 @@ use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::experiment::{Experiment, PAPER_GENERATIONS};
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
-use crate::formats::RunFile;
+use crate::formats::{run_binary, RunFile, RunFileError};
 use crate::run_view::RunView;
 use wasm_bindgen::prelude::*;
 
@@ -29,6 +29,45 @@ impl std::ops::Deref for Run {
     type Target = RunView;
     fn deref(&self) -> &RunView {
         &self.0
+    }
+}
+
+fn not_opened(e: RunFileError) -> JsError {
+    js_error(format!("This file cannot be opened: {e}."))
+}
+
+/// A run file's text, parsed and checked, as the bytes a [`RunBuilder`] takes in (in the
+/// worker that reads the file, so the page never parses its JSON).
+#[wasm_bindgen]
+pub fn run_file_bytes(file_json: &str) -> Result<Vec<u8>, JsError> {
+    RunFile::parse(file_json)
+        .map(|f| run_binary::to_binary(&f))
+        .map_err(not_opened)
+}
+
+/// Takes in the bytes of [`run_file_bytes`] a chunk at a time, then gives the run.
+#[wasm_bindgen]
+#[derive(Default)]
+pub struct RunBuilder(run_binary::RunBuilder);
+
+#[wasm_bindgen]
+impl RunBuilder {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> RunBuilder {
+        RunBuilder::default()
+    }
+
+    /// Takes in the next bytes (cut anywhere).
+    pub fn push(&mut self, bytes: &[u8]) -> Result<(), JsError> {
+        self.0.push(bytes).map_err(not_opened)
+    }
+
+    /// The run, checked as an opened file is.
+    pub fn finish(self) -> Result<Run, JsError> {
+        self.0
+            .finish()
+            .map(|f| Run(RunView::loaded(f)))
+            .map_err(not_opened)
     }
 }
 
@@ -85,7 +124,7 @@ impl Run {
     pub fn open(file_json: &str) -> Result<Run, JsError> {
         RunFile::parse(file_json)
             .map(|f| Run(RunView::loaded(f)))
-            .map_err(|e| js_error(format!("This file cannot be opened: {e}.")))
+            .map_err(not_opened)
     }
 
     /// The whole state of a live run as JSON (for localStorage).

@@ -5,7 +5,7 @@
 // 4.5:1 on their visit shading, the strongest included.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, SMALL, stepTo, axeViolations } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, stepTo, axeViolations, chooseGeneration } from './helpers.mjs';
 
 
 let env;
@@ -37,7 +37,7 @@ test('axe-core finds no violation at load, nor with every panel open and a preda
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await page.locator('#summary').waitFor({ state: 'visible', timeout: 20_000 }); // the end-of-run card, too
     await page.evaluate(() => document.querySelectorAll('details').forEach((d) => { d.open = true; }));
-    await page.selectOption('#replay-generation', '1');
+    await chooseGeneration(page, 1);
     await page.locator('#cell-5').focus();
     await page.keyboard.press('3'); // an edited cell (the card covers the table's corner, so by the keyboard)
     assert.deepEqual(await axeViolations(page), [], 'with every panel open');

@@ -7,7 +7,7 @@ import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import {
   setup, openApp, runHash, SMALL, MOVES, readStatus, settledStatus, stepTo,
-  policyCells, policyDigits, cellCode, knownChromosome, screenshot, ARTIFACTS,
+  policyCells, policyDigits, cellCode, knownChromosome, screenshot, ARTIFACTS, chooseGeneration,
 } from './helpers.mjs';
 
 let env;
@@ -110,7 +110,7 @@ test('Export downloads the run as JSON; opening that file shows the same run (fi
     const last = json.trials[1].history.at(-1);
     const chromosome = last.best_chromosome ?? last.best;
     await other.page.selectOption('#replay-trial', '1');
-    await other.page.selectOption('#replay-generation', String(last.generation));
+    await chooseGeneration(other.page, last.generation);
     await other.page.waitForFunction((c) => {
       const cells = [...document.querySelectorAll('#policy-table button[data-state]')];
       return cells.length === 64 && cells.every((b) => b.getAttribute('aria-label')?.includes(`: ${c[Number(b.dataset.state)]};`));

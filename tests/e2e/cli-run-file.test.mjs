@@ -1,7 +1,7 @@
 // cli-run-file.test.mjs: the run.json that `cga experiment` writes is the page's run file. The
 // release CLI runs a small experiment into a temporary folder; its run.json is opened through the
 // page's "Open run file…" control, and the page shows that run: the fingerprint the CLI printed,
-// Figure 5 drawn from its records, and its generations listed for replay, whose best predators
+// Figure 5 drawn from its records, and its generations offered for replay, whose best predators
 // are the CLI's.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -9,7 +9,7 @@ import { mkdtemp, readFile, rm } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 import {
-  setup, openApp, readStatus, canvasStats, policyDigits, screenshot, MOVES, runCga,
+  setup, openApp, readStatus, canvasStats, policyDigits, screenshot, MOVES, runCga, generationChoices, chooseGeneration,
 } from './helpers.mjs';
 
 const GENERATIONS = 12;
@@ -31,13 +31,6 @@ after(async () => {
   await env?.close();
   if (out) await rm(out, { recursive: true, force: true });
 });
-
-/** What the replay's generation list offers for `n` recorded generations (the paper's first). */
-/** The replay list's values: the paper's generations in a group of their own, then every generation in order. */
-const expectedGenerations = (n) => {
-  const paper = [1, 50, 130, 270].filter((g) => g < n);
-  return [...paper, ...Array.from({ length: n }, (_, g) => g)].map(String);
-};
 
 test('the run.json of `cga experiment` opens in the page: its fingerprint, Figure 5 and its generations for replay', { timeout: 600_000 }, async () => {
   const stdout = await cli;
@@ -78,11 +71,12 @@ test('the run.json of `cga experiment` opens in the page: its fingerprint, Figur
     await page.evaluate(() => window.predatorApp.replay.refreshLists(true));
     const trials = await page.evaluate(() => [...document.getElementById('replay-trial').options].map((o) => o.value));
     assert.deepEqual(trials, ['0'], 'its one trial is offered');
-    const generations = await page.evaluate(() => [...document.getElementById('replay-generation').options].map((o) => o.value));
-    assert.deepEqual(generations, expectedGenerations(GENERATIONS + 1), 'generation 1 (the paper\'s) first in its group, then every generation 0…12');
+    const generations = await generationChoices(page);
+    assert.deepEqual([generations.min, generations.max], [0, GENERATIONS], 'generations 0…12 can be chosen');
+    assert.deepEqual(generations.paper, [1], 'generation 1 (the paper\'s) is a quick choice');
     for (const g of [GENERATIONS, 5]) {
       const best = String(json.trials[0].history[g].best_chromosome);
-      await page.selectOption('#replay-generation', String(g));
+      await chooseGeneration(page, g);
       await page.waitForFunction((c) => {
         const cells = [...document.querySelectorAll('#policy-table button[data-state]')];
         return cells.length === 64 && cells.every((b) => b.getAttribute('aria-label')?.includes(`: ${c[Number(b.dataset.state)]};`));

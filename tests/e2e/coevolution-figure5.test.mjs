@@ -9,7 +9,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile, rm } from 'node:fs/promises';
 import os from 'node:os';
-import { setup, openApp, runHash, settledStatus, runCga, ROOT } from './helpers.mjs';
+import { setup, openApp, runHash, settledStatus, runCga, ROOT, chooseGeneration } from './helpers.mjs';
 
 /** Two trials of 10 generations, a fixed evaluation every 5th: three points per trial and population. */
 const SMALL = { population: 16, generations: 10, starts_per_generation: 3, fixed_positions: 5, trials: 2, fixed_interval: 5 };
@@ -158,7 +158,7 @@ test('the gallery\'s predators face the prey shown in a co-evolution (the episod
     await runToEnd(page);
     // The pair of generation 5 of the last trial, then the paper's generation 50 against its prey.
     await page.selectOption('#replay-trial', String(SMALL.trials - 1));
-    await page.selectOption('#replay-generation', '5');
+    await chooseGeneration(page, 5);
     await page.getByRole('button', { name: 'Generation 50', exact: true }).click();
     const shown = await page.evaluate(() => {
       const { store, replay } = window.predatorApp;

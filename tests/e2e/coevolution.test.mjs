@@ -6,7 +6,7 @@
 // grows live and a cell replays its pair; the links carry the mode and the pair and round-trip.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, settledStatus, runCga, stepTo } from './helpers.mjs';
+import { setup, openApp, runHash, settledStatus, runCga, stepTo, chooseGeneration } from './helpers.mjs';
 
 /** tests/common/mod.rs: `small()` (2 trials of 5 generations), seed 3, the Figure 4 predator. */
 const SMALL = { population: 16, generations: 5, starts_per_generation: 3, fixed_positions: 5, trials: 2 };
@@ -64,7 +64,7 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     assert.equal(printed, GOLDEN_PREY, 'the CLI prints the golden prey fingerprint');
     assert.equal(done.fingerprint, printed, 'the page\'s prey run has the CLI\'s fingerprint');
     // The arena replays the fixed predator against the prey champion, and shows the prey's table.
-    await page.selectOption('#replay-generation', '5');
+    await chooseGeneration(page, 5);
     await page.waitForFunction(() => !document.getElementById('prey-panel').hidden);
     const pair = await page.evaluate(() => {
       const { shown, run } = window.predatorApp.store.state;
@@ -258,7 +258,7 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
     assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and knows it is a co-evolution');
     assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve');
     // The replay list's generation 5 is the pair of champions of generation 5.
-    await page.selectOption('#replay-generation', '5');
+    await chooseGeneration(page, 5);
     const pair = await page.evaluate(() => {
       const { shown, run } = window.predatorApp.store.state;
       const p = run.predator_of(shown.trial, 5);

@@ -7,7 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { setup, openApp, ROOT, knownChromosome, runCga, canvasStats, policyDigits, screenshot, stepTo } from './helpers.mjs';
+import { setup, openApp, ROOT, knownChromosome, runCga, canvasStats, policyDigits, screenshot, stepTo, chooseGeneration } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -206,7 +206,7 @@ test('another generation of this run, from the Compare dialog', { timeout: 120_0
   const { context, page, errors } = await openApp(env, '#seed=42&population=24&generations=40&starts_per_generation=4&fixed_positions=8&fixed_interval=3&trials=2');
   try {
     await stepTo(page, 3);
-    await page.locator('#replay-generation').selectOption('1');
+    await chooseGeneration(page, 1);
     await page.getByRole('button', { name: 'Compare with…' }).click();
     await page.locator('#compare-generation').selectOption('0/3');
     await page.getByRole('button', { name: 'Compare with this generation' }).click();

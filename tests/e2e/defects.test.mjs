@@ -8,7 +8,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, stepTo, waitIdle, readStatus, waitPaused,
+  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, stepTo, waitIdle, readStatus, waitPaused, chooseGeneration,
 } from './helpers.mjs';
 
 let env;
@@ -144,11 +144,11 @@ test('(e) the result of "Evaluate on the fixed starts" goes when another predato
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
     await stepTo(page, 2);
-    await page.selectOption('#replay-generation', '2');
+    await chooseGeneration(page, 2);
     await page.getByRole('button', { name: 'Evaluate on the fixed starts' }).click();
     const shown = (await page.locator('#policy-score').textContent()).trim();
     assert.match(shown, /fitness/, `the evaluation is shown (${shown})`);
-    await page.selectOption('#replay-generation', '0');
+    await chooseGeneration(page, 0);
     const after = (await page.locator('#policy-score').textContent()).trim();
     assert.equal(after, '', `after choosing generation 0 the result for generation 2 is gone (got "${after}")`);
     await page.getByRole('button', { name: 'Evaluate on the fixed starts' }).click();

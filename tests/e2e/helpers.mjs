@@ -132,6 +132,26 @@ export async function openApp(env, hash = '', opts = {}) {
   return { context, page, errors };
 }
 
+/**
+ * Replays `generation` of the trial chosen: types it into the replay's generation and presses Enter, as a person
+ * does (the paper's generations also have buttons: `#replay-generation-paper button[data-generation="50"]`).
+ */
+export async function chooseGeneration(page, generation) {
+  const input = page.locator('#replay-generation');
+  await input.fill(String(generation));
+  await input.press('Enter');
+}
+
+/** What the replay's generation offers: { min, max, value, disabled, paper } (paper: the quick choices' numbers). */
+export function generationChoices(page) {
+  return page.evaluate(() => {
+    const input = document.getElementById('replay-generation');
+    const group = document.getElementById('replay-generation-paper-group');
+    const paper = group.hidden ? [] : [...document.querySelectorAll('#replay-generation-paper button')].map((b) => Number(b.dataset.generation));
+    return { min: Number(input.min), max: Number(input.max), value: input.value, disabled: input.disabled, paper };
+  });
+}
+
 /** Waits until the app has loaded its wasm: the Start button is enabled. */
 export async function waitReady(page, timeout = 20_000) {
   await page.waitForFunction(() => {

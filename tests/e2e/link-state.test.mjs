@@ -4,7 +4,7 @@
 // page as it was.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, SMALL, knownChromosome, stepTo, policyDigits } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, knownChromosome, stepTo, policyDigits, chooseGeneration } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -54,7 +54,7 @@ test('a run link stays; choosing a generation gives its predator\'s link, follow
     }
     await stepTo(page, 2);
     assert.equal(await hashOf(page), run, 'following the evolution, the link is the run\'s');
-    await page.selectOption('#replay-generation', '1');
+    await chooseGeneration(page, 1);
     const chosen = await page.evaluate(() => window.predatorApp.run.best_policy(0, 1).text());
     const hash = await hashOf(page);
     assert.ok(hash.startsWith(`#c=${chosen}&start=`), `the chosen generation's best is in the link (${hash})`);

@@ -24,7 +24,7 @@ test('the printed page is one A4 or Letter page: caption, arena with its trail, 
     await page.waitForFunction(() => /Finished/.test(document.getElementById('status-state').textContent), null, { timeout: 90_000 });
     await settledStatus(page);
     // The best predator of the last generation, replayed to its end: the whole trail.
-    await page.locator('#replay-generation').selectOption({ index: 0 });
+    await page.locator('#replay-generation-paper button').first().click();
     await page.waitForFunction(() => {
       const s = document.getElementById('replay-scrub');
       return Number(s.value) > 10 && (Number(s.value) === Number(s.max) || /Play/.test(document.getElementById('replay-play').textContent));

@@ -1,71 +1,74 @@
-// replay-lists.test.mjs: the replay's generation list keeps up with a running evolution. It grows as
-// generations are recorded (the page appends to it rather than rebuilding it), offers the paper's
-// generations in a group of their own ("Described in the paper": 1, 50, 130, 270), then every
-// generation in order in a second group, and a new trial gets a list of its own.
+// replay-lists.test.mjs: the replay's generation keeps up with a running evolution. Its number and slider run from 0
+// to the last generation recorded and grow as generations are recorded; the paper's generations the trial has
+// (1, 50, 130, 270) are offered as quick choices beside them; a new trial gets a range of its own. A run of 100,000
+// generations is a number to type, not 100,005 options to build (open-large.test.mjs), and the control is used by
+// keyboard: the slider's arrow keys replay the next generation.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, SMALL, settledStatus, waitGeneration, waitPaused } from './helpers.mjs';
+import {
+  setup, openApp, runHash, SMALL, settledStatus, waitGeneration, waitPaused, generationChoices, chooseGeneration,
+} from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
-/** The values of a select's options, and of the selected one, and its groups: { label: values }. */
-const optionsOf = (page, id) => page.evaluate((i) => {
-  const s = document.getElementById(i);
-  const groups = Object.fromEntries([...s.querySelectorAll('optgroup')].map((g) => [g.label, [...g.children].map((o) => o.value)]));
-  return { values: [...s.options].map((o) => o.value), texts: [...s.options].map((o) => o.text), selected: s.value, groups };
-}, id);
+/** The paper's generations a trial of `n` recorded generations offers. */
+const paperOf = (n) => [1, 50, 130, 270].filter((g) => g < n);
 
-/** The number of generations a list of `values` holds (every generation is in the second group once). */
-const generationsIn = (values) => values.length - [1, 50, 130, 270].filter((g) => values.includes(String(g))).length;
+/** The generation the replay shows (its caption's number), once it says one. */
+const shownGeneration = (page) => page.evaluate(() => window.predatorApp.store.state.shown.generation);
 
-/** What the list of trial `trial` (0-based) should hold once it has `n` generations recorded. */
-function expected(n) {
-  const paper = [1, 50, 130, 270].filter((g) => g < n);
-  const all = Array.from({ length: n }, (_, g) => g);
-  return [...paper, ...all].map(String);
-}
-
-test('the generation list grows with the run, paper generations first, one list per trial', { timeout: 120_000 }, async () => {
+test('the generation grows with the run, the paper\'s first as quick choices, a range per trial', { timeout: 120_000 }, async () => {
   const params = { ...SMALL, generations: 60, fixed_positions: 4, fixed_interval: 20 };
   const { context, page, errors } = await openApp(env, runHash(params));
   try {
-    // 30 generations a second: about 2 s a trial, slow enough to watch the list grow.
+    // 30 generations a second: about 2 s a trial, slow enough to watch the range grow.
     await page.selectOption('#speed', '30');
     await page.getByRole('button', { name: 'Start', exact: true }).click();
-    // Watched a few times while it runs: the list always holds every generation recorded so far,
-    // once each, in the order the page promises.
     let seen = 0;
     for (const g of [5, 30, 55]) {
       await waitGeneration(page, g, { timeout: 60_000 });
       await page.evaluate(() => window.predatorApp.replay.refreshLists());
-      const { values, groups } = await optionsOf(page, 'replay-generation');
-      const n = generationsIn(values);
-      assert.ok(n >= seen, `the list does not shrink (${seen} → ${n})`);
-      assert.deepEqual(values, expected(n), `with ${n} generations recorded the list is the paper's first, then every one in order`);
-      assert.deepEqual(Object.keys(groups), n > 1 ? ['Described in the paper', 'Every generation'] : ['Every generation'],
-        'the paper\'s generations are a group of their own');
-      assert.deepEqual(groups['Every generation'], Array.from({ length: n }, (_, g) => String(g)), 'the second group reads 0, 1, 2, … in order');
+      const c = await generationChoices(page);
+      const n = c.max + 1;
+      assert.ok(n >= seen, `the range does not shrink (${seen} → ${n})`);
+      assert.ok(n >= g, `with generation ${g} recorded the range reaches it (0 to ${c.max})`);
+      assert.equal(c.min, 0);
+      assert.equal(c.disabled, false);
+      assert.deepEqual(c.paper, paperOf(n), `with ${n} generations recorded the quick choices are the paper's it has`);
       seen = n;
     }
-    // Into trial 2: its own list, which starts again.
+    // Into trial 2: its own range, which starts again.
     await waitGeneration(page, 3, { trial: 2, timeout: 60_000 });
     await page.getByRole('button', { name: 'Pause', exact: true }).click();
     await waitPaused(page);
     const paused = await settledStatus(page);
     assert.equal(paused.trial, 2);
     await page.selectOption('#replay-trial', '1');
-    const second = await optionsOf(page, 'replay-generation');
-    const n2 = generationsIn(second.values);
-    assert.deepEqual(second.values, expected(n2), 'trial 2 lists its own generations');
-    assert.ok(n2 >= paused.generation + 1 && n2 < 60, `trial 2 has its ${n2} generations, not trial 1's`);
+    const second = await generationChoices(page);
+    assert.ok(second.max >= paused.generation && second.max < 60, `trial 2 has its ${second.max + 1} generations, not trial 1's`);
     await page.selectOption('#replay-trial', '0');
-    const first = await optionsOf(page, 'replay-generation');
-    assert.deepEqual(first.values, expected(61), 'trial 1 lists all its 61 generations');
-    assert.equal(first.texts[0], '1 (paper)');
-    assert.equal(first.texts[1], '50 (paper)');
-    assert.deepEqual(first.groups['Described in the paper'], ['1', '50'], 'the paper group holds 1 and 50 (the run has 60 generations)');
+    const first = await generationChoices(page);
+    assert.equal(first.max, 60, 'trial 1 offers all its 61 generations');
+    assert.deepEqual(first.paper, [1, 50], 'the quick choices are 1 and 50 (the run has 60 generations)');
+    assert.equal(await page.locator('#replay-generation-range').textContent(), '0 to 60');
+
+    // A quick choice replays the paper's generation, and says it is the one shown.
+    await page.getByRole('group', { name: 'In the paper:' }).getByRole('button', { name: '50' }).click();
+    await page.waitForFunction(() => window.predatorApp.store.state.shown.generation === 50, null, { timeout: 5_000 });
+    assert.equal(await page.locator('#replay-generation').inputValue(), '50');
+    assert.equal(await page.locator('#replay-generation-paper button[data-generation="50"]').getAttribute('aria-pressed'), 'true');
+    // By keyboard: the slider's arrow key replays the next generation; a typed number out of range is brought into it.
+    await page.locator('#replay-generation-slider').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => window.predatorApp.store.state.shown.generation === 51, null, { timeout: 5_000 });
+    assert.equal(await page.locator('#replay-generation').inputValue(), '51', 'the number follows the slider');
+    await chooseGeneration(page, 999);
+    await page.waitForFunction(() => window.predatorApp.store.state.shown.generation === 60, null, { timeout: 5_000 });
+    assert.equal(await page.locator('#replay-generation').inputValue(), '60', 'past the last, the last');
+    assert.equal(await page.locator('#replay-generation-slider').inputValue(), '60');
+    assert.equal(await shownGeneration(page), 60);
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import {
-  ROOT, setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL, VIEWPORTS,
+  ROOT, setup, openApp, waitGeneration, settledStatus, waitIdle, screenshot, elementShot, canvasStats, runHash, SMALL, VIEWPORTS, chooseGeneration,
 } from './helpers.mjs';
 
 let env;
@@ -85,7 +85,7 @@ for (const vp of VIEWPORTS) {
       await waitIdle(page);
 
       // 3. The replay of generation 1 with the policy table.
-      await page.selectOption('#replay-generation', '1');
+      await chooseGeneration(page, 1);
       await page.locator('#replay-scrub').fill('20');
       await page.locator('#arena-panel').scrollIntoViewIfNeeded();
       await screenshot(page, `${vp.name}-3-replay-viewport`);

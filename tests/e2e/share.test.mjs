@@ -3,7 +3,7 @@
 // the same chromosome and start position.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, SMALL, settledStatus, policyDigits, waitIdle, stepOnce } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, settledStatus, policyDigits, waitIdle, stepOnce, chooseGeneration } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -64,7 +64,7 @@ test('Share predator gives a #c= link that opens the same predator from the same
     await stepOnce(page);
     await stepOnce(page);
     await waitIdle(page);
-    await page.selectOption('#replay-generation', '1');
+    await chooseGeneration(page, 1);
     await page.selectOption('#replay-start', '4');
     await page.waitForFunction(() => /fixed start 4/.test(document.getElementById('arena-caption').textContent), null, { timeout: 5_000 });
     const digits = await policyDigits(page);

@@ -4,7 +4,7 @@
 // a caption's words. The status line reads the run as one `Run.status()` object per refresh.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openApp, runHash, SMALL, stepTo, knownChromosome, waitGeneration } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, stepTo, knownChromosome, waitGeneration, chooseGeneration } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -35,7 +35,7 @@ test('the store owns the state: nothing outside it can assign its fields, and th
     await page.waitForFunction(() => window.predatorApp.store.state.shown.kind === 'follow', null, { timeout: 5_000 });
     assert.equal((await shownKind(page)).following, true, 'then it follows the evolution');
 
-    await page.selectOption('#replay-generation', '0');
+    await chooseGeneration(page, 0);
     const best = await shownKind(page);
     assert.deepEqual([best.kind, best.generation, best.following], ['best', 0, false], 'choosing a generation shows its best');
 

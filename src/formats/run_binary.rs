@@ -1,0 +1,387 @@
+//! A checked run file as compact bytes, so the page can take in a run that a Web Worker
+//! has read and checked without parsing its JSON again, a chunk at a time.
+//!
+//! [`to_binary`] writes a [`RunFile`] as a short header (its configuration, seed,
+//! fingerprints and each trial's record counts, as JSON of a few hundred bytes) and
+//! then every record as [`RECORD_BYTES`] fixed-width bytes: each trial's history, then
+//! its prey history. [`RunBuilder`] reads those bytes back, cut anywhere, pushed a
+//! chunk at a time; [`RunBuilder::finish`] runs the same checks as [`RunFile::parse`],
+//! so the bytes give the run the file gives, or an error: they are untrusted too.
+//!
+//! A record: the generation (u32), a flag byte, the statistics of its own starts and
+//! of the fixed positions (5 × f64 and the best index as u64 each), the best chromosome
+//! and the fixed best (64 movement codes each), all little-endian; f64s as their bits.
+
+use super::run_file::{RunFile, RunFileError, TrialFile, FORMAT, VERSION};
+use super::run_size::MAX_RUN_FILE_BYTES;
+use crate::cga::chromosome::{Chromosome, BLOCKS};
+use crate::cga::coevolution::Setup;
+use crate::cga::record::{GenerationRecord, PopulationStats};
+use crate::config::Config;
+use serde::{Deserialize, Serialize};
+
+/// What the bytes begin with.
+pub const MAGIC: &[u8; 8] = b"pcga-rb1";
+/// The bytes of one record.
+pub const RECORD_BYTES: usize = 4 + 1 + 2 * STATS_BYTES + 2 * BLOCKS;
+const STATS_BYTES: usize = 6 * 8;
+/// The longest header read: the JSON of a configuration and of each trial's seed,
+/// fingerprints and counts is far shorter.
+const MAX_HEADER_BYTES: usize = 1 << 22;
+/// The most records a run file of [`MAX_RUN_FILE_BYTES`] can hold: a record's JSON is
+/// longer than its best chromosome's 64 digits.
+const MAX_RECORDS: u64 = MAX_RUN_FILE_BYTES / BLOCKS as u64;
+
+const HAS_STEPS: u8 = 1;
+const HAS_FIXED: u8 = 2;
+const HAS_FIXED_STEPS: u8 = 4;
+const HAS_FIXED_BEST: u8 = 8;
+
+/// The run file without its records: what the bytes' header holds.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Header {
+    config: Config,
+    seed: u64,
+    fingerprint: String,
+    complete: bool,
+    setup: Setup,
+    trials: Vec<TrialHeader>,
+}
+
+/// A trial without its records, and how many of each it has.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TrialHeader {
+    trial: u32,
+    seed: u64,
+    fingerprint: String,
+    records_digest: String,
+    complete: bool,
+    history: u32,
+    prey_history: u32,
+    prey_records_digest: Option<String>,
+}
+
+/// A checked run file as bytes (see the module's description).
+pub fn to_binary(file: &RunFile) -> Vec<u8> {
+    let header = Header {
+        config: file.config.clone(),
+        seed: file.seed,
+        fingerprint: file.fingerprint.clone(),
+        complete: file.complete,
+        setup: file.setup,
+        trials: file
+            .trials
+            .iter()
+            .map(|t| TrialHeader {
+                trial: t.trial,
+                seed: t.seed,
+                fingerprint: t.fingerprint.clone(),
+                records_digest: t.records_digest.clone(),
+                complete: t.complete,
+                history: t.history.len() as u32,
+                prey_history: t.prey_history.len() as u32,
+                prey_records_digest: t.prey_records_digest.clone(),
+            })
+            .collect(),
+    };
+    let header = serde_json::to_vec(&header).expect("a header always serialises");
+    let records: usize = file
+        .trials
+        .iter()
+        .map(|t| t.history.len() + t.prey_history.len())
+        .sum();
+    let mut out = Vec::with_capacity(MAGIC.len() + 4 + header.len() + records * RECORD_BYTES);
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&(header.len() as u32).to_le_bytes());
+    out.extend_from_slice(&header);
+    for t in &file.trials {
+        for r in t.history.iter().chain(&t.prey_history) {
+            write_record(&mut out, r);
+        }
+    }
+    out
+}
+
+fn write_stats(out: &mut Vec<u8>, s: Option<&PopulationStats>) {
+    let s = s.copied().unwrap_or(PopulationStats {
+        mean: 0.0,
+        best: 0.0,
+        best_index: 0,
+        capture_rate: 0.0,
+        best_capture_rate: 0.0,
+        mean_steps_to_capture: None,
+    });
+    for v in [
+        s.mean,
+        s.best,
+        s.capture_rate,
+        s.best_capture_rate,
+        s.mean_steps_to_capture.unwrap_or(0.0),
+    ] {
+        out.extend_from_slice(&v.to_bits().to_le_bytes());
+    }
+    out.extend_from_slice(&(s.best_index as u64).to_le_bytes());
+}
+
+fn write_record(out: &mut Vec<u8>, r: &GenerationRecord) {
+    let mut flags = 0;
+    for (on, flag) in [
+        (r.stats.mean_steps_to_capture.is_some(), HAS_STEPS),
+        (r.fixed.is_some(), HAS_FIXED),
+        (
+            r.fixed.is_some_and(|f| f.mean_steps_to_capture.is_some()),
+            HAS_FIXED_STEPS,
+        ),
+        (r.fixed_best.is_some(), HAS_FIXED_BEST),
+    ] {
+        if on {
+            flags |= flag;
+        }
+    }
+    out.extend_from_slice(&r.generation.to_le_bytes());
+    out.push(flags);
+    write_stats(out, Some(&r.stats));
+    write_stats(out, r.fixed.as_ref());
+    out.extend_from_slice(r.best_chromosome.blocks());
+    out.extend_from_slice(r.fixed_best.as_ref().unwrap_or(&r.best_chromosome).blocks());
+}
+
+/// Reads fixed-width fields off the front of a record.
+struct Fields<'a>(&'a [u8]);
+
+impl Fields<'_> {
+    fn take<const N: usize>(&mut self) -> [u8; N] {
+        let (head, rest) = self.0.split_at(N);
+        self.0 = rest;
+        head.try_into().expect("N bytes")
+    }
+    fn f64(&mut self) -> f64 {
+        f64::from_bits(u64::from_le_bytes(self.take()))
+    }
+    fn stats(&mut self, has_steps: bool) -> Result<PopulationStats, String> {
+        let [mean, best, capture_rate, best_capture_rate, steps] = [(); 5].map(|()| self.f64());
+        let best_index = usize::try_from(u64::from_le_bytes(self.take()))
+            .map_err(|_| "a best index out of range".to_string())?;
+        Ok(PopulationStats {
+            mean,
+            best,
+            best_index,
+            capture_rate,
+            best_capture_rate,
+            mean_steps_to_capture: has_steps.then_some(steps),
+        })
+    }
+    fn chromosome(&mut self) -> Result<Chromosome, String> {
+        Chromosome::from_blocks(self.take()).map_err(|e| e.to_string())
+    }
+}
+
+fn read_record(bytes: &[u8]) -> Result<GenerationRecord, String> {
+    let mut f = Fields(bytes);
+    let generation = u32::from_le_bytes(f.take());
+    let [flags] = f.take();
+    if flags & !(HAS_STEPS | HAS_FIXED | HAS_FIXED_STEPS | HAS_FIXED_BEST) != 0 {
+        return Err(format!("a record's flags are {flags}"));
+    }
+    let stats = f.stats(flags & HAS_STEPS != 0)?;
+    let fixed = f.stats(flags & HAS_FIXED_STEPS != 0)?;
+    let best_chromosome = f.chromosome()?;
+    let fixed_best = f.chromosome()?;
+    Ok(GenerationRecord {
+        generation,
+        stats,
+        best_chromosome,
+        fixed: (flags & HAS_FIXED != 0).then_some(fixed),
+        fixed_best: (flags & HAS_FIXED_BEST != 0).then_some(fixed_best),
+    })
+}
+
+/// Why bytes are not a whole run.
+fn broken(reason: impl Into<String>) -> RunFileError {
+    RunFileError::Binary {
+        reason: reason.into(),
+    }
+}
+
+/// Takes in a run's bytes a chunk at a time (cut anywhere), then checks it whole.
+#[derive(Default)]
+pub struct RunBuilder {
+    /// Bytes of a header or of a record not yet whole.
+    pending: Vec<u8>,
+    header: Option<Header>,
+    /// The trials read so far, the last one filling.
+    trials: Vec<TrialFile>,
+    /// The first error met; every later push and the finish give it.
+    failed: Option<RunFileError>,
+}
+
+impl RunBuilder {
+    pub fn new() -> RunBuilder {
+        RunBuilder::default()
+    }
+
+    /// Takes in the next `bytes`. An error is kept and given again by [`Self::finish`].
+    pub fn push(&mut self, mut bytes: &[u8]) -> Result<(), RunFileError> {
+        if let Some(e) = &self.failed {
+            return Err(e.clone());
+        }
+        if self.header.is_none() {
+            let taken = self
+                .read_header(bytes)
+                .inspect_err(|e| self.failed = Some(e.clone()))?;
+            bytes = &bytes[taken..];
+            if self.header.is_none() {
+                return Ok(());
+            }
+        }
+        if !self.pending.is_empty() {
+            let n = (RECORD_BYTES - self.pending.len()).min(bytes.len());
+            self.pending.extend_from_slice(&bytes[..n]);
+            bytes = &bytes[n..];
+            if self.pending.len() < RECORD_BYTES {
+                return Ok(());
+            }
+            let record = std::mem::take(&mut self.pending);
+            self.add(&record)?;
+        }
+        let mut whole = bytes.chunks_exact(RECORD_BYTES);
+        for record in whole.by_ref() {
+            self.add(record)?;
+        }
+        self.pending.extend_from_slice(whole.remainder());
+        Ok(())
+    }
+
+    /// Reads as much of the header as `bytes` hold; returns how many it took.
+    fn read_header(&mut self, bytes: &[u8]) -> Result<usize, RunFileError> {
+        let need = |pending: &[u8]| -> Result<usize, RunFileError> {
+            if pending.len() < MAGIC.len() + 4 {
+                return Ok(MAGIC.len() + 4);
+            }
+            if &pending[..MAGIC.len()] != MAGIC {
+                return Err(broken("they do not begin as a parsed run does"));
+            }
+            let len = u32::from_le_bytes(pending[8..12].try_into().expect("4 bytes")) as usize;
+            if len > MAX_HEADER_BYTES {
+                return Err(broken(format!("a header of {len} bytes")));
+            }
+            Ok(MAGIC.len() + 4 + len)
+        };
+        let mut taken = 0;
+        loop {
+            let want = need(&self.pending)?;
+            let n = (want - self.pending.len()).min(bytes.len() - taken);
+            self.pending.extend_from_slice(&bytes[taken..taken + n]);
+            taken += n;
+            if self.pending.len() < want {
+                return Ok(taken);
+            }
+            if want > MAGIC.len() + 4 {
+                break;
+            }
+        }
+        let header: Header = serde_json::from_slice(&self.pending[MAGIC.len() + 4..])
+            .map_err(|e| broken(format!("its header does not read: {e}")))?;
+        self.pending.clear();
+        let records: u64 = header
+            .trials
+            .iter()
+            .map(|t| u64::from(t.history) + u64::from(t.prey_history))
+            .sum();
+        if records > MAX_RECORDS {
+            return Err(broken(format!(
+                "{records} records, more than a run file holds"
+            )));
+        }
+        self.header = Some(header);
+        self.next_trial();
+        Ok(taken)
+    }
+
+    /// Starts the next trial the header names that has records to come, if any.
+    fn next_trial(&mut self) {
+        let header = self.header.as_ref().expect("the header is read");
+        while let Some(t) = header.trials.get(self.trials.len()) {
+            self.trials.push(TrialFile {
+                trial: t.trial,
+                seed: t.seed,
+                fingerprint: t.fingerprint.clone(),
+                records_digest: t.records_digest.clone(),
+                complete: t.complete,
+                history: Vec::with_capacity(t.history as usize),
+                prey_history: Vec::with_capacity(t.prey_history as usize),
+                prey_records_digest: t.prey_records_digest.clone(),
+            });
+            if t.history > 0 || t.prey_history > 0 {
+                return;
+            }
+        }
+    }
+
+    /// Adds one record where it is due.
+    fn add(&mut self, bytes: &[u8]) -> Result<(), RunFileError> {
+        let result = self.place(bytes);
+        result.inspect_err(|e| self.failed = Some(e.clone()))
+    }
+
+    fn place(&mut self, bytes: &[u8]) -> Result<(), RunFileError> {
+        let header = self.header.as_ref().expect("the header is read");
+        let k = self.trials.len().wrapping_sub(1);
+        let (Some(t), Some(h)) = (self.trials.last_mut(), header.trials.get(k)) else {
+            return Err(broken("more records than its header counts"));
+        };
+        let record = read_record(bytes).map_err(|e| broken(format!("trial {}: {e}", k + 1)))?;
+        if t.history.len() < h.history as usize {
+            t.history.push(record);
+        } else if t.prey_history.len() < h.prey_history as usize {
+            t.prey_history.push(record);
+        } else {
+            return Err(broken("more records than its header counts"));
+        }
+        if t.history.len() == h.history as usize && t.prey_history.len() == h.prey_history as usize
+        {
+            self.next_trial();
+        }
+        Ok(())
+    }
+
+    /// The run, checked as [`RunFile::parse`] checks a file's.
+    pub fn finish(self) -> Result<RunFile, RunFileError> {
+        if let Some(e) = self.failed {
+            return Err(e);
+        }
+        let Some(header) = self.header else {
+            return Err(broken("they end before their header"));
+        };
+        let whole = self.pending.is_empty()
+            && self.trials.len() == header.trials.len()
+            && self.trials.iter().zip(&header.trials).all(|(t, h)| {
+                t.history.len() == h.history as usize
+                    && t.prey_history.len() == h.prey_history as usize
+            });
+        if !whole {
+            return Err(broken("they end before their last record"));
+        }
+        let file = RunFile {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            config: header.config,
+            seed: header.seed,
+            fingerprint: header.fingerprint,
+            complete: header.complete,
+            setup: header.setup,
+            trials: self.trials,
+        };
+        file.check()?;
+        Ok(file)
+    }
+}
+
+/// The run in `bytes` (all of them at once), checked.
+pub fn from_binary(bytes: &[u8]) -> Result<RunFile, RunFileError> {
+    let mut builder = RunBuilder::new();
+    builder.push(bytes)?;
+    builder.finish()
+}

@@ -1,0 +1,176 @@
+// open-large.test.mjs: opening a run file does not freeze the page, however large (issue 20, defect 2). The release
+// CLI writes the issue's file: 1 trial × 100,000 generations of a tiny configuration, a valid run.json of about
+// 43 MB. Opened through "Open run file…", it is read and checked in a worker and taken in by the page a chunk a task
+// (www/open-file.js), so while it opens, and while its generations are then replayed:
+// - no long task of the page is over 200 ms (a PerformanceObserver of "longtask" entries);
+// - the page answers within 250 ms throughout (a timer that asks every 20 ms never waits longer);
+// - the page's wasm memory after opening is under 3× the file's size.
+// Hostile files just under the 50 MiB limit (a 26M-element array, 17M empty objects) are refused with their
+// sentence, by the same measure; so are a file over the limit, bad JSON and a run changed by hand.
+// These are the issue's bounds, measured generously: on main the 43 MB file gives tasks of 1.2–2.75 s.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createWriteStream } from 'node:fs';
+import { mkdtemp, readFile, rm, stat, writeFile } from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import { setup, openApp, readStatus, runCga, chooseGeneration, screenshot } from './helpers.mjs';
+
+const LONG_TASK_MS = 200;
+const ANSWER_MS = 250;
+const ARGS = ['experiment', '--trials', '1', '--generations', '100000', '--seed', '3',
+  '--set', 'population=4', '--set', 'steps=5', '--set', 'starts_per_generation=1', '--set', 'fixed_positions=1',
+  '--set', 'fixed_interval=1000'];
+
+let env;
+let dir;
+before(async () => {
+  dir = await mkdtemp(path.join(os.tmpdir(), 'cga-open-large-'));
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+  if (dir) await rm(dir, { recursive: true, force: true });
+});
+
+/** Writes `count` copies of `item` as one JSON array into `name`, a piece at a time. */
+async function writeArray(name, item, count) {
+  const file = path.join(dir, name);
+  const out = createWriteStream(file);
+  const piece = `${item},`.repeat(100_000);
+  out.write('[');
+  for (let left = count - 1; left > 0; left -= 100_000) {
+    const n = Math.min(left, 100_000);
+    if (!out.write(n === 100_000 ? piece : `${item},`.repeat(n))) await new Promise((r) => out.once('drain', r));
+  }
+  out.write(`${item}]`);
+  await new Promise((resolve, reject) => out.end((e) => (e ? reject(e) : resolve())));
+  return file;
+}
+
+/** Starts watching the page: long tasks and how late a 20 ms timer fires. */
+const watch = (page) => page.evaluate(() => {
+  const w = { longest: 0, longTasks: [], latest: 0, last: performance.now(), stop: false };
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) { w.longTasks.push(Math.round(e.duration)); w.longest = Math.max(w.longest, e.duration); }
+  }).observe({ type: 'longtask' });
+  const tick = () => {
+    const now = performance.now();
+    w.latest = Math.max(w.latest, now - w.last);
+    w.last = now;
+    if (!w.stop) setTimeout(tick, 20);
+  };
+  setTimeout(tick, 20);
+  window.openWatch = w;
+});
+
+/** What the watch saw since it started (and a new start). */
+const seen = (page) => page.evaluate(() => {
+  const w = window.openWatch;
+  const out = { longest: Math.round(w.longest), longTasks: w.longTasks.slice(), latest: Math.round(w.latest) };
+  Object.assign(w, { longest: 0, longTasks: [], latest: 0 });
+  return out;
+});
+
+/** Opens `file` through the page's control. */
+async function open(page, file) {
+  await page.locator('#import-file').setInputFiles(file);
+}
+
+function assertResponsive(what, s) {
+  assert.ok(s.longest <= LONG_TASK_MS, `${what}: no long task over ${LONG_TASK_MS} ms (got ${JSON.stringify(s.longTasks)} ms)`);
+  assert.ok(s.latest <= ANSWER_MS, `${what}: the page answered within ${ANSWER_MS} ms throughout (longest wait ${s.latest} ms)`);
+}
+
+test('a 43 MB run file opens without freezing the page, and its generations replay', { timeout: 600_000 }, async () => {
+  const out = path.join(dir, 'big');
+  const stdout = await runCga([...ARGS, '--out', out]);
+  const fingerprint = /^fingerprint ([0-9a-f]{16})$/m.exec(stdout)?.[1];
+  const file = path.join(out, 'run.json');
+  const bytes = (await stat(file)).size;
+  assert.ok(bytes > 40e6, `the file is the issue's size (${bytes} bytes)`);
+
+  const { context, page, errors } = await openApp(env);
+  try {
+    await page.locator('#files-panel > summary').click();
+    await watch(page);
+    const t0 = Date.now();
+    await open(page, file);
+    await page.waitForFunction((fp) => document.getElementById('fingerprint').textContent.trim() === fp, fingerprint, { timeout: 120_000 });
+    const openMs = Date.now() - t0;
+    // Figure 5, the summary and the lists catch up in the next frames.
+    await page.waitForTimeout(2_000);
+    const opening = await seen(page);
+    assert.equal(await page.locator('#import-error').textContent(), '', 'no import error');
+    const memory = await page.evaluate(() => window.predatorApp.wasmMemory());
+    console.log(`opened ${bytes} bytes in ${openMs} ms: longest task ${opening.longest} ms, longest wait ${opening.latest} ms, wasm memory ${(memory / 1e6).toFixed(1)} MB`);
+    assertResponsive('opening', opening);
+    assert.ok(memory < 3 * bytes, `the page's wasm memory after opening (${memory} bytes) is under 3× the file's ${bytes}`);
+    const status = await readStatus(page);
+    assert.equal(status.generation, 100_000, `it shows the last of its generations (${status.text})`);
+
+    // Replaying its generations: the paper's, the last, one typed in; each episode plays for a while.
+    for (const g of [50, 100_000, 77_777]) {
+      await chooseGeneration(page, g);
+      await page.waitForTimeout(1_500);
+    }
+    const replaying = await seen(page);
+    console.log(`replaying: longest task ${replaying.longest} ms, longest wait ${replaying.latest} ms`);
+    assertResponsive('replaying', replaying);
+    assert.equal(await page.locator('#replay-generation').inputValue(), '77777');
+    await screenshot(page, 'open-large-opened');
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
+
+test('files near the limit, over it, or not a run are refused with their sentence, the page free meanwhile', { timeout: 600_000 }, async () => {
+  const limit = 50 * 1024 * 1024;
+  const array = await writeArray('array.json', '0', 26_000_000);
+  const objects = await writeArray('objects.json', '{}', 17_000_000);
+  for (const f of [array, objects]) {
+    const { size } = await stat(f);
+    assert.ok(size < limit && size > 0.96 * limit, `${path.basename(f)} is just under the limit (${size} bytes)`);
+  }
+  const over = path.join(dir, 'over.json');
+  await writeFile(over, Buffer.alloc(limit + 1, 0x20));
+  const notJson = path.join(dir, 'not-json.json');
+  await writeFile(notJson, '{"format": "predator-cga run", ');
+  // A small run of the CLI with one statistic changed by hand.
+  const small = path.join(dir, 'small');
+  await runCga(['experiment', '--trials', '1', '--generations', '4', '--set', 'population=4', '--set', 'steps=5',
+    '--set', 'starts_per_generation=1', '--set', 'fixed_positions=1', '--out', small]);
+  const run = JSON.parse(await readFile(path.join(small, 'run.json'), 'utf8'));
+  run.trials[0].history[2].stats.mean += 1;
+  const changed = path.join(dir, 'changed.json');
+  await writeFile(changed, JSON.stringify(run));
+
+  const cases = [
+    [array, /^This file cannot be opened: it is not a predator-cga run/],
+    [objects, /^This file cannot be opened: it is not a predator-cga run/],
+    [over, /^This file cannot be opened: it is 52 MB, more than a run file can be\.$/],
+    [notJson, /^This file cannot be opened: it is not valid JSON \(EOF while parsing/],
+    [changed, /^This file cannot be opened: the records of trial 1 \(.*\) were changed after export/],
+  ];
+  const { context, page, errors } = await openApp(env);
+  try {
+    const before = (await readStatus(page)).fingerprint;
+    await page.locator('#files-panel > summary').click();
+    await watch(page);
+    for (const [file, message] of cases) {
+      await page.evaluate(() => { document.getElementById('import-error').textContent = ''; });
+      await open(page, file);
+      await page.waitForFunction(() => document.getElementById('import-error').textContent !== '', null, { timeout: 120_000 });
+      const s = await seen(page);
+      const text = await page.locator('#import-error').textContent();
+      console.log(`${path.basename(file)}: longest task ${s.longest} ms, longest wait ${s.latest} ms: ${text.slice(0, 90)}`);
+      assert.match(text, message, path.basename(file));
+      assertResponsive(path.basename(file), s);
+    }
+    assert.equal((await readStatus(page)).fingerprint, before, 'the run shown is still the one before');
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await context.close();
+  }
+});
