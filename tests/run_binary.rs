@@ -119,6 +119,11 @@ fn bytes_that_are_not_a_whole_run_are_refused_with_a_sentence() {
     let mut huge = bytes.clone();
     huge[8..12].copy_from_slice(&u32::MAX.to_le_bytes());
     assert!(refused(&huge).contains("a header of 4294967295 bytes"));
+    // Cut into single bytes, an empty header is refused too (the fuzzing found it looping).
+    let mut empty = bytes.clone();
+    empty[8..12].copy_from_slice(&0u32.to_le_bytes());
+    let e = built(&empty, 1).unwrap_err().to_string();
+    assert!(e.contains("its header does not read"), "{e}");
     let mut flags = bytes.clone();
     flags[records_start(&bytes) + 4] = 0x80;
     assert!(refused(&flags).contains("a record's flags are 128"));

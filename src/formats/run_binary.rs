@@ -237,9 +237,7 @@ impl RunBuilder {
             }
         }
         if !self.pending.is_empty() {
-            let n = (RECORD_BYTES - self.pending.len()).min(bytes.len());
-            self.pending.extend_from_slice(&bytes[..n]);
-            bytes = &bytes[n..];
+            bytes = &bytes[self.fill(bytes, RECORD_BYTES)..];
             if self.pending.len() < RECORD_BYTES {
                 return Ok(());
             }
@@ -256,33 +254,28 @@ impl RunBuilder {
 
     /// Reads as much of the header as `bytes` hold; returns how many it took.
     fn read_header(&mut self, bytes: &[u8]) -> Result<usize, RunFileError> {
-        let need = |pending: &[u8]| -> Result<usize, RunFileError> {
-            if pending.len() < MAGIC.len() + 4 {
-                return Ok(MAGIC.len() + 4);
-            }
-            if &pending[..MAGIC.len()] != MAGIC {
-                return Err(broken("they do not begin as a parsed run does"));
-            }
-            let len = u32::from_le_bytes(pending[8..12].try_into().expect("4 bytes")) as usize;
-            if len > MAX_HEADER_BYTES {
-                return Err(broken(format!("a header of {len} bytes")));
-            }
-            Ok(MAGIC.len() + 4 + len)
-        };
-        let mut taken = 0;
-        loop {
-            let want = need(&self.pending)?;
-            let n = (want - self.pending.len()).min(bytes.len() - taken);
-            self.pending.extend_from_slice(&bytes[taken..taken + n]);
-            taken += n;
-            if self.pending.len() < want {
-                return Ok(taken);
-            }
-            if want > MAGIC.len() + 4 {
-                break;
-            }
+        const PREFIX: usize = MAGIC.len() + 4;
+        let mut taken = self.fill(bytes, PREFIX);
+        if self.pending.len() < PREFIX {
+            return Ok(taken);
         }
-        let header: Header = serde_json::from_slice(&self.pending[MAGIC.len() + 4..])
+        if &self.pending[..MAGIC.len()] != MAGIC {
+            return Err(broken("they do not begin as a parsed run does"));
+        }
+        let len = u32::from_le_bytes(
+            self.pending[MAGIC.len()..PREFIX]
+                .try_into()
+                .expect("4 bytes"),
+        );
+        let len = len as usize;
+        if len > MAX_HEADER_BYTES {
+            return Err(broken(format!("a header of {len} bytes")));
+        }
+        taken += self.fill(&bytes[taken..], PREFIX + len);
+        if self.pending.len() < PREFIX + len {
+            return Ok(taken);
+        }
+        let header: Header = serde_json::from_slice(&self.pending[PREFIX..])
             .map_err(|e| broken(format!("its header does not read: {e}")))?;
         self.pending.clear();
         let records: u64 = header
@@ -298,6 +291,14 @@ impl RunBuilder {
         self.header = Some(header);
         self.next_trial();
         Ok(taken)
+    }
+
+    /// Moves bytes from the front of `bytes` into `pending` until it holds `want`;
+    /// returns how many it moved.
+    fn fill(&mut self, bytes: &[u8], want: usize) -> usize {
+        let n = want.saturating_sub(self.pending.len()).min(bytes.len());
+        self.pending.extend_from_slice(&bytes[..n]);
+        n
     }
 
     /// Starts the next trial the header names that has records to come, if any.

@@ -15,6 +15,7 @@
 //! | `chromosome` | 64 octal digits | its text reads back the same; one episode |
 //! | `set` | `--set NAME=VALUE` (then validated, as `cga` does) | start the run and evaluate one individual; the value read back sets the same |
 //! | `run_file` | an exported run | plot Figure 5 (SVG), its CSV, and its text reads back the same |
+//! | `run_bytes` | a run as the worker that read its file hands it to the page (`formats::run_binary`), in chunks of any size | its file opens as the same run, and its bytes written again give it again |
 //! | `saved_run` | an `ExperimentState` | restore, plot, resume until one generation completes, one individual a call as the page does, and save again |
 //! | `starts` | a starts file, and one `--start` | evaluate a predator from them |
 //! | `worker_reply` | results for a batch of a small live experiment | applied or refused; refused changes nothing; then plot and the next batch |
@@ -44,6 +45,7 @@ use predator_cga::formats::batch::{
     decode_results, encode_results, side_of, WireBatch, WorkerEvaluator,
 };
 use predator_cga::formats::records_digest::records_digest;
+use predator_cga::formats::run_binary;
 use predator_cga::formats::{
     parse_start, parse_starts, predator_link, run_link, Link, Params, RunFile, StartChoice,
 };
@@ -1360,6 +1362,165 @@ impl Target for RunFileTarget {
     }
 }
 
+/// The bytes a reading worker hands the page for a run file (`formats::run_binary`),
+/// pushed into a `RunBuilder` in chunks of any size: a small run's bytes with bytes
+/// flipped, set to extremes, cut, repeated or added, or its header's fields changed; or
+/// a run file mutated (and forged) as `run_file`'s are, then written as bytes, so the
+/// checks of the whole run behind the reader run too.
+pub struct RunBytesTarget {
+    files: Vec<Tree>,
+    bytes: Vec<Vec<u8>>,
+}
+
+impl RunBytesTarget {
+    pub fn new() -> Self {
+        let runs: Vec<RunFile> = experiments().iter().map(RunFile::of).collect();
+        RunBytesTarget {
+            files: runs
+                .iter()
+                .map(|f| Tree::new(serde_json::from_str(&f.to_json()).expect("JSON")))
+                .collect(),
+            bytes: runs.iter().map(run_binary::to_binary).collect(),
+        }
+    }
+}
+
+/// Where a run's bytes begin their records (after the magic, the length and the header).
+fn records_at(bytes: &[u8]) -> usize {
+    let len = bytes.get(8..12).map_or(0, |b| {
+        u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize
+    });
+    (12 + len).min(bytes.len())
+}
+
+/// `bytes` changed the ways a broken hand-over or a forger could.
+fn mutate_bytes(g: &mut Gen, bytes: &mut Vec<u8>) {
+    for _ in 0..1 + below(g, 4) {
+        if bytes.is_empty() {
+            return;
+        }
+        let records = records_at(bytes);
+        let at = below(g, bytes.len());
+        match below(g, 9) {
+            0 => bytes[at] ^= 1 << below(g, 8),
+            1 => bytes[at] = *pick(g, &[0, 1, 7, 8, 0x7f, 0x80, 0xff]),
+            2 => bytes.truncate(at),
+            3 => {
+                // A record repeated, or one left out.
+                let r = records + below(g, 4) * run_binary::RECORD_BYTES;
+                if let Some(record) = bytes
+                    .get(r..r + run_binary::RECORD_BYTES)
+                    .map(<[u8]>::to_vec)
+                {
+                    if chance(g, 50) {
+                        bytes.splice(r..r, record);
+                    } else {
+                        bytes.drain(r..r + run_binary::RECORD_BYTES);
+                    }
+                }
+            }
+            4 => bytes.extend((0..below(g, 300)).map(|_| g.next_u64() as u8)),
+            5 => {
+                // The header's length: huge, zero, off by a little.
+                let len = *pick(g, &[0u32, 1, 11, u32::MAX, 1 << 22, (1 << 22) + 1]);
+                let len = if chance(g, 50) {
+                    len
+                } else {
+                    (records as u32)
+                        .wrapping_sub(12)
+                        .wrapping_add(below(g, 5) as u32)
+                        .wrapping_sub(2)
+                };
+                if bytes.len() >= 12 {
+                    bytes[8..12].copy_from_slice(&len.to_le_bytes());
+                }
+            }
+            6 => {
+                // A statistic's bits: NaN, infinities, -0, huge.
+                let v: f64 = *pick(g, &[f64::NAN, f64::INFINITY, -0.0, 1e308, -1.0, 5e-324]);
+                let r = records + below(g, 6) * run_binary::RECORD_BYTES + 5 + 8 * below(g, 12);
+                if let Some(b) = bytes.get_mut(r..r + 8) {
+                    b.copy_from_slice(&v.to_bits().to_le_bytes());
+                }
+            }
+            7 => {
+                // The header's JSON as text, mutated.
+                let text = String::from_utf8_lossy(&bytes[12.min(records)..records]).into_owned();
+                let header = mutate_text(g, &text);
+                let mut out = bytes[..8.min(bytes.len())].to_vec();
+                out.extend_from_slice(&(header.len() as u32).to_le_bytes());
+                out.extend_from_slice(header.as_bytes());
+                out.extend_from_slice(&bytes[records..]);
+                *bytes = out;
+            }
+            _ => {
+                let n = below(g, 64).min(bytes.len() - at);
+                for b in &mut bytes[at..at + n] {
+                    *b = g.next_u64() as u8;
+                }
+            }
+        }
+    }
+}
+
+impl Target for RunBytesTarget {
+    /// The bytes, and the size of the chunks they are pushed in.
+    type Input = (Vec<u8>, usize);
+    type Accepted = RunFile;
+    fn name(&self) -> &'static str {
+        "run_bytes"
+    }
+    fn generate(&self, g: &mut Gen) -> (Vec<u8>, usize) {
+        let bytes = match below(g, 20) {
+            0 => (0..below(g, 2_000)).map(|_| g.next_u64() as u8).collect(),
+            1..=7 => {
+                // A run file mutated as `run_file`'s are, written as bytes when it still reads.
+                let tree = pick(g, &self.files);
+                let mut v = tree.value.clone();
+                mutate_json(g, &mut v, &tree.paths);
+                if chance(g, 70) {
+                    forge(&mut v);
+                }
+                match serde_json::from_value::<RunFile>(v) {
+                    Ok(file) => run_binary::to_binary(&file),
+                    Err(_) => pick(g, &self.bytes).clone(),
+                }
+            }
+            _ => {
+                let mut b = pick(g, &self.bytes).clone();
+                mutate_bytes(g, &mut b);
+                b
+            }
+        };
+        let chunk = *pick(g, &[1, 3, 12, 100, run_binary::RECORD_BYTES, 4096, 1 << 20]);
+        (bytes, chunk)
+    }
+    fn show(&self, (bytes, chunk): &(Vec<u8>, usize)) -> String {
+        let head: String = bytes.iter().take(120).map(|b| format!("{b:02x}")).collect();
+        format!("{} bytes in chunks of {chunk}: {head}…", bytes.len())
+    }
+    fn parse(&self, (bytes, chunk): &(Vec<u8>, usize)) -> Option<RunFile> {
+        let mut builder = run_binary::RunBuilder::new();
+        for part in bytes.chunks((*chunk).max(1)) {
+            builder.push(part).ok()?;
+        }
+        builder.finish().ok()
+    }
+    fn next(&self, file: RunFile, clock: &mut Clock) -> Result<(), String> {
+        // The run the bytes gave is the one its file gives, and its bytes give it again.
+        let text = clock.time(|| file.to_json());
+        let parsed = RunFile::parse(&text).map_err(|e| format!("its file does not open: {e}"))?;
+        if parsed != file {
+            return Err("its file opens as another run".into());
+        }
+        let again = clock.time(|| run_binary::from_binary(&run_binary::to_binary(&file)));
+        if again.as_ref() != Ok(&file) {
+            return Err("its bytes written again give another run".into());
+        }
+        Ok(())
+    }
+}
+
 /// Saved runs (`ExperimentState` JSON): small runs saved anywhere, mutated.
 pub struct SavedRunTarget {
     corpus: Vec<Tree>,
@@ -1888,6 +2049,7 @@ pub fn run_all(
         ),
         job("set", SetTarget::new, (cases, seed + 2, timing)),
         job("run_file", RunFileTarget::new, (cases, seed + 3, timing)),
+        job("run_bytes", RunBytesTarget::new, (cases, seed + 8, timing)),
         job("saved_run", SavedRunTarget::new, (cases, seed + 4, timing)),
         job("starts", StartsTarget::new, (cases, seed + 5, timing)),
         job("worker_reply", ReplyTarget::new, (cases, seed + 6, timing)),
@@ -1900,6 +2062,7 @@ pub fn run_all(
         "chromosome",
         "set",
         "run_file",
+        "run_bytes",
         "saved_run",
         "starts",
         "worker_reply",
