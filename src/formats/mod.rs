@@ -27,6 +27,7 @@ pub mod run_binary;
 mod run_checks;
 pub mod run_csv;
 pub mod run_file;
+mod run_head;
 pub mod run_size;
 pub mod starts;
 pub mod trace;

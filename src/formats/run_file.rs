@@ -18,6 +18,7 @@
 
 use super::records_digest::records_digest;
 use super::run_checks::check_hex;
+use super::run_head::Head;
 use crate::cga::bounds::check_history;
 use crate::cga::coevolution::Setup;
 use crate::cga::consistency::check_records;
@@ -343,21 +344,19 @@ impl RunFile {
     /// Parses and checks a file's text.
     pub fn parse(text: &str) -> Result<RunFile, RunFileError> {
         // Read the header first, so a different kind of JSON gets a plain answer.
-        let head: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| RunFileError::NotJson {
-                reason: e.to_string(),
-            })?;
-        if head.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
+        let head: Head = serde_json::from_str(text).map_err(|e| RunFileError::NotJson {
+            reason: e.to_string(),
+        })?;
+        if head.format.as_ref().and_then(|f| f.as_str()) != Some(FORMAT) {
             return Err(RunFileError::NotARun);
         }
-        let version = head.get("version");
+        let version = head.version.as_ref();
         if version.and_then(|v| v.as_u64()) != Some(u64::from(VERSION)) {
             return Err(RunFileError::Version {
                 found: version.map(|v| v.to_string()),
             });
         }
         // Parsed again from the text, so an error names its line and column.
-        drop(head);
         let file: RunFile = serde_json::from_str(text).map_err(|e| RunFileError::Malformed {
             reason: e.to_string(),
         })?;
