@@ -103,9 +103,12 @@ test('a 43 MB run file opens without freezing the page, and its generations repl
   assert.ok(bytes > 40e6, `the file is the issue's size (${bytes} bytes)`);
 
   const opening = [];
-  for (let round = 1; round <= ROUNDS; round++) {
-    const { context, page, errors } = await openApp(env);
-    try {
+  let last = null;
+  try {
+    for (let round = 1; round <= ROUNDS; round++) {
+      await last?.context.close();
+      last = await openApp(env);
+      const { page } = last;
       await page.locator('#files-panel > summary').click();
       await watch(page);
       const t0 = Date.now();
@@ -114,33 +117,32 @@ test('a 43 MB run file opens without freezing the page, and its generations repl
       const openMs = Date.now() - t0;
       // Figure 5, the summary and the replay's choices catch up in the next frames.
       await page.waitForTimeout(2_000);
-      const seenOpening = await seen(page);
+      opening.push(await seen(page));
       assert.equal(await page.locator('#import-error').textContent(), '', 'no import error');
       const memory = await page.evaluate(() => window.predatorApp.wasmMemory());
       console.log(`round ${round}: opened ${bytes} bytes in ${openMs} ms, wasm memory ${(memory / 1e6).toFixed(1)} MB`);
-      opening.push(seenOpening);
       assert.ok(memory < 3 * bytes, `the page's wasm memory after opening (${memory} bytes) is under 3× the file's ${bytes}`);
       const status = await readStatus(page);
       assert.equal(status.generation, 100_000, `it shows the last of its generations (${status.text})`);
-      if (round < ROUNDS) continue;
-
-      // Replaying its generations: the paper's, the last, one typed in; each episode plays for a while.
-      const replaying = [];
-      for (const g of [50, 100_000, 77_777]) {
-        await chooseGeneration(page, g);
-        await page.waitForTimeout(1_500);
-        replaying.push(await seen(page));
-      }
-      assertResponsive('replaying', replaying);
-      assert.equal(await page.locator('#replay-generation').inputValue(), '77777');
-      assert.equal(await page.evaluate(() => window.predatorApp.store.state.shown.generation), 77_777);
-      await screenshot(page, 'open-large-opened');
-      assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
-    } finally {
-      await context.close();
     }
+    assertResponsive('opening', opening);
+
+    // Replaying its generations in the last page: the paper's, the last, one typed in; each plays for a while.
+    const { page, errors } = last;
+    const replaying = [];
+    for (const g of [50, 100_000, 77_777]) {
+      await chooseGeneration(page, g);
+      await page.waitForTimeout(1_500);
+      replaying.push(await seen(page));
+    }
+    assertResponsive('replaying', replaying);
+    assert.equal(await page.locator('#replay-generation').inputValue(), '77777');
+    assert.equal(await page.evaluate(() => window.predatorApp.store.state.shown.generation), 77_777);
+    await screenshot(page, 'open-large-opened');
+    assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+  } finally {
+    await last?.context.close();
   }
-  assertResponsive('opening', opening);
 });
 
 test('files near the limit, over it, or not a run are refused with their sentence, the page free meanwhile', { timeout: 600_000 }, async () => {
