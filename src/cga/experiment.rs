@@ -108,7 +108,6 @@ impl Experiment {
     /// An experiment whose every trial evolves `setup`.
     pub fn with_setup(config: Config, seed: u64, setup: Setup) -> Result<Self, ConfigError> {
         config.validate()?;
-        crate::formats::run_size::check_run_size(&config, &setup)?;
         let first = Trial::with_setup(config.clone(), seed, setup)?;
         Ok(Experiment {
             config,

@@ -323,10 +323,7 @@ impl Config {
                 check_range(&format!("{table}.{code}.turn"), m.turn, -180.0, 180.0)?;
             }
         }
-        self.check_work()?;
-        // A run of the paper's kind must make a run file the page opens (a co-evolution,
-        // with two records a generation, is checked when it starts).
-        crate::formats::run_size::check_run_size(self, &crate::cga::coevolution::Setup::default())
+        self.check_work()
     }
 
     /// Checks that neither evaluation of a generation (on its own starts, on the fixed

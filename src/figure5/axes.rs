@@ -51,7 +51,7 @@ pub(super) fn fitness_range(data: &Figure5Data) -> (f64, f64) {
         .chain(&data.generation_best)
         .chain(&data.generation_mean)
         .copied()
-        .chain(super::bands::values(data))
+        .chain(data.band_values())
         .map(|p| p.1)
         .filter(|v| v.is_finite())
         .map(on_axis);

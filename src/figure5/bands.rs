@@ -8,22 +8,6 @@ use super::style::{band_colour, Drawn};
 use plotters::coord::types::{RangedCoordf64, RangedCoordu32};
 use plotters::prelude::*;
 
-/// One setting's band: `(generation, median, low, high)` in generation order.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Band {
-    /// The setting's parameters, e.g. "prey_hazard=30 start_min_sep=100".
-    pub label: String,
-    pub points: Vec<(u32, f64, f64, f64)>,
-}
-
-/// Every value the bands draw, for the fitness axis's range.
-pub(super) fn values(data: &Figure5Data) -> impl Iterator<Item = (u32, f64)> + '_ {
-    data.bands
-        .iter()
-        .flat_map(|b| &b.points)
-        .flat_map(|&(g, m, lo, hi)| [(g, m), (g, lo), (g, hi)])
-}
-
 /// Draws each band (filled, faint) and its median (thick) onto `chart`.
 pub(super) fn draw<DB: DrawingBackend>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordu32, RangedCoordf64>>,

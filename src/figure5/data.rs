@@ -2,7 +2,6 @@
 //! capture rate on the fixed positions; the per-generation series of the trial in
 //! progress; whose population it is. Built from a run's records, a panel per population.
 
-use super::bands::Band;
 use crate::cga::coevolution::Setup;
 use crate::cga::over_trials::fixed_series;
 use crate::cga::record::GenerationRecord;
@@ -30,7 +29,23 @@ pub struct Figure5Data {
     pub bands: Vec<Band>,
 }
 
+/// One setting's band: `(generation, median, low, high)` in generation order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Band {
+    /// The setting's parameters, e.g. "prey_hazard=30 start_min_sep=100".
+    pub label: String,
+    pub points: Vec<(u32, f64, f64, f64)>,
+}
+
 impl Figure5Data {
+    /// Every value the bands draw, for the fitness axis's range.
+    pub(super) fn band_values(&self) -> impl Iterator<Item = (u32, f64)> + '_ {
+        self.bands
+            .iter()
+            .flat_map(|b| &b.points)
+            .flat_map(|&(g, m, lo, hi)| [(g, m), (g, lo), (g, hi)])
+    }
+
     /// The fixed-evaluation series of each trial's history (the records whose `fixed`
     /// is set); the per-generation series are left empty.
     pub fn from_records(generations: u32, histories: &[&[GenerationRecord]]) -> Self {

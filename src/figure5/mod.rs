@@ -33,6 +33,6 @@ pub mod measured;
 pub mod numbers;
 pub mod style;
 
-pub use bands::Band;
 pub use chart::{draw, draw_panels};
+pub use data::Band;
 pub use data::Figure5Data;

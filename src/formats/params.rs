@@ -9,6 +9,8 @@
 //! from the paper's settings. A value that is `-0` stays `-0`: the configuration's JSON,
 //! hashed into every fingerprint, tells it apart from `0`.
 
+use super::run_size::check_run_size;
+use crate::cga::coevolution::Setup;
 use crate::config::{Config, ConfigError, Movement};
 use crate::quote::{quoted, shown, shown_within};
 use serde::{Deserialize, Serialize};
@@ -161,9 +163,12 @@ impl Params {
         }
     }
 
-    /// Checks the whole configuration; the first offending field is named.
+    /// Checks the whole configuration, and that a run of the paper's kind makes a run
+    /// file the page opens ([`check_run_size`]: a co-evolution, with two records a
+    /// generation, is checked when it starts); the first offending field is named.
     pub fn validate(&self) -> Result<(), ParamsError> {
-        Ok(self.config.validate()?)
+        self.config.validate()?;
+        Ok(check_run_size(&self.config, &Setup::default())?)
     }
 
     /// Sets one field and validates the result (the parameters form's single change).

@@ -1,5 +1,5 @@
-//! The checks of an opened run file that concern a trial's prey records and the text of
-//! its fingerprints (`run_file.rs` holds the rest of [`RunFile::parse`]'s checks).
+//! The checks of an opened run file that concern a trial's prey records
+//! (`run_file.rs` holds the rest of [`RunFile::parse`]'s checks).
 
 use super::run_file::{prey_records_digest, RunFile, RunFileError, TrialFile};
 use crate::cga::bounds::check_history;
@@ -54,16 +54,5 @@ impl RunFile {
         check_history(&t.prey_history, c, !t.complete)
             .and_then(|()| check_records(&t.prey_history, c, Role::Prey, &self.setup))
             .map_err(|reason| E::ImpossibleRecords { trial, reason })
-    }
-}
-
-pub(super) fn check_hex(s: &str, trial: Option<usize>) -> Result<(), RunFileError> {
-    if crate::cga::fingerprint::is_hex(s) {
-        Ok(())
-    } else {
-        Err(RunFileError::NotHex {
-            trial,
-            value: s.chars().take(40).collect(),
-        })
     }
 }

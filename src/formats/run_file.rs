@@ -17,7 +17,6 @@
 //!   hold, so it cannot be recomputed; the records digest covers what the file holds.
 
 use super::records_digest::records_digest;
-use super::run_checks::check_hex;
 use crate::cga::bounds::check_history;
 use crate::cga::coevolution::Setup;
 use crate::cga::consistency::check_records;
@@ -446,5 +445,17 @@ impl RunFile {
             });
         }
         Ok(())
+    }
+}
+
+/// A fingerprint's text: 16 hex digits.
+fn check_hex(s: &str, trial: Option<usize>) -> Result<(), RunFileError> {
+    if crate::cga::fingerprint::is_hex(s) {
+        Ok(())
+    } else {
+        Err(RunFileError::NotHex {
+            trial,
+            value: s.chars().take(40).collect(),
+        })
     }
 }

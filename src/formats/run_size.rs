@@ -5,13 +5,14 @@
 //! counted at the most bytes a record of that kind can take in the file (every number
 //! as long as JSON can write it, a fixed evaluation where one is due), so it holds for
 //! any run of those settings, and a run over it is refused at its start
-//! ([`Experiment::with_setup`](crate::cga::experiment::Experiment::with_setup)), naming
-//! the limit.
+//! ([`start_run`], the one way the page and `cga` start a run) and where parameters are
+//! read ([`Params::validate`](super::Params::validate)), naming the limit.
 
 use super::records_digest::records_digest;
 use super::run_file::{RunFile, TrialFile, FORMAT, VERSION};
 use crate::cga::bounds::fixed_due;
 use crate::cga::coevolution::Setup;
+use crate::cga::experiment::Experiment;
 use crate::cga::record::{GenerationRecord, PopulationStats};
 use crate::config::{Config, ConfigError};
 use crate::Chromosome;
@@ -134,10 +135,18 @@ pub fn check_run_size(config: &Config, setup: &Setup) -> Result<(), ConfigError>
     ))
 }
 
+/// A new run of `config` evolving `setup` from `seed`, if its run file will fit
+/// ([`check_run_size`]): how the page and `cga` start every run.
+pub fn start_run(config: Config, seed: u64, setup: Setup) -> Result<Experiment, ConfigError> {
+    config.validate()?;
+    check_run_size(&config, &setup)?;
+    Experiment::with_setup(config, seed, setup)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cga::experiment::Experiment;
+    use crate::formats::Params;
 
     fn tiny() -> Config {
         Config {
@@ -181,18 +190,26 @@ mod tests {
         let e = check_run_size(&big, &Setup::default()).unwrap_err();
         assert_eq!(e.field, "trials × generations");
         assert!(e.to_string().contains("limit of 50 MB"), "{e}");
-        // Config::validate holds the paper's kind of run to the bound; a co-evolution's two
-        // records a generation are checked when it starts.
-        assert!(big.validate().is_err());
+        // Parameters read from a link, the form or `--set` hold the paper's kind of run to
+        // the bound; a co-evolution's two records a generation are checked when it starts.
+        let params = |config: Config| Params { config, seed: 1 };
+        assert!(big.validate().is_ok(), "each value is in its range");
+        let e = params(big.clone()).validate().unwrap_err();
+        assert!(e.to_string().contains("limit of 50 MB"), "{e}");
+        assert!(start_run(big, 1, Setup::default()).is_err());
         let between = (1..=20)
             .map(|k| Config {
                 trials: 1,
                 generations: k * 5_000,
                 ..Config::default()
             })
-            .find(|c| c.validate().is_ok() && check_run_size(c, &Setup::Coevolution).is_err())
+            .find(|c| {
+                params(c.clone()).validate().is_ok()
+                    && check_run_size(c, &Setup::Coevolution).is_err()
+            })
             .expect("a run that fits alone but not co-evolving");
-        let e = Experiment::with_setup(between, 1, Setup::Coevolution).unwrap_err();
+        let e = start_run(between.clone(), 1, Setup::Coevolution).unwrap_err();
         assert!(e.to_string().contains("× 2 populations"), "{e}");
+        assert!(start_run(between, 1, Setup::default()).is_ok());
     }
 }

@@ -15,7 +15,7 @@
 //! meets all five.
 
 use super::plan::{Command, Plan};
-use super::report::SettingData;
+use super::runs::SettingData;
 use super::stats::median;
 use std::fmt::Write;
 
@@ -133,7 +133,7 @@ pub fn section(plan: &Plan, settings: &[SettingData]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sweep::report::RunData;
+    use crate::sweep::runs::RunData;
 
     fn setting(curve: &[(u32, f64)]) -> SettingData {
         let run = RunData {

@@ -5,6 +5,7 @@
 //! - [`record`]: the small record beside each finished run, and the check that it
 //!   still describes the files there (so a sweep resumes where it stopped);
 //! - [`stats`]: median, bootstrap band, Mann–Whitney U, Vargha–Delaney A, Holm;
+//! - [`runs`]: a plan's finished runs read back, a Figure 5 curve each, by setting;
 //! - [`criteria`]: a setting against the paper's Figure 5 (five criteria);
 //! - [`report`]: `DIR/report/`'s bands.csv, bands.json, bands.svg, tests.csv and
 //!   summary.txt, the same bytes whatever order the runs finished in;
@@ -26,6 +27,8 @@ pub mod plan;
 pub mod record;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod report;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod runs;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod scheduler;
 pub mod stats;

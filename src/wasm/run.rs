@@ -8,8 +8,9 @@ use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::batch::BatchKey;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
-use crate::cga::experiment::{Experiment, PAPER_GENERATIONS};
+use crate::cga::experiment::PAPER_GENERATIONS;
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
+use crate::formats::run_size::start_run;
 use crate::formats::RunFile;
 use crate::run_view::RunView;
 use wasm_bindgen::prelude::*;
@@ -34,7 +35,7 @@ impl std::ops::Deref for Run {
 
 /// A new live run of `params` evolving `setup`.
 fn start(params: &Params, setup: Setup) -> Result<Run, JsError> {
-    Experiment::with_setup(params.0.config.clone(), params.0.seed, setup)
+    start_run(params.0.config.clone(), params.0.seed, setup)
         .map(|e| Run(RunView::live(e)))
         .map_err(|e| js_error(format!("Cannot start a run: {e}")))
 }

@@ -214,7 +214,7 @@ fn print(report: &str) -> Result<(), CliError> {
 
 /// Runs one `cga experiment|evolve-prey|coevolve …` command line (`args` after `cga`)
 /// and returns what it prints: a sweep's run is exactly that command.
-pub(crate) fn run_line(args: &[String]) -> Result<String, CliError> {
+fn run_line(args: &[String]) -> Result<String, CliError> {
     let cli = Cli::try_parse_from(std::iter::once("cga").chain(args.iter().map(String::as_str)))
         .map_err(|e| CliError::usage(usage_line(&e)))?;
     match cli.command {
@@ -233,7 +233,7 @@ pub(crate) fn run_line(args: &[String]) -> Result<String, CliError> {
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
-        Command::Sweep(a) => crate::sweep::run(&a),
+        Command::Sweep(a) => crate::sweep::run(&a, run_line),
         Command::Experiment(a) => {
             let setup = Setup::new(&a.flags())?;
             setup.check_mode("cga experiment", Some(Evolves::default()))?;

@@ -26,6 +26,7 @@ use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::side::Role;
 use predator_cga::cga::trial::fixed_starts;
+use predator_cga::formats::run_size::start_run;
 use predator_cga::formats::RunFile;
 use predator_cga::{ciao_chart, Experiment, Model};
 use serde_json::json;
@@ -43,7 +44,7 @@ pub fn run(a: &ExperimentArgs) -> Result<String, CliError> {
     setup.check_mode("cga coevolve", Some(Setup::Coevolution))?;
     let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, a.out.as_path());
-    let mut exp = Experiment::with_setup(config.clone(), seed, Setup::Coevolution)?;
+    let mut exp = start_run(config.clone(), seed, Setup::Coevolution)?;
     create_dir(out)?;
     let mut populations = [files(out, Role::Predator)?, files(out, Role::Prey)?];
     let mut ciao_csv = Csv::create(out.join("ciao.csv"), CIAO_HEADER)?;

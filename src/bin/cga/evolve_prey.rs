@@ -18,8 +18,8 @@ use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::trial_seed;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
+use predator_cga::formats::run_size::start_run;
 use predator_cga::formats::RunFile;
-use predator_cga::Experiment;
 use serde_json::json;
 
 #[derive(Args)]
@@ -41,7 +41,7 @@ pub fn run(a: &EvolvePreyArgs) -> Result<String, CliError> {
     let predator = setup.against(a.against.as_deref())?;
     let params = setup.params;
     let (config, seed, out) = (params.config, params.seed, &a.run.out);
-    let mut exp = Experiment::with_setup(config.clone(), seed, Setup::prey_against(predator))?;
+    let mut exp = start_run(config.clone(), seed, Setup::prey_against(predator))?;
     let Finished {
         elapsed,
         fingerprint,

@@ -12,12 +12,14 @@ use crate::csv::PopulationCsv;
 use crate::driver::run_to_end;
 use crate::error::CliError;
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
+use predator_cga::cga::coevolution::Setup;
 use predator_cga::cga::experiment::{trial_seed, TrialRecord};
 use predator_cga::cga::fingerprint::hex;
 use predator_cga::cga::over_trials::fixed_mean;
 use predator_cga::cga::record::GenerationRecord;
 use predator_cga::cga::side::Role;
 use predator_cga::figure5::{self, Figure5Data};
+use predator_cga::formats::run_size::start_run;
 use predator_cga::formats::RunFile;
 use predator_cga::{Config, Experiment};
 use serde_json::{json, Value};
@@ -65,7 +67,7 @@ pub fn experiment(
     out: &Path,
     threads: usize,
 ) -> Result<String, CliError> {
-    let mut exp = Experiment::new(config.clone(), seed)?;
+    let mut exp = start_run(config.clone(), seed, Setup::default())?;
     let Finished {
         elapsed,
         fingerprint,

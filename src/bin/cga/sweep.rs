@@ -124,7 +124,12 @@ fn absolute(path: &Path) -> Result<String, CliError> {
         .map_err(|e| CliError::io(format!("{}: {e}", path.display())))
 }
 
-pub fn run(a: &SweepArgs) -> Result<(), CliError> {
+/// Runs one run's command line (`args` after `cga`) and returns what it printed: the
+/// CLI's own `cga experiment|evolve-prey|coevolve`, given by the caller.
+pub type RunLine = fn(&[String]) -> Result<String, CliError>;
+
+/// `cga sweep …`; each run's command line goes through `run_line`.
+pub fn run(a: &SweepArgs, run_line: RunLine) -> Result<(), CliError> {
     match &a.command {
         SweepCommand::Plan(p) => {
             let (plan, _) = read_plan(p)?;
@@ -135,7 +140,7 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
             }
             out(&text)
         }
-        SweepCommand::Run(r) => run_runs(r),
+        SweepCommand::Run(r) => run_runs(r, run_line),
         SweepCommand::Report(o) => {
             let (plan, _) = read_plan(&o.plan)?;
             let rep = report::build(&plan, &o.out).map_err(CliError::usage)?;
@@ -229,7 +234,7 @@ fn index_from_environment() -> Result<u64, CliError> {
     )))
 }
 
-fn run_runs(r: &RunArgs) -> Result<(), CliError> {
+fn run_runs(r: &RunArgs, run_line: RunLine) -> Result<(), CliError> {
     let (plan, _) = read_plan(&r.sweep.plan)?;
     let dir = &r.sweep.out;
     if !r.all {
@@ -244,7 +249,7 @@ fn run_runs(r: &RunArgs) -> Result<(), CliError> {
             ))
         })?;
         let threads = r.threads.map_or(1, usize::from);
-        return out(&one(&plan, &run, dir, threads)?);
+        return out(&one(&plan, &run, dir, threads, run_line)?);
     }
     let pending: Vec<Run> = (0..plan.run_count())
         .filter_map(|i| plan.run(i))
@@ -268,7 +273,7 @@ fn run_runs(r: &RunArgs) -> Result<(), CliError> {
                 let Some(run) = pending.get(next.fetch_add(1, Ordering::SeqCst)) else {
                     return;
                 };
-                match one(&plan, run, dir, 1).and_then(|line| out(&line)) {
+                match one(&plan, run, dir, 1, run_line).and_then(|line| out(&line)) {
                     Ok(()) => {}
                     Err(e) => {
                         if let Ok(mut f) = failed.lock() {
@@ -301,7 +306,13 @@ fn run_dir(dir: &Path, run: &Run) -> PathBuf {
 
 /// Runs `run` into its directory unless it is finished, and writes its record; returns
 /// the line to print.
-fn one(plan: &Plan, run: &Run, dir: &Path, threads: usize) -> Result<String, CliError> {
+fn one(
+    plan: &Plan,
+    run: &Run,
+    dir: &Path,
+    threads: usize,
+    run_line: RunLine,
+) -> Result<String, CliError> {
     if let Ok(record) = check(plan, run, dir) {
         return Ok(format!(
             "run {}: finished already ({}), fingerprint {}\n",
@@ -327,7 +338,7 @@ fn one(plan: &Plan, run: &Run, dir: &Path, threads: usize) -> Result<String, Cli
         threads.to_string(),
     ]);
     let started = std::time::Instant::now();
-    let printed = crate::cli::run_line(&line)?;
+    let printed = run_line(&line)?;
     let wall_seconds = started.elapsed().as_secs_f64();
     let fingerprint = printed
         .lines()
