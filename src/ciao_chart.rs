@@ -22,9 +22,9 @@ pub fn colour(rate: f64) -> RGBColor {
     RGBColor(mix(255.0, 8.0), mix(255.0, 48.0), mix(255.0, 107.0))
 }
 
-fn to_text<E: std::fmt::Display>(e: E) -> String {
-    format!("cannot draw the CIAO heatmap: {e}")
-}
+/// What a drawing step returns: plotters' error of any backend, boxed, so each step is
+/// a plain `?`; it becomes one sentence in [`draw`].
+type Drawn<T = ()> = Result<T, Box<dyn std::error::Error>>;
 
 /// The height of the colour scale's strip below the panels.
 const SCALE_STRIP: u32 = 56;
@@ -83,20 +83,26 @@ impl CellMap {
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     panels: &[(String, &Ciao)],
-) -> Result<Vec<CellMap>, String> {
-    root.fill(&WHITE).map_err(to_text)?;
-    let (_, height) = root.dim_in_pixel();
-    let (grid, scale) = root.split_vertically(height.saturating_sub(SCALE_STRIP).max(1));
-    let columns = panels.len().clamp(1, 3);
-    let rows = panels.len().div_ceil(columns).max(1);
-    let areas = grid.split_evenly((rows, columns));
-    let mut maps = Vec::with_capacity(panels.len());
-    for ((title, ciao), area) in panels.iter().zip(&areas) {
-        maps.push(panel(area, title, ciao)?);
-    }
-    draw_scale(&scale)?;
-    root.present().map_err(to_text)?;
-    Ok(maps)
+) -> Result<Vec<CellMap>, String>
+where
+    DB::ErrorType: 'static,
+{
+    let drawn = || -> Drawn<Vec<CellMap>> {
+        root.fill(&WHITE)?;
+        let (_, height) = root.dim_in_pixel();
+        let (grid, scale) = root.split_vertically(height.saturating_sub(SCALE_STRIP).max(1));
+        let columns = panels.len().clamp(1, 3);
+        let rows = panels.len().div_ceil(columns).max(1);
+        let areas = grid.split_evenly((rows, columns));
+        let mut maps = Vec::with_capacity(panels.len());
+        for ((title, ciao), area) in panels.iter().zip(&areas) {
+            maps.push(panel(area, title, ciao)?);
+        }
+        draw_scale(&scale)?;
+        root.present()?;
+        Ok(maps)
+    };
+    drawn().map_err(|e| format!("cannot draw the CIAO heatmap: {e}"))
 }
 
 /// One matrix: cells, axes and title.
@@ -104,7 +110,10 @@ fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     ciao: &Ciao,
-) -> Result<CellMap, String> {
+) -> Drawn<CellMap>
+where
+    DB::ErrorType: 'static,
+{
     let cells = edges(&ciao.generations);
     let (lo, hi) = match (cells.first(), cells.last()) {
         (Some(first), Some(last)) => (first.0, last.1),
@@ -116,8 +125,7 @@ fn panel<DB: DrawingBackend>(
         .margin(8)
         .x_label_area_size(34)
         .y_label_area_size(44)
-        .build_cartesian_2d(lo..hi, lo..hi)
-        .map_err(to_text)?;
+        .build_cartesian_2d(lo..hi, lo..hi)?;
     chart
         .configure_mesh()
         .disable_mesh()
@@ -129,33 +137,26 @@ fn panel<DB: DrawingBackend>(
         .y_label_formatter(&|v| format!("{v:.0}"))
         .label_style(font)
         .axis_desc_style(font)
-        .draw()
-        .map_err(to_text)?;
+        .draw()?;
     let n = ciao.len();
-    chart
-        .draw_series((0..n * n).map(|k| {
-            let (i, j) = (k / n, k % n);
-            let (x0, x1) = cells[j];
-            let (y0, y1) = cells[i];
-            Rectangle::new(
-                [(x0, y0), (x1, y1)],
-                colour(ciao.capture_rate(i, j)).filled(),
-            )
-        }))
-        .map_err(to_text)?;
+    chart.draw_series((0..n * n).map(|k| {
+        let (i, j) = (k / n, k % n);
+        let (x0, x1) = cells[j];
+        let (y0, y1) = cells[i];
+        Rectangle::new(
+            [(x0, y0), (x1, y1)],
+            colour(ciao.capture_rate(i, j)).filled(),
+        )
+    }))?;
     // A faint outline on every cell, so a capture rate of 0% (white) still shows as a
     // cell measured, not as a gap.
-    chart
-        .draw_series((0..n * n).map(|k| {
-            let (x0, x1) = cells[k % n];
-            let (y0, y1) = cells[k / n];
-            Rectangle::new([(x0, y0), (x1, y1)], BLACK.mix(0.15))
-        }))
-        .map_err(to_text)?;
+    chart.draw_series((0..n * n).map(|k| {
+        let (x0, x1) = cells[k % n];
+        let (y0, y1) = cells[k / n];
+        Rectangle::new([(x0, y0), (x1, y1)], BLACK.mix(0.15))
+    }))?;
     // The diagonal: champions of the same generation.
-    chart
-        .draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))
-        .map_err(to_text)?;
+    chart.draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))?;
     let (xs, ys) = chart.plotting_area().get_pixel_range();
     Ok(CellMap {
         pixels: (xs.start, xs.end, ys.start, ys.end),
@@ -168,7 +169,10 @@ fn panel<DB: DrawingBackend>(
 /// strip is narrower than the title and eleven 36 px boxes (a phone, or the matrix
 /// beside Figure 5 on a laptop), the title goes above boxes that share the width, and
 /// only every other box is labelled, so no label is cut or crowds its neighbour.
-fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Drawn
+where
+    DB::ErrorType: 'static,
+{
     let (width, _) = area.dim_in_pixel();
     let width = width as i32;
     let steps = 11;
@@ -176,8 +180,7 @@ fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Result<(), S
     if width < 460 {
         let box_w = ((width - 16) / steps).clamp(6, 36);
         let left = (width - steps * box_w) / 2;
-        area.draw_text("capture rate", &style, (left, 0))
-            .map_err(to_text)?;
+        area.draw_text("capture rate", &style, (left, 0))?;
         let every = if box_w < 34 { 2 } else { 1 };
         let centred = style.pos(Pos::new(HPos::Center, VPos::Top));
         for k in 0..steps {
@@ -189,22 +192,19 @@ fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Result<(), S
                     &format!("{:.0}%", 100.0 * rate),
                     &centred,
                     (x + box_w / 2, 38),
-                )
-                .map_err(to_text)?;
+                )?;
             }
         }
         return Ok(());
     }
     let box_w = 36i32;
     let left = (width - steps * box_w) / 2 - 60;
-    area.draw_text("capture rate", &style, (left.max(4), 14))
-        .map_err(to_text)?;
+    area.draw_text("capture rate", &style, (left.max(4), 14))?;
     for k in 0..steps {
         let rate = f64::from(k) / f64::from(steps - 1);
         let x = left + 90 + k * box_w;
         scale_box(area, x, 8, box_w, rate)?;
-        area.draw_text(&format!("{:.0}%", 100.0 * rate), &style, (x + 4, 32))
-            .map_err(to_text)?;
+        area.draw_text(&format!("{:.0}%", 100.0 * rate), &style, (x + 4, 32))?;
     }
     Ok(())
 }
@@ -217,12 +217,13 @@ fn scale_box<DB: DrawingBackend>(
     y: i32,
     w: i32,
     rate: f64,
-) -> Result<(), String> {
+) -> Drawn
+where
+    DB::ErrorType: 'static,
+{
     let corners = [(x, y), (x + w, y + 18)];
-    area.draw(&Rectangle::new(corners, colour(rate).filled()))
-        .map_err(to_text)?;
-    area.draw(&Rectangle::new(corners, BLACK.mix(0.3)))
-        .map_err(to_text)
+    area.draw(&Rectangle::new(corners, colour(rate).filled()))?;
+    Ok(area.draw(&Rectangle::new(corners, BLACK.mix(0.3)))?)
 }
 
 #[cfg(test)]

@@ -16,6 +16,7 @@ use crate::cga::record::GenerationRecord;
 use crate::cga::side::Role;
 use crate::cga::trial::TrialState;
 use crate::config::Config;
+use crate::figure5::Figure5Data;
 use crate::formats::{self, RunFile};
 use crate::quote::shown_within;
 use crate::summary::{self, Summary, Work};
@@ -129,6 +130,30 @@ impl RunView {
         }
     }
 
+    /// Evaluates one individual at a time for about `budget_ms` milliseconds of
+    /// `clock`, or until `max_generations` generations have completed; returns how many
+    /// completed (none for an opened file). A clock that reads 0 (no clock) allows one
+    /// individual.
+    pub fn advance_within(
+        &mut self,
+        budget_ms: f64,
+        max_generations: u32,
+        clock: impl Fn() -> f64,
+    ) -> u32 {
+        let Ok(exp) = self.experiment_mut() else {
+            return 0;
+        };
+        let t0 = clock();
+        let mut generations = 0u32;
+        while generations < max_generations && !exp.is_done() {
+            generations += exp.advance(1).generations;
+            if t0 == 0.0 || clock() - t0 >= budget_ms {
+                break;
+            }
+        }
+        generations
+    }
+
     pub fn config(&self) -> &Config {
         match self {
             RunView::Live(e) => e.config(),
@@ -214,6 +239,18 @@ impl RunView {
     /// The most recent record of the first population and its trial (0-based).
     pub fn latest(&self) -> Option<(usize, &GenerationRecord)> {
         latest_of(&self.histories())
+    }
+
+    /// Figure 5's panels, one per population (a co-evolution's predators, then its
+    /// prey): every trial's fixed-position mean and capture rate, and the per-generation
+    /// best and mean of the latest trial.
+    pub fn figure5(&self) -> Vec<Figure5Data> {
+        Figure5Data::panels(
+            &self.setup(),
+            self.config().generations,
+            |role| self.histories_of(role),
+            self.latest().map(|(k, _)| k),
+        )
     }
 
     /// The record of `generation` in `trial` (0-based) of the population of `role`.

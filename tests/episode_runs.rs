@@ -7,7 +7,7 @@ use predator_cga::cga::random::trial_rng;
 use predator_cga::world::episode::replay::{state_visits, Recording};
 use predator_cga::world::episode::{
     run_episode, run_match, trace_episode, trace_match, EvolvedPrey, PreyController, RulePrey,
-    Simulation,
+    Simulation, Start,
 };
 use predator_cga::world::movement::WAIT;
 use predator_cga::{Chromosome, Config, Model};
@@ -105,7 +105,26 @@ fn a_recording_is_the_trace_frame_by_frame() {
                 assert_eq!(f.prey_action, r.prey_action);
                 assert_eq!(usize::from(f.prey_state), r.prey_state);
                 assert_eq!(rec.poses(t as u32 + 1), (r.predator, r.prey));
+                // The page's view of the frame after this step: its score, distance, poses.
+                let v = rec.view(t as u32 + 1);
+                assert_eq!(v.score, r.score);
+                assert_eq!(v.distance, r.predator.position.distance(r.prey.position));
+                let after = Start {
+                    predator: r.predator,
+                    prey: r.prey,
+                };
+                assert_eq!(v.poses, after.to_degrees());
+                assert_eq!(v.last, t + 1 == trace.len());
+                let next = rec.frame(t as u32 + 1);
+                assert_eq!((v.state, v.action), (next.state, next.action));
+                assert_eq!(
+                    (v.prey_state, v.prey_action),
+                    (next.prey_state, next.prey_action)
+                );
             }
+            let first = rec.view(0);
+            assert_eq!((first.score, first.last), (0.0, trace.is_empty()));
+            assert_eq!(first.poses, start.to_degrees());
             let last = rec.frame(rec.frames() - 1);
             let (p, q) = rec.poses(rec.frames() - 1);
             let state = model.predator_state(&p, &q);

@@ -48,7 +48,7 @@ fn message(e: JsValue) -> String {
 
 fn run_to_end(run: &mut Run) -> u32 {
     let mut generations = 0;
-    while !run.is_done() {
+    while !is_done(&run) {
         generations += run.advance(5.0, u32::MAX);
     }
     generations
@@ -59,7 +59,7 @@ fn pinned_run_matches_the_native_fingerprint() {
     let mut run = Run::new(&small_params()).expect("a run");
     let generations = run_to_end(&mut run);
     assert_eq!(generations, 2 * 7, "two trials of generations 0..=6");
-    assert_eq!(run.fingerprint(), GOLDEN_SMALL);
+    assert_eq!(fingerprint(&run), GOLDEN_SMALL);
 }
 
 /// What the page's Web Worker does: batches posted as typed arrays, evaluated by a
@@ -93,13 +93,13 @@ fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
             .expect("the results are due");
         batches += 1;
     }
-    assert!(run.is_done());
+    assert!(is_done(&run));
     assert_eq!(generations, 2 * 7);
     assert!(
         batches > 2 * 7 * 4,
         "batches of at most 7 of 24 individuals"
     );
-    assert_eq!(run.fingerprint(), GOLDEN_SMALL);
+    assert_eq!(fingerprint(&run), GOLDEN_SMALL);
 }
 
 #[wasm_bindgen_test]
@@ -126,7 +126,7 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
     let results = worker
         .evaluate(false, &c, &s, None, None)
         .expect("evaluates");
-    let before = run.fingerprint();
+    let before = fingerprint(&run);
     let stale = run
         .complete_batch(0, 1, false, 0, &results, None)
         .unwrap_err();
@@ -135,14 +135,14 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
         .complete_batch(0, 0, false, 0, &results[..5], None)
         .unwrap_err();
     assert!(message(torn.into()).contains("Unreadable"));
-    assert_eq!(run.fingerprint(), before);
+    assert_eq!(fingerprint(&run), before);
     assert_eq!(
         run.complete_batch(0, 0, false, 0, &results, None)
             .expect("due"),
         0
     );
     assert!(
-        run.latest_generation() == Some(0),
+        latest_generation(&run) == Some(0),
         "generation 0 is recorded"
     );
 }
@@ -150,27 +150,27 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
 #[wasm_bindgen_test]
 fn the_time_budget_does_not_change_the_results() {
     let mut stepped = Run::new(&small_params()).expect("a run");
-    while !stepped.is_done() {
+    while !is_done(&stepped) {
         assert_eq!(stepped.step_generation(), 1);
     }
     let mut paced = Run::new(&small_params()).expect("a run");
-    while !paced.is_done() {
+    while !is_done(&paced) {
         paced.advance(0.05, 1);
     }
-    assert_eq!(stepped.fingerprint(), paced.fingerprint());
+    assert_eq!(fingerprint(&stepped), fingerprint(&paced));
 }
 
 #[wasm_bindgen_test]
 fn stepping_records_generations_and_their_best() {
     let mut run = Run::new(&small_params()).expect("a run");
-    assert!(run.latest_generation().is_none());
-    assert!(!run.has_progress());
+    assert!(latest_generation(&run).is_none());
+    assert_eq!(status(&run, "has_progress").as_bool(), Some(false));
     assert_eq!(run.step_generation(), 1);
-    assert_eq!(run.latest_generation(), Some(0));
+    assert_eq!(latest_generation(&run), Some(0));
     assert_eq!(run.step_generation(), 1);
-    assert_eq!(run.latest_generation(), Some(1));
+    assert_eq!(latest_generation(&run), Some(1));
     assert_eq!(run.history_len(0), 2);
-    assert!(run.has_progress());
+    assert_eq!(status(&run, "has_progress").as_bool(), Some(true));
     let status = run.status().expect("a status");
     let number = |name: &str| {
         js_sys::Reflect::get(&status, &name.into())
@@ -185,7 +185,7 @@ fn stepping_records_generations_and_their_best() {
     assert_eq!(policy.text().len(), 64);
     assert!(run.best_policy(0, 5).is_err());
     assert!(run.best_policy(3, 0).is_err());
-    assert_eq!(run.fingerprint().len(), 16);
+    assert_eq!(fingerprint(&run).len(), 16);
 }
 
 #[wasm_bindgen_test]
@@ -200,10 +200,10 @@ fn a_saved_run_resumes_with_the_same_results() {
     first.advance(0.05, 1); // stop somewhere inside a generation too
     let saved = first.state_json().expect("a state");
     let mut resumed = Run::restore(&saved).expect("restores");
-    assert_eq!(resumed.fingerprint(), first.fingerprint());
+    assert_eq!(fingerprint(&resumed), fingerprint(&first));
     run_to_end(&mut resumed);
-    assert_eq!(resumed.fingerprint(), whole.fingerprint());
-    assert_eq!(resumed.fingerprint(), GOLDEN_SMALL);
+    assert_eq!(fingerprint(&resumed), fingerprint(&whole));
+    assert_eq!(fingerprint(&resumed), GOLDEN_SMALL);
 
     let e = Run::restore("{\"config\": 3}").err().expect("refused");
     assert!(message(e.into()).contains("saved run"));
@@ -319,8 +319,8 @@ fn run_files_export_and_open_and_refusals_say_why() {
     }
     let json = run.export_json();
     let opened = Run::open(&json).expect("opens");
-    assert!(opened.is_loaded() && opened.is_done());
-    assert_eq!(opened.fingerprint(), run.fingerprint());
+    assert!(status(&opened, "loaded").as_bool() == Some(true) && is_done(&opened));
+    assert_eq!(fingerprint(&opened), fingerprint(&run));
     assert_eq!(opened.history_len(0), 3);
     assert_eq!(
         opened.best_policy(0, 2).expect("exists").text(),
@@ -350,15 +350,22 @@ fn replays_and_evaluations_of_any_predator() {
     let replay = world.replay(&policy, 1).expect("start 1");
     assert!(replay.frames() >= 2 && replay.frames() <= 101);
     assert_eq!(replay.visits().iter().sum::<u32>(), replay.steps());
-    assert_eq!(replay.poses_at(0), world.start_values(1).expect("start 1"));
-    assert!(replay.state_at(0) < 64);
-    assert_eq!(replay.action_at(0), 0);
+    let frame = replay.frame(0).expect("frame 0");
+    let poses = |frame: &JsValue| -> Vec<f64> {
+        let a: js_sys::Array = field(frame, "poses").dyn_into().expect("an array");
+        a.iter().map(|v| v.as_f64().expect("a number")).collect()
+    };
+    assert_eq!(poses(&frame), world.start_values(1).expect("start 1"));
+    assert!(field(&frame, "state").as_f64().expect("a state") < 64.0);
+    assert_eq!(field(&frame, "action").as_f64(), Some(0.0));
+    assert_eq!(field(&frame, "score").as_f64(), Some(0.0));
     assert!(world.replay(&policy, 0).is_err());
     assert!(world.replay(&policy, 9).is_err());
     let random = world.replay_random(&policy, 7);
+    let again = world.replay_random(&policy, 7);
     assert_eq!(
-        random.poses_at(0),
-        world.replay_random(&policy, 7).poses_at(0)
+        poses(&random.frame(0).expect("frame 0")),
+        poses(&again.frame(0).expect("frame 0"))
     );
     let score = world.evaluate(&policy).expect("evaluates");
     assert_eq!(score.episodes(), 8);
@@ -400,6 +407,24 @@ fn the_plot_draws() {
 /// A field of a plain JavaScript object (as `Run.status()` gives them).
 fn field(o: &JsValue, name: &str) -> JsValue {
     js_sys::Reflect::get(o, &JsValue::from_str(name)).expect("an object")
+}
+
+/// A field of `run.status()`, as the page reads it.
+fn status(run: &Run, name: &str) -> JsValue {
+    field(&run.status().expect("a status"), name)
+}
+
+fn is_done(run: &Run) -> bool {
+    status(run, "done").as_bool().expect("a boolean")
+}
+
+fn fingerprint(run: &Run) -> String {
+    status(run, "fingerprint").as_string().expect("a string")
+}
+
+/// The latest evaluated generation (`undefined` before the first).
+fn latest_generation(run: &Run) -> Option<u32> {
+    status(run, "latest_generation").as_f64().map(|g| g as u32)
 }
 
 #[wasm_bindgen_test]

@@ -82,8 +82,10 @@ fn run_in_batches(mut run: Run) -> Run {
         )
         .expect("the results are due");
     }
-    assert!(run.is_done());
-    let expected: &[&str] = match run.mode().as_str() {
+    let status = run.status().expect("a status");
+    let field = |name: &str| js_sys::Reflect::get(&status, &name.into()).expect("an object");
+    assert_eq!(field("done").as_bool(), Some(true));
+    let expected: &[&str] = match field("mode").as_string().expect("a mode").as_str() {
         "coevolve" => &["predator", "prey"],
         _ => &["prey"],
     };

@@ -29,12 +29,12 @@ export function createCiao(wasm, store, ui) {
   let last = 0;
   let drawn = -1;
 
-  const active = () => store.state.run.mode() === MODE.coevolve;
+  const active = () => store.state.run.status().mode === MODE.coevolve;
 
   /** The trial to show: the chosen one, else the latest with records. */
   function trial() {
     const { run } = store.state;
-    const latest = Math.max(0, run.trials_started() - 1);
+    const latest = Math.max(0, run.status().trials_started - 1);
     return chosenTrial === null ? latest : Math.min(chosenTrial, latest);
   }
 
@@ -58,7 +58,7 @@ export function createCiao(wasm, store, ui) {
   }
 
   function fillTrials() {
-    const n = store.state.run.trials_started();
+    const n = store.state.run.status().trials_started;
     if (els.trial.options.length === n + 1) return;
     const options = [new Option('The latest', 'latest')];
     for (let k = 0; k < n; k++) options.push(new Option(`Trial ${k + 1}`, String(k)));

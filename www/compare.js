@@ -138,11 +138,10 @@ export function createCompare(wasm, store, ui) {
     c.replays.forEach((r, i) => {
       const f = Math.min(c.frame, r.frames() - 1);
       const t = r.captured_at();
-      const state = r.state_at(f);
-      const parts = [`step ${f} of ${r.frames() - 1}`, `distance ${r.distance_at(f).toFixed(1)}`];
-      if (r.is_last(f)) parts.push(t !== undefined ? `captured at step ${t}` : 'the episode is over');
+      const { state, action: a, distance, last } = r.frame(f);
+      const parts = [`step ${f} of ${r.frames() - 1}`, `distance ${distance.toFixed(1)}`];
+      if (last) parts.push(t !== undefined ? `captured at step ${t}` : 'the episode is over');
       else {
-        const a = r.action_at(f);
         parts.push(`obstacle ${names.situations[state >> 3]}, target ${names.situations[state & 7]}`, `does ${GLYPHS[a]} ${names.predatorActions[a]}`);
       }
       els.readouts[i].textContent = parts.join(' · ');
@@ -198,7 +197,7 @@ export function createCompare(wasm, store, ui) {
   /** Fills the generation list with this run's recorded generations (of the shown predator's trial). */
   function fillGenerations() {
     const { run, shown } = store.state;
-    const trial = Math.min(shown.trial, Math.max(run.trials_started() - 1, 0));
+    const trial = Math.min(shown.trial, Math.max(run.status().trials_started - 1, 0));
     // Not the predator shown itself: it would be its own opponent.
     const own = (shown.kind === 'best' || shown.kind === 'follow') && shown.trial === trial ? shown.generation : undefined;
     const gens = [...run.replay_generations(trial)].filter((g) => g !== own);
@@ -270,7 +269,7 @@ export function createCompare(wasm, store, ui) {
         else if (now >= c.holdUntil) { c.holdUntil = 0; c.frame = 0; c.clock = 0; c.needsDraw = true; update(); }
       }
       // After a capture the flash animates, a step at a time (www/motion.js).
-      const flashAt = flashClock(c.replays.some((r) => r.captured_at() !== undefined && r.is_last(c.frame)), now);
+      const flashAt = flashClock(c.replays.some((r) => r.captured_at() !== undefined && r.frame(c.frame).last), now);
       if (!c.needsDraw && flashAt === c.flashAt) return;
       c.flashAt = flashAt;
       try {

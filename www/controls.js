@@ -164,7 +164,8 @@ export function createControls(wasm, store, ui) {
     current.free();
     if (same) { note(''); return; }
     if (from === 'link') return; // the link opens a run of its own
-    if (!run.has_progress() && !run.is_loaded() && !running) {
+    const { has_progress, loaded } = run.status();
+    if (!has_progress && !loaded && !running) {
       newRun('');
       note('Applied: nothing had been evaluated yet, so the run now uses these settings.');
     } else {
@@ -214,8 +215,8 @@ export function createControls(wasm, store, ui) {
    */
   function whenOfferSettled(go) {
     const waiting = saved.offered();
-    const { run } = store.state;
-    if (!waiting || run.is_loaded() || run.is_done()) { go(); return; }
+    const { loaded, done } = store.state.run.status();
+    if (!waiting || loaded || done) { go(); return; }
     confirmDiscard(`Starting this run discards the saved run (${waiting}), which is waiting to be resumed: from then on this run is the one kept in this browser. To continue the saved run instead, keep it and press Resume.`,
       'Discard the saved run?').then((yes) => {
       if (!yes) return;
@@ -237,9 +238,9 @@ export function createControls(wasm, store, ui) {
   /** Resolves true when nothing would be lost or the person agrees to discard the run in progress. */
   async function mayDiscard(why) {
     const { run, running } = store.state;
-    if (!run.has_progress() || run.is_loaded()) return true;
-    actions.setRunning(false);
     const st = run.status();
+    if (!st.has_progress || st.loaded) return true;
+    actions.setRunning(false);
     const yes = await confirmDiscard(`${why} The run in progress (trial ${st.trial_number}, generation ${st.latest_generation ?? 0}) will be lost; export it first if you want to keep it.`);
     if (!yes && running) actions.setRunning(true);
     return yes;
@@ -257,10 +258,10 @@ export function createControls(wasm, store, ui) {
   function update() {
     const { run, running } = store.state;
     els.start.textContent = running ? 'Pause' : 'Start';
-    els.start.disabled = !loaded || run.is_done();
-    els.step.disabled = !loaded || run.is_done();
+    els.start.disabled = !loaded || run.status().done;
+    els.step.disabled = !loaded || run.status().done;
     els.reset.disabled = !loaded;
-    els.start.title = run.is_loaded() ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
+    els.start.title = run.status().loaded ? 'A run opened from a file cannot continue: press Reset to run it again from its seed.' : '';
   }
   for (const topic of ['running', 'run', 'finished']) store.on(topic, update);
   store.on('present', () => {

@@ -159,7 +159,7 @@ export function createEvolver(app) {
     if (shape[0] !== app.runId) {
       const c = JSON.parse(app.run.config_json());
       const episodes = c.starts_per_generation + c.fixed_positions / Math.max(1, c.fixed_interval);
-      const sides = app.run.mode() === 'coevolve' ? 2 : 1;
+      const sides = app.run.status().mode === 'coevolve' ? 2 : 1;
       shape = [app.runId, { steps: c.steps, generation: sides * c.population * episodes * c.steps }];
     }
     return shape[1];
@@ -212,15 +212,16 @@ export function createEvolver(app) {
 
   /** Whether the run wants evaluation now: running or stepping, with generations left. */
   function wanted() {
-    const run = app.run;
-    return (app.running || app.stepsPending > 0) && !run.is_done() && !run.is_loaded();
+    if (!app.running && app.stepsPending === 0) return false;
+    const { done, loaded } = app.run.status();
+    return !done && !loaded;
   }
 
   /** Whether another phase may start now (from the frame, or as soon as the last one's results are in). */
   function mayStart() {
     if (!wanted()) return false;
     // A generation already under way is finished at full pace, whatever the speed.
-    if (app.run.progress() > 0) return true;
+    if (app.run.status().progress > 0) return true;
     if (!app.running) return completedSinceFrame === 0;
     return app.speed === Infinity || credit >= 1;
   }
@@ -242,7 +243,7 @@ export function createEvolver(app) {
     // A generation is paid for when it starts, so a frame that passes while it is being
     // evaluated still earns the next one (at one a frame, a generation a little longer than a
     // frame is followed at once by the next, not a frame later).
-    if (paced() && run.progress() === 0) credit = Math.max(0, credit - 1);
+    if (paced() && run.status().progress === 0) credit = Math.max(0, credit - 1);
     const batch = run.next_batch(WHOLE_PHASE);
     if (!batch) return;
     seq += 1;
@@ -449,7 +450,7 @@ export function createEvolver(app) {
         max = 1e9;
       } else {
         budget = Math.min(MAX_BUDGET_MS, FRAME_BUDGET_MS * Math.max(1, app.speed));
-        max = Math.max(Math.floor(credit), run.progress() > 0 ? 1 : 0);
+        max = Math.max(Math.floor(credit), run.status().progress > 0 ? 1 : 0);
       }
     }
     if (budget > FRAME_BUDGET_MS && app.plotDue(now)) budget = Math.max(FRAME_BUDGET_MS, budget - app.plotCostMs);

@@ -2,7 +2,7 @@
 // one file a teacher can read as a script; each step sets the page up (the predator shown and its start, the one
 // compared with it, the panels open, Step or Start pressed) and points at the part it is about. Next/Back by button
 // or the arrow keys, Esc leaves; the step is a labelled region that takes the focus, so a screen reader reads it.
-import { paperNote } from './gallery.js';
+import { paperNote } from './gallery-panel.js';
 import { splitLessonLink } from './lesson-link.js';
 
 const $ = (id) => document.getElementById(id);
@@ -128,8 +128,9 @@ export async function createLesson(wasm, store, ui) {
     for (const id of setup.open ?? []) { const d = $(id); if (d) d.open = true; }
     const { run, running } = store.state;
     const offered = ui.saved?.offered?.();
-    if (setup.run === 'step' && !offered && !running && !run.is_done() && run.latest_generation() === undefined) actions.requestStep();
-    if (setup.run === 'start' && !offered && !running && !run.is_done() && !run.is_loaded()) actions.setRunning(true);
+    const st = run.status();
+    if (setup.run === 'step' && !offered && !running && !st.done && st.latest_generation === undefined) actions.requestStep();
+    if (setup.run === 'start' && !offered && !running && !st.done && !st.loaded) actions.setRunning(true);
   }
 
   /** Points at the first of `selectors` that is on the page (not hidden), scrolling it into view. */

@@ -20,7 +20,7 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
    */
   function refresh(force = false) {
     const { run, runId, shown } = store.state;
-    const trials = run.trials_started();
+    const trials = run.status().trials_started;
     const trial = Math.min(Number(els.trial.value || shown.trial || 0), Math.max(trials - 1, 0));
     const n = run.history_len(trial);
     const fixed = worldFor(trial).fixed_count();

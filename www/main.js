@@ -8,7 +8,7 @@ import { createEmbed, wantsEmbed } from './embed.js';
 import { createEvolver } from './evolver.js';
 import { createExplain } from './explain.js';
 import { createFrameBudget } from './frame-budget.js';
-import { createGallery } from './gallery.js';
+import { createGallery } from './gallery-panel.js';
 import { createGlossary } from './glossary.js';
 import { createLesson } from './lesson.js';
 import { splitLessonLink } from './lesson-link.js';
@@ -23,7 +23,7 @@ import { createSavedRun } from './saved-run.js';
 import { createSharing } from './share.js';
 import { createStatus } from './status.js';
 import { createStore } from './state.js';
-import { createSummary } from './summary.js';
+import { createSummary } from './summary-card.js';
 import { createUndo } from './undo.js';
 import { plainSituations } from './words.js';
 

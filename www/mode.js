@@ -4,7 +4,7 @@
 // progress is lost). Also the evolved prey's policy table: rows its sectors, columns its distance bands, the states
 // that never occur greyed and explained, editable like the predator's.
 import { MODE, MODE_NAMES } from './modes.js';
-import { gallerySettled, paperNote } from './gallery.js';
+import { gallerySettled, paperNote } from './gallery-panel.js';
 import { createPolicyTable } from './policy.js';
 
 const $ = (id) => document.getElementById(id);
@@ -54,8 +54,9 @@ export function createMode(wasm, store, ui) {
   let predatorBest = null;
   function keepPredatorBest() {
     const { run } = store.state;
-    if (run.mode() !== MODE.predator || run.latest_trial() === undefined) return;
-    const p = run.predator_of(run.latest_trial(), run.latest_generation());
+    const st = run.status();
+    if (st.mode !== MODE.predator || st.latest_trial === undefined) return;
+    const p = run.predator_of(st.latest_trial, st.latest_generation);
     predatorBest = p.text();
     p.free();
   }
@@ -178,7 +179,7 @@ export function createMode(wasm, store, ui) {
     if (shown.preyNote) return shown.preyNote;
     switch (shown.kind) {
       case 'follow': case 'best':
-        return `${store.state.run.mode() === MODE.coevolve ? 'the prey champion' : 'the best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`;
+        return `${store.state.run.status().mode === MODE.coevolve ? 'the prey champion' : 'the best prey'} of generation ${shown.generation} (trial ${shown.trial + 1})`;
       case 'edited': return 'the prey, edited by hand';
       case 'link': return 'the prey shared by the link';
       default: return 'the prey of the pair chosen';

@@ -70,30 +70,29 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
     setText(els.scrubValue, `${f} / ${r.frames() - 1}`);
     if (p.still) {
       for (const el of [els.stepText, els.obstacle, els.target, els.state, els.action, els.preyAction, els.score]) setText(el, '–');
-      setText(els.distance, r.distance_at(0).toFixed(1));
+      setText(els.distance, r.frame(0).distance.toFixed(1));
       onState(-1);
       banner.hidden = true;
       return;
     }
-    const state = r.state_at(f);
+    const { state, action, prey_action, last, distance, score } = r.frame(f);
     const captured = r.captured_at();
     setText(els.stepText, `${f} of ${r.frames() - 1}${captured !== undefined ? ` (captured at step ${captured})` : ''}`);
     // At the end of a capture, large on the arena (the read-out says it for screen readers).
-    banner.hidden = !(captured !== undefined && r.is_last(f));
+    banner.hidden = !(captured !== undefined && last);
     if (!banner.hidden) setText(banner, `Captured at step ${captured}`);
     setText(els.obstacle, names.situations[state >> 3]);
     setText(els.target, names.situations[state & 7]);
     setText(els.state, `${state} of 64: the table's row ${(state >> 3) + 1}, column ${(state & 7) + 1}`);
-    if (r.is_last(f)) {
+    if (last) {
       setText(els.action, captured !== undefined ? 'nothing: it caught the prey' : 'nothing: the episode is over');
       setText(els.preyAction, captured !== undefined ? 'nothing: it was caught' : 'nothing: the episode is over');
     } else {
-      const a = r.action_at(f);
-      setText(els.action, `${GLYPHS[a]} ${names.predatorActions[a]}`);
-      setText(els.preyAction, names.preyActions[r.prey_action_at(f)]);
+      setText(els.action, `${GLYPHS[action]} ${names.predatorActions[action]}`);
+      setText(els.preyAction, names.preyActions[prey_action]);
     }
-    setText(els.distance, r.distance_at(f).toFixed(1));
-    setText(els.score, r.score_at(f).toFixed(1));
+    setText(els.distance, distance.toFixed(1));
+    setText(els.score, score.toFixed(1));
     onState(state);
   }
 
@@ -145,9 +144,9 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
     /** The episode shown (borrowed). */
     replay: () => p.replay,
     /** The state the predator is in at the step shown (-1 for none). */
-    state: () => (p.replay && !p.still ? p.replay.state_at(p.frame) : -1),
+    state: () => (p.replay && !p.still ? p.replay.frame(p.frame).state : -1),
     /** The state the prey is in at the step shown (-1 for none; docs/model.md section 10). */
-    preyState: () => (p.replay && !p.still ? p.replay.prey_state_at(p.frame) : -1),
+    preyState: () => (p.replay && !p.still ? p.replay.frame(p.frame).prey_state : -1),
     /** Starts the episode again from its first step. */
     restart() { p.frame = 0; p.clock = 0; p.playing = true; p.needsDraw = true; updateButtons(); },
     /** One animation frame: moves on at the replay speed and draws when needed; returns true when it just ended. */

@@ -93,7 +93,7 @@ export function createPlot(wasm, store, { notify, budget }) {
     const several = numbers.panels.length > 1;
     text.textContent = numbers.panels.map((p) => sentence(p, st.fixed_positions, several)).join(' ');
     fillTable(numbers.panels);
-    const mode = run.mode();
+    const mode = run.status().mode;
     modeNote.hidden = mode === MODE.predator;
     modeNote.textContent = MODE_NOTES[mode] ?? '';
     canvas.setAttribute('aria-label', LABELS[mode] ?? LABELS.predator);

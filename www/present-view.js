@@ -15,7 +15,8 @@ const MIN_ARENA = 240;
 export function createPresentView(store) {
   const update = () => {
     const { run, following, shown } = store.state;
-    const empty = run.latest_generation() === undefined && !run.is_loaded();
+    const st = run.status();
+    const empty = st.latest_generation === undefined && !st.loaded;
     document.body.classList.toggle('no-run', empty && !following && Boolean(shown.policy));
   };
   for (const topic of ['run', 'shown', 'generations', 'present']) store.on(topic, update);

@@ -113,12 +113,12 @@ export function createReplay(wasm, store, ui) {
    * evolution has moved on it says which generation is replayed and which comes next.
    */
   function followLabel(shown) {
-    const st = store.state.run;
-    const latestTrial = st.latest_trial();
-    const latest = st.latest_generation();
+    const st = store.state.run.status();
+    const latestTrial = st.latest_trial;
+    const latest = st.latest_generation;
     const where = shown.start.fixed ? `fixed start ${shown.start.fixed} of ${worldFor(shown.trial).fixed_count()}` : 'a random start';
     // What evolves is what the caption names: a prey run's best prey faces its fixed predator (docs/model.md section 10).
-    const best = { prey: 'best prey, against the fixed predator', coevolve: 'champions, predator and prey' }[st.mode()] ?? 'best predator';
+    const best = { prey: 'best prey, against the fixed predator', coevolve: 'champions, predator and prey' }[st.mode] ?? 'best predator';
     const what = `trial ${shown.trial + 1}, generation ${shown.generation}'s ${best}, from ${where}`;
     if (latest === undefined || (latestTrial === shown.trial && latest === shown.generation)) return `Following the evolution: ${what}.`;
     const next = latestTrial === shown.trial ? `generation ${latest}` : `trial ${latestTrial + 1}, generation ${latest}`;
@@ -138,12 +138,11 @@ export function createReplay(wasm, store, ui) {
 
   /** Follows the evolution: the latest best predator from the next fixed start (or says there is none yet). */
   function followNext() {
-    const run = store.state.run;
-    const trial = run.latest_trial();
+    const { latest_trial: trial, latest_generation: generation, trial_number } = store.state.run.status();
     let pair = null;
-    try { if (trial !== undefined) pair = pairOf(trial, run.latest_generation()); } catch { pair = null; }
+    try { if (trial !== undefined) pair = pairOf(trial, generation); } catch { pair = null; }
     if (!pair) {
-      actions.nothingYet(run.trial_number() - 1);
+      actions.nothingYet(trial_number - 1);
       return;
     }
     const n = worldFor(trial).fixed_count();
@@ -154,7 +153,7 @@ export function createReplay(wasm, store, ui) {
     } else {
       start = { random: (Math.random() * 2 ** 32) >>> 0 };
     }
-    actions.followed({ trial, generation: run.latest_generation(), start, ...pair });
+    actions.followed({ trial, generation, start, ...pair });
   }
 
   /** Records and plays what the store shows now. */
@@ -244,7 +243,7 @@ export function createReplay(wasm, store, ui) {
       // Moving on to the next episode (a new predator: its replay, the policy table, the lists) waits for a frame
       // with room (www/frame-budget.js), as the first one does (it also compiles what it runs).
       const mayFollow = () => ui.budget?.mayRun('follow') ?? true;
-      if (shown.kind === 'none' && run.latest_generation() !== undefined) {
+      if (shown.kind === 'none' && run.status().latest_generation !== undefined) {
         // Something to show at last: follow it (there was nothing else to show).
         if (mayFollow()) {
           actions.setFollowing(true);

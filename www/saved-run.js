@@ -108,8 +108,8 @@ export function createSavedRun(wasm, store, ui) {
     const { run } = store.state;
     lastSave = performance.now();
     generationsSinceSave = 0;
-    if (run.is_loaded()) return;
-    if (!run.has_progress()) { forget(); return; }
+    if (run.status().loaded) return;
+    if (!run.status().has_progress) { forget(); return; }
     try {
       localStorage.setItem(STORAGE_KEY, run.state_json());
     } catch (e) {
@@ -157,7 +157,7 @@ export function createSavedRun(wasm, store, ui) {
       : '';
     if (!stale) dropNote();
     const params = saved.params();
-    const evolves = { prey: 'the prey against a fixed predator, ', coevolve: 'predator and prey co-evolving, ' }[saved.mode()] ?? '';
+    const evolves = { prey: 'the prey against a fixed predator, ', coevolve: 'predator and prey co-evolving, ' }[saved.status().mode] ?? '';
     els.resumeText.textContent = `Resume run at ${where(at)}? (${evolves}${params.summary()}, fingerprint ${at.fingerprint})${stale}`;
     params.free();
     els.resume.hidden = false;
@@ -178,7 +178,7 @@ export function createSavedRun(wasm, store, ui) {
     if (yes) {
       dropNote();
       copy = at;
-      const done = saved.is_done();
+      const done = saved.status().done;
       actions.setRun(saved);
       ui.say(done
         ? `Resumed the saved run: it is finished (${where(at)}). Replay its predators; Reset starts a new run.`

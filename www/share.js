@@ -1,6 +1,6 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
-import { paperNote } from './gallery.js';
+import { paperNote } from './gallery-panel.js';
 import { splitLessonLink, withLesson } from './lesson-link.js';
 import { openBands } from './sweep-bands.js';
 import { MODE } from './modes.js';
@@ -96,7 +96,7 @@ export function createSharing(wasm, store, ui) {
   }
 
   /** The link that reproduces `run`: its seed, parameters and what it evolves. */
-  const runLink = (run, params) => wasm.run_link(params, run.mode(), run.against());
+  const runLink = (run, params) => wasm.run_link(params, run.status().mode, run.against());
 
   els.share.addEventListener('click', () => {
     const params = store.state.run.params();
@@ -142,7 +142,7 @@ export function createSharing(wasm, store, ui) {
     try {
       const text = run.export_json();
       const params = run.params();
-      const name = `predator-cga-seed${params.seed()}-${run.fingerprint()}.json`;
+      const name = `predator-cga-seed${params.seed()}-${run.status().fingerprint}.json`;
       params.free();
       download(name, new Blob([text], { type: 'application/json' }));
       say('The run was exported as JSON.');
@@ -152,13 +152,13 @@ export function createSharing(wasm, store, ui) {
   });
   els.exportCsv.addEventListener('click', () => {
     const { run } = store.state;
-    download(`predator-cga-${run.fingerprint()}.csv`, new Blob([run.export_csv()], { type: 'text/csv' }));
+    download(`predator-cga-${run.status().fingerprint}.csv`, new Blob([run.export_csv()], { type: 'text/csv' }));
     say('The statistics were downloaded as CSV.');
   });
   els.exportPng.addEventListener('click', () => {
     ui.plot.draw();
     els.plot.toBlob((blob) => {
-      if (blob) { download(`figure5-${store.state.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
+      if (blob) { download(`figure5-${store.state.run.status().fingerprint}.png`, blob); say('The plot was downloaded as PNG.'); }
       else ui.notify('The plot could not be turned into an image.');
     }, 'image/png');
   });
@@ -167,7 +167,7 @@ export function createSharing(wasm, store, ui) {
     const { run } = store.state;
     try {
       const svg = wasm.figure5_svg(run, 900, 560);
-      download(`figure5-${run.fingerprint()}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+      download(`figure5-${run.status().fingerprint}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
       say('The plot was downloaded as SVG.');
     } catch (e) {
       ui.notify(e.message ?? String(e));
@@ -191,7 +191,7 @@ export function createSharing(wasm, store, ui) {
       return;
     }
     if (!(await ui.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
-    const fingerprint = run.fingerprint();
+    const fingerprint = run.status().fingerprint;
     actions.setRun(run);
     say(`Opened ${wasm.shown_text(file.name)}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
@@ -232,7 +232,7 @@ export function createSharing(wasm, store, ui) {
     if (policy) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
-      // One of the paper's predators keeps its name (www/gallery.js), as the comparison gives it.
+      // One of the paper's predators keeps its name (www/gallery-panel.js), as the comparison gives it.
       actions.showOwn('link', policy, ui.replay.validStart(start), paperNote(policy.text()), link.prey_policy() ?? null);
       // `vs=…`: the predator it is compared with, side by side from the same start.
       const versus = link.versus_policy();
@@ -292,7 +292,7 @@ export function createSharing(wasm, store, ui) {
     } else {
       const params = run.params();
       const plain = new wasm.Params();
-      if (!params.equals(plain) || run.mode() !== MODE.predator) hash = runLink(run, params);
+      if (!params.equals(plain) || run.status().mode !== MODE.predator) hash = runLink(run, params);
       params.free();
       plain.free();
     }

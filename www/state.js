@@ -67,8 +67,11 @@ export function createStore(wasm) {
     for (const fn of listeners.get(topic) ?? []) fn(detail);
   }
 
-  const latestKey = () => `${s.run.latest_trial()}/${s.run.latest_generation()}`;
-  const isDone = () => s.run.is_done();
+  const latestKey = () => {
+    const st = s.run.status();
+    return `${st.latest_trial}/${st.latest_generation}`;
+  };
+  const isDone = () => s.run.status().done;
 
   /** Replaces the shown predator (the store owns its policy and frees the one it replaces). */
   function setShown(next, detail = {}) {
@@ -187,7 +190,7 @@ export function createStore(wasm) {
       const p = run.params();
       if (!p.equals(s.params)) { replaceParams(p); emit('params', { from: 'run' }); } else p.free();
       // A resumed or opened run says what it evolves.
-      const kind = run.mode();
+      const kind = run.status().mode;
       const against = run.against() ?? null;
       if (kind !== s.mode.kind || against !== s.mode.against) {
         s.mode = Object.freeze({ kind, against, from: against === s.mode.against ? s.mode.from : 'the run' });
@@ -195,7 +198,7 @@ export function createStore(wasm) {
       }
       if (s.following || s.shown.kind === 'none') {
         s.following = true;
-        setShown({ kind: 'none', trial: run.trial_number() - 1, generation: -1, start: { fixed: 1 }, policy: null });
+        setShown({ kind: 'none', trial: run.status().trial_number - 1, generation: -1, start: { fixed: 1 }, policy: null });
       }
       emit('run', {});
       emit('running', { changed: true });

@@ -48,13 +48,17 @@ export function createTrialPool(host) {
   };
 
   /** The trial the run is on, 0-based (undefined when it is done). */
-  const current = () => (host.app.run.is_done() ? undefined : host.app.run.trial_number() - 1);
+  const current = () => {
+    const st = host.app.run.status();
+    return st.done ? undefined : st.trial_number - 1;
+  };
 
   /** Gives `slot` trial `k`, from the latest state known of it (or the run's own, for the trial it is on). */
   function assign(slot, k) {
     const run = host.app.run;
     let state = latest.get(k)?.state;
-    if (state === undefined && k === current() && (run.current_generation() > 0 || run.progress() > 0)) {
+    const st = run.status();
+    if (state === undefined && k === current() && (st.current_generation > 0 || st.progress > 0)) {
       state = run.trial_state_json();
     }
     assigned.set(slot, k);
@@ -65,7 +69,7 @@ export function createTrialPool(host) {
 
   /** The next trial that is neither handed out nor finished in a state not yet taken in, or undefined. */
   function nextTrial() {
-    const trials = host.app.run.trials();
+    const trials = host.app.run.status().trials;
     while (next < trials && latest.get(next)?.done) next += 1;
     return next < trials ? next++ : undefined;
   }
@@ -220,7 +224,7 @@ export function createTrialPool(host) {
         if (k > k0) work += run.trial_work(r.generation, r.done);
         else if (k < k0) reached.delete(k);
         // The trial the run has just moved on to: its worker is ahead until its latest state is taken in.
-        else work += Math.max(0, run.trial_work(r.generation, r.done) - run.trial_work(run.current_generation(), false));
+        else work += Math.max(0, run.trial_work(r.generation, r.done) - run.trial_work(run.status().current_generation, false));
       }
       return work;
     },

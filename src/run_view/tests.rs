@@ -148,3 +148,42 @@ fn a_prey_run_replays_its_fixed_predator_and_names_what_it_lacks() {
     assert_eq!(run.history_len_of(Role::Predator, 0), 0);
     assert_eq!(run.history_len(0), 1);
 }
+
+/// A time budget changes how far a call gets, never the results: a clock that moves 1 ms
+/// a reading stops each call after the budget, the limit of generations stops it
+/// sooner, and no clock (0) allows one individual; an opened file never advances.
+#[test]
+fn advancing_within_a_budget_stops_on_time_and_keeps_the_results() {
+    let mut stepped = RunView::live(Experiment::new(small(), 9).unwrap());
+    while !stepped.is_done() {
+        stepped.experiment_mut().unwrap().step_generation();
+    }
+    let mut paced = RunView::live(Experiment::new(small(), 9).unwrap());
+    let ms = std::cell::Cell::new(1.0);
+    let clock = || {
+        ms.set(ms.get() + 1.0);
+        ms.get()
+    };
+    let population = small().population as f64;
+    let mut calls = 0;
+    while !paced.is_done() {
+        let before = ms.get();
+        let g = paced.advance_within(3.0, 10, clock);
+        calls += 1;
+        // Three individuals a call at most (a reading each), so a generation is never whole in one.
+        assert!(ms.get() - before <= 4.0 && g <= 1, "call {calls}: {g}");
+    }
+    assert!(f64::from(calls) >= population, "{calls} calls");
+    assert_eq!(paced.fingerprint(), stepped.fingerprint());
+    let mut once = RunView::live(Experiment::new(small(), 9).unwrap());
+    assert_eq!(once.advance_within(1e9, 1, || 0.0), 0);
+    assert!(once.progress() > 0.0, "one individual was evaluated");
+    let mut fast = RunView::live(Experiment::new(small(), 9).unwrap());
+    assert_eq!(
+        fast.advance_within(1e9, 2, clock),
+        2,
+        "stopped by the limit"
+    );
+    let mut opened = RunView::loaded(RunFile::parse(&stepped.export().to_json()).unwrap());
+    assert_eq!(opened.advance_within(1e9, 5, clock), 0);
+}

@@ -6,9 +6,9 @@
 //! measured on a canvas ([`CanvasMeasure`], see [`crate::figure5::measured`]).
 
 use super::{js_error, Run};
+use crate::figure5;
 use crate::figure5::measured::{MeasureText, Measured};
 use crate::figure5::numbers::Figure5Numbers;
-use crate::figure5::{self, Figure5Data};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
@@ -32,18 +32,6 @@ impl MeasureText for CanvasMeasure {
     }
 }
 
-/// The panels of Figure 5 for `run`, one per population (a co-evolution's predators,
-/// then its prey): every trial's fixed-position mean and capture rate, plus the
-/// per-generation best and mean of the latest trial.
-pub(crate) fn figure5_panels(run: &Run) -> Vec<Figure5Data> {
-    Figure5Data::panels(
-        &run.setup(),
-        run.generations(),
-        |role| run.histories_of(role),
-        run.latest().map(|(k, _)| k),
-    )
-}
-
 /// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr` device
 /// pixels per CSS pixel (the canvas is resized when those change).
 #[wasm_bindgen]
@@ -55,7 +43,7 @@ pub fn draw_figure5(
     dpr: f64,
 ) -> Result<(), JsError> {
     let area = canvas_area(canvas, width.max(50), height.max(50), dpr, "plot")?;
-    figure5::draw_panels(&area, &figure5_panels(run)).map_err(js_error)
+    figure5::draw_panels(&area, &run.figure5()).map_err(js_error)
 }
 
 /// The drawing area of `canvas`, `width`×`height` CSS pixels at `dpr` device pixels per
@@ -112,7 +100,7 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
         .and_then(|c| c.get_context("2d").ok().flatten())
         .and_then(|c| c.dyn_into().ok())
         .ok_or_else(|| js_error("No canvas to measure Figure 5's text with."))?;
-    let panels = figure5_panels(run);
+    let panels = run.figure5();
     let tall = height.max(150).saturating_mul(panels.len().max(1) as u32);
     let mut out = String::new();
     {
@@ -128,6 +116,6 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
 /// and its table: the same series the plot draws, a panel per population.
 #[wasm_bindgen]
 pub fn figure5_numbers(run: &Run) -> Result<JsValue, JsError> {
-    let numbers = Figure5Numbers::of(run.generations(), &figure5_panels(run));
+    let numbers = Figure5Numbers::of(run.config().generations, &run.figure5());
     serde_wasm_bindgen::to_value(&numbers).map_err(js_error)
 }

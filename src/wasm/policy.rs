@@ -3,7 +3,7 @@
 //! read as octal text, shown as the policy table and edited cell by cell.
 
 use super::js_error;
-use crate::cga::chromosome::{Chromosome, BLOCKS};
+use crate::cga::chromosome::Chromosome;
 use crate::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
 use crate::world::perception::SITUATION_NAMES;
 use crate::world::prey_perception::{self, BAND_NAMES, SECTOR_NAMES};
@@ -22,17 +22,6 @@ impl Policy {
     }
 }
 
-fn check_state(state: usize) -> Result<(), JsError> {
-    if state < BLOCKS {
-        Ok(())
-    } else {
-        Err(js_error(format!(
-            "state {state} does not exist: the states are numbered 0 to {}",
-            BLOCKS - 1
-        )))
-    }
-}
-
 #[wasm_bindgen]
 impl Policy {
     /// Reads 64 octal digits (spaces allowed, as in the paper's Figure 4).
@@ -44,10 +33,9 @@ impl Policy {
 
     /// Every state does the same movement (code 0-7).
     pub fn uniform(code: u8) -> Result<Policy, JsError> {
-        if code > 7 {
-            return Err(js_error(format!("{code} is not a movement code (0-7)")));
-        }
-        Ok(Policy::of(Chromosome::uniform(code)))
+        Chromosome::checked_uniform(code)
+            .map(Policy::of)
+            .map_err(js_error)
     }
 
     /// The 64 octal digits.
@@ -62,27 +50,18 @@ impl Policy {
 
     /// The movement code for `state` (8·obstacle + target).
     pub fn action(&self, state: usize) -> Result<u8, JsError> {
-        check_state(state)?;
-        Ok(self.chromosome.action(state))
+        self.chromosome.checked_action(state).map_err(js_error)
     }
 
     /// Sets the movement for `state`.
     pub fn set_action(&mut self, state: usize, code: u8) -> Result<(), JsError> {
-        check_state(state)?;
-        if code > 7 {
-            return Err(js_error(format!("{code} is not a movement code (0-7)")));
-        }
-        self.chromosome.set_action(state, code);
-        Ok(())
+        self.chromosome.edit(state, code).map_err(js_error)
     }
 
     /// Moves `state` to the next movement (`step` = 1) or the previous one (`step` =
     /// -1) in Table 1's order; returns the new code.
     pub fn cycle(&mut self, state: usize, step: i32) -> Result<u8, JsError> {
-        check_state(state)?;
-        let code = (i32::from(self.chromosome.action(state)) + step).rem_euclid(8) as u8;
-        self.chromosome.set_action(state, code);
-        Ok(code)
+        self.chromosome.cycle(state, step).map_err(js_error)
     }
 
     /// A copy.

@@ -67,11 +67,6 @@ impl Run {
         start(params, Setup::Coevolution)
     }
 
-    /// What the run evolves: one of `mode_names()`.
-    pub fn mode(&self) -> String {
-        self.setup().mode().name().to_string()
-    }
-
     /// The fixed predator a prey run evolves against (64 octal digits), if it is one.
     pub fn against(&self) -> Option<String> {
         self.setup().against().map(|c| c.to_string())
@@ -109,35 +104,10 @@ impl Run {
         Params(self.0.params())
     }
 
-    pub fn is_loaded(&self) -> bool {
-        self.0.is_loaded()
-    }
-
-    /// Whether every trial has finished (always true for an opened file).
-    pub fn is_done(&self) -> bool {
-        self.0.is_done()
-    }
-
-    /// Whether any evaluation has been done (there is something to lose).
-    pub fn has_progress(&self) -> bool {
-        self.0.has_progress()
-    }
-
     /// Evaluates one individual at a time for about `budget_ms` milliseconds, or until
     /// `max_generations` generations have completed; returns how many completed.
     pub fn advance(&mut self, budget_ms: f64, max_generations: u32) -> u32 {
-        let Ok(exp) = self.0.experiment_mut() else {
-            return 0;
-        };
-        let t0 = now_ms();
-        let mut generations = 0u32;
-        while generations < max_generations && !exp.is_done() {
-            generations += exp.advance(1).generations;
-            if t0 == 0.0 || now_ms() - t0 >= budget_ms {
-                break;
-            }
-        }
-        generations
+        self.0.advance_within(budget_ms, max_generations, now_ms)
     }
 
     /// Completes the generation being evaluated in one go (for tests and scripts).
@@ -220,50 +190,6 @@ impl Run {
     /// The configuration as JSON (for the worker's `BatchEvaluator`).
     pub fn config_json(&self) -> String {
         self.config().to_json()
-    }
-
-    pub fn trials(&self) -> u32 {
-        self.config().trials
-    }
-
-    /// Generations per trial after generation 0.
-    pub fn generations(&self) -> u32 {
-        self.config().generations
-    }
-
-    /// Trials with records so far (including the one in progress).
-    pub fn trials_started(&self) -> u32 {
-        self.histories().len() as u32
-    }
-
-    /// The trial in progress, 1-based (the last one when done).
-    pub fn trial_number(&self) -> u32 {
-        self.0.trial_number()
-    }
-
-    /// The generation being evaluated in the trial in progress.
-    pub fn current_generation(&self) -> u32 {
-        self.0.current_generation()
-    }
-
-    /// How much of the current generation's evaluation is done, 0..1.
-    pub fn progress(&self) -> f64 {
-        self.0.progress()
-    }
-
-    /// The latest evaluated generation (undefined before the first).
-    pub fn latest_generation(&self) -> Option<u32> {
-        self.latest().map(|(_, r)| r.generation)
-    }
-
-    /// The trial (0-based) of the latest evaluated generation.
-    pub fn latest_trial(&self) -> Option<u32> {
-        self.latest().map(|(k, _)| k as u32)
-    }
-
-    /// The run fingerprint, 16 hex digits (as `cga experiment` prints it).
-    pub fn fingerprint(&self) -> String {
-        self.0.fingerprint()
     }
 
     /// Generations recorded in `trial` (0-based).

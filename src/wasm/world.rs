@@ -230,51 +230,10 @@ impl Replay {
         self.recording.captured_at()
     }
 
-    /// The score so far at `frame` (0 at the start).
-    pub fn score_at(&self, frame: u32) -> f64 {
-        self.recording.score_at(frame)
-    }
-
-    /// The centre distance at `frame`.
-    pub fn distance_at(&self, frame: u32) -> f64 {
-        let (a, b) = self.recording.poses(frame);
-        a.position.distance(b.position)
-    }
-
-    /// The predator's state (8·obstacle + target) at `frame`.
-    pub fn state_at(&self, frame: u32) -> u8 {
-        self.recording.frame(frame).state
-    }
-
-    /// The predator's next movement code at `frame`.
-    pub fn action_at(&self, frame: u32) -> u8 {
-        self.recording.frame(frame).action
-    }
-
-    /// The prey's next movement code at `frame`.
-    pub fn prey_action_at(&self, frame: u32) -> u8 {
-        self.recording.frame(frame).prey_action
-    }
-
-    /// The prey's state (8·sector + band, docs/model.md section 10) at `frame`.
-    pub fn prey_state_at(&self, frame: u32) -> u8 {
-        self.recording.frame(frame).prey_state
-    }
-
-    /// Whether `frame` is the last one (the episode is over there).
-    pub fn is_last(&self, frame: u32) -> bool {
-        self.recording.is_last(frame)
-    }
-
-    /// `[predator x, y, heading, prey x, y, heading]` at `frame`.
-    pub fn poses_at(&self, frame: u32) -> Vec<f64> {
-        let (a, b) = self.recording.poses(frame);
-        Start {
-            predator: a,
-            prey: b,
-        }
-        .to_degrees()
-        .to_vec()
+    /// `frame` as the page shows it: `{state, action, prey_state, prey_action, score,
+    /// distance, last, poses}` ([`FrameView`](crate::world::episode::replay::FrameView)).
+    pub fn frame(&self, frame: u32) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.recording.view(frame)).map_err(js_error)
     }
 
     /// How often each of the 64 states was acted in during this episode (`Uint32Array`).

@@ -28,6 +28,10 @@ pub enum ProgramError {
     Character { position: usize, found: char },
     /// A block value above 7.
     Block { index: usize, value: u8 },
+    /// A hand edit named a state past the last (63).
+    NoState { state: usize },
+    /// A hand edit gave a movement code above 7.
+    NotAMove { code: u8 },
 }
 
 impl fmt::Display for ProgramError {
@@ -44,6 +48,12 @@ impl fmt::Display for ProgramError {
             ProgramError::Block { index, value } => {
                 write!(f, "block {index} is {value}, but a movement code is 0-7")
             }
+            ProgramError::NoState { state } => write!(
+                f,
+                "state {state} does not exist: the states are numbered 0 to {}",
+                BLOCKS - 1
+            ),
+            ProgramError::NotAMove { code } => write!(f, "{code} is not a movement code (0-7)"),
         }
     }
 }
@@ -84,6 +94,41 @@ impl Program {
     /// Sets the movement for `state` (a hand edit in the policy table).
     pub fn set_action(&mut self, state: usize, code: u8) {
         self.blocks[state] = code & 7;
+    }
+
+    /// The movement for `state`, or why there is none (a state past 63).
+    pub fn checked_action(&self, state: usize) -> Result<u8, ProgramError> {
+        self.blocks
+            .get(state)
+            .copied()
+            .ok_or(ProgramError::NoState { state })
+    }
+
+    /// Sets the movement for `state` to `code`, as the policy table edits it: a state
+    /// past 63 or a code above 7 is refused, and nothing changes.
+    pub fn edit(&mut self, state: usize, code: u8) -> Result<(), ProgramError> {
+        self.checked_action(state)?;
+        if code > 7 {
+            return Err(ProgramError::NotAMove { code });
+        }
+        self.blocks[state] = code;
+        Ok(())
+    }
+
+    /// Moves the movement for `state` `step` codes on, round from 7 to 0 (the table's
+    /// click and Shift-click); returns the new code.
+    pub fn cycle(&mut self, state: usize, step: i32) -> Result<u8, ProgramError> {
+        let code = (i32::from(self.checked_action(state)?) + step).rem_euclid(8) as u8;
+        self.blocks[state] = code;
+        Ok(code)
+    }
+
+    /// Every block set to `code`, which must be a movement code (0-7).
+    pub fn checked_uniform(code: u8) -> Result<Self, ProgramError> {
+        if code > 7 {
+            return Err(ProgramError::NotAMove { code });
+        }
+        Ok(Program::uniform(code))
     }
 
     /// Parses 64 octal digits. Spaces, tabs and line breaks are ignored, so the
@@ -148,5 +193,34 @@ impl TryFrom<String> for Program {
 impl From<Program> for String {
     fn from(c: Program) -> String {
         c.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The policy table's hand edits: in range they change one state; out of range
+    /// they are refused with one sentence, and nothing changes.
+    #[test]
+    fn hand_edits_change_one_state_or_are_refused() {
+        let mut p = Program::uniform(0);
+        p.edit(9, 5).unwrap();
+        assert_eq!((p.action(9), p.action(8), p.action(10)), (5, 0, 0));
+        assert_eq!(p.cycle(9, 3).unwrap(), 0, "5 + 3 wraps to 0");
+        assert_eq!(p.cycle(9, -1).unwrap(), 7, "0 - 1 wraps to 7");
+        assert_eq!(p.checked_action(63), Ok(0));
+        let before = p;
+        let no_state = p.edit(64, 1).unwrap_err();
+        assert_eq!(
+            no_state.to_string(),
+            "state 64 does not exist: the states are numbered 0 to 63"
+        );
+        assert_eq!(p.cycle(70, 1), Err(ProgramError::NoState { state: 70 }));
+        let not_a_move = p.edit(3, 8).unwrap_err();
+        assert_eq!(not_a_move.to_string(), "8 is not a movement code (0-7)");
+        assert_eq!(p, before);
+        assert_eq!(Program::checked_uniform(7), Ok(Program::uniform(7)));
+        assert!(Program::checked_uniform(9).is_err());
     }
 }

@@ -279,10 +279,10 @@ async function pageExperiment(env) {
       let t0 = 0;
       // The store says when generations are done; the last one ends the run.
       app.store.on('generations', () => {
-        if (app.run.is_done() && t0 > 0) {
+        if (app.run.status().done && t0 > 0) {
           const ms = performance.now() - t0;
           t0 = 0;
-          setTimeout(() => resolve({ ms, before, after: app.evolver.stats(), main, fingerprint: app.run.fingerprint() }), 0);
+          setTimeout(() => resolve({ ms, before, after: app.evolver.stats(), main, fingerprint: app.run.status().fingerprint }), 0);
         }
       });
       t0 = performance.now();
@@ -505,7 +505,7 @@ async function coevolutionTiming(env) {
     /** The saved state of a run of `make` at the start of `generation` of its first trial. */
     const savedAt = (make, generation) => {
       const run = make();
-      while (run.current_generation() < generation) run.step_generation();
+      while (run.status().current_generation < generation) run.step_generation();
       const state = run.state_json();
       run.free();
       return state;

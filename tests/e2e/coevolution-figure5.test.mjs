@@ -190,7 +190,7 @@ test('the gallery\'s predators face the prey shown in a co-evolution (the episod
     // A link's prey, shown in the co-evolution's page, is the one the gallery's predators face next.
     await page.evaluate(({ c, q }) => { location.hash = `#c=${c}&prey=${q}&start=2`; }, { c: FIGURE_4, q: PREY });
     await page.waitForFunction(() => window.predatorApp.store.state.shown.kind === 'link');
-    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'coevolve');
     await page.getByRole('button', { name: 'Generation 130', exact: true }).click();
     const linked = await page.evaluate(() => ({
       prey: window.predatorApp.store.state.shown.prey?.text(), caption: document.getElementById('arena-caption').textContent,
@@ -202,7 +202,7 @@ test('the gallery\'s predators face the prey shown in a co-evolution (the episod
     await page.selectOption('#mode', 'predator');
     const dialog = page.locator('#confirm-reset');
     if (await dialog.isVisible()) await page.locator('#confirm-discard').click();
-    await page.waitForFunction(() => window.predatorApp.run.mode() === 'predator');
+    await page.waitForFunction(() => window.predatorApp.run.status().mode === 'predator');
     assert.doesNotMatch(await page.locator('#gallery-title').textContent(), /against/);
     await page.getByRole('button', { name: 'Generation 50', exact: true }).click();
     const paper = await page.evaluate(() => ({

@@ -74,9 +74,9 @@ for (const vp of VIEWPORTS) {
       const dialog = page.locator('#confirm-reset');
       await dialog.waitFor({ state: 'visible' });
       await page.locator('#confirm-discard').click();
-      await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
+      await page.waitForFunction(() => window.predatorApp.run.status().mode === 'prey');
       await page.getByRole('button', { name: 'Step', exact: true }).click();
-      await page.waitForFunction(() => window.predatorApp.run.latest_generation() !== undefined);
+      await page.waitForFunction(() => window.predatorApp.run.status().latest_generation !== undefined);
       await page.waitForFunction(() => !document.getElementById('prey-panel').hidden);
       await page.evaluate(() => window.scrollTo(0, 0));
       await screenshot(page, `prey-${vp.name}-1-viewport`);

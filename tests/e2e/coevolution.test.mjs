@@ -51,7 +51,7 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     await page.waitForFunction(() => [...document.getElementById('mode-against').options].some((o) => o.value === 'link'));
     assert.equal(await page.locator('#mode-against').isVisible(), false, 'the list of predators shows only for the prey');
     await page.selectOption('#mode', 'prey');
-    await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
+    await page.waitForFunction(() => window.predatorApp.run.status().mode === 'prey');
     const gallery = await page.evaluate(() => window.predatorApp.run.against());
     assert.match(await page.locator('#mode-against option:checked').textContent(), /The paper's generation 300/, 'the paper\'s champion by default');
     await page.selectOption('#mode-against', 'link');
@@ -110,7 +110,7 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
   // Four workers for two trials: two evolve a trial each, the other two help them (www/trial-pool.js).
   const { page, errors, context } = await openApp(env, runHash({ seed: SEED, mode: 'coevolve', ...SMALL, workers: 4 }));
   try {
-    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'the link\'s mode=coevolve');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'coevolve', 'the link\'s mode=coevolve');
     assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve', 'and the choice shows it');
     assert.equal(await page.locator('#ciao-panel').isHidden(), false, 'the CIAO matrix is shown');
     const done = await runToEnd(page);
@@ -227,7 +227,7 @@ test('a prey chromosome replayed in the page gives the episode of `cga replay --
 test('run links carry the mode: the page writes them and `cga link --link` reads the same run', { timeout: 120_000 }, async () => {
   const { page, errors, context } = await openApp(env, runHash({ seed: 9, mode: 'prey', against: FIGURE_4, population: 12 }));
   try {
-    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'prey');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'prey');
     assert.equal(await page.evaluate(() => window.predatorApp.run.against()), FIGURE_4);
     const hash = await page.evaluate(() => location.hash);
     assert.equal(hash, `#seed=9&mode=prey&against=${FIGURE_4}&population=12`, 'the address keeps the run\'s link');
@@ -236,7 +236,7 @@ test('run links carry the mode: the page writes them and `cga link --link` reads
     assert.equal(cli.trim(), hash);
     // Back to the paper's experiment: the link loses its mode.
     await page.selectOption('#mode', 'predator');
-    await page.waitForFunction(() => window.predatorApp.run.mode() === 'predator');
+    await page.waitForFunction(() => window.predatorApp.run.status().mode === 'predator');
     assert.equal(await page.evaluate(() => location.hash), '#seed=9&population=12');
     assert.deepEqual(errors, []);
   } finally {
@@ -252,10 +252,10 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
   const { page, errors, context } = await openApp(env);
   try {
     await page.locator('#import-file').setInputFiles(`${dir}/run.json`);
-    await page.waitForFunction(() => window.predatorApp.run.is_loaded());
+    await page.waitForFunction(() => window.predatorApp.run.status().loaded);
     const st = await settledStatus(page);
     assert.equal(st.fingerprint, fingerprintOf(stdout), 'the page shows the CLI\'s fingerprint');
-    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and knows it is a co-evolution');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'coevolve', 'and knows it is a co-evolution');
     assert.equal(await page.getByLabel('What evolves').inputValue(), 'coevolve');
     // The replay list's generation 5 is the pair of champions of generation 5.
     await page.selectOption('#replay-generation', '5');
@@ -290,7 +290,7 @@ test('a co-evolution kept in the browser resumes bit for bit', { timeout: 300_00
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
     const resumed = await settledStatus(page);
     assert.equal(resumed.fingerprint, before.fingerprint, 'the resumed run has the same fingerprint');
-    assert.equal(await page.evaluate(() => window.predatorApp.run.mode()), 'coevolve', 'and is a co-evolution');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'coevolve', 'and is a co-evolution');
     const continued = await stepTo(page, 5);
     const fresh = await openApp(env, hash);
     try {
@@ -309,10 +309,10 @@ test('the prey may evolve against the last predator run\'s best; a finished prey
   const { page, errors, context } = await openApp(env, runHash({ seed: SEED, ...SMALL, trials: 1, generations: 2 }));
   try {
     await page.getByRole('button', { name: 'Step', exact: true }).click();
-    await page.waitForFunction(() => window.predatorApp.run.latest_generation() !== undefined);
+    await page.waitForFunction(() => window.predatorApp.run.status().latest_generation !== undefined);
     const best = await page.evaluate(() => {
       const run = window.predatorApp.run;
-      const p = run.predator_of(run.latest_trial(), run.latest_generation());
+      const p = run.predator_of(run.status().latest_trial, run.status().latest_generation);
       const t = p.text();
       p.free();
       return t;
@@ -321,7 +321,7 @@ test('the prey may evolve against the last predator run\'s best; a finished prey
     // The predator run has a generation to lose: the page asks first.
     await page.locator('#confirm-reset').waitFor({ state: 'visible' });
     await page.locator('#confirm-discard').click();
-    await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
+    await page.waitForFunction(() => window.predatorApp.run.status().mode === 'prey');
     // The predator run is gone, but its best is remembered as a choice.
     await page.selectOption('#mode-against', 'best');
     await page.waitForFunction((b) => window.predatorApp.run.against() === b, best);

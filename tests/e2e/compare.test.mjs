@@ -168,7 +168,7 @@ test('an edited copy: the original beside the copy, edits to the copy replayed a
     const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await frame();
     const before = { picture: await canvasStats(page, 'compare-arena-1'), readout: (await readCompare(page)).readouts[1] };
-    const state = await page.evaluate(() => window.predatorApp.replay.world().replay(window.predatorApp.store.state.shown.policy, 1).state_at(0));
+    const state = await page.evaluate(() => window.predatorApp.replay.world().replay(window.predatorApp.store.state.shown.policy, 1).frame(0).state);
     await page.locator(`#cell-${state}`).click();
     await page.waitForFunction(() => /edited copy/.test(document.getElementById('compare-label-1').textContent));
     await frame();

@@ -85,7 +85,7 @@ test('Step shows one generation more even when pressed while the shown one is on
     await page.waitForFunction(() => {
       const app = window.predatorApp;
       const r = app.run;
-      if (r.latest_generation() === 0 && r.current_generation() === 0 && r.progress() > 0 && r.progress() < 1) {
+      if (r.status().latest_generation === 0 && r.status().current_generation === 0 && r.status().progress > 0 && r.status().progress < 1) {
         app.setRunning(false);
         return true;
       }
@@ -93,13 +93,13 @@ test('Step shows one generation more even when pressed while the shown one is on
     }, null, { timeout: 30_000, polling: 'raf' });
     const paused = await settledStatus(page, 10);
     assert.equal(paused.generation, 0, 'paused with generation 0 shown');
-    assert.ok(await page.evaluate(() => window.predatorApp.run.progress() > 0), 'and its fixed evaluation under way');
+    assert.ok(await page.evaluate(() => window.predatorApp.run.status().progress > 0), 'and its fixed evaluation under way');
     await page.getByRole('button', { name: 'Step', exact: true }).click();
     await waitGeneration(page, 1, { timeout: 20_000 });
     const stepped = await settledStatus(page, 20);
     assert.equal(stepped.generation, 1, 'one Step shows generation 1 (it finished generation 0 on the way)');
     assert.match(stepped.state, /Paused/);
-    assert.equal(await page.evaluate(() => window.predatorApp.run.progress()), 0, 'and generation 1 is complete');
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().progress), 0, 'and generation 1 is complete');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

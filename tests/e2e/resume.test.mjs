@@ -39,8 +39,8 @@ async function uninterrupted(hash, g, trial = 1) {
       const wasm = await import('/pkg/predator_cga.js');
       const run = new wasm.Run(window.predatorApp.run.params());
       for (;;) {
-        const [rt, rg] = [(run.latest_trial() ?? -1) + 1, run.latest_generation() ?? -1];
-        if (rt > t || (rt === t && rg >= g)) return rt === t && rg === g ? run.fingerprint() : `past ${rt}/${rg}`;
+        const [rt, rg] = [(run.status().latest_trial ?? -1) + 1, run.status().latest_generation ?? -1];
+        if (rt > t || (rt === t && rg >= g)) return rt === t && rg === g ? run.status().fingerprint : `past ${rt}/${rg}`;
         run.step_generation();
       }
     }, [g, trial]);

@@ -68,7 +68,7 @@ test('a card sums up each trial and the run, and replays or shares the best pred
   try {
     const card = page.locator('#summary');
     assert.equal(await card.isVisible(), false, 'no card before a trial ends');
-    // The page looks for a trial's best predator a few predators a task (www/summary.js), not in one call of
+    // The page looks for a trial's best predator a few predators a task (www/summary-card.js), not in one call of
     // Run.summary(…, true), which at the paper's settings took 40–100 ms at a trial's end.
     await page.evaluate(() => {
       const proto = Object.getPrototypeOf(window.predatorApp.run);

@@ -131,12 +131,12 @@ test('Pause at "As fast as possible" leaves the run at the generation it shows; 
       const app = window.predatorApp;
       let done = false;
       app.store.on('generations', () => {
-        if (done || app.run.current_generation() < 1 || app.run.trial_number() !== 1 || app.run.is_done()) return;
+        if (done || app.run.status().current_generation < 1 || app.run.status().trial_number !== 1 || app.run.status().done) return;
         done = true;
         document.getElementById('start').click(); // Pause
         resolve({
-          running: app.running, fingerprint: app.run.fingerprint(), generation: app.run.current_generation(),
-          trial: app.run.trial_number(), dropped: app.evolver.stats().trials.dropped,
+          running: app.running, fingerprint: app.run.status().fingerprint, generation: app.run.status().current_generation,
+          trial: app.run.status().trial_number, dropped: app.evolver.stats().trials.dropped,
           shown: document.getElementById('status-generation').textContent,
         });
       });
@@ -148,8 +148,8 @@ test('Pause at "As fast as possible" leaves the run at the generation it shows; 
     const after = await page.evaluate(() => {
       const app = window.predatorApp;
       return {
-        running: app.running, fingerprint: app.run.fingerprint(), generation: app.run.current_generation(),
-        trial: app.run.trial_number(), stats: app.evolver.stats(),
+        running: app.running, fingerprint: app.run.status().fingerprint, generation: app.run.status().current_generation,
+        trial: app.run.status().trial_number, stats: app.evolver.stats(),
       };
     });
     assert.equal(after.fingerprint, paused.fingerprint, 'nothing was taken in after the pause: the same fingerprint');
@@ -205,8 +205,8 @@ test('Pause at a paced speed stops applying results: chunks still being evaluate
         if (!s.inFlight) { setTimeout(look, 0); return; }
         document.getElementById('start').click(); // Pause
         resolve({
-          running: app.running, fingerprint: app.run.fingerprint(), progress: app.run.progress(),
-          generation: app.run.current_generation(), trial: app.run.trial_number(), dropped: s.dropped, chunks: s.chunks,
+          running: app.running, fingerprint: app.run.status().fingerprint, progress: app.run.status().progress,
+          generation: app.run.status().current_generation, trial: app.run.status().trial_number, dropped: s.dropped, chunks: s.chunks,
         });
       };
       look();
@@ -219,8 +219,8 @@ test('Pause at a paced speed stops applying results: chunks still being evaluate
       const app = window.predatorApp;
       const s = app.evolver.stats();
       return {
-        running: app.running, fingerprint: app.run.fingerprint(), progress: app.run.progress(),
-        generation: app.run.current_generation(), trial: app.run.trial_number(), dropped: s.dropped, chunks: s.chunks,
+        running: app.running, fingerprint: app.run.status().fingerprint, progress: app.run.status().progress,
+        generation: app.run.status().current_generation, trial: app.run.status().trial_number, dropped: s.dropped, chunks: s.chunks,
       };
     });
     assert.ok(after.dropped > paused.dropped, `replies that came after the pause were dropped (${after.dropped - paused.dropped})`);
@@ -273,14 +273,14 @@ test('a worker that answers impossible results is refused by the run\'s checks, 
   }));
   const { page } = await openApp(env, `${HASH}&workers=2`, { context });
   try {
-    const before = await page.evaluate(() => window.predatorApp.run.fingerprint());
+    const before = await page.evaluate(() => window.predatorApp.run.status().fingerprint);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     await page.locator('#notice').waitFor({ state: 'visible', timeout: 10_000 });
     const notice = await page.locator('#notice-text').textContent();
     assert.match(notice, /The evolution stopped: .*not taken.*not possible: its fitness NaN/, `the page says the results were refused (${notice})`);
     const s = await page.evaluate(() => ({
-      running: window.predatorApp.running, fingerprint: window.predatorApp.run.fingerprint(),
-      progress: window.predatorApp.run.progress(),
+      running: window.predatorApp.running, fingerprint: window.predatorApp.run.status().fingerprint,
+      progress: window.predatorApp.run.status().progress,
     }));
     assert.equal(s.running, false, 'the evolution stopped');
     assert.equal(s.fingerprint, before, 'nothing was applied');

@@ -23,8 +23,9 @@ use crate::args::{ExperimentArgs, ModelArgs, LINK_HELP};
 use crate::error::CliError;
 use crate::setup::{Flags, Pick, Setup};
 use crate::{coevolve, evolve_prey, input, inspect, run};
+use clap::builder::TypedValueParser as _;
 use clap::{Args, Parser, Subcommand};
-use predator_cga::cga::coevolution::Setup as Evolves;
+use predator_cga::cga::coevolution::{Mode, Setup as Evolves};
 use predator_cga::cga::cpu::{self, Choice};
 use predator_cga::cga::random::trial_rng;
 use predator_cga::formats::link::check_start;
@@ -175,8 +176,8 @@ struct LinkArgs {
     prey: Option<String>,
     /// What the linked run evolves: predator (the paper's experiment), prey (against
     /// --against) or coevolve (the link's mode=…) [default: predator].
-    #[arg(long, value_parser = ["predator", "prey", "coevolve"], conflicts_with = "chromosome")]
-    mode: Option<String>,
+    #[arg(long, value_parser = mode_parser(), conflicts_with = "chromosome")]
+    mode: Option<Mode>,
     /// With --mode prey: the predator the prey evolve against (64 octal digits).
     #[arg(long, value_name = "DIGITS")]
     against: Option<String>,
@@ -300,9 +301,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 generations: a.generations,
             })?;
             let p = &setup.params;
-            let evolves = match (a.mode.as_deref(), &a.against) {
-                (Some("prey"), Some(text)) => Evolves::prey_against(input::chromosome(text)?),
-                (Some("prey"), None) => {
+            let evolves = match (a.mode.unwrap_or(Mode::Predator), &a.against) {
+                (Mode::Prey, Some(text)) => Evolves::prey_against(input::chromosome(text)?),
+                (Mode::Prey, None) => {
                     return Err(CliError::usage(
                         "--mode prey: give --against DIGITS, the predator the prey evolve against",
                     ))
@@ -310,8 +311,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 (_, Some(_)) => return Err(CliError::usage(
                     "--against is the predator a prey run evolves against: it needs --mode prey",
                 )),
-                (Some("coevolve"), None) => Evolves::Coevolution,
-                _ => Evolves::default(),
+                (mode, None) => mode.setup(None).unwrap_or_default(),
             };
             let link = match &a.chromosome {
                 None => run_link_of(p, &evolves),
@@ -387,6 +387,12 @@ fn fail(message: &str, code: i32) -> ! {
 /// `error: ` (clap prints the usage and a tip after it, on lines of their own), and
 /// each text it quotes (the argument or value given, in single quotes) cut and
 /// escaped as [`shown`] does; then a pointer to the help.
+/// `--mode`: one of the core's [`Mode::names`], read by its `FromStr`.
+fn mode_parser() -> impl clap::builder::TypedValueParser<Value = Mode> {
+    clap::builder::PossibleValuesParser::new(Mode::names())
+        .map(|name| name.parse::<Mode>().expect("one of Mode::names"))
+}
+
 fn usage_line(e: &clap::Error) -> String {
     let rendered = e.render().to_string();
     let first: Vec<&str> = rendered

@@ -18,6 +18,7 @@ use crate::world::geometry::Pose;
 use crate::world::prey_perception::prey_state;
 use crate::world::program::{Program, BLOCKS};
 use crate::world::sensors::Reading;
+use serde::Serialize;
 
 /// An episode's steps as it runs, one [`StepRecord`] each, until the capture or the
 /// last step.
@@ -102,6 +103,21 @@ pub struct Frame {
     pub prey_state: u8,
     /// The prey's next movement code.
     pub prey_action: u8,
+}
+
+/// One frame as the page shows it beside the arena: what each robot does (a
+/// [`Frame`]), the score so far, the centre distance, whether the episode is over
+/// there, and both poses as `[predator x, y, heading, prey x, y, heading]` (degrees).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FrameView {
+    pub state: u8,
+    pub action: u8,
+    pub prey_state: u8,
+    pub prey_action: u8,
+    pub score: f64,
+    pub distance: f64,
+    pub last: bool,
+    pub poses: [f64; 6],
 }
 
 /// What both robots sense at one frame's poses (the arena draws it).
@@ -190,6 +206,27 @@ impl Recording {
     /// What each robot does at `frame`.
     pub fn frame(&self, frame: u32) -> Frame {
         self.frames[self.clamp(frame)]
+    }
+
+    /// `frame` as the page shows it ([`FrameView`]).
+    pub fn view(&self, frame: u32) -> FrameView {
+        let Frame {
+            state,
+            action,
+            prey_state,
+            prey_action,
+        } = self.frame(frame);
+        let (predator, prey) = self.poses(frame);
+        FrameView {
+            state,
+            action,
+            prey_state,
+            prey_action,
+            score: self.score_at(frame),
+            distance: predator.position.distance(prey.position),
+            last: self.is_last(frame),
+            poses: Start { predator, prey }.to_degrees(),
+        }
     }
 
     /// Whether `frame` is the last one (the episode is over there).

@@ -1,4 +1,4 @@
-// summary.js: the card shown at the end of each trial and of the run: the fixed-position mean at generations 0 and
+// summary-card.js: the card shown at the end of each trial and of the run: the fixed-position mean at generations 0 and
 // 50, its change from 170 to the last generation, the best capture rate, the running time and the best predator,
 // with one click to replay it and one to share it (the numbers come from `Run.summary`, see src/summary.rs). The best
 // predator is the fittest, on its trial's fixed starts, of the bests of the generations with a fixed evaluation, as
@@ -129,7 +129,7 @@ export function createSummary(store, ui) {
   }
 
   /** Whether the run is the paper's experiment (beyond it, docs/model.md section 10, the paper's figures do not apply). */
-  const paperRun = () => store.state.run.mode() === MODE.predator;
+  const paperRun = () => store.state.run.status().mode === MODE.predator;
 
   /** A row of the card. */
   function row(term, value, paperValue) {
@@ -160,7 +160,7 @@ export function createSummary(store, ui) {
       g > 170 ? row(`Generation 170 → ${g}`, summary.plateau
         ? `${summary.plateau.change_percent >= 0 ? '+' : ''}${summary.plateau.change_percent.toFixed(1)}%`
         : missing(170), '"did not improve significantly"') : [],
-      row({ predator: 'Highest capture rate', prey: 'Capture rate of the fittest prey', coevolve: 'Highest capture rate of the predators' }[store.state.run.mode()],
+      row({ predator: 'Highest capture rate', prey: 'Capture rate of the fittest prey', coevolve: 'Highest capture rate of the predators' }[store.state.run.status().mode],
         summary.best_capture_rate === undefined ? '–' : `${pct(summary.best_capture_rate)} (of a generation's fittest predator, on the fixed starts)`),
       row('Running time', elapsedMs === undefined ? '–' : duration(elapsedMs)),
     ];
@@ -171,7 +171,7 @@ export function createSummary(store, ui) {
         ? `trial ${best.trial + 1}, generation ${best.generation}: fitness ${best.fitness.toFixed(1)}, captures in ${pct(best.capture_rate)} of its trial's fixed starts (fitness also counts how close it gets, so the fittest need not catch the most)`
         : '–'));
     } else {
-      rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.mode() === MODE.coevolve ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
+      rows.push(row('Watch', `choose a generation under "Replay a predator"${store.state.run.status().mode === MODE.coevolve ? ' or a cell of the CIAO matrix' : ''} to replay its pair`));
     }
     els.title.textContent = title;
     els.list.replaceChildren(...rows.flat());
@@ -209,7 +209,7 @@ export function createSummary(store, ui) {
    */
   function hideWhenNextTrial() {
     if (els.card.hidden || shownTrial === undefined || performance.now() - shownAt < SHOWN_MS) return;
-    const latest = store.state.run.latest_trial();
+    const latest = store.state.run.status().latest_trial;
     if (latest !== undefined && latest > shownTrial) els.card.hidden = true;
   }
   store.on('generations', () => { hideWhenNextTrial(); setTimeout(check, 0); });

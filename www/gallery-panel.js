@@ -1,4 +1,4 @@
-// gallery.js: the paper's predators (the best of generations 1, 50, 130, 270 and 300 of seed 1, trial 1), one click
+// gallery-panel.js: the paper's predators (the best of generations 1, 50, 130, 270 and 300 of seed 1, trial 1), one click
 // each to watch. Their chromosomes come from www/gallery.json, which `cga gallery` writes (see README). In the paper's
 // mode they chase the rule prey, as in the paper; when the run evolves the prey or co-evolves (docs/model.md section
 // 11) they face the prey the arena shows (the run's prey champion of the shown generation, a link's prey), in that
@@ -31,15 +31,15 @@ export function paperNote(text) {
  */
 function preyToFace(store, preyFrom) {
   const { run, shown } = store.state;
-  if (run.mode() === MODE.predator) return { prey: null, trial: 0, words: '' };
+  const { mode, latest_trial: trial, latest_generation: generation } = run.status();
+  if (mode === MODE.predator) return { prey: null, trial: 0, words: '' };
   if (shown.prey) return { prey: shown.prey.clone(), trial: shown.trial, words: preyFrom(shown) };
-  const trial = run.latest_trial();
   if (trial !== undefined) {
     try {
-      const prey = run.prey_of(trial, run.latest_generation());
+      const prey = run.prey_of(trial, generation);
       if (prey) {
-        const what = run.mode() === MODE.coevolve ? 'the prey champion' : 'the best prey';
-        return { prey, trial, words: `${what} of generation ${run.latest_generation()} (trial ${trial + 1})` };
+        const what = mode === MODE.coevolve ? 'the prey champion' : 'the best prey';
+        return { prey, trial, words: `${what} of generation ${generation} (trial ${trial + 1})` };
       }
     } catch {
       // no prey evaluated yet: the rule prey below
@@ -97,7 +97,7 @@ export async function createGallery(wasm, store, ui) {
   const title = $('gallery-title');
   const paper = `The paper's predators (seed ${data.seed}, trial ${data.trial})`;
   const retitle = () => {
-    title.textContent = store.state.run.mode() === MODE.predator ? `${paper}:` : `${paper}, against the prey shown:`;
+    title.textContent = store.state.run.status().mode === MODE.predator ? `${paper}:` : `${paper}, against the prey shown:`;
   };
   store.on('run', retitle);
   retitle();
