@@ -8,8 +8,9 @@ use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::batch::BatchKey;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
-use crate::cga::experiment::{Experiment, PAPER_GENERATIONS};
+use crate::cga::experiment::PAPER_GENERATIONS;
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
+use crate::formats::run_size::start_run;
 use crate::formats::{run_binary, RunFile, RunFileError};
 use crate::run_view::RunView;
 use wasm_bindgen::prelude::*;
@@ -73,7 +74,7 @@ impl RunBuilder {
 
 /// A new live run of `params` evolving `setup`.
 fn start(params: &Params, setup: Setup) -> Result<Run, JsError> {
-    Experiment::with_setup(params.0.config.clone(), params.0.seed, setup)
+    start_run(params.0.config.clone(), params.0.seed, setup)
         .map(|e| Run(RunView::live(e)))
         .map_err(|e| js_error(format!("Cannot start a run: {e}")))
 }
@@ -103,11 +104,6 @@ impl Run {
     /// A new co-evolution of predators and prey (docs/model.md section 10).
     pub fn coevolution(params: &Params) -> Result<Run, JsError> {
         start(params, Setup::Coevolution)
-    }
-
-    /// What the run evolves: one of `mode_names()`.
-    pub fn mode(&self) -> String {
-        self.setup().mode().name().to_string()
     }
 
     /// The fixed predator a prey run evolves against (64 octal digits), if it is one.
@@ -147,35 +143,10 @@ impl Run {
         Params(self.0.params())
     }
 
-    pub fn is_loaded(&self) -> bool {
-        self.0.is_loaded()
-    }
-
-    /// Whether every trial has finished (always true for an opened file).
-    pub fn is_done(&self) -> bool {
-        self.0.is_done()
-    }
-
-    /// Whether any evaluation has been done (there is something to lose).
-    pub fn has_progress(&self) -> bool {
-        self.0.has_progress()
-    }
-
     /// Evaluates one individual at a time for about `budget_ms` milliseconds, or until
     /// `max_generations` generations have completed; returns how many completed.
     pub fn advance(&mut self, budget_ms: f64, max_generations: u32) -> u32 {
-        let Ok(exp) = self.0.experiment_mut() else {
-            return 0;
-        };
-        let t0 = now_ms();
-        let mut generations = 0u32;
-        while generations < max_generations && !exp.is_done() {
-            generations += exp.advance(1).generations;
-            if t0 == 0.0 || now_ms() - t0 >= budget_ms {
-                break;
-            }
-        }
-        generations
+        self.0.advance_within(budget_ms, max_generations, now_ms)
     }
 
     /// Completes the generation being evaluated in one go (for tests and scripts).
@@ -258,50 +229,6 @@ impl Run {
     /// The configuration as JSON (for the worker's `BatchEvaluator`).
     pub fn config_json(&self) -> String {
         self.config().to_json()
-    }
-
-    pub fn trials(&self) -> u32 {
-        self.config().trials
-    }
-
-    /// Generations per trial after generation 0.
-    pub fn generations(&self) -> u32 {
-        self.config().generations
-    }
-
-    /// Trials with records so far (including the one in progress).
-    pub fn trials_started(&self) -> u32 {
-        self.histories().len() as u32
-    }
-
-    /// The trial in progress, 1-based (the last one when done).
-    pub fn trial_number(&self) -> u32 {
-        self.0.trial_number()
-    }
-
-    /// The generation being evaluated in the trial in progress.
-    pub fn current_generation(&self) -> u32 {
-        self.0.current_generation()
-    }
-
-    /// How much of the current generation's evaluation is done, 0..1.
-    pub fn progress(&self) -> f64 {
-        self.0.progress()
-    }
-
-    /// The latest evaluated generation (undefined before the first).
-    pub fn latest_generation(&self) -> Option<u32> {
-        self.latest().map(|(_, r)| r.generation)
-    }
-
-    /// The trial (0-based) of the latest evaluated generation.
-    pub fn latest_trial(&self) -> Option<u32> {
-        self.latest().map(|(k, _)| k as u32)
-    }
-
-    /// The run fingerprint, 16 hex digits (as `cga experiment` prints it).
-    pub fn fingerprint(&self) -> String {
-        self.0.fingerprint()
     }
 
     /// Generations recorded in `trial` (0-based).
