@@ -134,7 +134,20 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     const c = chosen();
     if (c) choose(c.trial, c.generation, chosenStart(c.trial));
   });
-  els.generation.addEventListener('change', chooseGeneration);
+  // Enter chooses the generation typed even when it is the one shown (to stop following the evolution); the change
+  // that Enter then fires, for the same number, is not a second choice.
+  let entered = null;
+  els.generation.addEventListener('input', () => { entered = null; });
+  els.generation.addEventListener('keydown', (e) => {
+    if (e.key !== 'Enter') return;
+    chooseGeneration();
+    entered = els.generation.value;
+  });
+  els.generation.addEventListener('change', () => {
+    const again = entered !== null && entered === els.generation.value;
+    entered = null;
+    if (!again) chooseGeneration();
+  });
   // Dragged, the number follows the slider; the replay changes where it is let go (each key press is one change).
   els.slider.addEventListener('input', () => { els.generation.value = els.slider.value; });
   els.slider.addEventListener('change', chooseGeneration);
