@@ -255,3 +255,27 @@ fn golden_fingerprint_small_config() {
     assert_eq!(e.finished().len(), 2);
     assert_eq!(hex(e.fingerprint()), GOLDEN_FINGERPRINT);
 }
+
+/// A fingerprint read while the run goes on is the one its state hashes to right then
+/// (the trial keeps it between the ends of phases, the experiment its start), so the
+/// page's status, which reads it at every refresh, never shows a stale one; a coevolution
+/// too, and past the end of each trial.
+#[test]
+fn a_fingerprint_read_mid_run_is_the_state_as_it_is() {
+    use predator_cga::cga::coevolution::Setup;
+    for setup in [Setup::default(), Setup::Coevolution] {
+        let mut e = Experiment::with_setup(small(), 5, setup).unwrap();
+        let mut reads = 0;
+        while !e.is_done() {
+            let read = e.fingerprint();
+            let fresh = Experiment::from_state(e.state()).unwrap();
+            assert_eq!(read, fresh.fingerprint(), "{setup:?} after {reads} reads");
+            assert_eq!(e.fingerprint(), read, "a second read agrees");
+            e.advance(37);
+            reads += 1;
+        }
+        let fresh = Experiment::from_state(e.state()).unwrap();
+        assert_eq!(e.fingerprint(), fresh.fingerprint(), "{setup:?} at the end");
+        assert!(reads > 20, "{reads} reads");
+    }
+}

@@ -70,6 +70,27 @@ pub struct Experiment {
     /// The batch last handed out by [`Experiment::next_batch`] and not yet completed:
     /// the only results [`Experiment::complete_batch`] takes.
     issued: Option<BatchKey>,
+    /// The fingerprint's start (configuration and base seed), hashed once: the page
+    /// reads the fingerprint with every status.
+    prefix: std::sync::OnceLock<Fingerprint>,
+}
+
+/// A run fingerprint's start: its configuration and base seed.
+fn run_prefix(config: &Config, seed: u64) -> Fingerprint {
+    let mut h = Fingerprint::default();
+    h.str(&config.to_json()).u64(seed);
+    h
+}
+
+/// A run fingerprint from its start and its trials' fingerprints.
+fn run_fingerprint_after<'a>(
+    mut h: Fingerprint,
+    trial_fingerprints: impl IntoIterator<Item = &'a str>,
+) -> u64 {
+    for t in trial_fingerprints {
+        h.str(t);
+    }
+    h.finish()
 }
 
 /// A run's fingerprint from its configuration, base seed and its trials' fingerprints
@@ -80,12 +101,7 @@ pub fn run_fingerprint<'a>(
     seed: u64,
     trial_fingerprints: impl IntoIterator<Item = &'a str>,
 ) -> u64 {
-    let mut h = Fingerprint::default();
-    h.str(&config.to_json()).u64(seed);
-    for t in trial_fingerprints {
-        h.str(t);
-    }
-    h.finish()
+    run_fingerprint_after(run_prefix(config, seed), trial_fingerprints)
 }
 
 /// What fixes every trial of an experiment: its configuration, base seed and setup.
@@ -116,6 +132,7 @@ impl Experiment {
             finished: Vec::new(),
             current: Some(first),
             issued: None,
+            prefix: std::sync::OnceLock::new(),
         })
     }
 
@@ -414,9 +431,11 @@ impl Experiment {
     /// trial in progress counts with its state so far).
     pub fn fingerprint(&self) -> u64 {
         let current = self.current.as_ref().map(|t| hex(t.fingerprint()));
-        run_fingerprint(
-            &self.config,
-            self.seed,
+        let prefix = *self
+            .prefix
+            .get_or_init(|| run_prefix(&self.config, self.seed));
+        run_fingerprint_after(
+            prefix,
             self.finished
                 .iter()
                 .map(|t| t.fingerprint.as_str())

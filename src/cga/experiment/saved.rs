@@ -102,6 +102,7 @@ impl Experiment {
             finished: s.finished,
             current,
             issued: None,
+            prefix: std::sync::OnceLock::new(),
         })
     }
 }

@@ -52,6 +52,10 @@ pub struct Trial {
     /// generation) and from the fixed positions, which never change in a trial, so
     /// what one fixed evaluation ran still serves the next ones.
     evaluators: Evaluators,
+    /// The fingerprint of the state as it is, once asked for: the records and the
+    /// populations it hashes change only when a phase ends ([`Trial::end_phase`]), which
+    /// forgets it, and the page reads it with every status.
+    fingerprint: std::sync::OnceLock<u64>,
 }
 
 /// What a call to [`Trial::advance`] got done.
@@ -115,6 +119,7 @@ impl Trial {
             evaluators: Evaluators::default(),
             state,
             model,
+            fingerprint: std::sync::OnceLock::new(),
         }
     }
 
@@ -343,6 +348,7 @@ impl Trial {
         let Some((r, p)) = s.round() else {
             return false;
         };
+        self.fingerprint.take();
         s.cursor = 0;
         let lineage = &mut s.lineages[p];
         let stats = PopulationStats::of(&lineage.results[r]);
@@ -395,6 +401,10 @@ impl Trial {
     /// The trial's fingerprint: configuration, seed, every record and the population
     /// (and, beyond the paper's trial, its setup and every population's).
     pub fn fingerprint(&self) -> u64 {
+        *self.fingerprint.get_or_init(|| self.hash_state())
+    }
+
+    fn hash_state(&self) -> u64 {
         let s = &self.state;
         let mut h = Fingerprint::default();
         h.str(&s.config.to_json()).u64(s.seed);
