@@ -4,7 +4,8 @@
 //! where the run stands ([`RunStatus`]), its records by trial and population, which
 //! generations to offer for replay, and which pair of robots a generation's replay
 //! shows (in a co-evolution, the prey that generation's predators faced).
-//! [`RunStatus`] is in `status.rs`.
+//! [`RunStatus`] is in `status.rs`; a live run saved in parts ([`SavedParts`]) in
+//! `saved.rs`.
 
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
@@ -38,6 +39,8 @@ pub enum RunViewError {
     NotEvaluated,
     /// Saving was asked of an opened file.
     NotSaved,
+    /// A save asked for from a mark the run has not reached.
+    NotSaving(String),
     /// A population the run does not have.
     NoPopulation(Role),
     /// A trial (0-based) that has not started: `started` have.
@@ -62,6 +65,7 @@ impl fmt::Display for RunViewError {
                 f,
                 "A run opened from a file cannot be continued, so it is not saved."
             ),
+            RunViewError::NotSaving(e) => write!(f, "The run cannot be saved: {e}"),
             RunViewError::NoPopulation(role) => write!(f, "This run evolves no {}.", role.name()),
             RunViewError::TrialNotStarted { trial, started } => write!(
                 f,
@@ -428,8 +432,10 @@ fn latest_of<'a>(histories: &[&'a [GenerationRecord]]) -> Option<(usize, &'a Gen
         .find_map(|(k, h)| h.last().map(|r| (k, r)))
 }
 
+mod saved;
 mod status;
 #[cfg(test)]
 mod tests;
 
+pub use saved::SavedParts;
 pub use status::RunStatus;

@@ -7,13 +7,16 @@
 //! out in batches ([`Experiment::next_batch`], [`Experiment::complete_batch`], see
 //! [`crate::cga::batch`]); either way gives the same bits. Its state, the finished
 //! trials' records and the trial in progress, can be saved and resumed anywhere
-//! ([`ExperimentState`], checked as it reads back: `experiment/saved.rs`).
+//! ([`ExperimentState`], checked as it reads back: `experiment/saved.rs`), whole or in
+//! parts that a save appends to ([`SaveDelta`]: `experiment/parts.rs`).
 //!
 //! The same experiment runs trials of any [`Setup`] (docs/model.md section 10): prey
 //! evolving against a fixed predator, or predators and prey co-evolving.
 
+mod parts;
 mod saved;
 
+pub use parts::{CurrentPart, RecordsPart, SaveDelta, SaveMark};
 pub use saved::ExperimentState;
 
 use crate::cga::batch::{Batch, BatchError, BatchKey};

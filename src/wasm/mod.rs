@@ -9,7 +9,8 @@
 //! - [`Run`]: [`RunView`](crate::run_view::RunView), a live experiment or an opened run
 //!   file; evaluated in Web Workers batch by batch ([`Batch`], [`BatchEvaluator`]: the
 //!   [worker wire format](crate::formats::batch)) or a whole trial in each
-//!   ([`TrialRunner`]: [`SharedTrial`](crate::cga::trial::SharedTrial));
+//!   ([`TrialRunner`]: [`SharedTrial`](crate::cga::trial::SharedTrial)); saved in
+//!   parts ([`SavedParts`]) as it runs;
 //! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
 //!   episode of one predator, for the arena view and the policy table;
 //! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
@@ -33,6 +34,7 @@ mod params;
 mod plot;
 mod policy;
 mod run;
+mod saving;
 mod trial;
 mod work;
 mod world;
@@ -49,6 +51,7 @@ pub use policy::{
     prey_state_reachable, situation_names, Policy,
 };
 pub use run::{paper_generations, Run};
+pub use saving::SavedParts;
 pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};
 

@@ -88,7 +88,7 @@ impl Run {
             .map_err(|e| js_error(format!("This file cannot be opened: {e}.")))
     }
 
-    /// The whole state of a live run as JSON (for localStorage).
+    /// The whole state of a live run as JSON (the page saves in parts: `save_delta`).
     pub fn state_json(&self) -> Result<String, JsError> {
         self.0.state_json().map_err(js_error)
     }

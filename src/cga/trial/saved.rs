@@ -135,3 +135,50 @@ impl From<SavedTrial> for TrialState {
         }
     }
 }
+
+/// A trial's records kept apart from the rest of its state, as a saved run in parts
+/// keeps them (`cga/experiment/parts.rs`): appended as they settle, while the rest,
+/// whose size does not grow, is overwritten.
+impl TrialState {
+    /// Each population's records, in the setup's order.
+    pub fn records(&self) -> impl Iterator<Item = &[GenerationRecord]> {
+        self.lineages.iter().map(|l| l.history.as_slice())
+    }
+
+    /// This state without each population's first `before[p]` records (fewer where it
+    /// has fewer); its other parts are copied, its records are not.
+    pub(crate) fn without_records(&self, before: &[usize]) -> TrialState {
+        let lineages = self.lineages.iter().enumerate().map(|(p, l)| {
+            let skip = before.get(p).copied().unwrap_or(0).min(l.history.len());
+            Lineage {
+                population: l.population.clone(),
+                results: l.results.clone(),
+                history: l.history[skip..].to_vec(),
+            }
+        });
+        TrialState {
+            config: self.config.clone(),
+            seed: self.seed,
+            setup: self.setup,
+            rng: self.rng.clone(),
+            generation: self.generation,
+            phase: self.phase,
+            evaluating: self.evaluating,
+            cursor: self.cursor,
+            starts: self.starts.clone(),
+            lineages: lineages.collect(),
+        }
+    }
+
+    /// This state with `earlier[p]` put back before each population's records (the
+    /// inverse of [`TrialState::without_records`]); records for a population it does
+    /// not have are dropped, and [`Trial::from_state`](super::Trial::from_state)
+    /// checks what comes of it.
+    pub(crate) fn with_records_before(mut self, earlier: Vec<Vec<GenerationRecord>>) -> TrialState {
+        for (l, mut before) in self.lineages.iter_mut().zip(earlier) {
+            before.append(&mut l.history);
+            l.history = before;
+        }
+        self
+    }
+}
