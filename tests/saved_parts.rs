@@ -228,7 +228,7 @@ fn parts_out_of_place_or_tampered_with_are_refused_in_one_line() {
     }
     assert!(store.records.len() >= 6);
     let refused = |s: &Store| {
-        let e = s.restore().err().expect("refused");
+        let e = s.restore().expect_err("refused");
         assert!(!e.contains('\n') && e.len() < 300, "one line: {e}");
         e
     };
