@@ -209,29 +209,14 @@ export function createControls(wasm, store, ui) {
   }
 
   /**
-   * Runs `go` (which evaluates the run in progress) once the resume offer is out of the way: while a saved run waits
-   * for an answer the run in progress is not saved, so evaluating it first asks whether the saved run may go.
+   * Start/Pause. (A saved run offered meanwhile stays offered: the new run is saved under an id of its own.)
    */
-  function whenOfferSettled(go) {
-    const waiting = saved.offered();
-    const { run } = store.state;
-    if (!waiting || run.is_loaded() || run.is_done()) { go(); return; }
-    confirmDiscard(`Starting this run discards the saved run (${waiting}), which is waiting to be resumed: from then on this run is the one kept in this browser. To continue the saved run instead, keep it and press Resume.`,
-      'Discard the saved run?').then((yes) => {
-      if (!yes) return;
-      saved.discardOffer();
-      go();
-    });
-  }
-
-  /** Start/Pause (starting waits for the resume offer, see whenOfferSettled). */
   function toggleRunning() {
-    if (store.state.running) actions.setRunning(false);
-    else whenOfferSettled(() => actions.setRunning(true));
+    actions.setRunning(!store.state.running);
   }
   /** Step (as Start). */
   function requestStep(repeat = false) {
-    whenOfferSettled(() => actions.requestStep(repeat));
+    actions.requestStep(repeat);
   }
 
   /** Resolves true when nothing would be lost or the person agrees to discard the run in progress. */

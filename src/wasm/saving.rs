@@ -35,11 +35,6 @@ impl Run {
         self.0.save_header().map_err(js_error)
     }
 
-    /// The mark of a store holding the run as it is (after `restore_parts`).
-    pub fn save_mark(&self) -> Result<String, JsError> {
-        self.0.save_mark().map_err(js_error)
-    }
-
     /// What a save adds to a store at the mark `since` (undefined: an empty store).
     pub fn save_delta(&self, since: Option<String>) -> Result<SavedParts, JsError> {
         self.0

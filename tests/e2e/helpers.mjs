@@ -132,6 +132,34 @@ export async function openApp(env, hash = '', opts = {}) {
   return { context, page, errors };
 }
 
+/**
+ * The runs saved in the page's IndexedDB (www/run-store.js), as the offer describes them: [{ id, savedAt, seed, mode,
+ * trial, generation, done, fingerprint, … }], oldest first.
+ */
+export async function storedRuns(page) {
+  return page.evaluate(async () => {
+    // Opening a database that does not exist would make an empty one, which the page could not upgrade.
+    if (!(await indexedDB.databases()).some((d) => d.name === 'predator-cga')) return [];
+    const db = await new Promise((resolve, reject) => {
+      const open = indexedDB.open('predator-cga');
+      open.onsuccess = () => resolve(open.result);
+      open.onerror = () => reject(open.error);
+    });
+    const runs = await new Promise((resolve, reject) => {
+      const all = db.transaction('runs').objectStore('runs').getAll();
+      all.onsuccess = () => resolve(all.result);
+      all.onerror = () => reject(all.error);
+    });
+    db.close();
+    return runs.map((r) => ({ id: r.id, savedAt: r.savedAt, ...r.summary })).sort((x, y) => (x.savedAt ?? 0) - (y.savedAt ?? 0));
+  });
+}
+
+/** The offer's item (a list item with its Resume and Discard buttons) whose text matches `pattern`. */
+export function offeredRun(page, pattern) {
+  return page.locator('#resume-list li').filter({ hasText: pattern });
+}
+
 /** Waits until the app has loaded its wasm: the Start button is enabled. */
 export async function waitReady(page, timeout = 20_000) {
   await page.waitForFunction(() => {
