@@ -62,29 +62,29 @@ function createRunStore(db) {
         done(tx.objectStore(CURRENT).get(id)),
         done(tx.objectStore(RECORDS).getAll(recordsOf(id))),
       ]);
-      return run ? { run, current, records: records.map((r) => r.text) } : null;
+      // Only the parts its record counts (a part past them would be of no save that was written whole).
+      return run ? { run, current, records: records.filter((r) => r.seq < run.seq).map((r) => r.text) } : null;
     },
 
     /**
-     * Writes one save of run `id` in one transaction: appends `records` (texts) from sequence number `seq`, replaces
-     * its trial in progress (`current`; undefined removes it) and its record ({ header, mark, summary, savedAt }). The
-     * save is written only onto the one it follows: if the stored mark is not `from` (null: nothing stored), a save
-     * in between failed, and this one is dropped too. Resolves when written; rejects with the storage's error.
+     * Writes one save of run `id` in one transaction: puts `records` (texts) from sequence number `seq`, replaces its
+     * trial in progress (`current`; undefined removes it) and its record ({ header, mark, summary, savedAt }), and
+     * commits at once (so that a save made as the page goes away is written). Saves made while others are being
+     * written start where those do (the same mark and `seq`): each writes over the parts of the one before it, the
+     * same records and more. Resolves when written; rejects with the storage's error.
      */
-    write({ id, from, seq, records, current, run }) {
+    write({ id, seq, records, current, run }) {
       const tx = db.transaction([RUNS, CURRENT, RECORDS], 'readwrite');
       const end = completed(tx);
       try {
-        const runs = tx.objectStore(RUNS);
-        runs.get(id).onsuccess = (e) => {
-          if ((e.target.result?.mark ?? null) !== from) tx.abort();
-        };
         const parts = tx.objectStore(RECORDS);
         records.forEach((text, i) => parts.put({ run: id, seq: seq + i, text }));
         if (current === undefined) tx.objectStore(CURRENT).delete(id);
         else tx.objectStore(CURRENT).put(current, id);
-        runs.put({ ...run, id, seq: seq + records.length });
+        tx.objectStore(RUNS).put({ ...run, id, seq: seq + records.length });
+        tx.commit?.();
       } catch (e) {
+        end.catch(() => {}); // the error told is this one
         try { tx.abort(); } catch { /* already ended */ }
         return Promise.reject(e);
       }

@@ -152,9 +152,10 @@ export function createSavedRun(wasm, store, ui) {
   let generationsSinceSave = 0;
   let savePending = false;
   /**
-   * The run this tab saves (the store's run): { id, runId, taken (its lock: a promise), letGo, issued (the mark of
-   * the last save made), committed (of the last written), seq, committedSeq, header, epoch (counts failures),
-   * saved (the position written last), reached, reason, gone }.
+   * The run this tab saves (the store's run): { id, runId, taken (its lock: a promise), letGo, base and baseSeq (the
+   * mark and part number the next save starts from), committed and committedSeq (of the last save written), writing
+   * (saves under way), again (a save waits for them), header, saved (the position written last), reached, reason,
+   * gone }.
    */
   let mine = null;
   /** The run this tab saved until it was replaced: let go (and kept, offered to the next visit) unless `clear` deletes it. */
@@ -172,8 +173,8 @@ export function createSavedRun(wasm, store, ui) {
   function ensureMine() {
     if (mine) return mine;
     const m = {
-      id: newRunId(), runId: store.state.runId, letGo: null, issued: null, committed: null, seq: 0, committedSeq: 0,
-      header: null, epoch: 0, saved: null, reached: null, reason: '', gone: false,
+      id: newRunId(), runId: store.state.runId, letGo: null, base: null, baseSeq: 0, committed: null, committedSeq: 0,
+      writing: 0, again: false, header: null, saved: null, reached: null, reason: '', gone: false,
     };
     m.taken = takeRun(m.id).then((letGo) => { if (!letGo) throw new Error('another tab holds this run'); m.letGo = letGo; });
     m.taken.catch(() => {});
@@ -201,8 +202,12 @@ export function createSavedRun(wasm, store, ui) {
     }, Math.max(0, NOTE_MS - (performance.now() - lastNote)));
   }
 
-  /** Saves the run in progress now (nothing for a file or an empty run). */
-  function save() {
+  /**
+   * Saves the run in progress (nothing for a file or an empty run): what it adds since the save last written. A save
+   * due while one is being written waits for it, unless `now` (the page is going away): then it is made at once, from
+   * where the one being written starts, and writes over it (run-store.js).
+   */
+  function save(now = false) {
     const { run } = store.state;
     lastSave = performance.now();
     generationsSinceSave = 0;
@@ -211,11 +216,12 @@ export function createSavedRun(wasm, store, ui) {
     const m = ensureMine();
     m.reached = positionOf(st);
     note(m);
+    if (m.writing > 0 && !now) { m.again = true; return; }
     const t0 = performance.now();
     let parts;
     try {
       m.header ??= run.save_header();
-      parts = run.save_delta(m.issued ?? undefined);
+      parts = run.save_delta(m.base ?? undefined);
     } catch (e) {
       failed(m, e);
       return;
@@ -225,36 +231,33 @@ export function createSavedRun(wasm, store, ui) {
     const mark = parts.mark();
     parts.free();
     const write = {
-      id: m.id, from: m.issued, seq: m.seq, records, current,
+      id: m.id, seq: m.baseSeq, records, current,
       run: { header: m.header, mark, summary: describe(run, st), savedAt: Date.now() },
     };
-    m.issued = mark;
-    m.seq += records.length;
-    const { epoch } = m;
     const put = () => {
       if (m.gone) return undefined;
       if (!db) throw new Error('this browser keeps no storage for this page');
       return db.write(write);
     };
+    m.writing += 1;
     const written = db && m.letGo ? new Promise((resolve) => { resolve(put()); }) : Promise.all([opened, m.taken]).then(put);
-    const bytes = records.reduce((n, t) => n + t.length, current?.length ?? 0);
-    performance.measure('run-save', { start: t0, detail: { ...m.reached, bytes } });
+    const detail = { ...m.reached, bytes: records.reduce((n, t) => n + t.length, current?.length ?? 0) };
+    performance.measure('run-save', { start: t0, detail });
     written.then(() => {
-      performance.measure('run-save-written', { start: t0, detail: { ...m.reached, bytes } });
+      performance.measure('run-save-written', { start: t0, detail });
       m.committed = mark;
       m.committedSeq = write.seq + records.length;
       m.saved = write.run.summary;
       if (m.reason) { m.reason = ''; note(m); }
       channel?.postMessage({ type: 'saved', id: m.id });
       if (failing && m === mine) { failing = false; ui.say(`The run is saved in this browser again (${where(m.saved)}).`); }
-    }, (e) => {
-      // A save that failed takes the ones made after it with it (each is written only onto the one before it):
-      // the next save starts again from the last one written.
-      if (epoch !== m.epoch) return;
-      m.epoch += 1;
-      m.issued = m.committed;
-      m.seq = m.committedSeq;
-      failed(m, e);
+    }, (e) => failed(m, e)).finally(() => {
+      m.writing -= 1;
+      if (m.writing > 0) return;
+      // Every save under way has ended: the next one adds to the last written.
+      m.base = m.committed;
+      m.baseSeq = m.committedSeq;
+      if (m.again && m === mine) { m.again = false; save(); }
     });
   }
 
@@ -346,7 +349,7 @@ export function createSavedRun(wasm, store, ui) {
         const id = newRunId();
         const parts = run.save_delta(undefined);
         const write = {
-          id, from: null, seq: 0, records: parts.records(), current: parts.current(),
+          id, seq: 0, records: parts.records(), current: parts.current(),
           run: { header: run.save_header(), mark: parts.mark(), summary: describe(run, run.status()), savedAt: null },
         };
         parts.free();
@@ -501,8 +504,8 @@ export function createSavedRun(wasm, store, ui) {
       const at = positionOf(st);
       const { mark, seq, header } = parts.run;
       adopting = {
-        id, runId: null, taken: Promise.resolve(), letGo, issued: mark, committed: mark, seq, committedSeq: seq, header,
-        epoch: 0, saved: at, reached: at, reason: '', gone: false,
+        id, runId: null, taken: Promise.resolve(), letGo, base: mark, baseSeq: seq, committed: mark, committedSeq: seq,
+        writing: 0, again: false, header, saved: at, reached: at, reason: '', gone: false,
       };
       const replaced = mine;
       actions.setRun(run);
@@ -554,7 +557,8 @@ export function createSavedRun(wasm, store, ui) {
   });
 
   return {
-    save,
+    /** Saves the run in progress at once (the page is being hidden or left). */
+    save: () => save(true),
     offerResume,
     /** The saved runs offered ("trial T, generation G" for one, "N saved runs"), or '' when none is. */
     offered() {

@@ -286,7 +286,7 @@ test('a co-evolution kept in the browser resumes bit for bit', { timeout: 300_00
     const before = await stepTo(page, 3);
     await page.reload();
     await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
-    assert.match(await page.locator('#resume-text').textContent(), /predator and prey co-evolving/);
+    assert.match(await page.locator('#resume').textContent(), /predator and prey co-evolving/i);
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
     const resumed = await settledStatus(page);
     assert.equal(resumed.fingerprint, before.fingerprint, 'the resumed run has the same fingerprint');

@@ -1,10 +1,10 @@
-// resume.test.mjs: a run kept in localStorage is offered after a reload and, resumed, continues
-// bit for bit: the same generation and fingerprint as before the reload, and after stepping on,
-// the fingerprint of an uninterrupted run of the same seed and settings at the same generation.
+// resume.test.mjs: a run kept in this browser (IndexedDB, www/run-store.js) is offered after a reload and, resumed,
+// continues bit for bit: the same generation and fingerprint as before the reload, and after stepping on, the
+// fingerprint of an uninterrupted run of the same seed and settings at the same generation. Discarded, it is gone.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, runHash, SMALL, readStatus, waitGeneration, settledStatus, screenshot, stepTo,
+  setup, openApp, runHash, SMALL, readStatus, waitGeneration, settledStatus, screenshot, stepTo, storedRuns,
 } from './helpers.mjs';
 
 let env;
@@ -15,7 +15,7 @@ after(async () => { await env?.close(); });
 async function acceptResume(page) {
   const offer = page.locator('#resume');
   await offer.waitFor({ state: 'visible', timeout: 10_000 });
-  const text = (await page.locator('#resume-text').textContent()).trim();
+  const text = (await page.locator('#resume-list').textContent()).replace(/\s+/g, ' ').trim();
   await page.getByRole('button', { name: 'Resume', exact: true }).click();
   await offer.waitFor({ state: 'hidden', timeout: 5_000 });
   return text;
@@ -124,14 +124,15 @@ test('a reload in the middle of a running generation (paper settings) resumes bi
   }
 });
 
-test('"Discard saved run" starts afresh and the offer does not come back', async () => {
+test('"Discard" starts afresh, the offer does not come back and nothing is kept', async () => {
   const hash = runHash({ ...SMALL, generations: 300 });
   const { context, page, errors } = await openApp(env, hash);
   try {
     await stepTo(page, 1);
     await page.reload();
     await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
-    await page.locator('#resume-no').click();
+    await page.getByRole('button', { name: 'Discard', exact: true }).click();
+    await page.locator('#resume').waitFor({ state: 'hidden', timeout: 5_000 });
     const s = await settledStatus(page);
     assert.equal(s.generation, -1, 'after discarding, nothing is evaluated');
     assert.equal(s.generations, 300, 'the page has the paper settings again');
@@ -139,6 +140,7 @@ test('"Discard saved run" starts afresh and the offer does not come back', async
     await page.waitForFunction(() => document.getElementById('loading')?.hidden === true, null, { timeout: 20_000 });
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.equal(await page.locator('#resume').isVisible(), false, 'no resume offer after the saved run was discarded');
+    assert.deepEqual(await storedRuns(page), [], 'nothing is kept of it');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

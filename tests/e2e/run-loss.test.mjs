@@ -1,13 +1,15 @@
-// run-loss.test.mjs: nothing loses a run without a question (issue 8, section 2). (1) A run link opened in the
-// address bar of the open page asks before it replaces the run in progress, as Reset does; declined, the run, its
-// saved copy and its address stay. (2) Start while the resume offer is unanswered asks before the saved run goes;
-// agreed, the new run is saved and a reload offers it. (3) A save that fails (storage full) is said at the time,
-// and a reload says that the offered save is older than the run was. (4) The "Skip to the experiment" link
-// (`#main`) is no run link: it neither asks nor shows an error.
+// run-loss.test.mjs: nothing loses a run without a question (issue 8, section 2; issue 20). (1) A run link opened in
+// the address bar of the open page asks before it replaces the run in progress, as Reset does; declined, the run,
+// its saved copy and its address stay. (2) Start while a saved run is offered starts a new run beside it: nothing is
+// overwritten, so nothing is asked, and a reload offers both. (3) A save that fails (storage full) is said at the
+// time, and a reload, or a new tab once the tab is closed, says that the offered save is older than the run was and
+// why. (4) After a crash, a new tab says how far the run went beyond its last save. (5) The "Skip to the experiment"
+// link (`#main`) is no run link: it neither asks nor shows an error.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, stepTo, waitPaused, screenshot,
+  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, stepTo, stepOnce, waitPaused, screenshot, storedRuns,
+  offeredRun,
 } from './helpers.mjs';
 
 let env;
@@ -15,9 +17,25 @@ before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
 const LONG = { ...SMALL, generations: 300 };
-const KEY = 'predator-cga.run.v1';
 const hashOf = (page) => page.evaluate(() => decodeURIComponent(location.hash));
-const saved = (page) => page.evaluate((k) => localStorage.getItem(k), KEY);
+/** The saved runs of seed `seed`, once the store has (or has no longer) one: waits until `present` holds. */
+async function savedOf(page, seed, present = true) {
+  for (let i = 0; i < 100; i += 1) {
+    const runs = (await storedRuns(page)).filter((r) => r.seed === seed);
+    if ((runs.length > 0) === present) return runs;
+    await page.waitForTimeout(100);
+  }
+  return (await storedRuns(page)).filter((r) => r.seed === seed);
+}
+
+/** From now on the page's storage refuses the run (as a full storage would): its trial in progress does not fit. */
+const refuseSaves = (page) => page.evaluate(() => {
+  const { put } = IDBObjectStore.prototype;
+  IDBObjectStore.prototype.put = function guarded(...args) {
+    if (this.name === 'current') throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+    return put.apply(this, args);
+  };
+});
 
 /** Whether the page's question (its <dialog>) opens within a moment. */
 async function asked(page) {
@@ -39,7 +57,7 @@ async function reloadToOffer(page) {
   await page.reload();
   await page.waitForFunction(() => document.getElementById('loading')?.hidden === true, null, { timeout: 20_000 });
   await page.locator('#resume').waitFor({ state: 'visible', timeout: 10_000 });
-  return (await page.locator('#resume-text').textContent()).trim();
+  return (await page.locator('#resume').textContent()).replace(/\s+/g, ' ').trim();
 }
 
 async function pause(page) {
@@ -66,8 +84,7 @@ test('a run link opened in the address bar asks first; "Keep it" keeps the run, 
     assert.equal(await asked(page), true, 'opening another run\'s link asks before replacing the run in progress');
     await screenshot(page, 'run-loss-link-asks');
     const during = await settledStatus(page); // the question pauses the run (and pausing saves it)
-    const copy = await saved(page);
-    assert.ok(copy, 'the run in progress is saved while the question is open');
+    assert.equal((await savedOf(page, '42')).length, 1, 'the run in progress is saved while the question is open');
     const text = await answer(page, 'keep');
     assert.match(text, /link/i, `the question says a link would replace the run ("${text}")`);
     assert.equal(await hashOf(page), address, 'declined, the address names the run shown again, not the other link');
@@ -75,7 +92,8 @@ test('a run link opened in the address bar asks first; "Keep it" keeps the run, 
     const kept = await pause(page);
     assert.ok(kept.generation >= during.generation, 'it is the same run, gone on');
     assert.equal(await page.locator('#param-seed').inputValue(), '42', 'with its own seed');
-    assert.equal(await saved(page) !== null, true, 'its saved copy is still there');
+    const [copy] = await savedOf(page, '42');
+    assert.equal(copy?.generation, kept.generation, 'its saved copy is still there, where it was paused');
 
     // The saved copy is of this run: a reload offers it, at the generation it was paused at.
     const offer = await reloadToOffer(page);
@@ -91,7 +109,7 @@ test('a run link opened in the address bar asks first; "Keep it" keeps the run, 
     assert.equal(opened.generation, -1, 'the link\'s run is new');
     assert.equal(await page.locator('#param-seed').inputValue(), '7', 'and has the link\'s seed');
     assert.match(await hashOf(page), /^#seed=7&/, 'the address names it');
-    assert.equal(await saved(page), null, 'the discarded run\'s saved copy is gone');
+    assert.deepEqual(await savedOf(page, '42', false), [], 'the discarded run\'s saved copy is gone');
 
     // A run with nothing evaluated is replaced by a link without a question.
     await page.evaluate((h) => { location.hash = h; }, runHash({ ...LONG, seed: 8 }));
@@ -103,29 +121,23 @@ test('a run link opened in the address bar asks first; "Keep it" keeps the run, 
   }
 });
 
-test('Start while the resume offer is unanswered asks before the saved run goes; the new run is then saved', async () => {
+test('Start while a saved run is offered starts a new run beside it: nothing is asked, and a reload offers both', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
-    await stepTo(page, 2);
+    const first = await stepTo(page, 2);
     const offer = await reloadToOffer(page); // the reload saved it
     assert.match(offer, /generation 2\b/);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
-    assert.equal(await asked(page), true, 'Start on a new run asks while a saved run waits for an answer');
-    const text = await answer(page, 'keep');
-    assert.match(text, /saved run.*generation 2\b/i, `the question names the saved run ("${text}")`);
-    const still = await settledStatus(page);
-    assert.equal(still.generation, -1, '"Keep it": the new run has not started');
-    assert.equal(await page.locator('#resume').isVisible(), true, 'and the offer is still there');
-
-    await page.getByRole('button', { name: 'Start', exact: true }).click();
-    assert.equal(await asked(page), true);
-    await answer(page, 'discard');
-    assert.equal(await page.locator('#resume').isVisible(), false, 'agreed, the offer is answered');
+    assert.equal(await asked(page), false, 'nothing is asked: the new run is saved under its own id');
     await waitGeneration(page, 4, { timeout: 20_000 });
     const ran = await pause(page);
+    assert.equal(await page.locator('#resume').isVisible(), true, 'the saved run is still offered');
     const again = await reloadToOffer(page);
-    assert.match(again, new RegExp(`generation ${ran.generation}\\b.*fingerprint ${ran.fingerprint}`),
-      `a reload offers the new run, which was saved ("${again}")`);
+    assert.match(again, /2 runs are saved/, `a reload offers both ("${again}")`);
+    for (const s of [first, ran]) {
+      assert.equal(await offeredRun(page, new RegExp(`generation ${s.generation} of 300\\b.*fingerprint ${s.fingerprint}`)).count(), 1,
+        `the run at generation ${s.generation} is offered ("${again}", ${s.fingerprint})`);
+    }
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
@@ -136,58 +148,64 @@ test('a save that fails (storage full) is said at the time, and a reload says th
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
     const first = await runTo(page, 2);
-    assert.ok(await saved(page), 'the paused run is saved');
-    // Fill the rest of this origin's localStorage, so that the next (larger) save does not fit.
-    const filled = await page.evaluate(() => {
-      let chunk = 'x'.repeat(1 << 20);
-      let i = 0;
-      while (chunk.length > 0) {
-        try { localStorage.setItem(`filler-${i}`, chunk); i += 1; } catch { chunk = chunk.slice(0, chunk.length >> 1); }
-      }
-      return i;
-    });
-    assert.ok(filled > 0);
+    assert.equal((await savedOf(page, '42'))[0]?.generation, first.generation, 'the paused run is saved');
+    await refuseSaves(page);
     const reached = await runTo(page, first.generation + 3); // this save fails
     await page.locator('#notice').waitFor({ state: 'visible', timeout: 5_000 });
     const notice = (await page.locator('#notice-text').textContent()).trim();
     await screenshot(page, 'run-loss-save-failed');
-    assert.match(notice, /could not be saved/i, `the page says saving failed ("${notice}")`);
+    assert.match(notice, /could not be saved.*storage for this page is full/i, `the page says saving failed ("${notice}")`);
     assert.match(notice, new RegExp(`generation ${first.generation}\\b`), 'and which generation the saved copy holds');
 
     const offer = await reloadToOffer(page);
     await screenshot(page, 'run-loss-stale-offer');
-    assert.match(offer, new RegExp(`generation ${first.generation}\\b`), `the offer is the older save ("${offer}")`);
-    assert.match(offer, /could not be saved/i, 'it says the run went on but could not be saved');
-    assert.match(offer, new RegExp(`generation ${reached.generation}\\b`), 'and how far the run went');
-    assert.ok(errors.every((e) => /quota|setItem/i.test(e)), `no errors but the storage's own (${errors})`);
+    assert.match(offer, new RegExp(`generation ${first.generation} of 300\\b.*older than the run was: it went on to trial 1, `
+      + `generation ${reached.generation}, which could not be saved \\(the browser's storage for this page is full\\)`),
+    `the offer is the older save, and says how far the run went and why it was not saved ("${offer}")`);
+    assert.deepEqual(errors, []);
   } finally {
     await context.close();
   }
 });
 
-test('with only the run refused by the storage, the note of the failed save stays in localStorage: a new tab says it too', async () => {
+test('the note of a failed save outlives its tab: a new tab says it too', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
     const first = await runTo(page, 2);
-    // From now on the browser refuses the run (as a full storage would), and only the run.
-    await page.evaluate((k) => {
-      const setItem = Storage.prototype.setItem;
-      Storage.prototype.setItem = function guarded(key, value) {
-        if (key === k) throw new DOMException(`Setting the value of '${k}' exceeded the quota.`, 'QuotaExceededError');
-        return setItem.call(this, key, value);
-      };
-    }, KEY);
+    await refuseSaves(page);
     const reached = await runTo(page, first.generation + 2);
     assert.match(await page.locator('#notice-text').textContent(), /could not be saved.*storage for this page is full/i);
-    // A new tab (no sessionStorage of its own) is told as well.
+    await page.close(); // saving on the way out fails too
     const tab = await context.newPage();
     await tab.goto(env.base + runHash(LONG));
     await tab.locator('#resume').waitFor({ state: 'visible', timeout: 20_000 });
-    const offer = (await tab.locator('#resume-text').textContent()).trim();
-    assert.match(offer, new RegExp(`generation ${first.generation}\\b.*went on to trial 1, generation ${reached.generation}\\b.*could not be saved`),
+    const offer = (await tab.locator('#resume').textContent()).trim();
+    assert.match(offer, new RegExp(`generation ${first.generation} of 300\\b.*went on to trial 1, generation ${reached.generation}, which could not be saved`),
       `the new tab's offer says its save is older ("${offer}")`);
     await tab.close();
     assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('after a crash, a new tab offers the last save and says how far the run went beyond it', async () => {
+  const { context, page } = await openApp(env, runHash(LONG));
+  try {
+    const saved = await runTo(page, 3); // pausing saves
+    await stepOnce(page);
+    const reached = await stepOnce(page); // two generations more, not saved yet (a save comes every 10 or 5 s)
+    await page.waitForTimeout(500); // the note of how far it went is at most 250 ms behind
+    page.goto('chrome://crash').catch(() => {}); // the renderer dies: no pagehide, no last save
+    await page.waitForEvent('crash', { timeout: 10_000 }).catch(() => {});
+    const tab = await context.newPage();
+    await tab.goto(env.base + runHash(LONG));
+    await tab.locator('#resume').waitFor({ state: 'visible', timeout: 20_000 });
+    const offer = (await tab.locator('#resume').textContent()).trim();
+    await screenshot(tab, 'run-loss-after-crash');
+    assert.match(offer, new RegExp(`generation ${saved.generation} of 300\\b.*older than the run was: it went on to trial 1, `
+      + `generation ${reached.generation}, which was not saved \\(the tab was closed or crashed before its next save\\)`),
+    `the offer says what the crash lost ("${offer}")`);
   } finally {
     await context.close();
   }
