@@ -2,8 +2,8 @@
 // (a) Play before any evolution no longer leaves the arena stuck on "nothing has been evaluated"; (b) hand-edited
 // policy cells are marked; (c) the page does not shift while a run evaluates its fixed starts; (d) Space starts and
 // pauses after a click on Step or on a policy cell; (e) an evaluation's result goes when another predator is
-// chosen; (f) a resumed finished run does not say "Press Start"; (g) Start while the resume offer is shown asks
-// first, so no run is started beside it (run-loss.test.mjs has the rest); (i) the key hint is not shown on phones;
+// chosen; (f) a resumed finished run does not say "Press Start"; (g) Start while the resume offer is shown starts a
+// run beside it, and Resume then asks before replacing that one (run-loss.test.mjs has the rest); (i) the key hint is not shown on phones;
 // (j) the speeds give different rates. (h), the generation list's groups, is in replay-lists.test.mjs.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -186,22 +186,27 @@ test('(f) a resumed finished run does not say "Press Start to continue" while St
   }
 });
 
-test('(g) Start while the resume offer is shown asks first; "Keep it", then Resume, resumes the saved run', async () => {
+test('(g) Start while the resume offer is shown starts a new run beside it; Resume then asks first, and resumes the saved run', async () => {
   const { context, page, errors } = await openApp(env, runHash(LONG));
   try {
     await stepTo(page, 1);
     await reloadAndOffer(page);
     await page.getByRole('button', { name: 'Start', exact: true }).click();
     const dialog = page.locator('#confirm-reset');
-    await dialog.waitFor({ state: 'visible', timeout: 3_000 }).catch(() => {});
-    assert.equal(await dialog.isVisible(), true, 'Start asks before the saved run is discarded');
+    await dialog.waitFor({ state: 'visible', timeout: 2_000 }).catch(() => {});
+    assert.equal(await dialog.isVisible(), false, 'Start asks nothing: the saved run is kept beside the new one');
+    await waitGeneration(page, 2, { timeout: 20_000 });
+    assert.equal(await page.locator('#resume').isVisible(), true, 'and is still offered');
+    // A run is in progress now, so Resume asks before replacing it; "Keep it" keeps both.
+    await page.getByRole('button', { name: 'Resume', exact: true }).click();
+    await dialog.waitFor({ state: 'visible', timeout: 3_000 });
     await page.locator('#confirm-keep').click();
     await dialog.waitFor({ state: 'hidden', timeout: 3_000 });
-    assert.equal((await settledStatus(page)).generation, -1, '"Keep it": nothing was started');
-    // Nothing is in progress, so Resume asks nothing and resumes the saved run (at generation 1).
+    assert.equal(await page.locator('#resume').isVisible(), true, '"Keep it": the saved run is still offered');
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
-    await page.locator('#resume').waitFor({ state: 'hidden', timeout: 3_000 });
-    assert.equal(await dialog.isVisible(), false);
+    await dialog.waitFor({ state: 'visible', timeout: 3_000 });
+    await page.locator('#confirm-discard').click();
+    await page.locator('#resume').waitFor({ state: 'hidden', timeout: 5_000 });
     const resumed = await settledStatus(page);
     assert.equal(resumed.generation, 1, 'the saved run is resumed');
     assert.deepEqual(errors, []);
