@@ -441,8 +441,8 @@ export function createSavedRun(wasm, store, ui) {
     if (free.length === 0) return;
     const heldText = held === 0 ? '' : ` ${held === 1 ? 'One more run is' : `${held} more runs are`} open in another tab, `
       + `and offered here once ${held === 1 ? 'it is' : 'they are'} closed.`;
-    els.resumeText.textContent = `${free.length === 1 ? 'A run is' : `${free.length} runs are`} saved in this browser: `
-      + `resume one, or discard it.${heldText}`;
+    els.resumeText.textContent = `${free.length === 1 ? 'A run is saved in this browser: resume it, or discard it.'
+      : `${free.length} runs are saved in this browser: resume one, or discard those you no longer need.`}${heldText}`;
     free.forEach((o, i) => {
       const li = itemOf(o);
       const [head, detail] = textOf(o);
