@@ -146,7 +146,7 @@ test('the run an earlier version kept in localStorage is offered once, from Inde
       const run = new wasm.Run(window.predatorApp.run.params());
       for (let g = 0; g < 3; g += 1) run.step_generation();
       localStorage.setItem('predator-cga.run.v1', run.state_json());
-      const fingerprint = run.fingerprint();
+      const fingerprint = run.status().fingerprint;
       run.free();
       return fingerprint;
     });
