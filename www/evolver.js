@@ -520,6 +520,8 @@ export function createEvolver(app) {
      */
     /** The work of whole trials the workers have evolved ahead of the run (trial-pool.js), counted as it is done. */
     workElsewhere: () => trials.workElsewhere(),
+    /** What is left, trial by trial, while the workers evolve whole trials (trial-pool.js), or null. */
+    schedule: (st) => trials.schedule(st),
     stats: () => ({
       ...totals, workers: pool?.length ?? 0, busyMs: (pool ?? []).map((s) => s.busyMs), inFlight: job !== null,
       trials: trials.stats(), trialsActive: trials.active(), workerMemory: (pool ?? []).map((s) => s.memory),

@@ -65,7 +65,11 @@ const ui = { notify, announce, names, budget };
 const plot = createPlot(wasm, store, ui);
 // The progress bar counts the trials the workers evolve ahead of the run too (the evolver exists further down).
 let evolverReady = false;
-const status = createStatus(store, { ...ui, workElsewhere: () => (evolverReady ? evolver.workElsewhere() : 0) });
+const status = createStatus(store, {
+  ...ui,
+  workElsewhere: () => (evolverReady ? evolver.workElsewhere() : 0),
+  schedule: (st) => (evolverReady ? evolver.schedule(st) : null),
+});
 ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.predatorActions, (state, step, code) => {
   try {
     actions.edit(state, step, code);

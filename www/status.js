@@ -4,6 +4,7 @@
 // the prey's escape rate, and a co-evolution's names both populations: the predators' best, mean and capture rate
 // (their champion's in brackets), then the prey's best, mean and escape rate (their champion's in brackets).
 import { MODE } from './modes.js';
+import { createPace } from './time-left.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -13,9 +14,6 @@ const els = {
   preyMean: $('status-prey-mean'), preyEscape: $('status-prey-escape'),
   fingerprint: $('fingerprint'), progress: $('run-progress'), progressText: $('run-progress-text'),
 };
-
-/** The time left is estimated from the work done over about this long (ms). */
-const RATE_WINDOW_MS = 8000;
 
 /** A duration in words: "45 s", "3 min 20 s", "1 h 5 min". */
 export function duration(ms) {
@@ -48,17 +46,22 @@ const escape = (capture) => (capture === undefined || capture === null ? capture
 const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (fittest ${pct(best)})`);
 
 /** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
-export function createStatus(store, { announce, workElsewhere = () => 0 }) {
+export function createStatus(store, { announce, workElsewhere = () => 0, schedule = () => null }) {
   let last = 0;
   /** The latest `Run.status()`, read once per refresh. */
   let status = store.state.run.status();
-  /** Generations per second, measured over windows of at least a second (`rate` is undefined until the first). */
+  /**
+   * Generations per second at the paced speeds, counted over windows of at least a second (`rate` is undefined until
+   * the first). At full speed the run takes in the workers' trials in jumps: the speed is then the work done.
+   */
   let rateWindow = { start: performance.now(), generations: 0, rate: undefined };
   /** Milliseconds this run has been running or stepping on this page, and when that last began. */
   let elapsed = 0;
   let since = 0;
-  /** Recent (time, episodes done) while running, for the time left. */
-  let samples = [];
+  /** The pace of the work while running, for the time left and the speed at full speed. */
+  const pace = createPace();
+  /** The cores the workers share (the time left plays the trials out over them). */
+  const cores = Math.max(1, Math.floor(Number(globalThis.navigator?.hardwareConcurrency)) || 1);
   const busy = () => store.state.running || store.state.stepsPending > 0;
   const elapsedNow = () => elapsed + (since ? performance.now() - since : 0);
 
@@ -68,20 +71,18 @@ export function createStatus(store, { announce, workElsewhere = () => 0 }) {
    */
   const workDone = (st) => (st.done || st.loaded ? st.work_done : Math.min(st.work_total, st.work_done + workElsewhere()));
 
-  /** The time left, in words, from the recent rate of work ('' until there is one). */
-  function timeLeft(st, done) {
-    const now = performance.now();
-    if (!busy()) { samples = []; return ''; }
-    samples.push([now, done]);
-    while (samples.length > 2 && now - samples[1][0] > RATE_WINDOW_MS) samples.shift();
-    const [t0, w0] = samples[0];
-    if (now - t0 < 1500 || done <= w0) return '';
-    const perMs = (done - w0) / (now - t0);
-    return ` · about ${duration((st.work_total - done) / perMs)} left`;
+  /**
+   * The time left, in words, from the recent pace of work ('' until there is one): at full speed over the trials left
+   * and the workers (time-left.js), else as one trial's worth on one core.
+   */
+  function timeLeft(st, done, plan) {
+    if (!busy()) { pace.reset(); return ''; }
+    const ms = pace.sample(performance.now(), done, plan ?? { running: [st.work_total - done], queued: [], workers: 1 }, plan ? cores : 1);
+    return ms === undefined ? '' : ` · about ${duration(ms)} left`;
   }
 
   /** The whole experiment: how much is done (fixed evaluations included) and how long the rest should take. */
-  function showProgress(st) {
+  function showProgress(st, plan) {
     const done = workDone(st);
     const share = st.work_total > 0 ? done / st.work_total : 1;
     if (els.progress.value !== share) els.progress.value = share;
@@ -89,7 +90,7 @@ export function createStatus(store, { announce, workElsewhere = () => 0 }) {
     let tail = '';
     if (st.loaded) tail = ' (opened from a file)';
     else if (st.done) tail = elapsed > 0 ? ` · finished after ${duration(elapsedNow())} of running` : ' · finished';
-    else tail = `${timeLeft(st, done)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
+    else tail = `${timeLeft(st, done, plan)}${elapsed > 0 || since ? ` · ${duration(elapsedNow())} so far` : ''}`;
     // The time left first: on a phone the end of the line is cut.
     setText(els.progressText, `${pctText}${tail} · ${st.trials} × ${st.generations + 1} generations`);
     els.progress.setAttribute('aria-valuetext', `${pctText}${tail}`);
@@ -129,6 +130,17 @@ export function createStatus(store, { announce, workElsewhere = () => 0 }) {
     return `evaluating generation ${st.current_generation}: ${Math.floor(st.progress * 100)}%`;
   }
 
+  /**
+   * Generations a second (undefined until measured): at full speed the work done over the last seconds in generations'
+   * worth of it, as the run takes the workers' trials in all at once; else the generations taken in.
+   */
+  function speed(st, plan) {
+    if (!plan) return rateWindow.rate;
+    const perMs = pace.perMs();
+    const perGeneration = st.work_total / Math.max(1, st.trials * (st.generations + 1));
+    return perMs === undefined ? undefined : (1000 * perMs) / perGeneration;
+  }
+
   /** Redraws the status line from a fresh `Run.status()`. */
   function refresh() {
     last = performance.now();
@@ -159,9 +171,10 @@ export function createStatus(store, { announce, workElsewhere = () => 0 }) {
       setText(els.preyMean, fmt(st.prey_mean));
       setText(els.preyEscape, rates(escape(st.prey_capture_rate), escape(st.prey_best_capture_rate)));
     }
-    setText(els.speed, !running ? '0' : rateWindow.rate === undefined ? '–' : rateWindow.rate.toFixed(1));
+    const plan = schedule(st);
+    showProgress(st, plan);
+    setText(els.speed, !running ? '0' : speed(st, plan)?.toFixed(1) ?? '–');
     setText(els.fingerprint, st.fingerprint);
-    showProgress(st);
   }
 
   store.on('generations', ({ n, stepEnded }) => {
@@ -178,7 +191,7 @@ export function createStatus(store, { announce, workElsewhere = () => 0 }) {
     if (running !== wasRunning) announce(running ? 'Evolution running.' : `Paused. ${summary()}`);
     wasRunning = running;
   });
-  store.on('run', () => { elapsed = 0; since = 0; samples = []; refresh(); });
+  store.on('run', () => { elapsed = 0; since = 0; pace.reset(); refresh(); });
   store.on('finished', () => announce(`The run is finished. ${summary(store.state.run.status())}`));
 
   return {

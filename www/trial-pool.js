@@ -224,5 +224,26 @@ export function createTrialPool(host) {
       }
       return work;
     },
+    /**
+     * What is left of the experiment, trial by trial, for the time left (status.js): { running (the work left of
+     * each trial a worker evolves now), queued (that of each trial not handed out yet), workers }, or null when no
+     * trials are out. `st` is the run's `status()`.
+     */
+    schedule(st) {
+      const k0 = current();
+      if (!active || k0 === undefined) return null;
+      const { run } = host.app;
+      const whole = run.trial_work(st.generations, true);
+      const running = [];
+      const queued = [];
+      for (let k = k0; k < st.trials; k++) {
+        const r = reached.get(k);
+        if (r?.done) continue;
+        let done = r ? run.trial_work(r.generation, false) : 0;
+        if (k === k0) done = Math.max(done, run.trial_work(st.current_generation, false));
+        (holder(k) === undefined ? queued : running).push(Math.max(0, whole - done));
+      }
+      return { running, queued, workers: host.slots().length };
+    },
   };
 }
