@@ -151,7 +151,7 @@ fn all_problems_are_listed_and_long_values_are_shortened() {
     let long = format!("#{}=1", "x".repeat(500));
     let e = problems(&long);
     assert!(
-        e[0].chars().count() < 260 && e[0].contains("… (420 more of 500 characters)"),
+        e[0].chars().count() < 280 && e[0].contains("… (420 more of 500 characters)"),
         "{e:?}"
     );
     let flood = format!("#population={}", "9".repeat(5000));

@@ -18,8 +18,8 @@ use predator_cga::config::{
     Movement, ARENA_SIZE, D_MAX, MAX_STEPS_PER_EVALUATION, MAX_STEPS_PER_GENERATION,
 };
 use predator_cga::formats::{
-    comparison_link, pair_link, predator_link, run_link, run_link_of, Link, LinkProblem, Params,
-    StartChoice,
+    comparison_link, pair_link, predator_link, run_link, run_link_of, with_origin, Link,
+    LinkProblem, Origin, Params, StartChoice,
 };
 use predator_cga::{Chromosome, Config, FitnessVariant};
 use proptest::prelude::*;
@@ -375,4 +375,62 @@ fn related_fields_read_back_in_the_links_order() {
     // And the other way round.
     let swapped = Link::parse("#population=400&elitism=300").unwrap();
     assert_same(swapped.params(), back.params(), link);
+}
+
+/// A link to a run's best predator says whose best it was (`generation=4&trial=1`), and
+/// reads back with that name; one half of it, one without a `c` or one past the run's
+/// end is refused, saying why.
+#[test]
+fn a_predator_link_keeps_the_generation_and_trial_it_names() {
+    let c = Chromosome::uniform(3);
+    let origin = Origin {
+        generation: 4,
+        trial: 1,
+    };
+    let link = with_origin(
+        predator_link(&c, StartChoice::Fixed(3), &Params::default()),
+        Some(origin),
+    );
+    assert_eq!(link, format!("#c={c}&start=3&generation=4&trial=1"));
+    let back = Link::parse(&link).expect(&link);
+    assert_eq!(back.origin(), Some(origin));
+    assert_eq!(back.chromosome(), Some(c));
+    assert_eq!(
+        origin.to_string(),
+        "the best predator of generation 4, trial 1"
+    );
+    assert_eq!(Link::parse(&format!("#c={c}")).unwrap().origin(), None);
+    let refused = |link: &str, problem: LinkProblem, needle: &str| {
+        let e = Link::parse(link).expect_err(link);
+        assert_eq!(e.problems(), &[problem], "{link}: {e}");
+        assert!(e.to_string().contains(needle), "{link}: {e}");
+    };
+    refused(
+        &format!("#c={c}&generation=4"),
+        LinkProblem::OriginHalf,
+        "give both or neither",
+    );
+    refused(
+        "#generation=4&trial=1",
+        LinkProblem::OriginWithoutChromosome,
+        "need the chromosome",
+    );
+    refused(
+        &format!("#c={c}&generation=301&trial=1"),
+        LinkProblem::OriginPastEnd {
+            generation: 301,
+            trial: 1,
+            generations: 300,
+            trials: 5,
+        },
+        "not in a run of 5 trials of 300 generations",
+    );
+    refused(
+        &format!("#c={c}&generation=four&trial=1"),
+        LinkProblem::OriginNumber {
+            key: "generation",
+            value: "four".into(),
+        },
+        "'four' is not a whole number",
+    );
 }

@@ -267,14 +267,16 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     assert!(back.params().equals(&p));
 
     let policy = Policy::uniform(3).expect("a policy");
-    let link = predator_link(&policy, &Params::new(), Some(5), None).expect("a link");
+    let link = predator_link(&policy, &Params::new(), Some(5), None, None, None).expect("a link");
     assert_eq!(link, format!("#c={}&start=5", "3".repeat(64)));
     let back = Link::parse(&link).expect("parses");
     assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
     assert_eq!(back.start(), Some(5));
     assert!(!back.random_start());
-    let random = Link::parse(&predator_link(&policy, &Params::new(), None, None).expect("a link"))
-        .expect("parses");
+    let random = Link::parse(
+        &predator_link(&policy, &Params::new(), None, None, None, None).expect("a link"),
+    )
+    .expect("parses");
     assert!(random.random_start() && random.start().is_none());
     assert!(Link::parse("").expect("empty").is_empty());
     assert_eq!(Link::parse("").expect("empty").workers(), None);

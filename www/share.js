@@ -61,12 +61,15 @@ export function createSharing(wasm, store, ui) {
     }
   }
 
-  /** The link (fragment) to `policy` (borrowed) from `start` in the world of `trial` of the current run. */
-  function linkTo(policy, trial, start, prey = null) {
+  /**
+   * The link (fragment) to `policy` (borrowed) from `start` in the world of `trial` of the current run; with
+   * `generation`, the link says the predator is that generation's best in that trial, and keeps that name.
+   */
+  function linkTo(policy, trial, start, prey = null, generation = undefined) {
     const { run } = store.state;
     const params = run.params();
     params.set('seed', run.trial_seed(trial));
-    const link = wasm.predator_link(policy, params, start.fixed, prey?.text());
+    const link = wasm.predator_link(policy, params, start.fixed, prey?.text(), generation, generation === undefined ? undefined : trial + 1);
     params.free();
     return link;
   }
@@ -74,7 +77,9 @@ export function createSharing(wasm, store, ui) {
   /** The link to the shown predator (from its start, in its trial's world), or null when there is none. */
   function predatorLink() {
     const { shown } = store.state;
-    return shown.policy ? linkTo(shown.policy, shown.trial, shown.start, shown.prey) : null;
+    if (!shown.policy) return null;
+    const best = shown.kind === 'best' || shown.kind === 'follow';
+    return linkTo(shown.policy, shown.trial, shown.start, shown.prey, best ? shown.generation : undefined);
   }
 
   /** The link to the comparison shown: the predator of the table `vs` the other, from its start, in its trial's world. */
@@ -87,10 +92,10 @@ export function createSharing(wasm, store, ui) {
     return link;
   }
 
-  /** Copies the link to the predator with `chromosome` (64 digits) of `trial`, from `start`. */
-  function copyPredator(chromosome, trial, start) {
+  /** Copies the link to the predator with `chromosome` (64 digits), the best of `generation` of `trial`, from `start`. */
+  function copyPredator(chromosome, trial, start, generation) {
     const policy = wasm.Policy.parse(chromosome);
-    const link = linkTo(policy, trial, start);
+    const link = linkTo(policy, trial, start, null, generation);
     policy.free();
     copy(base() + link, 'Link to this predator');
   }
@@ -232,8 +237,11 @@ export function createSharing(wasm, store, ui) {
     if (policy) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
-      // One of the paper's predators keeps its name (www/gallery.js), as the comparison gives it.
-      actions.showOwn('link', policy, ui.replay.validStart(start), paperNote(policy.text()), link.prey_policy() ?? null);
+      // A run's best keeps the name the link gives it (generation=…&trial=…); one of the paper's predators keeps
+      // its name (www/gallery.js), as the comparison gives it.
+      const named = link.origin_name();
+      const note = named ? `${named[0].toUpperCase()}${named.slice(1)}, of the run that shared it` : paperNote(policy.text());
+      actions.showOwn('link', policy, ui.replay.validStart(start), note, link.prey_policy() ?? null);
       // `vs=…`: the predator it is compared with, side by side from the same start.
       const versus = link.versus_policy();
       if (versus) actions.compareWith(versus);

@@ -241,7 +241,7 @@ export function createSummary(store, ui) {
     els.arena.scrollIntoView({ block: 'start', behavior: scrollBehavior() });
   });
   els.share.addEventListener('click', () => {
-    if (best) ui.sharing.copyPredator(best.chromosome, best.trial, { fixed: 1 });
+    if (best) ui.sharing.copyPredator(best.chromosome, best.trial, { fixed: 1 }, best.generation);
   });
 
   return {

@@ -7,6 +7,8 @@
 //! - `#c=<64 octal digits>[&start=<k>|random]` opens a predator in its replay, in the
 //!   world of the seed and parameters the link may also name; with `&prey=<64 digits>`
 //!   it replays that predator against an evolved prey (docs/model.md section 10);
+//!   `&generation=<g>&trial=<t>` says it is the best predator of generation g of trial t
+//!   of the run that shared it (`link/origin.rs`), and the page names it so;
 //! - `#c=<64 digits>&vs=<64 digits>[&start=…]` opens two predators side by side, both
 //!   from the same start, to compare them (against the rule prey);
 //! - `mode=prey&against=<64 digits>` or `mode=coevolve` beside a run's keys says what
@@ -21,11 +23,13 @@
 //! a link with any is not used at all. Links are written by [`run_link`],
 //! [`predator_link`] and their kin (`link/write.rs`), and read back the same.
 
+mod origin;
 mod problem;
 mod write;
 
+pub use origin::Origin;
 pub use problem::{LinkError, LinkProblem, MAX_LISTED};
-pub use write::{comparison_link, pair_link, predator_link, run_link, run_link_of};
+pub use write::{comparison_link, pair_link, predator_link, run_link, run_link_of, with_origin};
 
 use super::params::Params;
 use crate::cga::chromosome::Chromosome;
@@ -70,6 +74,11 @@ pub struct Link {
     against: Option<Chromosome>,
     /// `prey`: the evolved prey the predator `c` is replayed against.
     prey: Option<Chromosome>,
+    /// `generation` and `trial` as given, read into `origin` once all keys are in.
+    generation: Option<u32>,
+    trial: Option<u32>,
+    /// The generation and trial the predator `c` was the best of, if the link says.
+    origin: Option<Origin>,
 }
 
 /// The most Web Workers a link may ask for: each compiles the wasm and holds its memory,
@@ -114,7 +123,18 @@ impl Link {
         if !text.contains(['=', '&']) {
             let key = decode(text).unwrap_or_default();
             let known = [
-                "c", "start", "vs", "v", "workers", "present", "embed", "mode", "against", "prey",
+                "c",
+                "start",
+                "generation",
+                "trial",
+                "vs",
+                "v",
+                "workers",
+                "present",
+                "embed",
+                "mode",
+                "against",
+                "prey",
             ]
             .contains(&key.as_str())
                 || names.contains(&key);
@@ -177,6 +197,21 @@ impl Link {
                 problems.push(LinkProblem::AgainstWithoutPrey)
             }
             _ => {}
+        }
+        // (A `generation` or `trial` that is no number is reported once, as that.)
+        if !problems
+            .iter()
+            .any(|p| matches!(p, LinkProblem::OriginNumber { .. }))
+        {
+            match Origin::read(
+                link.generation,
+                link.trial,
+                link.chromosome.is_some(),
+                &link.params.config,
+            ) {
+                Ok(origin) => link.origin = origin,
+                Err(p) => problems.push(p),
+            }
         }
         if link.prey.is_some() && link.chromosome.is_none() {
             problems.push(LinkProblem::PreyWithoutChromosome);
@@ -246,6 +281,14 @@ impl Link {
                     value: value.to_string(),
                 }),
             },
+            "generation" => {
+                self.generation = Some(Origin::number("generation", value)?);
+                Ok(())
+            }
+            "trial" => {
+                self.trial = Some(Origin::number("trial", value)?);
+                Ok(())
+            }
             "workers" => match value.parse::<u32>() {
                 Ok(n) if (1..=MAX_WORKERS).contains(&n) => {
                     self.workers = Some(n);
@@ -332,5 +375,10 @@ impl Link {
     /// Where to replay the predator from, if the link says.
     pub fn start(&self) -> Option<StartChoice> {
         self.start
+    }
+
+    /// The generation and trial the shared predator was the best of, if the link says.
+    pub fn origin(&self) -> Option<Origin> {
+        self.origin
     }
 }

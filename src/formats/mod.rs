@@ -29,8 +29,8 @@ pub mod starts;
 pub mod trace;
 
 pub use link::{
-    comparison_link, pair_link, predator_link, run_link, run_link_of, Link, LinkError, LinkProblem,
-    StartChoice,
+    comparison_link, pair_link, predator_link, run_link, run_link_of, with_origin, Link, LinkError,
+    LinkProblem, Origin, StartChoice,
 };
 pub use params::{Params, ParamsError, DEFAULT_SEED};
 pub use run_file::{RunFile, RunFileError, TrialFile};

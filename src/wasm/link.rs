@@ -87,6 +87,12 @@ impl Link {
     pub fn random_start(&self) -> bool {
         self.0.start() == Some(StartChoice::Random)
     }
+
+    /// The shared predator's name when the link says whose best it was
+    /// (`generation=…&trial=…`): "the best predator of generation 4, trial 1".
+    pub fn origin_name(&self) -> Option<String> {
+        self.0.origin().map(|o| o.to_string())
+    }
 }
 
 /// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters;
@@ -112,13 +118,16 @@ pub fn run_link(
 
 /// The link that opens `policy` in the replay, from fixed start `start` (1-based) or
 /// a random one (undefined), in the world of `params`.
-/// With `prey` (64 digits) the link replays the predator against that evolved prey.
+/// With `prey` (64 digits) the link replays the predator against that evolved prey; with
+/// `generation` and `trial` (1-based) it says whose best the predator was.
 #[wasm_bindgen]
 pub fn predator_link(
     policy: &Policy,
     params: &Params,
     start: Option<u32>,
     prey: Option<String>,
+    generation: Option<u32>,
+    trial: Option<u32>,
 ) -> Result<String, JsError> {
     let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
     let prey = prey
@@ -126,12 +135,11 @@ pub fn predator_link(
         .map(Chromosome::parse)
         .transpose()
         .map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))?;
-    Ok(formats::pair_link(
-        &policy.chromosome,
-        prey.as_ref(),
-        start,
-        &params.0,
-    ))
+    let origin = generation
+        .zip(trial)
+        .map(|(generation, trial)| formats::Origin { generation, trial });
+    let link = formats::pair_link(&policy.chromosome, prey.as_ref(), start, &params.0);
+    Ok(formats::with_origin(link, origin))
 }
 
 /// The link that opens `policy` and `versus` side by side, both from fixed start

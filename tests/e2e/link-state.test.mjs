@@ -67,6 +67,36 @@ test('a run link stays; choosing a generation gives its predator\'s link, follow
   }
 });
 
+test('a link to a run\'s generation keeps its name: the page that opens it says "generation 4, trial 1"', async () => {
+  const { context, page, errors } = await openApp(env, runHash({ ...SMALL, seed: 42 }));
+  let hash;
+  try {
+    await stepTo(page, 5);
+    // Generation 4's best, as the generation list or the summary's card chooses it.
+    await page.evaluate(() => {
+      const { store, replay } = window.predatorApp;
+      store.actions.showBest({ trial: 0, generation: 4, start: { fixed: 2 }, ...replay.pairOf(0, 4) });
+    });
+    hash = await hashOf(page);
+    assert.match(hash, /&generation=4&trial=1/, `the link says whose best it is (${hash})`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+  const opened = await openApp(env, hash);
+  try {
+    const seen = await opened.page.evaluate(() => ({
+      caption: document.getElementById('arena-caption').textContent, origin: document.getElementById('policy-origin').textContent,
+    }));
+    assert.match(seen.caption, /generation 4, trial 1/, `the caption keeps the name (${seen.caption})`);
+    assert.match(seen.origin, /generation 4, trial 1/, `and so does the table's heading (${seen.origin})`);
+    assert.doesNotMatch(seen.caption, /shared by a link/);
+    assert.deepEqual(opened.errors, []);
+  } finally {
+    await opened.context.close();
+  }
+});
+
 test('the paper\'s settings need no link; presentation mode alone is #present', async () => {
   const { context, page, errors } = await openApp(env, '');
   try {

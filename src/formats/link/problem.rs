@@ -60,6 +60,19 @@ pub enum LinkProblem {
     /// Text given as a link that holds no `name=value` pair at all (see
     /// [`Link::parse_required`](super::Link::parse_required)).
     NotALink { text: String },
+    /// A `generation` or `trial` value that is not a whole number.
+    OriginNumber { key: &'static str, value: String },
+    /// A `generation` without a `trial`, or the other way round.
+    OriginHalf,
+    /// A `generation` and `trial` without a `c` they name.
+    OriginWithoutChromosome,
+    /// A `generation` or `trial` past the last of the link's configuration.
+    OriginPastEnd {
+        generation: u32,
+        trial: u32,
+        generations: u32,
+        trials: u32,
+    },
     /// How many more problems there were past the [`MAX_LISTED`] listed.
     More { count: usize },
 }
@@ -118,7 +131,7 @@ impl fmt::Display for LinkProblem {
             ),
             LinkProblem::Parameter(ParamsError::Unknown { name }) => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, and parameters such as population)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, generation, trial, and parameters such as population)",
                 quoted(name)
             ),
             // Its values are quoted already; the bound is for the message as a whole.
@@ -127,7 +140,7 @@ impl fmt::Display for LinkProblem {
             }
             LinkProblem::Unknown { key } => write!(
                 f,
-                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, and parameters such as population)",
+                "{} is not a parameter of this page (known: c, start, seed, vs, workers, present, embed, prey, mode, against, generation, trial, and parameters such as population)",
                 quoted(key)
             ),
             LinkProblem::Mode(e) => write!(f, "parameter 'mode': {e}"),
@@ -153,6 +166,28 @@ impl fmt::Display for LinkProblem {
                 "{} is not a link: a link is the part after '#' of the page's address, name=value \
                  pairs such as seed=42&population=100 or c=<64 digits>",
                 quoted(text)
+            ),
+            LinkProblem::OriginNumber { key, value } => write!(
+                f,
+                "parameter '{key}': {} is not a whole number",
+                quoted(value)
+            ),
+            LinkProblem::OriginHalf => write!(
+                f,
+                "parameters 'generation' and 'trial' name a predator's generation and trial together: give both or neither"
+            ),
+            LinkProblem::OriginWithoutChromosome => write!(
+                f,
+                "parameters 'generation' and 'trial' need the chromosome ('c') they name"
+            ),
+            LinkProblem::OriginPastEnd {
+                generation,
+                trial,
+                generations,
+                trials,
+            } => write!(
+                f,
+                "parameters 'generation' and 'trial': generation {generation} of trial {trial} is not in a run of {trials} trials of {generations} generations"
             ),
             LinkProblem::More { count } => {
                 let s = if *count == 1 { "" } else { "s" };

@@ -2,7 +2,7 @@
 //! the predator links (`#c=…`, with a prey or a predator to compare with, and the
 //! start), each reading back as the same [`super::Link`].
 
-use super::StartChoice;
+use super::{Origin, StartChoice};
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::side::Side;
@@ -99,4 +99,12 @@ fn predator_parts(mut parts: Vec<String>, start: StartChoice, params: &Params) -
     });
     parts.extend(run_part(params, false));
     format!("#{}", parts.join("&"))
+}
+
+/// `link` (a predator link) with the generation and trial its predator was the best of.
+pub fn with_origin(link: String, origin: Option<Origin>) -> String {
+    match origin {
+        Some(o) => format!("{link}&{}", o.part()),
+        None => link,
+    }
 }
