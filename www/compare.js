@@ -18,6 +18,7 @@ const els = {
   generation: $('compare-generation'), generationGo: $('compare-generation-go'), copy: $('compare-copy'),
   cancel: $('compare-cancel'), predatorSensors: $('show-predator-sensors'), preySensors: $('show-prey-sensors'),
   zones: $('show-zones'),
+  policyPanel: $('policy-panel'),
 };
 
 /** How long a finished comparison stays in view before it starts again (presentation mode loops it). */
@@ -82,6 +83,7 @@ export function createCompare(wasm, store, ui) {
     const on = Boolean(compare && shown.policy);
     els.panel.hidden = !on;
     document.body.classList.toggle('comparing', on);
+    placeTable(on && compare.role === 'original');
     if (!on) {
       for (const r of c.replays) r?.free();
       c.replays = [null, null];
@@ -110,13 +112,30 @@ export function createCompare(wasm, store, ui) {
     update();
   }
 
-  /** The captions over the two arenas. */
+  /**
+   * Compared with an edited copy, the policy table (where the copy is edited) comes right under the comparison, so
+   * an edit and the replay it changes are in view together; it goes back to its place after. It moves only when it
+   * must (a move would take the focus from a cell being edited).
+   */
+  const tableHome = document.createComment(' the policy table\'s place ');
+  els.policyPanel.before(tableHome);
+  function placeTable(underComparison) {
+    const there = els.panel.nextElementSibling === els.policyPanel;
+    if (underComparison && !there) els.panel.after(els.policyPanel);
+    else if (!underComparison && there) tableHome.after(els.policyPanel);
+    document.body.classList.toggle('comparing-copy', underComparison);
+  }
+
+  /** Whether the policy table is on the page now (presentation mode may hide it). */
+  const tableShown = () => els.policyPanel.getClientRects().length > 0;
+
+  /** The captions over the two arenas ("· in the policy table" beside the one the table shows, while it shows). */
   function relabel() {
     if (!store.state.compare || !store.state.shown.policy) return;
     sides().forEach((side, i) => {
       const mark = document.createElement('span');
       mark.className = 'in-table';
-      mark.textContent = side.table ? ' · in the policy table' : '';
+      mark.textContent = side.table && tableShown() ? ' · in the policy table' : '';
       els.labels[i].replaceChildren(side.label, mark);
       els.canvases[i].setAttribute('aria-label', `Arena of ${side.label}: its episode from the shared start`);
     });
@@ -199,9 +218,14 @@ export function createCompare(wasm, store, ui) {
   function fillGenerations() {
     const { run, shown } = store.state;
     const trial = Math.min(shown.trial, Math.max(run.trials_started() - 1, 0));
-    // Not the predator shown itself: it would be its own opponent.
-    const own = (shown.kind === 'best' || shown.kind === 'follow') && shown.trial === trial ? shown.generation : undefined;
-    const gens = [...run.replay_generations(trial)].filter((g) => g !== own);
+    // Not the predator shown itself, however it came (its generation, a link, the gallery, a paste): it would be its
+    // own opponent.
+    const text = shown.policy.text();
+    const same = (g) => {
+      const best = run.best_policy(trial, g);
+      try { return best.text() === text; } finally { best.free(); }
+    };
+    const gens = [...run.replay_generations(trial)].filter((g) => !same(g));
     els.generation.replaceChildren(...gens.map((g) => new Option(`${g} (trial ${trial + 1})`, `${trial}/${g}`)));
     if (!gens.length) els.generation.replaceChildren(new Option('none recorded yet', ''));
     els.generation.disabled = els.generationGo.disabled = !gens.length;
@@ -254,6 +278,7 @@ export function createCompare(wasm, store, ui) {
   const refreshOpen = () => { els.open.disabled = !store.state.shown.policy; };
   store.on('shown', (detail) => { refreshOpen(); if (!detail.following) record(Boolean(detail.keepFrame)); });
   store.on('compare', () => record());
+  store.on('present', () => requestAnimationFrame(relabel));
   store.on('run', () => record(true));
   refreshOpen();
 

@@ -258,3 +258,60 @@ test('on a phone the two arenas are stacked; in presentation mode they are the c
     }
   }
 });
+
+test('compared with an edited copy at 1280×720 the table to edit is right under the comparison; presenting two predators names no hidden table', async () => {
+  const { context, page, errors } = await openApp(env, `#c=${byGeneration[270]}&start=1`, { viewport: { width: 1280, height: 720 } });
+  try {
+    await page.getByRole('button', { name: 'Compare with…' }).click();
+    await page.getByRole('button', { name: 'Compare with an edited copy' }).click();
+    await waitDrawn(page);
+    const box = (id) => page.evaluate((i) => {
+      const r = document.getElementById(i).getBoundingClientRect();
+      return { top: r.top + scrollY, bottom: r.bottom + scrollY, h: r.height };
+    }, id);
+    const [panel, policy, a0, a1, l1] = [await box('compare-panel'), await box('policy-panel'), await box('compare-arena-0'), await box('compare-arena-1'), await box('compare-label-1')];
+    assert.ok(policy.top >= panel.bottom && policy.top - panel.bottom < 40, `the policy table's panel follows the comparison (${policy.top - panel.bottom} px under it)`);
+    assert.ok(l1.h > 30, `the copy's caption wraps (${l1.h} px)`);
+    assert.equal(a0.top, a1.top, 'and the arenas stay level all the same');
+    await screenshot(page, 'compare-copy-1280x720');
+    // Closing the comparison puts the table back in its place.
+    await page.getByRole('button', { name: 'Close comparison' }).click();
+    assert.ok((await box('policy-panel')).top > (await box('plot-panel')).top, 'closed, the table is back beside the arena');
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+  const presenting = await openApp(env, `#c=${byGeneration[1]}&vs=${byGeneration[270]}&start=1&present`, { viewport: { width: 1280, height: 720 } });
+  try {
+    await waitDrawn(presenting.page);
+    const seen = await presenting.page.evaluate(() => ({
+      table: document.getElementById('policy-panel').getClientRects().length > 0,
+      labels: [0, 1].map((i) => document.getElementById(`compare-label-${i}`).textContent),
+    }));
+    assert.equal(seen.table, false, 'presenting two predators, the table is put away');
+    assert.ok(!seen.labels.some((l) => /policy table/.test(l)), `and no caption names it (${seen.labels})`);
+    assert.deepEqual(presenting.errors, []);
+  } finally {
+    await presenting.context.close();
+  }
+});
+
+test('the Compare dialog does not offer the predator shown as its own opponent, however it came', async () => {
+  const { context, page, errors } = await openApp(env, '#seed=42&population=24&generations=40&starts_per_generation=4&fixed_positions=8&fixed_interval=3&trials=2');
+  try {
+    await stepTo(page, 3);
+    // Generation 2's best, pasted in as a chromosome: the same predator by another road.
+    const digits = await page.evaluate(() => window.predatorApp.run.best_policy(0, 2).text());
+    const others = await page.evaluate(() => [0, 1, 3].filter((g) => window.predatorApp.run.best_policy(0, g).text() !== window.predatorApp.run.best_policy(0, 2).text()));
+    await page.locator('#files-panel summary').click();
+    await page.locator('#chromosome-input').fill(digits);
+    await page.locator('#chromosome-load').click();
+    await page.getByRole('button', { name: 'Compare with…' }).click();
+    const offered = await page.locator('#compare-generation option').evaluateAll((os) => os.map((o) => o.value));
+    assert.ok(!offered.includes('0/2'), `generation 2, the predator shown, is not offered (${offered})`);
+    for (const g of others) assert.ok(offered.includes(`0/${g}`), `generation ${g} is (${offered})`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
