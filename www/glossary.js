@@ -1,5 +1,5 @@
 // glossary.js: the words the page cannot avoid (generation, trial, fixed start positions, champion, fingerprint,
-// CIAO, cyclic genetic algorithm, state, fitness, capture rate), each defined once in the panel "Words used on this
+// CIAO, cyclic genetic algorithm, state, fitness, capture rate, the fittest), each defined once in the panel "Words used on this
 // page", and reached from where the word first appears: that word becomes a link to its definition, which opens the
 // panel and takes the focus (a definition a keyboard, a screen reader and a touch screen all reach; no hover tooltip).
 
@@ -23,6 +23,9 @@ export const TERMS = [
   ['capture', 'Capture rate',
     'The share of chases that end with the predator catching the prey (closer than about 19 units): 30% means 3 chases in 10.',
     '#plot-note', 'capture rate'],
+  ['fittest', 'Fittest (in the status line)',
+    'The one predator (or prey) of the latest generation with the best fitness, on its own 10 starts. The rate before the brackets is the whole population\'s; the one in brackets is the fittest one\'s alone. Fitness also counts how close a predator gets (how far a prey keeps away), so the fittest need not catch (or escape) the most: its rate can be below the population\'s, on only 10 chases.',
+    '.status', 'fittest'],
   ['state', 'State (situation)',
     'What the predator knows at one moment: where the nearest obstacle is (8 possibilities) and where the prey is (8). 8 × 8 = 64 states, one row and column of the policy table each.',
     '#policy-help', 'states'],

@@ -73,13 +73,15 @@ export function createMode(wasm, store, ui) {
     } catch {
       return; // no gallery: the other choices remain
     }
-    const before = els.against.options[0];
+    // In a group of their own, so each option is short enough to read whole in the list ("Generation 300").
+    const group = document.createElement('optgroup');
+    group.label = `The paper's predators (seed ${data.seed}, trial ${data.trial})`;
     for (const p of [...data.predators].reverse()) {
       const value = `gallery-${p.generation}`;
       choices.set(value, { label: `The paper's generation ${p.generation} (seed ${data.seed}, trial ${data.trial})`, digits: () => p.chromosome });
-      const o = new Option(choices.get(value).label, value);
-      els.against.insertBefore(o, before);
+      group.append(new Option(`Generation ${p.generation}`, value));
     }
+    els.against.prepend(group);
     els.against.value = `gallery-${data.predators[data.predators.length - 1].generation}`;
     render();
   })();

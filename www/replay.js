@@ -2,6 +2,7 @@
 // replays the predator the store names, and says which in the caption, the policy table's heading and the table.
 import { createLists } from './lists.js';
 import { createPlayer } from './player.js';
+import { MODE } from './modes.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -92,9 +93,17 @@ export function createReplay(wasm, store, ui) {
     return start;
   }
 
+  /**
+   * What a generation's best is, for the captions: what evolves is what they name. A prey run's best prey faces its
+   * fixed predator (docs/model.md section 10), the one the policy table then shows.
+   */
+  const bestWords = () => ({ [MODE.prey]: 'best prey, against the fixed predator', [MODE.coevolve]: 'champions, predator and prey' }[store.state.mode.kind] ?? 'best predator');
+
   /** Where the shown predator comes from, in words (for the policy table's heading). */
   function origin(shown) {
-    const best = (s) => `Best predator of generation ${s.generation} (trial ${s.trial + 1})`;
+    const best = (s) => (store.state.mode.kind === MODE.prey
+      ? `The fixed predator the prey evolve against, as generation ${s.generation}'s best prey (trial ${s.trial + 1}) faces it`
+      : `Best predator of generation ${s.generation} (trial ${s.trial + 1})`);
     const own = (s) => s.note || { link: 'A predator shared by a link', pasted: 'A chromosome pasted in' }[s.kind];
     switch (shown.kind) {
       case 'none': return 'No predator yet: generation 0 has not been evaluated.';
@@ -117,9 +126,7 @@ export function createReplay(wasm, store, ui) {
     const latestTrial = st.latest_trial();
     const latest = st.latest_generation();
     const where = shown.start.fixed ? `fixed start ${shown.start.fixed} of ${worldFor(shown.trial).fixed_count()}` : 'a random start';
-    // What evolves is what the caption names: a prey run's best prey faces its fixed predator (docs/model.md section 10).
-    const best = { prey: 'best prey, against the fixed predator', coevolve: 'champions, predator and prey' }[st.mode()] ?? 'best predator';
-    const what = `trial ${shown.trial + 1}, generation ${shown.generation}'s ${best}, from ${where}`;
+    const what = `trial ${shown.trial + 1}, generation ${shown.generation}'s ${bestWords()}, from ${where}`;
     if (latest === undefined || (latestTrial === shown.trial && latest === shown.generation)) return `Following the evolution: ${what}.`;
     const next = latestTrial === shown.trial ? `generation ${latest}` : `trial ${latestTrial + 1}, generation ${latest}`;
     return `Following the evolution: replaying ${what} to its end; next: ${next}.`;
@@ -130,7 +137,7 @@ export function createReplay(wasm, store, ui) {
     switch (shown.kind) {
       case 'none': return 'Fixed start 1: nothing has been evaluated yet. Press Start (or Step) to evolve.';
       case 'follow': return followLabel(shown);
-      case 'best': return `Replay: trial ${shown.trial + 1}, generation ${shown.generation}'s best predator, from ${describeStart(shown.start, shown.trial)}.`;
+      case 'best': return `Replay: trial ${shown.trial + 1}, generation ${shown.generation}'s ${bestWords()}, from ${describeStart(shown.start, shown.trial)}.`;
       case 'edited': return `Replay of the edited predator, from ${describeStart(shown.start, shown.trial)}.`;
       default: return `Replay: ${origin(shown).replace(/\.$/, '')}, from ${describeStart(shown.start, shown.trial)}.`;
     }

@@ -11,7 +11,8 @@ const els = {
   state: $('status-state'), trial: $('status-trial'), generation: $('status-generation'), work: $('status-work'),
   best: $('status-best'), mean: $('status-mean'), capture: $('status-capture'), speed: $('status-speed'),
   side: $('status-side'), rateName: $('status-rate-name'), prey: $('status-prey'), preyBest: $('status-prey-best'),
-  preyMean: $('status-prey-mean'), preyEscape: $('status-prey-escape'),
+  preyMean: $('status-prey-mean'), preyEscape: $('status-prey-escape'), captureFittest: $('status-capture-fittest'),
+  preyEscapeFittest: $('status-prey-escape-fittest'),
   fingerprint: $('fingerprint'), progress: $('run-progress'), progressText: $('run-progress-text'),
 };
 
@@ -40,10 +41,14 @@ export const pct = (v) => (v === undefined || v === null ? '–' : `${(100 * v).
 /** An escape rate from a capture rate (undefined stays undefined). */
 const escape = (capture) => (capture === undefined || capture === null ? capture : 1 - capture);
 /**
- * A population's rate and its fittest one's, as the status line shows them: "40.0% (fittest 55.0%)". The fittest is
- * the one with the best fitness, on its own starts: its rate can be below the population's.
+ * Shows a population's rate in `el` and its fittest one's in `fittestEl`: "40.0% (fittest 55.0%)". The fittest is
+ * the one with the best fitness, on its own starts: its rate can be below the population's (the glossary's
+ * "fittest", linked from the status line, says why).
  */
-const rates = (rate, best) => (rate === undefined ? '–' : `${pct(rate)} (fittest ${pct(best)})`);
+function rates(el, fittestEl, rate, best) {
+  setText(el, pct(rate));
+  setText(fittestEl, rate === undefined ? '–' : pct(best));
+}
 
 /** Wires the status line to `store`; returns `{ tick(now), refresh(), summary(), pct }`. */
 export function createStatus(store, { announce, workElsewhere = () => 0, schedule = () => null }) {
@@ -162,14 +167,15 @@ export function createStatus(store, { announce, workElsewhere = () => 0, schedul
     const prey = st.mode === MODE.prey;
     const co = st.mode === MODE.coevolve;
     setText(els.rateName, prey ? 'escape rate' : 'capture rate');
-    setText(els.capture, prey ? rates(escape(st.capture_rate), escape(st.best_capture_rate)) : rates(st.capture_rate, st.best_capture_rate));
+    if (prey) rates(els.capture, els.captureFittest, escape(st.capture_rate), escape(st.best_capture_rate));
+    else rates(els.capture, els.captureFittest, st.capture_rate, st.best_capture_rate);
     els.side.hidden = !(prey || co);
     setText(els.side, prey ? 'prey:' : 'predators:');
     els.prey.hidden = !co;
     if (co) {
       setText(els.preyBest, fmt(st.prey_best));
       setText(els.preyMean, fmt(st.prey_mean));
-      setText(els.preyEscape, rates(escape(st.prey_capture_rate), escape(st.prey_best_capture_rate)));
+      rates(els.preyEscape, els.preyEscapeFittest, escape(st.prey_capture_rate), escape(st.prey_best_capture_rate));
     }
     const plan = schedule(st);
     showProgress(st, plan);

@@ -129,6 +129,31 @@ test('defect 7: a prey run\'s caption and note say what evolves, its status whic
     assert.doesNotMatch(note, /[0-7]{64}/, `the note names the predator, not its 64 digits (${note})`);
     assert.match(note, /paper's generation 270/);
     assert.match(await page.locator('#status').textContent(), /escape rate [\d.]+% \(fittest [\d.]+%\)/);
+    // The fittest's rate, which can be below the population's, is explained where it stands: a link to its meaning.
+    const fittest = page.locator('#status a.term', { hasText: 'fittest' });
+    await fittest.click();
+    assert.match(await page.evaluate(() => document.activeElement.parentElement.nextElementSibling.textContent), /can be below the population's/);
+    // A generation chosen to replay is its best prey's episode, not a "best predator"'s.
+    await page.evaluate(() => {
+      const { store, replay } = window.predatorApp;
+      store.actions.showBest({ trial: 0, generation: 1, start: { fixed: 1 }, ...replay.pairOf(0, 1) });
+    });
+    const chosen = await page.locator('#arena-caption').textContent();
+    assert.match(chosen, /generation 1's best prey, against the fixed predator/, chosen);
+    assert.doesNotMatch(await page.locator('#policy-origin').textContent(), /^Best predator/, 'the table\'s heading names the fixed predator');
+    // Every choice of predator is readable whole in the list, at 1280 px and on a phone.
+    for (const width of [1280, 390]) {
+      await page.setViewportSize({ width, height: 800 });
+      const cut = await page.evaluate(() => {
+        const select = document.getElementById('mode-against');
+        const cs = getComputedStyle(select);
+        const ctx = document.createElement('canvas').getContext('2d');
+        ctx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+        const room = select.clientWidth - 28; // the padding and the arrow
+        return [...select.options].filter((o) => ctx.measureText(o.textContent).width > room).map((o) => o.textContent);
+      });
+      assert.deepEqual(cut, [], `at ${width} px no choice is cut`);
+    }
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
