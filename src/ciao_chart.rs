@@ -84,6 +84,16 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     panels: &[(String, &Ciao)],
 ) -> Result<Vec<CellMap>, String> {
+    draw_marked(root, panels, None)
+}
+
+/// [`draw`], with cell `marked` (row i, column j) of every panel outlined: the pair
+/// chosen to replay (the page's pressed cell).
+pub fn draw_marked<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[(String, &Ciao)],
+    marked: Option<(usize, usize)>,
+) -> Result<Vec<CellMap>, String> {
     root.fill(&WHITE).map_err(to_text)?;
     let (_, height) = root.dim_in_pixel();
     let (grid, scale) = root.split_vertically(height.saturating_sub(SCALE_STRIP).max(1));
@@ -92,18 +102,20 @@ pub fn draw<DB: DrawingBackend>(
     let areas = grid.split_evenly((rows, columns));
     let mut maps = Vec::with_capacity(panels.len());
     for ((title, ciao), area) in panels.iter().zip(&areas) {
-        maps.push(panel(area, title, ciao)?);
+        maps.push(panel(area, title, ciao, marked)?);
     }
     draw_scale(&scale)?;
     root.present().map_err(to_text)?;
     Ok(maps)
 }
 
-/// One matrix: cells, axes and title.
+/// One matrix: cells, axes and title, and the `marked` cell outlined. An empty one has
+/// no ticks (its range is a placeholder: they would read "0 0 0 1 1 1").
 fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     ciao: &Ciao,
+    marked: Option<(usize, usize)>,
 ) -> Result<CellMap, String> {
     let cells = edges(&ciao.generations);
     let (lo, hi) = match (cells.first(), cells.last()) {
@@ -123,8 +135,8 @@ fn panel<DB: DrawingBackend>(
         .disable_mesh()
         .x_desc("prey champion's generation")
         .y_desc("predator champion's generation")
-        .x_labels(7)
-        .y_labels(7)
+        .x_labels(if cells.is_empty() { 0 } else { 7 })
+        .y_labels(if cells.is_empty() { 0 } else { 7 })
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
         .label_style(font)
@@ -156,6 +168,18 @@ fn panel<DB: DrawingBackend>(
     chart
         .draw_series(LineSeries::new([(lo, lo), (hi, hi)], BLACK.mix(0.35)))
         .map_err(to_text)?;
+    // The pair chosen: a thick orange outline inside a black one, seen on white and on
+    // dark blue alike.
+    if let Some((i, j)) = marked.filter(|&(i, j)| i < n && j < n) {
+        let ((x0, x1), (y0, y1)) = (cells[j], cells[i]);
+        let corners = [(x0, y0), (x1, y1)];
+        chart
+            .draw_series([
+                Rectangle::new(corners, BLACK.stroke_width(5)),
+                Rectangle::new(corners, RGBColor(255, 140, 0).stroke_width(3)),
+            ])
+            .map_err(to_text)?;
+    }
     let (xs, ys) = chart.plotting_area().get_pixel_range();
     Ok(CellMap {
         pixels: (xs.start, xs.end, ys.start, ys.end),
@@ -267,6 +291,35 @@ mod tests {
         );
         assert_eq!(at(0.5, 0.1), Some((2, 1)));
         assert_eq!(at(-0.2, 0.5), None, "left of the plot");
+    }
+
+    #[test]
+    fn the_pair_chosen_is_outlined_and_an_empty_matrix_has_no_ticks() {
+        let ciao = Ciao {
+            generations: vec![0, 10],
+            capture_rates: vec![0.0, 0.5, 1.0, 0.25],
+        };
+        let svg = |ciao: &Ciao, marked| {
+            let mut out = String::new();
+            let root = SVGBackend::with_string(&mut out, (400, 400)).into_drawing_area();
+            draw_marked(&root, &[("trial 1".to_string(), ciao)], marked).unwrap();
+            drop(root);
+            out
+        };
+        let orange = "#FF8C00";
+        assert!(svg(&ciao, Some((1, 0))).contains(orange));
+        assert!(!svg(&ciao, None).contains(orange));
+        assert!(!svg(&ciao, Some((2, 0))).contains(orange), "no such cell");
+        let empty = Ciao {
+            generations: vec![],
+            capture_rates: vec![],
+        };
+        let text = svg(&empty, None);
+        let ticks = text
+            .split("</text>")
+            .filter(|t| matches!(t.rsplit('>').next().map(str::trim), Some("0" | "1")))
+            .count();
+        assert_eq!(ticks, 0, "no ticks on an empty matrix:\n{text}");
     }
 
     #[test]

@@ -15,6 +15,8 @@ const REDRAW_MS = 300;
 const CELL_BUDGET_MS = 3;
 
 const $ = (id) => document.getElementById(id);
+/** The canvas's name (the pair chosen is added to it). */
+const CANVAS_LABEL = 'Heatmap of the capture rate of each predator champion (rows, by generation) against each prey champion (columns), on the trial\'s fixed start positions.';
 
 /** Wires the CIAO panel to `store`; `ui` holds notify and the replay. Returns `{ tick(now), grid() }`. */
 export function createCiao(wasm, store, ui) {
@@ -76,7 +78,8 @@ export function createCiao(wasm, store, ui) {
     if (k === drawn) return;
     drawn = k;
     try {
-      g.draw(els.canvas, els.canvas.clientWidth || 420, els.canvas.clientHeight || 400, window.devicePixelRatio || 1);
+      const [i, j] = chosenCell ? chosenCell.split(',').map(Number) : [];
+      g.draw(els.canvas, els.canvas.clientWidth || 420, els.canvas.clientHeight || 400, window.devicePixelRatio || 1, i, j);
     } catch (e) {
       ui.notify(e.message ?? String(e));
     }
@@ -125,7 +128,12 @@ export function createCiao(wasm, store, ui) {
       th.scope = 'row';
       th.textContent = String(gens[i]);
       row.append(th);
-      for (let j = 0; j < k; j++) row.insertCell().textContent = pct(g.capture_rate(i, j));
+      for (let j = 0; j < k; j++) {
+        const cell = row.insertCell();
+        cell.textContent = pct(g.capture_rate(i, j));
+        // The pair chosen, marked for a screen reader too (the canvas outlines it).
+        if (chosenCell === `${i},${j}`) { cell.setAttribute('aria-current', 'true'); cell.className = 'chosen'; }
+      }
     }
     els.table.replaceChildren(caption, head, body);
     const options = [new Option('Choose a pair…', '')];
@@ -135,8 +143,10 @@ export function createCiao(wasm, store, ui) {
       }
     }
     els.cell.replaceChildren(...options);
-    // The pair replayed stays chosen in the list as the matrix grows.
-    if (chosenCell && options.some((o) => o.value === chosenCell)) els.cell.value = chosenCell;
+    // The pair replayed stays chosen in the list as the matrix grows, and the canvas's description names it.
+    const chosen = options.find((o) => o.value === chosenCell && chosenCell);
+    if (chosen) els.cell.value = chosenCell;
+    els.canvas.setAttribute('aria-label', `${CANVAS_LABEL}${chosen ? ` The pair chosen, outlined: ${chosen.textContent}.` : ''}`);
   }
 
   /** The list's value of the pair replayed last ("i,j"), or ''. */
@@ -162,6 +172,7 @@ export function createCiao(wasm, store, ui) {
     // A pressed cell is the pair chosen in the list too.
     chosenCell = `${i},${j}`;
     els.cell.value = chosenCell;
+    drawn = -1; // outlined at the next frame, and marked in the table
     ui.announce?.(`${note}: replaying it in the arena.`);
   }
 
@@ -179,6 +190,7 @@ export function createCiao(wasm, store, ui) {
   });
 
   store.on('run', () => {
+    els.canvas.setAttribute('aria-label', CANVAS_LABEL);
     chosenTrial = null;
     chosenCell = '';
     drawn = -1;

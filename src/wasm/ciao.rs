@@ -111,17 +111,22 @@ impl CiaoGrid {
     }
 
     /// Draws the computed square on `canvas` (`width`×`height` CSS pixels at `dpr`),
-    /// as the CLI's `ciao.svg` draws a trial's panel.
+    /// as the CLI's `ciao.svg` draws a trial's panel, with cell (`row`, `column`)
+    /// outlined when both are given (the pair chosen to replay).
     pub fn draw(
         &mut self,
         canvas: HtmlCanvasElement,
         width: u32,
         height: u32,
         dpr: f64,
+        row: Option<u32>,
+        column: Option<u32>,
     ) -> Result<(), JsError> {
         let area = canvas_area(canvas, width.max(120), height.max(120), dpr, "CIAO")?;
         let (square, title) = (self.grid.square(), format!("trial {}", self.trial + 1));
-        self.cells = ciao_chart::draw(&area, &[(title, &square)]).map_err(js_error)?;
+        let marked = row.zip(column).map(|(i, j)| (i as usize, j as usize));
+        self.cells =
+            ciao_chart::draw_marked(&area, &[(title, &square)], marked).map_err(js_error)?;
         Ok(())
     }
 

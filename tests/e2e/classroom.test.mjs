@@ -9,7 +9,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { setup, openApp, runHash, SMALL, ROOT, stepOnce, waitIdle, axeViolations } from './helpers.mjs';
+import { setup, openApp, runHash, SMALL, ROOT, stepOnce, waitIdle, axeViolations, canvasStats } from './helpers.mjs';
 
 let env;
 before(async () => { env = await setup(); });
@@ -160,9 +160,9 @@ test('defect 7: a prey run\'s caption and note say what evolves, its status whic
   }
 });
 
-test('defect 8: a pressed CIAO cell is the pair chosen in the list, and replayed', async () => {
-  const hash = `${runHash({ ...SMALL, trials: 1, generations: 9 })}&mode=coevolve`;
-  const { context, page, errors } = await openApp(env, hash);
+test('defect 8: a pressed CIAO cell is the pair chosen in the list, and replayed, marked on the matrix and in its numbers; cells of 24 px and more', async () => {
+  const hash = `${runHash({ ...SMALL, trials: 1, generations: 33 })}&mode=coevolve`;
+  const { context, page, errors } = await openApp(env, hash, { viewport: { width: 1280, height: 720 } });
   try {
     await page.locator('#speed').selectOption('max');
     await page.keyboard.press('Space');
@@ -171,6 +171,19 @@ test('defect 8: a pressed CIAO cell is the pair chosen in the list, and replayed
     await page.locator('#summary-close').click().catch(() => {});
     await page.locator('#ciao').scrollIntoViewIfNeeded();
     const box = await page.locator('#ciao').boundingBox();
+    // Twelve champions a side: each cell at least 24 px wide at 1280×720 (the core says which cell is under a pixel).
+    const runs = await page.evaluate(({ w, h }) => {
+      const g = window.predatorApp.ciao.grid();
+      const lengths = new Map();
+      for (let x = 0; x < w; x++) {
+        const c = g.cell_at(x, h * 0.45);
+        if (c.length === 2) lengths.set(c[1], (lengths.get(c[1]) ?? 0) + 1);
+      }
+      return [...lengths.values()];
+    }, { w: box.width, h: box.height });
+    assert.equal(runs.length, 12, `twelve columns (${runs})`);
+    assert.ok(Math.min(...runs) >= 24, `each at least 24 px wide (${runs})`);
+    const before = await canvasStats(page, 'ciao');
     await page.mouse.click(box.x + box.width * 0.55, box.y + box.height * 0.45);
     await page.waitForFunction(() => document.getElementById('ciao-cell').value !== '', null, { timeout: 5_000 });
     const chosen = await page.evaluate(() => {
@@ -180,6 +193,15 @@ test('defect 8: a pressed CIAO cell is the pair chosen in the list, and replayed
     const [, p, q] = /Predator of generation (\d+) against prey of generation (\d+)/.exec(chosen.text);
     assert.ok(chosen.caption.includes(`predator champion of generation ${p} against the prey champion of generation ${q}`),
       `the list names the pair the arena replays (${chosen.text} / ${chosen.caption})`);
+    // Marked: outlined on the matrix, named in the canvas's description, and the current cell of its numbers.
+    await page.waitForFunction((h) => window.predatorApp && document.getElementById('ciao').getAttribute('aria-label').includes('The pair chosen'), before.hash, { timeout: 5_000 });
+    assert.notEqual((await canvasStats(page, 'ciao')).hash, before.hash, 'the matrix is drawn again, the cell outlined');
+    const current = await page.evaluate(() => [...document.querySelectorAll('#ciao-table td[aria-current="true"]')].map((td) => {
+      const row = td.parentElement.querySelector('th').textContent;
+      const col = td.closest('table').tHead.rows[0].cells[td.cellIndex].textContent;
+      return `${row}/${col}`;
+    }));
+    assert.deepEqual(current, [`${p}/${q}`], 'the numbers mark the same pair as current');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
