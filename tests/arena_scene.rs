@@ -227,9 +227,14 @@ fn the_current_perception_zones_are_the_predators_situation() {
             assert!(bands.iter().all(|b| b.1 == percept.obstacle));
             let texts: Vec<_> = s.labels.iter().map(|l| l.text.clone()).collect();
             if percept.target != Situation::None {
-                assert!(texts.contains(&format!("target {}", percept.target.name())));
+                assert!(texts.contains(&format!("target {}", percept.target.plain())));
                 named += 1;
             }
+            if percept.obstacle != Situation::None {
+                assert!(texts.contains(&format!("obstacle {}", percept.obstacle.plain())));
+            }
+            // The zones are named in plain words, never the code's (`near_right`).
+            assert!(texts.iter().all(|t| !t.contains('_')), "{texts:?}");
             assert_eq!(parts(&s, |p| matches!(p, Part::Zone { .. })).len(), 7);
         }
     }

@@ -25,7 +25,6 @@ import { createStatus } from './status.js';
 import { createStore } from './state.js';
 import { createSummary } from './summary.js';
 import { createUndo } from './undo.js';
-import { plainSituations } from './words.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -42,7 +41,7 @@ const wasmExports = await init();
 const store = createStore(wasm);
 const { actions } = store;
 const names = {
-  situations: plainSituations(wasm.situation_names()),
+  situations: wasm.situation_plain_names(),
   predatorActions: wasm.predator_action_names(),
   preyActions: wasm.prey_action_names(),
 };

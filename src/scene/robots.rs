@@ -190,7 +190,7 @@ pub(super) fn perception_zones(
         if current {
             let mid = along((z.from + z.to) / 2.0, (z.inner + z.outer) / 2.0);
             names.push(zone_name(
-                format!("target {}", z.situation.name()),
+                format!("target {}", z.situation.plain()),
                 mid,
                 "#6b4400",
             ));
@@ -217,7 +217,7 @@ pub(super) fn perception_zones(
         if current {
             let mid = along(bearing, (b.from + b.to) / 2.0) - Vec2::new(0.0, 14.0 * u);
             names.push(zone_name(
-                format!("obstacle {}", b.situation.name()),
+                format!("obstacle {}", b.situation.plain()),
                 mid,
                 PREDATOR_DARK,
             ));

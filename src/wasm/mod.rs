@@ -46,7 +46,7 @@ pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
 pub use policy::{
     predator_action_names, prey_action_names, prey_band_names, prey_sector_names,
-    prey_state_reachable, situation_names, Policy,
+    prey_state_reachable, situation_names, situation_plain_names, Policy,
 };
 pub use run::{paper_generations, Run};
 pub use trial::TrialRunner;

@@ -5,7 +5,7 @@
 use super::js_error;
 use crate::cga::chromosome::{Chromosome, BLOCKS};
 use crate::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
-use crate::world::perception::SITUATION_NAMES;
+use crate::world::perception::{SITUATION_NAMES, SITUATION_PLAIN};
 use crate::world::prey_perception::{self, BAND_NAMES, SECTOR_NAMES};
 use wasm_bindgen::prelude::*;
 
@@ -100,6 +100,13 @@ impl Policy {
 #[wasm_bindgen]
 pub fn situation_names() -> Vec<String> {
     SITUATION_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// The eight situations in plain words ("near, on the right"), by index: the core's one
+/// list of them, which the arena's zone labels use too.
+#[wasm_bindgen]
+pub fn situation_plain_names() -> Vec<String> {
+    SITUATION_PLAIN.iter().map(|s| s.to_string()).collect()
 }
 
 /// The predator's movement names (Table 1), by code.

@@ -41,6 +41,12 @@ impl Situation {
     pub fn name(self) -> &'static str {
         SITUATION_NAMES[self as usize]
     }
+
+    /// Its name in words a student knows ("nothing", "near, on the right", …): what the
+    /// arena's zone labels and the page's table headings say.
+    pub fn plain(self) -> &'static str {
+        SITUATION_PLAIN[self as usize]
+    }
 }
 
 /// The paper's names, by index.
@@ -53,6 +59,18 @@ pub const SITUATION_NAMES: [&str; 8] = [
     "near_front",
     "medium_front",
     "far_ahead",
+];
+
+/// The paper's names in plain words, by index (the CLI and the files keep the paper's).
+pub const SITUATION_PLAIN: [&str; 8] = [
+    "nothing",
+    "near, on the right",
+    "far, on the right",
+    "near, on the left",
+    "far, on the left",
+    "near, in front",
+    "medium distance, in front",
+    "far ahead",
 ];
 
 /// The predator's situation: nearest obstacle and target.
