@@ -294,3 +294,50 @@ fn a_still_start_shows_both_robots_at_step_zero() {
     let s = check_frame(&model, &rec, 0, &Options::default());
     assert!(s.labels.iter().any(|l| l.text == "step 0 of 100"));
 }
+
+/// The text scale makes the scene's words and the boxes behind them larger, from the
+/// same corners, and leaves every shape as it was; 1 is the scene as it always was.
+#[test]
+fn the_text_scale_makes_the_words_larger_and_only_them() {
+    let model = Model::new(&Config::default());
+    let (caught, _) = episodes(&model);
+    let frame = caught.frames() - 1;
+    let at = |text_scale: f64| {
+        let options = Options {
+            zones: true,
+            text_scale,
+            ..Options::default()
+        };
+        scene(&model, &caught, frame, &options)
+    };
+    let (plain, large) = (at(1.0), at(1.85));
+    assert_eq!(plain.shapes().count(), large.shapes().count());
+    assert!(
+        plain.shapes().zip(large.shapes()).all(|(a, b)| a == b),
+        "the shapes are unchanged"
+    );
+    assert_eq!(plain.labels.len(), large.labels.len());
+    assert!(
+        plain.labels.len() >= 2,
+        "the step and the capture, at least"
+    );
+    for (a, b) in plain.labels.iter().zip(&large.labels) {
+        assert_eq!(a.text, b.text);
+        assert!(
+            (b.size / a.size - 1.85).abs() < 1e-9,
+            "{} → {}",
+            a.size,
+            b.size
+        );
+    }
+    let smallest = large
+        .labels
+        .iter()
+        .map(|l| l.size)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        smallest >= 20.0,
+        "the smallest text at 1.85 is {smallest} px"
+    );
+    assert_eq!(at(f64::NAN), plain, "a scale that is no number is 1");
+}

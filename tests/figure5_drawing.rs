@@ -319,3 +319,38 @@ fn extreme_values_draw_promptly() {
     };
     draws_within(far, std::time::Duration::from_secs(5)).unwrap();
 }
+
+/// The style's text scale makes every word of the figure larger, and only its words:
+/// at 1.7 (the page's presentation mode) the smallest text of a 1,000 px picture is
+/// 1.7 times the smallest at 1, past 20 px on screen, and its lines are the same.
+#[test]
+fn the_text_scale_makes_the_words_larger_and_only_them() {
+    use predator_cga::figure5::{draw_styled, style::Figure5Style};
+    let drawn = |scale: f64| {
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, (1000, 560)).into_drawing_area();
+            let style = Figure5Style { text_scale: scale };
+            draw_styled(&root, &[sample()], &style).unwrap();
+        }
+        out
+    };
+    let (plain, large) = (drawn(1.0), drawn(1.7));
+    // The SVG backend writes font-size as the font's size / 1.24.
+    let smallest = |out: &str| {
+        texts(out)
+            .iter()
+            .map(|(tag, _)| 1.24 * attr(tag, "font-size"))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (a, b) = (smallest(&plain), smallest(&large));
+    assert!((b / a - 1.7).abs() < 0.1, "{a} → {b}");
+    assert!(b >= 20.0, "the smallest text at 1.7 is {b} px");
+    let mean = |out: &str| polylines_in(out, RGBColor(31, 119, 180)).len();
+    assert_eq!(mean(&plain), mean(&large), "the lines are the same lines");
+    assert_eq!(
+        drawn(f64::NAN),
+        plain,
+        "a text scale that is no number is 1"
+    );
+}

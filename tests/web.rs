@@ -396,7 +396,7 @@ fn the_plot_draws() {
     for _ in 0..4 {
         run.step_generation();
     }
-    draw_figure5(canvas(), &run, 600, 360, 2.0).expect("plots");
+    draw_figure5(canvas(), &run, 600, 360, 2.0, 1.0).expect("plots");
 }
 
 /// A field of a plain JavaScript object (as `Run.status()` gives them).

@@ -4,7 +4,7 @@
 // module only steps one shared frame counter and writes the captions.
 import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
-import { scaled } from './text-scale.js';
+import { textScale } from './text-scale.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -37,7 +37,11 @@ export function createCompare(wasm, store, ui) {
   ui.gallery.then((data) => { gallery = data; fillGallery(); relabel(); });
 
   for (const [i, canvas] of els.canvases.entries()) {
-    new ResizeObserver(() => { const { css, dpr } = scaled(canvas.clientWidth || 300, 1.85); views[i].resize(css, dpr); c.needsDraw = true; })
+    new ResizeObserver(() => {
+      views[i].resize(canvas.clientWidth || 300, window.devicePixelRatio || 1);
+      views[i].set_text_scale(textScale(1.85));
+      c.needsDraw = true;
+    })
       .observe(canvas);
   }
 

@@ -4,7 +4,7 @@ import { flashClock } from './motion.js';
 import { GLYPHS } from './policy.js';
 import { download } from './share.js';
 import { setText } from './status.js';
-import { scaled } from './text-scale.js';
+import { textScale } from './text-scale.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -34,9 +34,9 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   /** Sizes the canvas to its CSS box (not for a printout: resized, it would print blank, before its next frame). */
   function resize() {
     if (window.matchMedia('print').matches) return;
+    view.resize(els.canvas.clientWidth || 420, window.devicePixelRatio || 1);
     // In presentation mode its text grows with the view (www/text-scale.js).
-    const { css, dpr } = scaled(els.canvas.clientWidth || 420, 1.85);
-    view.resize(css, dpr);
+    view.set_text_scale(textScale(1.85));
     p.needsDraw = true;
   }
   new ResizeObserver(resize).observe(els.canvas);

@@ -5,7 +5,7 @@
 
 import { MODE } from './modes.js';
 import { pct } from './status.js';
-import { scaled } from './text-scale.js';
+import { textScale } from './text-scale.js';
 
 const PLOT_MS = 300;
 
@@ -56,10 +56,10 @@ export function createPlot(wasm, store, { notify, budget }) {
     const height = canvas.clientHeight || 360;
     const t0 = performance.now();
     try {
+      const dpr = window.devicePixelRatio || 1;
       // In presentation mode its text grows with the view (www/text-scale.js).
-      const { dpr, s } = scaled(width, 1.7);
-      if (bands) bands.draw(canvas, width, height, window.devicePixelRatio || 1);
-      else wasm.draw_figure5(canvas, store.state.run, Math.round(width / s), Math.round(height / s), dpr);
+      if (bands) bands.draw(canvas, width, height, dpr);
+      else wasm.draw_figure5(canvas, store.state.run, width, height, dpr, textScale(1.7));
     } catch (e) {
       notify(e.message ?? String(e));
     }

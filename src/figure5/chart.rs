@@ -7,7 +7,8 @@ use super::axes::{fitness_range, on_axis, percent};
 use super::data::Figure5Data;
 use super::legend::Legend;
 use super::style::{
-    caption, failure, rate_axis, rate_colour, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS,
+    caption, failure, rate_axis, rate_colour, Drawn, Figure5Style, GENERATION_COLOUR, MEAN_COLOUR,
+    TRIAL_COLOURS,
 };
 use crate::cga::over_trials::mean_over_trials;
 use plotters::coord::Shift;
@@ -38,11 +39,23 @@ pub fn draw_panels<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
+    draw_styled(root, panels, &Figure5Style::default())
+}
+
+/// [`draw_panels`] in `style` (its text scale).
+pub fn draw_styled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Figure5Data],
+    style: &Figure5Style,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
     let drawn = || -> Drawn {
         root.fill(&WHITE)?;
         let areas = root.split_evenly((panels.len().max(1), 1));
         for (area, data) in areas.iter().zip(panels) {
-            draw_panel(area, data, panels.len() > 1)?;
+            draw_panel(area, data, panels.len() > 1, style)?;
         }
         Ok(root.present()?)
     };
@@ -50,41 +63,45 @@ where
 }
 
 /// Draws one population's panel onto `root` (already white); `several_panels` when it
-/// shares the picture with others.
+/// shares the picture with others; its text at `style`'s scale.
 fn draw_panel<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     data: &Figure5Data,
     several_panels: bool,
+    style: &Figure5Style,
 ) -> Drawn
 where
     DB::ErrorType: 'static,
 {
     let (width, height) = root.dim_in_pixel();
-    let narrow = width < 520;
+    // Narrow for its text: a picture with larger text is narrower for it.
+    let narrow = f64::from(width) / style.text() < 520.0;
     let x_max = data.generations.max(1);
     let (y_lo, y_hi) = fitness_range(data);
-    let size = if narrow { 12 } else { 14 };
+    let size = style.px(if narrow { 12 } else { 14 });
     let font = ("sans-serif", size);
     let margin = if narrow { 8 } else { 12 };
     // The legend's grid, centred under the chart.
-    let legend = Legend::lay_out(root, data, narrow, width as i32 - 2 * margin)?;
+    let legend = Legend::lay_out(root, data, narrow, width as i32 - 2 * margin, style)?;
     let strip = legend.height();
     let (chart_area, legend_area) = root.split_vertically((height as i32 - strip).max(1));
-    // About one fitness label per 30 px of plot, so a short chart does not crowd its axes.
-    let y_labels = ((height as i32 - strip - 90) / 30).clamp(3, 10) as usize;
+    // About one fitness label per 30 px of plot (more for larger text), so a short chart
+    // does not crowd its axes.
+    let per_label = style.px(30) as i32;
+    let y_labels = ((height as i32 - strip - 3 * per_label) / per_label).clamp(3, 10) as usize;
     let rate_colour = rate_colour(data.role);
 
     let mut chart = ChartBuilder::on(&chart_area)
         .caption(
             caption(data.role, several_panels, narrow),
-            ("sans-serif", if narrow { 14 } else { 16 }),
+            ("sans-serif", style.px(if narrow { 14 } else { 16 })),
         )
         .margin(margin)
         .margin_bottom(4)
-        .x_label_area_size(if narrow { 34 } else { 40 })
-        .y_label_area_size(if narrow { 50 } else { 60 })
+        .x_label_area_size(style.px(if narrow { 34 } else { 40 }))
+        .y_label_area_size(style.px(if narrow { 50 } else { 60 }))
         // Room for "100%" and, clear of it, the rotated axis title.
-        .right_y_label_area_size(if narrow { 62 } else { 76 })
+        .right_y_label_area_size(style.px(if narrow { 62 } else { 76 }))
         .build_cartesian_2d(0u32..x_max, y_lo..y_hi)?
         .set_secondary_coord(0u32..x_max, 0.0f64..100.0);
 

@@ -5,7 +5,8 @@
 
 use super::data::Figure5Data;
 use super::style::{
-    band_colour, rate_colour, rate_name, Drawn, GENERATION_COLOUR, MEAN_COLOUR, TRIAL_COLOURS,
+    band_colour, rate_colour, rate_name, Drawn, Figure5Style, GENERATION_COLOUR, MEAN_COLOUR,
+    TRIAL_COLOURS,
 };
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -144,17 +145,18 @@ pub(super) struct Legend {
 
 impl Legend {
     /// The legend of `data` on `root`, in `avail` px across (the picture less its
-    /// margins); `narrow` picks smaller fonts and shorter words.
+    /// margins); `narrow` picks smaller fonts and shorter words, `style` their scale.
     pub(super) fn lay_out<DB: DrawingBackend>(
         root: &DrawingArea<DB, Shift>,
         data: &Figure5Data,
         narrow: bool,
         avail: i32,
+        style: &Figure5Style,
     ) -> Drawn<Legend>
     where
         DB::ErrorType: 'static,
     {
-        let size: u32 = if narrow { 11 } else { 12 };
+        let size: u32 = style.px(if narrow { 11 } else { 12 });
         let font = TextStyle::from(("sans-serif", size).into_font());
         let entries = legend_entries(data, narrow);
         let mut item = 0;

@@ -34,5 +34,5 @@ pub mod numbers;
 pub mod style;
 
 pub use bands::Band;
-pub use chart::{draw, draw_panels};
+pub use chart::{draw, draw_panels, draw_styled};
 pub use data::Figure5Data;

@@ -16,6 +16,36 @@ pub(crate) fn failure(e: impl std::fmt::Display) -> String {
     format!("cannot draw Figure 5: {e}")
 }
 
+/// How large Figure 5 writes: every font, and the room kept for the text, `text_scale`
+/// times its usual size (the page asks for more in presentation mode, so a projector's
+/// back row reads it; 1 elsewhere). The lines and the picture's size stay as they are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Figure5Style {
+    pub text_scale: f64,
+}
+
+impl Default for Figure5Style {
+    fn default() -> Self {
+        Figure5Style { text_scale: 1.0 }
+    }
+}
+
+impl Figure5Style {
+    /// The text scale, made sane: 1 unless finite, and within 0.5 to 3.
+    pub fn text(&self) -> f64 {
+        if self.text_scale.is_finite() {
+            self.text_scale.clamp(0.5, 3.0)
+        } else {
+            1.0
+        }
+    }
+
+    /// `base` pixels of text (or of room for text) at this scale.
+    pub fn px(&self, base: u32) -> u32 {
+        (f64::from(base) * self.text()).round() as u32
+    }
+}
+
 /// Colours of the individual trials (thin lines), cycled.
 pub const TRIAL_COLOURS: [RGBColor; 5] = [
     RGBColor(31, 119, 180),

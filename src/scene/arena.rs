@@ -29,6 +29,21 @@ pub struct Options {
     pub prey_sensors: bool,
     /// A clock in milliseconds, which animates the capture's flash.
     pub now_ms: f64,
+    /// How large the text is: its sizes (and the boxes behind it) times this, the rest
+    /// of the picture as it is. The page asks for more in presentation mode, so a
+    /// projector's back row reads it; 1 elsewhere.
+    pub text_scale: f64,
+}
+
+impl Options {
+    /// The text scale, made sane: 1 unless finite, and within 0.5 to 3.
+    fn text(&self) -> f64 {
+        if self.text_scale.is_finite() {
+            self.text_scale.clamp(0.5, 3.0)
+        } else {
+            1.0
+        }
+    }
 }
 
 impl Default for Options {
@@ -40,6 +55,7 @@ impl Default for Options {
             predator_sensors: true,
             prey_sensors: true,
             now_ms: 0.0,
+            text_scale: 1.0,
         }
     }
 }
@@ -63,7 +79,7 @@ pub fn scene(model: &Model, recording: &Recording, frame: u32, options: &Options
     let sight = recording.sight(model, frame);
     if options.zones {
         let percept = Percept::from_state(usize::from(recording.frame(frame).state));
-        let (shapes, labels) = perception_zones(model, &sight, &percept, u);
+        let (shapes, labels) = perception_zones(model, &sight, &percept, u, options.text());
         scene.inside.extend(shapes);
         scene.labels.extend(labels);
     }
@@ -96,7 +112,7 @@ pub fn scene(model: &Model, recording: &Recording, frame: u32, options: &Options
     capture(&mut scene.over, model, &sight, flash, u);
     hexapod(&mut scene.over, &sight.prey, model.radius, true, u);
     hexapod(&mut scene.over, &sight.predator, model.radius, false, u);
-    let captions = captions(&scene, model, recording, frame);
+    let captions = captions(&scene, model, recording, frame, options.text());
     scene.labels.extend(captions);
     scene
 }
@@ -186,16 +202,18 @@ fn trails(out: &mut Vec<Shape>, recording: &Recording, frame: u32, u: f64) {
     }
 }
 
-/// The step shown, top left, and the capture, top centre, once the episode shows it.
-fn captions(scene: &Scene, model: &Model, recording: &Recording, frame: u32) -> Vec<Label> {
+/// The step shown, top left, and the capture, top centre, once the episode shows it;
+/// their text and boxes `k` times their usual size, from the same top-left corner and
+/// top centre.
+fn captions(scene: &Scene, model: &Model, recording: &Recording, frame: u32, k: f64) -> Vec<Label> {
     let u = scene.unit();
     let shown = frame.min(recording.steps.len() as u32);
     let text = format!("step {shown} of {}", model.steps);
-    let width = 7.0 * text.len() as f64 + 8.0;
+    let width = (7.0 * text.len() as f64 + 8.0) * k;
     let mut labels = vec![Label {
         text,
-        at: scene.from_view(14.0, 13.0),
-        size: 12.0,
+        at: scene.from_view(10.0 + 4.0 * k, 10.0 + 3.0 * k),
+        size: 12.0 * k,
         weight: 600,
         colour: WALL,
         align: Align::Start,
@@ -203,8 +221,8 @@ fn captions(scene: &Scene, model: &Model, recording: &Recording, frame: u32) -> 
         backdrop: Some((
             "rgba(255, 255, 255, 0.8)",
             Fit::Box {
-                min: scene.from_view(10.0, 28.0),
-                size: Vec2::new(width * u, 18.0 * u),
+                min: scene.from_view(10.0, 10.0 + 18.0 * k),
+                size: Vec2::new(width * u, 18.0 * k * u),
             },
         )),
     }];
@@ -212,8 +230,8 @@ fn captions(scene: &Scene, model: &Model, recording: &Recording, frame: u32) -> 
         let mid = scene.side / 2.0;
         labels.push(Label {
             text: format!("Captured at step {t}!"),
-            at: scene.from_view(mid, 39.0),
-            size: 16.0,
+            at: scene.from_view(mid, 34.0 + 5.0 * k),
+            size: 16.0 * k,
             weight: 700,
             colour: "#ffffff",
             align: Align::Centre,
@@ -221,8 +239,8 @@ fn captions(scene: &Scene, model: &Model, recording: &Recording, frame: u32) -> 
             backdrop: Some((
                 "rgba(255, 111, 0, 0.92)",
                 Fit::Box {
-                    min: scene.from_view(mid - 95.0, 60.0),
-                    size: Vec2::new(190.0 * u, 26.0 * u),
+                    min: scene.from_view(mid - 95.0 * k, 34.0 + 26.0 * k),
+                    size: Vec2::new(190.0 * k * u, 26.0 * k * u),
                 },
             )),
         });

@@ -144,12 +144,13 @@ pub(super) fn prey_hazard(model: &Model, sight: &Sight, u: f64) -> Option<Shape>
 }
 
 /// The predator's perception zones, the ones it perceives the frame in strong, and
-/// their names.
+/// their names (their text `k` times its usual size).
 pub(super) fn perception_zones(
     model: &Model,
     sight: &Sight,
     percept: &Percept,
     u: f64,
+    k: f64,
 ) -> (Vec<Shape>, Vec<Label>) {
     let (pose, t) = (&sight.predator, &model.thresholds);
     let heading = angle(pose);
@@ -193,6 +194,7 @@ pub(super) fn perception_zones(
                 format!("target {}", z.situation.plain()),
                 mid,
                 "#6b4400",
+                k,
             ));
         }
     }
@@ -215,23 +217,24 @@ pub(super) fn perception_zones(
         };
         shapes.push(shape(part, segment, None, Some(stroke)));
         if current {
-            let mid = along(bearing, (b.from + b.to) / 2.0) - Vec2::new(0.0, 14.0 * u);
+            let mid = along(bearing, (b.from + b.to) / 2.0) - Vec2::new(0.0, 14.0 * k * u);
             names.push(zone_name(
                 format!("obstacle {}", b.situation.plain()),
                 mid,
                 PREDATOR_DARK,
+                k,
             ));
         }
     }
     (shapes, names)
 }
 
-/// A zone's name, on a light box that stays in the view.
-fn zone_name(text: String, at: Vec2, colour: &'static str) -> Label {
+/// A zone's name, on a light box that stays in the view, `k` times its usual size.
+fn zone_name(text: String, at: Vec2, colour: &'static str, k: f64) -> Label {
     Label {
         text,
         at,
-        size: 11.0,
+        size: 11.0 * k,
         weight: 600,
         colour,
         align: Align::Centre,
@@ -239,8 +242,8 @@ fn zone_name(text: String, at: Vec2, colour: &'static str) -> Label {
         backdrop: Some((
             "rgba(255, 255, 255, 0.88)",
             Fit::Text {
-                pad: 8.0,
-                height: 16.0,
+                pad: 8.0 * k,
+                height: 16.0 * k,
             },
         )),
     }

@@ -21,6 +21,8 @@ pub struct ArenaView {
     dpr: f64,
     /// Whether to draw the predator's perception zones.
     zones: bool,
+    /// The scene's text scale.
+    text_scale: f64,
 }
 
 fn canvas_error(_: JsValue) -> JsError {
@@ -181,6 +183,7 @@ impl ArenaView {
             css,
             dpr: 1.0,
             zones: false,
+            text_scale: 1.0,
         })
     }
 
@@ -208,6 +211,12 @@ impl ArenaView {
         self.zones = on;
     }
 
+    /// Draws the text `scale` times its usual size from now on (the scene's
+    /// `text_scale`: presentation mode's is larger).
+    pub fn set_text_scale(&mut self, scale: f64) {
+        self.text_scale = scale;
+    }
+
     /// Draws `frame` of `replay`; `now_ms` animates the capture flash.
     pub fn draw(
         &self,
@@ -223,6 +232,7 @@ impl ArenaView {
             predator_sensors: predator,
             prey_sensors: prey,
             now_ms,
+            text_scale: self.text_scale,
         };
         self.ctx.save();
         let painted = self.paint(&scene(&replay.model, &replay.recording, frame, &options));

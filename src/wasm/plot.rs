@@ -45,7 +45,8 @@ pub(crate) fn figure5_panels(run: &Run) -> Vec<Figure5Data> {
 }
 
 /// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr` device
-/// pixels per CSS pixel (the canvas is resized when those change).
+/// pixels per CSS pixel (the canvas is resized when those change), its text
+/// `text_scale` times its usual size (presentation mode's is larger).
 #[wasm_bindgen]
 pub fn draw_figure5(
     canvas: HtmlCanvasElement,
@@ -53,9 +54,11 @@ pub fn draw_figure5(
     width: u32,
     height: u32,
     dpr: f64,
+    text_scale: f64,
 ) -> Result<(), JsError> {
     let area = canvas_area(canvas, width.max(50), height.max(50), dpr, "plot")?;
-    figure5::draw_panels(&area, &figure5_panels(run)).map_err(js_error)
+    let style = figure5::style::Figure5Style { text_scale };
+    figure5::draw_styled(&area, &figure5_panels(run), &style).map_err(js_error)
 }
 
 /// The drawing area of `canvas`, `width`×`height` CSS pixels at `dpr` device pixels per

@@ -323,6 +323,7 @@ impl Replay {
             predator_sensors: predator,
             prey_sensors: prey,
             now_ms: 0.0,
+            text_scale: 1.0,
         };
         to_svg(&scene(&self.model, &self.recording, frame, &options))
     }

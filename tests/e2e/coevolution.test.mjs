@@ -53,7 +53,8 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     await page.selectOption('#mode', 'prey');
     await page.waitForFunction(() => window.predatorApp.run.mode() === 'prey');
     const gallery = await page.evaluate(() => window.predatorApp.run.against());
-    assert.match(await page.locator('#mode-against option:checked').textContent(), /The paper's generation 300/, 'the paper\'s champion by default');
+    const checked = await page.locator('#mode-against option:checked').evaluate((o) => `${o.parentElement.label}: ${o.textContent}`);
+    assert.match(checked, /The paper's predators .*: Generation 300$/, `the paper's champion by default (${checked})`);
     await page.selectOption('#mode-against', 'link');
     await page.waitForFunction((g) => window.predatorApp.run.against() !== g, gallery);
     assert.equal(await page.evaluate(() => window.predatorApp.run.against()), FIGURE_4, 'the prey evolve against the link\'s predator');
