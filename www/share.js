@@ -1,6 +1,6 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
 // opening a run file. (The saved run in localStorage is saved-run.js's.)
-import { paperNote } from './gallery.js';
+import { paperNote } from './gallery-panel.js';
 import { splitLessonLink, withLesson } from './lesson-link.js';
 import { openBands } from './sweep-bands.js';
 import { MODE } from './modes.js';
@@ -101,7 +101,7 @@ export function createSharing(wasm, store, ui) {
   }
 
   /** The link that reproduces `run`: its seed, parameters and what it evolves. */
-  const runLink = (run, params) => wasm.run_link(params, run.mode(), run.against());
+  const runLink = (run, params) => wasm.run_link(params, run.status().mode, run.against());
 
   els.share.addEventListener('click', () => {
     const params = store.state.run.params();
@@ -147,7 +147,7 @@ export function createSharing(wasm, store, ui) {
     try {
       const text = run.export_json();
       const params = run.params();
-      const name = `predator-cga-seed${params.seed()}-${run.fingerprint()}.json`;
+      const name = `predator-cga-seed${params.seed()}-${run.status().fingerprint}.json`;
       params.free();
       download(name, new Blob([text], { type: 'application/json' }));
       say('The run was exported as JSON.');
@@ -157,13 +157,13 @@ export function createSharing(wasm, store, ui) {
   });
   els.exportCsv.addEventListener('click', () => {
     const { run } = store.state;
-    download(`predator-cga-${run.fingerprint()}.csv`, new Blob([run.export_csv()], { type: 'text/csv' }));
+    download(`predator-cga-${run.status().fingerprint}.csv`, new Blob([run.export_csv()], { type: 'text/csv' }));
     say('The statistics were downloaded as CSV.');
   });
   els.exportPng.addEventListener('click', () => {
     ui.plot.draw();
     els.plot.toBlob((blob) => {
-      if (blob) { download(`figure5-${store.state.run.fingerprint()}.png`, blob); say('The plot was downloaded as PNG.'); }
+      if (blob) { download(`figure5-${store.state.run.status().fingerprint}.png`, blob); say('The plot was downloaded as PNG.'); }
       else ui.notify('The plot could not be turned into an image.');
     }, 'image/png');
   });
@@ -172,7 +172,7 @@ export function createSharing(wasm, store, ui) {
     const { run } = store.state;
     try {
       const svg = wasm.figure5_svg(run, 900, 560);
-      download(`figure5-${run.fingerprint()}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+      download(`figure5-${run.status().fingerprint}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
       say('The plot was downloaded as SVG.');
     } catch (e) {
       ui.notify(e.message ?? String(e));
@@ -196,7 +196,7 @@ export function createSharing(wasm, store, ui) {
       return;
     }
     if (!(await ui.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
-    const fingerprint = run.fingerprint();
+    const fingerprint = run.status().fingerprint;
     actions.setRun(run);
     say(`Opened ${wasm.shown_text(file.name)}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
@@ -238,7 +238,7 @@ export function createSharing(wasm, store, ui) {
       const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
       els.input.value = policy.text();
       // A run's best keeps the name the link gives it (generation=…&trial=…); one of the paper's predators keeps
-      // its name (www/gallery.js), as the comparison gives it.
+      // its name (www/gallery-panel.js), as the comparison gives it.
       const named = link.origin_name();
       const note = named ? `${named[0].toUpperCase()}${named.slice(1)}, of the run that shared it` : paperNote(policy.text());
       actions.showOwn('link', policy, ui.replay.validStart(start), note, link.prey_policy() ?? null);
@@ -300,7 +300,7 @@ export function createSharing(wasm, store, ui) {
     } else {
       const params = run.params();
       const plain = new wasm.Params();
-      if (!params.equals(plain) || run.mode() !== MODE.predator) hash = runLink(run, params);
+      if (!params.equals(plain) || run.status().mode !== MODE.predator) hash = runLink(run, params);
       params.free();
       plain.free();
     }
