@@ -227,9 +227,14 @@ fn the_current_perception_zones_are_the_predators_situation() {
             assert!(bands.iter().all(|b| b.1 == percept.obstacle));
             let texts: Vec<_> = s.labels.iter().map(|l| l.text.clone()).collect();
             if percept.target != Situation::None {
-                assert!(texts.contains(&format!("target {}", percept.target.name())));
+                assert!(texts.contains(&format!("target {}", percept.target.plain())));
                 named += 1;
             }
+            if percept.obstacle != Situation::None {
+                assert!(texts.contains(&format!("obstacle {}", percept.obstacle.plain())));
+            }
+            // The zones are named in plain words, never the code's (`near_right`).
+            assert!(texts.iter().all(|t| !t.contains('_')), "{texts:?}");
             assert_eq!(parts(&s, |p| matches!(p, Part::Zone { .. })).len(), 7);
         }
     }
@@ -288,4 +293,51 @@ fn a_still_start_shows_both_robots_at_step_zero() {
     let rec = Recording::still(&model, &start);
     let s = check_frame(&model, &rec, 0, &Options::default());
     assert!(s.labels.iter().any(|l| l.text == "step 0 of 100"));
+}
+
+/// The text scale makes the scene's words and the boxes behind them larger, from the
+/// same corners, and leaves every shape as it was; 1 is the scene as it always was.
+#[test]
+fn the_text_scale_makes_the_words_larger_and_only_them() {
+    let model = Model::new(&Config::default());
+    let (caught, _) = episodes(&model);
+    let frame = caught.frames() - 1;
+    let at = |text_scale: f64| {
+        let options = Options {
+            zones: true,
+            text_scale,
+            ..Options::default()
+        };
+        scene(&model, &caught, frame, &options)
+    };
+    let (plain, large) = (at(1.0), at(1.85));
+    assert_eq!(plain.shapes().count(), large.shapes().count());
+    assert!(
+        plain.shapes().zip(large.shapes()).all(|(a, b)| a == b),
+        "the shapes are unchanged"
+    );
+    assert_eq!(plain.labels.len(), large.labels.len());
+    assert!(
+        plain.labels.len() >= 2,
+        "the step and the capture, at least"
+    );
+    for (a, b) in plain.labels.iter().zip(&large.labels) {
+        assert_eq!(a.text, b.text);
+        assert!(
+            (b.size / a.size - 1.85).abs() < 1e-9,
+            "{} → {}",
+            a.size,
+            b.size
+        );
+    }
+    let smallest = large
+        .labels
+        .iter()
+        .map(|l| l.size)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        smallest >= 20.0,
+        "the smallest text at 1.85 is {smallest} px"
+    );
+    assert_eq!(at(f64::NAN), plain, "a scale that is no number is 1");
 }

@@ -25,7 +25,6 @@ import { createStatus } from './status.js';
 import { createStore } from './state.js';
 import { createSummary } from './summary-card.js';
 import { createUndo } from './undo.js';
-import { plainSituations } from './words.js';
 
 const $ = (id) => document.getElementById(id);
 const els = {
@@ -42,7 +41,7 @@ const wasmExports = await init();
 const store = createStore(wasm);
 const { actions } = store;
 const names = {
-  situations: plainSituations(wasm.situation_names()),
+  situations: wasm.situation_plain_names(),
   predatorActions: wasm.predator_action_names(),
   preyActions: wasm.prey_action_names(),
 };
@@ -65,7 +64,11 @@ const ui = { notify, announce, names, budget };
 const plot = createPlot(wasm, store, ui);
 // The progress bar counts the trials the workers evolve ahead of the run too (the evolver exists further down).
 let evolverReady = false;
-const status = createStatus(store, { ...ui, workElsewhere: () => (evolverReady ? evolver.workElsewhere() : 0) });
+const status = createStatus(store, {
+  ...ui,
+  workElsewhere: () => (evolverReady ? evolver.workElsewhere() : 0),
+  schedule: (st) => (evolverReady ? evolver.schedule(st) : null),
+});
 ui.policyTable = createPolicyTable(els.policyTable, names.situations, names.predatorActions, (state, step, code) => {
   try {
     actions.edit(state, step, code);
