@@ -35,6 +35,6 @@ pub mod numbers;
 mod resolution;
 pub mod style;
 
-pub use chart::{draw, draw_panels};
+pub use chart::{draw, draw_panels, draw_styled};
 pub use data::Band;
 pub use data::Figure5Data;

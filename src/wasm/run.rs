@@ -123,7 +123,7 @@ impl Run {
             .map_err(not_opened)
     }
 
-    /// The whole state of a live run as JSON (for localStorage).
+    /// The whole state of a live run as JSON (the page saves in parts: `save_delta`).
     pub fn state_json(&self) -> Result<String, JsError> {
         self.0.state_json().map_err(js_error)
     }
