@@ -161,7 +161,8 @@ export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
     const c = chosen();
     chooseStart(c, chosenStart(store.state.shown.trial));
   });
-  for (const el of [els.generation, els.slider, els.trial]) el.addEventListener('focus', () => refresh());
+  // Brought up to date as a person starts to choose (not while they do: it would change under them).
+  for (const el of [els.generation, els.slider, els.trial]) el.addEventListener('focus', () => refresh(true));
 
   return { refresh, sync, chosenStart };
 }
