@@ -1,5 +1,5 @@
 // share.js: links (#c=…, #seed=… and the page's own #workers=…), the clipboard, downloads (JSON, CSV, PNG) and
-// opening a run file (read in a worker: open-file.js). (The saved run in localStorage is saved-run.js's.)
+// opening a run file (read in a worker: open-file.js). (Saved runs, in IndexedDB, are saved-run.js's.)
 import { paperNote } from './gallery-panel.js';
 import { splitLessonLink, withLesson } from './lesson-link.js';
 import { openBands } from './sweep-bands.js';
