@@ -17,6 +17,7 @@
 //! | `run_file` | an exported run | plot Figure 5 (SVG), its CSV, and its text reads back the same |
 //! | `run_bytes` | a run as the worker that read its file hands it to the page (`formats::run_binary`), in chunks of any size | its file opens as the same run, and its bytes written again give it again |
 //! | `saved_run` | an `ExperimentState` | restore, plot, resume until one generation completes, one individual a call as the page does, and save again |
+//! | `saved_parts` | a run saved in parts as the page's store keeps it (header, records parts, trial in progress; `saved_parts.rs`), a part changed, dropped, repeated, moved or from another store | restore, resume until one generation completes, plot, save what is new, and the store with it appended restores to the same run |
 //! | `starts` | a starts file, and one `--start` | evaluate a predator from them |
 //! | `worker_reply` | results for a batch of a small live experiment | applied or refused; refused changes nothing; then plot and the next batch |
 //! | `worker_wire` | a batch's arrays as a Web Worker gets them (role, opponent, chromosomes, starts), and results' numbers as the page gets them back | evaluated: one result per chromosome, whose numbers read back as they were; results read back write the same numbers |
@@ -31,6 +32,8 @@
 //! so a busy machine cannot fail it while a parser slow on its own still does.
 
 #![allow(dead_code)]
+
+mod saved_parts;
 
 use plotters::prelude::*;
 use predator_cga::cga::batch::{BatchEvaluator, BatchKey};
@@ -2051,6 +2054,11 @@ pub fn run_all(
         job("run_file", RunFileTarget::new, (cases, seed + 3, timing)),
         job("run_bytes", RunBytesTarget::new, (cases, seed + 8, timing)),
         job("saved_run", SavedRunTarget::new, (cases, seed + 4, timing)),
+        job(
+            "saved_parts",
+            saved_parts::SavedPartsTarget::new,
+            (cases, seed + 9, timing),
+        ),
         job("starts", StartsTarget::new, (cases, seed + 5, timing)),
         job("worker_reply", ReplyTarget::new, (cases, seed + 6, timing)),
         job("worker_wire", WireTarget::new, (cases, seed + 7, timing)),
@@ -2064,6 +2072,7 @@ pub fn run_all(
         "run_file",
         "run_bytes",
         "saved_run",
+        "saved_parts",
         "starts",
         "worker_reply",
         "worker_wire",
