@@ -25,7 +25,8 @@ const CHANNEL = 'predator-cga.runs';
 
 /**
  * While running, saves every SAVE_GENERATIONS generations, but not twice within SAVE_MIN_MS, and at least every
- * SAVE_MS; the note is written at most every NOTE_MS. The offer's ages are refreshed every AGE_MS.
+ * SAVE_MS, and after every step made while paused; the note is written at most every NOTE_MS. The offer's ages are
+ * refreshed every AGE_MS.
  */
 const SAVE_MS = 5000;
 const SAVE_MIN_MS = 1000;
@@ -346,7 +347,9 @@ export function createSavedRun(wasm, store, ui) {
         return;
       }
       try {
-        const id = newRunId();
+        // Named by what it holds, so that a move made twice (a tab closed after writing it but before removing the
+        // old save, and the next tab moving it again) writes the same run over itself, not a second copy.
+        const id = `earlier-version-${run.status().fingerprint}`;
         const parts = run.save_delta(undefined);
         const write = {
           id, seq: 0, records: parts.records(), current: parts.current(),
@@ -551,7 +554,10 @@ export function createSavedRun(wasm, store, ui) {
     generationsSinceSave += n;
     noteSoon();
     const since = performance.now() - lastSave;
-    if (savePending || !((generationsSinceSave >= SAVE_GENERATIONS && since >= SAVE_MIN_MS) || since > SAVE_MS)) return;
+    // A step (a generation evolved while paused) is saved like a pause: a person who steps and then reloads or
+    // closes the tab finds it, whether or not the save the page makes as it goes lands in time.
+    const stepped = !store.state.running;
+    if (savePending || !(stepped || (generationsSinceSave >= SAVE_GENERATIONS && since >= SAVE_MIN_MS) || since > SAVE_MS)) return;
     savePending = true;
     setTimeout(() => { savePending = false; save(); }, 0);
   });

@@ -19,9 +19,8 @@ function fakeRun({ ms = 10, fixedMs = 60, interval = 10, generations = 1e6 } = {
   let under = false;
   return {
     completed: () => done,
-    is_done: () => done >= generations,
-    is_loaded: () => false,
-    progress: () => (under ? 0.5 : 0),
+    /** What the evolver reads of `Run.status()`. */
+    status: () => ({ done: done >= generations, loaded: false, progress: under ? 0.5 : 0, mode: 'predator' }),
     /** Works up to `budget` ms, completing at most `max` generations; returns how many it completed. */
     advance(budget, max) {
       let n = 0;

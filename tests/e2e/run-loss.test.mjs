@@ -8,7 +8,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, stepTo, stepOnce, waitPaused, screenshot, storedRuns,
+  setup, openApp, runHash, SMALL, waitGeneration, settledStatus, readStatus, stepTo, waitPaused, screenshot, storedRuns,
   offeredRun,
 } from './helpers.mjs';
 
@@ -193,9 +193,13 @@ test('after a crash, a new tab offers the last save and says how far the run wen
   const { context, page } = await openApp(env, runHash(LONG));
   try {
     const saved = await runTo(page, 3); // pausing saves
-    await stepOnce(page);
-    const reached = await stepOnce(page); // two generations more, not saved yet (a save comes every 10 or 5 s)
-    await page.waitForTimeout(500); // the note of how far it went is at most 250 ms behind
+    // Two generations more while running, at 2 a second: not saved yet (a save comes every 10 generations or 5 s,
+    // a step or a pause at once).
+    await page.locator('#speed').selectOption('2');
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await waitGeneration(page, saved.generation + 2, { timeout: 20_000 });
+    await page.waitForTimeout(300); // the note of how far it went is at most 250 ms behind
+    const reached = await readStatus(page);
     page.goto('chrome://crash').catch(() => {}); // the renderer dies: no pagehide, no last save
     await page.waitForEvent('crash', { timeout: 10_000 }).catch(() => {});
     const tab = await context.newPage();
@@ -203,9 +207,11 @@ test('after a crash, a new tab offers the last save and says how far the run wen
     await tab.locator('#resume').waitFor({ state: 'visible', timeout: 20_000 });
     const offer = (await tab.locator('#resume').textContent()).trim();
     await screenshot(tab, 'run-loss-after-crash');
-    assert.match(offer, new RegExp(`generation ${saved.generation} of 300\\b.*older than the run was: it went on to trial 1, `
-      + `generation ${reached.generation}, which was not saved \\(the tab was closed or crashed before its next save\\)`),
-    `the offer says what the crash lost ("${offer}")`);
+    const lost = new RegExp(`generation ${saved.generation} of 300\\b.*older than the run was: it went on to trial 1, `
+      + 'generation (\\d+), which was not saved \\(the tab was closed or crashed before its next save\\)').exec(offer);
+    assert.ok(lost, `the offer says what the crash lost ("${offer}")`);
+    // Running on until the crash, it may have gone a generation further than was read.
+    assert.ok(Number(lost[1]) >= reached.generation, `as far as it went (${lost[1]}, at least ${reached.generation})`);
   } finally {
     await context.close();
   }

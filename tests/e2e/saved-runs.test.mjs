@@ -151,22 +151,30 @@ test('the run an earlier version kept in localStorage is offered once, from Inde
       const wasm = await import('/pkg/predator_cga.js');
       const run = new wasm.Run(window.predatorApp.run.params());
       for (let g = 0; g < 3; g += 1) run.step_generation();
-      localStorage.setItem('predator-cga.run.v1', run.state_json());
+      const text = run.state_json();
+      localStorage.setItem('predator-cga.run.v1', text);
       const fingerprint = run.status().fingerprint;
       run.free();
-      return fingerprint;
+      return { fingerprint, text };
     });
     await page.reload();
     const text = await offers(page, /seed 42: trial 1 of 2, generation 2 of 300, saved by an earlier version of this page/);
-    assert.match(text, new RegExp(`fingerprint ${old}`));
+    assert.match(text, new RegExp(`fingerprint ${old.fingerprint}`));
     assert.equal(await page.evaluate(() => localStorage.getItem('predator-cga.run.v1')), null, 'the old save is removed');
     assert.equal((await storedRuns(page)).length, 1, 'and kept in IndexedDB');
     await page.reload();
     await offers(page, /seed 42:/);
     assert.equal(await page.locator('#resume-list li').count(), 1, 'it is moved once');
+    // A tab that wrote the move but closed before removing the old save: the next tab moves it again, over itself.
+    await page.evaluate((t) => localStorage.setItem('predator-cga.run.v1', t), old.text);
+    await page.reload();
+    await offers(page, /seed 42:/);
+    assert.equal(await page.evaluate(() => localStorage.getItem('predator-cga.run.v1')), null, 'the old save is removed again');
+    assert.equal((await storedRuns(page)).length, 1, 'and no second copy is kept');
+    assert.equal(await page.locator('#resume-list li').count(), 1, 'nor offered');
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
     const resumed = await settledStatus(page);
-    assert.deepEqual([resumed.generation, resumed.fingerprint], [2, old]);
+    assert.deepEqual([resumed.generation, resumed.fingerprint], [2, old.fingerprint]);
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
