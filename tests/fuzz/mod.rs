@@ -1561,19 +1561,7 @@ impl Target for SavedRunTarget {
         Experiment::from_state(state).ok()
     }
     fn next(&self, mut e: Experiment, clock: &mut Clock) -> Result<(), String> {
-        // Resume until a generation completes, one individual a call, as the page does.
-        let n = e.config().population as u64;
-        let mut calls = 0u64;
-        while !e.is_done() {
-            let p = clock.time(|| e.advance(1));
-            calls += 1;
-            if p.generations > 0 {
-                break;
-            }
-            if calls > 2 * n + 2 {
-                return Err(format!("{calls} calls and no generation completed"));
-            }
-        }
+        resume_one_generation(&mut e, clock)?;
         clock.time(|| plot(&experiment_plot(&e)))?;
         let saved = serde_json::to_string(&e.state()).map_err(|e| e.to_string())?;
         let state: ExperimentState = serde_json::from_str(&saved).map_err(|e| e.to_string())?;
@@ -1584,6 +1572,23 @@ impl Target for SavedRunTarget {
         }
         Ok(())
     }
+}
+
+/// Resumes `e` until a generation completes, one individual a call, as the page does.
+fn resume_one_generation(e: &mut Experiment, clock: &mut Clock) -> Result<(), String> {
+    let n = e.config().population as u64;
+    let mut calls = 0u64;
+    while !e.is_done() {
+        let p = clock.time(|| e.advance(1));
+        calls += 1;
+        if p.generations > 0 {
+            break;
+        }
+        if calls > 2 * n + 2 {
+            return Err(format!("{calls} calls and no generation completed"));
+        }
+    }
+    Ok(())
 }
 
 /// Starts files (`cga evaluate --starts`) and single starts (`cga replay --start`).

@@ -5,8 +5,8 @@
 //! together and could have come from a run of its header.
 
 use super::{
-    below, chance, experiment_plot, experiments, json_text, mutate_json, pick, plot, show_text,
-    Clock, Gen, Target, Tree,
+    below, chance, experiment_plot, experiments, json_text, mutate_json, pick, plot,
+    resume_one_generation, show_text, Clock, Gen, Target, Tree,
 };
 use predator_cga::run_view::RunView;
 
@@ -135,18 +135,7 @@ impl Target for SavedPartsTarget {
         // then the next save appends to the store, and the store restores to this run.
         let mark = view.save_mark().map_err(|e| e.to_string())?;
         let e = view.experiment_mut().map_err(|e| e.to_string())?;
-        let n = e.config().population as u64;
-        let mut calls = 0u64;
-        while !e.is_done() {
-            let p = clock.time(|| e.advance(1));
-            calls += 1;
-            if p.generations > 0 {
-                break;
-            }
-            if calls > 2 * n + 2 {
-                return Err(format!("{calls} calls and no generation completed"));
-            }
-        }
+        resume_one_generation(e, clock)?;
         let e = view.experiment().ok_or("a restored run is live")?;
         clock.time(|| plot(&experiment_plot(e)))?;
         let delta = clock
