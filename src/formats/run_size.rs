@@ -138,9 +138,11 @@ pub fn check_run_size(config: &Config, setup: &Setup) -> Result<(), ConfigError>
 /// A new run of `config` evolving `setup` from `seed`, if its run file will fit
 /// ([`check_run_size`]): how the page and `cga` start every run.
 pub fn start_run(config: Config, seed: u64, setup: Setup) -> Result<Experiment, ConfigError> {
-    config.validate()?;
-    check_run_size(&config, &setup)?;
-    Experiment::with_setup(config, seed, setup)
+    // The experiment validates the configuration first, so the bound is computed only
+    // for values in their ranges.
+    let experiment = Experiment::with_setup(config, seed, setup)?;
+    check_run_size(experiment.config(), &setup)?;
+    Ok(experiment)
 }
 
 #[cfg(test)]
