@@ -469,10 +469,12 @@ fn latest_of<'a>(histories: &[&'a [GenerationRecord]]) -> Option<(usize, &'a Gen
         .find_map(|(k, h)| h.last().map(|r| (k, r)))
 }
 
+mod constants;
 mod saved;
 mod status;
 #[cfg(test)]
 mod tests;
 
+pub use constants::Constants;
 pub use saved::SavedParts;
 pub use status::RunStatus;

@@ -264,7 +264,17 @@ fn fitness_is_the_mean_over_the_starts() {
     assert_eq!(e.capture_steps, 1);
     assert_eq!(e.capture_rate(), 0.5);
     assert_eq!(e.mean_steps_to_capture(), Some(1.0));
+    let score = e.score();
+    assert_eq!(
+        (score.fitness, score.captures, score.episodes),
+        (e.fitness, 1, 2)
+    );
+    assert_eq!(
+        (score.capture_rate, score.mean_steps_to_capture),
+        (0.5, Some(1.0))
+    );
     let e = evaluate(&model, &all_forwards, &[away]);
     assert_eq!(e.mean_steps_to_capture(), None);
     assert_eq!(e.capture_rate(), 0.0);
+    assert_eq!(e.score().mean_steps_to_capture, None);
 }

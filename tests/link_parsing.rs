@@ -257,3 +257,39 @@ fn embed_asks_for_the_frame_view_and_names_nothing_else() {
         "embed takes no value"
     );
 }
+
+#[test]
+fn the_page_reads_a_link_as_one_view() {
+    use predator_cga::formats::LinkView;
+    let prey = "2".repeat(64);
+    let link = format!(
+        "#mode=coevolve&seed=3&c={PAPER_FIGURE_4}&prey={prey}&start=7&generation=4&trial=1&workers=2&present"
+    );
+    let view = Link::parse(&link).unwrap().view();
+    assert_eq!(
+        view,
+        LinkView {
+            names_run: true,
+            mode: Some("coevolve"),
+            against: None,
+            predator: Some(PAPER_FIGURE_4.into()),
+            versus: None,
+            prey: Some(prey),
+            start: Some(7),
+            random_start: false,
+            origin: Some("the best predator of generation 4, trial 1".into()),
+            workers: Some(2),
+            present: true,
+        }
+    );
+    let against = format!(
+        "#mode=prey&against={PAPER_FIGURE_4}&c={PAPER_FIGURE_4}&vs={}&start=random",
+        "1".repeat(64)
+    );
+    let view = Link::parse(&against).unwrap().view();
+    assert_eq!(view.mode, Some("prey"));
+    assert_eq!(view.against.as_deref(), Some(PAPER_FIGURE_4));
+    assert_eq!(view.versus, Some("1".repeat(64)));
+    assert!(view.random_start && view.start.is_none());
+    assert_eq!(Link::parse("").unwrap().view(), LinkView::default());
+}

@@ -71,25 +71,17 @@ fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
     let mut generations = 0;
     let mut batches = 0;
     while let Some(batch) = run.next_batch(7) {
+        let key = batch.key().expect("a key");
+        let fixed = field(&key, "fixed").as_bool().expect("fixed");
         let results = worker
-            .evaluate(
-                batch.fixed(),
-                &batch.chromosomes(),
-                &batch.starts(),
-                None,
-                None,
-            )
+            .evaluate(fixed, &batch.chromosomes(), &batch.starts(), None, None)
             .expect("a batch evaluates");
-        assert_eq!(results.len(), 4 * batch.size() as usize);
+        assert_eq!(
+            results.len() as f64,
+            4.0 * field(&key, "len").as_f64().expect("len")
+        );
         generations += run
-            .complete_batch(
-                batch.trial(),
-                batch.generation(),
-                batch.fixed(),
-                batch.first(),
-                &results,
-                None,
-            )
+            .complete_batch(key, &results)
             .expect("the results are due");
         batches += 1;
     }
@@ -127,20 +119,19 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
         .evaluate(false, &c, &s, None, None)
         .expect("evaluates");
     let before = fingerprint(&run);
-    let stale = run
-        .complete_batch(0, 1, false, 0, &results, None)
-        .unwrap_err();
+    let key = batch.key().expect("a key");
+    let stale = js_sys::Object::assign(&js_sys::Object::new(), key.unchecked_ref());
+    js_sys::Reflect::set(&stale, &"generation".into(), &1.into()).expect("set");
+    let stale = run.complete_batch(stale.into(), &results).unwrap_err();
     assert!(message(stale.into()).contains("not taken"));
-    let torn = run
-        .complete_batch(0, 0, false, 0, &results[..5], None)
+    let torn = run.complete_batch(key.clone(), &results[..5]).unwrap_err();
+    assert!(message(torn.into()).contains("Unreadable results"));
+    let keyless = run
+        .complete_batch(JsValue::from_str("{}"), &results)
         .unwrap_err();
-    assert!(message(torn.into()).contains("Unreadable"));
+    assert!(message(keyless.into()).contains("Unreadable batch key"));
     assert_eq!(fingerprint(&run), before);
-    assert_eq!(
-        run.complete_batch(0, 0, false, 0, &results, None)
-            .expect("due"),
-        0
-    );
+    assert_eq!(run.complete_batch(key, &results).expect("due"), 0);
     assert!(
         latest_generation(&run) == Some(0),
         "generation 0 is recorded"
@@ -262,39 +253,39 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     let p = small_params();
     let link = run_link(&p, None, None).expect("a link");
     assert!(link.starts_with("#seed=42&"), "{link}");
+    let view = |hash: &str| Link::parse(hash).expect("parses").view().expect("a view");
     let back = Link::parse(&link).expect("parses");
-    assert!(back.names_run() && !back.is_empty());
+    assert_eq!(field(&back.view().expect("a view"), "names_run"), true);
     assert!(back.params().equals(&p));
 
     let policy = Policy::uniform(3).expect("a policy");
     let link = predator_link(&policy, &Params::new(), Some(5), None, None, None).expect("a link");
     assert_eq!(link, format!("#c={}&start=5", "3".repeat(64)));
-    let back = Link::parse(&link).expect("parses");
-    assert_eq!(back.policy().expect("a policy").text(), "3".repeat(64));
-    assert_eq!(back.start(), Some(5));
-    assert!(!back.random_start());
-    let random = Link::parse(
-        &predator_link(&policy, &Params::new(), None, None, None, None).expect("a link"),
-    )
-    .expect("parses");
-    assert!(random.random_start() && random.start().is_none());
-    assert!(Link::parse("").expect("empty").is_empty());
-    assert_eq!(Link::parse("").expect("empty").workers(), None);
-    assert!(!back.present());
-    let shown = Link::parse(&format!("{link}&present")).expect("parses");
-    assert!(shown.present(), "`&present` asks for presentation mode");
-    assert_eq!(shown.start(), Some(5));
-    assert!(Link::parse("#present").expect("parses").present());
+    let back = view(&link);
+    assert_eq!(field(&back, "predator"), "3".repeat(64).as_str());
+    assert_eq!(field(&back, "start"), 5);
+    assert_eq!(field(&back, "random_start"), false);
+    assert_eq!(field(&back, "present"), false);
+    let random = predator_link(&policy, &Params::new(), None, None, None, None).expect("a link");
+    let random = view(&random);
+    assert_eq!(field(&random, "random_start"), true);
+    assert!(field(&random, "start").is_undefined());
+    assert!(field(&view(""), "workers").is_undefined());
+    let shown = view(&format!("{link}&present"));
+    assert_eq!(
+        field(&shown, "present"),
+        true,
+        "`&present` asks for presentation mode"
+    );
+    assert_eq!(field(&shown, "start"), 5);
 
     // The worker count is a page setting: it is read, but is no parameter of the run.
     let back = Link::parse("#seed=42&workers=4").expect("parses");
-    assert_eq!(back.workers(), Some(4));
-    assert!(back.names_run());
+    assert_eq!(field(&back.view().expect("a view"), "workers"), 4);
     assert!(!run_link(&back.params(), None, None)
         .expect("a link")
         .contains("workers"));
-    let only = Link::parse("#workers=16").expect("parses");
-    assert!(!only.names_run() && !only.is_empty() && only.workers() == Some(16));
+    assert_eq!(field(&view("#workers=16"), "names_run"), false);
 
     let e = message(Link::parse("#population=0").err().expect("refused").into());
     assert_eq!(
@@ -349,7 +340,7 @@ fn replays_and_evaluations_of_any_predator() {
     let world = World::new(&p).expect("a world");
     assert_eq!(world.fixed_count(), 8);
     let policy = Policy::uniform(0).expect("always forwards");
-    let replay = world.replay(&policy, 1).expect("start 1");
+    let replay = world.replay(&policy, 1, None).expect("start 1");
     assert!(replay.frames() >= 2 && replay.frames() <= 101);
     assert_eq!(replay.visits().iter().sum::<u32>(), replay.steps());
     let frame = replay.frame(0).expect("frame 0");
@@ -361,19 +352,28 @@ fn replays_and_evaluations_of_any_predator() {
     assert!(field(&frame, "state").as_f64().expect("a state") < 64.0);
     assert_eq!(field(&frame, "action").as_f64(), Some(0.0));
     assert_eq!(field(&frame, "score").as_f64(), Some(0.0));
-    assert!(world.replay(&policy, 0).is_err());
-    assert!(world.replay(&policy, 9).is_err());
-    let random = world.replay_random(&policy, 7);
-    let again = world.replay_random(&policy, 7);
+    assert!(world.replay(&policy, 0, None).is_err());
+    assert!(world.replay(&policy, 9, None).is_err());
+    assert!(world.replay(&policy, 1, Some("9".repeat(64))).is_err());
+    let random = world.replay_random(&policy, 7, None).expect("a replay");
+    let again = world.replay_random(&policy, 7, None).expect("a replay");
     assert_eq!(
         poses(&random.frame(0).expect("frame 0")),
         poses(&again.frame(0).expect("frame 0"))
     );
-    let score = world.evaluate(&policy).expect("evaluates");
-    assert_eq!(score.episodes(), 8);
-    assert!(score.fitness() > 0.0);
-    let visits = world.fixed_visits(&policy);
+    let score = world.evaluate(&policy, None).expect("evaluates");
+    assert_eq!(field(&score, "episodes"), 8);
+    assert!(field(&score, "fitness").as_f64().expect("a number") > 0.0);
+    let against = world
+        .evaluate(&policy, Some("0".repeat(64)))
+        .expect("evaluates");
+    assert_eq!(field(&against, "episodes"), 8);
+    let visits = world.fixed_visits(&policy, None, false).expect("visits");
     assert_eq!(visits.len(), 64);
+    let of_prey = world
+        .fixed_visits(&policy, Some("0".repeat(64)), true)
+        .expect("visits");
+    assert_eq!(of_prey.len(), 64);
 
     // The world of a live run's trial has the same starts as one rebuilt from its seed.
     let run = Run::new(&p).expect("a run");

@@ -62,25 +62,22 @@ fn run_in_batches(mut run: Run) -> Run {
     let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
     let mut roles = std::collections::BTreeSet::new();
     while let Some(batch) = run.next_batch(5) {
-        roles.insert(batch.role());
+        let key = batch.key().expect("a key");
+        let get = |name: &str| js_sys::Reflect::get(&key, &name.into()).expect("an object");
+        let role = get("role").as_string().expect("a role");
+        roles.insert(role.clone());
+        let fixed = get("fixed").as_bool().expect("fixed");
         let results = worker
             .evaluate(
-                batch.fixed(),
+                fixed,
                 &batch.chromosomes(),
                 &batch.starts(),
-                Some(batch.role()),
+                Some(role),
                 Some(batch.opponent()),
             )
             .expect("a batch evaluates");
-        run.complete_batch(
-            batch.trial(),
-            batch.generation(),
-            batch.fixed(),
-            batch.first(),
-            &results,
-            Some(batch.role()),
-        )
-        .expect("the results are due");
+        run.complete_batch(key, &results)
+            .expect("the results are due");
     }
     let status = run.status().expect("a status");
     let field = |name: &str| js_sys::Reflect::get(&status, &name.into()).expect("an object");

@@ -212,9 +212,8 @@ async function helpedGeneration(t) {
     let reply = null;
     if (h > 0) {
       const b = t.runner.share(h);
-      const chunk = {
-        config: t.config, fixed: b.fixed, chromosomes: b.chromosomes(), starts: b.starts(), role: b.role, opponent: b.opponent(),
-      };
+      const { fixed, role } = b.key();
+      const chunk = { config: t.config, fixed, chromosomes: b.chromosomes(), starts: b.starts(), role, opponent: b.opponent() };
       b.free();
       reply = new Promise((resolve) => { t.help.waiting = resolve; });
       t.help.port.postMessage(chunk, [chunk.chromosomes.buffer]);

@@ -18,7 +18,7 @@
 // A worker that fails or answers what the run refuses is dropped with a notice; the others carry on. Where no
 // worker can start, it evaluates here instead, within a time budget per animation frame.
 import { createTrialPool } from './trial-pool.js';
-import { max_workers, result_fields, start_fields } from '../pkg/predator_cga.js';
+import { constants } from '../pkg/predator_cga.js';
 
 /**
  * At a set speed, the generations not yet started may bank up to this many frames' worth (at least one generation):
@@ -58,7 +58,7 @@ const WHOLE_PHASE = 0x7fffffff;
 /** The worker count the browser suggests: one per core it reports, at least 1. */
 export function defaultWorkers() {
   const n = Math.floor(Number(globalThis.navigator?.hardwareConcurrency));
-  return Number.isFinite(n) && n >= 1 ? Math.min(n, max_workers()) : 1;
+  return Number.isFinite(n) && n >= 1 ? Math.min(n, constants().max_workers) : 1;
 }
 
 /**
@@ -68,8 +68,7 @@ export function defaultWorkers() {
  */
 export function createEvolver(app) {
   /** Numbers per result and per start in the worker's arrays (the core's worker wire format, src/formats/batch.rs). */
-  const RESULT_FIELDS = result_fields();
-  const START_FIELDS = start_fields();
+  const { result_fields: RESULT_FIELDS, start_fields: START_FIELDS } = constants();
   /** Generations the speed allows to start: it grows by `speed` a frame, up to max(1, speed × CATCH_UP_FRAMES). */
   let credit = 0;
   /** Generations completed since the last frame (queued Steps go one a frame, so each shows). */
@@ -83,10 +82,10 @@ export function createEvolver(app) {
    */
   let pool = null;
   /**
-   * The phase being evaluated: { seq, trial, generation, fixed, first, size, role, opponent, order (the individuals in the
-   * order they go out), chromosomes (in that order), starts, perChromosome, small, next (the first place not
-   * yet in a chunk), chunks: [{ lo, hi, results, copies }] (places lo..hi), answered, redo (chunks to hand out
-   * again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq` is not this one's
+   * The phase being evaluated: { seq, key (the batch's, for `complete_batch`), trial, generation, fixed, first, size,
+   * role, opponent, order (the individuals in the order they go out), chromosomes (in that order), starts,
+   * perChromosome, small, next (the first place not yet in a chunk), chunks: [{ lo, hi, results, copies }] (places
+   * lo..hi), answered, redo (chunks to hand out again), t0 }, or null. A new run and a Pause call `cancel`, so a reply whose `seq` is not this one's
    * belongs to a run or a pause since replaced, and is dropped.
    */
   let job = null;
@@ -247,14 +246,15 @@ export function createEvolver(app) {
     const batch = run.next_batch(WHOLE_PHASE);
     if (!batch) return;
     seq += 1;
-    const size = batch.size;
+    const key = batch.key();
+    const size = key.len;
     const starts = batch.starts();
     const [order, chromosomes] = sorted(batch.chromosomes(), size);
     const startCount = Math.max(1, starts.length / START_FIELDS);
     job = {
-      seq, trial: batch.trial, generation: batch.generation, fixed: batch.fixed, first: batch.first, size,
+      seq, key, trial: key.trial, generation: key.generation, fixed: key.fixed, first: key.first, size,
       // Beyond the paper (www/mode.js): whose population this is and the opponent it faces (empty: the rule prey).
-      role: batch.role, opponent: batch.opponent(),
+      role: key.role, opponent: batch.opponent(),
       order, chromosomes, starts, perChromosome: chromosomes.length / size,
       small: Math.max(1, Math.round(SMALL_CHUNK_EPISODES / startCount)),
       next: 0, chunks: [], answered: 0, redo: [], t0,
@@ -421,7 +421,7 @@ export function createEvolver(app) {
     }
     let n = 0;
     try {
-      n = app.run.complete_batch(phase.trial, phase.generation, phase.fixed, phase.first, results, phase.role);
+      n = app.run.complete_batch(phase.key, results);
     } catch (e) {
       app.setRunning(false);
       app.notify(`The evolution stopped: ${e.message ?? e}`);
@@ -496,7 +496,7 @@ export function createEvolver(app) {
     },
     /** Sets how many workers evaluate (the link's `workers=`); the phase in flight carries on. */
     setWorkers(n) {
-      workerCount = Math.max(1, Math.min(max_workers(), Math.floor(n)));
+      workerCount = Math.max(1, Math.min(constants().max_workers, Math.floor(n)));
       if (pool !== null && pool.length > 0) resize(workerCount);
     },
     /** Whether evaluation runs in Web Workers. */

@@ -15,7 +15,7 @@ const els = {
  * generation, start)` shows a generation's best. Returns `{ refresh(force), sync(), chosenStart(trial) }`.
  */
 export function createLists(wasm, store, { worldFor, choose, chooseStart }) {
-  const paper = [...wasm.paper_generations()];
+  const paper = [...wasm.constants().paper_generations];
   /** What each choice was last built from, so it is rebuilt only when that changes. */
   const built = { trial: '', paper: '', generation: '', start: '' };
   /** Generations recorded in the chosen trial: the generation is one of 0 … count - 1. */

@@ -40,11 +40,8 @@ const wasmExports = await init();
 
 const store = createStore(wasm);
 const { actions } = store;
-const names = {
-  situations: wasm.situation_plain_names(),
-  predatorActions: wasm.predator_action_names(),
-  preyActions: wasm.prey_action_names(),
-};
+const { situations, predator_actions: predatorActions, prey_actions: preyActions } = wasm.constants();
+const names = { situations, predatorActions, preyActions };
 
 /** Shows a message that stays until dismissed (errors from links, files, storage). */
 function notify(text) {
@@ -141,12 +138,11 @@ els.evaluate.addEventListener('click', () => {
   if (!shown.policy) { notify('There is no predator to evaluate yet.'); return; }
   try {
     // Against the evolved prey shown beside it, if any (docs/model.md section 10), else the rule prey.
-    const s = shown.prey ? replay.world().evaluate_against(shown.policy, shown.prey) : replay.world().evaluate(shown.policy);
-    const steps = s.mean_steps_to_capture();
-    els.score.textContent = `On the ${s.episodes()} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness().toFixed(1)}, `
-      + `captured ${shown.prey ? 'the evolved prey' : 'the prey'} in ${s.captures()} of ${s.episodes()} episodes (${status.pct(s.capture_rate())})`
+    const s = replay.world().evaluate(shown.policy, shown.prey?.text());
+    const steps = s.mean_steps_to_capture;
+    els.score.textContent = `On the ${s.episodes} fixed start positions of trial ${shown.trial + 1}: fitness ${s.fitness.toFixed(1)}, `
+      + `captured ${shown.prey ? 'the evolved prey' : 'the prey'} in ${s.captures} of ${s.episodes} episodes (${status.pct(s.capture_rate)})`
       + `${steps === undefined ? '' : `, after ${steps.toFixed(1)} steps on average`}.`;
-    s.free();
   } catch (e) {
     els.score.textContent = e.message ?? String(e);
   }

@@ -162,7 +162,8 @@ export function createMode(wasm, store, ui) {
   render();
 
   // The evolved prey's table.
-  const names = { sectors: wasm.prey_sector_names(), bands: wasm.prey_band_names() };
+  const { prey_sectors: sectors, prey_bands: bands } = wasm.constants();
+  const names = { sectors, bands };
   const table = createPolicyTable(els.table, names.sectors, ui.names.preyActions, (state, step, code) => {
     try {
       actions.edit(state, step, code, 'prey');
@@ -197,7 +198,7 @@ export function createMode(wasm, store, ui) {
       let visits = new Uint32Array(64);
       if (replay && !player.still()) {
         visits = els.visitsSource.value === 'fixed' && world.fixed_count() > 0
-          ? world.fixed_visits_against(shown.policy, shown.prey, true) : replay.prey_visits();
+          ? world.fixed_visits(shown.policy, shown.prey.text(), true) : replay.prey_visits();
       }
       table.show(shown.prey.blocks(), visits, store.editedCells('prey'));
       table.light(player.preyState());

@@ -1,9 +1,9 @@
-// modes.js: what a run can evolve, by the core's names for it (mode_names(): src/cga/coevolution.rs's Mode, the one
+// modes.js: what a run can evolve, by the core's names for it (constants().modes: src/cga/coevolution.rs's Mode, the one
 // spelling links' mode= and the CLI's --mode share), in the order the page offers them.
-import init, { mode_names } from '../pkg/predator_cga.js';
+import init, { constants } from '../pkg/predator_cga.js';
 
 await init();
-const [predator, prey, coevolve] = mode_names();
+const [predator, prey, coevolve] = constants().modes;
 
 /** The modes: MODE.predator (the paper's experiment), MODE.prey (against a fixed predator), MODE.coevolve. */
 export const MODE = Object.freeze({ predator, prey, coevolve });

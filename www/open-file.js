@@ -38,7 +38,7 @@ function readInWorker(file) {
  * that is neither, or not whole, rejects with the sentence to show.
  */
 export async function openFile(wasm, file) {
-  if (file.size > wasm.max_run_file_bytes()) {
+  if (file.size > wasm.constants().max_run_file_bytes) {
     throw new Error(`This file cannot be opened: it is ${Math.round(file.size / 1e6)} MB, more than a run file can be.`);
   }
   const answer = await readInWorker(file);

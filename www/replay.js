@@ -177,12 +177,8 @@ export function createReplay(wasm, store, ui) {
         replay = w.still(1);
       } else {
         const start = validStart(shown.start, shown.trial);
-        if (shown.prey) {
-          replay = start.random !== undefined ? w.replay_random_against(shown.policy, shown.prey, start.random)
-            : w.replay_against(shown.policy, shown.prey, start.fixed);
-        } else {
-          replay = start.random !== undefined ? w.replay_random(shown.policy, start.random) : w.replay(shown.policy, start.fixed);
-        }
+        const prey = shown.prey?.text();
+        replay = start.random !== undefined ? w.replay_random(shown.policy, start.random, prey) : w.replay(shown.policy, start.fixed, prey);
       }
     } catch (e) {
       notify(e.message ?? String(e));
@@ -222,7 +218,7 @@ export function createReplay(wasm, store, ui) {
     if (!replay || player.still()) return new Uint32Array(64);
     const w = worldFor(shown.trial);
     if (els.visitsSource.value === 'fixed' && w.fixed_count() > 0) {
-      return shown.prey ? w.fixed_visits_against(shown.policy, shown.prey, false) : w.fixed_visits(shown.policy);
+      return w.fixed_visits(shown.policy, shown.prey?.text(), false);
     }
     return replay.visits();
   }

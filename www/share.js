@@ -199,7 +199,7 @@ export function createSharing(wasm, store, ui) {
     if (!(await ui.mayDiscard('Opening a file replaces the run in progress.'))) { run.free(); return; }
     const fingerprint = run.status().fingerprint;
     actions.setRun(run);
-    say(`Opened ${wasm.shown_text(file.name)}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
+    say(`Opened ${wasm.shown_within(file.name)}: fingerprint ${fingerprint}. Replay its predators; Reset runs it again from its seed.`);
   });
 
   /** Reads a link (`location.hash`); a bad one is explained and gives null. */
@@ -217,14 +217,13 @@ export function createSharing(wasm, store, ui) {
 
   /** Applies a parsed link (owned): its page setting, run, predator and presentation mode; returns whether it replaced the run. */
   function applyLink(link) {
+    const view = link.view();
     // A page setting, not the run's: it changes how fast the run goes, never what it gives.
-    const workers = link.workers();
-    if (workers !== undefined) ui.setWorkers(workers);
+    if (view.workers !== undefined) ui.setWorkers(view.workers);
     let replaced = false;
-    if (link.names_run()) {
+    if (view.names_run) {
       // What the run evolves: the link's `mode` (docs/url-format.md), else the paper's experiment.
-      const mode = link.mode() ?? MODE.predator;
-      actions.setMode({ kind: mode, against: link.against() ?? null, from: 'the link' });
+      actions.setMode({ kind: view.mode ?? MODE.predator, against: view.against ?? null, from: 'the link' });
       actions.useParams(link.params());
       try {
         actions.newRun();
@@ -234,21 +233,21 @@ export function createSharing(wasm, store, ui) {
         ui.notify(e.message ?? String(e));
       }
     }
-    const policy = link.policy();
-    if (policy) {
-      const start = link.random_start() ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: link.start() ?? 1 };
+    link.free();
+    if (view.predator) {
+      const policy = wasm.Policy.parse(view.predator);
+      const start = view.random_start ? { random: (Math.random() * 2 ** 32) >>> 0 } : { fixed: view.start ?? 1 };
       els.input.value = policy.text();
       // A run's best keeps the name the link gives it (generation=…&trial=…); one of the paper's predators keeps
       // its name (www/gallery-panel.js), as the comparison gives it.
-      const named = link.origin_name();
+      const named = view.origin;
       const note = named ? `${named[0].toUpperCase()}${named.slice(1)}, of the run that shared it` : paperNote(policy.text());
-      actions.showOwn('link', policy, ui.replay.validStart(start), note, link.prey_policy() ?? null);
+      const prey = view.prey ? wasm.Policy.parse(view.prey) : null;
+      actions.showOwn('link', policy, ui.replay.validStart(start), note, prey);
       // `vs=…`: the predator it is compared with, side by side from the same start.
-      const versus = link.versus_policy();
-      if (versus) actions.compareWith(versus);
+      if (view.versus) actions.compareWith(wasm.Policy.parse(view.versus));
     }
-    if (link.present()) actions.setPresent(true);
-    link.free();
+    if (view.present) actions.setPresent(true);
     return replaced;
   }
 

@@ -78,12 +78,8 @@ export function createSummary(store, ui) {
         try {
           s.world ??= run.world(s.k);
           policy = run.predator_of(s.k, generation);
-          const score = s.world.evaluate(policy);
-          const fitness = score.fitness();
-          if (!s.best || fitness > s.best.fitness) {
-            s.best = { trial: s.k, generation, chromosome: policy.text(), fitness, capture_rate: score.capture_rate() };
-          }
-          score.free();
+          const { fitness, capture_rate } = s.world.evaluate(policy);
+          if (!s.best || fitness > s.best.fitness) s.best = { trial: s.k, generation, chromosome: policy.text(), fitness, capture_rate };
         } catch (e) {
           // The card still shows, without a best predator for this trial.
           ui.notify(`The best predator of trial ${s.k + 1} could not be found: ${e.message ?? e}`);

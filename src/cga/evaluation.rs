@@ -61,6 +61,28 @@ impl Evaluation {
     pub fn mean_steps_to_capture(&self) -> Option<f64> {
         (self.captures > 0).then(|| self.capture_steps as f64 / f64::from(self.captures))
     }
+
+    /// The evaluation as the page reports it.
+    pub fn score(&self) -> Score {
+        Score {
+            fitness: self.fitness,
+            captures: self.captures,
+            episodes: self.episodes,
+            capture_rate: self.capture_rate(),
+            mean_steps_to_capture: self.mean_steps_to_capture(),
+        }
+    }
+}
+
+/// An evaluation as a person reads it: the fitness, captures of episodes, the capture
+/// rate (0..1) and the mean capture step (`None` without captures).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Score {
+    pub fitness: f64,
+    pub captures: u32,
+    pub episodes: u32,
+    pub capture_rate: f64,
+    pub mean_steps_to_capture: Option<f64>,
 }
 
 /// Runs `controller` from every start, against the rule prey.

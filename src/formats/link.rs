@@ -25,10 +25,12 @@
 
 mod origin;
 mod problem;
+mod view;
 mod write;
 
 pub use origin::Origin;
 pub use problem::{LinkError, LinkProblem, MAX_LISTED};
+pub use view::LinkView;
 pub use write::{comparison_link, pair_link, predator_link, run_link, run_link_of, with_origin};
 
 use super::params::Params;

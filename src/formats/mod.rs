@@ -34,7 +34,7 @@ pub mod trace;
 
 pub use link::{
     comparison_link, pair_link, predator_link, run_link, run_link_of, with_origin, Link, LinkError,
-    LinkProblem, Origin, StartChoice,
+    LinkProblem, LinkView, Origin, StartChoice,
 };
 pub use params::{Params, ParamsError, DEFAULT_SEED};
 pub use run_file::{RunFile, RunFileError, TrialFile};

@@ -40,11 +40,25 @@ pub enum Cap {
     Round,
 }
 
+impl Cap {
+    /// Its name in CSS and SVG (`stroke-linecap`, a canvas's `lineCap`).
+    pub fn css(self) -> &'static str {
+        ["butt", "round"][self as usize]
+    }
+}
+
 /// How a line turns a corner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Join {
     Miter,
     Round,
+}
+
+impl Join {
+    /// Its name in CSS and SVG (`stroke-linejoin`, a canvas's `lineJoin`).
+    pub fn css(self) -> &'static str {
+        ["miter", "round"][self as usize]
+    }
 }
 
 /// An outline: colour, opacity, width and dashes (on, off) in arena units.
@@ -168,10 +182,24 @@ pub enum Align {
     Centre,
 }
 
+impl Align {
+    /// Its name as a canvas's `textAlign`.
+    pub fn css(self) -> &'static str {
+        ["left", "center"][self as usize]
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Baseline {
     Top,
     Middle,
+}
+
+impl Baseline {
+    /// Its name as a canvas's `textBaseline`.
+    pub fn css(self) -> &'static str {
+        ["top", "middle"][self as usize]
+    }
 }
 
 /// The box behind a label.

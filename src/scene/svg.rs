@@ -108,10 +108,10 @@ fn element(out: &mut String, s: &Shape) {
             let _ = write!(style, r#" stroke-dasharray="{} {}""#, n(on), n(off));
         }
         if k.cap == Cap::Round {
-            style.push_str(r#" stroke-linecap="round""#);
+            let _ = write!(style, r#" stroke-linecap="{}""#, k.cap.css());
         }
         if k.join == Join::Round {
-            style.push_str(r#" stroke-linejoin="round""#);
+            let _ = write!(style, r#" stroke-linejoin="{}""#, k.join.css());
         }
     }
     let class = class(&s.part);
@@ -144,6 +144,54 @@ fn element(out: &mut String, s: &Shape) {
             x = n(centre.x),
             y = n(centre.y),
         ),
+        g => writeln!(
+            out,
+            r#"<path class="{class}" d="{}"{style}/>"#,
+            path_data(g)
+        ),
+    };
+}
+
+/// The geometry as SVG path data, in arena coordinates: what the SVG document draws a
+/// sector, lines or a polygon with, and what the page's canvas paints every shape with
+/// (a `Path2D` made from it).
+pub fn path_data(g: &Geometry) -> String {
+    let mut d = String::new();
+    let _ = match g {
+        Geometry::Rect { min, size } => write!(
+            d,
+            "M{} {} h{} v{} h{} Z",
+            n(min.x),
+            n(min.y),
+            n(size.x),
+            n(size.y),
+            n(-size.x)
+        ),
+        Geometry::Circle { centre, radius } => {
+            let r = n(*radius);
+            let (a, b, y) = (n(centre.x + radius), n(centre.x - radius), n(centre.y));
+            write!(
+                d,
+                "M{a} {y} A{r} {r} 0 1 1 {b} {y} A{r} {r} 0 1 1 {a} {y} Z"
+            )
+        }
+        Geometry::Ellipse {
+            centre,
+            radii,
+            angle,
+        } => {
+            let (dx, dy) = (radii.x * angle.cos(), radii.x * angle.sin());
+            let (a, b) = (
+                (centre.x + dx, centre.y + dy),
+                (centre.x - dx, centre.y - dy),
+            );
+            let (rx, ry, deg) = (n(radii.x), n(radii.y), n(angle.to_degrees()));
+            let (ax, ay, bx, by) = (n(a.0), n(a.1), n(b.0), n(b.1));
+            write!(
+                d,
+                "M{ax} {ay} A{rx} {ry} {deg} 1 1 {bx} {by} A{rx} {ry} {deg} 1 1 {ax} {ay} Z"
+            )
+        }
         Geometry::Sector {
             centre,
             inner,
@@ -157,42 +205,31 @@ fn element(out: &mut String, s: &Shape) {
             let (ax, ay) = point(*outer, *from);
             let (bx, by) = point(*outer, *to);
             let o = n(*outer);
-            let mut d = String::new();
             if *inner > 0.0 {
                 let (cx, cy) = point(*inner, *to);
                 let (ex, ey) = point(*inner, *from);
                 let i = n(*inner);
-                let _ = write!(
+                write!(
                     d,
                     "M{ax} {ay} A{o} {o} 0 {large} 1 {bx} {by} L{cx} {cy} A{i} {i} 0 {large} 0 {ex} {ey} Z"
-                );
+                )
             } else {
-                let _ = write!(
-                    d,
-                    "M{} {} L{ax} {ay} A{o} {o} 0 {large} 1 {bx} {by} Z",
-                    n(centre.x),
-                    n(centre.y)
-                );
+                let (x, y) = (n(centre.x), n(centre.y));
+                write!(d, "M{x} {y} L{ax} {ay} A{o} {o} 0 {large} 1 {bx} {by} Z")
             }
-            writeln!(out, r#"<path class="{class}" d="{d}"{style}/>"#)
         }
         Geometry::Lines(lines) => {
-            let mut d = String::new();
-            for l in lines {
-                through(&mut d, l);
-            }
-            writeln!(
-                out,
-                r#"<path class="{class}" d="{}"{style}/>"#,
-                d.trim_end()
-            )
+            lines.iter().for_each(|l| through(&mut d, l));
+            d.truncate(d.trim_end().len());
+            Ok(())
         }
         Geometry::Polygon(points) => {
-            let mut d = String::new();
             through(&mut d, points);
-            writeln!(out, r#"<path class="{class}" d="{d}Z"{style}/>"#)
+            d.push('Z');
+            Ok(())
         }
     };
+    d
 }
 
 /// The scene as a complete SVG document, `scene.side` pixels square.

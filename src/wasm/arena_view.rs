@@ -7,9 +7,10 @@ use super::js_error;
 use super::world::Replay;
 use crate::config::ARENA_SIZE;
 use crate::scene::arena::{scene, Options};
-use crate::scene::{Align, Baseline, Cap, Geometry, Join, Label, Scene, Shape, MARGIN, SPAN};
+use crate::scene::svg::path_data;
+use crate::scene::{Geometry, Label, Scene, Shape, MARGIN, SPAN};
 use wasm_bindgen::prelude::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, Path2d};
 
 /// Draws replay frames on one canvas.
 #[wasm_bindgen]
@@ -50,51 +51,11 @@ impl ArenaView {
         scene.labels.iter().try_for_each(|l| self.label(scene, l))
     }
 
+    /// Paints a shape as the SVG document draws it, from its path data; a rectangle as
+    /// such, as the canvas antialiases a rectangle's edges its own way.
     fn shape(&self, s: &Shape) -> Result<(), JsError> {
-        let ctx = &self.ctx;
-        ctx.begin_path();
-        match &s.geometry {
-            // Rectangles are filled and stroked as such (below), not as paths: the canvas
-            // antialiases their edges its own way.
-            Geometry::Rect { .. } => {}
-            Geometry::Circle { centre, radius } => {
-                let (x, y) = (centre.x, centre.y);
-                ctx.arc(x, y, *radius, 0.0, std::f64::consts::TAU)
-                    .map_err(canvas_error)?
-            }
-            Geometry::Ellipse {
-                centre,
-                radii,
-                angle,
-            } => {
-                let (x, y, tau) = (centre.x, centre.y, std::f64::consts::TAU);
-                ctx.ellipse(x, y, radii.x, radii.y, *angle, 0.0, tau)
-                    .map_err(canvas_error)?
-            }
-            Geometry::Sector {
-                centre: c,
-                inner,
-                outer,
-                from,
-                to,
-            } => {
-                if *inner == 0.0 {
-                    ctx.move_to(c.x, c.y);
-                }
-                ctx.arc(c.x, c.y, *outer, *from, *to)
-                    .map_err(canvas_error)?;
-                if *inner > 0.0 {
-                    ctx.arc_with_anticlockwise(c.x, c.y, *inner, *to, *from, true)
-                        .map_err(canvas_error)?;
-                }
-                ctx.close_path();
-            }
-            Geometry::Lines(lines) => lines.iter().for_each(|l| self.through(l)),
-            Geometry::Polygon(points) => {
-                self.through(points);
-                ctx.close_path();
-            }
-        }
+        let (ctx, d) = (&self.ctx, path_data(&s.geometry));
+        let path = Path2d::new_with_path_string(&d).map_err(canvas_error)?;
         let rect = match s.geometry {
             Geometry::Rect { min, size } => Some((min, size)),
             _ => None,
@@ -104,56 +65,31 @@ impl ArenaView {
             ctx.set_fill_style_str(f.colour);
             match rect {
                 Some((p, d)) => ctx.fill_rect(p.x, p.y, d.x, d.y),
-                None => ctx.fill(),
+                None => ctx.fill_with_path_2d(&path),
             }
         }
         if let Some(k) = s.stroke {
-            let dash = js_sys::Array::new();
-            for d in k.dash.iter().flatten() {
-                dash.push(&JsValue::from_f64(*d));
-            }
+            let dash: js_sys::Array = k.dash.iter().flatten().map(|d| JsValue::from(*d)).collect();
             ctx.set_line_dash(&dash).map_err(canvas_error)?;
             ctx.set_global_alpha(k.alpha);
             ctx.set_stroke_style_str(k.colour);
             ctx.set_line_width(k.width);
-            ctx.set_line_cap(if k.cap == Cap::Round { "round" } else { "butt" });
-            ctx.set_line_join(if k.join == Join::Round {
-                "round"
-            } else {
-                "miter"
-            });
+            ctx.set_line_cap(k.cap.css());
+            ctx.set_line_join(k.join.css());
             match rect {
                 Some((p, d)) => ctx.stroke_rect(p.x, p.y, d.x, d.y),
-                None => ctx.stroke(),
+                None => ctx.stroke_with_path(&path),
             }
         }
         ctx.set_global_alpha(1.0);
         Ok(())
     }
 
-    fn through(&self, points: &[crate::world::geometry::Vec2]) {
-        for (i, p) in points.iter().enumerate() {
-            if i == 0 {
-                self.ctx.move_to(p.x, p.y);
-            } else {
-                self.ctx.line_to(p.x, p.y);
-            }
-        }
-    }
-
     fn label(&self, scene: &Scene, l: &Label) -> Result<(), JsError> {
         let ctx = &self.ctx;
         ctx.set_font(&format!("{} {}px system-ui, sans-serif", l.weight, l.size));
-        ctx.set_text_baseline(if l.baseline == Baseline::Top {
-            "top"
-        } else {
-            "middle"
-        });
-        ctx.set_text_align(if l.align == Align::Start {
-            "left"
-        } else {
-            "center"
-        });
+        ctx.set_text_baseline(l.baseline.css());
+        ctx.set_text_align(l.align.css());
         let width = ctx.measure_text(&l.text).map_err(canvas_error)?.width();
         let ((x, y), backdrop) = scene.place(l, width);
         if let (Some((colour, _)), Some([left, top, w, h])) = (l.backdrop, backdrop) {

@@ -4,7 +4,7 @@
 //! evaluates them, and hands the results back with `Run::complete_batch`.
 
 use super::js_error;
-use crate::formats::batch::{self, WireBatch, WorkerEvaluator, RESULT_FIELDS, START_FIELDS};
+use crate::formats::batch::{self, WireBatch, WorkerEvaluator};
 use crate::Config;
 use wasm_bindgen::prelude::*;
 
@@ -15,39 +15,11 @@ pub struct Batch(pub(crate) WireBatch);
 
 #[wasm_bindgen]
 impl Batch {
-    /// The trial, 0-based.
-    #[wasm_bindgen(getter)]
-    pub fn trial(&self) -> u32 {
-        self.0.key.trial
-    }
-
-    #[wasm_bindgen(getter)]
-    pub fn generation(&self) -> u32 {
-        self.0.key.generation
-    }
-
-    /// Whether it runs from the trial's fixed positions (else the generation's own starts).
-    #[wasm_bindgen(getter)]
-    pub fn fixed(&self) -> bool {
-        self.0.key.fixed
-    }
-
-    /// The first individual's index in the population.
-    #[wasm_bindgen(getter)]
-    pub fn first(&self) -> u32 {
-        self.0.key.first as u32
-    }
-
-    /// How many individuals.
-    #[wasm_bindgen(getter)]
-    pub fn size(&self) -> u32 {
-        self.0.key.len as u32
-    }
-
-    /// Whose population the individuals are: `predator` or `prey`.
-    #[wasm_bindgen(getter)]
-    pub fn role(&self) -> String {
-        self.0.key.role.name().to_string()
+    /// Which share of which generation it is, as one plain object ([`BatchKey`](crate::cga::batch::BatchKey):
+    /// `trial` (0-based), `generation`, `role`, `fixed`, `first`, `len`), which
+    /// `Run.complete_batch` takes back with the results.
+    pub fn key(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.0.key).map_err(js_error)
     }
 
     /// The opponent's 64 movement codes (a `Uint8Array`), empty for the rule prey.
@@ -60,22 +32,10 @@ impl Batch {
         self.0.chromosomes.clone()
     }
 
-    /// The starts, `start_fields()` numbers each (a `Float64Array`).
+    /// The starts, `constants().start_fields` numbers each (a `Float64Array`).
     pub fn starts(&self) -> Vec<f64> {
         self.0.starts.clone()
     }
-}
-
-/// Numbers per start in `Batch.starts()`.
-#[wasm_bindgen]
-pub fn start_fields() -> u32 {
-    START_FIELDS as u32
-}
-
-/// Numbers per individual in `BatchEvaluator.evaluate`'s results.
-#[wasm_bindgen]
-pub fn result_fields() -> u32 {
-    RESULT_FIELDS as u32
 }
 
 /// Evaluates batches in the Web Worker: the core's [`WorkerEvaluator`].
@@ -95,9 +55,9 @@ impl BatchEvaluator {
             .map_err(refused)
     }
 
-    /// Evaluates a batch (`Batch.fixed`, `Batch.chromosomes()`, `Batch.starts()`, and
-    /// beyond the paper `Batch.role` and `Batch.opponent()`: left out, predators
-    /// against the rule prey); returns `result_fields()` numbers per individual.
+    /// Evaluates a batch (its key's `fixed`, `Batch.chromosomes()`, `Batch.starts()`, and
+    /// beyond the paper its key's `role` and `Batch.opponent()`: left out, predators
+    /// against the rule prey); returns `constants().result_fields` numbers per individual.
     pub fn evaluate(
         &mut self,
         fixed: bool,

@@ -24,74 +24,16 @@ impl Link {
         })
     }
 
-    /// Whether the link says nothing at all.
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-
-    /// How many Web Workers the page should evaluate with, if the link says.
-    pub fn workers(&self) -> Option<u32> {
-        self.0.workers()
-    }
-
-    /// Whether it names a seed or parameters.
-    pub fn names_run(&self) -> bool {
-        self.0.names_run()
+    /// What the link asks of the page, as one plain object ([`formats::LinkView`]:
+    /// `names_run`, `mode`, `against`, `predator`, `versus`, `prey`, `start`,
+    /// `random_start`, `origin`, `workers`, `present`; chromosomes as 64 digits).
+    pub fn view(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.0.view()).map_err(js_error)
     }
 
     /// The seed and parameters (the paper's settings where the link names none).
     pub fn params(&self) -> Params {
         Params(self.0.params().clone())
-    }
-
-    /// The shared predator, if any.
-    pub fn policy(&self) -> Option<Policy> {
-        self.0.chromosome().map(Policy::of)
-    }
-
-    /// The predator the shared one is compared with (`vs=`), if any.
-    pub fn versus_policy(&self) -> Option<Policy> {
-        self.0.versus().map(Policy::of)
-    }
-
-    /// The fixed start (1-based) to replay from, if the link names one.
-    pub fn start(&self) -> Option<u32> {
-        match self.0.start() {
-            Some(StartChoice::Fixed(k)) => Some(k),
-            _ => None,
-        }
-    }
-
-    /// Whether the link asks for presentation mode (`&present`).
-    pub fn present(&self) -> bool {
-        self.0.present()
-    }
-
-    /// What the run evolves, if the link says (`mode=`): `predator`, `prey` or
-    /// `coevolve`.
-    pub fn mode(&self) -> Option<String> {
-        self.0.setup().map(|s| s.mode().name().to_string())
-    }
-
-    /// The fixed predator of a prey run (`against=`, 64 digits), if the link gives one.
-    pub fn against(&self) -> Option<String> {
-        self.0.setup()?.against().map(|c| c.to_string())
-    }
-
-    /// The evolved prey the shared predator is replayed against (`prey=`), if any.
-    pub fn prey_policy(&self) -> Option<Policy> {
-        self.0.prey().map(Policy::of)
-    }
-
-    /// Whether the link asks for a random start.
-    pub fn random_start(&self) -> bool {
-        self.0.start() == Some(StartChoice::Random)
-    }
-
-    /// The shared predator's name when the link says whose best it was
-    /// (`generation=…&trial=…`): "the best predator of generation 4, trial 1".
-    pub fn origin_name(&self) -> Option<String> {
-        self.0.origin().map(|o| o.to_string())
     }
 }
 

@@ -41,36 +41,26 @@ mod world;
 
 pub use arena_view::ArenaView;
 pub use bands::SweepBands;
-pub use batch::{result_fields, start_fields, Batch, BatchEvaluator};
+pub use batch::{Batch, BatchEvaluator};
 pub use ciao::CiaoGrid;
 pub use link::{comparison_link, predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
-pub use policy::{
-    predator_action_names, prey_action_names, prey_band_names, prey_sector_names,
-    prey_state_reachable, situation_names, situation_plain_names, Policy,
-};
-pub use run::{paper_generations, run_file_bytes, Run, RunBuilder};
+pub use policy::Policy;
+pub use run::{run_file_bytes, Run, RunBuilder};
 pub use saving::SavedParts;
 pub use trial::TrialRunner;
-pub use world::{Replay, Score, World};
+pub use world::{Replay, World};
 
-use crate::cga::coevolution::Mode;
 use crate::cga::side::Role;
-use wasm_bindgen::prelude::wasm_bindgen;
+use wasm_bindgen::prelude::{wasm_bindgen, JsValue};
 use wasm_bindgen::JsError;
 
-/// What a run can evolve, by name (`Run.mode()`, a link's `mode=`), in the order the
-/// page offers them: `predator`, `prey`, `coevolve`.
+/// The names and limits the page's controls are written from, as one plain object
+/// ([`Constants`](crate::run_view::Constants)).
 #[wasm_bindgen]
-pub fn mode_names() -> Vec<String> {
-    Mode::names().map(String::from).to_vec()
-}
-
-/// The most Web Workers the page evaluates with (a link's `workers=` too).
-#[wasm_bindgen]
-pub fn max_workers() -> u32 {
-    crate::formats::link::MAX_WORKERS
+pub fn constants() -> Result<JsValue, JsError> {
+    serde_wasm_bindgen::to_value(&crate::run_view::Constants::default()).map_err(js_error)
 }
 
 /// Whether `text` is a run fingerprint's text form (16 lower-case hex digits).
@@ -79,11 +69,11 @@ pub fn is_fingerprint(text: &str) -> bool {
     crate::cga::fingerprint::is_hex(text)
 }
 
-/// Untrusted `text` as a message shows it: control characters escaped, and past
-/// `limit` characters cut (see [`crate::quote`]).
+/// Untrusted text (a file's name, a saved note) as a message shows it: control and
+/// invisible characters written as `\u{..}`, and past `limit` (200) characters cut.
 #[wasm_bindgen]
-pub fn shown_within(text: &str, limit: usize) -> String {
-    crate::quote::shown_within(text, limit)
+pub fn shown_within(text: &str, limit: Option<usize>) -> String {
+    crate::quote::shown_within(text, limit.unwrap_or(200))
 }
 
 /// A population's role as the page names it (`predator` when left out).
@@ -102,21 +92,6 @@ pub fn random_seed() -> Result<String, JsError> {
     getrandom::fill(&mut bytes)
         .map_err(|e| js_error(format!("No random seed is available here: {e}.")))?;
     Ok(u64::from_le_bytes(bytes).to_string())
-}
-
-/// Untrusted text (an opened file's name) as the page shows it: control and invisible
-/// characters (a right-to-left override) written as `\u{..}` and a long text cut, the
-/// way every message of the core quotes ([`crate::quote::shown_within`]).
-#[wasm_bindgen::prelude::wasm_bindgen]
-pub fn shown_text(text: &str) -> String {
-    crate::quote::shown_within(text, 200)
-}
-
-/// The most bytes a run file may have (50 MiB): the page refuses a larger file before
-/// reading it, and no run may start whose file could be larger.
-#[wasm_bindgen::prelude::wasm_bindgen]
-pub fn max_run_file_bytes() -> f64 {
-    crate::formats::run_size::MAX_RUN_FILE_BYTES as f64
 }
 
 /// A readable JavaScript error from anything that displays.

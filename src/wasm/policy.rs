@@ -4,9 +4,6 @@
 
 use super::js_error;
 use crate::cga::chromosome::Chromosome;
-use crate::world::movement::{PREDATOR_ACTIONS, PREY_ACTIONS};
-use crate::world::perception::{SITUATION_NAMES, SITUATION_PLAIN};
-use crate::world::prey_perception::{self, BAND_NAMES, SECTOR_NAMES};
 use wasm_bindgen::prelude::*;
 
 /// A chromosome handle.
@@ -73,47 +70,4 @@ impl Policy {
     pub fn equals(&self, other: &Policy) -> bool {
         self == other
     }
-}
-
-/// The paper's eight situation names (Table 2), by index.
-#[wasm_bindgen]
-pub fn situation_names() -> Vec<String> {
-    SITUATION_NAMES.iter().map(|s| s.to_string()).collect()
-}
-
-/// The eight situations in plain words ("near, on the right"), by index: the core's one
-/// list of them, which the arena's zone labels use too.
-#[wasm_bindgen]
-pub fn situation_plain_names() -> Vec<String> {
-    SITUATION_PLAIN.iter().map(|s| s.to_string()).collect()
-}
-
-/// The predator's movement names (Table 1), by code.
-#[wasm_bindgen]
-pub fn predator_action_names() -> Vec<String> {
-    PREDATOR_ACTIONS.iter().map(|s| s.to_string()).collect()
-}
-
-/// The prey's movement names (Table 1), by code.
-#[wasm_bindgen]
-pub fn prey_action_names() -> Vec<String> {
-    PREY_ACTIONS.iter().map(|s| s.to_string()).collect()
-}
-
-/// The prey's sector names (the rows of its policy table, docs/model.md section 10).
-#[wasm_bindgen]
-pub fn prey_sector_names() -> Vec<String> {
-    SECTOR_NAMES.iter().map(|s| s.to_string()).collect()
-}
-
-/// The prey's distance band names (the columns of its policy table).
-#[wasm_bindgen]
-pub fn prey_band_names() -> Vec<String> {
-    BAND_NAMES.iter().map(|s| s.to_string()).collect()
-}
-
-/// Whether the prey's state can occur (0 and 8–56; 1–7 and 57–63 never run).
-#[wasm_bindgen]
-pub fn prey_state_reachable(state: usize) -> bool {
-    prey_perception::prey_state_reachable(state)
 }

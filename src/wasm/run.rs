@@ -8,18 +8,11 @@ use super::{js_error, now_ms, Params, Policy, World};
 use crate::cga::batch::BatchKey;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
-use crate::cga::experiment::PAPER_GENERATIONS;
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
 use crate::formats::run_size::start_run;
 use crate::formats::{run_binary, RunFile, RunFileError};
 use crate::run_view::RunView;
 use wasm_bindgen::prelude::*;
-
-/// The generations whose best individuals the paper's section 5 describes.
-#[wasm_bindgen]
-pub fn paper_generations() -> Vec<u32> {
-    PAPER_GENERATIONS.to_vec()
-}
 
 /// A live or loaded run.
 #[wasm_bindgen]
@@ -163,31 +156,14 @@ impl Run {
         Some(Batch(WireBatch::of(&batch)))
     }
 
-    /// Takes back a worker's results for the batch of this key (`role` left out: the
-    /// predators); returns the generations completed. Results not due are refused.
-    pub fn complete_batch(
-        &mut self,
-        trial: u32,
-        generation: u32,
-        fixed: bool,
-        first: u32,
-        results: &[f64],
-        role: Option<String>,
-    ) -> Result<u32, JsError> {
-        let role = super::role(role.as_deref())?;
+    /// Takes back a worker's results for the batch of this key (`Batch.key()`); returns
+    /// the generations completed. Results not due are refused.
+    pub fn complete_batch(&mut self, key: JsValue, results: &[f64]) -> Result<u32, JsError> {
+        let key: BatchKey = serde_wasm_bindgen::from_value(key)
+            .map_err(|e| js_error(format!("Unreadable batch key: {e}.")))?;
         let exp = self.0.experiment_mut().map_err(js_error)?;
         let results =
             decode_results(results).map_err(|e| js_error(format!("Unreadable results: {e}.")))?;
-        let first = first as usize;
-        let len = results.len();
-        let key = BatchKey {
-            trial,
-            generation,
-            role,
-            fixed,
-            first,
-            len,
-        };
         exp.complete_batch(&key, &results)
             .map(|p| p.generations)
             .map_err(|e| js_error(format!("The results were not taken: {e}.")))

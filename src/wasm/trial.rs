@@ -54,12 +54,6 @@ impl TrialRunner {
         Ok(TrialRunner(SharedTrial::new(k, trial)))
     }
 
-    /// The trial, 0-based.
-    #[wasm_bindgen(getter)]
-    pub fn index(&self) -> u32 {
-        self.0.index()
-    }
-
     /// The generation being evaluated (the last one when done).
     #[wasm_bindgen(getter)]
     pub fn generation(&self) -> u32 {

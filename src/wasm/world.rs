@@ -7,7 +7,8 @@
 //! alone: an exported run file or a shared link finds the same 100 starts again.
 
 use super::{js_error, Params, Policy};
-use crate::cga::evaluation::{evaluate_as, Evaluation};
+use crate::cga::chromosome::Chromosome;
+use crate::cga::evaluation::evaluate_as;
 use crate::cga::random::trial_rng;
 use crate::cga::side::Side;
 use crate::cga::trial::Trial;
@@ -51,24 +52,27 @@ impl World {
         &self.fixed
     }
 
-    fn record(&self, policy: &Policy, prey: PreyController, start: &Start) -> Replay {
-        let recording = Recording::new(&self.model, &policy.chromosome, prey, start);
-        Replay::of(&self.model, recording)
+    fn record(
+        &self,
+        policy: &Policy,
+        prey: Option<String>,
+        start: &Start,
+    ) -> Result<Replay, JsError> {
+        let recording = Recording::new(&self.model, &policy.chromosome, opponent(prey)?, start);
+        Ok(Replay::of(&self.model, recording))
     }
 
     fn start(&self, start: usize) -> Result<&Start, JsError> {
         fixed_start(&self.fixed, start).map_err(js_error)
     }
+}
 
-    fn random_start(&self, draw: u32) -> Start {
-        self.model.draw_start(&mut trial_rng(u64::from(draw)))
-    }
-
-    fn score(&self, side: Side, policy: &Policy) -> Result<Score, JsError> {
-        let fixed = fixed_to_evaluate(&self.fixed).map_err(js_error)?;
-        let e = evaluate_as(&self.model, &side, &policy.chromosome, fixed);
-        Ok(Score(e))
-    }
+/// The prey a predator faces: the evolved prey of these 64 digits, else the rule prey.
+fn opponent(prey: Option<String>) -> Result<PreyController, JsError> {
+    let parse = |digits: String| Chromosome::parse(&digits).map(PreyController::Evolved);
+    let prey = prey.map(parse).transpose();
+    let prey = prey.map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))?;
+    Ok(prey.unwrap_or(PreyController::Rule))
 }
 
 #[wasm_bindgen]
@@ -89,44 +93,33 @@ impl World {
         self.fixed.len()
     }
 
-    /// Steps per episode.
-    pub fn steps(&self) -> u32 {
-        self.model.steps
-    }
-
     /// Fixed start `start` (1-based) as `[predator x, y, heading, prey x, y, heading]`.
     pub fn start_values(&self, start: usize) -> Result<Vec<f64>, JsError> {
         Ok(self.start(start)?.to_degrees().to_vec())
     }
 
-    /// Records `policy`'s episode from fixed start `start` (1-based).
-    pub fn replay(&self, policy: &Policy, start: usize) -> Result<Replay, JsError> {
-        Ok(self.record(policy, PreyController::Rule, self.start(start)?))
-    }
-
-    /// Records `policy`'s episode against the evolved prey `prey` from fixed start
-    /// `start` (1-based): the pair a prey run or a co-evolution replays
-    /// (docs/model.md section 10).
-    pub fn replay_against(
+    /// Records `policy`'s episode from fixed start `start` (1-based), against the rule
+    /// prey or the evolved prey `prey` (64 digits): the pair a prey run or a
+    /// co-evolution replays (docs/model.md section 10).
+    pub fn replay(
         &self,
         policy: &Policy,
-        prey: &Policy,
         start: usize,
+        prey: Option<String>,
     ) -> Result<Replay, JsError> {
-        let against = PreyController::Evolved(prey.chromosome);
-        Ok(self.record(policy, against, self.start(start)?))
+        self.record(policy, prey, self.start(start)?)
     }
 
-    /// Records `policy`'s episode from a random start, drawn from its own generator
-    /// seeded with `draw` (so the same number gives the same start again).
-    pub fn replay_random(&self, policy: &Policy, draw: u32) -> Replay {
-        self.record(policy, PreyController::Rule, &self.random_start(draw))
-    }
-
-    /// [`World::replay_against`] from a random start (as [`World::replay_random`]).
-    pub fn replay_random_against(&self, policy: &Policy, prey: &Policy, draw: u32) -> Replay {
-        let against = PreyController::Evolved(prey.chromosome);
-        self.record(policy, against, &self.random_start(draw))
+    /// [`World::replay`] from a random start, drawn from its own generator seeded with
+    /// `draw` (so the same number gives the same start again).
+    pub fn replay_random(
+        &self,
+        policy: &Policy,
+        draw: u32,
+        prey: Option<String>,
+    ) -> Result<Replay, JsError> {
+        let start = self.model.draw_start(&mut trial_rng(u64::from(draw)));
+        self.record(policy, prey, &start)
     }
 
     /// The robots standing at fixed start `start` (1-based), before anything moves.
@@ -135,64 +128,36 @@ impl World {
         Ok(Replay::of(&self.model, recording))
     }
 
-    /// `policy`'s fitness and captures over the fixed start positions.
-    pub fn evaluate(&self, policy: &Policy) -> Result<Score, JsError> {
-        self.score(Side::default(), policy)
+    /// `policy`'s fitness and captures over the fixed start positions against the rule
+    /// prey or the evolved prey `prey`, scored for the predator: a plain object
+    /// ([`Score`](crate::cga::evaluation::Score)).
+    pub fn evaluate(&self, policy: &Policy, prey: Option<String>) -> Result<JsValue, JsError> {
+        let fixed = fixed_to_evaluate(&self.fixed).map_err(js_error)?;
+        let side = Side::Predator {
+            against: opponent(prey)?,
+        };
+        let e = evaluate_as(&self.model, &side, &policy.chromosome, fixed);
+        serde_wasm_bindgen::to_value(&e.score()).map_err(js_error)
     }
 
-    /// `policy` against the evolved prey `prey` over the fixed start positions,
-    /// scored for the predator (its capture rate is the pair's).
-    pub fn evaluate_against(&self, policy: &Policy, prey: &Policy) -> Result<Score, JsError> {
-        let against = PreyController::Evolved(prey.chromosome);
-        self.score(Side::Predator { against }, policy)
-    }
-
-    /// How often `policy` is in each of the 64 states over all fixed starts (a
-    /// `Uint32Array`, counting the states it acted in).
-    pub fn fixed_visits(&self, policy: &Policy) -> Vec<u32> {
-        let prey = PreyController::Rule;
-        state_visits(&self.model, &policy.chromosome, prey, &self.fixed, false).to_vec()
-    }
-
-    /// How often the pair `policy` (predator) and `prey` is in each of the 64 states
-    /// of the predator (`of_prey` false) or of the prey (true) over all fixed starts.
-    pub fn fixed_visits_against(&self, policy: &Policy, prey: &Policy, of_prey: bool) -> Vec<u32> {
-        let against = PreyController::Evolved(prey.chromosome);
-        state_visits(
+    /// How often the predator `policy` (`of_prey` false) or the prey it faces (true) is
+    /// in each of the 64 states over all fixed starts (a `Uint32Array`, counting the
+    /// states acted in).
+    pub fn fixed_visits(
+        &self,
+        policy: &Policy,
+        prey: Option<String>,
+        of_prey: bool,
+    ) -> Result<Vec<u32>, JsError> {
+        let against = opponent(prey)?;
+        let visits = state_visits(
             &self.model,
             &policy.chromosome,
             against,
             &self.fixed,
             of_prey,
-        )
-        .to_vec()
-    }
-}
-
-/// An evaluation as the page reports it.
-#[wasm_bindgen]
-#[derive(Clone, Copy, Debug)]
-pub struct Score(Evaluation);
-
-#[wasm_bindgen]
-impl Score {
-    /// The mean episode score.
-    pub fn fitness(&self) -> f64 {
-        self.0.fitness
-    }
-    pub fn captures(&self) -> u32 {
-        self.0.captures
-    }
-    pub fn episodes(&self) -> u32 {
-        self.0.episodes
-    }
-    /// Captures per episode, 0..1.
-    pub fn capture_rate(&self) -> f64 {
-        self.0.capture_rate()
-    }
-    /// The mean capture step over capturing episodes (undefined without captures).
-    pub fn mean_steps_to_capture(&self) -> Option<f64> {
-        self.0.mean_steps_to_capture()
+        );
+        Ok(visits.to_vec())
     }
 }
 
