@@ -56,6 +56,8 @@ pub enum RunViewError {
     SavedUnreadable(String),
     /// A saved run that reads but does not hold together.
     SavedRefused(String),
+    /// A CIAO matrix asked of a run that is not a co-evolution.
+    NotCoevolution,
 }
 
 impl fmt::Display for RunViewError {
@@ -90,6 +92,7 @@ impl fmt::Display for RunViewError {
             ),
             RunViewError::SavedUnreadable(e) => write!(f, "The saved run cannot be read: {e}"),
             RunViewError::SavedRefused(e) => write!(f, "The saved run cannot be restored: {e}"),
+            RunViewError::NotCoevolution => write!(f, "Only a co-evolution has a CIAO matrix"),
         }
     }
 }
@@ -474,7 +477,9 @@ mod saved;
 mod status;
 #[cfg(test)]
 mod tests;
+mod world;
 
 pub use constants::Constants;
 pub use saved::SavedParts;
 pub use status::RunStatus;
+pub use world::TrialWorld;

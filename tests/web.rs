@@ -9,8 +9,8 @@
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
-    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_link,
-    BatchEvaluator, Link, Params, Policy, Run, World,
+    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_file_bytes,
+    run_link, BatchEvaluator, Link, Params, Policy, Run, RunBuilder, World,
 };
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -56,7 +56,7 @@ fn run_to_end(run: &mut Run) -> u32 {
 
 #[wasm_bindgen_test]
 fn pinned_run_matches_the_native_fingerprint() {
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     let generations = run_to_end(&mut run);
     assert_eq!(generations, 2 * 7, "two trials of generations 0..=6");
     assert_eq!(fingerprint(&run), GOLDEN_SMALL);
@@ -66,7 +66,7 @@ fn pinned_run_matches_the_native_fingerprint() {
 /// separate `BatchEvaluator` (another wasm instance in the page), results handed back.
 #[wasm_bindgen_test]
 fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
     let mut generations = 0;
     let mut batches = 0;
@@ -97,7 +97,7 @@ fn a_run_evaluated_in_batches_elsewhere_matches_the_native_fingerprint() {
 #[wasm_bindgen_test]
 fn bad_batches_and_stale_results_are_refused_with_a_reason() {
     assert!(message(BatchEvaluator::new("{").unwrap_err().into()).contains("cannot start"));
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     let mut worker = BatchEvaluator::new(&run.config_json()).expect("an evaluator");
     let batch = run.next_batch(24).expect("a batch");
     let (c, s) = (batch.chromosomes(), batch.starts());
@@ -140,11 +140,11 @@ fn bad_batches_and_stale_results_are_refused_with_a_reason() {
 
 #[wasm_bindgen_test]
 fn the_time_budget_does_not_change_the_results() {
-    let mut stepped = Run::new(&small_params()).expect("a run");
+    let mut stepped = Run::new(&small_params(), None, None).expect("a run");
     while !is_done(&stepped) {
         assert_eq!(stepped.step_generation(), 1);
     }
-    let mut paced = Run::new(&small_params()).expect("a run");
+    let mut paced = Run::new(&small_params(), None, None).expect("a run");
     while !is_done(&paced) {
         paced.advance(0.05, 1);
     }
@@ -153,7 +153,7 @@ fn the_time_budget_does_not_change_the_results() {
 
 #[wasm_bindgen_test]
 fn stepping_records_generations_and_their_best() {
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     assert!(latest_generation(&run).is_none());
     assert_eq!(status(&run, "has_progress").as_bool(), Some(false));
     assert_eq!(run.step_generation(), 1);
@@ -181,10 +181,10 @@ fn stepping_records_generations_and_their_best() {
 
 #[wasm_bindgen_test]
 fn a_saved_run_resumes_with_the_same_results() {
-    let mut whole = Run::new(&small_params()).expect("a run");
+    let mut whole = Run::new(&small_params(), None, None).expect("a run");
     run_to_end(&mut whole);
 
-    let mut first = Run::new(&small_params()).expect("a run");
+    let mut first = Run::new(&small_params(), None, None).expect("a run");
     for _ in 0..4 {
         first.step_generation();
     }
@@ -241,7 +241,6 @@ fn refused_parameters_are_js_errors_naming_the_field_and_change_nothing() {
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/300");
     p.set("mutation_rate", "1/150").expect("a fraction");
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/150");
-    assert_eq!(p.changes(), vec![format!("mutation_rate={}", 1.0 / 150.0)]);
     assert!(p.set_movement_tables("{\"predator_moves\": []}").is_err());
     let tables = p.movement_tables();
     p.set_movement_tables(&tables).expect("round trip");
@@ -304,14 +303,25 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     );
 }
 
+/// A run file opened as the page opens one: parsed in its worker (`run_file_bytes`),
+/// taken in by the page a chunk at a time.
+fn open(json: &str) -> Result<Run, JsValue> {
+    let bytes = run_file_bytes(json)?;
+    let mut builder = RunBuilder::new();
+    for chunk in bytes.chunks(1000) {
+        builder.push(chunk)?;
+    }
+    Ok(builder.finish()?)
+}
+
 #[wasm_bindgen_test]
 fn run_files_export_and_open_and_refusals_say_why() {
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     for _ in 0..3 {
         run.step_generation();
     }
     let json = run.export_json();
-    let opened = Run::open(&json).expect("opens");
+    let opened = open(&json).expect("opens");
     assert!(status(&opened, "loaded").as_bool() == Some(true) && is_done(&opened));
     assert_eq!(fingerprint(&opened), fingerprint(&run));
     assert_eq!(opened.history_len(0), 3);
@@ -325,24 +335,24 @@ fn run_files_export_and_open_and_refusals_say_why() {
     assert!(csv.starts_with("trial,seed,generation,best,mean"));
 
     let tampered = json.replacen("\"seed\": 42", "\"seed\": 43", 1);
-    let e = message(Run::open(&tampered).err().expect("refused").into());
+    let e = message(open(&tampered).err().expect("refused"));
     assert!(
         e.starts_with("This file cannot be opened: ") && e.contains("seed"),
         "{e}"
     );
-    let e = message(Run::open("not json").err().expect("refused").into());
+    let e = message(open("not json").err().expect("refused"));
     assert!(e.contains("not valid JSON"), "{e}");
 }
 
 #[wasm_bindgen_test]
 fn replays_and_evaluations_of_any_predator() {
     let p = small_params();
-    let world = World::new(&p).expect("a world");
+    let world = World::new(&p);
     assert_eq!(world.fixed_count(), 8);
     let policy = Policy::uniform(0).expect("always forwards");
     let replay = world.replay(&policy, 1, None).expect("start 1");
     assert!(replay.frames() >= 2 && replay.frames() <= 101);
-    assert_eq!(replay.visits().iter().sum::<u32>(), replay.steps());
+    assert_eq!(replay.visits().iter().sum::<u32>(), replay.frames() - 1);
     let frame = replay.frame(0).expect("frame 0");
     let poses = |frame: &JsValue| -> Vec<f64> {
         let a: js_sys::Array = field(frame, "poses").dyn_into().expect("an array");
@@ -376,7 +386,7 @@ fn replays_and_evaluations_of_any_predator() {
     assert_eq!(of_prey.len(), 64);
 
     // The world of a live run's trial has the same starts as one rebuilt from its seed.
-    let run = Run::new(&p).expect("a run");
+    let run = Run::new(&p, None, None).expect("a run");
     let live = run.world(0).expect("trial 1");
     assert_eq!(live.start_values(3).ok(), world.start_values(3).ok());
     assert!(run.world(5).is_err());
@@ -399,7 +409,7 @@ fn canvas() -> web_sys::HtmlCanvasElement {
 #[wasm_bindgen_test]
 fn the_plot_draws() {
     let p = small_params();
-    let mut run = Run::new(&p).expect("a run");
+    let mut run = Run::new(&p, None, None).expect("a run");
     for _ in 0..4 {
         run.step_generation();
     }
@@ -431,7 +441,7 @@ fn latest_generation(run: &Run) -> Option<u32> {
 
 #[wasm_bindgen_test]
 fn the_status_summary_and_figure_come_as_plain_objects() {
-    let mut run = Run::new(&small_params()).expect("a run");
+    let mut run = Run::new(&small_params(), None, None).expect("a run");
     let st = run.status().expect("a status");
     assert!(
         field(&st, "latest_generation").is_undefined(),

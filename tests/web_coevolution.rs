@@ -124,7 +124,9 @@ fn small_params() -> Params {
 
 #[wasm_bindgen_test]
 fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints() {
-    let prey = run_in_batches(Run::prey(&small_params(), FIGURE_4).expect("a prey run"));
+    let prey = run_in_batches(
+        Run::new(&small_params(), Some("prey".into()), Some(FIGURE_4.into())).expect("a prey run"),
+    );
     assert_eq!(prey.fingerprint(), GOLDEN_PREY);
     assert_eq!(prey.against().as_deref(), Some(FIGURE_4));
     assert_eq!(
@@ -132,7 +134,9 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
         ["prey"],
         "Figure 5 of a prey run is the prey's"
     );
-    let co = run_in_batches(Run::coevolution(&small_params()).expect("a co-evolution"));
+    let co = run_in_batches(
+        Run::new(&small_params(), Some("coevolve".into()), None).expect("a co-evolution"),
+    );
     assert_eq!(co.fingerprint(), GOLDEN_COEVOLUTION);
     assert_eq!(
         panel_roles(&co),

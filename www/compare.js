@@ -151,7 +151,7 @@ export function createCompare(wasm, store, ui) {
     const said = sides().map((side, i) => {
       const r = c.replays[i];
       const t = r.captured_at();
-      return `${side.label} ${t === undefined ? `does not catch the prey in ${r.steps()} steps` : `catches the prey at step ${t}`}`;
+      return `${side.label} ${t === undefined ? `does not catch the prey in ${r.frames() - 1} steps` : `catches the prey at step ${t}`}`;
     });
     els.outcome.textContent = `${said[0][0].toUpperCase()}${said[0].slice(1)}; ${said[1]}.`;
   }

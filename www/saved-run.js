@@ -227,10 +227,7 @@ export function createSavedRun(wasm, store, ui) {
       failed(m, e);
       return;
     }
-    const records = parts.records();
-    const current = parts.current();
-    const mark = parts.mark();
-    parts.free();
+    const { records, current, mark } = parts;
     const write = {
       id: m.id, seq: m.baseSeq, records, current,
       run: { header: m.header, mark, summary: describe(run, st), savedAt: Date.now() },
@@ -352,10 +349,9 @@ export function createSavedRun(wasm, store, ui) {
         const id = `earlier-version-${run.status().fingerprint}`;
         const parts = run.save_delta(undefined);
         const write = {
-          id, seq: 0, records: parts.records(), current: parts.current(),
-          run: { header: run.save_header(), mark: parts.mark(), summary: describe(run, run.status()), savedAt: null },
+          id, seq: 0, records: parts.records, current: parts.current,
+          run: { header: run.save_header(), mark: parts.mark, summary: describe(run, run.status()), savedAt: null },
         };
-        parts.free();
         await db.write(write);
         if (oldNote) writeNote(noteKey(id), oldNote);
         drop();

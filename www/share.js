@@ -271,7 +271,7 @@ export function createSharing(wasm, store, ui) {
     if (linkAsking) return;
     const hash = location.hash;
     let link = parseLink(hash);
-    if (link?.names_run()) {
+    if (link?.view().names_run) {
       linkAsking = true;
       const yes = await ui.mayDiscard('Opening this link replaces the run in progress with a new run.');
       linkAsking = false;

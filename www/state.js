@@ -157,7 +157,7 @@ export function createStore(wasm) {
     /** The paper's settings, keeping the seed. */
     usePaperParams() {
       const seed = s.params.seed();
-      replaceParams(wasm.Params.paper());
+      replaceParams(new wasm.Params());
       s.params.set('seed', seed);
       emit('params', { from: 'paper' });
     },
@@ -170,8 +170,7 @@ export function createStore(wasm) {
     /** Replaces the run with a new one of the current parameters; returns false (with the reason thrown) if refused. */
     newRun() {
       const { kind, against } = s.mode;
-      actions.setRun(kind === MODE.prey ? wasm.Run.prey(s.params, against)
-        : kind === MODE.coevolve ? wasm.Run.coevolution(s.params) : new wasm.Run(s.params));
+      actions.setRun(new wasm.Run(s.params, kind, against ?? undefined));
     },
 
     /** Sets what a new run evolves (see `mode`); the run in progress keeps its own until `newRun`. */

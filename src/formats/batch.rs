@@ -15,9 +15,9 @@
 use crate::cga::batch::{Batch, BatchEvaluator, BatchKey};
 use crate::cga::chromosome::{Chromosome, BLOCKS};
 use crate::cga::evaluation::Evaluation;
-use crate::cga::experiment::ExperimentSpec;
+use crate::cga::experiment::{Experiment, ExperimentSpec};
 use crate::cga::side::{Role, Side};
-use crate::cga::trial::TrialState;
+use crate::cga::trial::{SharedTrial, TrialState};
 use crate::config::{Config, ConfigError};
 use crate::quote::shown_within;
 use crate::world::episode::{Model, PreyController, Start};
@@ -50,6 +50,35 @@ pub fn spec_from_json(text: &str) -> Result<ExperimentSpec, WireError> {
 /// A trial's state as a worker and the page send it to each other, read.
 pub fn trial_state_from_json(text: &str) -> Result<TrialState, WireError> {
     serde_json::from_str(text).map_err(|e| WireError(shown_within(&e.to_string(), 200)))
+}
+
+/// Trial `k` (0-based) of the run `spec_json` describes (`Run.trial_spec_json()`), at
+/// its beginning or continuing from `state_json` (`Run.trial_state_json()`): what a Web
+/// Worker evolves, phase by phase. A refusal is a sentence saying what was wrong.
+pub fn worker_trial(
+    spec_json: &str,
+    k: u32,
+    state_json: Option<&str>,
+) -> Result<SharedTrial, String> {
+    let spec = spec_from_json(spec_json)
+        .map_err(|e| format!("The trial cannot start: its run cannot be read: {e}"))?;
+    let exp = Experiment::from_spec(spec).map_err(|e| format!("The trial cannot start: {e}"))?;
+    let trial = match state_json {
+        None => exp.new_trial(k).ok_or_else(|| {
+            let n = exp.config().trials;
+            format!(
+                "The trial cannot start: trial {} does not exist, the run has {n}.",
+                k + 1
+            )
+        })?,
+        Some(json) => {
+            let state = trial_state_from_json(json)
+                .map_err(|e| format!("The trial state cannot be read: {e}"))?;
+            exp.resume_trial(k, state)
+                .map_err(|e| format!("The trial cannot continue: {e}."))?
+        }
+    };
+    Ok(SharedTrial::new(k, trial))
 }
 
 /// A batch as posted to a worker: its key and three flat arrays.
@@ -264,7 +293,6 @@ impl WorkerEvaluator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cga::experiment::Experiment;
 
     fn small() -> Config {
         Config {
@@ -295,6 +323,45 @@ mod tests {
             .unwrap();
         assert_eq!(numbers.len(), 4 * RESULT_FIELDS);
         assert_eq!(decode_results(&numbers).unwrap(), expected);
+    }
+
+    /// A worker's trial from the run's spec: at its beginning, or continuing a state;
+    /// whatever does not describe one is refused with what was wrong.
+    #[test]
+    fn a_worker_trial_starts_or_continues_from_the_run_spec() {
+        let config = Config {
+            trials: 2,
+            generations: 3,
+            ..small()
+        };
+        let exp = Experiment::new(config.clone(), 4).unwrap();
+        let spec = serde_json::to_string(&exp.spec()).unwrap();
+        let mut first = worker_trial(&spec, 1, None).unwrap();
+        assert_eq!((first.index(), first.trial().generation()), (1, 0));
+        first.trial_mut().step_generation();
+        let state = serde_json::to_string(first.trial().state()).unwrap();
+        let resumed = worker_trial(&spec, 1, Some(&state)).unwrap();
+        let again = serde_json::to_string(resumed.trial().state()).unwrap();
+        assert_eq!((again, resumed.trial().generation()), (state.clone(), 1));
+        let refusals = [
+            (worker_trial("{", 0, None), "its run cannot be read"),
+            (
+                worker_trial(&spec, 2, None),
+                "trial 3 does not exist, the run has 2",
+            ),
+            (
+                worker_trial(&spec, 1, Some("[]")),
+                "The trial state cannot be read",
+            ),
+            (
+                worker_trial(&spec, 0, Some(&state)),
+                "The trial cannot continue",
+            ),
+        ];
+        for (refused, says) in refusals {
+            let e = refused.err().expect("refused");
+            assert!(e.contains(says), "{e}");
+        }
     }
 
     #[test]

@@ -13,7 +13,7 @@ use serde::de::DeserializeOwned;
 /// What a save adds to a store, as JSON texts: the records parts to append, the trial
 /// in progress to replace the stored one (None: remove it, every trial has finished),
 /// and the mark of the store afterwards (the next save's `since`).
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct SavedParts {
     pub records: Vec<String>,
     pub current: Option<String>,

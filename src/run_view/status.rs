@@ -4,6 +4,7 @@ use super::{latest_of, RunView};
 use crate::cga::coevolution::Setup;
 use crate::cga::record::GenerationRecord;
 use crate::cga::side::Role;
+use crate::summary;
 use serde::Serialize;
 
 /// Where a run stands, read by the page once per refresh: one object instead of a call
@@ -89,6 +90,18 @@ impl RunView {
             prey_mean: prey_stat(|r| r.stats.mean),
             prey_capture_rate: prey_stat(|r| r.stats.capture_rate),
             prey_best_capture_rate: prey_stat(|r| r.stats.best_capture_rate),
+        }
+    }
+
+    /// The episodes (the unit of [`RunStatus::work_done`]) of one trial whose generations
+    /// before `generation` are complete, or of the whole trial when `done`: how a trial
+    /// evolved elsewhere (a Web Worker's) counts before its state is taken in.
+    pub fn trial_work(&self, generation: u32, done: bool) -> u64 {
+        let config = self.config();
+        if done {
+            summary::trial_episodes(config)
+        } else {
+            summary::episodes_before(config, generation)
         }
     }
 }

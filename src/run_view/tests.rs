@@ -187,3 +187,24 @@ fn advancing_within_a_budget_stops_on_time_and_keeps_the_results() {
     let mut opened = RunView::loaded(RunFile::parse(&stepped.export().to_json()).unwrap());
     assert_eq!(opened.advance_within(1e9, 5, clock), 0);
 }
+
+#[test]
+fn a_trial_evolved_elsewhere_counts_the_work_of_its_generations() {
+    let mut run = RunView::live(Experiment::new(small(), 7).unwrap());
+    let c = small();
+    // Generation 0 runs own starts and the fixed positions; generation 1 own starts only.
+    let g0 = (c.population * (c.starts_per_generation + c.fixed_positions)) as u64;
+    let g1 = (c.population * c.starts_per_generation) as u64;
+    assert_eq!(run.trial_work(0, false), 0);
+    assert_eq!(run.trial_work(1, false), g0);
+    assert_eq!(run.trial_work(2, false), g0 + g1);
+    let whole = run.trial_work(0, true);
+    assert_eq!(whole, run.trial_work(c.generations + 1, false));
+    // A whole trial is the run's work over its trials.
+    while !run.is_done() {
+        run.experiment_mut().unwrap().step_generation();
+    }
+    let work = run.work();
+    assert_eq!(work.done, work.total);
+    assert_eq!(work.total, whole as f64 * f64::from(c.trials));
+}

@@ -4,6 +4,7 @@
 //! it stays sharp; the context's transform flips y, as arena coordinates are y up.
 
 use super::js_error;
+use super::plot::{context_2d, device_ratio};
 use super::world::Replay;
 use crate::config::ARENA_SIZE;
 use crate::scene::arena::{scene, Options};
@@ -106,12 +107,7 @@ impl ArenaView {
     /// A view drawing on `canvas`.
     #[wasm_bindgen(constructor)]
     pub fn new(canvas: HtmlCanvasElement) -> Result<ArenaView, JsError> {
-        let ctx: CanvasRenderingContext2d = canvas
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into().ok())
-            .ok_or_else(|| js_error("The arena canvas has no 2D context."))?;
+        let ctx = context_2d(&canvas, "arena")?;
         let css = f64::from(canvas.width().max(1));
         Ok(ArenaView {
             canvas,
@@ -130,11 +126,7 @@ impl ArenaView {
         } else {
             300.0
         };
-        self.dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
+        self.dpr = device_ratio(dpr);
         let px = (self.css * self.dpr).round() as u32;
         if self.canvas.width() != px || self.canvas.height() != px {
             self.canvas.set_width(px);

@@ -19,7 +19,7 @@ impl Batch {
     /// `trial` (0-based), `generation`, `role`, `fixed`, `first`, `len`), which
     /// `Run.complete_batch` takes back with the results.
     pub fn key(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.0.key).map_err(js_error)
+        super::plain(&self.0.key)
     }
 
     /// The opponent's 64 movement codes (a `Uint8Array`), empty for the rule prey.

@@ -6,10 +6,8 @@
 use super::plot::canvas_area;
 use super::{js_error, now_ms, Policy, Run};
 use crate::cga::ciao::GrowingCiao;
-use crate::cga::coevolution::Setup;
-use crate::cga::side::Role;
 use crate::ciao_chart::{self, CellMap};
-use crate::world::episode::Model;
+use crate::run_view::RunViewError;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -29,31 +27,19 @@ impl CiaoGrid {
     /// computed yet (call [`CiaoGrid::sync`] and [`CiaoGrid::advance`]).
     #[wasm_bindgen(constructor)]
     pub fn new(run: &Run, trial: u32) -> Result<CiaoGrid, JsError> {
-        if run.setup() != Setup::Coevolution {
-            return Err(js_error(
-                "Only a co-evolution has a CIAO matrix: choose \"Co-evolve predator and prey\".",
-            ));
-        }
-        let starts = run.world(trial)?.fixed_starts().to_vec();
-        let grid = GrowingCiao::new(Model::new(run.config()), starts);
-        Ok(CiaoGrid {
-            grid,
-            trial,
-            cells: Vec::new(),
-        })
+        let grid = run.ciao(trial).map_err(|e| match e {
+            RunViewError::NotCoevolution => {
+                js_error(format!("{e}: choose \"Co-evolve predator and prey\"."))
+            }
+            e => js_error(e),
+        })?;
+        let cells = Vec::new();
+        Ok(CiaoGrid { grid, trial, cells })
     }
 
     /// Takes the champions `run` has recorded since; returns how many there are now.
     pub fn sync(&mut self, run: &Run) -> u32 {
-        let k = self.trial as usize;
-        let (p, q) = (
-            run.histories_of(Role::Predator),
-            run.histories_of(Role::Prey),
-        );
-        if let (Some(p), Some(q)) = (p.get(k), q.get(k)) {
-            self.grid.sync(p, q);
-        }
-        self.grid.len() as u32
+        run.sync_ciao(&mut self.grid, self.trial) as u32
     }
 
     /// Computes cells for about `budget_ms` milliseconds (at least one, if any is
@@ -68,11 +54,6 @@ impl CiaoGrid {
             }
         }
         computed
-    }
-
-    /// Champions per side so far.
-    pub fn champions(&self) -> u32 {
-        self.grid.len() as u32
     }
 
     /// The size of the square computed so far (the matrix drawn).
@@ -99,14 +80,14 @@ impl CiaoGrid {
     /// The predator champion of row `i`.
     pub fn predator(&self, i: usize) -> Result<Policy, JsError> {
         let c = self.grid.predator(i);
-        c.map(Policy::of)
+        c.map(Policy)
             .ok_or_else(|| js_error(format!("There is no champion {i}.")))
     }
 
     /// The prey champion of column `j`.
     pub fn prey(&self, j: usize) -> Result<Policy, JsError> {
         let c = self.grid.prey(j);
-        c.map(Policy::of)
+        c.map(Policy)
             .ok_or_else(|| js_error(format!("There is no champion {j}.")))
     }
 

@@ -4,7 +4,6 @@
 
 use super::{js_error, Params, Policy};
 use crate::cga::chromosome::Chromosome;
-use crate::cga::coevolution::Mode;
 use crate::formats::{self, StartChoice};
 use wasm_bindgen::prelude::*;
 
@@ -28,7 +27,7 @@ impl Link {
     /// `names_run`, `mode`, `against`, `predator`, `versus`, `prey`, `start`,
     /// `random_start`, `origin`, `workers`, `present`; chromosomes as 64 digits).
     pub fn view(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.0.view()).map_err(js_error)
+        super::plain(&self.0.view())
     }
 
     /// The seed and parameters (the paper's settings where the link names none).
@@ -46,16 +45,10 @@ pub fn run_link(
     mode: Option<String>,
     against: Option<String>,
 ) -> Result<String, JsError> {
-    let mode: Mode = match mode.as_deref() {
-        None => Mode::Predator,
-        Some(name) => name.parse().map_err(|e| js_error(format!("{e}.")))?,
-    };
-    let against = match mode {
-        Mode::Prey => Some(super::run::against(against.as_deref().unwrap_or_default())?),
-        _ => None,
-    };
-    let setup = mode.setup(against).unwrap_or_default();
-    Ok(formats::run_link_of(&params.0, &setup))
+    Ok(formats::run_link_of(
+        &params.0,
+        &super::setup(mode, against)?,
+    ))
 }
 
 /// The link that opens `policy` in the replay, from fixed start `start` (1-based) or
@@ -80,7 +73,7 @@ pub fn predator_link(
     let origin = generation
         .zip(trial)
         .map(|(generation, trial)| formats::Origin { generation, trial });
-    let link = formats::pair_link(&policy.chromosome, prey.as_ref(), start, &params.0);
+    let link = formats::pair_link(&policy.0, prey.as_ref(), start, &params.0);
     Ok(formats::with_origin(link, origin))
 }
 
@@ -94,5 +87,5 @@ pub fn comparison_link(
     start: Option<u32>,
 ) -> String {
     let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
-    formats::comparison_link(&policy.chromosome, &versus.chromosome, start, &params.0)
+    formats::comparison_link(&policy.0, &versus.0, start, &params.0)
 }

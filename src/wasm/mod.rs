@@ -1,29 +1,18 @@
-//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`,
-//! mirroring its types. Each handle wraps a core type, delegates to it and turns its
-//! errors into sentences a person can read; the rules, formats and checks are the
-//! core's, where native tests, the CLI and `npm run fuzz` reach them. What only the
-//! browser has stays here: its clock (the time budgets of [`Run::advance`] and
-//! [`CiaoGrid::advance`]), its random seed, and its canvas.
-//! - [`Params`]: [`formats::Params`](crate::formats::Params), a configuration and a seed
-//!   being edited, with the form's [schema](crate::config::FIELDS);
-//! - [`Run`]: [`RunView`](crate::run_view::RunView), a live experiment or an opened run
-//!   file; evaluated in Web Workers batch by batch ([`Batch`], [`BatchEvaluator`]: the
-//!   [worker wire format](crate::formats::batch)) or a whole trial in each
-//!   ([`TrialRunner`]: [`SharedTrial`](crate::cga::trial::SharedTrial)); saved in
-//!   parts ([`SavedParts`]) as it runs;
-//! - [`World`] and [`Replay`]: one trial's fixed start positions and a recorded
-//!   episode of one predator, for the arena view and the policy table;
-//! - [`Policy`]: a chromosome read and edited as the 8×8 table of the paper's states;
-//! - [`CiaoGrid`]: [`GrowingCiao`](crate::cga::ciao::GrowingCiao), a co-evolution's CIAO
-//!   matrix growing cell by cell;
-//! - [`Link`]: [`formats::Link`](crate::formats::Link), the shareable `#…` URL forms
-//!   (see `docs/url-format.md`).
-//!
-//! Rendering lives apart from simulation: [`ArenaView`] draws a replay frame with
-//! `CanvasRenderingContext2d`, [`draw_figure5`] draws [`crate::figure5`] on a canvas,
-//! and [`SweepBands`] a sweep's bands file on the same canvas.
-//! Bulk data crosses to JavaScript as typed arrays (`Vec<u8>`/`Vec<u32>` become
-//! `Uint8Array`/`Uint32Array`) or plain numbers, never as JSON per frame.
+//! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
+//! Each handle wraps a core type and delegates to it, turning its errors into sentences;
+//! what a handle reads comes as one plain object of a core type (`Run.status()`,
+//! `Link.view()`, `constants()`). The rules, formats and checks are the core's, where
+//! native tests, the CLI and `npm run fuzz` reach them. What only the browser has stays
+//! here: its clock (the time budgets of `Run.advance` and `CiaoGrid.advance`), its
+//! random seed, and its canvas ([`ArenaView`] paints the core's arena scene;
+//! [`draw_figure5`], [`CiaoGrid::draw`] and [`SweepBands`] draw with plotters-canvas).
+//! - [`Params`], [`Link`]: a configuration and seed being edited; a shareable link;
+//! - [`Run`]: a live experiment or an opened run file ([`crate::run_view::RunView`]),
+//!   evaluated in Web Workers ([`Batch`], [`BatchEvaluator`], [`TrialRunner`]) and saved
+//!   in parts (`Run.save_delta`);
+//! - [`World`], [`Replay`], [`Policy`]: a trial's fixed starts, a recorded episode, a
+//!   chromosome as the 8×8 table of the paper's states; [`CiaoGrid`]: a co-evolution's
+//!   CIAO matrix growing cell by cell.
 
 mod arena_view;
 mod bands;
@@ -36,7 +25,6 @@ mod policy;
 mod run;
 mod saving;
 mod trial;
-mod work;
 mod world;
 
 pub use arena_view::ArenaView;
@@ -48,10 +36,11 @@ pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
 pub use policy::Policy;
 pub use run::{run_file_bytes, Run, RunBuilder};
-pub use saving::SavedParts;
 pub use trial::TrialRunner;
 pub use world::{Replay, World};
 
+use crate::cga::chromosome::Chromosome;
+use crate::cga::coevolution::{Mode, Setup};
 use crate::cga::side::Role;
 use wasm_bindgen::prelude::{wasm_bindgen, JsValue};
 use wasm_bindgen::JsError;
@@ -60,7 +49,7 @@ use wasm_bindgen::JsError;
 /// ([`Constants`](crate::run_view::Constants)).
 #[wasm_bindgen]
 pub fn constants() -> Result<JsValue, JsError> {
-    serde_wasm_bindgen::to_value(&crate::run_view::Constants::default()).map_err(js_error)
+    plain(&crate::run_view::Constants::default())
 }
 
 /// Whether `text` is a run fingerprint's text form (16 lower-case hex digits).
@@ -76,13 +65,6 @@ pub fn shown_within(text: &str, limit: Option<usize>) -> String {
     crate::quote::shown_within(text, limit.unwrap_or(200))
 }
 
-/// A population's role as the page names it (`predator` when left out).
-fn role(name: Option<&str>) -> Result<Role, JsError> {
-    name.map_or(Ok(Role::Predator), |n| {
-        n.parse().map_err(|e| js_error(format!("{e}.")))
-    })
-}
-
 /// A fresh seed for a new run, from the browser's secure random numbers (decimal text:
 /// a u64 does not fit a JavaScript number). Only this choice of seed is random; the
 /// run it starts is fixed by it, bit for bit.
@@ -92,6 +74,34 @@ pub fn random_seed() -> Result<String, JsError> {
     getrandom::fill(&mut bytes)
         .map_err(|e| js_error(format!("No random seed is available here: {e}.")))?;
     Ok(u64::from_le_bytes(bytes).to_string())
+}
+
+/// A population's role as the page names it (`predator` when left out).
+fn role(name: Option<&str>) -> Result<Role, JsError> {
+    let role = name.map_or(Ok(Role::Predator), str::parse);
+    role.map_err(|e| js_error(format!("{e}.")))
+}
+
+/// What a run evolves, by the page's names: `mode` (`predator` when left out) and a
+/// prey run's fixed predator `against` (64 digits).
+fn setup(mode: Option<String>, against: Option<String>) -> Result<Setup, JsError> {
+    let mode = mode.as_deref().map_or(Ok(Mode::Predator), str::parse);
+    let mode: Mode = mode.map_err(|e| js_error(format!("{e}.")))?;
+    let digits = against.as_deref().unwrap_or_default();
+    let against = match mode {
+        Mode::Prey => Some(Chromosome::parse(digits).map_err(|e| {
+            js_error(format!(
+                "The predator to evolve against is not a chromosome: {e}."
+            ))
+        })?),
+        _ => None,
+    };
+    Ok(mode.setup(against).unwrap_or_default())
+}
+
+/// A core value as a plain JavaScript object.
+fn plain(value: &impl serde::Serialize) -> Result<JsValue, JsError> {
+    serde_wasm_bindgen::to_value(value).map_err(js_error)
 }
 
 /// A readable JavaScript error from anything that displays.

@@ -19,11 +19,6 @@ impl Params {
         Params::default()
     }
 
-    /// The same as `new()`: the "Paper settings" preset.
-    pub fn paper() -> Params {
-        Params::default()
-    }
-
     /// A copy (JavaScript handles are moved into calls that take them by value).
     #[wasm_bindgen(js_name = clone)]
     pub fn duplicate(&self) -> Params {
@@ -54,12 +49,7 @@ impl Params {
     /// The parameters form's fields (`name`, `label`, `tag`, `hint`, `kind`, `options`,
     /// `min`, `max`: [`crate::config::FieldSchema`]), with their ranges in these settings.
     pub fn schema(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.0.config.schema()).map_err(js_error)
-    }
-
-    /// Every settable field's dotted name.
-    pub fn names() -> Vec<String> {
-        formats::Params::names()
+        super::plain(&self.0.config.schema())
     }
 
     /// The two movement tables as indented JSON, for the advanced text area.
@@ -75,15 +65,6 @@ impl Params {
     /// The whole configuration as canonical JSON.
     pub fn config_json(&self) -> String {
         self.0.config.to_json()
-    }
-
-    /// The fields that differ from the paper's settings, as `name=value` texts.
-    pub fn changes(&self) -> Vec<String> {
-        self.0
-            .changed_fields()
-            .into_iter()
-            .map(|(k, v)| format!("{k}={v}"))
-            .collect()
     }
 
     /// A one-line summary: "population 256 · 300 generations · 5 trials · seed 1".

@@ -60,11 +60,7 @@ pub(crate) fn canvas_area(
     dpr: f64,
     what: &str,
 ) -> Result<DrawingArea<Measured<CanvasBackend, CanvasMeasure>, plotters::coord::Shift>, JsError> {
-    let dpr = if dpr.is_finite() && dpr > 0.0 {
-        dpr.min(4.0)
-    } else {
-        1.0
-    };
+    let dpr = device_ratio(dpr);
     let (pw, ph) = (
         (f64::from(width) * dpr).round() as u32,
         (f64::from(height) * dpr).round() as u32,
@@ -73,13 +69,7 @@ pub(crate) fn canvas_area(
         canvas.set_width(pw);
         canvas.set_height(ph);
     }
-    let no_context = || js_error(format!("The {what} canvas has no 2D context."));
-    let ctx: CanvasRenderingContext2d = canvas
-        .get_context("2d")
-        .map_err(|_| no_context())?
-        .ok_or_else(no_context)?
-        .dyn_into()
-        .map_err(|_| no_context())?;
+    let ctx = context_2d(&canvas, what)?;
     ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)
         .map_err(|_| js_error(format!("The {what} canvas cannot be scaled.")))?;
     let backend = CanvasBackend::with_canvas_object(canvas)
@@ -90,19 +80,36 @@ pub(crate) fn canvas_area(
         .shrink((0, 0), (width, height)))
 }
 
+/// Device pixels per CSS pixel: 1 unless finite and positive, and at most 4.
+pub(crate) fn device_ratio(dpr: f64) -> f64 {
+    if dpr.is_finite() && dpr > 0.0 {
+        dpr.min(4.0)
+    } else {
+        1.0
+    }
+}
+
+/// The 2D context of `canvas`; `what` names the canvas in the error.
+pub(crate) fn context_2d(
+    canvas: &HtmlCanvasElement,
+    what: &str,
+) -> Result<CanvasRenderingContext2d, JsError> {
+    let context = canvas.get_context("2d").ok().flatten();
+    let context = context.and_then(|c| c.dyn_into().ok());
+    context.ok_or_else(|| js_error(format!("The {what} canvas has no 2D context.")))
+}
+
 /// Figure 5 of `run` as an SVG document, `width`×`height` pixels a panel (a
 /// co-evolution's two stacked: twice as tall), for download: the same drawing as the
 /// canvas, with its lines as vectors, and as `cga`'s figure5.svg at 900×560.
 #[wasm_bindgen]
 pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError> {
     // A canvas of its own, never added to the page, to measure the text with.
-    let context: CanvasRenderingContext2d = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.create_element("canvas").ok())
-        .and_then(|e| e.dyn_into::<HtmlCanvasElement>().ok())
-        .and_then(|c| c.get_context("2d").ok().flatten())
-        .and_then(|c| c.dyn_into().ok())
-        .ok_or_else(|| js_error("No canvas to measure Figure 5's text with."))?;
+    let document = web_sys::window().and_then(|w| w.document());
+    let canvas = document.and_then(|d| d.create_element("canvas").ok());
+    let canvas: Option<HtmlCanvasElement> = canvas.and_then(|e| e.dyn_into().ok());
+    let no_canvas = || js_error("No canvas to measure Figure 5's text with.");
+    let context = context_2d(&canvas.ok_or_else(no_canvas)?, "measuring")?;
     let panels = run.figure5();
     let tall = height.max(150).saturating_mul(panels.len().max(1) as u32);
     let mut out = String::new();
@@ -120,5 +127,5 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
 #[wasm_bindgen]
 pub fn figure5_numbers(run: &Run) -> Result<JsValue, JsError> {
     let numbers = Figure5Numbers::of(run.config().generations, &run.figure5());
-    serde_wasm_bindgen::to_value(&numbers).map_err(js_error)
+    super::plain(&numbers)
 }

@@ -9,56 +9,48 @@ use wasm_bindgen::prelude::*;
 /// A chromosome handle.
 #[wasm_bindgen]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Policy {
-    pub(crate) chromosome: Chromosome,
-}
-
-impl Policy {
-    pub(crate) fn of(chromosome: Chromosome) -> Self {
-        Policy { chromosome }
-    }
-}
+pub struct Policy(pub(crate) Chromosome);
 
 #[wasm_bindgen]
 impl Policy {
     /// Reads 64 octal digits (spaces allowed, as in the paper's Figure 4).
     pub fn parse(text: &str) -> Result<Policy, JsError> {
         Chromosome::parse(text)
-            .map(Policy::of)
+            .map(Policy)
             .map_err(|e| js_error(format!("This is not a chromosome: {e}.")))
     }
 
     /// Every state does the same movement (code 0-7).
     pub fn uniform(code: u8) -> Result<Policy, JsError> {
         Chromosome::checked_uniform(code)
-            .map(Policy::of)
+            .map(Policy)
             .map_err(js_error)
     }
 
     /// The 64 octal digits.
     pub fn text(&self) -> String {
-        self.chromosome.to_string()
+        self.0.to_string()
     }
 
     /// The 64 movement codes, by state (a `Uint8Array`).
     pub fn blocks(&self) -> Vec<u8> {
-        self.chromosome.blocks().to_vec()
+        self.0.blocks().to_vec()
     }
 
     /// The movement code for `state` (8·obstacle + target).
     pub fn action(&self, state: usize) -> Result<u8, JsError> {
-        self.chromosome.checked_action(state).map_err(js_error)
+        self.0.checked_action(state).map_err(js_error)
     }
 
     /// Sets the movement for `state`.
     pub fn set_action(&mut self, state: usize, code: u8) -> Result<(), JsError> {
-        self.chromosome.edit(state, code).map_err(js_error)
+        self.0.edit(state, code).map_err(js_error)
     }
 
     /// Moves `state` to the next movement (`step` = 1) or the previous one (`step` =
     /// -1) in Table 1's order; returns the new code.
     pub fn cycle(&mut self, state: usize, step: i32) -> Result<u8, JsError> {
-        self.chromosome.cycle(state, step).map_err(js_error)
+        self.0.cycle(state, step).map_err(js_error)
     }
 
     /// A copy.

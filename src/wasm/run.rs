@@ -4,10 +4,8 @@
 //! time budget per animation frame ([`Run::advance`]) where no worker can start.
 
 use super::batch::Batch;
-use super::{js_error, now_ms, Params, Policy, World};
+use super::{js_error, now_ms, plain, setup, Params, Policy, World};
 use crate::cga::batch::BatchKey;
-use crate::cga::chromosome::Chromosome;
-use crate::cga::coevolution::Setup;
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
 use crate::formats::run_size::start_run;
 use crate::formats::{run_binary, RunFile, RunFileError};
@@ -58,45 +56,25 @@ impl RunBuilder {
 
     /// The run, checked as an opened file is.
     pub fn finish(self) -> Result<Run, JsError> {
-        self.0
-            .finish()
-            .map(|f| Run(RunView::loaded(f)))
-            .map_err(not_opened)
+        let file = self.0.finish().map_err(not_opened)?;
+        Ok(Run(RunView::loaded(file)))
     }
-}
-
-/// A new live run of `params` evolving `setup`.
-fn start(params: &Params, setup: Setup) -> Result<Run, JsError> {
-    start_run(params.0.config.clone(), params.0.seed, setup)
-        .map(|e| Run(RunView::live(e)))
-        .map_err(|e| js_error(format!("Cannot start a run: {e}")))
-}
-
-/// The fixed predator of a prey run, from 64 octal digits.
-pub(crate) fn against(digits: &str) -> Result<Chromosome, JsError> {
-    Chromosome::parse(digits).map_err(|e| {
-        js_error(format!(
-            "The predator to evolve against is not a chromosome: {e}."
-        ))
-    })
 }
 
 #[wasm_bindgen]
 impl Run {
-    /// A new run of these parameters, not yet evaluated.
+    /// A new run of these parameters evolving `mode` (`predator` when left out; `prey`
+    /// against the fixed predator `against`, 64 digits; `coevolve`), not yet evaluated.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: &Params) -> Result<Run, JsError> {
-        start(params, Setup::default())
-    }
-
-    /// A new run of prey against the fixed predator `predator` (64 octal digits).
-    pub fn prey(params: &Params, predator: &str) -> Result<Run, JsError> {
-        start(params, Setup::prey_against(against(predator)?))
-    }
-
-    /// A new co-evolution of predators and prey (docs/model.md section 10).
-    pub fn coevolution(params: &Params) -> Result<Run, JsError> {
-        start(params, Setup::Coevolution)
+    pub fn new(
+        params: &Params,
+        mode: Option<String>,
+        against: Option<String>,
+    ) -> Result<Run, JsError> {
+        let (config, seed) = (params.0.config.clone(), params.0.seed);
+        start_run(config, seed, setup(mode, against)?)
+            .map(|e| Run(RunView::live(e)))
+            .map_err(|e| js_error(format!("Cannot start a run: {e}")))
     }
 
     /// The fixed predator a prey run evolves against (64 octal digits), if it is one.
@@ -107,13 +85,6 @@ impl Run {
     /// A run saved by `state_json`, continuing exactly where it stopped.
     pub fn restore(state_json: &str) -> Result<Run, JsError> {
         RunView::restore(state_json).map(Run).map_err(js_error)
-    }
-
-    /// A run exported with `export_json` (read-only: it can be replayed and plotted).
-    pub fn open(file_json: &str) -> Result<Run, JsError> {
-        RunFile::parse(file_json)
-            .map(|f| Run(RunView::loaded(f)))
-            .map_err(not_opened)
     }
 
     /// The whole state of a live run as JSON (the page saves in parts: `save_delta`).
@@ -144,9 +115,8 @@ impl Run {
 
     /// Completes the generation being evaluated in one go (for tests and scripts).
     pub fn step_generation(&mut self) -> u32 {
-        self.0
-            .experiment_mut()
-            .map_or(0, |e| e.step_generation().generations)
+        let exp = self.0.experiment_mut();
+        exp.map_or(0, |e| e.step_generation().generations)
     }
 
     /// The next share of evaluation for a Web Worker (undefined when done or loaded).
@@ -177,9 +147,8 @@ impl Run {
 
     /// The state of the trial in progress as JSON, for `TrialRunner.resume`.
     pub fn trial_state_json(&self) -> Result<Option<String>, JsError> {
-        self.trial_state()
-            .map(|s| serde_json::to_string(s).map_err(js_error))
-            .transpose()
+        let state = self.trial_state().map(serde_json::to_string);
+        state.transpose().map_err(js_error)
     }
 
     /// Takes in the trial in progress as a worker ran it further; returns the
@@ -192,14 +161,21 @@ impl Run {
             .map_err(|e| js_error(format!("The trial state was not taken: {e}.")))
     }
 
+    /// The episodes (`status().work_done`'s unit) of one trial whose generations before
+    /// `generation` are complete, or all of them when `done`: a worker's trial counted
+    /// before its state is taken in.
+    pub fn trial_work(&self, generation: u32, done: bool) -> f64 {
+        self.0.trial_work(generation, done) as f64
+    }
+
     /// Where the run stands, as one plain object (see [`crate::run_view::RunStatus`]).
     pub fn status(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.0.status()).map_err(js_error)
+        plain(&self.0.status())
     }
 
     /// What the finished trials `trials` (all when empty) show ([`crate::summary`]).
     pub fn summary(&self, trials: Vec<u32>, find_best: bool) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.0.summary(&trials, find_best)).map_err(js_error)
+        plain(&self.0.summary(&trials, find_best))
     }
 
     /// The configuration as JSON (for the worker's `BatchEvaluator`).
@@ -215,21 +191,19 @@ impl Run {
     /// The best individual of `generation` in `trial` (0-based).
     pub fn best_policy(&self, trial: u32, generation: u32) -> Result<Policy, JsError> {
         let r = self.record(trial, generation).map_err(js_error)?;
-        Ok(Policy::of(r.best_chromosome))
+        Ok(Policy(r.best_chromosome))
     }
 
     /// The predator the arena replays for `generation` of `trial` (0-based).
     pub fn predator_of(&self, trial: u32, generation: u32) -> Result<Policy, JsError> {
-        self.0
-            .predator_of(trial, generation)
-            .map(Policy::of)
-            .map_err(js_error)
+        let predator = self.0.predator_of(trial, generation).map_err(js_error)?;
+        Ok(Policy(predator))
     }
 
     /// The prey the arena replays for `generation` of `trial`: undefined for the rule prey.
     pub fn prey_of(&self, trial: u32, generation: u32) -> Result<Option<Policy>, JsError> {
         let prey = self.0.prey_of(trial, generation).map_err(js_error)?;
-        Ok(prey.map(Policy::of))
+        Ok(prey.map(Policy))
     }
 
     /// The generations of `trial` to offer for replay, the paper's first.
@@ -244,7 +218,6 @@ impl Run {
 
     /// The world (fixed start positions) of `trial` (0-based).
     pub fn world(&self, trial: u32) -> Result<World, JsError> {
-        let fixed = self.trial_starts(trial).map_err(js_error)?;
-        World::for_trial(self.config(), self.0.trial_seed(trial), fixed).map_err(js_error)
+        self.0.world(trial).map(World).map_err(js_error)
     }
 }

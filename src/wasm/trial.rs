@@ -1,16 +1,12 @@
-//! Whole trials off the page's thread: at "As fast as possible" each of the page's Web
-//! Workers runs a whole trial in a [`TrialRunner`], the core's [`SharedTrial`], made
-//! from the run's `Run.trial_spec_json()` and either the trial's index or the state of
-//! the trial in progress (`Run.trial_state_json()`). It sends its state back as it
-//! goes (`TrialRunner.state_json()`), which `Run.adopt_trial_state` checks and takes
-//! in; a worker with no trial left helps another's, phase by phase
-//! ([`crate::cga::trial::SharedTrial`]).
+//! Whole trials off the page's thread: at "As fast as possible" each Web Worker runs a
+//! trial in a [`TrialRunner`], the core's [`SharedTrial`], and sends its state back as
+//! it goes for `Run.adopt_trial_state`; a worker with no trial left helps another's,
+//! phase by phase.
 
 use super::batch::Batch;
 use super::js_error;
-use crate::cga::experiment::Experiment;
 use crate::cga::trial::SharedTrial;
-use crate::formats::batch::{decode_results, spec_from_json, trial_state_from_json, WireBatch};
+use crate::formats::batch::{decode_results, worker_trial, WireBatch};
 use wasm_bindgen::prelude::*;
 
 /// One trial of a run, evolving in a Web Worker.
@@ -18,40 +14,19 @@ use wasm_bindgen::prelude::*;
 #[derive(Clone, Debug)]
 pub struct TrialRunner(SharedTrial);
 
-/// The experiment a spec (`Run.trial_spec_json()`) describes.
-fn experiment(spec_json: &str) -> Result<Experiment, JsError> {
-    let spec = spec_from_json(spec_json).map_err(|e| {
-        js_error(format!(
-            "The trial cannot start: its run cannot be read: {e}"
-        ))
-    })?;
-    Experiment::from_spec(spec).map_err(|e| js_error(format!("The trial cannot start: {e}")))
-}
-
 #[wasm_bindgen]
 impl TrialRunner {
     /// Trial `k` (0-based) of the run `spec_json`, at its beginning.
     pub fn start(spec_json: &str, k: u32) -> Result<TrialRunner, JsError> {
-        let exp = experiment(spec_json)?;
-        let trial = exp.new_trial(k).ok_or_else(|| {
-            let n = exp.config().trials;
-            js_error(format!(
-                "The trial cannot start: trial {} does not exist, the run has {n}.",
-                k + 1
-            ))
-        })?;
-        Ok(TrialRunner(SharedTrial::new(k, trial)))
+        worker_trial(spec_json, k, None)
+            .map(TrialRunner)
+            .map_err(js_error)
     }
 
     /// Trial `k` (0-based) of the run `spec_json`, continuing from `state_json`.
     pub fn resume(spec_json: &str, k: u32, state_json: &str) -> Result<TrialRunner, JsError> {
-        let exp = experiment(spec_json)?;
-        let state = trial_state_from_json(state_json)
-            .map_err(|e| js_error(format!("The trial state cannot be read: {e}")))?;
-        let trial = exp
-            .resume_trial(k, state)
-            .map_err(|e| js_error(format!("The trial cannot continue: {e}.")))?;
-        Ok(TrialRunner(SharedTrial::new(k, trial)))
+        let trial = worker_trial(spec_json, k, Some(state_json));
+        trial.map(TrialRunner).map_err(js_error)
     }
 
     /// The generation being evaluated (the last one when done).

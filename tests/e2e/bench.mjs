@@ -523,7 +523,7 @@ async function coevolutionTiming(env) {
     const out = [];
     for (const at of [1, 51]) {
       const predator = savedAt(() => new wasm.Run(params), at);
-      const coevolution = savedAt(() => wasm.Run.coevolution(params), at);
+      const coevolution = savedAt(() => new wasm.Run(params, 'coevolve'), at);
       for (let k = 0; k < 5; k++) { one(predator); one(coevolution); } // V8's tiering up
       const p = [];
       const c = [];

@@ -122,7 +122,7 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
     // The matrix of the last trial: every cell computed, and the same as the CLI's ciao.csv.
     await page.waitForFunction(() => {
       const g = window.predatorApp.ciao.grid();
-      return g && g.is_complete() && g.champions() > 0;
+      return g && g.is_complete() && g.generations().length > 0;
     }, null, { timeout: 30_000 });
     const matrix = await page.evaluate(() => {
       const g = window.predatorApp.ciao.grid();
@@ -271,7 +271,7 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
     assert.equal(pair.predator, pair.p);
     assert.equal(pair.prey, pair.q);
     assert.equal(await page.locator('#prey-panel').isHidden(), false, 'the prey\'s table is shown');
-    await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().champions() === 2,
+    await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().generations().length === 2,
       null, { timeout: 30_000 });
     assert.deepEqual(errors, []);
   } finally {
