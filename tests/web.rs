@@ -352,7 +352,10 @@ fn replays_and_evaluations_of_any_predator() {
     let policy = Policy::uniform(0).expect("always forwards");
     let replay = world.replay(&policy, 1, None).expect("start 1");
     assert!(replay.frames() >= 2 && replay.frames() <= 101);
-    assert_eq!(replay.visits().iter().sum::<u32>(), replay.frames() - 1);
+    assert_eq!(
+        replay.visits(false).iter().sum::<u32>(),
+        replay.frames() - 1
+    );
     let frame = replay.frame(0).expect("frame 0");
     let poses = |frame: &JsValue| -> Vec<f64> {
         let a: js_sys::Array = field(frame, "poses").dyn_into().expect("an array");

@@ -128,7 +128,9 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
         Run::new(&small_params(), Some("prey".into()), Some(FIGURE_4.into())).expect("a prey run"),
     );
     assert_eq!(prey.fingerprint(), GOLDEN_PREY);
-    assert_eq!(prey.against().as_deref(), Some(FIGURE_4));
+    let status = prey.status().expect("a status");
+    let against = js_sys::Reflect::get(&status, &"against".into()).expect("an object");
+    assert_eq!(against.as_string().as_deref(), Some(FIGURE_4));
     assert_eq!(
         panel_roles(&prey),
         ["prey"],
@@ -176,14 +178,19 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
     let t = &e.finished()[1];
     let starts = fixed_starts(&small(), t.seed);
     let ciao = Ciao::of_records(&Model::new(&small()), &t.history, &t.prey_history, &starts);
-    assert_eq!(grid.generations(), ciao.generations);
-    for i in 0..ciao.len() {
-        for j in 0..ciao.len() {
-            assert_eq!(
-                grid.capture_rate(i, j),
-                Some(ciao.capture_rate(i, j)),
-                "cell ({i}, {j})"
-            );
-        }
-    }
+    // The page reads the computed square as one plain object: the core's, as it is.
+    let view = grid.view().expect("a view");
+    let square = field(&view, "square");
+    let numbers = |name: &str| -> Vec<f64> {
+        let a = js_sys::Array::from(&field(&square, name));
+        a.iter().map(|v| v.as_f64().expect("a number")).collect()
+    };
+    let generations: Vec<f64> = ciao.generations.iter().map(|&g| f64::from(g)).collect();
+    assert_eq!(numbers("generations"), generations);
+    assert_eq!(numbers("capture_rates"), ciao.capture_rates);
+    let summary = field(&view, "summary");
+    assert_eq!(
+        field(&summary, "later_predators").as_f64(),
+        Some(ciao.triangles().later_predators)
+    );
 }

@@ -74,7 +74,8 @@ export function createCiao(wasm, store, ui) {
 
   /** Redraws the matrix and its text alternative when more of it is computed. */
   function draw(g) {
-    const k = g.computed();
+    const view = g.view();
+    const k = view.square.generations.length;
     if (k === drawn) return;
     drawn = k;
     try {
@@ -83,13 +84,14 @@ export function createCiao(wasm, store, ui) {
     } catch (e) {
       ui.notify(e.message ?? String(e));
     }
-    describe(g);
+    describe(view);
   }
 
-  /** The sentence, the table and the list of pairs for the computed square. */
-  function describe(g) {
-    const k = g.computed();
-    const gens = g.generations();
+  /** The sentence, the table and the list of pairs for the computed square (`view`: `CiaoGrid.view()`). */
+  function describe({ square, summary }) {
+    const { generations: gens, capture_rates: rates } = square;
+    const k = gens.length;
+    const rate = (i, j) => rates[i * k + j];
     const t = shown.trial + 1;
     if (k === 0) {
       els.text.textContent = `Trial ${t}: no champions to compare yet (the first come with generation 0's fixed evaluation).`;
@@ -97,17 +99,12 @@ export function createCiao(wasm, store, ui) {
       els.cell.replaceChildren(new Option('No pair yet', ''));
       return;
     }
-    const mean = (cells) => (cells.length ? cells.reduce((a, b) => a + b, 0) / cells.length : NaN);
-    const below = [];
-    const diagonal = [];
-    const above = [];
-    for (let i = 0; i < k; i++) {
-      for (let j = 0; j < k; j++) (i > j ? below : i === j ? diagonal : above).push(g.capture_rate(i, j));
-    }
-    const part = (name, cells) => (cells.length ? `${name} ${pct(mean(cells))}` : '');
+    // The means below, on and above the diagonal (the core's); a single champion has only the diagonal.
+    const part = (name, mean, some = k > 1) => (some ? `${name} ${pct(mean)}` : '');
     els.text.textContent = `Trial ${t}, CIAO matrix of ${k} champions per side (generations ${gens[0]} to ${gens[k - 1]}): `
-      + `mean capture rate ${[part('of later predators against earlier prey', below), part('within the same generation', diagonal),
-        part('of earlier predators against later prey', above)].filter(Boolean).join(', ')}.`;
+      + `mean capture rate ${[part('of later predators against earlier prey', summary.later_predators),
+        part('within the same generation', summary.diagonal, true),
+        part('of earlier predators against later prey', summary.later_prey)].filter(Boolean).join(', ')}.`;
     // The table: predator champions down the side, prey champions along the top.
     const caption = els.table.caption;
     const head = document.createElement('thead');
@@ -130,7 +127,7 @@ export function createCiao(wasm, store, ui) {
       row.append(th);
       for (let j = 0; j < k; j++) {
         const cell = row.insertCell();
-        cell.textContent = pct(g.capture_rate(i, j));
+        cell.textContent = pct(rate(i, j));
         // The pair chosen, marked for a screen reader too (the canvas outlines it).
         if (chosenCell === `${i},${j}`) { cell.setAttribute('aria-current', 'true'); cell.className = 'chosen'; }
       }
@@ -139,7 +136,7 @@ export function createCiao(wasm, store, ui) {
     const options = [new Option('Choose a pair…', '')];
     for (let i = 0; i < k; i++) {
       for (let j = 0; j < k; j++) {
-        options.push(new Option(`Predator of generation ${gens[i]} against prey of generation ${gens[j]}: caught ${pct(g.capture_rate(i, j))}`, `${i},${j}`));
+        options.push(new Option(`Predator of generation ${gens[i]} against prey of generation ${gens[j]}: caught ${pct(rate(i, j))}`, `${i},${j}`));
       }
     }
     els.cell.replaceChildren(...options);
@@ -156,7 +153,7 @@ export function createCiao(wasm, store, ui) {
   function replayCell(i, j) {
     const g = shown?.grid;
     if (!g) return;
-    const gens = g.generations();
+    const { generations: gens, capture_rates: rates } = g.view().square;
     let policy;
     let prey;
     try {
@@ -167,7 +164,7 @@ export function createCiao(wasm, store, ui) {
       ui.notify(e.message ?? String(e));
       return;
     }
-    const note = `The predator champion of generation ${gens[i]} against the prey champion of generation ${gens[j]} (trial ${shown.trial + 1}), caught on ${pct(g.capture_rate(i, j))} of the fixed starts`;
+    const note = `The predator champion of generation ${gens[i]} against the prey champion of generation ${gens[j]} (trial ${shown.trial + 1}), caught on ${pct(rates[i * gens.length + j])} of the fixed starts`;
     ui.replay.showPair({ trial: shown.trial, generation: gens[i], start: { fixed: 1 }, policy, prey, note });
     // A pressed cell is the pair chosen in the list too.
     chosenCell = `${i},${j}`;

@@ -39,7 +39,6 @@ export function createCompare(wasm, store, ui) {
   for (const [i, canvas] of els.canvases.entries()) {
     new ResizeObserver(() => {
       views[i].resize(canvas.clientWidth || 300, window.devicePixelRatio || 1);
-      views[i].set_text_scale(textScale(1.85));
       c.needsDraw = true;
     })
       .observe(canvas);
@@ -199,9 +198,7 @@ export function createCompare(wasm, store, ui) {
   els.back.addEventListener('click', () => { c.playing = false; goTo(c.frame - 1); });
   els.scrub.addEventListener('input', () => { c.playing = false; goTo(Number(els.scrub.value)); });
   for (const el of [els.predatorSensors, els.preySensors]) el.addEventListener('change', () => { c.needsDraw = true; });
-  const zones = () => { for (const v of views) v.set_zones(els.zones.checked); c.needsDraw = true; };
-  els.zones.addEventListener('change', zones);
-  zones();
+  els.zones.addEventListener('change', () => { c.needsDraw = true; });
   els.close.addEventListener('click', () => { actions.endCompare(); els.open.focus(); });
   els.share.addEventListener('click', () => sharing.copyCurrent('Link to this comparison'));
 
@@ -302,7 +299,11 @@ export function createCompare(wasm, store, ui) {
       if (!c.needsDraw && flashAt === c.flashAt) return;
       c.flashAt = flashAt;
       try {
-        c.replays.forEach((r, i) => views[i].draw(r, c.frame, flashAt, els.predatorSensors.checked, els.preySensors.checked));
+        const options = {
+          zones: els.zones.checked, predator_sensors: els.predatorSensors.checked, prey_sensors: els.preySensors.checked,
+          now_ms: flashAt, text_scale: textScale(1.85),
+        };
+        c.replays.forEach((r, i) => views[i].draw(r, c.frame, options));
       } catch (e) {
         notify(e.message ?? String(e));
       }

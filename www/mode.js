@@ -198,7 +198,7 @@ export function createMode(wasm, store, ui) {
       let visits = new Uint32Array(64);
       if (replay && !player.still()) {
         visits = els.visitsSource.value === 'fixed' && world.fixed_count() > 0
-          ? world.fixed_visits(shown.policy, shown.prey.text(), true) : replay.prey_visits();
+          ? world.fixed_visits(shown.policy, shown.prey.text(), true) : replay.visits(true);
       }
       table.show(shown.prey.blocks(), visits, store.editedCells('prey'));
       table.light(player.preyState());

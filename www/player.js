@@ -31,12 +31,15 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
     replay: null, still: false, frame: 0, clock: 0, playing: true, needsDraw: true, lastFrameShown: -1, flashAt: -1,
   };
 
+  /** What the arena shows besides the robots, as the checkboxes say (the scene's options, src/scene/arena.rs). */
+  const shownParts = () => ({
+    zones: els.zones.checked, predator_sensors: els.predatorSensors.checked, prey_sensors: els.preySensors.checked,
+  });
+
   /** Sizes the canvas to its CSS box (not for a printout: resized, it would print blank, before its next frame). */
   function resize() {
     if (window.matchMedia('print').matches) return;
     view.resize(els.canvas.clientWidth || 420, window.devicePixelRatio || 1);
-    // In presentation mode its text grows with the view (www/text-scale.js).
-    view.set_text_scale(textScale(1.85));
     p.needsDraw = true;
   }
   new ResizeObserver(resize).observe(els.canvas);
@@ -112,15 +115,13 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
   els.exportSvg.addEventListener('click', () => {
     if (!p.replay) return;
     try {
-      const svg = p.replay.arena_svg(p.frame, els.canvas.clientWidth || 420, els.zones.checked,
-        els.predatorSensors.checked, els.preySensors.checked);
+      const svg = p.replay.arena_svg(p.frame, { ...shownParts(), side: els.canvas.clientWidth || 420, text_scale: 1 });
       download(`arena-step${p.frame}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
     } catch (e) {
       notify(e.message ?? String(e));
     }
   });
-  view.set_zones(els.zones.checked);
-  els.zones.addEventListener('change', () => { view.set_zones(els.zones.checked); p.needsDraw = true; });
+  els.zones.addEventListener('change', () => { p.needsDraw = true; });
 
   return {
     /** Plays `replay` (owned) from its start, or from the same step (`keepFrame`); `still` shows the robots only. */
@@ -162,7 +163,8 @@ export function createPlayer(wasm, names, { onState, onHandled, notify }) {
       if (p.replay && (p.needsDraw || flashAt !== p.flashAt)) {
         p.flashAt = flashAt;
         try {
-          view.draw(p.replay, p.frame, flashAt, els.predatorSensors.checked, els.preySensors.checked);
+          // In presentation mode the text grows with the view (www/text-scale.js).
+          view.draw(p.replay, p.frame, { ...shownParts(), now_ms: flashAt, text_scale: textScale(1.85) });
         } catch (e) {
           notify(e.message ?? String(e));
         }

@@ -220,7 +220,7 @@ export function createReplay(wasm, store, ui) {
     if (els.visitsSource.value === 'fixed' && w.fixed_count() > 0) {
       return w.fixed_visits(shown.policy, shown.prey?.text(), false);
     }
-    return replay.visits();
+    return replay.visits(false);
   }
 
   store.on('shown', showShown);

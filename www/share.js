@@ -102,7 +102,10 @@ export function createSharing(wasm, store, ui) {
   }
 
   /** The link that reproduces `run`: its seed, parameters and what it evolves. */
-  const runLink = (run, params) => wasm.run_link(params, run.status().mode, run.against());
+  const runLink = (run, params) => {
+    const { mode, against } = run.status();
+    return wasm.run_link(params, mode, against);
+  };
 
   els.share.addEventListener('click', () => {
     const params = store.state.run.params();

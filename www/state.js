@@ -190,7 +190,7 @@ export function createStore(wasm) {
       if (!p.equals(s.params)) { replaceParams(p); emit('params', { from: 'run' }); } else p.free();
       // A resumed or opened run says what it evolves.
       const kind = run.status().mode;
-      const against = run.against() ?? null;
+      const { against = null } = run.status();
       if (kind !== s.mode.kind || against !== s.mode.against) {
         s.mode = Object.freeze({ kind, against, from: against === s.mode.against ? s.mode.from : 'the run' });
         emit('mode', {});

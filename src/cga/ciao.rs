@@ -325,6 +325,14 @@ impl GrowingCiao {
         self.prey.get(j).copied()
     }
 
+    /// The computed square as the page shows it: the champions' generations, its
+    /// capture rates and their means below, on and above the diagonal.
+    pub fn view(&self) -> CiaoView {
+        let square = self.square();
+        let summary = square.triangles();
+        CiaoView { square, summary }
+    }
+
     /// The computed square as a [`Ciao`].
     pub fn square(&self) -> Ciao {
         let (n, k) = (self.len(), self.done);
@@ -339,6 +347,14 @@ impl GrowingCiao {
             capture_rates,
         }
     }
+}
+
+/// The computed square of a growing CIAO matrix and its summary, as one plain object.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CiaoView {
+    /// The square computed so far: `square.generations` has its size.
+    pub square: Ciao,
+    pub summary: CiaoSummary,
 }
 
 /// The CIAO matrix's mean capture rate in its three parts ([`Ciao::triangles`]).
@@ -418,6 +434,8 @@ mod tests {
         while grid.compute_cell() {}
         let whole = Ciao::of_records(&model, &t.history, &t.prey_history, &starts);
         assert_eq!(grid.square(), whole);
+        let view = grid.view();
+        assert_eq!((&view.square, view.summary), (&whole, whole.triangles()));
         assert_eq!(grid.capture_rate(3, 1), Some(whole.capture_rate(3, 1)));
         assert_eq!(grid.capture_rate(4, 0), None);
         assert_eq!(grid.predator(2), Some(t.history[4].best_chromosome));

@@ -40,6 +40,8 @@ pub struct RunStatus {
     pub fingerprint: String,
     /// What the run evolves: a [`Mode`](crate::cga::coevolution::Mode)'s name.
     pub mode: &'static str,
+    /// The fixed predator a prey run evolves against (64 digits), if it is one.
+    pub against: Option<String>,
     /// In a co-evolution, the latest prey record's best and mean fitness and capture
     /// rate (the predators' are `best`, `mean` and `capture_rate`).
     pub prey_best: Option<f64>,
@@ -86,6 +88,7 @@ impl RunView {
             has_progress: self.has_progress(),
             fingerprint: self.fingerprint(),
             mode: self.setup().mode().name(),
+            against: self.setup().against().map(|c| c.to_string()),
             prey_best: prey_stat(|r| r.stats.best),
             prey_mean: prey_stat(|r| r.stats.mean),
             prey_capture_rate: prey_stat(|r| r.stats.capture_rate),

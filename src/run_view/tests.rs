@@ -28,6 +28,7 @@ fn a_live_run_and_its_opened_file_report_the_same_records() {
     );
     assert!(!s.done && !s.loaded && !s.has_progress && s.progress == 0.0);
     assert_eq!((s.mode, s.trial_number, s.work_done), ("predator", 1, 0.0));
+    assert_eq!(s.against, None, "only a prey run has a fixed predator");
     let e = live.experiment_mut().unwrap();
     while !e.is_done() {
         e.step_generation();
@@ -127,6 +128,7 @@ fn a_prey_run_replays_its_fixed_predator_and_names_what_it_lacks() {
     let mut run =
         RunView::live(Experiment::with_setup(small(), 2, Setup::prey_against(predator)).unwrap());
     run.experiment_mut().unwrap().step_generation();
+    assert_eq!(run.status().against, Some(predator.to_string()));
     assert_eq!(run.predator_of(0, 0), Ok(predator));
     let best = run.record(0, 0).unwrap().best_chromosome;
     assert_eq!(run.prey_of(0, 0), Ok(Some(best)));

@@ -20,11 +20,10 @@ use crate::world::episode::{
     fixed_start, fixed_to_evaluate, FixedStartError, Model, PreyController, Start,
 };
 
-/// A trial's model, seed and fixed start positions.
+/// A trial's model and fixed start positions.
 #[derive(Clone, Debug)]
 pub struct TrialWorld {
     model: Model,
-    seed: u64,
     fixed: Vec<Start>,
 }
 
@@ -34,16 +33,11 @@ impl TrialWorld {
     pub fn new(config: &Config, seed: u64, fixed: Option<&[Start]>) -> TrialWorld {
         let fixed = fixed.map_or_else(|| fixed_starts(config, seed), <[Start]>::to_vec);
         let model = Model::new(config);
-        TrialWorld { model, seed, fixed }
+        TrialWorld { model, fixed }
     }
 
     pub fn model(&self) -> &Model {
         &self.model
-    }
-
-    /// The trial's seed.
-    pub fn seed(&self) -> u64 {
-        self.seed
     }
 
     /// The trial's fixed start positions.

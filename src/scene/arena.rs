@@ -18,8 +18,10 @@ use crate::world::sensors::{PREDATOR_SENSORS, PREY_SENSORS};
 /// One foot of the paper's lab in arena units.
 const FOOT: f64 = 12.0;
 
-/// What to show besides the robots, and how large.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// What to show besides the robots, and how large (read from a page's plain object too:
+/// fields left out keep their defaults).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
+#[serde(default)]
 pub struct Options {
     /// The view's side in CSS pixels.
     pub side: f64,

@@ -3,9 +3,9 @@
 //! behind it, is the scene's. The canvas holds `CSS size × devicePixelRatio` pixels, so
 //! it stays sharp; the context's transform flips y, as arena coordinates are y up.
 
-use super::js_error;
 use super::plot::{context_2d, device_ratio};
 use super::world::Replay;
+use super::{js_error, options_of};
 use crate::config::ARENA_SIZE;
 use crate::scene::arena::{scene, Options};
 use crate::scene::svg::path_data;
@@ -21,10 +21,6 @@ pub struct ArenaView {
     /// The canvas's CSS side in pixels, and device pixels per CSS pixel.
     css: f64,
     dpr: f64,
-    /// Whether to draw the predator's perception zones.
-    zones: bool,
-    /// The scene's text scale.
-    text_scale: f64,
 }
 
 fn canvas_error(_: JsValue) -> JsError {
@@ -114,8 +110,6 @@ impl ArenaView {
             ctx,
             css,
             dpr: 1.0,
-            zones: false,
-            text_scale: 1.0,
         })
     }
 
@@ -134,33 +128,13 @@ impl ArenaView {
         }
     }
 
-    /// Draws the predator's perception zones from now on (`true`) or not.
-    pub fn set_zones(&mut self, on: bool) {
-        self.zones = on;
-    }
-
-    /// Draws the text `scale` times its usual size from now on (the scene's
-    /// `text_scale`: presentation mode's is larger).
-    pub fn set_text_scale(&mut self, scale: f64) {
-        self.text_scale = scale;
-    }
-
-    /// Draws `frame` of `replay`; `now_ms` animates the capture flash.
-    pub fn draw(
-        &self,
-        replay: &Replay,
-        frame: u32,
-        now_ms: f64,
-        predator: bool,
-        prey: bool,
-    ) -> Result<(), JsError> {
+    /// Draws `frame` of `replay` as the core's scene with `options` ([`Options`]:
+    /// `zones`, `predator_sensors`, `prey_sensors`, `now_ms` for the capture's flash,
+    /// `text_scale`; left out, their defaults), as large as the canvas.
+    pub fn draw(&self, replay: &Replay, frame: u32, options: JsValue) -> Result<(), JsError> {
         let options = Options {
             side: self.css,
-            zones: self.zones,
-            predator_sensors: predator,
-            prey_sensors: prey,
-            now_ms,
-            text_scale: self.text_scale,
+            ..options_of(options)?
         };
         self.ctx.save();
         let painted = self.paint(&scene(&replay.model, &replay.recording, frame, &options));

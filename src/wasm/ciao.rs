@@ -56,25 +56,15 @@ impl CiaoGrid {
         computed
     }
 
-    /// The size of the square computed so far (the matrix drawn).
-    pub fn computed(&self) -> u32 {
-        self.grid.computed() as u32
-    }
-
     /// Whether every champion's row and column are computed.
     pub fn is_complete(&self) -> bool {
         self.grid.is_complete()
     }
 
-    /// The champions' generations, ascending (a `Uint32Array`).
-    pub fn generations(&self) -> Vec<u32> {
-        self.grid.generations().to_vec()
-    }
-
-    /// The capture rate of predator champion `i` against prey champion `j`, undefined
-    /// until computed.
-    pub fn capture_rate(&self, i: usize, j: usize) -> Option<f64> {
-        self.grid.capture_rate(i, j)
+    /// The square computed so far, as one plain object ([`CiaoView`](crate::cga::ciao::CiaoView):
+    /// `square.generations`, `square.capture_rates` row-major, `summary`).
+    pub fn view(&self) -> Result<JsValue, JsError> {
+        super::plain(&self.grid.view())
     }
 
     /// The predator champion of row `i`.

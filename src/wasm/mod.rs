@@ -23,7 +23,6 @@ mod params;
 mod plot;
 mod policy;
 mod run;
-mod saving;
 mod trial;
 mod world;
 
@@ -97,6 +96,12 @@ fn setup(mode: Option<String>, against: Option<String>) -> Result<Setup, JsError
         _ => None,
     };
     Ok(mode.setup(against).unwrap_or_default())
+}
+
+/// The arena's drawing options from the page's plain object ([`Options`](crate::scene::arena::Options)).
+fn options_of(options: JsValue) -> Result<crate::scene::arena::Options, JsError> {
+    let options = serde_wasm_bindgen::from_value(options);
+    options.map_err(|e| js_error(format!("The arena's options cannot be read: {e}.")))
 }
 
 /// A core value as a plain JavaScript object.

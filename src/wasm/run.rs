@@ -77,11 +77,6 @@ impl Run {
             .map_err(|e| js_error(format!("Cannot start a run: {e}")))
     }
 
-    /// The fixed predator a prey run evolves against (64 octal digits), if it is one.
-    pub fn against(&self) -> Option<String> {
-        self.setup().against().map(|c| c.to_string())
-    }
-
     /// A run saved by `state_json`, continuing exactly where it stopped.
     pub fn restore(state_json: &str) -> Result<Run, JsError> {
         RunView::restore(state_json).map(Run).map_err(js_error)
@@ -90,6 +85,32 @@ impl Run {
     /// The whole state of a live run as JSON (the page saves in parts: `save_delta`).
     pub fn state_json(&self) -> Result<String, JsError> {
         self.0.state_json().map_err(js_error)
+    }
+
+    /// What fixes the run (configuration, seed, setup): the store's header, as JSON.
+    pub fn save_header(&self) -> Result<String, JsError> {
+        self.0.save_header().map_err(js_error)
+    }
+
+    /// What a save adds to a store at the mark `since` (undefined: an empty store), as a
+    /// plain object ([`SavedParts`](crate::run_view::SavedParts)): `records`, the parts to append
+    /// in order; `current`, the trial in progress replacing the stored one (undefined once
+    /// all finished); `mark`, the store's mark after it (the next save's `since`).
+    pub fn save_delta(&self, since: Option<String>) -> Result<JsValue, JsError> {
+        let parts = self.0.save_delta(since.as_deref()).map_err(js_error)?;
+        plain(&parts)
+    }
+
+    /// A run saved in parts (header, records parts in order, trial in progress),
+    /// continuing exactly where it stopped.
+    pub fn restore_parts(
+        header: &str,
+        records: Vec<String>,
+        current: Option<String>,
+    ) -> Result<Run, JsError> {
+        RunView::restore_parts(header, &records, current.as_deref())
+            .map(Run)
+            .map_err(js_error)
     }
 
     /// The run file (as `cga experiment --out` writes it).

@@ -3,10 +3,10 @@
 //! evaluations of any chromosome, evolved or edited by hand, against the rule prey or an
 //! evolved prey given by its 64 digits.
 
-use super::{js_error, plain, Params, Policy};
+use super::{js_error, options_of, plain, Params, Policy};
 use crate::cga::chromosome::Chromosome;
 use crate::run_view::TrialWorld;
-use crate::scene::arena::{scene, Options};
+use crate::scene::arena::scene;
 use crate::scene::svg::to_svg;
 use crate::world::episode::replay::Recording;
 use crate::world::episode::{Model, PreyController, Start};
@@ -42,11 +42,6 @@ impl World {
     #[wasm_bindgen(constructor)]
     pub fn new(params: &Params) -> World {
         World(TrialWorld::new(&params.0.config, params.0.seed, None))
-    }
-
-    /// The trial's seed, as decimal text.
-    pub fn seed(&self) -> String {
-        self.0.seed().to_string()
     }
 
     /// How many fixed start positions there are.
@@ -147,14 +142,15 @@ impl Replay {
         plain(&self.recording.view(frame))
     }
 
-    /// How often each of the 64 states was acted in during this episode (`Uint32Array`).
-    pub fn visits(&self) -> Vec<u32> {
-        self.recording.visits().to_vec()
-    }
-
-    /// How often each of the prey's 64 states was acted in during this episode.
-    pub fn prey_visits(&self) -> Vec<u32> {
-        self.recording.prey_visits().to_vec()
+    /// How often each of the predator's (`of_prey` false) or the prey's 64 states was
+    /// acted in during this episode (`Uint32Array`).
+    pub fn visits(&self, of_prey: bool) -> Vec<u32> {
+        let visits = if of_prey {
+            self.recording.prey_visits()
+        } else {
+            self.recording.visits()
+        };
+        visits.to_vec()
     }
 
     /// The episode one step per line, as `cga replay` prints it (with `--prey` for an
@@ -163,24 +159,16 @@ impl Replay {
         crate::formats::trace::trace_csv(&self.recording.steps, self.recording.prey)
     }
 
-    /// The arena at `frame` as an SVG document `side` pixels square, as the canvas
-    /// draws it with these options (`cga replay --svg` writes the last frame).
-    pub fn arena_svg(
-        &self,
-        frame: u32,
-        side: f64,
-        zones: bool,
-        predator: bool,
-        prey: bool,
-    ) -> String {
-        let (predator_sensors, prey_sensors) = (predator, prey);
-        let options = Options {
-            side,
-            zones,
-            predator_sensors,
-            prey_sensors,
-            ..Options::default()
-        };
-        to_svg(&scene(&self.model, &self.recording, frame, &options))
+    /// The arena at `frame` as an SVG document, as the canvas draws it with these
+    /// options (`side` in pixels, as `ArenaView.draw` takes; `cga replay --svg` writes
+    /// the last frame).
+    pub fn arena_svg(&self, frame: u32, options: JsValue) -> Result<String, JsError> {
+        let options = options_of(options)?;
+        Ok(to_svg(&scene(
+            &self.model,
+            &self.recording,
+            frame,
+            &options,
+        )))
     }
 }

@@ -41,7 +41,7 @@ for (const vp of VIEWPORTS) {
     try {
       const { page, errors } = await openApp(env, runHash({ mode: 'coevolve', ...SMALL }), { context });
       await finish(page);
-      await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().computed() === 7,
+      await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().view().square.generations.length === 7,
         null, { timeout: 60_000 });
       await page.selectOption('#ciao-cell', '6,0');
       await page.evaluate(() => window.scrollTo(0, 0));

@@ -52,12 +52,12 @@ test('a prey run chosen in the page (against a link\'s predator) gives the finge
     assert.equal(await page.locator('#mode-against').isVisible(), false, 'the list of predators shows only for the prey');
     await page.selectOption('#mode', 'prey');
     await page.waitForFunction(() => window.predatorApp.run.status().mode === 'prey');
-    const gallery = await page.evaluate(() => window.predatorApp.run.against());
+    const gallery = await page.evaluate(() => window.predatorApp.run.status().against);
     const checked = await page.locator('#mode-against option:checked').evaluate((o) => `${o.parentElement.label}: ${o.textContent}`);
     assert.match(checked, /The paper's predators .*: Generation 300$/, `the paper's champion by default (${checked})`);
     await page.selectOption('#mode-against', 'link');
-    await page.waitForFunction((g) => window.predatorApp.run.against() !== g, gallery);
-    assert.equal(await page.evaluate(() => window.predatorApp.run.against()), FIGURE_4, 'the prey evolve against the link\'s predator');
+    await page.waitForFunction((g) => window.predatorApp.run.status().against !== g, gallery);
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().against), FIGURE_4, 'the prey evolve against the link\'s predator');
     assert.match(await page.locator('#mode-note').textContent(), /The prey evolve against the predator of the link/);
     assert.equal(await page.locator('#param-population').inputValue(), '16', 'the parameters stay the link\'s');
     const done = await runToEnd(page);
@@ -122,12 +122,12 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
     // The matrix of the last trial: every cell computed, and the same as the CLI's ciao.csv.
     await page.waitForFunction(() => {
       const g = window.predatorApp.ciao.grid();
-      return g && g.is_complete() && g.generations().length > 0;
+      return g && g.is_complete() && g.view().square.generations.length > 0;
     }, null, { timeout: 30_000 });
     const matrix = await page.evaluate(() => {
       const g = window.predatorApp.ciao.grid();
-      const gens = [...g.generations()];
-      return { gens, rates: gens.map((_, i) => gens.map((__, j) => g.capture_rate(i, j))) };
+      const { generations: gens, capture_rates: rates } = g.view().square;
+      return { gens, rates: gens.map((_, i) => gens.map((__, j) => rates[i * gens.length + j])) };
     });
     const { readFile, rm } = await import('node:fs/promises');
     const csv = (await readFile(`${dir}/ciao.csv`, 'utf8')).trim().split('\n').slice(1).map((l) => l.split(','));
@@ -153,7 +153,7 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
       for (let y = h - 1; y > 0; y -= 2) {
         for (let x = 1; x < w; x += 2) {
           const c = g.cell_at(x, y);
-          if (c.length === 2 && c[0] === 0 && c[1] === g.computed() - 1) return { x, y, i: c[0], j: c[1] };
+          if (c.length === 2 && c[0] === 0 && c[1] === g.view().square.generations.length - 1) return { x, y, i: c[0], j: c[1] };
         }
       }
       return null;
@@ -229,7 +229,7 @@ test('run links carry the mode: the page writes them and `cga link --link` reads
   const { page, errors, context } = await openApp(env, runHash({ seed: 9, mode: 'prey', against: FIGURE_4, population: 12 }));
   try {
     assert.equal(await page.evaluate(() => window.predatorApp.run.status().mode), 'prey');
-    assert.equal(await page.evaluate(() => window.predatorApp.run.against()), FIGURE_4);
+    assert.equal(await page.evaluate(() => window.predatorApp.run.status().against), FIGURE_4);
     const hash = await page.evaluate(() => location.hash);
     assert.equal(hash, `#seed=9&mode=prey&against=${FIGURE_4}&population=12`, 'the address keeps the run\'s link');
     // The CLI's link of the same run is the page's.
@@ -271,7 +271,7 @@ test('the run.json of `cga coevolve` opens in the page: its fingerprint, both po
     assert.equal(pair.predator, pair.p);
     assert.equal(pair.prey, pair.q);
     assert.equal(await page.locator('#prey-panel').isHidden(), false, 'the prey\'s table is shown');
-    await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().generations().length === 2,
+    await page.waitForFunction(() => window.predatorApp.ciao.grid()?.is_complete() && window.predatorApp.ciao.grid().view().square.generations.length === 2,
       null, { timeout: 30_000 });
     assert.deepEqual(errors, []);
   } finally {
@@ -325,7 +325,7 @@ test('the prey may evolve against the last predator run\'s best; a finished prey
     await page.waitForFunction(() => window.predatorApp.run.status().mode === 'prey');
     // The predator run is gone, but its best is remembered as a choice.
     await page.selectOption('#mode-against', 'best');
-    await page.waitForFunction((b) => window.predatorApp.run.against() === b, best);
+    await page.waitForFunction((b) => window.predatorApp.run.status().against === b, best);
     assert.match(await page.locator('#mode-note').textContent(), /the predator run's best so far/);
     const done = await runToEnd(page);
     assert.equal(done.generation, 2);

@@ -17,7 +17,7 @@ const table = (page) => page.evaluate(() => [...document.querySelectorAll('#poli
 const expected = (page) => page.evaluate(() => {
   const app = window.predatorApp;
   const blocks = app.store.state.shown.policy.blocks();
-  const visits = app.replay.player().replay().visits();
+  const visits = app.replay.player().replay().visits(false);
   const words = ['Fwd', 'Back', 'R-Fwd', 'L-Fwd', 'Rot R', 'Rot L', 'Bk R', 'Bk L'];
   return [...blocks].map((c, s) => `${words[c]}:${visits[s] === 1 ? 'once' : `${visits[s]} times`}`);
 });
