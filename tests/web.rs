@@ -224,10 +224,9 @@ fn malformed_chromosomes_are_refused_with_a_reason() {
     let bad = "8".repeat(64);
     let digit = message(Policy::parse(&bad).err().expect("not octal").into());
     assert!(digit.contains("character 1"), "{digit}");
-    let mut p = Policy::uniform(0).expect("a policy");
+    let mut p = Policy::parse(&"0".repeat(64)).expect("a policy");
     assert!(p.set_action(64, 1).is_err());
     assert!(p.set_action(0, 8).is_err());
-    assert!(Policy::uniform(9).is_err());
 }
 
 #[wasm_bindgen_test]
@@ -257,7 +256,7 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
     assert_eq!(field(&back.view().expect("a view"), "names_run"), true);
     assert!(back.params().equals(&p));
 
-    let policy = Policy::uniform(3).expect("a policy");
+    let policy = Policy::parse(&"3".repeat(64)).expect("a policy");
     let link = predator_link(&policy, &Params::new(), Some(5), None, None, None).expect("a link");
     assert_eq!(link, format!("#c={}&start=5", "3".repeat(64)));
     let back = view(&link);
@@ -349,7 +348,7 @@ fn replays_and_evaluations_of_any_predator() {
     let p = small_params();
     let world = World::new(&p);
     assert_eq!(world.fixed_count(), 8);
-    let policy = Policy::uniform(0).expect("always forwards");
+    let policy = Policy::parse(&"0".repeat(64)).expect("always forwards");
     let replay = world.replay(&policy, 1, None).expect("start 1");
     assert!(replay.frames() >= 2 && replay.frames() <= 101);
     assert_eq!(

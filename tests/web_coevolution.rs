@@ -122,12 +122,19 @@ fn small_params() -> Params {
     p
 }
 
+/// The run's fingerprint, as the page reads it from `status()`.
+fn fingerprint(run: &Run) -> String {
+    let status = run.status().expect("a status");
+    let fingerprint = js_sys::Reflect::get(&status, &"fingerprint".into()).expect("an object");
+    fingerprint.as_string().expect("a string")
+}
+
 #[wasm_bindgen_test]
 fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints() {
     let prey = run_in_batches(
         Run::new(&small_params(), Some("prey".into()), Some(FIGURE_4.into())).expect("a prey run"),
     );
-    assert_eq!(prey.fingerprint(), GOLDEN_PREY);
+    assert_eq!(fingerprint(&prey), GOLDEN_PREY);
     let status = prey.status().expect("a status");
     let against = js_sys::Reflect::get(&status, &"against".into()).expect("an object");
     assert_eq!(against.as_string().as_deref(), Some(FIGURE_4));
@@ -139,7 +146,7 @@ fn the_pages_prey_run_and_coevolution_in_batches_match_the_native_fingerprints()
     let co = run_in_batches(
         Run::new(&small_params(), Some("coevolve".into()), None).expect("a co-evolution"),
     );
-    assert_eq!(co.fingerprint(), GOLDEN_COEVOLUTION);
+    assert_eq!(fingerprint(&co), GOLDEN_COEVOLUTION);
     assert_eq!(
         panel_roles(&co),
         ["predator", "prey"],

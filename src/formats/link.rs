@@ -54,6 +54,13 @@ pub enum StartChoice {
     Random,
 }
 
+impl From<Option<u32>> for StartChoice {
+    /// A fixed start (1-based) when one is given, else a random one.
+    fn from(start: Option<u32>) -> StartChoice {
+        start.map_or(StartChoice::Random, StartChoice::Fixed)
+    }
+}
+
 /// A parsed link.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Link {

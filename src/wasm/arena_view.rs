@@ -1,9 +1,7 @@
-//! The arena view: paints the core's scene of one frame of a [`Replay`]
-//! ([`crate::scene::arena`]) on a canvas, shape by shape; what is drawn, and every rule
-//! behind it, is the scene's. The canvas holds `CSS size × devicePixelRatio` pixels, so
-//! it stays sharp; the context's transform flips y, as arena coordinates are y up.
+//! The arena view: paints the core's scene of a [`Replay`] frame ([`crate::scene::arena`])
+//! on a canvas of `CSS size × devicePixelRatio` pixels, y flipped (arena y is up).
 
-use super::plot::{context_2d, device_ratio};
+use super::plot::{context_2d, device_ratio, fit};
 use super::world::Replay;
 use super::{js_error, options_of};
 use crate::config::ARENA_SIZE;
@@ -121,16 +119,12 @@ impl ArenaView {
             300.0
         };
         self.dpr = device_ratio(dpr);
-        let px = (self.css * self.dpr).round() as u32;
-        if self.canvas.width() != px || self.canvas.height() != px {
-            self.canvas.set_width(px);
-            self.canvas.set_height(px);
-        }
+        let px = self.css * self.dpr;
+        fit(&self.canvas, px, px);
     }
 
-    /// Draws `frame` of `replay` as the core's scene with `options` ([`Options`]:
-    /// `zones`, `predator_sensors`, `prey_sensors`, `now_ms` for the capture's flash,
-    /// `text_scale`; left out, their defaults), as large as the canvas.
+    /// Draws `frame` of `replay` with `options` (the scene's [`Options`], a plain object:
+    /// those left out keep their defaults), as large as the canvas.
     pub fn draw(&self, replay: &Replay, frame: u32, options: JsValue) -> Result<(), JsError> {
         let options = Options {
             side: self.css,

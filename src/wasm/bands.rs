@@ -1,6 +1,5 @@
-//! A sweep's bands file (`cga sweep report`'s bands.json) in the page: read by the core
-//! ([`crate::sweep::bands`]) and drawn on Figure 5's canvas by [`crate::figure5`], one
-//! band a setting with a legend naming its parameters, as bands.svg is drawn.
+//! A sweep's bands file (`cga sweep report`'s bands.json), read by [`crate::sweep::bands`]
+//! and drawn on Figure 5's canvas as bands.svg is: one band a setting.
 
 use super::js_error;
 use super::plot::canvas_area;

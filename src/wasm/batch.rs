@@ -1,7 +1,5 @@
-//! Evaluation off the page's thread: the worker wire format of
-//! [`crate::formats::batch`] for JavaScript. The page asks its [`Run`](super::Run) for a
-//! [`Batch`], posts its typed arrays to a Web Worker, where a [`BatchEvaluator`]
-//! evaluates them, and hands the results back with `Run::complete_batch`.
+//! Evaluation off the page's thread in the worker wire format ([`crate::formats::batch`]):
+//! a [`Batch`]'s arrays go to a Web Worker's [`BatchEvaluator`], the results back to `Run`.
 
 use super::js_error;
 use crate::formats::batch::{self, WireBatch, WorkerEvaluator};
@@ -15,9 +13,8 @@ pub struct Batch(pub(crate) WireBatch);
 
 #[wasm_bindgen]
 impl Batch {
-    /// Which share of which generation it is, as one plain object ([`BatchKey`](crate::cga::batch::BatchKey):
-    /// `trial` (0-based), `generation`, `role`, `fixed`, `first`, `len`), which
-    /// `Run.complete_batch` takes back with the results.
+    /// Which share of which generation it is, as a plain object ([`BatchKey`](crate::cga::batch::BatchKey)),
+    /// which `Run.complete_batch` takes back with the results.
     pub fn key(&self) -> Result<JsValue, JsError> {
         super::plain(&self.0.key)
     }
@@ -55,9 +52,8 @@ impl BatchEvaluator {
             .map_err(refused)
     }
 
-    /// Evaluates a batch (its key's `fixed`, `Batch.chromosomes()`, `Batch.starts()`, and
-    /// beyond the paper its key's `role` and `Batch.opponent()`: left out, predators
-    /// against the rule prey); returns `constants().result_fields` numbers per individual.
+    /// Evaluates a batch's arrays (`role` and `opponent` left out: predators against the
+    /// rule prey); returns `constants().result_fields` numbers per individual.
     pub fn evaluate(
         &mut self,
         fixed: bool,

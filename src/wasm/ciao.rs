@@ -1,7 +1,5 @@
-//! [`CiaoGrid`]: a co-evolution's CIAO matrix as it grows in the page, the core's
-//! [`GrowingCiao`] (docs/model.md section 10, "Measuring an arms race") computed a cell
-//! at a time within a time budget per frame, and drawn by [`crate::ciao_chart`] (the
-//! drawing of the CLI's `ciao.svg`) on a canvas.
+//! [`CiaoGrid`]: a co-evolution's CIAO matrix ([`GrowingCiao`], docs/model.md section 10)
+//! computed a cell at a time within a time budget a frame, drawn as the CLI's `ciao.svg`.
 
 use super::plot::canvas_area;
 use super::{js_error, now_ms, Policy, Run};
@@ -27,7 +25,7 @@ impl CiaoGrid {
     /// computed yet (call [`CiaoGrid::sync`] and [`CiaoGrid::advance`]).
     #[wasm_bindgen(constructor)]
     pub fn new(run: &Run, trial: u32) -> Result<CiaoGrid, JsError> {
-        let grid = run.ciao(trial).map_err(|e| match e {
+        let grid = run.0.ciao(trial).map_err(|e| match e {
             RunViewError::NotCoevolution => {
                 js_error(format!("{e}: choose \"Co-evolve predator and prey\"."))
             }
@@ -39,7 +37,7 @@ impl CiaoGrid {
 
     /// Takes the champions `run` has recorded since; returns how many there are now.
     pub fn sync(&mut self, run: &Run) -> u32 {
-        run.sync_ciao(&mut self.grid, self.trial) as u32
+        run.0.sync_ciao(&mut self.grid, self.trial) as u32
     }
 
     /// Computes cells for about `budget_ms` milliseconds (at least one, if any is
@@ -81,9 +79,8 @@ impl CiaoGrid {
             .ok_or_else(|| js_error(format!("There is no champion {j}.")))
     }
 
-    /// Draws the computed square on `canvas` (`width`×`height` CSS pixels at `dpr`),
-    /// as the CLI's `ciao.svg` draws a trial's panel, with cell (`row`, `column`)
-    /// outlined when both are given (the pair chosen to replay).
+    /// Draws the computed square on `canvas` (`width`×`height` CSS pixels at `dpr`), with
+    /// cell (`row`, `column`) outlined when both are given (the pair chosen to replay).
     pub fn draw(
         &mut self,
         canvas: HtmlCanvasElement,

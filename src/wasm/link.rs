@@ -1,10 +1,8 @@
-//! Shareable links, mirrored for JavaScript: [`formats::Link`] and the three link writers
-//! (documented in `docs/url-format.md`). Every method delegates to the core, which
-//! parses, checks and reports every problem of a link.
+//! Shareable links (`docs/url-format.md`): [`formats::Link`] and the three link writers;
+//! the core parses, checks and reports every problem of a link.
 
-use super::{js_error, Params, Policy};
-use crate::cga::chromosome::Chromosome;
-use crate::formats::{self, StartChoice};
+use super::{js_error, prey_of, Params, Policy};
+use crate::formats::{self, Origin};
 use wasm_bindgen::prelude::*;
 
 /// A parsed link.
@@ -24,8 +22,7 @@ impl Link {
     }
 
     /// What the link asks of the page, as one plain object ([`formats::LinkView`]:
-    /// `names_run`, `mode`, `against`, `predator`, `versus`, `prey`, `start`,
-    /// `random_start`, `origin`, `workers`, `present`; chromosomes as 64 digits).
+    /// chromosomes as 64 digits).
     pub fn view(&self) -> Result<JsValue, JsError> {
         super::plain(&self.0.view())
     }
@@ -36,9 +33,8 @@ impl Link {
     }
 }
 
-/// The link that reproduces a run of `params`: `#seed=…&` and the changed parameters;
-/// with `mode` (`prey`, with the fixed predator `against`, or `coevolve`) also what it
-/// evolves.
+/// The link that reproduces a run of `params` (`#seed=…&` and the changed parameters),
+/// evolving `mode` (`prey` against the fixed predator `against`, or `coevolve`).
 #[wasm_bindgen]
 pub fn run_link(
     params: &Params,
@@ -51,10 +47,8 @@ pub fn run_link(
     ))
 }
 
-/// The link that opens `policy` in the replay, from fixed start `start` (1-based) or
-/// a random one (undefined), in the world of `params`.
-/// With `prey` (64 digits) the link replays the predator against that evolved prey; with
-/// `generation` and `trial` (1-based) it says whose best the predator was.
+/// The link that opens `policy` from fixed start `start` (1-based; undefined: random) in
+/// `params`' world; against the evolved prey `prey`, named the best of `generation` of `trial`.
 #[wasm_bindgen]
 pub fn predator_link(
     policy: &Policy,
@@ -64,16 +58,10 @@ pub fn predator_link(
     generation: Option<u32>,
     trial: Option<u32>,
 ) -> Result<String, JsError> {
-    let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
-    let prey = prey
-        .as_deref()
-        .map(Chromosome::parse)
-        .transpose()
-        .map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))?;
     let origin = generation
         .zip(trial)
-        .map(|(generation, trial)| formats::Origin { generation, trial });
-    let link = formats::pair_link(&policy.0, prey.as_ref(), start, &params.0);
+        .map(|(generation, trial)| Origin { generation, trial });
+    let link = formats::pair_link(&policy.0, prey_of(prey)?.as_ref(), start.into(), &params.0);
     Ok(formats::with_origin(link, origin))
 }
 
@@ -86,6 +74,5 @@ pub fn comparison_link(
     params: &Params,
     start: Option<u32>,
 ) -> String {
-    let start = start.map_or(StartChoice::Random, StartChoice::Fixed);
-    formats::comparison_link(&policy.0, &versus.0, start, &params.0)
+    formats::comparison_link(&policy.0, &versus.0, start.into(), &params.0)
 }

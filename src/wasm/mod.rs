@@ -1,18 +1,16 @@
 //! The browser binding: a thin facade over the core for the JavaScript shell in `www/`.
 //! Each handle wraps a core type and delegates to it, turning its errors into sentences;
-//! what a handle reads comes as one plain object of a core type (`Run.status()`,
-//! `Link.view()`, `constants()`). The rules, formats and checks are the core's, where
-//! native tests, the CLI and `npm run fuzz` reach them. What only the browser has stays
-//! here: its clock (the time budgets of `Run.advance` and `CiaoGrid.advance`), its
-//! random seed, and its canvas ([`ArenaView`] paints the core's arena scene;
-//! [`draw_figure5`], [`CiaoGrid::draw`] and [`SweepBands`] draw with plotters-canvas).
+//! what it reads comes as one plain object of a core type (`Run.status()`, `Link.view()`,
+//! `constants()`). The rules, formats and checks are the core's, where native tests, the
+//! CLI and `npm run fuzz` reach them; what only the browser has stays here: its clock
+//! (the time budgets of `Run.advance`, `CiaoGrid.advance`), its random seed, its canvas.
 //! - [`Params`], [`Link`]: a configuration and seed being edited; a shareable link;
-//! - [`Run`]: a live experiment or an opened run file ([`crate::run_view::RunView`]),
-//!   evaluated in Web Workers ([`Batch`], [`BatchEvaluator`], [`TrialRunner`]) and saved
-//!   in parts (`Run.save_delta`);
-//! - [`World`], [`Replay`], [`Policy`]: a trial's fixed starts, a recorded episode, a
-//!   chromosome as the 8×8 table of the paper's states; [`CiaoGrid`]: a co-evolution's
-//!   CIAO matrix growing cell by cell.
+//! - [`Run`] ([`crate::run_view::RunView`]): a live or opened run, evaluated in Web
+//!   Workers ([`Batch`], [`BatchEvaluator`], [`TrialRunner`]) and saved in parts;
+//! - [`World`], [`Replay`], [`Policy`], [`CiaoGrid`]: a trial's fixed starts, an episode,
+//!   a chromosome as the paper's 8×8 states, a co-evolution's CIAO matrix;
+//! - [`ArenaView`] paints the core's arena scene; [`draw_figure5`], [`CiaoGrid::draw`]
+//!   and [`SweepBands`] draw with plotters-canvas.
 
 mod arena_view;
 mod bands;
@@ -64,9 +62,8 @@ pub fn shown_within(text: &str, limit: Option<usize>) -> String {
     crate::quote::shown_within(text, limit.unwrap_or(200))
 }
 
-/// A fresh seed for a new run, from the browser's secure random numbers (decimal text:
-/// a u64 does not fit a JavaScript number). Only this choice of seed is random; the
-/// run it starts is fixed by it, bit for bit.
+/// A fresh seed (decimal text: a u64 is past JavaScript's numbers) from the browser's
+/// secure random numbers: only the seed is random, the run it starts is fixed by it.
 #[wasm_bindgen]
 pub fn random_seed() -> Result<String, JsError> {
     let mut bytes = [0u8; 8];
@@ -96,6 +93,12 @@ fn setup(mode: Option<String>, against: Option<String>) -> Result<Setup, JsError
         _ => None,
     };
     Ok(mode.setup(against).unwrap_or_default())
+}
+
+/// An evolved prey from its 64 digits, when given.
+fn prey_of(digits: Option<String>) -> Result<Option<Chromosome>, JsError> {
+    let prey = digits.map(|d| Chromosome::parse(&d)).transpose();
+    prey.map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))
 }
 
 /// The arena's drawing options from the page's plain object ([`Options`](crate::scene::arena::Options)).

@@ -1,6 +1,5 @@
-//! The parameters form's model, mirrored for JavaScript: [`formats::Params`], a
-//! configuration and a seed changed one field at a time. Every method delegates; the
-//! core decides what is allowed and says why in a sentence naming the field.
+//! The parameters form's model, [`formats::Params`]: a configuration and a seed changed a
+//! field at a time; the core decides what is allowed and says why, naming the field.
 
 use super::js_error;
 use crate::formats;

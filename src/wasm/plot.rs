@@ -1,9 +1,6 @@
-//! Figure 5 in the page: [`crate::figure5`] drawn with plotters-canvas.
-//!
-//! The canvas holds `css size × devicePixelRatio` pixels for a sharp picture, and the
-//! context is scaled by the ratio; the chart is laid out on a drawing area of the CSS
-//! size, so its fonts and lines keep their intended size on every screen. Text is
-//! measured on a canvas ([`CanvasMeasure`], see [`crate::figure5::measured`]).
+//! Figure 5 in the page: [`crate::figure5`] drawn with plotters-canvas on a canvas of
+//! `CSS size × devicePixelRatio` pixels, laid out in CSS pixels (so fonts keep their
+//! size), its text measured on the canvas ([`CanvasMeasure`]).
 
 use super::{js_error, Run};
 use crate::figure5;
@@ -32,8 +29,7 @@ impl MeasureText for CanvasMeasure {
     }
 }
 
-/// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr` device
-/// pixels per CSS pixel (the canvas is resized when those change), its text
+/// Draws Figure 5 of `run` on `canvas`, `width`×`height` CSS pixels at `dpr`, its text
 /// `text_scale` times its usual size (presentation mode's is larger).
 #[wasm_bindgen]
 pub fn draw_figure5(
@@ -46,13 +42,11 @@ pub fn draw_figure5(
 ) -> Result<(), JsError> {
     let area = canvas_area(canvas, width.max(50), height.max(50), dpr, "plot")?;
     let style = figure5::style::Figure5Style { text_scale };
-    figure5::draw_styled(&area, &run.figure5(), &style).map_err(js_error)
+    figure5::draw_styled(&area, &run.0.figure5(), &style).map_err(js_error)
 }
 
-/// The drawing area of `canvas`, `width`×`height` CSS pixels at `dpr` device pixels per
-/// CSS pixel (resized when those change, `dpr` taken as 1 unless finite and positive,
-/// and at most 4), with text measured on the canvas. `what` names the canvas in the
-/// errors.
+/// The drawing area of `canvas`, resized to `width`×`height` CSS pixels at `dpr` device
+/// pixels each, with text measured on it; `what` names the canvas in the errors.
 pub(crate) fn canvas_area(
     canvas: HtmlCanvasElement,
     width: u32,
@@ -61,14 +55,7 @@ pub(crate) fn canvas_area(
     what: &str,
 ) -> Result<DrawingArea<Measured<CanvasBackend, CanvasMeasure>, plotters::coord::Shift>, JsError> {
     let dpr = device_ratio(dpr);
-    let (pw, ph) = (
-        (f64::from(width) * dpr).round() as u32,
-        (f64::from(height) * dpr).round() as u32,
-    );
-    if canvas.width() != pw || canvas.height() != ph {
-        canvas.set_width(pw);
-        canvas.set_height(ph);
-    }
+    fit(&canvas, f64::from(width) * dpr, f64::from(height) * dpr);
     let ctx = context_2d(&canvas, what)?;
     ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)
         .map_err(|_| js_error(format!("The {what} canvas cannot be scaled.")))?;
@@ -89,6 +76,15 @@ pub(crate) fn device_ratio(dpr: f64) -> f64 {
     }
 }
 
+/// Resizes `canvas` to `width`×`height` device pixels (rounded) when it is not so.
+pub(crate) fn fit(canvas: &HtmlCanvasElement, width: f64, height: f64) {
+    let (w, h) = (width.round() as u32, height.round() as u32);
+    if canvas.width() != w || canvas.height() != h {
+        canvas.set_width(w);
+        canvas.set_height(h);
+    }
+}
+
 /// The 2D context of `canvas`; `what` names the canvas in the error.
 pub(crate) fn context_2d(
     canvas: &HtmlCanvasElement,
@@ -99,9 +95,8 @@ pub(crate) fn context_2d(
     context.ok_or_else(|| js_error(format!("The {what} canvas has no 2D context.")))
 }
 
-/// Figure 5 of `run` as an SVG document, `width`×`height` pixels a panel (a
-/// co-evolution's two stacked: twice as tall), for download: the same drawing as the
-/// canvas, with its lines as vectors, and as `cga`'s figure5.svg at 900×560.
+/// Figure 5 of `run` as an SVG document, `width`×`height` pixels a panel (stacked), the
+/// canvas's drawing as vectors (`cga`'s figure5.svg at 900×560).
 #[wasm_bindgen]
 pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError> {
     // A canvas of its own, never added to the page, to measure the text with.
@@ -110,7 +105,7 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
     let canvas: Option<HtmlCanvasElement> = canvas.and_then(|e| e.dyn_into().ok());
     let no_canvas = || js_error("No canvas to measure Figure 5's text with.");
     let context = context_2d(&canvas.ok_or_else(no_canvas)?, "measuring")?;
-    let panels = run.figure5();
+    let panels = run.0.figure5();
     let tall = height.max(150).saturating_mul(panels.len().max(1) as u32);
     let mut out = String::new();
     {
@@ -126,6 +121,6 @@ pub fn figure5_svg(run: &Run, width: u32, height: u32) -> Result<String, JsError
 /// and its table: the same series the plot draws, a panel per population.
 #[wasm_bindgen]
 pub fn figure5_numbers(run: &Run) -> Result<JsValue, JsError> {
-    let numbers = Figure5Numbers::of(run.config().generations, &run.figure5());
+    let numbers = Figure5Numbers::of(run.0.config().generations, &run.0.figure5());
     super::plain(&numbers)
 }

@@ -1,6 +1,5 @@
-//! A predator's control program as the page shows it: the 64 movement codes of a
-//! chromosome, one per state (8 obstacle situations × 8 target situations, Table 2),
-//! read as octal text, shown as the policy table and edited cell by cell.
+//! A control program as the page shows it: a chromosome's 64 movement codes, one per
+//! state (8 obstacle × 8 target situations, Table 2), as octal text, edited cell by cell.
 
 use super::js_error;
 use crate::cga::chromosome::Chromosome;
@@ -18,13 +17,6 @@ impl Policy {
         Chromosome::parse(text)
             .map(Policy)
             .map_err(|e| js_error(format!("This is not a chromosome: {e}.")))
-    }
-
-    /// Every state does the same movement (code 0-7).
-    pub fn uniform(code: u8) -> Result<Policy, JsError> {
-        Chromosome::checked_uniform(code)
-            .map(Policy)
-            .map_err(js_error)
     }
 
     /// The 64 octal digits.

@@ -1,7 +1,6 @@
-//! [`Run`]: the core's [`RunView`] (a live experiment or an opened run file) for the
-//! page. Evaluation goes in a Web Worker ([`Run::next_batch`], [`Run::complete_batch`],
-//! see [`super::batch`]), a whole trial per worker ([`super::trial`]), or here within a
-//! time budget per animation frame ([`Run::advance`]) where no worker can start.
+//! [`Run`]: the core's [`RunView`], evaluated in Web Workers batch by batch
+//! ([`super::batch`]) or a trial each ([`super::trial`]), or here within a time budget a
+//! frame ([`Run::advance`]) where no worker can start.
 
 use super::batch::Batch;
 use super::{js_error, now_ms, plain, setup, Params, Policy, World};
@@ -16,13 +15,6 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct Run(pub(crate) RunView);
-
-impl std::ops::Deref for Run {
-    type Target = RunView;
-    fn deref(&self) -> &RunView {
-        &self.0
-    }
-}
 
 fn not_opened(e: RunFileError) -> JsError {
     js_error(format!("This file cannot be opened: {e}."))
@@ -93,9 +85,7 @@ impl Run {
     }
 
     /// What a save adds to a store at the mark `since` (undefined: an empty store), as a
-    /// plain object ([`SavedParts`](crate::run_view::SavedParts)): `records`, the parts to append
-    /// in order; `current`, the trial in progress replacing the stored one (undefined once
-    /// all finished); `mark`, the store's mark after it (the next save's `since`).
+    /// plain object ([`SavedParts`](crate::run_view::SavedParts)).
     pub fn save_delta(&self, since: Option<String>) -> Result<JsValue, JsError> {
         let parts = self.0.save_delta(since.as_deref()).map_err(js_error)?;
         plain(&parts)
@@ -115,12 +105,12 @@ impl Run {
 
     /// The run file (as `cga experiment --out` writes it).
     pub fn export_json(&self) -> String {
-        self.export().to_json()
+        self.0.export().to_json()
     }
 
     /// The per-generation statistics as CSV.
     pub fn export_csv(&self) -> String {
-        self.export().csv()
+        self.0.export().csv()
     }
 
     /// This run's configuration and seed.
@@ -162,13 +152,13 @@ impl Run {
 
     /// What a Web Worker needs to run any of this run's trials (`TrialRunner.start`), as JSON.
     pub fn trial_spec_json(&self) -> Result<String, JsError> {
-        let spec = self.trial_spec().map_err(js_error)?;
+        let spec = self.0.trial_spec().map_err(js_error)?;
         serde_json::to_string(&spec).map_err(js_error)
     }
 
     /// The state of the trial in progress as JSON, for `TrialRunner.resume`.
     pub fn trial_state_json(&self) -> Result<Option<String>, JsError> {
-        let state = self.trial_state().map(serde_json::to_string);
+        let state = self.0.trial_state().map(serde_json::to_string);
         state.transpose().map_err(js_error)
     }
 
@@ -182,9 +172,8 @@ impl Run {
             .map_err(|e| js_error(format!("The trial state was not taken: {e}.")))
     }
 
-    /// The episodes (`status().work_done`'s unit) of one trial whose generations before
-    /// `generation` are complete, or all of them when `done`: a worker's trial counted
-    /// before its state is taken in.
+    /// The work (`status().work_done`'s episodes) of a worker's trial at `generation`, or
+    /// done (see [`RunView::trial_work`]).
     pub fn trial_work(&self, generation: u32, done: bool) -> f64 {
         self.0.trial_work(generation, done) as f64
     }
@@ -201,7 +190,7 @@ impl Run {
 
     /// The configuration as JSON (for the worker's `BatchEvaluator`).
     pub fn config_json(&self) -> String {
-        self.config().to_json()
+        self.0.config().to_json()
     }
 
     /// Generations recorded in `trial` (0-based).
@@ -211,7 +200,7 @@ impl Run {
 
     /// The best individual of `generation` in `trial` (0-based).
     pub fn best_policy(&self, trial: u32, generation: u32) -> Result<Policy, JsError> {
-        let r = self.record(trial, generation).map_err(js_error)?;
+        let r = self.0.record(trial, generation).map_err(js_error)?;
         Ok(Policy(r.best_chromosome))
     }
 

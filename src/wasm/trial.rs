@@ -75,8 +75,7 @@ impl TrialRunner {
     }
 
     /// Takes in the helper's results for the individuals shared and this runner's for
-    /// the rest; returns the generations completed (0 or 1). Results that are not
-    /// those due are refused with the reason, changing nothing.
+    /// the rest; returns the generations completed (0 or 1). Results not due are refused.
     pub fn complete_shared(&mut self, results: &[f64]) -> Result<u32, JsError> {
         let helper = decode_results(results)
             .map_err(|e| js_error(format!("The helper's results cannot be read: {e}.")))?;

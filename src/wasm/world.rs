@@ -1,10 +1,7 @@
-//! One trial's world for watching a predator, the core's [`TrialWorld`]: its fixed start
-//! positions, recorded episodes ([`Replay`], over the core's [`Recording`]) and
-//! evaluations of any chromosome, evolved or edited by hand, against the rule prey or an
-//! evolved prey given by its 64 digits.
+//! One trial's world for watching any predator, the core's [`TrialWorld`]: recorded
+//! episodes ([`Replay`]) and evaluations against the rule prey or an evolved one.
 
-use super::{js_error, options_of, plain, Params, Policy};
-use crate::cga::chromosome::Chromosome;
+use super::{js_error, options_of, plain, prey_of, Params, Policy};
 use crate::run_view::TrialWorld;
 use crate::scene::arena::scene;
 use crate::scene::svg::to_svg;
@@ -19,9 +16,7 @@ pub struct World(pub(crate) TrialWorld);
 
 /// The prey a predator faces: the evolved prey of these 64 digits, else the rule prey.
 fn opponent(prey: Option<String>) -> Result<PreyController, JsError> {
-    let prey = prey.map(|digits| Chromosome::parse(&digits)).transpose();
-    let prey = prey.map_err(|e| js_error(format!("The prey is not a chromosome: {e}.")))?;
-    Ok(prey.map_or(PreyController::Rule, PreyController::Evolved))
+    Ok(prey_of(prey)?.map_or(PreyController::Rule, PreyController::Evolved))
 }
 
 impl World {
@@ -86,9 +81,8 @@ impl World {
         ))
     }
 
-    /// `policy`'s fitness and captures over the fixed start positions against the rule
-    /// prey or the evolved prey `prey`, as a plain object
-    /// ([`Score`](crate::cga::evaluation::Score)).
+    /// `policy`'s fitness and captures over the fixed starts against the rule prey or
+    /// `prey`, as a plain object ([`Score`](crate::cga::evaluation::Score)).
     pub fn evaluate(&self, policy: &Policy, prey: Option<String>) -> Result<JsValue, JsError> {
         let score = self.0.evaluate(&policy.0, opponent(prey)?);
         plain(&score.map_err(js_error)?)
@@ -107,9 +101,8 @@ impl World {
     }
 }
 
-/// One recorded episode and the model it ran in. Frame 0 is the start; frame t shows
-/// the poses after step t. At each frame the predator's situation is what it senses at
-/// those poses, and its action is the movement it makes next.
+/// One recorded episode and its model: frame 0 is the start, frame t the poses after step
+/// t, with the situation sensed there and the movement made next.
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct Replay {
@@ -159,9 +152,8 @@ impl Replay {
         crate::formats::trace::trace_csv(&self.recording.steps, self.recording.prey)
     }
 
-    /// The arena at `frame` as an SVG document, as the canvas draws it with these
-    /// options (`side` in pixels, as `ArenaView.draw` takes; `cga replay --svg` writes
-    /// the last frame).
+    /// The arena at `frame` as an SVG document, as the canvas draws it with `options`
+    /// (and `side`, its pixels), as `cga replay --svg` writes it.
     pub fn arena_svg(&self, frame: u32, options: JsValue) -> Result<String, JsError> {
         let options = options_of(options)?;
         Ok(to_svg(&scene(
