@@ -360,7 +360,9 @@ fn replays_and_evaluations_of_any_predator() {
         let a: js_sys::Array = field(frame, "poses").dyn_into().expect("an array");
         a.iter().map(|v| v.as_f64().expect("a number")).collect()
     };
-    assert_eq!(poses(&frame), world.start_values(1).expect("start 1"));
+    let still = world.still(1).expect("start 1");
+    assert_eq!(poses(&frame), poses(&still.frame(0).expect("frame 0")));
+    assert_eq!(still.frames(), 1, "the robots standing at the start");
     assert!(field(&frame, "state").as_f64().expect("a state") < 64.0);
     assert_eq!(field(&frame, "action").as_f64(), Some(0.0));
     assert_eq!(field(&frame, "score").as_f64(), Some(0.0));
@@ -390,7 +392,8 @@ fn replays_and_evaluations_of_any_predator() {
     // The world of a live run's trial has the same starts as one rebuilt from its seed.
     let run = Run::new(&p, None, None).expect("a run");
     let live = run.world(0).expect("trial 1");
-    assert_eq!(live.start_values(3).ok(), world.start_values(3).ok());
+    let start3 = |w: &World| poses(&w.still(3).expect("start 3").frame(0).expect("frame 0"));
+    assert_eq!(start3(&live), start3(&world));
     assert!(run.world(5).is_err());
 }
 

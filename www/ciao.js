@@ -157,10 +157,8 @@ export function createCiao(wasm, store, ui) {
     let policy;
     let prey;
     try {
-      policy = g.predator(i);
-      prey = g.prey(j);
+      [policy, prey] = g.pair(i, j);
     } catch (e) {
-      policy?.free();
       ui.notify(e.message ?? String(e));
       return;
     }

@@ -65,18 +65,11 @@ impl CiaoGrid {
         super::plain(&self.grid.view())
     }
 
-    /// The predator champion of row `i`.
-    pub fn predator(&self, i: usize) -> Result<Policy, JsError> {
-        let c = self.grid.predator(i);
-        c.map(Policy)
-            .ok_or_else(|| js_error(format!("There is no champion {i}.")))
-    }
-
-    /// The prey champion of column `j`.
-    pub fn prey(&self, j: usize) -> Result<Policy, JsError> {
-        let c = self.grid.prey(j);
-        c.map(Policy)
-            .ok_or_else(|| js_error(format!("There is no champion {j}.")))
+    /// The pair of cell (`i`, `j`): `[predator champion i, prey champion j]`.
+    pub fn pair(&self, i: usize, j: usize) -> Result<Vec<Policy>, JsError> {
+        let pair = self.grid.predator(i).zip(self.grid.prey(j));
+        let (p, q) = pair.ok_or_else(|| js_error(format!("There is no cell ({i}, {j}).")))?;
+        Ok(vec![Policy(p), Policy(q)])
     }
 
     /// Draws the computed square on `canvas` (`width`×`height` CSS pixels at `dpr`), with

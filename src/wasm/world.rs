@@ -44,12 +44,6 @@ impl World {
         self.0.fixed_starts().len()
     }
 
-    /// Fixed start `start` (1-based) as `[predator x, y, heading, prey x, y, heading]`.
-    pub fn start_values(&self, start: usize) -> Result<Vec<f64>, JsError> {
-        let start = self.0.fixed_start(start).map_err(js_error)?;
-        Ok(start.to_degrees().to_vec())
-    }
-
     /// Records `policy`'s episode from fixed start `start` (1-based), against the rule
     /// prey or the evolved prey `prey`: the pair a prey run or a co-evolution replays.
     pub fn replay(

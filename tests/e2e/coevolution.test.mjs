@@ -163,8 +163,7 @@ test('a co-evolution in the page gives the fingerprint of `cga coevolve`, and it
     const shown = await page.evaluate(({ i, j }) => {
       const { store, ciao } = window.predatorApp;
       const g = ciao.grid();
-      const p = g.predator(i);
-      const q = g.prey(j);
+      const [p, q] = g.pair(i, j);
       const r = {
         kind: store.state.shown.kind, predator: store.state.shown.policy.text(), prey: store.state.shown.prey.text(),
         wantPredator: p.text(), wantPrey: q.text(), caption: document.getElementById('arena-caption').textContent,
@@ -192,7 +191,7 @@ test('a prey chromosome replayed in the page gives the episode of `cga replay --
     const page1 = await page.evaluate(() => {
       const { shown } = window.predatorApp.store.state;
       const r = window.predatorApp.replay.player().replay();
-      const start = [...window.predatorApp.replay.world().start_values(3)];
+      const start = window.predatorApp.replay.world().still(3).frame(0).poses;
       return { kind: shown.kind, prey: shown.prey?.text(), trace: r.trace_csv(), start };
     });
     assert.equal(page1.kind, 'link');
@@ -205,7 +204,7 @@ test('a prey chromosome replayed in the page gives the episode of `cga replay --
     const score = await page.locator('#policy-score').textContent();
     const starts = await page.evaluate(() => {
       const w = window.predatorApp.replay.world();
-      return Array.from({ length: w.fixed_count() }, (_, k) => [...w.start_values(k + 1)].join(','));
+      return Array.from({ length: w.fixed_count() }, (_, k) => w.still(k + 1).frame(0).poses.join(','));
     });
     const os = await import('node:os');
     const { writeFile, rm } = await import('node:fs/promises');
