@@ -17,7 +17,8 @@
 //!   errors [`quote`] the untrusted text they repeat;
 //! - a co-evolution's CIAO matrix drawn as a heatmap: [`ciao_chart`]; the arena at one
 //!   frame of an episode as shapes, for the page's canvas and for SVG: [`scene`];
-//! - a run as the page shows it, live or opened from its file: [`run_view`];
+//! - a run as the page shows it, live or opened from its file: [`run_view`]; a file
+//!   given to Open run file… (a run or a sweep's bands) as compact bytes: [`opened`];
 //! - sweeps of many settings × seeds, their statistics and report: [`sweep`].
 //!
 //! The same seed gives the same run, bit for bit, natively and in WebAssembly:
@@ -31,6 +32,7 @@ pub mod draw;
 pub mod figure5;
 pub mod formats;
 pub mod gallery;
+pub mod opened;
 pub mod quote;
 pub mod run_view;
 pub mod scene;

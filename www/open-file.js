@@ -1,9 +1,9 @@
 // open-file.js: opening a file off the page's thread. A worker of its own (run-file-worker.js) reads the file and
-// has the core parse and check it; a run comes back as compact bytes (src/formats/run_binary.rs), which the page's
-// wasm takes in a chunk per task (a RunBuilder) and checks again as a whole, so the page never parses the JSON and
-// no task of it is long, whatever the file. The worker goes when it has answered, and its memory with it.
+// has the core parse and check it; a run or a sweep's bands come back as compact bytes (src/opened.rs), which the
+// page's wasm takes in a chunk per task (a FileBuilder) and checks again as a whole, so the page never parses the JSON
+// and no task of it is long, whatever the file. The worker goes when it has answered, and its memory with it.
 
-/** Bytes taken in per task: about 1,100 records, a few milliseconds. */
+/** Bytes taken in per task: about 1,100 records of a run, 9,000 points of bands, a few milliseconds. */
 const CHUNK = 1 << 18;
 
 /** Lets the page paint and answer between two chunks. */
@@ -13,7 +13,7 @@ const nextTask = () => new Promise((resolve) => {
   channel.port2.postMessage(null);
 });
 
-/** What the worker answers for `file`: { bytes } for a run file, { bands } for a sweep's bands file, or { error }. */
+/** What the worker answers for `file`: { bytes } for a run file or a sweep's bands file, or { error }. */
 function readInWorker(file) {
   return new Promise((resolve) => {
     let worker;
@@ -34,7 +34,7 @@ function readInWorker(file) {
 }
 
 /**
- * Reads `file`: resolves to { run } (a Run, owned) or { bands } (the text of a sweep's bands file, checked); a file
+ * Reads `file`: resolves to { run } (a Run, owned) or { bands } (a SweepBands, owned); a file
  * that is neither, or not whole, rejects with the sentence to show.
  */
 export async function openFile(wasm, file) {
@@ -43,9 +43,8 @@ export async function openFile(wasm, file) {
   }
   const answer = await readInWorker(file);
   if (answer.error) throw new Error(answer.error);
-  if (typeof answer.bands === 'string') return { bands: answer.bands };
   const bytes = answer.bytes;
-  const builder = new wasm.RunBuilder();
+  const builder = new wasm.FileBuilder();
   try {
     for (let at = 0; at < bytes.length; at += CHUNK) {
       builder.push(bytes.subarray(at, at + CHUNK));
@@ -55,8 +54,8 @@ export async function openFile(wasm, file) {
     builder.free();
     throw e;
   }
-  const run = builder.finish();
+  const opened = builder.finish();
   // Checking the whole run took a task of its own; showing it takes the next.
   await nextTask();
-  return { run };
+  return opened instanceof wasm.SweepBands ? { bands: opened } : { run: opened };
 }

@@ -190,7 +190,7 @@ export function createSharing(wasm, store, ui) {
     try {
       // Read, parsed and checked in a worker (open-file.js): the page stays free while it is.
       const opened = await openFile(wasm, file);
-      if (opened.bands !== undefined) { openBands(wasm, ui.plot, opened.bands, file.name, say, els.importError); return; }
+      if (opened.bands) { openBands(ui.plot, opened.bands, file.name, say); return; }
       run = opened.run;
     } catch (e) {
       els.importError.textContent = e.message ?? String(e);

@@ -148,7 +148,7 @@ where
         }
     }
 
-    super::bands::draw(&mut chart, data)?;
+    super::bands::draw(&mut chart, data, x_max, columns)?;
     let several = data.trials.len() > 1;
     let mean_rate = several.then(|| mean_over_trials(&data.capture_rate));
     let rate_lines = data.capture_rate.iter().map(|r| {

@@ -17,15 +17,31 @@ pub(super) fn at_resolution(
     if !is_dense(series, width) {
         return Cow::Borrowed(series);
     }
+    Cow::Owned(thinned(series, |&p| p, x_max, width))
+}
+
+/// `point` of each of `points` (in generation order, over 0..=`x_max`), per slice half
+/// a pixel wide its lowest and its highest, in generation order.
+pub(super) fn thinned<T>(
+    points: &[T],
+    point: impl Fn(&T) -> (u32, f64),
+    x_max: u32,
+    width: u32,
+) -> Vec<(u32, f64)> {
     let slices = 2 * u64::from(width.max(1));
-    let slice = |g: u32| u64::from(g) * slices / (u64::from(x_max) + 1);
+    let span = u64::from(x_max) + 1;
     let mut out = Vec::with_capacity(2 * slices as usize + 2);
-    let mut points = series.iter().copied().peekable();
+    let mut points = points.iter().map(point).peekable();
     while let Some(first) = points.next() {
+        // `first`'s slice: the generations g with g × slices in start..start + span (a
+        // product a point, not a division: a million points are thinned at every draw).
+        let start = u64::from(first.0) * slices / span * span;
+        let same_slice =
+            |p: &&(u32, f64)| (start..start + span).contains(&(u64::from(p.0) * slices));
         let (mut lo, mut hi) = (first, first);
         let (mut lo_at, mut hi_at) = (0usize, 0usize);
         let mut at = 0;
-        while let Some(&p) = points.peek().filter(|p| slice(p.0) == slice(first.0)) {
+        while let Some(&p) = points.peek().filter(same_slice) {
             points.next();
             at += 1;
             // NaN never replaces an extreme; the chart draws it at 0 (axes::on_axis).
@@ -42,12 +58,12 @@ pub(super) fn at_resolution(
             std::cmp::Ordering::Equal => out.push(lo),
         }
     }
-    Cow::Owned(out)
+    out
 }
 
 /// Whether `series` has more than four points a pixel of a chart `width` pixels across
 /// (then [`at_resolution`] thins it).
-pub(super) fn is_dense(series: &[(u32, f64)], width: u32) -> bool {
+pub(super) fn is_dense<T>(series: &[T], width: u32) -> bool {
     series.len() as u64 > 4 * u64::from(width.max(1))
 }
 

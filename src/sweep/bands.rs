@@ -39,26 +39,97 @@ pub struct Bands {
 
 /// The most settings a bands file may hold (the page draws each).
 pub const MAX_SETTINGS: usize = 1_000;
+/// The most points, over all its settings, a bands file may hold: the page takes them in
+/// ([`super::bands_binary`]'s bytes, 28 a point) and draws them in a task of its own
+/// (a sweep's Figure 5 has a few hundred a setting: 1,000 settings of 31 in the paper's).
+pub const MAX_POINTS: usize = 100_000;
+/// The most bytes its text may take besides the points (its labels, parameter values,
+/// seeds and statistic, as [`Bands::without_points`]' JSON): the page reads it at once.
+pub const MAX_TEXT_BYTES: usize = 1 << 20;
 
 impl Bands {
-    /// Reads a bands file; the error is one sentence.
+    /// Reads a bands file; the error is one sentence. Its `kind` is read first, the rest
+    /// skipped, so other JSON is refused without being built into values; then the
+    /// bands themselves, straight into their types.
     pub fn from_json(text: &str) -> Result<Bands, String> {
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-        if value.get("kind").and_then(|k| k.as_str()) != Some(KIND) {
+        /// A file's `kind`, all else skipped.
+        #[derive(Deserialize)]
+        struct Head {
+            kind: Option<serde_json::Value>,
+        }
+        let not_bands = || format!("not a sweep's bands file (its kind is not '{KIND}')");
+        match serde_json::from_str::<Head>(text) {
+            Ok(head) if head.kind.as_ref().and_then(|k| k.as_str()) == Some(KIND) => {}
+            Err(e) if e.classify() != serde_json::error::Category::Data => {
+                return Err(format!("not JSON: {e}"))
+            }
+            _ => return Err(not_bands()),
+        }
+        let bands: Bands = serde_json::from_str(text)
+            .map_err(|e| crate::quote::shown_within(&format!("a bands file: {e}"), 200))?;
+        bands.check()?;
+        Ok(bands)
+    }
+
+    /// Whether these are bands a file may hold: of the bands' `kind`, with at most
+    /// [`MAX_SETTINGS`] settings, [`MAX_POINTS`] points (each a finite number) and
+    /// [`MAX_TEXT_BYTES`] of text.
+    pub fn check(&self) -> Result<(), String> {
+        if self.kind != KIND {
             return Err(format!(
                 "not a sweep's bands file (its kind is not '{KIND}')"
             ));
         }
-        let bands: Bands = serde_json::from_value(value)
-            .map_err(|e| crate::quote::shown_within(&format!("a bands file: {e}"), 200))?;
-        if bands.settings.len() > MAX_SETTINGS {
+        let settings = self.settings.len();
+        if settings > MAX_SETTINGS {
             return Err(format!(
-                "a bands file of {} settings, more than {MAX_SETTINGS}",
-                bands.settings.len()
+                "a bands file of {settings} settings, more than {MAX_SETTINGS}"
             ));
         }
-        Ok(bands)
+        let points: usize = self.settings.iter().map(|s| s.points.len()).sum();
+        if points > MAX_POINTS {
+            return Err(format!(
+                "a bands file of {points} points, more than the {MAX_POINTS} the page takes"
+            ));
+        }
+        // A file's numbers are finite (JSON has no others); bytes could say otherwise.
+        let finite =
+            |&(_, m, lo, hi): &(u32, f64, f64, f64)| [m, lo, hi].iter().all(|v| v.is_finite());
+        if let Some(s) = self.settings.iter().find(|s| !s.points.iter().all(finite)) {
+            return Err(format!(
+                "{}: a point that is not a finite number",
+                crate::quote::shown_within(&s.label, 80)
+            ));
+        }
+        let text = serde_json::to_vec(&self.without_points())
+            .expect("bands always serialise")
+            .len();
+        if text > MAX_TEXT_BYTES {
+            return Err(format!(
+                "a bands file whose labels, values and seeds take {text} bytes, more than the {MAX_TEXT_BYTES} the page takes"
+            ));
+        }
+        Ok(())
+    }
+
+    /// The bands with every setting's points left out (the rest is their text).
+    pub fn without_points(&self) -> Bands {
+        Bands {
+            kind: self.kind.clone(),
+            command: self.command.clone(),
+            generations: self.generations,
+            statistic: self.statistic.clone(),
+            settings: self
+                .settings
+                .iter()
+                .map(|s| SettingBands {
+                    label: s.label.clone(),
+                    values: s.values.clone(),
+                    seeds: s.seeds.clone(),
+                    points: Vec::new(),
+                })
+                .collect(),
+        }
     }
 
     /// Whether `text` looks like a bands file (its `kind`), so the page can tell it from
@@ -75,6 +146,11 @@ impl Bands {
     /// Figure 5 of the bands: one band per setting, no trials (an evolve-prey sweep's
     /// in the prey's panel).
     pub fn figure5(&self) -> Figure5Data {
+        self.clone().into_figure5()
+    }
+
+    /// [`Self::figure5`], the points moved rather than copied.
+    pub fn into_figure5(self) -> Figure5Data {
         let role = if self.command == "evolve-prey" {
             Role::Prey
         } else {
@@ -84,14 +160,36 @@ impl Bands {
             generations: self.generations,
             bands: self
                 .settings
-                .iter()
+                .into_iter()
                 .map(|s| Band {
                     label: format!("{} (median, {} seeds)", s.label, s.seeds.len()),
-                    points: s.points.clone(),
+                    points: s.points,
                 })
                 .collect(),
             ..Figure5Data::default()
         }
         .of_role(role)
+    }
+
+    /// The figure in words, for screen readers: each setting's median at its first and
+    /// last generation with the band there.
+    pub fn summary(&self) -> String {
+        let parts: Vec<String> = self
+            .settings
+            .iter()
+            .filter_map(|s| {
+                let (first, last) = (s.points.first()?, s.points.last()?);
+                Some(format!(
+                    "{}: median {:.1} at generation {} to {:.1} at generation {} (95% band {:.1} to {:.1}), {} seeds",
+                    s.label, first.1, first.0, last.1, last.0, last.2, last.3, s.seeds.len()
+                ))
+            })
+            .collect();
+        format!(
+            "Figure 5 of a sweep of cga {}, {} settings: {}.",
+            self.command,
+            self.settings.len(),
+            parts.join("; ")
+        )
     }
 }

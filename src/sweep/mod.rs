@@ -9,7 +9,8 @@
 //! - [`criteria`]: a setting against the paper's Figure 5 (five criteria);
 //! - [`report`]: `DIR/report/`'s bands.csv, bands.json, bands.svg, tests.csv and
 //!   summary.txt, the same bytes whatever order the runs finished in;
-//! - [`bands`]: the bands file as the page reads it (also in the browser build);
+//! - [`bands`]: the bands file as the page reads it (also in the browser build), and
+//!   [`bands_binary`] the compact bytes the reading worker hands the page;
 //! - [`scheduler`]: the Slurm job array and the Kubernetes Indexed Job.
 //!
 //! The runs are independent, each identified by its index, so any scheduler that tells
@@ -17,6 +18,7 @@
 //! GNU parallel's `{}`) runs a sweep with the same command line.
 
 pub mod bands;
+pub mod bands_binary;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod criteria;
 #[cfg(not(target_arch = "wasm32"))]

@@ -50,7 +50,7 @@ pub use policy::{
     predator_action_names, prey_action_names, prey_band_names, prey_sector_names,
     prey_state_reachable, situation_names, situation_plain_names, Policy,
 };
-pub use run::{paper_generations, run_file_bytes, Run, RunBuilder};
+pub use run::{file_bytes, paper_generations, FileBuilder, Run};
 pub use saving::SavedParts;
 pub use trial::TrialRunner;
 pub use world::{Replay, Score, World};

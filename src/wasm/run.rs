@@ -4,14 +4,15 @@
 //! time budget per animation frame ([`Run::advance`]) where no worker can start.
 
 use super::batch::Batch;
-use super::{js_error, now_ms, Params, Policy, World};
+use super::{js_error, now_ms, Params, Policy, SweepBands, World};
 use crate::cga::batch::BatchKey;
 use crate::cga::chromosome::Chromosome;
 use crate::cga::coevolution::Setup;
 use crate::cga::experiment::PAPER_GENERATIONS;
 use crate::formats::batch::{decode_results, trial_state_from_json, WireBatch};
 use crate::formats::run_size::start_run;
-use crate::formats::{run_binary, RunFile, RunFileError};
+use crate::formats::{RunFile, RunFileError};
+use crate::opened::{self, Opened};
 use crate::run_view::RunView;
 use wasm_bindgen::prelude::*;
 
@@ -37,38 +38,37 @@ fn not_opened(e: RunFileError) -> JsError {
     js_error(format!("This file cannot be opened: {e}."))
 }
 
-/// A run file's text, parsed and checked, as the bytes a [`RunBuilder`] takes in (in the
-/// worker that reads the file, so the page never parses its JSON).
+/// A file's text (a run file or a sweep's bands file), parsed and checked, as the bytes a
+/// [`FileBuilder`] takes in (in the worker that reads the file, so the page never parses
+/// its JSON).
 #[wasm_bindgen]
-pub fn run_file_bytes(file_json: &str) -> Result<Vec<u8>, JsError> {
-    RunFile::parse(file_json)
-        .map(|f| run_binary::to_binary(&f))
-        .map_err(not_opened)
+pub fn file_bytes(file_json: &str) -> Result<Vec<u8>, JsError> {
+    opened::to_bytes(file_json).map_err(js_error)
 }
 
-/// Takes in the bytes of [`run_file_bytes`] a chunk at a time, then gives the run.
+/// Takes in the bytes of [`file_bytes`] a chunk at a time, then gives the run or the bands.
 #[wasm_bindgen]
 #[derive(Default)]
-pub struct RunBuilder(run_binary::RunBuilder);
+pub struct FileBuilder(opened::Builder);
 
 #[wasm_bindgen]
-impl RunBuilder {
+impl FileBuilder {
     #[wasm_bindgen(constructor)]
-    pub fn new() -> RunBuilder {
-        RunBuilder::default()
+    pub fn new() -> FileBuilder {
+        FileBuilder::default()
     }
 
     /// Takes in the next bytes (cut anywhere).
     pub fn push(&mut self, bytes: &[u8]) -> Result<(), JsError> {
-        self.0.push(bytes).map_err(not_opened)
+        self.0.push(bytes).map_err(js_error)
     }
 
-    /// The run, checked as an opened file is.
-    pub fn finish(self) -> Result<Run, JsError> {
-        self.0
-            .finish()
-            .map(|f| Run(RunView::loaded(f)))
-            .map_err(not_opened)
+    /// The [`Run`] or the [`SweepBands`], checked as an opened file is.
+    pub fn finish(self) -> Result<JsValue, JsError> {
+        Ok(match self.0.finish().map_err(js_error)? {
+            Opened::Run(f) => Run(RunView::loaded(*f)).into(),
+            Opened::Bands(bands) => SweepBands::from(bands).into(),
+        })
     }
 }
 

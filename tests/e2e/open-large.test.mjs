@@ -7,6 +7,11 @@
 // - the page's wasm memory after opening is under 3× the file's size.
 // Hostile files just under the 50 MiB limit (a 26M-element array, 17M empty objects) are refused with their
 // sentence, by the same measure; so are a file over the limit, bad JSON and a run changed by hand.
+// A sweep's bands file goes the same way (src/opened.rs): read and checked in the worker, handed over as compact bytes,
+// taken in a chunk a task. Near the limit it opens (small bands in 50 MB of whitespace) or is refused (a million
+// points, 5.2 million: more than the 100,000 a bands file may hold); the most a bands file may hold opens and is drawn;
+// and no task of the page is long at all (50 ms, the shortest a PerformanceObserver reports). On main the page parsed
+// such a file again, a task of a second or more.
 // These are the issue's bounds for a quiet machine; this 2-core one is shared, so each file is opened three times,
 // in a fresh page each, and the medians are held to them (every run is printed). On main the 43 MB file gives
 // tasks of 1.2–2.75 s.
@@ -19,6 +24,8 @@ import path from 'node:path';
 import { setup, openApp, readStatus, runCga, chooseGeneration, screenshot } from './helpers.mjs';
 
 const LONG_TASK_MS = 200;
+/** A bands file's opening has no long task at all: none of 50 ms or more. */
+const BANDS_LONG_TASK_MS = 50;
 const ANSWER_MS = 250;
 /** Openings of each file measured; their medians are held to the bounds. */
 const ROUNDS = 3;
@@ -39,17 +46,17 @@ after(async () => {
   if (dir) await rm(dir, { recursive: true, force: true });
 });
 
-/** Writes `count` copies of `item` as one JSON array into `name`, a piece at a time. */
-async function writeArray(name, item, count) {
+/** Writes `count` copies of `item` as one JSON array into `name`, a piece at a time, between `before` and `after`. */
+async function writeArray(name, item, count, before = '', after = '') {
   const file = path.join(dir, name);
   const out = createWriteStream(file);
   const piece = `${item},`.repeat(100_000);
-  out.write('[');
+  out.write(`${before}[`);
   for (let left = count - 1; left > 0; left -= 100_000) {
     const n = Math.min(left, 100_000);
     if (!out.write(n === 100_000 ? piece : `${item},`.repeat(n))) await new Promise((r) => out.once('drain', r));
   }
-  out.write(`${item}]`);
+  out.write(`${item}]${after}`);
   await new Promise((resolve, reject) => out.end((e) => (e ? reject(e) : resolve())));
   return file;
 }
@@ -85,11 +92,14 @@ async function open(page, file) {
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-/** Holds the medians of what `rounds` (the watch's findings) saw to the bounds. */
-function assertResponsive(what, rounds) {
+/** Holds the medians of what `rounds` (the watch's findings) saw to the bounds (tasks under `under` ms, if given). */
+function assertResponsive(what, rounds, under = null) {
   const longest = median(rounds.map((s) => s.longest));
   const latest = median(rounds.map((s) => s.latest));
   console.log(`${what}: longest task ${rounds.map((s) => s.longest).join(', ')} ms (median ${longest}), longest wait ${rounds.map((s) => s.latest).join(', ')} ms (median ${latest})`);
+  if (under !== null) {
+    assert.ok(longest < under, `${what}: no long task (${under} ms or more; medians; got ${JSON.stringify(rounds.map((s) => s.longTasks))} ms)`);
+  }
   assert.ok(longest <= LONG_TASK_MS, `${what}: no long task over ${LONG_TASK_MS} ms (medians; got ${JSON.stringify(rounds.map((s) => s.longTasks))} ms)`);
   assert.ok(latest <= ANSWER_MS, `${what}: the page answered within ${ANSWER_MS} ms throughout (median longest wait ${latest} ms)`);
 }
@@ -197,4 +207,86 @@ test('files near the limit, over it, or not a run are refused with their sentenc
   } finally {
     await context.close();
   }
+});
+
+/** Writes a bands file into `name`: `settings` of `points` points each, then `pad` spaces; returns its path. */
+async function writeBands(name, settings, points, pad = 0) {
+  const file = path.join(dir, name);
+  const out = createWriteStream(file);
+  const write = async (text) => { if (!out.write(text)) await new Promise((r) => out.once('drain', r)); };
+  await write('{"kind": "cga sweep bands", "command": "experiment", "generations": ' + 10 * points
+    + ', "statistic": "median over seeds, bootstrap 95% percentile band", "settings": [');
+  for (let k = 0; k < settings; k++) {
+    await write(`${k ? ',' : ''}{"label": "prey_hazard=${k}", "values": [["prey_hazard", "${k}"]], "seeds": [1, 2, 3], "points": [`);
+    for (let at = 0; at < points; at += 10_000) {
+      const part = [];
+      for (let i = at; i < Math.min(points, at + 10_000); i++) {
+        const m = 300 + 40 * Math.sin(i / 997 + k) + 10 * Math.sin(i * 1.7);
+        part.push(`[${10 * i},${m.toFixed(7)},${(m - 20 - (i % 13)).toFixed(7)},${(m + 20 + (i % 11)).toFixed(7)}]`);
+      }
+      await write((at ? ',' : '') + part.join(','));
+    }
+    await write(']}');
+  }
+  await write(']}');
+  for (let left = pad; left > 0; left -= 1 << 20) await write(' '.repeat(Math.min(left, 1 << 20)));
+  await new Promise((resolve, reject) => out.end((e) => (e ? reject(e) : resolve())));
+  return file;
+}
+
+test("a sweep's bands file near the limit opens, or is refused, with no long task of the page", { timeout: 600_000 }, async () => {
+  const limit = 50 * 1024 * 1024;
+  const padded = await writeBands('padded-bands.json', 2, 31, limit - 10_000);
+  const dense = await writeBands('dense-bands.json', 1, 1_000_000);
+  const many = await writeArray('many-points.json', '[0,0,0,0]', 5_200_000,
+    '{"kind":"cga sweep bands","command":"experiment","generations":10,"statistic":"","settings":[{"label":"a","values":[],"seeds":[1],"points":', '}]}');
+  // The most points a bands file may hold, in one band: far from the limit, the most the page draws.
+  const most = await writeBands('most-bands.json', 1, 100_000);
+  const refused = (points) => new RegExp(`^This bands file cannot be opened: a bands file of ${points} points, more than the 100000 the page takes\\.$`);
+  const cases = [
+    [padded, /^Figure 5 of a sweep of cga experiment, 2 settings: prey_hazard=0: median/],
+    [dense, refused(1_000_000)],
+    [many, refused(5_200_000)],
+    [most, /^Figure 5 of a sweep of cga experiment, 1 settings: prey_hazard=0: median [\d.]+ at generation 0 to [\d.]+ at generation 999990 /],
+  ];
+  const measured = [];
+  for (const [file, message] of cases) {
+    const { size } = await stat(file);
+    const opens = message.source.startsWith('^Figure 5');
+    console.log(`${path.basename(file)}: ${size} bytes`);
+    if (file !== most) assert.ok(size < limit && size > 0.8 * limit, `${path.basename(file)} is near the limit (${size} bytes)`);
+    const rounds = [];
+    for (let round = 1; round <= ROUNDS; round++) {
+      const { context, page, errors } = await openApp(env);
+      try {
+        await page.locator('#files-panel > summary').click();
+        await watch(page);
+        const t0 = Date.now();
+        await open(page, file);
+        await page.waitForFunction(() => document.getElementById('import-error').textContent !== ''
+          || document.getElementById('plot-text').textContent.includes('sweep'), null, { timeout: 120_000 });
+        const openMs = Date.now() - t0;
+        // The plot is drawn, and its text written, in the next frames.
+        await page.waitForTimeout(1_500);
+        rounds.push(await seen(page));
+        const memory = await page.evaluate(() => window.predatorApp.wasmMemory());
+        console.log(`${path.basename(file)} round ${round}: ${opens ? 'opened' : 'refused'} in ${openMs} ms, wasm memory ${(memory / 1e6).toFixed(1)} MB`);
+        if (opens) {
+          assert.equal(await page.locator('#import-error').textContent(), '', 'no import error');
+          assert.match(await page.locator('#plot-text').textContent(), message);
+        } else {
+          assert.match(await page.locator('#import-error').textContent(), message);
+        }
+        assert.deepEqual(errors, [], 'no console errors or uncaught page errors');
+      } finally {
+        await context.close();
+      }
+    }
+    measured.push([path.basename(file), rounds]);
+  }
+  // Every file's medians are printed before the first that breaks a bound fails the test.
+  const broken = measured.map(([name, rounds]) => {
+    try { assertResponsive(name, rounds, BANDS_LONG_TASK_MS); return null; } catch (e) { return e; }
+  }).filter(Boolean);
+  if (broken.length) throw broken[0];
 });

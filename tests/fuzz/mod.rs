@@ -16,6 +16,7 @@
 //! | `set` | `--set NAME=VALUE` (then validated, as `cga` does) | start the run and evaluate one individual; the value read back sets the same |
 //! | `run_file` | an exported run | plot Figure 5 (SVG), its CSV, and its text reads back the same |
 //! | `run_bytes` | a run as the worker that read its file hands it to the page (`formats::run_binary`), in chunks of any size | its file opens as the same run, and its bytes written again give it again |
+//! | `bands_bytes` | a sweep's bands as the worker that read their file hands them to the page (`sweep::bands_binary`, through `opened::Builder`), in chunks of any size | their file opens as the same bands, their bytes written again give them again, and they draw as Figure 5 |
 //! | `saved_run` | an `ExperimentState` | restore, plot, resume until one generation completes, one individual a call as the page does, and save again |
 //! | `saved_parts` | a run saved in parts as the page's store keeps it (header, records parts, trial in progress; `saved_parts.rs`), a part changed, dropped, repeated, moved or from another store | restore, resume until one generation completes, plot, save what is new, and the store with it appended restores to the same run |
 //! | `starts` | a starts file, and one `--start` | evaluate a predator from them |
@@ -33,6 +34,7 @@
 
 #![allow(dead_code)]
 
+mod bands_bytes;
 mod saved_parts;
 
 use plotters::prelude::*;
@@ -2058,6 +2060,11 @@ pub fn run_all(
         job("set", SetTarget::new, (cases, seed + 2, timing)),
         job("run_file", RunFileTarget::new, (cases, seed + 3, timing)),
         job("run_bytes", RunBytesTarget::new, (cases, seed + 8, timing)),
+        job(
+            "bands_bytes",
+            bands_bytes::BandsBytesTarget::new,
+            (cases, seed + 10, timing),
+        ),
         job("saved_run", SavedRunTarget::new, (cases, seed + 4, timing)),
         job(
             "saved_parts",
@@ -2076,6 +2083,7 @@ pub fn run_all(
         "set",
         "run_file",
         "run_bytes",
+        "bands_bytes",
         "saved_run",
         "saved_parts",
         "starts",
