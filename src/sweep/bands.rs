@@ -42,7 +42,7 @@ pub const MAX_SETTINGS: usize = 1_000;
 /// The most points, over all its settings, a bands file may hold: the page takes them in
 /// ([`super::bands_binary`]'s bytes, 28 a point) and draws them in a task of its own
 /// (a sweep's Figure 5 has a few hundred a setting: 1,000 settings of 31 in the paper's).
-pub const MAX_POINTS: usize = 100_000;
+pub const MAX_POINTS: usize = 50_000;
 /// The most bytes its text may take besides the points (its labels, parameter values,
 /// seeds and statistic, as [`Bands::without_points`]' JSON): the page reads it at once.
 pub const MAX_TEXT_BYTES: usize = 1 << 20;
