@@ -54,10 +54,16 @@ async function runToEnd(page) {
   return settledStatus(page);
 }
 
-/** Waits until the service worker controls `page` and has cached the build. */
-async function offlineReady(page) {
-  await page.waitForFunction(async () => Boolean(navigator.serviceWorker?.controller
-    && (await navigator.serviceWorker.getRegistration())?.active?.state === 'activated'), null, { timeout: 30_000 });
+/**
+ * Waits until an activated service worker controls `page`: its install has cached the whole build (cache.addAll
+ * in its install step), so from here the page opens offline. The test is synchronous because waitForFunction takes
+ * the promise an async function returns as a true value and returns at once (docs/reliability.md).
+ */
+async function offlineReady(page, { after = null } = {}) {
+  await page.waitForFunction((old) => {
+    const worker = navigator.serviceWorker?.controller;
+    return Boolean(worker && worker !== old && worker.state === 'activated');
+  }, after, { timeout: 30_000 });
 }
 
 test('dist/ has relative URLs only, a manifest with an icon and a versioned service worker', async () => {
@@ -146,11 +152,9 @@ test('a new build reaches a returning visitor at the next load with a one-line n
     // A new build is published while the run goes on; the browser finds it (as it does at its next check).
     const { version } = await buildDist(dir, { stamp: 'a new build' });
     assert.notEqual(version, old);
+    const oldWorker = await page.evaluateHandle(() => navigator.serviceWorker.controller);
     await page.evaluate(async () => { await (await navigator.serviceWorker.ready).update(); });
-    await page.waitForFunction(async (v) => {
-      const r = await navigator.serviceWorker.ready;
-      return r.active && (await (await fetch('sw.js', { cache: 'no-store' })).text()).includes(v) && !r.installing && !r.waiting;
-    }, version, { timeout: 30_000 });
+    await offlineReady(page, { after: oldWorker }); // the new build's worker has taken over the open page
     const runningGeneration = (await readStatus(page)).generation;
     await page.waitForFunction((g) => {
       const m = /(\d+)/.exec(document.getElementById('status-generation').textContent);
