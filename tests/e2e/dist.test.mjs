@@ -55,9 +55,10 @@ async function runToEnd(page) {
 }
 
 /**
- * Waits until an activated service worker controls `page`: its install has cached the whole build (cache.addAll
- * in its install step), so from here the page opens offline. The test is synchronous because waitForFunction takes
- * the promise an async function returns as a true value and returns at once (docs/reliability.md).
+ * Waits until an activated service worker controls `page` (one other than `after`, the worker before an update): its
+ * install has cached the whole build (cache.addAll), so from here the page opens offline. The predicate is synchronous
+ * because waitForFunction takes the promise an async one returns as a true value and returns at once
+ * (docs/reliability.md).
  */
 async function offlineReady(page, { after = null } = {}) {
   await page.waitForFunction((old) => {
