@@ -3,6 +3,7 @@
 // "Open in full page" (the same link without `&embed`). The page's other parts stay in the document, hidden by
 // www/embed.css under body.embedded; Play/Pause presses the button of what is shown (the comparison's, the
 // replay's, or Start/Pause of a run that is being followed). Nothing here reads from the parent page.
+import { el } from './dom.js';
 
 /** Whether a fragment asks for the frame view: `embed` is one of its `&`-separated pieces. */
 export function wantsEmbed(hash) {
@@ -32,24 +33,10 @@ export function createEmbed(store, sharing, embedded) {
 function frameView(store, pageLink) {
   const $ = (id) => document.getElementById(id);
 
-  const bar = document.createElement('div');
-  bar.className = 'embed-bar';
-  bar.setAttribute('role', 'group');
-  bar.setAttribute('aria-label', 'Embedded view');
-  const play = document.createElement('button');
-  play.type = 'button';
-  play.id = 'embed-play';
-  play.className = 'primary';
-  play.textContent = 'Play';
-  const caption = document.createElement('p');
-  caption.className = 'embed-caption';
-  caption.id = 'embed-caption';
-  const open = document.createElement('a');
-  open.id = 'embed-open';
-  open.target = '_blank';
-  open.rel = 'noopener';
-  open.textContent = 'Open in full page';
-  bar.append(play, caption, open);
+  const play = el('button', { type: 'button', id: 'embed-play', className: 'primary' }, 'Play');
+  const caption = el('p', { className: 'embed-caption', id: 'embed-caption' });
+  const open = el('a', { id: 'embed-open', target: '_blank', rel: 'noopener' }, 'Open in full page');
+  const bar = el('div', { className: 'embed-bar', role: 'group', 'aria-label': 'Embedded view' }, play, caption, open);
   $('main').prepend(bar);
 
   /** The button Play/Pause stands for now. */
@@ -78,7 +65,7 @@ function frameView(store, pageLink) {
   // The buttons Play/Pause stands for change their words and state as episodes end and runs pause.
   const watched = ['start', 'replay-play', 'compare-play', 'arena-caption', 'compare-start'].map($).filter(Boolean);
   const observer = new MutationObserver(() => refresh());
-  for (const el of watched) observer.observe(el, { childList: true, characterData: true, subtree: true, attributes: true, attributeFilter: ['disabled'] });
+  for (const node of watched) observer.observe(node, { childList: true, characterData: true, subtree: true, attributes: true, attributeFilter: ['disabled'] });
   for (const topic of ['shown', 'run', 'compare', 'running', 'present']) store.on(topic, refresh);
 
   /**

@@ -210,18 +210,19 @@ export function createEvolver(app) {
     dispatch();
   }
 
-  /** Whether the run wants evaluation now: running or stepping, with generations left. */
-  function wanted() {
+  /** Whether the run wants evaluation now: running or stepping, with generations left (`status`: the run's, if read). */
+  function wanted(status) {
     if (!app.running && app.stepsPending === 0) return false;
-    const { done, loaded } = app.run.status();
+    const { done, loaded } = status ?? app.run.status();
     return !done && !loaded;
   }
 
   /** Whether another phase may start now (from the frame, or as soon as the last one's results are in). */
   function mayStart() {
-    if (!wanted()) return false;
+    const status = app.run.status();
+    if (!wanted(status)) return false;
     // A generation already under way is finished at full pace, whatever the speed.
-    if (app.run.status().progress > 0) return true;
+    if (status.progress > 0) return true;
     if (!app.running) return completedSinceFrame === 0;
     return app.speed === Infinity || credit >= 1;
   }

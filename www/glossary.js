@@ -3,6 +3,8 @@
 // page", and reached from where the word first appears: that word becomes a link to its definition, which opens the
 // panel and takes the focus (a definition a keyboard, a screen reader and a touch screen all reach; no hover tooltip).
 
+import { el } from './dom.js';
+
 /** [id, term, definition, where it first appears (a CSS selector whose text holds the word), the word there]. */
 export const TERMS = [
   ['cyclic', 'Cyclic genetic algorithm (CGA)',
@@ -53,10 +55,7 @@ function linkWord(root, word, id) {
     if (at < 0) continue;
     const rest = n.splitText(at);
     rest.splitText(word.length);
-    const a = document.createElement('a');
-    a.className = 'term';
-    a.href = `#term-${id}`;
-    a.setAttribute('aria-describedby', 'glossary-hint');
+    const a = el('a', { className: 'term', href: `#term-${id}`, 'aria-describedby': 'glossary-hint' });
     rest.replaceWith(a);
     a.append(rest);
     return a;
@@ -66,29 +65,13 @@ function linkWord(root, word, id) {
 
 /** Builds the glossary panel (after "About this experiment") and links each term where it first appears. */
 export function createGlossary() {
-  const panel = document.createElement('details');
-  panel.id = 'glossary';
-  panel.className = 'panel glossary';
-  const summary = document.createElement('summary');
-  summary.textContent = 'Words used on this page';
-  const hint = document.createElement('p');
-  hint.id = 'glossary-hint';
-  hint.className = 'visually-hidden';
-  hint.textContent = 'Opens its meaning in "Words used on this page".';
-  const list = document.createElement('dl');
-  list.className = 'glossary-list';
-  for (const [id, term, definition] of TERMS) {
-    const dt = document.createElement('dt');
-    const dfn = document.createElement('dfn');
-    dfn.id = `term-${id}`;
-    dfn.tabIndex = -1;
-    dfn.textContent = term;
-    dt.append(dfn);
-    const dd = document.createElement('dd');
-    dd.textContent = definition;
-    list.append(dt, dd);
-  }
-  panel.append(summary, hint, list);
+  const panel = el('details', { id: 'glossary', className: 'panel glossary' },
+    el('summary', {}, 'Words used on this page'),
+    el('p', { id: 'glossary-hint', className: 'visually-hidden' }, 'Opens its meaning in "Words used on this page".'),
+    el('dl', { className: 'glossary-list' }, ...TERMS.flatMap(([id, term, definition]) => [
+      el('dt', {}, el('dfn', { id: `term-${id}`, tabIndex: -1 }, term)),
+      el('dd', {}, definition),
+    ])));
   $('about').after(panel);
 
   /** Opens the glossary at term `id` and gives its definition the focus. */

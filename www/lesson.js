@@ -2,6 +2,7 @@
 // one file a teacher can read as a script; each step sets the page up (the predator shown and its start, the one
 // compared with it, the panels open, Step or Start pressed) and points at the part it is about. Next/Back by button
 // or the arrow keys, Esc leaves; the step is a labelled region that takes the focus, so a screen reader reads it.
+import { el } from './dom.js';
 import { paperNote } from './gallery-panel.js';
 import { splitLessonLink } from './lesson-link.js';
 
@@ -9,52 +10,24 @@ const $ = (id) => document.getElementById(id);
 
 /** Builds the tour's panel and its Lesson button (beside Present); returns their elements. */
 function build() {
-  const open = document.createElement('button');
-  open.type = 'button';
-  open.id = 'lesson-open';
-  open.textContent = 'Lesson';
-  open.setAttribute('aria-describedby', 'lesson-open-help');
-  const help = document.createElement('span');
-  help.id = 'lesson-open-help';
-  help.className = 'visually-hidden';
-  help.textContent = 'A guided tour of the paper, step by step';
+  const open = el('button', { type: 'button', id: 'lesson-open', 'aria-describedby': 'lesson-open-help' }, 'Lesson');
+  const help = el('span', { id: 'lesson-open-help', className: 'visually-hidden' }, 'A guided tour of the paper, step by step');
   $('present').before(open, help);
 
-  const panel = document.createElement('section');
-  panel.id = 'lesson';
-  panel.className = 'lesson';
-  panel.tabIndex = -1;
-  panel.setAttribute('aria-labelledby', 'lesson-count lesson-title');
-  panel.hidden = true;
-  const count = document.createElement('p');
-  count.id = 'lesson-count';
-  count.className = 'lesson-count';
-  const title = document.createElement('h2');
-  title.id = 'lesson-title';
-  const text = document.createElement('div');
-  text.id = 'lesson-text';
-  text.className = 'lesson-text';
-  const quote = document.createElement('figure');
-  quote.className = 'lesson-quote';
-  const said = document.createElement('blockquote');
-  const source = document.createElement('figcaption');
-  quote.append(said, source);
-  const buttons = document.createElement('div');
-  buttons.className = 'buttons lesson-buttons';
-  const button = (id, label, keys) => {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.id = id;
-    b.textContent = label;
-    if (keys) b.setAttribute('aria-keyshortcuts', keys);
-    return b;
-  };
+  const count = el('p', { id: 'lesson-count', className: 'lesson-count' });
+  const title = el('h2', { id: 'lesson-title' });
+  const text = el('div', { id: 'lesson-text', className: 'lesson-text' });
+  const said = el('blockquote');
+  const source = el('figcaption');
+  const button = (id, label, keys) => el('button', { type: 'button', id, 'aria-keyshortcuts': keys }, label);
   const back = button('lesson-back', 'Back', 'ArrowLeft');
   const next = button('lesson-next', 'Next', 'ArrowRight');
   next.classList.add('primary');
   const close = button('lesson-close', 'Leave the lesson', 'Escape');
-  buttons.append(back, next, close);
-  panel.append(count, title, text, quote, buttons);
+  const panel = el('section', { id: 'lesson', className: 'lesson', tabIndex: -1, 'aria-labelledby': 'lesson-count lesson-title', hidden: true },
+    count, title, text,
+    el('figure', { className: 'lesson-quote' }, said, source),
+    el('div', { className: 'buttons lesson-buttons' }, back, next, close));
   $('main').before(panel);
   return { open, panel, count, title, text, said, source, back, next, close };
 }
@@ -138,8 +111,8 @@ export async function createLesson(wasm, store, ui) {
     pointed?.classList.remove('lesson-point');
     pointed = null;
     for (const sel of selectors ?? []) {
-      const el = document.querySelector(sel);
-      if (el && el.getClientRects().length > 0) { pointed = el; break; }
+      const found = document.querySelector(sel);
+      if (found && found.getClientRects().length > 0) { pointed = found; break; }
     }
     if (!pointed) return;
     pointed.classList.add('lesson-point');
@@ -163,7 +136,7 @@ export async function createLesson(wasm, store, ui) {
     const s = steps[n - 1];
     els.count.textContent = `Lesson, step ${n} of ${steps.length}:`;
     els.title.textContent = s.title;
-    els.text.replaceChildren(...s.text.map((t) => { const p = document.createElement('p'); p.textContent = t; return p; }));
+    els.text.replaceChildren(...s.text.map((t) => el('p', {}, t)));
     els.said.textContent = `“${s.quote}”`;
     els.source.textContent = `The paper, ${s.section}`;
     els.back.disabled = n === 1;

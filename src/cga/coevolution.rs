@@ -16,6 +16,7 @@
 //! chromosomes, the operators, the trial, its memo and its batches are the same.
 
 use crate::cga::chromosome::Chromosome;
+use crate::cga::named;
 use crate::cga::side::{Role, Side};
 use crate::world::episode::PreyController;
 use serde::{Deserialize, Serialize};
@@ -83,8 +84,12 @@ pub struct ModeError(String);
 
 impl std::fmt::Display for ModeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let [a, b, c] = Mode::names();
-        write!(f, "{} is not a mode ({a}, {b} or {c})", self.0)
+        write!(
+            f,
+            "{} is not a mode ({})",
+            self.0,
+            named::listed(Mode::names())
+        )
     }
 }
 
@@ -93,10 +98,7 @@ impl std::error::Error for ModeError {}
 impl std::str::FromStr for Mode {
     type Err = ModeError;
     fn from_str(s: &str) -> Result<Mode, ModeError> {
-        Mode::ALL
-            .into_iter()
-            .find(|m| m.name() == s)
-            .ok_or_else(|| ModeError(crate::quote::quoted(s)))
+        named::parse(&Mode::ALL, Mode::name, s).map_err(ModeError)
     }
 }
 

@@ -18,6 +18,7 @@
 //! run against the baseline one; WebAssembly has one copy (V8 picks its own
 //! instructions).
 
+use crate::cga::named;
 use std::sync::atomic::{AtomicU8, Ordering};
 use std::sync::OnceLock;
 
@@ -57,20 +58,15 @@ pub enum Choice {
     AtMost(Level),
 }
 
-/// A [`Choice`]'s text that is none: its message reads after the setting's name
-/// ("CGA_CPU must be …").
+/// A [`Choice`]'s text that is none, quoted: its message reads after the setting's
+/// name ("CGA_CPU must be …").
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ChoiceError(String);
 
 impl std::fmt::Display for ChoiceError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let names: Vec<&str> = Level::ALL.iter().map(|l| l.name()).collect();
-        write!(
-            f,
-            "must be auto, {}, not {}",
-            names.join(" or "),
-            crate::quote::quoted(&self.0)
-        )
+        let names = named::listed(std::iter::once("auto").chain(Level::ALL.map(Level::name)));
+        write!(f, "must be {names}, not {}", self.0)
     }
 }
 
@@ -83,11 +79,9 @@ impl std::str::FromStr for Choice {
     fn from_str(text: &str) -> Result<Choice, ChoiceError> {
         match text {
             "auto" => Ok(Choice::Auto),
-            _ => Level::ALL
-                .into_iter()
-                .find(|l| l.name() == text)
+            _ => named::parse(&Level::ALL, Level::name, text)
                 .map(Choice::AtMost)
-                .ok_or_else(|| ChoiceError(text.to_string())),
+                .map_err(ChoiceError),
         }
     }
 }

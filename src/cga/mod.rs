@@ -11,7 +11,8 @@
 //!   number read back from outside (a worker's results, a saved run) must lie in;
 //! - beyond the paper (docs/model.md section 10): the [`side`] a population evolves
 //!   on, the [`coevolution`] of predators and prey, and its arms race measured
-//!   ([`ciao`]).
+//!   ([`ciao`]);
+//! - the [`named`] sets (the modes, the roles, the processor's levels), read by name.
 
 pub mod batch;
 pub mod bounds;
@@ -24,6 +25,7 @@ pub mod evaluation;
 pub mod experiment;
 pub mod fingerprint;
 pub mod memo;
+pub mod named;
 pub mod operators;
 pub mod over_trials;
 pub mod player;

@@ -11,6 +11,7 @@
 //! keys on (section 6, "Remembered episodes").
 
 use crate::cga::chromosome::Chromosome;
+use crate::cga::named;
 use crate::config::D_MAX;
 use crate::world::episode::{
     run_match, EpisodeOutcome, EvolvedPrey, Model, PreyController, RulePrey, Start,
@@ -53,7 +54,8 @@ pub struct RoleError(String);
 
 impl std::fmt::Display for RoleError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} is not a side: it is predator or prey", self.0)
+        let names = named::listed(Role::ALL.map(Role::name));
+        write!(f, "{} is not a side: it is {names}", self.0)
     }
 }
 
@@ -63,10 +65,7 @@ impl std::str::FromStr for Role {
     type Err = RoleError;
     /// `predator` or `prey`, the names of [`Role::name`].
     fn from_str(s: &str) -> Result<Role, RoleError> {
-        Role::ALL
-            .into_iter()
-            .find(|r| r.name() == s)
-            .ok_or_else(|| RoleError(crate::quote::quoted(s)))
+        named::parse(&Role::ALL, Role::name, s).map_err(RoleError)
     }
 }
 

@@ -60,6 +60,15 @@ impl fmt::Display for ProgramError {
 
 impl std::error::Error for ProgramError {}
 
+/// `code` if it is a movement code (0-7), else why not: the one guard of a code given
+/// by hand ([`Program::edit`], [`Program::checked_uniform`]).
+fn checked_code(code: u8) -> Result<u8, ProgramError> {
+    if code > 7 {
+        return Err(ProgramError::NotAMove { code });
+    }
+    Ok(code)
+}
+
 impl Program {
     /// A program from its 64 movement codes.
     pub fn from_blocks(blocks: [u8; BLOCKS]) -> Result<Self, ProgramError> {
@@ -108,10 +117,7 @@ impl Program {
     /// past 63 or a code above 7 is refused, and nothing changes.
     pub fn edit(&mut self, state: usize, code: u8) -> Result<(), ProgramError> {
         self.checked_action(state)?;
-        if code > 7 {
-            return Err(ProgramError::NotAMove { code });
-        }
-        self.blocks[state] = code;
+        self.blocks[state] = checked_code(code)?;
         Ok(())
     }
 
@@ -125,10 +131,7 @@ impl Program {
 
     /// Every block set to `code`, which must be a movement code (0-7).
     pub fn checked_uniform(code: u8) -> Result<Self, ProgramError> {
-        if code > 7 {
-            return Err(ProgramError::NotAMove { code });
-        }
-        Ok(Program::uniform(code))
+        checked_code(code).map(Program::uniform)
     }
 
     /// Parses 64 octal digits. Spaces, tabs and line breaks are ignored, so the
@@ -221,6 +224,10 @@ mod tests {
         assert_eq!(not_a_move.to_string(), "8 is not a movement code (0-7)");
         assert_eq!(p, before);
         assert_eq!(Program::checked_uniform(7), Ok(Program::uniform(7)));
-        assert!(Program::checked_uniform(9).is_err());
+        assert_eq!(
+            Program::checked_uniform(9).unwrap_err().to_string(),
+            "9 is not a movement code (0-7)",
+            "a uniform program is refused as a hand edit is"
+        );
     }
 }
