@@ -84,12 +84,8 @@ pub struct ModeError(String);
 
 impl std::fmt::Display for ModeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} is not a mode ({})",
-            self.0,
-            named::listed(Mode::names())
-        )
+        let names = named::listed(Mode::names());
+        write!(f, "{} is not a mode ({names})", self.0)
     }
 }
 
