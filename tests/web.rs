@@ -9,9 +9,10 @@
 #![cfg(target_arch = "wasm32")]
 
 use predator_cga::wasm::{
-    draw_figure5, figure5_numbers, figure5_svg, predator_link, random_seed, run_file_bytes,
-    run_link, BatchEvaluator, Link, Params, Policy, Run, RunBuilder, World,
+    draw_figure5, figure5_numbers, figure5_svg, file_bytes, predator_link, random_seed, run_link,
+    BatchEvaluator, FileBuilder, Link, Params, Policy, Run, World,
 };
+use wasm_bindgen::convert::TryFromJsValue;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
@@ -305,12 +306,13 @@ fn links_delegate_to_the_core_and_refusals_list_their_problems() {
 /// A run file opened as the page opens one: parsed in its worker (`run_file_bytes`),
 /// taken in by the page a chunk at a time.
 fn open(json: &str) -> Result<Run, JsValue> {
-    let bytes = run_file_bytes(json)?;
-    let mut builder = RunBuilder::new();
+    let bytes = file_bytes(json)?;
+    let mut builder = FileBuilder::new();
     for chunk in bytes.chunks(1000) {
         builder.push(chunk)?;
     }
-    Ok(builder.finish()?)
+    let opened = builder.finish()?;
+    Ok(Run::try_from_js_value(opened).expect("a run file opens as a run"))
 }
 
 #[wasm_bindgen_test]

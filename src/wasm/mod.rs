@@ -32,7 +32,7 @@ pub use link::{comparison_link, predator_link, run_link, Link};
 pub use params::Params;
 pub use plot::{draw_figure5, figure5_numbers, figure5_svg};
 pub use policy::Policy;
-pub use run::{run_file_bytes, Run, RunBuilder};
+pub use run::{file_bytes, FileBuilder, Run};
 pub use trial::TrialRunner;
 pub use world::{Replay, World};
 
