@@ -233,11 +233,11 @@ fn malformed_chromosomes_are_refused_with_a_reason() {
 #[wasm_bindgen_test]
 fn refused_parameters_are_js_errors_naming_the_field_and_change_nothing() {
     let mut p = Params::new();
-    let before = p.config_json();
+    let before = p.duplicate();
     let e = message(p.set("population", "0").err().expect("out of range").into());
     assert_eq!(e, "population: 0 is out of range (allowed 2 to 10000)");
     assert!(p.set("seed", "-1").is_err());
-    assert_eq!(p.config_json(), before);
+    assert!(p.equals(&before), "refused values change nothing");
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/300");
     p.set("mutation_rate", "1/150").expect("a fraction");
     assert_eq!(p.get("mutation_rate").expect("exists"), "1/150");

@@ -61,11 +61,6 @@ impl Params {
         self.0.set_movement_tables(json).map_err(js_error)
     }
 
-    /// The whole configuration as canonical JSON.
-    pub fn config_json(&self) -> String {
-        self.0.config.to_json()
-    }
-
     /// A one-line summary: "population 256 · 300 generations · 5 trials · seed 1".
     pub fn summary(&self) -> String {
         self.0.summary()

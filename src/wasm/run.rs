@@ -16,9 +16,8 @@ use wasm_bindgen::prelude::*;
 #[derive(Clone, Debug)]
 pub struct Run(pub(crate) RunView);
 
-/// A file's text (a run file or a sweep's bands file), parsed and checked, as the bytes a
-/// [`FileBuilder`] takes in (in the worker that reads the file, so the page never parses
-/// its JSON).
+/// A run file's or a sweep's bands file's text, parsed and checked in the worker that
+/// reads it, as the bytes a [`FileBuilder`] takes in (the page never parses its JSON).
 #[wasm_bindgen]
 pub fn file_bytes(file_json: &str) -> Result<Vec<u8>, JsError> {
     opened::to_bytes(file_json).map_err(js_error)
