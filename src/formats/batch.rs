@@ -359,7 +359,7 @@ mod tests {
             ),
         ];
         for (refused, says) in refusals {
-            let e = refused.err().expect("refused");
+            let e = refused.expect_err("refused");
             assert!(e.contains(says), "{e}");
         }
     }
