@@ -100,6 +100,9 @@ test('a run link opened in the address bar asks first; "Keep it" keeps the run, 
     assert.match(offer, new RegExp(`generation ${kept.generation}\\b.*fingerprint ${kept.fingerprint}`),
       `the reload offers the run that was kept ("${offer}")`);
     await page.getByRole('button', { name: 'Resume', exact: true }).click();
+    // Resuming reads the store first: the link is opened once the resumed run is the one shown (under load the
+    // read took long enough for the link to come first, and replace the empty run it found without asking).
+    await page.waitForFunction((f) => window.predatorApp.run.status().fingerprint === f, kept.fingerprint);
 
     // Agreed, the link replaces the run, and the saved copy goes with it (as after Reset).
     await page.evaluate((h) => { location.hash = h; }, other);
