@@ -5,6 +5,7 @@
 //! any bands it is given without a long task. A file given to Open run file…
 //! ([`opened`]) is told apart by its kind, in the worker and again from its bytes.
 
+use predator_cga::cga::fingerprint::{hex, Fingerprint};
 use predator_cga::figure5;
 use predator_cga::formats::RunFile;
 use predator_cga::opened::{self, Opened};
@@ -64,6 +65,21 @@ fn the_bytes_give_the_bands_the_file_gives_in_chunks_of_any_size() {
             assert_eq!(got, parsed);
         }
     }
+}
+
+/// The bytes written are pinned: their length and FNV-1a digest, for small bands, so a
+/// change to the framing or to a point's layout is seen here.
+#[test]
+fn the_bytes_written_are_the_ones_pinned() {
+    let written = [(0, 0), (2, 31)].map(|(settings, points)| {
+        let bytes = to_binary(&bands(settings, points));
+        format!(
+            "{} {}",
+            bytes.len(),
+            hex(Fingerprint::default().bytes(&bytes).finish())
+        )
+    });
+    assert_eq!(written, ["176 e63e8111a1b74801", "2126 e851cd7160357735"]);
 }
 
 #[test]

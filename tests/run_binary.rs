@@ -5,6 +5,7 @@
 
 use predator_cga::cga::chromosome::BLOCKS;
 use predator_cga::cga::coevolution::Setup;
+use predator_cga::cga::fingerprint::{hex, Fingerprint};
 use predator_cga::formats::run_binary::{from_binary, to_binary, RunBuilder, MAGIC, RECORD_BYTES};
 use predator_cga::formats::{RunFile, RunFileError};
 use predator_cga::run_view::RunView;
@@ -68,6 +69,28 @@ fn the_bytes_give_the_run_the_file_gives_in_chunks_of_any_size() {
             );
         }
     }
+}
+
+/// The bytes written are pinned: their length and FNV-1a digest, for a small run of each
+/// setup, so a change to the framing or to a record's layout is seen here.
+#[test]
+fn the_bytes_written_are_the_ones_pinned() {
+    let written = setups().map(|setup| {
+        let bytes = to_binary(&file(setup, 3));
+        format!(
+            "{} {}",
+            bytes.len(),
+            hex(Fingerprint::default().bytes(&bytes).finish())
+        )
+    });
+    assert_eq!(
+        written,
+        [
+            "2033 7acd21761be9e49d",
+            "2089 57ef1420a131a928",
+            "2708 15b3dbddb0bc7d17"
+        ]
+    );
 }
 
 /// Where the first record of the bytes begins.
