@@ -12,13 +12,15 @@
 //!   [`records_digest`] and the run fingerprint are recomputed on open; [`run_csv`]: its
 //!   statistics as CSV; [`run_size`]: the one bound on a run's size, so every run's file opens;
 //!   [`run_binary`]: a checked run as compact bytes, which a Web Worker that read the file
-//!   hands the page, taken in a chunk at a time and checked again;
+//!   hands the page, taken in a chunk at a time and checked again, in the [`framed`] form
+//!   a sweep's bands take too;
 //! - [`starts`]: start positions as `px,py,ph,qx,qy,qh`, one or a CSV file of them;
 //! - [`batch`]: a batch of evaluation and its results as the flat arrays a Web Worker
 //!   is sent and sends back;
 //! - [`trace`]: an episode one step per line, as `cga replay` prints it.
 
 pub mod batch;
+pub mod framed;
 pub mod link;
 mod link_required;
 pub mod params;

@@ -4,14 +4,16 @@
 //! [`to_binary`] writes a [`RunFile`] as a short header (its configuration, seed,
 //! fingerprints and each trial's record counts, as JSON of a few hundred bytes) and
 //! then every record as [`RECORD_BYTES`] fixed-width bytes: each trial's history, then
-//! its prey history. [`RunBuilder`] reads those bytes back, cut anywhere, pushed a
-//! chunk at a time; [`RunBuilder::finish`] runs the same checks as [`RunFile::parse`],
-//! so the bytes give the run the file gives, or an error: they are untrusted too.
+//! its prey history, framed as [`super::framed`] says. [`RunBuilder`] reads those bytes
+//! back, cut anywhere, pushed a chunk at a time; its finish runs the same checks as
+//! [`RunFile::parse`], so the bytes give the run the file gives, or an error: they are
+//! untrusted too.
 //!
 //! A record: the generation (u32), a flag byte, the statistics of its own starts and
 //! of the fixed positions (5 × f64 and the best index as u64 each), the best chromosome
 //! and the fixed best (64 movement codes each), all little-endian; f64s as their bits.
 
+use super::framed::{Contents, Framing, Reader};
 use super::run_file::{RunFile, RunFileError, TrialFile, FORMAT, VERSION};
 use super::run_size::MAX_RUN_FILE_BYTES;
 use crate::cga::chromosome::{Chromosome, BLOCKS};
@@ -25,9 +27,16 @@ pub const MAGIC: &[u8; 8] = b"pcga-rb1";
 /// The bytes of one record.
 pub const RECORD_BYTES: usize = 4 + 1 + 2 * STATS_BYTES + 2 * BLOCKS;
 const STATS_BYTES: usize = 6 * 8;
-/// The longest header read: the JSON of a configuration and of each trial's seed,
-/// fingerprints and counts is far shorter.
-const MAX_HEADER_BYTES: usize = 1 << 22;
+/// The run's framing: its header of at most 4 MiB (the JSON of a configuration and of
+/// each trial's seed, fingerprints and counts is far shorter), then its records.
+pub const FRAMING: Framing = Framing {
+    magic: MAGIC,
+    item_bytes: RECORD_BYTES,
+    max_header_bytes: 1 << 22,
+    not_begun: "they do not begin as a parsed run does",
+    header_unread: "its header does not read",
+    ends_early: "they end before their last record",
+};
 /// The most records a run file of [`MAX_RUN_FILE_BYTES`] can hold: a record's JSON is
 /// longer than its best chromosome's 64 digits.
 const MAX_RECORDS: u64 = MAX_RUN_FILE_BYTES / BLOCKS as u64;
@@ -40,7 +49,7 @@ const HAS_FIXED_BEST: u8 = 8;
 /// The run file without its records: what the bytes' header holds.
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Header {
+pub struct Header {
     config: Config,
     seed: u64,
     fingerprint: String,
@@ -86,22 +95,18 @@ pub fn to_binary(file: &RunFile) -> Vec<u8> {
             })
             .collect(),
     };
-    let header = serde_json::to_vec(&header).expect("a header always serialises");
-    let records: usize = file
+    let records = file
         .trials
         .iter()
         .map(|t| t.history.len() + t.prey_history.len())
         .sum();
-    let mut out = Vec::with_capacity(MAGIC.len() + 4 + header.len() + records * RECORD_BYTES);
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&(header.len() as u32).to_le_bytes());
-    out.extend_from_slice(&header);
-    for t in &file.trials {
-        for r in t.history.iter().chain(&t.prey_history) {
-            write_record(&mut out, r);
+    FRAMING.write(&header, records, |out| {
+        for t in &file.trials {
+            for r in t.history.iter().chain(&t.prey_history) {
+                write_record(out, r);
+            }
         }
-    }
-    out
+    })
 }
 
 fn write_stats(out: &mut Vec<u8>, s: Option<&PopulationStats>) {
@@ -205,79 +210,27 @@ fn broken(reason: impl Into<String>) -> RunFileError {
     }
 }
 
-/// Takes in a run's bytes a chunk at a time (cut anywhere), then checks it whole.
-#[derive(Default)]
-pub struct RunBuilder {
-    /// Bytes of a header or of a record not yet whole.
-    pending: Vec<u8>,
-    header: Option<Header>,
-    /// The trials read so far, the last one filling.
+/// A run's bytes as they are read: the header, and the trials read so far, the last one
+/// filling.
+pub struct RunContents {
+    header: Header,
     trials: Vec<TrialFile>,
-    /// The first error met; every later push and the finish give it.
-    failed: Option<RunFileError>,
 }
 
-impl RunBuilder {
-    pub fn new() -> RunBuilder {
-        RunBuilder::default()
+/// Takes in a run's bytes a chunk at a time (cut anywhere), then checks it whole.
+pub type RunBuilder = Reader<RunContents>;
+
+impl Contents for RunContents {
+    const FRAMING: &'static Framing = &FRAMING;
+    type Header = Header;
+    type Whole = RunFile;
+    type Error = RunFileError;
+
+    fn broken(reason: String) -> RunFileError {
+        broken(reason)
     }
 
-    /// Takes in the next `bytes`. An error is kept and given again by [`Self::finish`].
-    pub fn push(&mut self, mut bytes: &[u8]) -> Result<(), RunFileError> {
-        if let Some(e) = &self.failed {
-            return Err(e.clone());
-        }
-        if self.header.is_none() {
-            let taken = self
-                .read_header(bytes)
-                .inspect_err(|e| self.failed = Some(e.clone()))?;
-            bytes = &bytes[taken..];
-            if self.header.is_none() {
-                return Ok(());
-            }
-        }
-        if !self.pending.is_empty() {
-            bytes = &bytes[self.fill(bytes, RECORD_BYTES)..];
-            if self.pending.len() < RECORD_BYTES {
-                return Ok(());
-            }
-            let record = std::mem::take(&mut self.pending);
-            self.add(&record)?;
-        }
-        let mut whole = bytes.chunks_exact(RECORD_BYTES);
-        for record in whole.by_ref() {
-            self.add(record)?;
-        }
-        self.pending.extend_from_slice(whole.remainder());
-        Ok(())
-    }
-
-    /// Reads as much of the header as `bytes` hold; returns how many it took.
-    fn read_header(&mut self, bytes: &[u8]) -> Result<usize, RunFileError> {
-        const PREFIX: usize = MAGIC.len() + 4;
-        let mut taken = self.fill(bytes, PREFIX);
-        if self.pending.len() < PREFIX {
-            return Ok(taken);
-        }
-        if &self.pending[..MAGIC.len()] != MAGIC {
-            return Err(broken("they do not begin as a parsed run does"));
-        }
-        let len = u32::from_le_bytes(
-            self.pending[MAGIC.len()..PREFIX]
-                .try_into()
-                .expect("4 bytes"),
-        );
-        let len = len as usize;
-        if len > MAX_HEADER_BYTES {
-            return Err(broken(format!("a header of {len} bytes")));
-        }
-        taken += self.fill(&bytes[taken..], PREFIX + len);
-        if self.pending.len() < PREFIX + len {
-            return Ok(taken);
-        }
-        let header: Header = serde_json::from_slice(&self.pending[PREFIX..])
-            .map_err(|e| broken(format!("its header does not read: {e}")))?;
-        self.pending.clear();
+    fn begin(header: Header) -> Result<RunContents, RunFileError> {
         let records: u64 = header
             .trials
             .iter()
@@ -288,49 +241,18 @@ impl RunBuilder {
                 "{records} records, more than a run file holds"
             )));
         }
-        self.header = Some(header);
-        self.next_trial();
-        Ok(taken)
-    }
-
-    /// Moves bytes from the front of `bytes` into `pending` until it holds `want`;
-    /// returns how many it moved.
-    fn fill(&mut self, bytes: &[u8], want: usize) -> usize {
-        let n = want.saturating_sub(self.pending.len()).min(bytes.len());
-        self.pending.extend_from_slice(&bytes[..n]);
-        n
-    }
-
-    /// Starts the next trial the header names that has records to come, if any.
-    fn next_trial(&mut self) {
-        let header = self.header.as_ref().expect("the header is read");
-        while let Some(t) = header.trials.get(self.trials.len()) {
-            self.trials.push(TrialFile {
-                trial: t.trial,
-                seed: t.seed,
-                fingerprint: t.fingerprint.clone(),
-                records_digest: t.records_digest.clone(),
-                complete: t.complete,
-                history: Vec::with_capacity(t.history as usize),
-                prey_history: Vec::with_capacity(t.prey_history as usize),
-                prey_records_digest: t.prey_records_digest.clone(),
-            });
-            if t.history > 0 || t.prey_history > 0 {
-                return;
-            }
-        }
+        let mut run = RunContents {
+            header,
+            trials: Vec::new(),
+        };
+        run.next_trial();
+        Ok(run)
     }
 
     /// Adds one record where it is due.
     fn add(&mut self, bytes: &[u8]) -> Result<(), RunFileError> {
-        let result = self.place(bytes);
-        result.inspect_err(|e| self.failed = Some(e.clone()))
-    }
-
-    fn place(&mut self, bytes: &[u8]) -> Result<(), RunFileError> {
-        let header = self.header.as_ref().expect("the header is read");
         let k = self.trials.len().wrapping_sub(1);
-        let (Some(t), Some(h)) = (self.trials.last_mut(), header.trials.get(k)) else {
+        let (Some(t), Some(h)) = (self.trials.last_mut(), self.header.trials.get(k)) else {
             return Err(broken("more records than its header counts"));
         };
         let record = read_record(bytes).map_err(|e| broken(format!("trial {}: {e}", k + 1)))?;
@@ -348,23 +270,17 @@ impl RunBuilder {
         Ok(())
     }
 
-    /// The run, checked as [`RunFile::parse`] checks a file's.
-    pub fn finish(self) -> Result<RunFile, RunFileError> {
-        if let Some(e) = self.failed {
-            return Err(e);
-        }
-        let Some(header) = self.header else {
-            return Err(broken("they end before their header"));
-        };
-        let whole = self.pending.is_empty()
-            && self.trials.len() == header.trials.len()
-            && self.trials.iter().zip(&header.trials).all(|(t, h)| {
+    fn is_whole(&self) -> bool {
+        self.trials.len() == self.header.trials.len()
+            && self.trials.iter().zip(&self.header.trials).all(|(t, h)| {
                 t.history.len() == h.history as usize
                     && t.prey_history.len() == h.prey_history as usize
-            });
-        if !whole {
-            return Err(broken("they end before their last record"));
-        }
+            })
+    }
+
+    /// The run, checked as [`RunFile::parse`] checks a file's.
+    fn finish(self) -> Result<RunFile, RunFileError> {
+        let header = self.header;
         let file = RunFile {
             format: FORMAT.to_string(),
             version: VERSION,
@@ -380,9 +296,28 @@ impl RunBuilder {
     }
 }
 
+impl RunContents {
+    /// Starts the next trial the header names that has records to come, if any.
+    fn next_trial(&mut self) {
+        while let Some(t) = self.header.trials.get(self.trials.len()) {
+            self.trials.push(TrialFile {
+                trial: t.trial,
+                seed: t.seed,
+                fingerprint: t.fingerprint.clone(),
+                records_digest: t.records_digest.clone(),
+                complete: t.complete,
+                history: Vec::with_capacity(t.history as usize),
+                prey_history: Vec::with_capacity(t.prey_history as usize),
+                prey_records_digest: t.prey_records_digest.clone(),
+            });
+            if t.history > 0 || t.prey_history > 0 {
+                return;
+            }
+        }
+    }
+}
+
 /// The run in `bytes` (all of them at once), checked.
 pub fn from_binary(bytes: &[u8]) -> Result<RunFile, RunFileError> {
-    let mut builder = RunBuilder::new();
-    builder.push(bytes)?;
-    builder.finish()
+    RunBuilder::read(bytes)
 }

@@ -3,7 +3,8 @@
 //! file (`opened::Builder`), in chunks of any size. They are untrusted too: taken in
 //! only if they are whole and hold bands a file could (`Bands::check`).
 
-use super::{below, chance, mutate_json, mutate_text, pick, plot, Clock, Gen, Target, Tree};
+use super::framed_bytes::{mutate_framed, show_chunked, Numbers};
+use super::{below, chance, mutate_json, pick, plot, Clock, Gen, Target, Tree};
 use predator_cga::opened::{self, Opened};
 use predator_cga::sweep::bands::{Bands, SettingBands, KIND};
 use predator_cga::sweep::bands_binary::{self, from_binary, to_binary, POINT_BYTES};
@@ -58,84 +59,6 @@ impl BandsBytesTarget {
     }
 }
 
-/// Where bands' bytes begin their points (after the magic, the length and the header).
-fn points_at(bytes: &[u8]) -> usize {
-    let len = bytes.get(8..12).map_or(0, |b| {
-        u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize
-    });
-    (12 + len).min(bytes.len())
-}
-
-/// `bytes` changed the ways a broken hand-over or a forger could.
-fn mutate_bytes(g: &mut Gen, bytes: &mut Vec<u8>) {
-    for _ in 0..1 + below(g, 4) {
-        if bytes.is_empty() {
-            return;
-        }
-        let points = points_at(bytes);
-        let at = below(g, bytes.len());
-        match below(g, 9) {
-            0 => bytes[at] ^= 1 << below(g, 8),
-            1 => bytes[at] = *pick(g, &[0, 1, 7, 8, 0x7f, 0x80, 0xff]),
-            2 => bytes.truncate(at),
-            3 => {
-                // A point repeated, or one left out.
-                let p = points + below(g, 4) * POINT_BYTES;
-                if let Some(point) = bytes.get(p..p + POINT_BYTES).map(<[u8]>::to_vec) {
-                    if chance(g, 50) {
-                        bytes.splice(p..p, point);
-                    } else {
-                        bytes.drain(p..p + POINT_BYTES);
-                    }
-                }
-            }
-            4 => bytes.extend((0..below(g, 300)).map(|_| g.next_u64() as u8)),
-            5 => {
-                // The header's length: huge, zero, off by a little.
-                let len = *pick(
-                    g,
-                    &[0u32, 1, 11, u32::MAX, 1 << 20, (1 << 20) + (1 << 16) + 1],
-                );
-                let len = if chance(g, 50) {
-                    len
-                } else {
-                    (points as u32)
-                        .wrapping_sub(12)
-                        .wrapping_add(below(g, 5) as u32)
-                        .wrapping_sub(2)
-                };
-                if bytes.len() >= 12 {
-                    bytes[8..12].copy_from_slice(&len.to_le_bytes());
-                }
-            }
-            6 => {
-                // A value's bits: NaN, infinities, -0, huge.
-                let v: f64 = *pick(g, &[f64::NAN, f64::INFINITY, -0.0, 1e308, -1.0, 5e-324]);
-                let p = points + below(g, 6) * POINT_BYTES + 4 + 8 * below(g, 3);
-                if let Some(b) = bytes.get_mut(p..p + 8) {
-                    b.copy_from_slice(&v.to_bits().to_le_bytes());
-                }
-            }
-            7 => {
-                // The header's JSON as text, mutated.
-                let text = String::from_utf8_lossy(&bytes[12.min(points)..points]).into_owned();
-                let header = mutate_text(g, &text);
-                let mut out = bytes[..8.min(bytes.len())].to_vec();
-                out.extend_from_slice(&(header.len() as u32).to_le_bytes());
-                out.extend_from_slice(header.as_bytes());
-                out.extend_from_slice(&bytes[points..]);
-                *bytes = out;
-            }
-            _ => {
-                let n = below(g, 64).min(bytes.len() - at);
-                for b in &mut bytes[at..at + n] {
-                    *b = g.next_u64() as u8;
-                }
-            }
-        }
-    }
-}
-
 impl Target for BandsBytesTarget {
     /// The bytes, and the size of the chunks they are pushed in.
     type Input = (Vec<u8>, usize);
@@ -166,16 +89,17 @@ impl Target for BandsBytesTarget {
             }
             _ => {
                 let mut b = pick(g, &self.bytes).clone();
-                mutate_bytes(g, &mut b);
+                // A point's median, low and high.
+                let numbers = Numbers { at: 4, count: 3 };
+                mutate_framed(g, &mut b, &bands_binary::FRAMING, &numbers);
                 b
             }
         };
         let chunk = *pick(g, &[1, 3, 12, 100, POINT_BYTES, 4096, 1 << 18]);
         (bytes, chunk)
     }
-    fn show(&self, (bytes, chunk): &(Vec<u8>, usize)) -> String {
-        let head: String = bytes.iter().take(120).map(|b| format!("{b:02x}")).collect();
-        format!("{} bytes in chunks of {chunk}: {head}…", bytes.len())
+    fn show(&self, input: &(Vec<u8>, usize)) -> String {
+        show_chunked(input)
     }
     fn parse(&self, (bytes, chunk): &(Vec<u8>, usize)) -> Option<Bands> {
         let mut builder = opened::Builder::new();

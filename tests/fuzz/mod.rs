@@ -35,6 +35,7 @@
 #![allow(dead_code)]
 
 mod bands_bytes;
+mod framed_bytes;
 mod saved_parts;
 
 use plotters::prelude::*;
@@ -1390,84 +1391,6 @@ impl RunBytesTarget {
     }
 }
 
-/// Where a run's bytes begin their records (after the magic, the length and the header).
-fn records_at(bytes: &[u8]) -> usize {
-    let len = bytes.get(8..12).map_or(0, |b| {
-        u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize
-    });
-    (12 + len).min(bytes.len())
-}
-
-/// `bytes` changed the ways a broken hand-over or a forger could.
-fn mutate_bytes(g: &mut Gen, bytes: &mut Vec<u8>) {
-    for _ in 0..1 + below(g, 4) {
-        if bytes.is_empty() {
-            return;
-        }
-        let records = records_at(bytes);
-        let at = below(g, bytes.len());
-        match below(g, 9) {
-            0 => bytes[at] ^= 1 << below(g, 8),
-            1 => bytes[at] = *pick(g, &[0, 1, 7, 8, 0x7f, 0x80, 0xff]),
-            2 => bytes.truncate(at),
-            3 => {
-                // A record repeated, or one left out.
-                let r = records + below(g, 4) * run_binary::RECORD_BYTES;
-                if let Some(record) = bytes
-                    .get(r..r + run_binary::RECORD_BYTES)
-                    .map(<[u8]>::to_vec)
-                {
-                    if chance(g, 50) {
-                        bytes.splice(r..r, record);
-                    } else {
-                        bytes.drain(r..r + run_binary::RECORD_BYTES);
-                    }
-                }
-            }
-            4 => bytes.extend((0..below(g, 300)).map(|_| g.next_u64() as u8)),
-            5 => {
-                // The header's length: huge, zero, off by a little.
-                let len = *pick(g, &[0u32, 1, 11, u32::MAX, 1 << 22, (1 << 22) + 1]);
-                let len = if chance(g, 50) {
-                    len
-                } else {
-                    (records as u32)
-                        .wrapping_sub(12)
-                        .wrapping_add(below(g, 5) as u32)
-                        .wrapping_sub(2)
-                };
-                if bytes.len() >= 12 {
-                    bytes[8..12].copy_from_slice(&len.to_le_bytes());
-                }
-            }
-            6 => {
-                // A statistic's bits: NaN, infinities, -0, huge.
-                let v: f64 = *pick(g, &[f64::NAN, f64::INFINITY, -0.0, 1e308, -1.0, 5e-324]);
-                let r = records + below(g, 6) * run_binary::RECORD_BYTES + 5 + 8 * below(g, 12);
-                if let Some(b) = bytes.get_mut(r..r + 8) {
-                    b.copy_from_slice(&v.to_bits().to_le_bytes());
-                }
-            }
-            7 => {
-                // The header's JSON as text, mutated.
-                let text = String::from_utf8_lossy(&bytes[12.min(records)..records]).into_owned();
-                let header = mutate_text(g, &text);
-                let mut out = bytes[..8.min(bytes.len())].to_vec();
-                out.extend_from_slice(&(header.len() as u32).to_le_bytes());
-                out.extend_from_slice(header.as_bytes());
-                out.extend_from_slice(&bytes[records..]);
-                *bytes = out;
-            }
-            _ => {
-                let n = below(g, 64).min(bytes.len() - at);
-                for b in &mut bytes[at..at + n] {
-                    *b = g.next_u64() as u8;
-                }
-            }
-        }
-    }
-}
-
 impl Target for RunBytesTarget {
     /// The bytes, and the size of the chunks they are pushed in.
     type Input = (Vec<u8>, usize);
@@ -1493,16 +1416,17 @@ impl Target for RunBytesTarget {
             }
             _ => {
                 let mut b = pick(g, &self.bytes).clone();
-                mutate_bytes(g, &mut b);
+                // A record's two statistics, 6 words each.
+                let numbers = framed_bytes::Numbers { at: 5, count: 12 };
+                framed_bytes::mutate_framed(g, &mut b, &run_binary::FRAMING, &numbers);
                 b
             }
         };
         let chunk = *pick(g, &[1, 3, 12, 100, run_binary::RECORD_BYTES, 4096, 1 << 20]);
         (bytes, chunk)
     }
-    fn show(&self, (bytes, chunk): &(Vec<u8>, usize)) -> String {
-        let head: String = bytes.iter().take(120).map(|b| format!("{b:02x}")).collect();
-        format!("{} bytes in chunks of {chunk}: {head}…", bytes.len())
+    fn show(&self, input: &(Vec<u8>, usize)) -> String {
+        framed_bytes::show_chunked(input)
     }
     fn parse(&self, (bytes, chunk): &(Vec<u8>, usize)) -> Option<RunFile> {
         let mut builder = run_binary::RunBuilder::new();
