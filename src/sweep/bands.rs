@@ -47,6 +47,27 @@ pub const MAX_POINTS: usize = 50_000;
 /// seeds and statistic, as [`Bands::without_points`]' JSON): the page reads it at once.
 pub const MAX_TEXT_BYTES: usize = 1 << 20;
 
+/// The refusal of a bands file of `points` points, more than [`MAX_POINTS`].
+fn too_many_points(points: usize) -> String {
+    format!("a bands file of {points} points, more than the {MAX_POINTS} the page takes")
+}
+
+/// The points of a bands file's settings, counted without building them (`None` when
+/// its settings do not read as such: the whole reading says why).
+fn count_points(text: &str) -> Option<usize> {
+    #[derive(Deserialize)]
+    struct Count {
+        settings: Vec<Setting>,
+    }
+    #[derive(Deserialize)]
+    struct Setting {
+        /// Each point skipped unread: a vector of nothing takes no memory.
+        points: Vec<serde::de::IgnoredAny>,
+    }
+    let count: Count = serde_json::from_str(text).ok()?;
+    Some(count.settings.iter().map(|s| s.points.len()).sum())
+}
+
 impl Bands {
     /// Reads a bands file; the error is one sentence. Its `kind` is read first, the rest
     /// skipped, so other JSON is refused without being built into values; then the
@@ -64,6 +85,11 @@ impl Bands {
                 return Err(format!("not JSON: {e}"))
             }
             _ => return Err(not_bands()),
+        }
+        // Counted before they are built: a file of millions of points is refused without
+        // taking their memory (the worker's, let go, cost the page a long task).
+        if let Some(points) = count_points(text).filter(|&n| n > MAX_POINTS) {
+            return Err(too_many_points(points));
         }
         let bands: Bands = serde_json::from_str(text)
             .map_err(|e| crate::quote::shown_within(&format!("a bands file: {e}"), 200))?;
@@ -88,9 +114,7 @@ impl Bands {
         }
         let points: usize = self.settings.iter().map(|s| s.points.len()).sum();
         if points > MAX_POINTS {
-            return Err(format!(
-                "a bands file of {points} points, more than the {MAX_POINTS} the page takes"
-            ));
+            return Err(too_many_points(points));
         }
         // A file's numbers are finite (JSON has no others); bytes could say otherwise.
         let finite =
@@ -191,5 +215,30 @@ impl Bands {
             self.settings.len(),
             parts.join("; ")
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(points: usize, settings: &str) -> String {
+        let points = vec!["[0,1,0,2]"; points].join(",");
+        format!(
+            r#"{{"kind":"{KIND}","command":"experiment","generations":10,"statistic":"","settings":[{{"label":"a","values":[],"seeds":[1],"points":[{points}]}}{settings}]}}"#
+        )
+    }
+
+    #[test]
+    fn too_many_points_are_counted_and_refused_before_they_are_built() {
+        assert_eq!(count_points(&file(3, "")), Some(3));
+        let e = Bands::from_json(&file(MAX_POINTS + 1, "")).unwrap_err();
+        assert_eq!(e, too_many_points(MAX_POINTS + 1));
+        assert!(Bands::from_json(&file(MAX_POINTS, "")).is_ok());
+        // Settings that do not read as such are not counted: the whole reading says why.
+        let odd = file(2, r#",{"label":"b"}"#);
+        assert_eq!(count_points(&odd), None);
+        let e = Bands::from_json(&odd).unwrap_err();
+        assert!(e.contains("missing field"), "{e}");
     }
 }

@@ -243,13 +243,13 @@ test("a sweep's bands file near the limit opens, or is refused, with no long tas
   // The most points a bands file may hold, in one band: far from the limit, the most the page draws.
   const most = await writeBands('most-bands.json', 1, 50_000);
   const refused = (points) => new RegExp(`^This bands file cannot be opened: a bands file of ${points} points, more than the 50000 the page takes\\.$`);
-  // Each file, what the page says, and the longest task allowed (medians). 5.2 million points are typed in the worker
-  // (166 MB) before they are counted; its memory let go when it ends costs the page a task of 60 to 110 ms on this
-  // shared machine, so that file is held to the run files' bound.
+  // Each file, what the page says, and the longest task allowed (medians). The worker counts a file's points before it
+  // builds them (src/sweep/bands.rs), so millions are refused without taking their memory: built, 5.2 million points
+  // took 166 MB, and letting that go when the worker ended cost the page a task of 60 to 110 ms.
   const cases = [
     [padded, /^Figure 5 of a sweep of cga experiment, 2 settings: prey_hazard=0: median/, BANDS_LONG_TASK_MS],
     [dense, refused(1_000_000), BANDS_LONG_TASK_MS],
-    [many, refused(5_200_000), null],
+    [many, refused(5_200_000), BANDS_LONG_TASK_MS],
     [most, /^Figure 5 of a sweep of cga experiment, 1 settings: prey_hazard=0: median [\d.]+ at generation 0 to [\d.]+ at generation 499990 /, BANDS_LONG_TASK_MS],
   ];
   const measured = [];
