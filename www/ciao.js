@@ -74,10 +74,10 @@ export function createCiao(wasm, store, ui) {
 
   /** Redraws the matrix and its text alternative when more of it is computed. */
   function draw(g) {
-    const view = g.view();
-    const k = view.square.generations.length;
+    const k = g.computed();
     if (k === drawn) return;
     drawn = k;
+    const view = g.view();
     try {
       const [i, j] = chosenCell ? chosenCell.split(',').map(Number) : [];
       g.draw(els.canvas, els.canvas.clientWidth || 420, els.canvas.clientHeight || 400, window.devicePixelRatio || 1, i, j);

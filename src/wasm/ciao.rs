@@ -59,6 +59,11 @@ impl CiaoGrid {
         self.grid.is_complete()
     }
 
+    /// The size of the square computed so far: a cheap read for each frame.
+    pub fn computed(&self) -> u32 {
+        self.grid.computed() as u32
+    }
+
     /// The square computed so far, as one plain object ([`CiaoView`](crate::cga::ciao::CiaoView):
     /// `square.generations`, `square.capture_rates` row-major, `summary`).
     pub fn view(&self) -> Result<JsValue, JsError> {

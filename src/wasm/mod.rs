@@ -117,8 +117,7 @@ fn js_error(message: impl std::fmt::Display) -> JsError {
     JsError::new(&message.to_string())
 }
 
-/// Milliseconds from the page's high-resolution clock (0 outside a window, so a test
-/// harness without one still runs, just without a time budget).
+/// Milliseconds from the page's clock (0 outside a window: no time budget there).
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())

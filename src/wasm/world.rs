@@ -55,8 +55,7 @@ impl World {
         self.record(policy, prey, self.0.fixed_start(start).map_err(js_error)?)
     }
 
-    /// [`World::replay`] from a random start, drawn from its own generator seeded with
-    /// `draw` (so the same number gives the same start again).
+    /// [`World::replay`] from a random start seeded by `draw` (one number, one start).
     pub fn replay_random(
         &self,
         policy: &Policy,
