@@ -1,6 +1,6 @@
 // wasm-trial.mjs: one whole trial of the paper's experiment (seed 1), run in Node on the wasm in pkg/ exactly as a
 // page's worker runs it (TrialRunner.start, then step_generation until done), timed, to set beside
-// `cga experiment --trials 1 --threads 1` for the wasm/native ratio on the same work (farm-bench times both).
+// `cga experiment --trials 1 --threads 1` for the wasm/native ratio on the same work (scripts/in-turn.sh times both in turn).
 // Usage: node scripts/wasm-trial.mjs [TRIAL (0)] [TRIALS (5)], after scripts/build-wasm.sh.
 import fs from 'node:fs';
 import path from 'node:path';
