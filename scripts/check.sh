@@ -26,6 +26,10 @@ step "wasm-pack test (headless chromium)"
 wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)"
 
 step "npm run build (the wasm into pkg/, then dist/)"; npm run build
+# The measuring scripts drive the binding as the page does (docs/performance.md): one generation under Node, so a
+# change of the binding they use fails here, not when someone next measures.
+step "the measuring scripts run (scripts/wasm-generation.mjs)"
+node scripts/wasm-generation.mjs pkg 0
 
 step "e2e tests (node --test tests/e2e/)"
 shopt -s nullglob  # node --test picks *.test.*, *-test.*, *_test.*, test-*.*, test.* files

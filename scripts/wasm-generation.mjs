@@ -14,7 +14,7 @@ params.set('fixed_positions', '0');
 params.set('seed', '1');
 const run = new wasm.Run(params);
 const batch = run.next_batch(1e9);
-const [config, fixed, chromosomes, starts] = [run.config_json(), batch.fixed, batch.chromosomes(), batch.starts()];
+const [config, { fixed }, chromosomes, starts] = [run.config_json(), batch.key(), batch.chromosomes(), batch.starts()];
 let captures = NaN;
 for (let i = 0; i < 1 + n; i++) {
   const evaluator = new wasm.BatchEvaluator(config);
