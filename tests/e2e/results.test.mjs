@@ -120,15 +120,19 @@ test('at full speed with several workers the progress bar, the time left and the
     const end = samples[samples.length - 1].t;
     if (process.env.DUMP_SAMPLES) (await import('node:fs')).writeFileSync(process.env.DUMP_SAMPLES, JSON.stringify(samples));
     // Between two samples a quarter of a second apart; a sample the busy page took longer to make (its timer ran
-    // late) spans more of the run, and may see the bar move in proportion.
+    // late) spans more of the run, and may see the bar move in proportion. Counted as it is done, the bar moves about
+    // 2 points a quarter second here, and up to 5.8 when the workers' states, starved of a core under load, come
+    // together; counted as trials are taken in (trial-pool.js's workElsewhere left out), it jumps 64 points at once,
+    // the trials the workers finished. So 8 points.
+    const MOST = 8;
     let worst = { move: 0, over: 0, dt: 0 };
     for (let i = 1; i < samples.length; i++) {
       const move = 100 * (samples[i].value - samples[i - 1].value);
       const dt = samples[i].t - samples[i - 1].t;
-      const over = move / (5 * Math.max(1, dt / 250));
+      const over = move / (MOST * Math.max(1, dt / 250));
       if (over > worst.over) worst = { move, over, dt };
     }
-    assert.ok(worst.over <= 1, `the bar never moves by more than 5 points in a quarter of a second (worst ${worst.move.toFixed(1)} points in ${worst.dt.toFixed(0)} ms; ${samples.length} samples over ${(end / 1000).toFixed(1)} s)`);
+    assert.ok(worst.over <= 1, `the bar never moves by more than ${MOST} points in a quarter of a second (worst ${worst.move.toFixed(1)} points in ${worst.dt.toFixed(0)} ms; ${samples.length} samples over ${(end / 1000).toFixed(1)} s)`);
     // The time left, after the first 10%: within 30% of the truth (with a second either way for its whole seconds),
     // as a median: the machine's other work can change the pace after any estimate (the worst sample is reported).
     const judged = samples.filter((s) => s.value >= 0.1 && s.left !== null);
